@@ -1,0 +1,71 @@
+//! How a C call reaches the current context.
+//!
+//! GL has one current context per thread; a headless GLUT program has one window, so glint keeps
+//! one process-wide current context. Every entry point goes through [`with_context`], which also
+//! makes sure no Rust panic ever unwinds into the caller's C frames.
+
+use crate::context::Context;
+use std::cell::UnsafeCell;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+struct CurrentContext(UnsafeCell<Option<Box<Context>>>);
+
+// SAFETY: GL forbids using one context from two threads at once; programs that do so get
+// undefined behaviour on every GL implementation. glint documents the same contract.
+unsafe impl Sync for CurrentContext {}
+
+static CURRENT: CurrentContext = CurrentContext(UnsafeCell::new(None));
+static IN_CALL: AtomicBool = AtomicBool::new(false);
+
+/// Makes `context` the current one, dropping any previous context.
+pub fn make_current(context: Option<Context>) {
+    // SAFETY: see `CurrentContext`; nothing holds a borrow across this call.
+    unsafe { *CURRENT.0.get() = context.map(Box::new) };
+}
+
+/// Runs `f` on the current context. With no current context the call is ignored, as GL leaves
+/// such calls undefined; a panic inside `f` is caught, reported once, and turned into the
+/// default value so the user's program goes on.
+#[inline]
+pub fn with_context<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
+    if IN_CALL.swap(true, Ordering::Acquire) {
+        // A re-entrant call can only come from a bug in glint itself (GL never calls back).
+        report_once("re-entrant GL call ignored");
+        return R::default();
+    }
+    // SAFETY: IN_CALL guarantees no other borrow of the context is live.
+    let slot = unsafe { &mut *CURRENT.0.get() };
+    let result = match slot.as_deref_mut() {
+        Some(ctx) => match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
+            Ok(r) => r,
+            Err(_) => {
+                report_once("internal error in a GL call (caught; the call had no effect)");
+                R::default()
+            }
+        },
+        None => {
+            report_once("GL call with no current context ignored (call glutCreateWindow first)");
+            R::default()
+        }
+    };
+    IN_CALL.store(false, Ordering::Release);
+    result
+}
+
+/// Whether a context is current.
+pub fn has_context() -> bool {
+    // SAFETY: a read of the Option's discriminant while no call is in flight.
+    unsafe { (*CURRENT.0.get()).is_some() }
+}
+
+/// Prints `message` on stderr the first time it is seen.
+pub fn report_once(message: &str) {
+    use std::collections::HashSet;
+    use std::sync::Mutex;
+    static SEEN: Mutex<Option<HashSet<String>>> = Mutex::new(None);
+    let Ok(mut seen) = SEEN.lock() else { return };
+    if seen.get_or_insert_with(HashSet::new).insert(message.to_string()) {
+        eprintln!("glint: {message}");
+    }
+}

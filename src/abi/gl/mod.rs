@@ -1,0 +1,1 @@
+//! Exported gl* entry points.

@@ -1,0 +1,8 @@
+//! The C ABI: every exported entry point, the types and enum values of the headers, and the one
+//! place (`dispatch`) where a C call enters Rust.
+
+pub mod dispatch;
+pub mod enums;
+pub mod gl;
+pub mod glut;
+pub mod types;

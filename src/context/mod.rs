@@ -1,0 +1,2 @@
+//! GL state (skeleton).
+pub struct Context {}

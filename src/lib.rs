@@ -1,0 +1,15 @@
+//! glint: OpenGL 1.x on the CPU, with a headless GLUT, checked against Mesa's OSMesa.
+//!
+//! The layers, in the order a vertex meets them:
+//! - [`abi`]: the exported C entry points (`gl*`, `glut*`) and the header types and enums;
+//! - [`context`]: GL state, errors and the immediate-mode front end;
+//! - [`vertex`]: the vertex stages (transform, normals, lighting, clipping, viewport);
+//! - [`raster`]: the rasterizer and framebuffer, which know nothing of GL;
+//! - [`glut`]: the headless window system and frame capture;
+//! - [`image`], [`reference`], [`cli`]: image files and diffs, the OSMesa reference backend,
+//!   and the `glint` command.
+
+pub mod abi;
+pub mod context;
+pub mod raster;
+pub mod vertex;

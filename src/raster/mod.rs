@@ -1,0 +1,143 @@
+//! The rasterizer: a device layer that knows nothing of GL.
+//!
+//! It takes primitives in window coordinates with a small array of per-vertex varyings, decides
+//! which pixels they cover, interpolates the varyings perspective-correctly, asks a
+//! [`FragmentShader`] for each fragment's colour, and applies the per-fragment operations of
+//! [`FragmentOps`] to the [`Framebuffer`]. The GL layer translates its state into these types.
+
+mod framebuffer;
+mod primitives;
+
+pub use framebuffer::Framebuffer;
+pub use primitives::Rasterizer;
+
+/// How many varyings a vertex carries at most (colour, secondary colour, eye position and normal
+/// for per-pixel lighting, texture coordinates).
+pub const MAX_VARYINGS: usize = 16;
+
+/// A vertex ready for rasterization.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterVertex {
+    /// Window x in pixels, origin at the lower left; pixel (i, j) has its centre at (i+0.5, j+0.5).
+    pub x: f32,
+    /// Window y in pixels.
+    pub y: f32,
+    /// Window depth in [0, 1].
+    pub z: f32,
+    /// 1 / w of the clip coordinates, for perspective-correct interpolation.
+    pub inv_w: f32,
+    /// The attributes to interpolate; only the first `Primitive::varying_count` matter.
+    pub varyings: [f32; MAX_VARYINGS],
+}
+
+impl Default for RasterVertex {
+    fn default() -> Self {
+        RasterVertex { x: 0.0, y: 0.0, z: 0.0, inv_w: 1.0, varyings: [0.0; MAX_VARYINGS] }
+    }
+}
+
+/// The depth comparison, passing when `incoming OP stored`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum DepthFunc {
+    Never,
+    #[default]
+    Less,
+    Equal,
+    LessEqual,
+    Greater,
+    NotEqual,
+    GreaterEqual,
+    Always,
+}
+
+impl DepthFunc {
+    #[inline]
+    pub fn passes(self, incoming: u32, stored: u32) -> bool {
+        match self {
+            DepthFunc::Never => false,
+            DepthFunc::Less => incoming < stored,
+            DepthFunc::Equal => incoming == stored,
+            DepthFunc::LessEqual => incoming <= stored,
+            DepthFunc::Greater => incoming > stored,
+            DepthFunc::NotEqual => incoming != stored,
+            DepthFunc::GreaterEqual => incoming >= stored,
+            DepthFunc::Always => true,
+        }
+    }
+}
+
+/// An axis-aligned pixel rectangle, `x0 <= x < x1`, `y0 <= y < y1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelRect {
+    pub x0: i32,
+    pub y0: i32,
+    pub x1: i32,
+    pub y1: i32,
+}
+
+/// The per-fragment operations, applied in GL's order after the shader.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FragmentOps {
+    /// `None` when the depth test is disabled (then depth is neither tested nor written).
+    pub depth_test: Option<DepthFunc>,
+    pub depth_write: bool,
+    /// Which of R, G, B, A are written.
+    pub color_mask: [bool; 4],
+    /// Fragments outside are discarded (the scissor test); `None` when disabled.
+    pub scissor: Option<PixelRect>,
+}
+
+impl Default for FragmentOps {
+    fn default() -> Self {
+        FragmentOps { depth_test: None, depth_write: true, color_mask: [true; 4], scissor: None }
+    }
+}
+
+/// How a primitive's varyings vary across it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shading {
+    /// Perspective-correct interpolation between the vertices.
+    Smooth,
+    /// Every fragment takes the varyings of vertex 0 unchanged (the GL layer puts the provoking
+    /// vertex's values there).
+    Flat,
+}
+
+/// What one primitive needs besides its vertices.
+#[derive(Clone, Copy, Debug)]
+pub struct Primitive<'a> {
+    pub varying_count: usize,
+    pub shading: Shading,
+    pub ops: &'a FragmentOps,
+}
+
+/// Computes a fragment's RGBA colour from its interpolated varyings. Colours outside [0, 1] are
+/// clamped by the rasterizer before conversion to 8 bits.
+pub trait FragmentShader {
+    fn shade(&self, varyings: &[f32; MAX_VARYINGS]) -> [f32; 4];
+}
+
+/// The shader of unlit and vertex-lit primitives: varyings 0..4 are the colour.
+pub struct ColorShader;
+
+impl FragmentShader for ColorShader {
+    #[inline]
+    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
+        [v[0], v[1], v[2], v[3]]
+    }
+}
+
+/// Converts a colour channel to 8 bits as Mesa does: clamp to [0, 1], multiply by 255 in f32,
+/// round to nearest with ties to even (0.5 -> 128, 0.3 -> 76).
+#[inline]
+pub fn channel_to_u8(c: f32) -> u8 {
+    let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
+    (c * 255.0).round_ties_even() as u8
+}
+
+/// Converts a window depth in [0, 1] to the 24-bit depth buffer's integer.
+#[inline]
+pub fn depth_to_u24(z: f32) -> u32 {
+    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) } as f64;
+    (z * 16_777_215.0).round() as u32
+}
