@@ -11,5 +11,6 @@
 
 pub mod abi;
 pub mod context;
+pub mod glut;
 pub mod raster;
 pub mod vertex;

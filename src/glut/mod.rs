@@ -1,0 +1,3 @@
+//! Headless GLUT (skeleton).
+pub mod backend;
+pub mod gl_api;
