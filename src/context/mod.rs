@@ -1,2 +1,287 @@
-//! GL state (skeleton).
-pub struct Context {}
+//! GL state: everything a context remembers between calls, the error flag, and the derivation
+//! of the vertex and primitive stages from that state (done once per state change).
+
+pub mod caps;
+pub mod get;
+pub mod immediate;
+pub mod matrix;
+pub mod pixels;
+pub mod state;
+
+use crate::abi::enums::*;
+use crate::abi::types::GLenum;
+use crate::raster::{DepthFunc, FragmentOps, Framebuffer, PixelRect, Rasterizer};
+use crate::vertex::assemble::Mode;
+use crate::vertex::draw::{CullFace, DrawState, PrimitiveStages, ViewportTransform};
+use crate::vertex::lighting::{LightingPlan, LightingState};
+use crate::vertex::normals::NormalTransform;
+use crate::vertex::transform::{ColorStage, VertexPlan};
+use crate::vertex::{ClipVertex, ObjectVertex};
+use caps::Caps;
+use glam::{Vec3, Vec4};
+use matrix::Matrices;
+
+/// The attributes glVertex copies into each vertex.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurrentAttribs {
+    pub color: Vec4,
+    pub normal: Vec3,
+    pub texcoord: Vec4,
+}
+
+impl Default for CurrentAttribs {
+    fn default() -> Self {
+        CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::W }
+    }
+}
+
+/// State that only glGet reads back (glint draws the same whatever its value).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hints {
+    pub perspective_correction: GLenum,
+    pub point_smooth: GLenum,
+    pub line_smooth: GLenum,
+    pub polygon_smooth: GLenum,
+    pub fog: GLenum,
+    pub phong: GLenum,
+}
+
+impl Default for Hints {
+    fn default() -> Self {
+        Hints {
+            perspective_correction: GL_DONT_CARE,
+            point_smooth: GL_DONT_CARE,
+            line_smooth: GL_DONT_CARE,
+            polygon_smooth: GL_DONT_CARE,
+            fog: GL_DONT_CARE,
+            phong: GL_DONT_CARE,
+        }
+    }
+}
+
+/// The fixed-function state set by the simple state calls.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RenderState {
+    pub viewport: [i32; 4],
+    pub depth_range: [f64; 2],
+    pub clear_color: [f32; 4],
+    pub clear_depth: f64,
+    pub clear_stencil: i32,
+    pub depth_func: GLenum,
+    pub depth_mask: bool,
+    pub color_mask: [bool; 4],
+    pub cull_face: GLenum,
+    pub front_face: GLenum,
+    pub shade_model: GLenum,
+    pub line_width: f32,
+    pub point_size: f32,
+    pub scissor: [i32; 4],
+    pub hints: Hints,
+}
+
+impl RenderState {
+    fn new(width: i32, height: i32) -> Self {
+        RenderState {
+            viewport: [0, 0, width, height],
+            depth_range: [0.0, 1.0],
+            clear_color: [0.0; 4],
+            clear_depth: 1.0,
+            clear_stencil: 0,
+            depth_func: GL_LESS,
+            depth_mask: true,
+            color_mask: [true; 4],
+            cull_face: GL_BACK,
+            front_face: GL_CCW,
+            shade_model: GL_SMOOTH,
+            line_width: 1.0,
+            point_size: 1.0,
+            scissor: [0, 0, width, height],
+            hints: Hints::default(),
+        }
+    }
+}
+
+/// A glBegin in progress.
+#[derive(Debug)]
+pub struct Batch {
+    pub mode: Mode,
+    pub vertices: Vec<ObjectVertex>,
+}
+
+/// The stages derived from state; rebuilt lazily after any state change.
+struct Plans {
+    vertex: VertexPlan,
+    draw: DrawState,
+}
+
+/// One GL context with its framebuffer.
+pub struct Context {
+    error: GLenum,
+    pub matrices: Matrices,
+    pub state: RenderState,
+    pub caps: Caps,
+    pub current: CurrentAttribs,
+    pub lighting: LightingState,
+    pub pixel_store: pixels::PixelStore,
+    batch: Option<Batch>,
+    /// Vertices kept between batches so that immediate mode allocates nothing in steady state.
+    spare_vertices: Vec<ObjectVertex>,
+    clip_vertices: Vec<ClipVertex>,
+    plans: Option<Plans>,
+    pub framebuffer: Framebuffer,
+    rasterizer: Rasterizer,
+    stages: PrimitiveStages,
+}
+
+impl Context {
+    /// A context with GL's initial state and a `width` x `height` framebuffer.
+    pub fn new(width: usize, height: usize) -> Self {
+        Context {
+            error: GL_NO_ERROR,
+            matrices: Matrices::default(),
+            state: RenderState::new(width as i32, height as i32),
+            caps: Caps::default(),
+            current: CurrentAttribs::default(),
+            lighting: LightingState::default(),
+            pixel_store: pixels::PixelStore::default(),
+            batch: None,
+            spare_vertices: Vec::new(),
+            clip_vertices: Vec::new(),
+            plans: None,
+            framebuffer: Framebuffer::new(width, height),
+            rasterizer: Rasterizer::new(),
+            stages: PrimitiveStages::default(),
+        }
+    }
+
+    /// Records `error` unless an earlier one is still unread (GL keeps the first).
+    pub fn record_error(&mut self, error: GLenum) {
+        if self.error == GL_NO_ERROR {
+            self.error = error;
+        }
+    }
+
+    /// glGetError: returns and clears the recorded error.
+    pub fn take_error(&mut self) -> GLenum {
+        std::mem::replace(&mut self.error, GL_NO_ERROR)
+    }
+
+    /// Whether a glBegin is open.
+    pub fn in_begin_end(&self) -> bool {
+        self.batch.is_some()
+    }
+
+    /// For calls GL forbids between glBegin and glEnd: records GL_INVALID_OPERATION and returns
+    /// true when inside one, so the caller can return at once.
+    pub fn refuse_inside_begin_end(&mut self) -> bool {
+        if self.in_begin_end() {
+            self.record_error(GL_INVALID_OPERATION);
+            return true;
+        }
+        false
+    }
+
+    /// Forgets the derived stages; the next draw rebuilds them from state.
+    pub fn invalidate(&mut self) {
+        self.plans = None;
+    }
+
+    /// Gives the framebuffer a new size (a resized window). The viewport is the caller's business,
+    /// as in GL.
+    pub fn resize(&mut self, width: usize, height: usize) {
+        self.framebuffer.resize(width, height);
+    }
+
+    fn build_plans(&self) -> Plans {
+        let modelview = *self.matrices.modelview.top();
+        let projection = *self.matrices.projection.top();
+        let lighting = self.caps.is_on(GL_LIGHTING);
+        let phong = self.state.shade_model == GL_PHONG_WIN;
+        let color = match (lighting, phong) {
+            (false, _) => ColorStage::PassThrough,
+            (true, false) => ColorStage::PerVertex(LightingPlan::new(&self.lighting)),
+            (true, true) => ColorStage::PerPixel(LightingPlan::new(&self.lighting)),
+        };
+        let vertex = VertexPlan {
+            modelview,
+            modelview_projection: projection * modelview,
+            normals: NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL)),
+            color,
+        };
+        let pixel_lighting = match &vertex.color {
+            ColorStage::PerPixel(plan) => Some(plan.clone()),
+            _ => None,
+        };
+        let draw = DrawState {
+            viewport: self.viewport_transform(),
+            cull: self.cull_mode(),
+            front_face_ccw: self.state.front_face == GL_CCW,
+            flat: self.state.shade_model == GL_FLAT,
+            layout: vertex.layout(),
+            ops: self.fragment_ops(),
+            line_width: self.state.line_width,
+            point_size: self.state.point_size,
+            pixel_lighting,
+        };
+        Plans { vertex, draw }
+    }
+
+    fn viewport_transform(&self) -> ViewportTransform {
+        let [x, y, w, h] = self.state.viewport;
+        let [n, f] = self.state.depth_range;
+        ViewportTransform::new(x, y, w, h, n, f)
+    }
+
+    fn cull_mode(&self) -> Option<CullFace> {
+        if !self.caps.is_on(GL_CULL_FACE) {
+            return None;
+        }
+        Some(match self.state.cull_face {
+            GL_FRONT => CullFace::Front,
+            GL_BACK => CullFace::Back,
+            _ => CullFace::FrontAndBack,
+        })
+    }
+
+    /// The scissor box as a pixel rectangle, when the scissor test is on.
+    pub fn scissor_rect(&self) -> Option<PixelRect> {
+        self.caps.is_on(GL_SCISSOR_TEST).then(|| {
+            let [x, y, w, h] = self.state.scissor;
+            PixelRect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }
+        })
+    }
+
+    fn fragment_ops(&self) -> FragmentOps {
+        FragmentOps {
+            depth_test: self.caps.is_on(GL_DEPTH_TEST).then(|| depth_func(self.state.depth_func)),
+            depth_write: self.state.depth_mask,
+            color_mask: self.state.color_mask,
+            scissor: self.scissor_rect(),
+        }
+    }
+
+    /// Runs a finished batch through the vertex and primitive stages into the framebuffer.
+    fn draw_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
+        if self.plans.is_none() {
+            self.plans = Some(self.build_plans());
+        }
+        let Some(plans) = self.plans.as_ref() else { return };
+        plans.vertex.run(vertices, &mut self.clip_vertices);
+        let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
+        self.stages.draw(mode, &self.clip_vertices, &plans.draw, &mut target);
+    }
+}
+
+/// The rasterizer's depth comparison for a GL depth function (validated on entry).
+fn depth_func(func: GLenum) -> DepthFunc {
+    match func {
+        GL_NEVER => DepthFunc::Never,
+        GL_LESS => DepthFunc::Less,
+        GL_EQUAL => DepthFunc::Equal,
+        GL_LEQUAL => DepthFunc::LessEqual,
+        GL_GREATER => DepthFunc::Greater,
+        GL_NOTEQUAL => DepthFunc::NotEqual,
+        GL_GEQUAL => DepthFunc::GreaterEqual,
+        _ => DepthFunc::Always,
+    }
+}

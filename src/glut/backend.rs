@@ -11,3 +11,22 @@ pub trait Backend {
     /// A short name for messages ("glint", "osmesa softpipe").
     fn name(&self) -> String;
 }
+
+/// glint's own rasterizer.
+pub struct GlintBackend;
+
+impl Backend for GlintBackend {
+    fn create_context(&mut self, width: u32, height: u32) -> Result<(), String> {
+        crate::abi::dispatch::make_current(Some(crate::context::Context::new(width as usize, height as usize)));
+        Ok(())
+    }
+
+    fn resize(&mut self, width: u32, height: u32) -> Result<(), String> {
+        crate::abi::dispatch::with_context(|c| c.resize(width as usize, height as usize));
+        Ok(())
+    }
+
+    fn name(&self) -> String {
+        "glint".into()
+    }
+}

@@ -1,1 +1,7 @@
-//! Exported gl* entry points.
+//! The exported gl* entry points: thin wrappers that convert C arguments and call the current
+//! context. Plain `extern "C"` items, so cbindgen writes each one into include/GL/gl.h.
+
+pub mod get;
+pub mod immediate;
+pub mod matrix;
+pub mod state;

@@ -1,0 +1,72 @@
+//! Immediate mode: glBegin, the per-vertex attribute calls, glVertex and glEnd.
+
+use super::{Batch, Context};
+use crate::abi::enums::*;
+use crate::abi::types::GLenum;
+use crate::vertex::assemble::Mode;
+use crate::vertex::ObjectVertex;
+use glam::{Vec3, Vec4};
+
+impl Context {
+    pub fn begin(&mut self, mode: GLenum) {
+        let Some(mode) = Mode::from_gl(mode) else {
+            return self.record_error(GL_INVALID_ENUM);
+        };
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let mut vertices = std::mem::take(&mut self.spare_vertices);
+        vertices.clear();
+        self.batch = Some(Batch { mode, vertices });
+    }
+
+    pub fn end(&mut self) {
+        let Some(batch) = self.batch.take() else {
+            return self.record_error(GL_INVALID_OPERATION);
+        };
+        self.draw_batch(batch.mode, &batch.vertices);
+        self.spare_vertices = batch.vertices;
+    }
+
+    /// glVertex: emits a vertex with the current attributes. Outside glBegin/glEnd GL leaves the
+    /// effect undefined; glint ignores it, as Mesa does.
+    #[inline]
+    pub fn vertex(&mut self, position: Vec4) {
+        if let Some(batch) = self.batch.as_mut() {
+            batch.vertices.push(ObjectVertex {
+                position,
+                normal: self.current.normal,
+                color: self.current.color,
+                texcoord: self.current.texcoord,
+            });
+        }
+    }
+
+    #[inline]
+    pub fn color(&mut self, color: Vec4) {
+        self.current.color = color;
+    }
+
+    #[inline]
+    pub fn normal(&mut self, normal: Vec3) {
+        self.current.normal = normal;
+    }
+
+    #[inline]
+    pub fn texcoord(&mut self, texcoord: Vec4) {
+        self.current.texcoord = texcoord;
+    }
+
+    /// glRect: a GL_POLYGON with corners (x1, y1) and (x2, y2), wound counter-clockwise when
+    /// x1 < x2 and y1 < y2.
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.begin(GL_POLYGON);
+        for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+            self.vertex(Vec4::new(x, y, 0.0, 1.0));
+        }
+        self.end();
+    }
+}

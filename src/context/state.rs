@@ -1,0 +1,278 @@
+//! The simple state calls: enables, matrices, viewport, depth, masks, faces, shading, sizes, hints.
+//! Each validates its arguments as GL does and has no effect when it records an error.
+
+use super::matrix::{self, MatrixMode, StackError};
+use super::Context;
+use crate::abi::dispatch::report_once;
+use crate::abi::enums::*;
+use crate::abi::types::GLenum;
+use crate::context::caps::Caps;
+use glam::{Mat4, Vec3};
+
+/// GL_MAX_VIEWPORT_DIMS: the largest viewport glint accepts in each direction.
+pub const MAX_VIEWPORT_DIM: i32 = 16384;
+
+impl Context {
+    pub fn set_capability(&mut self, cap: GLenum, on: bool) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !self.caps.set(cap, on) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        if on && !Caps::is_drawn(cap) {
+            report_once(&format!("capability 0x{cap:04X} is accepted but not drawn yet"));
+        }
+        self.invalidate();
+    }
+
+    pub fn is_enabled(&mut self, cap: GLenum) -> bool {
+        if self.refuse_inside_begin_end() {
+            return false;
+        }
+        match self.caps.get(cap) {
+            Some(on) => on,
+            None => {
+                self.record_error(GL_INVALID_ENUM);
+                false
+            }
+        }
+    }
+
+    pub fn matrix_mode(&mut self, mode: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.matrices.mode = match mode {
+            GL_MODELVIEW => MatrixMode::Modelview,
+            GL_PROJECTION => MatrixMode::Projection,
+            GL_TEXTURE => MatrixMode::Texture,
+            _ => return self.record_error(GL_INVALID_ENUM),
+        };
+    }
+
+    /// Replaces the current matrix.
+    pub fn load_matrix(&mut self, m: Mat4) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        *self.matrices.current().top_mut() = m;
+        self.invalidate();
+    }
+
+    /// Post-multiplies the current matrix by `m`.
+    pub fn mult_matrix(&mut self, m: Mat4) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.matrices.multiply(&m);
+        self.invalidate();
+    }
+
+    pub fn translate(&mut self, v: Vec3) {
+        self.mult_matrix(Mat4::from_translation(v));
+    }
+
+    pub fn scale(&mut self, v: Vec3) {
+        self.mult_matrix(Mat4::from_scale(v));
+    }
+
+    pub fn rotate(&mut self, degrees: f32, axis: Vec3) {
+        self.mult_matrix(matrix::rotation(degrees, axis));
+    }
+
+    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        self.mult_matrix(matrix::frustum(l, r, b, t, n, f));
+    }
+
+    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if l == r || b == t || n == f {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        self.mult_matrix(matrix::ortho(l, r, b, t, n, f));
+    }
+
+    pub fn push_matrix(&mut self) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if let Err(StackError::Overflow) = self.matrices.current().push() {
+            self.record_error(GL_STACK_OVERFLOW);
+        }
+    }
+
+    pub fn pop_matrix(&mut self) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        match self.matrices.current().pop() {
+            Err(_) => self.record_error(GL_STACK_UNDERFLOW),
+            Ok(()) => self.invalidate(),
+        }
+    }
+
+    pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        self.state.viewport = [x, y, width.min(MAX_VIEWPORT_DIM), height.min(MAX_VIEWPORT_DIM)];
+        self.invalidate();
+    }
+
+    pub fn depth_range(&mut self, near: f64, far: f64) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.state.depth_range = [clamp01(near), clamp01(far)];
+        self.invalidate();
+    }
+
+    pub fn clear_color(&mut self, rgba: [f32; 4]) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.state.clear_color = rgba.map(|c| clamp01(c as f64) as f32);
+    }
+
+    pub fn clear_depth(&mut self, depth: f64) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.state.clear_depth = clamp01(depth);
+    }
+
+    pub fn clear_stencil(&mut self, s: i32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.state.clear_stencil = s;
+    }
+
+    pub fn depth_func(&mut self, func: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !(GL_NEVER..=GL_ALWAYS).contains(&func) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        self.state.depth_func = func;
+        self.invalidate();
+    }
+
+    pub fn depth_mask(&mut self, on: bool) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.state.depth_mask = on;
+        self.invalidate();
+    }
+
+    pub fn color_mask(&mut self, mask: [bool; 4]) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.state.color_mask = mask;
+        self.invalidate();
+    }
+
+    pub fn cull_face(&mut self, mode: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !matches!(mode, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        self.state.cull_face = mode;
+        self.invalidate();
+    }
+
+    pub fn front_face(&mut self, mode: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !matches!(mode, GL_CW | GL_CCW) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        self.state.front_face = mode;
+        self.invalidate();
+    }
+
+    pub fn shade_model(&mut self, mode: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !matches!(mode, GL_FLAT | GL_SMOOTH | GL_PHONG_WIN) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        self.state.shade_model = mode;
+        self.invalidate();
+    }
+
+    pub fn line_width(&mut self, width: f32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !(width > 0.0) {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        self.state.line_width = width;
+        self.invalidate();
+    }
+
+    pub fn point_size(&mut self, size: f32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !(size > 0.0) {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        self.state.point_size = size;
+        self.invalidate();
+    }
+
+    pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        self.state.scissor = [x, y, width, height];
+        self.invalidate();
+    }
+
+    pub fn hint(&mut self, target: GLenum, mode: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        let hints = &mut self.state.hints;
+        let slot = match target {
+            GL_PERSPECTIVE_CORRECTION_HINT => &mut hints.perspective_correction,
+            GL_POINT_SMOOTH_HINT => &mut hints.point_smooth,
+            GL_LINE_SMOOTH_HINT => &mut hints.line_smooth,
+            GL_POLYGON_SMOOTH_HINT => &mut hints.polygon_smooth,
+            GL_FOG_HINT => &mut hints.fog,
+            GL_PHONG_HINT_WIN => &mut hints.phong,
+            _ => return self.record_error(GL_INVALID_ENUM),
+        };
+        *slot = mode;
+    }
+
+    /// glFlush and glFinish: glint draws synchronously, so only the begin/end check remains.
+    pub fn finish(&mut self) {
+        self.refuse_inside_begin_end();
+    }
+}
+
+fn clamp01(v: f64) -> f64 {
+    if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) }
+}

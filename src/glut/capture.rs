@@ -1,0 +1,86 @@
+//! Frame capture: reading the presented frame back through the GL in use and writing it to the
+//! output file (GLINT_OUT, or PROGRAM.png in the working directory).
+
+use super::gl_api::gl;
+use crate::abi::enums::*;
+use std::path::PathBuf;
+
+/// A captured frame, rows top first (as image files store them).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    pub width: usize,
+    pub height: usize,
+    pub rgba: Vec<u8>,
+}
+
+pub struct Capture {
+    /// Frames to present before writing and exiting (GLINT_FRAMES, default 1).
+    pub frames_wanted: u32,
+    pub frames_done: u32,
+    pub last_presented: Option<Frame>,
+    pub written: bool,
+}
+
+impl Capture {
+    pub const fn new() -> Self {
+        Capture { frames_wanted: 1, frames_done: 0, last_presented: None, written: false }
+    }
+}
+
+/// GLINT_FRAMES, when set to a positive number.
+pub fn frames_from_env() -> u32 {
+    std::env::var("GLINT_FRAMES").ok().and_then(|v| v.trim().parse().ok()).filter(|&n| n > 0).unwrap_or(1)
+}
+
+/// Reads the current GL's colour buffer (`width` x `height` from the origin) with the pack
+/// state reset to GL's defaults and restored afterwards, whatever the program set.
+pub fn read_frame(width: usize, height: usize) -> Result<Frame, String> {
+    let gl = gl()?;
+    let mut rgba = vec![0u8; width * height * 4];
+    let pack = [GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST];
+    let mut saved = [0i32; 6];
+    // SAFETY: valid pointers to buffers of the sizes GL writes.
+    unsafe {
+        for (name, slot) in pack.iter().zip(saved.iter_mut()) {
+            (gl.get_integerv)(*name, slot);
+        }
+        for name in pack {
+            (gl.pixel_storei)(name, if name == GL_PACK_ALIGNMENT { 4 } else { 0 });
+        }
+        (gl.read_pixels)(0, 0, width as i32, height as i32, GL_RGBA, GL_UNSIGNED_BYTE, rgba.as_mut_ptr().cast());
+        for (name, value) in pack.iter().zip(saved) {
+            (gl.pixel_storei)(*name, value);
+        }
+    }
+    flip_rows(&mut rgba, width * 4);
+    Ok(Frame { width, height, rgba })
+}
+
+/// GL's rows run bottom to top; image files run top to bottom.
+fn flip_rows(pixels: &mut [u8], row_bytes: usize) {
+    if row_bytes == 0 {
+        return;
+    }
+    let rows = pixels.len() / row_bytes;
+    for r in 0..rows / 2 {
+        let (top, bottom) = pixels.split_at_mut((rows - 1 - r) * row_bytes);
+        top[r * row_bytes..(r + 1) * row_bytes].swap_with_slice(&mut bottom[..row_bytes]);
+    }
+}
+
+/// Where the frame goes: GLINT_OUT, or PROGRAM.png in the working directory (and then one line
+/// on stderr says so).
+pub fn output_path(program_name: &str) -> (PathBuf, bool) {
+    match std::env::var_os("GLINT_OUT").filter(|v| !v.is_empty()) {
+        Some(p) => (PathBuf::from(p), false),
+        None => (PathBuf::from(format!("{}.png", if program_name.is_empty() { "glint" } else { program_name })), true),
+    }
+}
+
+/// Writes `frame` as PPM when the name ends in .ppm, PNG otherwise.
+pub fn write_frame(frame: &Frame, path: &std::path::Path) -> Result<(), String> {
+    let is_ppm = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("ppm"));
+    let image = crate::image::Image { width: frame.width, height: frame.height, rgba: frame.rgba.clone() };
+    let result = if is_ppm { image.write_ppm(path) } else { image.write_png(path) };
+    result.map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

@@ -1,0 +1,195 @@
+//! glutMainLoop on a virtual clock, frame presentation, and writing the frame at the end,
+//! however the program ends.
+
+use super::callbacks::Callbacks;
+use super::capture::{self, read_frame};
+use super::{glut, names, Glut};
+use crate::abi::dispatch::report_once;
+
+/// Virtual milliseconds per frame (60 frames a second), so animated programs are reproducible.
+pub const FRAME_STEP_MS: u64 = 16;
+/// Loop iterations without a redisplay after which the program counts as idle for good.
+const MAX_IDLE_ITERATIONS: u32 = 100_000;
+
+/// What the loop does next.
+enum Step {
+    Reshape(Callbacks, (i32, i32)),
+    Display(Callbacks),
+    Idle(unsafe extern "C" fn()),
+    Timer(unsafe extern "C" fn(i32), i32),
+    Finished,
+}
+
+/// glutMainLoop: reshape, visibility, then display; idle and timers drive further frames until
+/// the wanted number of frames is presented or nothing more can happen.
+pub fn main_loop() {
+    let main = glut().main_window().map(|w| {
+        w.reshape_pending = false;
+        (w.callbacks, w.size)
+    });
+    let Some((callbacks, (w, h))) = main else {
+        eprintln!("glint: glutMainLoop called with no window created");
+        finish_and_exit(1);
+    };
+    reshape(&callbacks, w, h);
+    // SAFETY: callbacks are the program's own C functions, called as GLUT would.
+    unsafe {
+        if let Some(f) = callbacks.visibility {
+            f(names::GLUT_VISIBLE);
+        }
+        if let Some(f) = callbacks.window_status {
+            f(names::GLUT_FULLY_RETAINED);
+        }
+    }
+    let mut idle_iterations = 0;
+    loop {
+        if glut().leave_main_loop {
+            break;
+        }
+        match next_step() {
+            Step::Display(cb) => {
+                idle_iterations = 0;
+                display(&cb);
+            }
+            Step::Idle(f) => {
+                idle_iterations += 1;
+                if idle_iterations > MAX_IDLE_ITERATIONS {
+                    break;
+                }
+                unsafe { f() };
+                glut().clock_ms += FRAME_STEP_MS;
+            }
+            Step::Timer(f, value) => unsafe { f(value) },
+            Step::Reshape(cb, (w, h)) => reshape(&cb, w, h),
+            Step::Finished => break,
+        }
+    }
+    let action = glut().action_on_close;
+    if action == names::GLUT_ACTION_EXIT || !glut().leave_main_loop {
+        finish_and_exit(0);
+    }
+    write_output_once();
+}
+
+/// Calls the reshape callback, or does what freeglut's default does (a full-window viewport).
+pub fn reshape(callbacks: &Callbacks, w: i32, h: i32) {
+    match callbacks.reshape {
+        Some(f) => unsafe { f(w, h) },
+        None => {
+            if let Ok(gl) = super::gl_api::gl() {
+                unsafe { (gl.viewport)(0, 0, w, h) };
+            }
+        }
+    }
+}
+
+/// Decides what happens next: a pending redisplay first, then a timer that is due, then idle;
+/// with nothing due but a later timer, the clock jumps to it.
+fn next_step() -> Step {
+    let mut g = glut();
+    if let Some(w) = g.main_window() {
+        if w.reshape_pending {
+            w.reshape_pending = false;
+            return Step::Reshape(w.callbacks, w.size);
+        }
+        if w.needs_redisplay && w.callbacks.display.is_some() {
+            w.needs_redisplay = false;
+            return Step::Display(w.callbacks);
+        }
+    }
+    if let Some((f, value)) = take_due_timer(&mut g, false) {
+        return Step::Timer(f, value);
+    }
+    if let Some(f) = g.idle {
+        return Step::Idle(f);
+    }
+    match take_due_timer(&mut g, true) {
+        Some((f, value)) => Step::Timer(f, value),
+        None => Step::Finished,
+    }
+}
+
+/// Removes and returns the earliest timer due now; with `jump`, the earliest at all, moving the
+/// clock forward to it.
+fn take_due_timer(g: &mut Glut, jump: bool) -> Option<(unsafe extern "C" fn(i32), i32)> {
+    let (i, t) = g.timers.iter().enumerate().min_by_key(|(_, t)| (t.due_ms, t.seq)).map(|(i, t)| (i, *t))?;
+    if t.due_ms > g.clock_ms && !jump {
+        return None;
+    }
+    g.timers.remove(i);
+    g.clock_ms = g.clock_ms.max(t.due_ms);
+    t.func.map(|f| (f, t.value))
+}
+
+/// One frame: the display callback, presentation for single-buffered windows, and the end of
+/// the run once enough frames are done.
+fn display(callbacks: &Callbacks) {
+    if let Some(f) = callbacks.display {
+        unsafe { f() };
+    }
+    let done = {
+        let mut g = glut();
+        g.clock_ms += FRAME_STEP_MS;
+        g.capture.frames_done += 1;
+        g.capture.frames_done >= g.capture.frames_wanted
+    };
+    if !glut().double_buffered() {
+        present();
+    }
+    if done {
+        finish_and_exit(0);
+    }
+}
+
+/// Captures the main window's current contents as the presented frame (glutSwapBuffers, or the
+/// end of display for a single-buffered window).
+pub fn present() {
+    let size = glut().main_window().map(|w| w.size);
+    let Some((w, h)) = size else { return };
+    match read_frame(w.max(0) as usize, h.max(0) as usize) {
+        Ok(frame) => glut().capture.last_presented = Some(frame),
+        Err(e) => report_once(&format!("cannot capture the frame: {e}")),
+    }
+}
+
+/// Writes the last presented frame (or, when none was presented, what the window holds now) to
+/// the output, once.
+pub fn write_output_once() {
+    let (frame, name) = {
+        let mut g = glut();
+        if g.capture.written || g.windows.is_empty() {
+            return;
+        }
+        g.capture.written = true;
+        (g.capture.last_presented.take(), g.program_name.clone())
+    };
+    let frame = match frame {
+        Some(f) => f,
+        None => {
+            let size = glut().main_window().map(|w| w.size).unwrap_or((0, 0));
+            match read_frame(size.0.max(0) as usize, size.1.max(0) as usize) {
+                Ok(f) => f,
+                Err(e) => return eprintln!("glint: no frame to write: {e}"),
+            }
+        }
+    };
+    let (path, defaulted) = capture::output_path(&name);
+    match capture::write_frame(&frame, &path) {
+        Ok(()) if defaulted => eprintln!("glint: wrote the frame to {}", path.display()),
+        Ok(()) => {}
+        Err(e) => eprintln!("glint: {e}"),
+    }
+}
+
+/// Writes the output and ends the process with `status`, running the program's atexit handlers
+/// (which flush its stdio) as exit() does.
+pub fn finish_and_exit(status: i32) -> ! {
+    write_output_once();
+    unsafe { libc::exit(status) }
+}
+
+/// Registered with atexit at glutInit: when the program ends on its own (exit() in a callback,
+/// returning from main), its frame is still written.
+pub extern "C" fn write_output_at_exit() {
+    let _ = std::panic::catch_unwind(write_output_once);
+}

@@ -1,0 +1,169 @@
+//! Clipping in homogeneous clip coordinates against the view volume -w <= x, y, z <= w
+//! (and, later, user planes), interpolating every carried attribute at the new vertices.
+//! Geometry crossing the near plane or the eye plane keeps its visible part.
+
+use super::ClipVertex;
+use glam::Vec4;
+
+/// Up to 3 vertices plus one per plane.
+pub const MAX_CLIPPED: usize = 3 + 6 + 6;
+
+/// The six view-volume planes as vectors p with p . clip >= 0 inside.
+const VIEW_PLANES: [Vec4; 6] = [
+    Vec4::new(1.0, 0.0, 0.0, 1.0),
+    Vec4::new(-1.0, 0.0, 0.0, 1.0),
+    Vec4::new(0.0, 1.0, 0.0, 1.0),
+    Vec4::new(0.0, -1.0, 0.0, 1.0),
+    Vec4::new(0.0, 0.0, 1.0, 1.0),
+    Vec4::new(0.0, 0.0, -1.0, 1.0),
+];
+
+/// Bit i set when the vertex is outside plane i.
+#[inline]
+pub fn outcode(clip: Vec4) -> u8 {
+    let mut code = 0;
+    for (i, p) in VIEW_PLANES.iter().enumerate() {
+        // `!(d >= 0)` also counts NaN coordinates as outside, so they are clipped away.
+        if !(p.dot(clip) >= 0.0) {
+            code |= 1 << i;
+        }
+    }
+    code
+}
+
+/// A polygon being clipped, held in fixed storage so clipping allocates nothing.
+pub struct ClipPolygon {
+    pub verts: [ClipVertex; MAX_CLIPPED],
+    pub len: usize,
+}
+
+impl ClipPolygon {
+    pub fn new() -> Self {
+        ClipPolygon { verts: [ClipVertex::default(); MAX_CLIPPED], len: 0 }
+    }
+
+    pub fn as_slice(&self) -> &[ClipVertex] {
+        &self.verts[..self.len]
+    }
+}
+
+impl Default for ClipPolygon {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The vertex at `t` of the way from `inside` to `outside`. Always interpolating from the inside
+/// vertex makes the edge shared by two neighbouring triangles clip to the same point.
+#[inline]
+fn interpolate(inside: &ClipVertex, outside: &ClipVertex, t: f32, n: usize) -> ClipVertex {
+    let mut v = ClipVertex { clip: inside.clip + (outside.clip - inside.clip) * t, ..Default::default() };
+    for i in 0..n {
+        v.attrs[i] = inside.attrs[i] + (outside.attrs[i] - inside.attrs[i]) * t;
+    }
+    v
+}
+
+/// Clips triangle `tri` (carrying `n` attributes) against every plane its vertices are outside
+/// of, writing the resulting convex polygon into `out` (empty when nothing is visible).
+pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [u8; 3], n: usize, out: &mut ClipPolygon, scratch: &mut ClipPolygon) {
+    out.len = 3;
+    for (k, v) in tri.iter().enumerate() {
+        out.verts[k] = **v;
+    }
+    let planes_crossed = codes[0] | codes[1] | codes[2];
+    for (i, plane) in VIEW_PLANES.iter().enumerate() {
+        if planes_crossed & (1 << i) == 0 {
+            continue;
+        }
+        clip_against(plane, n, out, scratch);
+        std::mem::swap(out, scratch);
+        if out.len < 3 {
+            out.len = 0;
+            return;
+        }
+    }
+}
+
+fn clip_against(plane: &Vec4, n: usize, input: &ClipPolygon, output: &mut ClipPolygon) {
+    output.len = 0;
+    let count = input.len;
+    for k in 0..count {
+        let a = &input.verts[k];
+        let b = &input.verts[(k + 1) % count];
+        let (da, db) = (plane.dot(a.clip), plane.dot(b.clip));
+        let (a_in, b_in) = (da >= 0.0, db >= 0.0);
+        if a_in {
+            push(output, *a);
+        }
+        if a_in != b_in {
+            let v = if a_in {
+                interpolate(a, b, da / (da - db), n)
+            } else {
+                interpolate(b, a, db / (db - da), n)
+            };
+            push(output, v);
+        }
+    }
+}
+
+#[inline]
+fn push(poly: &mut ClipPolygon, v: ClipVertex) {
+    if poly.len < MAX_CLIPPED {
+        poly.verts[poly.len] = v;
+        poly.len += 1;
+    }
+}
+
+/// Clips a line segment; returns the visible part or `None`.
+pub fn clip_line(a: &ClipVertex, b: &ClipVertex, codes: [u8; 2], n: usize) -> Option<[ClipVertex; 2]> {
+    if codes[0] & codes[1] != 0 {
+        return None;
+    }
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for (i, plane) in VIEW_PLANES.iter().enumerate() {
+        if (codes[0] | codes[1]) & (1 << i) == 0 {
+            continue;
+        }
+        let (da, db) = (plane.dot(a.clip), plane.dot(b.clip));
+        if da < 0.0 && db < 0.0 {
+            return None;
+        }
+        let t = da / (da - db);
+        if da < 0.0 {
+            t0 = t0.max(t);
+        } else if db < 0.0 {
+            t1 = t1.min(t);
+        }
+        if !(t0 <= t1) {
+            return None;
+        }
+    }
+    let start = if t0 > 0.0 { interpolate(a, b, t0, n) } else { *a };
+    let end = if t1 < 1.0 { interpolate(a, b, t1, n) } else { *b };
+    Some([start, end])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vertex(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
+        ClipVertex { clip: Vec4::new(x, y, z, w), ..Default::default() }
+    }
+
+    #[test]
+    fn triangle_through_near_plane_keeps_visible_part() {
+        let tri = [vertex(0.0, 0.0, -2.0, 1.0), vertex(0.5, 0.0, 0.0, 1.0), vertex(0.0, 0.5, 0.0, 1.0)];
+        let codes = tri.map(|v| outcode(v.clip));
+        let (mut out, mut scratch) = (ClipPolygon::new(), ClipPolygon::new());
+        clip_triangle([&tri[0], &tri[1], &tri[2]], codes, 0, &mut out, &mut scratch);
+        assert_eq!(out.len, 4);
+        assert!(out.as_slice().iter().all(|v| v.clip.z >= -v.clip.w - 1e-6));
+    }
+
+    #[test]
+    fn nan_vertex_is_clipped_away() {
+        assert_ne!(outcode(Vec4::new(f32::NAN, 0.0, 0.0, 1.0)), 0);
+    }
+}

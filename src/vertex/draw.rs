@@ -1,0 +1,243 @@
+//! The primitive stages: assembly, facing and culling, clipping, perspective division and the
+//! viewport transform, then the rasterizer. Everything here is chosen per batch from a
+//! [`DrawState`] the GL layer builds once per state change.
+
+use super::assemble::{assemble, Assembled, Mode};
+use super::clip::{clip_line, clip_triangle, outcode, ClipPolygon};
+use super::lighting::LightingPlan;
+use super::{layout, AttribLayout, ClipVertex};
+use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Primitive, RasterVertex, Rasterizer, Shading, MAX_VARYINGS};
+use glam::Vec3;
+
+/// Which faces glCullFace discards.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CullFace {
+    Front,
+    Back,
+    FrontAndBack,
+}
+
+/// x_w = x_ndc * scale + translate, and likewise for y and z.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewportTransform {
+    pub scale: Vec3,
+    pub translate: Vec3,
+}
+
+impl ViewportTransform {
+    /// The transform for glViewport(x, y, width, height) and glDepthRange(near, far).
+    pub fn new(x: i32, y: i32, width: i32, height: i32, near: f64, far: f64) -> Self {
+        let (hw, hh) = (width as f32 / 2.0, height as f32 / 2.0);
+        ViewportTransform {
+            scale: Vec3::new(hw, hh, ((far - near) / 2.0) as f32),
+            translate: Vec3::new(x as f32 + hw, y as f32 + hh, ((near + far) / 2.0) as f32),
+        }
+    }
+
+    /// Perspective division and viewport, multiplying by 1/w as gallium's draw module does.
+    #[inline]
+    fn to_window(&self, v: &ClipVertex, n: usize) -> RasterVertex {
+        let inv_w = 1.0 / v.clip.w;
+        let mut out = RasterVertex {
+            x: v.clip.x * inv_w * self.scale.x + self.translate.x,
+            y: v.clip.y * inv_w * self.scale.y + self.translate.y,
+            z: v.clip.z * inv_w * self.scale.z + self.translate.z,
+            inv_w,
+            varyings: [0.0; MAX_VARYINGS],
+        };
+        out.varyings[..n].copy_from_slice(&v.attrs[..n]);
+        out
+    }
+}
+
+/// The state the primitive stages need, derived from GL state once per change.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DrawState {
+    pub viewport: ViewportTransform,
+    pub cull: Option<CullFace>,
+    pub front_face_ccw: bool,
+    pub flat: bool,
+    pub layout: AttribLayout,
+    pub ops: FragmentOps,
+    pub line_width: f32,
+    pub point_size: f32,
+    /// The lighting evaluated per pixel, for GL_PHONG_WIN.
+    pub pixel_lighting: Option<LightingPlan>,
+}
+
+/// Scratch storage reused across batches.
+#[derive(Default)]
+pub struct PrimitiveStages {
+    clipped: ClipPolygon,
+    scratch: ClipPolygon,
+    outcodes: Vec<u8>,
+}
+
+/// The shader for a primitive: plain colour, colour plus separate specular, or per-pixel lighting.
+struct ColorSumShader;
+
+impl FragmentShader for ColorSumShader {
+    #[inline]
+    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
+        // The secondary colour adds to RGB only; alpha comes from the primary colour.
+        [v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]]
+    }
+}
+
+struct PixelLightingShader<'a> {
+    plan: &'a LightingPlan,
+    back_facing: bool,
+}
+
+impl FragmentShader for PixelLightingShader<'_> {
+    #[inline]
+    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
+        self.plan.shade_pixel(v, self.back_facing)
+    }
+}
+
+/// Everything one batch draws into.
+pub struct Target<'a> {
+    pub fb: &'a mut Framebuffer,
+    pub raster: &'a mut Rasterizer,
+}
+
+impl PrimitiveStages {
+    /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`.
+    pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
+        self.outcodes.clear();
+        self.outcodes.extend(verts.iter().map(|v| outcode(v.clip)));
+        let codes = std::mem::take(&mut self.outcodes);
+        assemble(mode, verts.len(), |prim| match prim {
+            Assembled::Triangle { v, provoking } => self.triangle(verts, &codes, v, provoking, state, target),
+            Assembled::Line { v, provoking } => self.line(verts, &codes, v, provoking, state, target),
+            Assembled::Point(i) => self.point(&verts[i], codes[i], state, target),
+        });
+        self.outcodes = codes;
+    }
+
+    fn triangle(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
+        let c = v.map(|i| codes[i]);
+        if c[0] & c[1] & c[2] != 0 {
+            return; // wholly outside one plane
+        }
+        let n = state.layout.carried;
+        clip_triangle([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, n, &mut self.clipped, &mut self.scratch);
+        let poly = &self.clipped;
+        if poly.len < 3 {
+            return;
+        }
+        let mut window = [RasterVertex::default(); super::clip::MAX_CLIPPED];
+        for (k, cv) in poly.as_slice().iter().enumerate() {
+            window[k] = state.viewport.to_window(cv, n);
+        }
+        let window = &mut window[..poly.len];
+        let area = signed_area(window);
+        if !(area != 0.0) {
+            return; // degenerate (or NaN) in window space
+        }
+        let front = (area > 0.0) == state.front_face_ccw;
+        if let Some(cull) = state.cull {
+            if cull == CullFace::FrontAndBack || (cull == CullFace::Front) == front {
+                return;
+            }
+        }
+        let back_colors = state.layout.two_sided && !front;
+        if back_colors {
+            for w in window.iter_mut() {
+                select_back_colors(&mut w.varyings);
+            }
+        }
+        let shading = if state.flat && !state.layout.per_pixel_lighting {
+            let mut flat = verts[provoking].attrs;
+            if back_colors {
+                select_back_colors(&mut flat);
+            }
+            for w in window.iter_mut() {
+                w.varyings = flat;
+            }
+            Shading::Flat
+        } else {
+            Shading::Smooth
+        };
+        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
+        for k in 1..window.len() - 1 {
+            let tri = [window[0], window[k], window[k + 1]];
+            rasterize_triangle(&tri, &prim, state, !front, target);
+        }
+    }
+
+    fn line(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 2], provoking: usize, state: &DrawState, target: &mut Target) {
+        let n = state.layout.carried;
+        let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n) else { return };
+        let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
+        let shading = if state.flat {
+            for x in w.iter_mut() {
+                x.varyings = verts[provoking].attrs;
+            }
+            Shading::Flat
+        } else {
+            Shading::Smooth
+        };
+        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
+        with_shader(state, false, |s| target.raster.line(target.fb, &w, state.line_width, &prim, &s));
+    }
+
+    fn point(&mut self, v: &ClipVertex, code: u8, state: &DrawState, target: &mut Target) {
+        if code != 0 {
+            return;
+        }
+        let w = state.viewport.to_window(v, state.layout.carried);
+        let prim = Primitive { varying_count: state.layout.rasterized, shading: Shading::Flat, ops: &state.ops };
+        with_shader(state, false, |s| target.raster.point(target.fb, &w, state.point_size, &prim, &s));
+    }
+}
+
+/// Calls the rasterizer with the shader the state asks for.
+fn with_shader(state: &DrawState, back_facing: bool, mut f: impl FnMut(&dyn ShaderDispatch)) {
+    match (&state.pixel_lighting, state.layout.secondary) {
+        (Some(plan), _) => f(&PixelLightingShader { plan, back_facing }),
+        (None, true) => f(&ColorSumShader),
+        (None, false) => f(&ColorShader),
+    }
+}
+
+fn rasterize_triangle(tri: &[RasterVertex; 3], prim: &Primitive, state: &DrawState, back_facing: bool, target: &mut Target) {
+    match (&state.pixel_lighting, state.layout.secondary) {
+        (Some(plan), _) => target.raster.triangle(target.fb, tri, prim, &PixelLightingShader { plan, back_facing }),
+        (None, true) => target.raster.triangle(target.fb, tri, prim, &ColorSumShader),
+        (None, false) => target.raster.triangle(target.fb, tri, prim, &ColorShader),
+    }
+}
+
+/// A shader behind a trait object, for lines and points where a virtual call per fragment is
+/// cheap next to the rest of the work.
+pub trait ShaderDispatch {
+    fn shade_dyn(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4];
+}
+
+impl<S: FragmentShader> ShaderDispatch for S {
+    fn shade_dyn(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
+        self.shade(v)
+    }
+}
+
+impl FragmentShader for &dyn ShaderDispatch {
+    #[inline]
+    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
+        self.shade_dyn(v)
+    }
+}
+
+/// Twice the signed area of a window-space polygon (positive when counter-clockwise).
+fn signed_area(poly: &[RasterVertex]) -> f32 {
+    let n = poly.len();
+    (0..n).map(|i| {
+        let (a, b) = (&poly[i], &poly[(i + 1) % n]);
+        a.x * b.y - b.x * a.y
+    }).sum()
+}
+
+fn select_back_colors(attrs: &mut [f32; MAX_VARYINGS]) {
+    attrs.copy_within(layout::BACK_PRIMARY..layout::BACK_SECONDARY + 4, layout::FRONT_PRIMARY);
+}

@@ -1,0 +1,55 @@
+//! The normal stage: object normals to eye space by the inverse transpose of the modelview's
+//! upper 3x3, then GL_NORMALIZE or GL_RESCALE_NORMAL. Without either, a non-unit normal stays
+//! non-unit and lights too bright or too dark, exactly as GL specifies.
+
+use glam::{Mat3, Mat4, Vec3};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum NormalFixup {
+    None,
+    Normalize,
+    /// Multiply by one factor taken from the modelview (exact for uniform scales only).
+    Rescale(f32),
+}
+
+/// The normal transform chosen for the current modelview and enables.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NormalTransform {
+    inverse_transpose: Mat3,
+    fixup: NormalFixup,
+}
+
+impl NormalTransform {
+    pub fn new(modelview: &Mat4, normalize: bool, rescale: bool) -> Self {
+        let inverse = modelview.inverse();
+        // A singular modelview has no inverse; its "inverse" is all non-finite. Fall back to the
+        // matrix itself so that normals stay finite (GL leaves the result undefined).
+        let inverse = if inverse.is_finite() { inverse } else { *modelview };
+        let inverse_transpose = Mat3::from_mat4(inverse).transpose();
+        let fixup = if normalize {
+            NormalFixup::Normalize
+        } else if rescale {
+            // GL 1.2: the factor is 1 / length of the third row of the inverse's upper 3x3
+            // (the third column of its transpose), which undoes a uniform scale.
+            let len = inverse_transpose.z_axis.length();
+            NormalFixup::Rescale(if len > 0.0 && len.is_finite() { 1.0 / len } else { 1.0 })
+        } else {
+            NormalFixup::None
+        };
+        NormalTransform { inverse_transpose, fixup }
+    }
+
+    #[inline]
+    pub fn apply(&self, n: Vec3) -> Vec3 {
+        let e = self.inverse_transpose * n;
+        match self.fixup {
+            NormalFixup::None => e,
+            NormalFixup::Normalize => {
+                let len = e.length();
+                // A zero normal stays zero rather than becoming NaN.
+                if len > 0.0 && len.is_finite() { e / len } else { e }
+            }
+            NormalFixup::Rescale(f) => e * f,
+        }
+    }
+}

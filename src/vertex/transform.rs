@@ -1,0 +1,100 @@
+//! The per-vertex stages run over a batch: position transform, and the colour stage the plan
+//! chose (pass-through, per-vertex lighting, or per-pixel lighting inputs).
+
+use super::lighting::{LightingPlan, LitColors};
+use super::normals::NormalTransform;
+use super::{layout, AttribLayout, ClipVertex, ObjectVertex};
+use glam::{Mat4, Vec4};
+
+/// What happens to colour, chosen once per state change.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ColorStage {
+    /// Lighting off: the current colour passes through.
+    PassThrough,
+    /// Lighting evaluated at each vertex (GL_FLAT and GL_SMOOTH).
+    PerVertex(LightingPlan),
+    /// Lighting evaluated at each pixel (GL_PHONG_WIN): the vertex stage only prepares the inputs.
+    PerPixel(LightingPlan),
+}
+
+/// The vertex stages for the current state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VertexPlan {
+    pub modelview: Mat4,
+    /// projection * modelview: positions go to clip space in one product, as Mesa does when it
+    /// does not need eye coordinates for the position itself.
+    pub modelview_projection: Mat4,
+    pub normals: NormalTransform,
+    pub color: ColorStage,
+}
+
+impl VertexPlan {
+    pub fn layout(&self) -> AttribLayout {
+        match &self.color {
+            ColorStage::PassThrough => AttribLayout { carried: 4, rasterized: 4, two_sided: false, secondary: false, per_pixel_lighting: false },
+            ColorStage::PerVertex(plan) => {
+                let secondary = plan.separate_specular();
+                let rasterized = if secondary { 8 } else { 4 };
+                let two_sided = plan.two_sided();
+                let carried = if two_sided { 16 } else { rasterized };
+                AttribLayout { carried, rasterized, two_sided, secondary, per_pixel_lighting: false }
+            }
+            ColorStage::PerPixel(_) => AttribLayout { carried: 10, rasterized: 10, two_sided: false, secondary: false, per_pixel_lighting: true },
+        }
+    }
+
+    /// Runs the per-vertex stages over `input`, replacing the contents of `out`.
+    pub fn run(&self, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+        out.clear();
+        out.reserve(input.len());
+        match &self.color {
+            ColorStage::PassThrough => out.extend(input.iter().map(|v| self.pass_through(v))),
+            ColorStage::PerVertex(plan) => out.extend(input.iter().map(|v| self.lit(plan, v))),
+            ColorStage::PerPixel(_) => out.extend(input.iter().map(|v| self.per_pixel_inputs(v))),
+        }
+    }
+
+    #[inline]
+    fn pass_through(&self, v: &ObjectVertex) -> ClipVertex {
+        let mut out = ClipVertex { clip: self.modelview_projection * v.position, ..Default::default() };
+        put(&mut out.attrs, layout::FRONT_PRIMARY, clamp01(v.color));
+        out
+    }
+
+    #[inline]
+    fn lit(&self, plan: &LightingPlan, v: &ObjectVertex) -> ClipVertex {
+        let mut out = ClipVertex { clip: self.modelview_projection * v.position, ..Default::default() };
+        let eye = self.modelview * v.position;
+        let normal = self.normals.apply(v.normal);
+        let mut lit = LitColors::default();
+        plan.light(eye, normal, v.color, &mut lit);
+        put(&mut out.attrs, layout::FRONT_PRIMARY, lit.front);
+        put(&mut out.attrs, layout::FRONT_SECONDARY, lit.front_secondary);
+        put(&mut out.attrs, layout::BACK_PRIMARY, lit.back);
+        put(&mut out.attrs, layout::BACK_SECONDARY, lit.back_secondary);
+        out
+    }
+
+    #[inline]
+    fn per_pixel_inputs(&self, v: &ObjectVertex) -> ClipVertex {
+        let mut out = ClipVertex { clip: self.modelview_projection * v.position, ..Default::default() };
+        let eye = self.modelview * v.position;
+        let normal = self.normals.apply(v.normal);
+        out.attrs[layout::EYE_POSITION..layout::EYE_POSITION + 3].copy_from_slice(&eye.truncate().to_array());
+        out.attrs[layout::EYE_NORMAL..layout::EYE_NORMAL + 3].copy_from_slice(&normal.to_array());
+        put(&mut out.attrs, layout::VERTEX_COLOR, v.color);
+        out
+    }
+}
+
+#[inline]
+fn put(attrs: &mut [f32], at: usize, v: Vec4) {
+    attrs[at..at + 4].copy_from_slice(&v.to_array());
+}
+
+/// GL clamps the current colour to [0, 1] before it is interpolated when lighting is off.
+#[inline]
+pub fn clamp01(c: Vec4) -> Vec4 {
+    // max/min with a NaN operand return the other operand, so NaN becomes 0 here.
+    c.max(Vec4::ZERO).min(Vec4::ONE)
+}
