@@ -12,5 +12,6 @@
 pub mod abi;
 pub mod context;
 pub mod glut;
+pub mod image;
 pub mod raster;
 pub mod vertex;
