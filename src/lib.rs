@@ -14,4 +14,5 @@ pub mod context;
 pub mod glut;
 pub mod image;
 pub mod raster;
+pub mod reference;
 pub mod vertex;
