@@ -5,3 +5,8 @@ pub mod get;
 pub mod immediate;
 pub mod matrix;
 pub mod state;
+
+pub use get::*;
+pub use immediate::*;
+pub use matrix::*;
+pub use state::*;
