@@ -6,3 +6,6 @@ pub mod enums;
 pub mod gl;
 pub mod glut;
 pub mod types;
+pub mod glut_enums;
+pub mod glut_fonts;
+pub mod glut_unimplemented;

@@ -1,1 +1,4 @@
 //! Exported gl* entry points.
+
+pub mod proc_types;
+pub mod unimplemented;
