@@ -10,6 +10,7 @@
 //!   and the `glint` command.
 
 pub mod abi;
+pub mod cli;
 pub mod context;
 pub mod glut;
 pub mod raster;

@@ -1,1 +1,15 @@
-fn main() {}
+//! The `glint` command.
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let rest = args.get(1..).unwrap_or(&[]);
+    let code = match args.first().map(String::as_str) {
+        Some("cc") => glint::cli::cc::main(rest),
+        Some("run") => glint::cli::run::main(rest),
+        _ => {
+            eprintln!("usage: glint cc ARGS... | glint run [OPTIONS] -- PROGRAM [ARGS...]");
+            2
+        }
+    };
+    std::process::exit(code);
+}
