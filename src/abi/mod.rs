@@ -5,4 +5,5 @@ pub mod dispatch;
 pub mod enums;
 pub mod gl;
 pub mod glut;
+pub mod glut_shapes;
 pub mod types;

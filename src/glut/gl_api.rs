@@ -63,6 +63,10 @@ gl_api_table! {
     pixel_storei = "glPixelStorei": fn(GLenum, GLint);
     finish = "glFinish": fn();
     flush = "glFlush": fn();
+    get_floatv = "glGetFloatv": fn(GLenum, *mut GLfloat);
+    tex_coord2fv = "glTexCoord2fv": fn(*const GLfloat);
+    tex_coord4fv = "glTexCoord4fv": fn(*const GLfloat);
+    disable_client_state = "glDisableClientState": fn(GLenum);
 }
 
 static GL: OnceLock<GlApi> = OnceLock::new();

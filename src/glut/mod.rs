@@ -1,3 +1,8 @@
 //! Headless GLUT (skeleton).
 pub mod backend;
 pub mod gl_api;
+pub mod shapes;
+pub mod shapes_polyhedra;
+pub mod shapes_teaset_data;
+pub mod teapot;
+pub mod shapes_digests;
