@@ -6,3 +6,4 @@ pub mod shapes_polyhedra;
 pub mod shapes_teaset_data;
 pub mod teapot;
 pub mod shapes_digests;
+pub mod shapes_osmesa_tests;
