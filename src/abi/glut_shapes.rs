@@ -21,52 +21,98 @@ fn draw_shape(name: &str, build: impl FnOnce() -> Option<Mesh>) {
 
 #[no_mangle]
 pub extern "C" fn glutSolidSphere(radius: GLdouble, slices: GLint, stacks: GLint) {
-    draw_shape("glutSolidSphere", || shapes::sphere(radius as f32, slices, stacks, false));
+    draw_shape("glutSolidSphere", || {
+        shapes::sphere(radius as f32, slices, stacks, false)
+    });
 }
 
 #[no_mangle]
 pub extern "C" fn glutWireSphere(radius: GLdouble, slices: GLint, stacks: GLint) {
-    draw_shape("glutWireSphere", || shapes::sphere(radius as f32, slices, stacks, true));
+    draw_shape("glutWireSphere", || {
+        shapes::sphere(radius as f32, slices, stacks, true)
+    });
 }
 
 #[no_mangle]
 pub extern "C" fn glutSolidCone(base: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
-    draw_shape("glutSolidCone", || shapes::cone(base as f32, height as f32, slices, stacks, false));
+    draw_shape("glutSolidCone", || {
+        shapes::cone(base as f32, height as f32, slices, stacks, false)
+    });
 }
 
 #[no_mangle]
 pub extern "C" fn glutWireCone(base: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
-    draw_shape("glutWireCone", || shapes::cone(base as f32, height as f32, slices, stacks, true));
+    draw_shape("glutWireCone", || {
+        shapes::cone(base as f32, height as f32, slices, stacks, true)
+    });
 }
 
 #[no_mangle]
-pub extern "C" fn glutSolidCylinder(radius: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
-    draw_shape("glutSolidCylinder", || shapes::cylinder(radius as f32, height as f32, slices, stacks, false));
+pub extern "C" fn glutSolidCylinder(
+    radius: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    draw_shape("glutSolidCylinder", || {
+        shapes::cylinder(radius as f32, height as f32, slices, stacks, false)
+    });
 }
 
 #[no_mangle]
-pub extern "C" fn glutWireCylinder(radius: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
-    draw_shape("glutWireCylinder", || shapes::cylinder(radius as f32, height as f32, slices, stacks, true));
+pub extern "C" fn glutWireCylinder(
+    radius: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    draw_shape("glutWireCylinder", || {
+        shapes::cylinder(radius as f32, height as f32, slices, stacks, true)
+    });
 }
 
 #[no_mangle]
-pub extern "C" fn glutSolidTorus(inner_radius: GLdouble, outer_radius: GLdouble, sides: GLint, rings: GLint) {
-    draw_shape("glutSolidTorus", || shapes::torus(inner_radius as f32, outer_radius as f32, sides, rings, false));
+pub extern "C" fn glutSolidTorus(
+    inner_radius: GLdouble,
+    outer_radius: GLdouble,
+    sides: GLint,
+    rings: GLint,
+) {
+    draw_shape("glutSolidTorus", || {
+        shapes::torus(
+            inner_radius as f32,
+            outer_radius as f32,
+            sides,
+            rings,
+            false,
+        )
+    });
 }
 
 #[no_mangle]
-pub extern "C" fn glutWireTorus(inner_radius: GLdouble, outer_radius: GLdouble, sides: GLint, rings: GLint) {
-    draw_shape("glutWireTorus", || shapes::torus(inner_radius as f32, outer_radius as f32, sides, rings, true));
+pub extern "C" fn glutWireTorus(
+    inner_radius: GLdouble,
+    outer_radius: GLdouble,
+    sides: GLint,
+    rings: GLint,
+) {
+    draw_shape("glutWireTorus", || {
+        shapes::torus(inner_radius as f32, outer_radius as f32, sides, rings, true)
+    });
 }
 
 #[no_mangle]
 pub extern "C" fn glutSolidCube(size: GLdouble) {
-    draw_shape("glutSolidCube", || Some(polyhedra::CUBE.mesh(Some(size as f32), false)));
+    draw_shape("glutSolidCube", || {
+        Some(polyhedra::CUBE.mesh(Some(size as f32), false))
+    });
 }
 
 #[no_mangle]
 pub extern "C" fn glutWireCube(size: GLdouble) {
-    draw_shape("glutWireCube", || Some(polyhedra::CUBE.mesh(Some(size as f32), true)));
+    draw_shape("glutWireCube", || {
+        Some(polyhedra::CUBE.mesh(Some(size as f32), true))
+    });
 }
 
 /// Draws a unit-size polyhedron.
@@ -116,12 +162,20 @@ pub extern "C" fn glutWireDodecahedron() {
 
 #[no_mangle]
 pub extern "C" fn glutSolidRhombicDodecahedron() {
-    polyhedron("glutSolidRhombicDodecahedron", &polyhedra::RHOMBIC_DODECAHEDRON, false);
+    polyhedron(
+        "glutSolidRhombicDodecahedron",
+        &polyhedra::RHOMBIC_DODECAHEDRON,
+        false,
+    );
 }
 
 #[no_mangle]
 pub extern "C" fn glutWireRhombicDodecahedron() {
-    polyhedron("glutWireRhombicDodecahedron", &polyhedra::RHOMBIC_DODECAHEDRON, true);
+    polyhedron(
+        "glutWireRhombicDodecahedron",
+        &polyhedra::RHOMBIC_DODECAHEDRON,
+        true,
+    );
 }
 
 /// Reads the sponge's `double offset[3]`; freeglut would crash on NULL, glint draws nothing.
@@ -132,16 +186,26 @@ fn sponge(name: &str, levels: GLint, offset: *const GLdouble, scale: GLdouble, w
     }
     // SAFETY: the caller passes `double offset[3]`, as the C prototype requires.
     let offset = unsafe { [*offset, *offset.add(1), *offset.add(2)] };
-    draw_shape(name, || polyhedra::sierpinski_sponge(levels, offset, scale as f32, wire));
+    draw_shape(name, || {
+        polyhedra::sierpinski_sponge(levels, offset, scale as f32, wire)
+    });
 }
 
 #[no_mangle]
-pub extern "C" fn glutSolidSierpinskiSponge(levels: GLint, offset: *const GLdouble, scale: GLdouble) {
+pub extern "C" fn glutSolidSierpinskiSponge(
+    levels: GLint,
+    offset: *const GLdouble,
+    scale: GLdouble,
+) {
     sponge("glutSolidSierpinskiSponge", levels, offset, scale, false);
 }
 
 #[no_mangle]
-pub extern "C" fn glutWireSierpinskiSponge(levels: GLint, offset: *const GLdouble, scale: GLdouble) {
+pub extern "C" fn glutWireSierpinskiSponge(
+    levels: GLint,
+    offset: *const GLdouble,
+    scale: GLdouble,
+) {
     sponge("glutWireSierpinskiSponge", levels, offset, scale, true);
 }
 

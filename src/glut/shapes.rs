@@ -45,7 +45,7 @@ pub trait PrimitiveSink {
 /// The most vertices glint builds for one shape call. freeglut would fail its allocation (and
 /// exit) or wrap its 16-bit indices long before a student's program gets here; glint draws
 /// nothing and says so rather than exhausting memory.
-pub const MAX_VERTICES: i64 = 1 << 24;
+pub const MAX_VERTICES: i64 = 1 << 22;
 
 impl Mesh {
     /// Adds a vertex with its normal.
@@ -57,12 +57,17 @@ impl Mesh {
     /// Adds a draw call over the indices pushed since the previous one.
     pub fn close_part(&mut self, mode: GLenum) {
         let start = self.parts.last().map_or(0, |p| p.start + p.len);
-        self.parts.push(Part { mode, start, len: self.indices.len() - start });
+        self.parts.push(Part {
+            mode,
+            start,
+            len: self.indices.len() - start,
+        });
     }
 
     /// Adds a draw call over `count` consecutive vertices from `first`, as glDrawArrays does.
     pub fn push_array_part(&mut self, mode: GLenum, first: usize, count: usize) {
-        self.indices.extend((first..first + count).map(|i| i as u32));
+        self.indices
+            .extend((first..first + count).map(|i| i as u32));
         self.close_part(mode);
     }
 
@@ -152,7 +157,9 @@ pub fn within_limit(shape: &str, vertices: i64) -> bool {
     if vertices <= MAX_VERTICES {
         return true;
     }
-    report_once(&format!("{shape}: too many subdivisions requested; nothing drawn"));
+    report_once(&format!(
+        "{shape}: too many subdivisions requested; nothing drawn"
+    ));
     false
 }
 
@@ -240,7 +247,9 @@ pub fn sphere(radius: f32, slices: i32, stacks: i32, wire: bool) -> Option<Mesh>
         push_ring_strip(&mut mesh, slices_i, &|j| (j + 1, 0));
         for i in 0..stacks_i - 2 {
             let offset = 1 + i * slices_i;
-            push_ring_strip(&mut mesh, slices_i, &|j| (offset + j + slices_i, offset + j));
+            push_ring_strip(&mut mesh, slices_i, &|j| {
+                (offset + j + slices_i, offset + j)
+            });
         }
         let offset = 1 + (stacks_i - 2) * slices_i;
         push_ring_strip(&mut mesh, slices_i, &|j| (last, offset + j));
@@ -250,7 +259,14 @@ pub fn sphere(radius: f32, slices: i32, stacks: i32, wire: bool) -> Option<Mesh>
 
 /// Pushes one ring of a cone or cylinder: `slices` vertices at radius `r` and height `z`, with
 /// the normal `normal(cos, sin)` for each.
-fn push_ring(mesh: &mut Mesh, sin: &[f32], cos: &[f32], r: f32, z: f32, normal: &dyn Fn(f32, f32) -> [f32; 3]) {
+fn push_ring(
+    mesh: &mut Mesh,
+    sin: &[f32],
+    cos: &[f32],
+    r: f32,
+    z: f32,
+    normal: &dyn Fn(f32, f32) -> [f32; 3],
+) {
     for (&s, &c) in sin.iter().zip(cos).take(sin.len() - 1) {
         mesh.push([c * r, s * r, z], normal(c, s));
     }
@@ -269,7 +285,13 @@ fn push_ring_strip(mesh: &mut Mesh, slices: i64, pair: &dyn Fn(i64) -> (i64, i64
 
 /// Wire cones and cylinders: one GL_LINES call for the slices' side edges from ring `first_ring`
 /// to ring `last_ring`, then a loop per ring in `loop_rings` (rings count from 0 after vertex 0).
-fn push_wire_rings(mesh: &mut Mesh, slices: i64, first_ring: i64, last_ring: i64, loop_rings: std::ops::Range<i64>) {
+fn push_wire_rings(
+    mesh: &mut Mesh,
+    slices: i64,
+    first_ring: i64,
+    last_ring: i64,
+    loop_rings: std::ops::Range<i64>,
+) {
     for i in 0..slices {
         mesh.push_index(1 + i + first_ring * slices);
         mesh.push_index(1 + i + last_ring * slices);
@@ -305,7 +327,9 @@ pub fn cone(base: f32, height: f32, slices: i32, stacks: i32, wire: bool) -> Opt
     push_ring(&mut mesh, &sin, &cos, base, 0.0, &down);
     let (mut z, mut r) = (0.0f32, base);
     for _ in 0..=stacks {
-        push_ring(&mut mesh, &sin, &cos, r, z, &|c, s| [c * cos_n, s * cos_n, sin_n]);
+        push_ring(&mut mesh, &sin, &cos, r, z, &|c, s| {
+            [c * cos_n, s * cos_n, sin_n]
+        });
         z += z_step;
         r -= r_step;
     }
@@ -315,7 +339,9 @@ pub fn cone(base: f32, height: f32, slices: i32, stacks: i32, wire: bool) -> Opt
         push_ring_strip(&mut mesh, slices_i, &|j| (0, j + 1));
         for i in 0..stacks_i {
             let offset = 1 + (i + 1) * slices_i;
-            push_ring_strip(&mut mesh, slices_i, &|j| (offset + j, offset + j + slices_i));
+            push_ring_strip(&mut mesh, slices_i, &|j| {
+                (offset + j, offset + j + slices_i)
+            });
         }
     }
     Some(mesh)
@@ -352,7 +378,9 @@ pub fn cylinder(radius: f32, height: f32, slices: i32, stacks: i32, wire: bool) 
         push_ring_strip(&mut mesh, slices_i, &|j| (0, j + 1));
         for i in 0..stacks_i {
             let offset = 1 + (i + 1) * slices_i;
-            push_ring_strip(&mut mesh, slices_i, &|j| (offset + j, offset + j + slices_i));
+            push_ring_strip(&mut mesh, slices_i, &|j| {
+                (offset + j, offset + j + slices_i)
+            });
         }
         let offset = 1 + (stacks_i + 2) * slices_i;
         push_ring_strip(&mut mesh, slices_i, &|j| (offset + j, last));
@@ -361,7 +389,13 @@ pub fn cylinder(radius: f32, height: f32, slices: i32, stacks: i32, wire: bool) 
 }
 
 /// A torus around the z axis: `rings` around the axis, `sides` around the tube.
-pub fn torus(inner_radius: f32, outer_radius: f32, sides: i32, rings: i32, wire: bool) -> Option<Mesh> {
+pub fn torus(
+    inner_radius: f32,
+    outer_radius: f32,
+    sides: i32,
+    rings: i32,
+    wire: bool,
+) -> Option<Mesh> {
     if sides < 2 || rings < 2 {
         return None;
     }
@@ -407,4 +441,38 @@ pub fn torus(inner_radius: f32, outer_radius: f32, sides: i32, rings: i32, wire:
         }
     }
     Some(mesh)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// freeglut draws nothing for these (digests with no primitive are in shapes_digests), or
+    /// overruns its buffers (negative counts), or exhausts memory: glint draws nothing.
+    #[test]
+    fn degenerate_and_huge_requests_build_nothing() {
+        assert_eq!(sphere(1.0, -4, 8, false), None);
+        assert_eq!(sphere(1.0, 8, 1, true), None);
+        assert_eq!(cone(1.0, 1.0, 0, 3, false), None);
+        assert_eq!(cylinder(1.0, 1.0, 5, 0, true), None);
+        assert_eq!(torus(0.2, 1.0, 1, 9, false), None);
+        assert_eq!(sphere(1.0, i32::MAX, i32::MAX, false), None);
+        assert_eq!(torus(0.2, 1.0, 100_000, 100_000, true), None);
+        assert_eq!(
+            crate::glut::shapes_polyhedra::sierpinski_sponge(40, [0.0; 3], 1.0, false),
+            None
+        );
+    }
+
+    /// freeglut stores element indices in GLushorts: past 65535 vertices they wrap.
+    #[test]
+    fn element_indices_wrap_like_glushort() {
+        let mesh = sphere(1.0, 300, 300, false).unwrap();
+        assert_eq!(mesh.positions.len(), 300 * 299 + 2);
+        let last_strip = mesh.parts.last().unwrap();
+        assert_eq!(
+            mesh.indices[last_strip.start] as usize,
+            (300 * 299 + 1) % 65536
+        );
+    }
 }

@@ -28,17 +28,34 @@ mod tests {
             }
             let name = CString::new("libOSMesa.so.8").unwrap();
             let handle = unsafe { libc::dlopen(name.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-            assert!(!handle.is_null(), "libOSMesa.so.8 is needed (Debian: libosmesa6)");
-            let mut mesa = OsMesa { handle, _pixels: vec![0; (SIZE * SIZE * 4) as usize] };
-            type Create = unsafe extern "C" fn(GLenum, GLint, GLint, GLint, *mut c_void) -> *mut c_void;
-            type MakeCurrent = unsafe extern "C" fn(*mut c_void, *mut c_void, GLenum, GLsizei, GLsizei) -> GLboolean;
+            assert!(
+                !handle.is_null(),
+                "libOSMesa.so.8 is needed (Debian: libosmesa6)"
+            );
+            let mut mesa = OsMesa {
+                handle,
+                _pixels: vec![0; (SIZE * SIZE * 4) as usize],
+            };
+            type Create =
+                unsafe extern "C" fn(GLenum, GLint, GLint, GLint, *mut c_void) -> *mut c_void;
+            type MakeCurrent = unsafe extern "C" fn(
+                *mut c_void,
+                *mut c_void,
+                GLenum,
+                GLsizei,
+                GLsizei,
+            ) -> GLboolean;
             unsafe {
                 let create: Create = std::mem::transmute(mesa.symbol("OSMesaCreateContextExt"));
-                let make_current: MakeCurrent = std::mem::transmute(mesa.symbol("OSMesaMakeCurrent"));
+                let make_current: MakeCurrent =
+                    std::mem::transmute(mesa.symbol("OSMesaMakeCurrent"));
                 let context = create(GL_RGBA, 24, 8, 0, std::ptr::null_mut());
                 assert!(!context.is_null(), "OSMesaCreateContextExt failed");
                 let buffer = mesa._pixels.as_mut_ptr().cast();
-                assert_eq!(make_current(context, buffer, GL_UNSIGNED_BYTE, SIZE, SIZE), 1);
+                assert_eq!(
+                    make_current(context, buffer, GL_UNSIGNED_BYTE, SIZE, SIZE),
+                    1
+                );
             }
             mesa
         }
@@ -50,8 +67,19 @@ mod tests {
             ptr
         }
 
+        /// A symbol as a function pointer of type `F`.
+        ///
+        /// # Safety
+        /// `F` must be the C signature of the symbol `name`.
+        unsafe fn function<F: Copy>(&self, name: &str) -> F {
+            let ptr = self.symbol(name);
+            assert_eq!(std::mem::size_of::<F>(), std::mem::size_of_val(&ptr));
+            std::mem::transmute_copy(&ptr)
+        }
+
         fn api(&self) -> GlApi {
-            GlApi::resolve(&|name: &CStr| unsafe { libc::dlsym(self.handle, name.as_ptr()) }).unwrap()
+            GlApi::resolve(&|name: &CStr| unsafe { libc::dlsym(self.handle, name.as_ptr()) })
+                .unwrap()
         }
     }
 
@@ -72,15 +100,15 @@ mod tests {
         fn new(mesa: &OsMesa) -> SceneGl {
             unsafe {
                 SceneGl {
-                    matrix_mode: std::mem::transmute(mesa.symbol("glMatrixMode")),
-                    load_identity: std::mem::transmute(mesa.symbol("glLoadIdentity")),
-                    ortho: std::mem::transmute(mesa.symbol("glOrtho")),
-                    enable: std::mem::transmute(mesa.symbol("glEnable")),
-                    enable_client_state: std::mem::transmute(mesa.symbol("glEnableClientState")),
-                    is_enabled: std::mem::transmute(mesa.symbol("glIsEnabled")),
-                    lightfv: std::mem::transmute(mesa.symbol("glLightfv")),
-                    clear_color: std::mem::transmute(mesa.symbol("glClearColor")),
-                    clear: std::mem::transmute(mesa.symbol("glClear")),
+                    matrix_mode: mesa.function("glMatrixMode"),
+                    load_identity: mesa.function("glLoadIdentity"),
+                    ortho: mesa.function("glOrtho"),
+                    enable: mesa.function("glEnable"),
+                    enable_client_state: mesa.function("glEnableClientState"),
+                    is_enabled: mesa.function("glIsEnabled"),
+                    lightfv: mesa.function("glLightfv"),
+                    clear_color: mesa.function("glClearColor"),
+                    clear: mesa.function("glClear"),
                 }
             }
         }
@@ -128,7 +156,15 @@ mod tests {
         unsafe {
             (api.finish)();
             (api.pixel_storei)(0x0D05, 1); // GL_PACK_ALIGNMENT
-            (api.read_pixels)(0, 0, SIZE, SIZE, 0x1907, GL_UNSIGNED_BYTE, rgb.as_mut_ptr().cast());
+            (api.read_pixels)(
+                0,
+                0,
+                SIZE,
+                SIZE,
+                0x1907,
+                GL_UNSIGNED_BYTE,
+                rgb.as_mut_ptr().cast(),
+            );
         }
         rgb
     }
@@ -173,7 +209,9 @@ mod tests {
         ("wire_sphere", || shapes::sphere(1.2, 16, 12, true)),
         ("solid_cone", || shapes::cone(0.8, 1.6, 14, 4, false)),
         ("wire_cone", || shapes::cone(0.8, 1.6, 14, 4, true)),
-        ("solid_cylinder", || shapes::cylinder(0.7, 1.4, 12, 3, false)),
+        ("solid_cylinder", || {
+            shapes::cylinder(0.7, 1.4, 12, 3, false)
+        }),
         ("wire_cylinder", || shapes::cylinder(0.7, 1.4, 12, 3, true)),
         ("solid_torus", || shapes::torus(0.3, 0.9, 12, 24, false)),
         ("wire_torus", || shapes::torus(0.3, 0.9, 12, 24, true)),
@@ -185,11 +223,19 @@ mod tests {
         ("wire_octahedron", || Some(OCTAHEDRON.mesh(None, true))),
         ("solid_icosahedron", || Some(ICOSAHEDRON.mesh(None, false))),
         ("wire_icosahedron", || Some(ICOSAHEDRON.mesh(None, true))),
-        ("solid_dodecahedron", || Some(DODECAHEDRON.mesh(None, false))),
+        ("solid_dodecahedron", || {
+            Some(DODECAHEDRON.mesh(None, false))
+        }),
         ("wire_dodecahedron", || Some(DODECAHEDRON.mesh(None, true))),
-        ("solid_rhombic_dodecahedron", || Some(RHOMBIC_DODECAHEDRON.mesh(None, false))),
-        ("wire_rhombic_dodecahedron", || Some(RHOMBIC_DODECAHEDRON.mesh(None, true))),
-        ("solid_sponge", || sierpinski_sponge(3, [0.0; 3], 1.2, false)),
+        ("solid_rhombic_dodecahedron", || {
+            Some(RHOMBIC_DODECAHEDRON.mesh(None, false))
+        }),
+        ("wire_rhombic_dodecahedron", || {
+            Some(RHOMBIC_DODECAHEDRON.mesh(None, true))
+        }),
+        ("solid_sponge", || {
+            sierpinski_sponge(3, [0.0; 3], 1.2, false)
+        }),
         ("wire_sponge", || sierpinski_sponge(3, [0.0; 3], 1.2, true)),
         ("solid_teapot", || teaset(Teaset::Teapot, false, 0.9)),
         ("wire_teapot", || teaset(Teaset::Teapot, true, 0.9)),
@@ -203,7 +249,11 @@ mod tests {
     fn read_ppm(path: &std::path::Path) -> Vec<u8> {
         let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let header = format!("P6\n{SIZE} {SIZE}\n255\n");
-        assert!(bytes.starts_with(header.as_bytes()), "{}: unexpected header", path.display());
+        assert!(
+            bytes.starts_with(header.as_bytes()),
+            "{}: unexpected header",
+            path.display()
+        );
         bytes[header.len()..].to_vec()
     }
 
@@ -226,14 +276,24 @@ mod tests {
             draw_probe_triangle(&api);
             let ours = read_rgb(&api);
             let theirs = read_ppm(&dir.join(format!("{name}.ppm")));
-            let differing = ours.chunks(3).zip(theirs.chunks(3)).filter(|(a, b)| a != b).count();
+            let differing = ours
+                .chunks(3)
+                .zip(theirs.chunks(3))
+                .filter(|(a, b)| a != b)
+                .count();
             let background = [ours[0], ours[1], ours[2]];
             let covered = ours.chunks(3).filter(|p| *p != background).count();
-            println!("{name}: {differing} of {} pixels differ ({covered} covered)", SIZE * SIZE);
+            println!(
+                "{name}: {differing} of {} pixels differ ({covered} covered)",
+                SIZE * SIZE
+            );
             if differing != 0 {
                 failures.push(*name);
             }
         }
-        assert!(failures.is_empty(), "pictures differing from freeglut's: {failures:?}");
+        assert!(
+            failures.is_empty(),
+            "pictures differing from freeglut's: {failures:?}"
+        );
     }
 }

@@ -6,6 +6,9 @@
 //! faces into triangles with fixed corner patterns, and draws wire solids as one GL_LINE_LOOP per
 //! face.
 
+// The constants keep freeglut's decimal digits; they round to the same floats.
+#![allow(clippy::excessive_precision, clippy::approx_constant)]
+
 use super::shapes::{within_limit, Mesh};
 use crate::abi::enums::*;
 
@@ -82,7 +85,9 @@ pub const CUBE: Polyhedron = Polyhedron {
         [0.0, 0.0, -1.0],
     ],
     corners_per_face: 4,
-    faces: &[0, 1, 2, 3, 0, 3, 4, 5, 0, 5, 6, 1, 1, 6, 7, 2, 7, 4, 3, 2, 4, 7, 6, 5],
+    faces: &[
+        0, 1, 2, 3, 0, 3, 4, 5, 0, 5, 6, 1, 1, 6, 7, 2, 7, 4, 3, 2, 4, 7, 6, 5,
+    ],
 };
 
 /// The golden-ratio numbers freeglut's dodecahedron is built from, as it spells them.
@@ -185,8 +190,10 @@ pub const ICOSAHEDRON: Polyhedron = Polyhedron {
     ],
     corners_per_face: 3,
     faces: &[
-        0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 1, 1, 8, 2, 2, 7, 3, 3, 6, 4, 4, 10, 5, 5, 9, 1, //
-        1, 9, 8, 2, 8, 7, 3, 7, 6, 4, 6, 10, 5, 10, 9, 11, 9, 10, 11, 8, 9, 11, 7, 8, 11, 6, 7, 11, 10, 6,
+        0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 1, 1, 8, 2, 2, 7, 3, 3, 6, 4, 4, 10, 5, 5, 9,
+        1, //
+        1, 9, 8, 2, 8, 7, 3, 7, 6, 4, 6, 10, 5, 10, 9, 11, 9, 10, 11, 8, 9, 11, 7, 8, 11, 6, 7, 11,
+        10, 6,
     ],
 };
 
@@ -213,7 +220,9 @@ pub const OCTAHEDRON: Polyhedron = Polyhedron {
         [-INV_SQRT3, -INV_SQRT3, -INV_SQRT3],
     ],
     corners_per_face: 3,
-    faces: &[0, 1, 2, 0, 5, 1, 0, 2, 4, 0, 4, 5, 3, 2, 1, 3, 1, 5, 3, 4, 2, 3, 5, 4],
+    faces: &[
+        0, 1, 2, 0, 5, 1, 0, 2, 4, 0, 4, 5, 3, 2, 1, 3, 1, 5, 3, 4, 2, 3, 5, 4,
+    ],
 };
 
 /// √(1/2) and √(1/8), as freeglut spells them.
@@ -265,9 +274,19 @@ const T_B: f32 = 0.471404520791;
 const T_C: f32 = 0.816496580928;
 
 pub const TETRAHEDRON: Polyhedron = Polyhedron {
-    vertices: &[[1.0, 0.0, 0.0], [-T_THIRD, T_A, 0.0], [-T_THIRD, -T_B, T_C], [-T_THIRD, -T_B, -T_C]],
+    vertices: &[
+        [1.0, 0.0, 0.0],
+        [-T_THIRD, T_A, 0.0],
+        [-T_THIRD, -T_B, T_C],
+        [-T_THIRD, -T_B, -T_C],
+    ],
     // Each face's normal is minus the corner it does not touch.
-    face_normals: &[[-1.0, 0.0, 0.0], [T_THIRD, -T_A, 0.0], [T_THIRD, T_B, -T_C], [T_THIRD, T_B, T_C]],
+    face_normals: &[
+        [-1.0, 0.0, 0.0],
+        [T_THIRD, -T_A, 0.0],
+        [T_THIRD, T_B, -T_C],
+        [T_THIRD, T_B, T_C],
+    ],
     corners_per_face: 3,
     faces: &[1, 3, 2, 0, 2, 3, 0, 3, 1, 0, 1, 2],
 };

@@ -135,7 +135,11 @@ fn control_points(data: &TeasetData, patch: &[u8; 16], scale: f32) -> ControlPoi
     let mut cp = [[[0.0; 3]; 4]; 4];
     for (i, &index) in patch.iter().enumerate() {
         let p = data.points[usize::from(index)];
-        cp[i / 4][i % 4] = [p[0] * scale / 2.0, (p[2] - data.z_offset) * scale / 2.0, -p[1] * scale / 2.0];
+        cp[i / 4][i % 4] = [
+            p[0] * scale / 2.0,
+            (p[2] - data.z_offset) * scale / 2.0,
+            -p[1] * scale / 2.0,
+        ];
     }
     cp
 }
@@ -148,7 +152,11 @@ fn add_scaled(sum: &mut [f32; 3], weight: f32, v: &[f32; 3]) {
 
 /// Evaluates one patch on the n×n grid (row u, column v): positions and unit normals (the
 /// normalised cross product of the two partial derivatives).
-fn evaluate_patch(cp: &ControlPoints, values: &[[f32; 4]], slopes: &[[f32; 4]]) -> (Vec<[f32; 3]>, Vec<[f32; 3]>) {
+fn evaluate_patch(
+    cp: &ControlPoints,
+    values: &[[f32; 4]],
+    slopes: &[[f32; 4]],
+) -> (Vec<[f32; 3]>, Vec<[f32; 3]>) {
     let n = values.len();
     let mut positions = Vec::with_capacity(n * n);
     let mut normals = Vec::with_capacity(n * n);
@@ -178,13 +186,19 @@ fn evaluate_patch(cp: &ControlPoints, values: &[[f32; 4]], slopes: &[[f32; 4]]) 
     (positions, normals)
 }
 
+/// Maps a point of the first quadrant into another one.
+type Turn = fn(&[f32; 3]) -> [f32; 3];
+
 /// Appends `grid` (one evaluated patch of `n`×`n` points) to `out` with its copies.
 fn push_with_copies(out: &mut Vec<[f32; 3]>, grid: &[[f32; 3]], n: usize, copies: Copies) {
     out.extend_from_slice(grid);
     match copies {
         Copies::FourQuadrants => {
-            let turns: [fn(&[f32; 3]) -> [f32; 3]; 3] =
-                [|p| [p[2], p[1], -p[0]], |p| [-p[0], p[1], -p[2]], |p| [-p[2], p[1], p[0]]];
+            let turns: [Turn; 3] = [
+                |p| [p[2], p[1], -p[0]],
+                |p| [-p[0], p[1], -p[2]],
+                |p| [-p[2], p[1], p[0]],
+            ];
             for turn in turns {
                 out.extend(grid.iter().map(turn));
             }
@@ -200,7 +214,12 @@ fn push_with_copies(out: &mut Vec<[f32; 3]>, grid: &[[f32; 3]], n: usize, copies
 }
 
 /// The object's positions and normals, the normals evaluated at `normal_scale`.
-fn evaluate(set: Teaset, wire: bool, scale: f32, normal_scale: f32) -> (Vec<[f32; 3]>, Vec<[f32; 3]>) {
+fn evaluate(
+    set: Teaset,
+    wire: bool,
+    scale: f32,
+    normal_scale: f32,
+) -> (Vec<[f32; 3]>, Vec<[f32; 3]>) {
     let data = set.data();
     let n = subdivisions(wire);
     let (values, slopes) = bernstein_table(n);
@@ -211,7 +230,11 @@ fn evaluate(set: Teaset, wire: bool, scale: f32, normal_scale: f32) -> (Vec<[f32
             Some(_) => Copies::Mirrored,
             None => Copies::Single,
         };
-        let (grid, mut grid_normals) = evaluate_patch(&control_points(&data, patch, normal_scale), &values, &slopes);
+        let (grid, mut grid_normals) = evaluate_patch(
+            &control_points(&data, patch, normal_scale),
+            &values,
+            &slopes,
+        );
         let grid = if scale == normal_scale {
             grid
         } else {
@@ -233,7 +256,11 @@ pub fn teaset_mesh(set: Teaset, wire: bool, scale: f32, normal_scale: f32) -> Me
     let (positions, normals) = evaluate(set, wire, scale, normal_scale);
     let n = subdivisions(wire);
     let patch_count = positions.len() / (n * n);
-    let mut mesh = Mesh { positions, normals, ..Mesh::default() };
+    let mut mesh = Mesh {
+        positions,
+        normals,
+        ..Mesh::default()
+    };
     if wire {
         // Strips along each grid column of every patch, then along each row.
         for p in 0..patch_count {
@@ -251,7 +278,9 @@ pub fn teaset_mesh(set: Teaset, wire: bool, scale: f32, normal_scale: f32) -> Me
         }
         return mesh;
     }
-    let grid_coords = (0..n).flat_map(|r| (0..n).map(move |c| [r as f32 / (n as f32 - 1.0), c as f32 / (n as f32 - 1.0)]));
+    let grid_coords = (0..n).flat_map(|r| {
+        (0..n).map(move |c| [r as f32 / (n as f32 - 1.0), c as f32 / (n as f32 - 1.0)])
+    });
     let grid_coords: Vec<[f32; 2]> = grid_coords.collect();
     for _ in 0..patch_count {
         mesh.tex_coords.extend_from_slice(&grid_coords);
