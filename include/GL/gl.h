@@ -1101,7 +1101,7 @@ GLAPI void glDepthRange(GLclampd near, GLclampd far);
 
 GLAPI void glDisable(GLenum cap);
 
-GLAPI void glDisableClientState(GLenum cap);
+GLAPI void glDisableClientState(GLenum array);
 
 GLAPI void glDrawArrays(GLenum mode, GLint first, GLsizei count);
 
@@ -1121,7 +1121,7 @@ GLAPI void glEdgeFlagv(const GLboolean *flag);
 
 GLAPI void glEnable(GLenum cap);
 
-GLAPI void glEnableClientState(GLenum cap);
+GLAPI void glEnableClientState(GLenum array);
 
 GLAPI void glEnd(void);
 

@@ -512,11 +512,11 @@ FGAPI void glutShowOverlay(void);
 
 FGAPI void glutShowWindow(void);
 
-FGAPI void glutSolidCone(double base, double height, GLint slices, GLint stacks);
+FGAPI void glutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
 
-FGAPI void glutSolidCube(double size);
+FGAPI void glutSolidCube(GLdouble size);
 
-FGAPI void glutSolidCylinder(double radius, double height, GLint slices, GLint stacks);
+FGAPI void glutSolidCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks);
 
 FGAPI void glutSolidDodecahedron(void);
 
@@ -526,19 +526,19 @@ FGAPI void glutSolidOctahedron(void);
 
 FGAPI void glutSolidRhombicDodecahedron(void);
 
-FGAPI void glutSolidSierpinskiSponge(int num_levels, double *offset, double scale);
+FGAPI void glutSolidSierpinskiSponge(GLint levels, const GLdouble *offset, GLdouble scale);
 
-FGAPI void glutSolidSphere(double radius, GLint slices, GLint stacks);
+FGAPI void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks);
 
-FGAPI void glutSolidTeacup(double size);
+FGAPI void glutSolidTeacup(GLdouble size);
 
-FGAPI void glutSolidTeapot(double size);
+FGAPI void glutSolidTeapot(GLdouble size);
 
-FGAPI void glutSolidTeaspoon(double size);
+FGAPI void glutSolidTeaspoon(GLdouble size);
 
 FGAPI void glutSolidTetrahedron(void);
 
-FGAPI void glutSolidTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+FGAPI void glutSolidTorus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings);
 
 FGAPI void glutSpaceballButtonFunc(SizeFn f);
 
@@ -596,11 +596,11 @@ FGAPI void glutWarpPointer(int _x, int _y);
 
 FGAPI void glutWindowStatusFunc(IntFn f);
 
-FGAPI void glutWireCone(double base, double height, GLint slices, GLint stacks);
+FGAPI void glutWireCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
 
-FGAPI void glutWireCube(double size);
+FGAPI void glutWireCube(GLdouble size);
 
-FGAPI void glutWireCylinder(double radius, double height, GLint slices, GLint stacks);
+FGAPI void glutWireCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks);
 
 FGAPI void glutWireDodecahedron(void);
 
@@ -610,19 +610,19 @@ FGAPI void glutWireOctahedron(void);
 
 FGAPI void glutWireRhombicDodecahedron(void);
 
-FGAPI void glutWireSierpinskiSponge(int num_levels, double *offset, double scale);
+FGAPI void glutWireSierpinskiSponge(GLint levels, const GLdouble *offset, GLdouble scale);
 
-FGAPI void glutWireSphere(double radius, GLint slices, GLint stacks);
+FGAPI void glutWireSphere(GLdouble radius, GLint slices, GLint stacks);
 
-FGAPI void glutWireTeacup(double size);
+FGAPI void glutWireTeacup(GLdouble size);
 
-FGAPI void glutWireTeapot(double size);
+FGAPI void glutWireTeapot(GLdouble size);
 
-FGAPI void glutWireTeaspoon(double size);
+FGAPI void glutWireTeaspoon(GLdouble size);
 
 FGAPI void glutWireTetrahedron(void);
 
-FGAPI void glutWireTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+FGAPI void glutWireTorus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings);
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -13,7 +13,7 @@
 use crate::abi::dispatch::report_once;
 use crate::abi::glut_enums::GLUTproc;
 use crate::abi::types::*;
-use std::os::raw::{c_char, c_double, c_int, c_uchar, c_void};
+use std::os::raw::{c_char, c_int, c_uchar, c_void};
 
 /// What every unimplemented glut* call does: says so once.
 fn unimplemented_glut_call(name: &str) {
@@ -104,96 +104,6 @@ pub extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) ->
 pub extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> GLfloat {
     unimplemented_glut_call("glutStrokeLengthf");
     0.0
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireCube(size: c_double) {
-    unimplemented_glut_call("glutWireCube");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidCube(size: c_double) {
-    unimplemented_glut_call("glutSolidCube");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireSphere(radius: c_double, slices: GLint, stacks: GLint) {
-    unimplemented_glut_call("glutWireSphere");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidSphere(radius: c_double, slices: GLint, stacks: GLint) {
-    unimplemented_glut_call("glutSolidSphere");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireCone(base: c_double, height: c_double, slices: GLint, stacks: GLint) {
-    unimplemented_glut_call("glutWireCone");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidCone(base: c_double, height: c_double, slices: GLint, stacks: GLint) {
-    unimplemented_glut_call("glutSolidCone");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireTorus(innerRadius: c_double, outerRadius: c_double, sides: GLint, rings: GLint) {
-    unimplemented_glut_call("glutWireTorus");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidTorus(innerRadius: c_double, outerRadius: c_double, sides: GLint, rings: GLint) {
-    unimplemented_glut_call("glutSolidTorus");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireDodecahedron() {
-    unimplemented_glut_call("glutWireDodecahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidDodecahedron() {
-    unimplemented_glut_call("glutSolidDodecahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireOctahedron() {
-    unimplemented_glut_call("glutWireOctahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidOctahedron() {
-    unimplemented_glut_call("glutSolidOctahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireTetrahedron() {
-    unimplemented_glut_call("glutWireTetrahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidTetrahedron() {
-    unimplemented_glut_call("glutSolidTetrahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireIcosahedron() {
-    unimplemented_glut_call("glutWireIcosahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidIcosahedron() {
-    unimplemented_glut_call("glutSolidIcosahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireTeapot(size: c_double) {
-    unimplemented_glut_call("glutWireTeapot");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidTeapot(size: c_double) {
-    unimplemented_glut_call("glutSolidTeapot");
 }
 
 #[no_mangle]
@@ -323,56 +233,6 @@ pub extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
 #[no_mangle]
 pub extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
     unimplemented_glut_call("glutStrokeString");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireRhombicDodecahedron() {
-    unimplemented_glut_call("glutWireRhombicDodecahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidRhombicDodecahedron() {
-    unimplemented_glut_call("glutSolidRhombicDodecahedron");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireSierpinskiSponge(num_levels: c_int, offset: *mut c_double, scale: c_double) {
-    unimplemented_glut_call("glutWireSierpinskiSponge");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *mut c_double, scale: c_double) {
-    unimplemented_glut_call("glutSolidSierpinskiSponge");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireCylinder(radius: c_double, height: c_double, slices: GLint, stacks: GLint) {
-    unimplemented_glut_call("glutWireCylinder");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidCylinder(radius: c_double, height: c_double, slices: GLint, stacks: GLint) {
-    unimplemented_glut_call("glutSolidCylinder");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireTeacup(size: c_double) {
-    unimplemented_glut_call("glutWireTeacup");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidTeacup(size: c_double) {
-    unimplemented_glut_call("glutSolidTeacup");
-}
-
-#[no_mangle]
-pub extern "C" fn glutWireTeaspoon(size: c_double) {
-    unimplemented_glut_call("glutWireTeaspoon");
-}
-
-#[no_mangle]
-pub extern "C" fn glutSolidTeaspoon(size: c_double) {
-    unimplemented_glut_call("glutSolidTeaspoon");
 }
 
 #[no_mangle]

@@ -5,6 +5,7 @@ pub mod dispatch;
 pub mod enums;
 pub mod gl;
 pub mod glut;
+pub mod glut_shapes;
 pub mod types;
 pub mod glut_enums;
 pub mod glut_fonts;

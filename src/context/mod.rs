@@ -123,6 +123,8 @@ pub struct Context {
     pub current: CurrentAttribs,
     pub lighting: LightingState,
     pub pixel_store: pixels::PixelStore,
+    /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
+    pub client_arrays: state::ClientArrays,
     batch: Option<Batch>,
     /// Vertices kept between batches so that immediate mode allocates nothing in steady state.
     spare_vertices: Vec<ObjectVertex>,
@@ -144,6 +146,7 @@ impl Context {
             current: CurrentAttribs::default(),
             lighting: LightingState::default(),
             pixel_store: pixels::PixelStore::default(),
+            client_arrays: state::ClientArrays::default(),
             batch: None,
             spare_vertices: Vec::new(),
             clip_vertices: Vec::new(),

@@ -8,6 +8,12 @@ pub mod callbacks;
 pub mod capture;
 pub mod gl_api;
 pub mod mainloop;
+pub mod shapes;
+pub mod shapes_digests;
+pub mod shapes_osmesa_tests;
+pub mod shapes_polyhedra;
+pub mod shapes_teaset_data;
+pub mod teapot;
 pub mod window;
 
 use backend::Backend;

@@ -103,16 +103,6 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
 }
 
 #[no_mangle]
-pub extern "C" fn glEnableClientState(cap: GLenum) {
-    unimplemented_call("glEnableClientState");
-}
-
-#[no_mangle]
-pub extern "C" fn glDisableClientState(cap: GLenum) {
-    unimplemented_call("glDisableClientState");
-}
-
-#[no_mangle]
 pub extern "C" fn glPushAttrib(mask: GLbitfield) {
     unimplemented_call("glPushAttrib");
 }
