@@ -6,8 +6,9 @@ fn main() {
     let code = match args.first().map(String::as_str) {
         Some("cc") => glint::cli::cc::main(rest),
         Some("run") => glint::cli::run::main(rest),
+        Some("diff") => glint::cli::diff::main_diff(rest),
         _ => {
-            eprintln!("usage: glint cc ARGS... | glint run [OPTIONS] -- PROGRAM [ARGS...]");
+            eprintln!("usage: glint cc ARGS... | glint run [OPTIONS] -- PROGRAM [ARGS...] | glint diff [OPTIONS] -- PROGRAM [ARGS...]");
             2
         }
     };

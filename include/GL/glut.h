@@ -299,17 +299,17 @@ FGAPI void glutBitmapString(void *font, const unsigned char *string);
 
 FGAPI int glutBitmapWidth(void *font, int character);
 
-FGAPI void glutButtonBoxFunc(SizeFn f);
+FGAPI void glutButtonBoxFunc(void (*f)(int, int));
 
 FGAPI void glutChangeToMenuEntry(int _item, const char *_label, int _value);
 
 FGAPI void glutChangeToSubMenu(int _item, const char *_label, int _submenu);
 
-FGAPI void glutCloseFunc(VoidFn f);
+FGAPI void glutCloseFunc(void (*f)(void));
 
 FGAPI void glutCopyColormap(int window);
 
-FGAPI int glutCreateMenu(IntFn _f);
+FGAPI int glutCreateMenu(void (*_f)(int));
 
 /*
  Subwindows are kept (their callbacks can be set) but, like further top-level windows, not
@@ -327,13 +327,13 @@ FGAPI void glutDetachMenu(int _button);
 
 FGAPI int glutDeviceGet(unsigned int _what);
 
-FGAPI void glutDialsFunc(SizeFn f);
+FGAPI void glutDialsFunc(void (*f)(int, int));
 
-FGAPI void glutDisplayFunc(VoidFn f);
+FGAPI void glutDisplayFunc(void (*f)(void));
 
 FGAPI int glutEnterGameMode(void);
 
-FGAPI void glutEntryFunc(IntFn f);
+FGAPI void glutEntryFunc(void (*f)(int));
 
 FGAPI void glutEstablishOverlay(void);
 
@@ -378,7 +378,7 @@ FGAPI void glutHideWindow(void);
 
 FGAPI void glutIconifyWindow(void);
 
-FGAPI void glutIdleFunc(VoidFn f);
+FGAPI void glutIdleFunc(void (*f)(void));
 
 FGAPI void glutIgnoreKeyRepeat(int _ignore);
 
@@ -409,9 +409,9 @@ FGAPI void glutInitWindowSize(int width, int height);
 
 FGAPI void glutJoystickFunc(void (*f)(unsigned int, int, int, int), int _poll_ms);
 
-FGAPI void glutKeyboardFunc(KeyFn f);
+FGAPI void glutKeyboardFunc(void (*f)(unsigned char, int, int));
 
-FGAPI void glutKeyboardUpFunc(KeyFn f);
+FGAPI void glutKeyboardUpFunc(void (*f)(unsigned char, int, int));
 
 FGAPI int glutLayerGet(unsigned int _what);
 
@@ -430,15 +430,15 @@ FGAPI void glutMainLoopEvent(void);
 
 FGAPI void glutMenuDestroyFunc(void (*callback)(void));
 
-FGAPI void glutMenuStateFunc(IntFn f);
+FGAPI void glutMenuStateFunc(void (*f)(int));
 
-FGAPI void glutMenuStatusFunc(TripleFn f);
+FGAPI void glutMenuStatusFunc(void (*f)(int, int, int));
 
-FGAPI void glutMotionFunc(SizeFn f);
+FGAPI void glutMotionFunc(void (*f)(int, int));
 
-FGAPI void glutMouseFunc(MouseFn f);
+FGAPI void glutMouseFunc(void (*f)(int, int, int, int));
 
-FGAPI void glutMouseWheelFunc(MouseFn f);
+FGAPI void glutMouseWheelFunc(void (*f)(int, int, int, int));
 
 FGAPI void glutMultiButtonFunc(void (*callback)(int, int, int, int, int));
 
@@ -450,11 +450,11 @@ FGAPI void glutMultiPassiveFunc(void (*callback)(int, int, int));
 
 FGAPI void glutOverlayDisplayFunc(void (*callback)(void));
 
-FGAPI void glutPassiveMotionFunc(SizeFn f);
+FGAPI void glutPassiveMotionFunc(void (*f)(int, int));
 
 FGAPI void glutPopWindow(void);
 
-FGAPI void glutPositionFunc(SizeFn f);
+FGAPI void glutPositionFunc(void (*f)(int, int));
 
 FGAPI void glutPositionWindow(int x, int y);
 
@@ -474,7 +474,7 @@ FGAPI void glutRemoveOverlay(void);
 
 FGAPI void glutReportErrors(void);
 
-FGAPI void glutReshapeFunc(SizeFn f);
+FGAPI void glutReshapeFunc(void (*f)(int, int));
 
 FGAPI void glutReshapeWindow(int width, int height);
 
@@ -540,15 +540,15 @@ FGAPI void glutSolidTetrahedron(void);
 
 FGAPI void glutSolidTorus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings);
 
-FGAPI void glutSpaceballButtonFunc(SizeFn f);
+FGAPI void glutSpaceballButtonFunc(void (*f)(int, int));
 
-FGAPI void glutSpaceballMotionFunc(TripleFn f);
+FGAPI void glutSpaceballMotionFunc(void (*f)(int, int, int));
 
-FGAPI void glutSpaceballRotateFunc(TripleFn f);
+FGAPI void glutSpaceballRotateFunc(void (*f)(int, int, int));
 
-FGAPI void glutSpecialFunc(SpecialFn f);
+FGAPI void glutSpecialFunc(void (*f)(int, int, int));
 
-FGAPI void glutSpecialUpFunc(SpecialFn f);
+FGAPI void glutSpecialUpFunc(void (*f)(int, int, int));
 
 FGAPI void glutStopVideoResizing(void);
 
@@ -571,14 +571,14 @@ FGAPI GLfloat glutStrokeWidthf(void *font, int character);
  */
 FGAPI void glutSwapBuffers(void);
 
-FGAPI void glutTabletButtonFunc(MouseFn f);
+FGAPI void glutTabletButtonFunc(void (*f)(int, int, int, int));
 
-FGAPI void glutTabletMotionFunc(SizeFn f);
+FGAPI void glutTabletMotionFunc(void (*f)(int, int));
 
 /*
  glutTimerFunc: fires `ms` virtual milliseconds from now.
  */
-FGAPI void glutTimerFunc(unsigned int ms, IntFn f, int value);
+FGAPI void glutTimerFunc(unsigned int ms, void (*f)(int), int value);
 
 FGAPI void glutUseLayer(GLenum layer);
 
@@ -588,13 +588,13 @@ FGAPI void glutVideoResize(int x, int y, int width, int height);
 
 FGAPI int glutVideoResizeGet(GLenum query);
 
-FGAPI void glutVisibilityFunc(IntFn f);
+FGAPI void glutVisibilityFunc(void (*f)(int));
 
-FGAPI void glutWMCloseFunc(VoidFn f);
+FGAPI void glutWMCloseFunc(void (*f)(void));
 
 FGAPI void glutWarpPointer(int _x, int _y);
 
-FGAPI void glutWindowStatusFunc(IntFn f);
+FGAPI void glutWindowStatusFunc(void (*f)(int));
 
 FGAPI void glutWireCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
 

@@ -1,8 +1,9 @@
 //! The exported glut* entry points of headless GLUT, with freeglut's C signatures.
 
-use crate::glut::callbacks::*;
+use crate::glut::callbacks::{Callbacks, Timer};
+// Callback parameters are spelled out (not aliased) so cbindgen writes C function-pointer types.
 use crate::glut::{args, capture, glut, mainloop, names, window, SCREEN_SIZE};
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr};
+use std::ffi::{c_char, c_int, c_uchar, c_uint, c_void, CStr};
 
 /// Runs `f` unless it panics; GLUT entry points must never unwind into C.
 fn guarded<R: Default>(f: impl FnOnce() -> R) -> R {
@@ -306,95 +307,95 @@ fn set_callback(f: impl FnOnce(&mut Callbacks)) {
 }
 
 #[no_mangle]
-pub extern "C" fn glutDisplayFunc(f: VoidFn) {
+pub extern "C" fn glutDisplayFunc(f: Option<unsafe extern "C" fn()>) {
     set_callback(|c| c.display = f)
 }
 #[no_mangle]
-pub extern "C" fn glutReshapeFunc(f: SizeFn) {
+pub extern "C" fn glutReshapeFunc(f: Option<unsafe extern "C" fn(c_int, c_int)>) {
     set_callback(|c| c.reshape = f)
 }
 #[no_mangle]
-pub extern "C" fn glutVisibilityFunc(f: IntFn) {
+pub extern "C" fn glutVisibilityFunc(f: Option<unsafe extern "C" fn(c_int)>) {
     set_callback(|c| c.visibility = f)
 }
 #[no_mangle]
-pub extern "C" fn glutWindowStatusFunc(f: IntFn) {
+pub extern "C" fn glutWindowStatusFunc(f: Option<unsafe extern "C" fn(c_int)>) {
     set_callback(|c| c.window_status = f)
 }
 #[no_mangle]
-pub extern "C" fn glutEntryFunc(f: IntFn) {
+pub extern "C" fn glutEntryFunc(f: Option<unsafe extern "C" fn(c_int)>) {
     set_callback(|c| c.entry = f)
 }
 #[no_mangle]
-pub extern "C" fn glutKeyboardFunc(f: KeyFn) {
+pub extern "C" fn glutKeyboardFunc(f: Option<unsafe extern "C" fn(c_uchar, c_int, c_int)>) {
     set_callback(|c| c.keyboard = f)
 }
 #[no_mangle]
-pub extern "C" fn glutKeyboardUpFunc(f: KeyFn) {
+pub extern "C" fn glutKeyboardUpFunc(f: Option<unsafe extern "C" fn(c_uchar, c_int, c_int)>) {
     set_callback(|c| c.keyboard_up = f)
 }
 #[no_mangle]
-pub extern "C" fn glutSpecialFunc(f: SpecialFn) {
+pub extern "C" fn glutSpecialFunc(f: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
     set_callback(|c| c.special = f)
 }
 #[no_mangle]
-pub extern "C" fn glutSpecialUpFunc(f: SpecialFn) {
+pub extern "C" fn glutSpecialUpFunc(f: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
     set_callback(|c| c.special_up = f)
 }
 #[no_mangle]
-pub extern "C" fn glutMouseFunc(f: MouseFn) {
+pub extern "C" fn glutMouseFunc(f: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>) {
     set_callback(|c| c.mouse = f)
 }
 #[no_mangle]
-pub extern "C" fn glutMotionFunc(f: SizeFn) {
+pub extern "C" fn glutMotionFunc(f: Option<unsafe extern "C" fn(c_int, c_int)>) {
     set_callback(|c| c.motion = f)
 }
 #[no_mangle]
-pub extern "C" fn glutPassiveMotionFunc(f: SizeFn) {
+pub extern "C" fn glutPassiveMotionFunc(f: Option<unsafe extern "C" fn(c_int, c_int)>) {
     set_callback(|c| c.passive_motion = f)
 }
 #[no_mangle]
-pub extern "C" fn glutMouseWheelFunc(f: MouseFn) {
+pub extern "C" fn glutMouseWheelFunc(f: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>) {
     set_callback(|c| c.mouse_wheel = f)
 }
 #[no_mangle]
-pub extern "C" fn glutCloseFunc(f: VoidFn) {
+pub extern "C" fn glutCloseFunc(f: Option<unsafe extern "C" fn()>) {
     set_callback(|c| c.close = f)
 }
 #[no_mangle]
-pub extern "C" fn glutWMCloseFunc(f: VoidFn) {
+pub extern "C" fn glutWMCloseFunc(f: Option<unsafe extern "C" fn()>) {
     set_callback(|c| c.close = f)
 }
 #[no_mangle]
-pub extern "C" fn glutPositionFunc(f: SizeFn) {
+pub extern "C" fn glutPositionFunc(f: Option<unsafe extern "C" fn(c_int, c_int)>) {
     set_callback(|c| c.position = f)
 }
 #[no_mangle]
-pub extern "C" fn glutSpaceballMotionFunc(f: TripleFn) {
+pub extern "C" fn glutSpaceballMotionFunc(f: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
     set_callback(|c| c.spaceball_motion = f)
 }
 #[no_mangle]
-pub extern "C" fn glutSpaceballRotateFunc(f: TripleFn) {
+pub extern "C" fn glutSpaceballRotateFunc(f: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
     set_callback(|c| c.spaceball_rotate = f)
 }
 #[no_mangle]
-pub extern "C" fn glutSpaceballButtonFunc(f: SizeFn) {
+pub extern "C" fn glutSpaceballButtonFunc(f: Option<unsafe extern "C" fn(c_int, c_int)>) {
     set_callback(|c| c.spaceball_button = f)
 }
 #[no_mangle]
-pub extern "C" fn glutButtonBoxFunc(f: SizeFn) {
+pub extern "C" fn glutButtonBoxFunc(f: Option<unsafe extern "C" fn(c_int, c_int)>) {
     set_callback(|c| c.button_box = f)
 }
 #[no_mangle]
-pub extern "C" fn glutDialsFunc(f: SizeFn) {
+pub extern "C" fn glutDialsFunc(f: Option<unsafe extern "C" fn(c_int, c_int)>) {
     set_callback(|c| c.dials = f)
 }
 #[no_mangle]
-pub extern "C" fn glutTabletMotionFunc(f: SizeFn) {
+pub extern "C" fn glutTabletMotionFunc(f: Option<unsafe extern "C" fn(c_int, c_int)>) {
     set_callback(|c| c.tablet_motion = f)
 }
 #[no_mangle]
-pub extern "C" fn glutTabletButtonFunc(f: MouseFn) {
+pub extern "C" fn glutTabletButtonFunc(f: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>) {
     set_callback(|c| c.tablet_button = f)
 }
 #[no_mangle]
@@ -402,22 +403,22 @@ pub extern "C" fn glutJoystickFunc(f: Option<unsafe extern "C" fn(c_uint, c_int,
     set_callback(|c| c.joystick = f)
 }
 #[no_mangle]
-pub extern "C" fn glutMenuStatusFunc(f: TripleFn) {
+pub extern "C" fn glutMenuStatusFunc(f: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
     set_callback(|c| c.menu_status = f)
 }
 #[no_mangle]
-pub extern "C" fn glutMenuStateFunc(f: IntFn) {
+pub extern "C" fn glutMenuStateFunc(f: Option<unsafe extern "C" fn(c_int)>) {
     set_callback(|c| c.menu_state = f)
 }
 
 #[no_mangle]
-pub extern "C" fn glutIdleFunc(f: VoidFn) {
+pub extern "C" fn glutIdleFunc(f: Option<unsafe extern "C" fn()>) {
     guarded(|| glut().idle = f)
 }
 
 /// glutTimerFunc: fires `ms` virtual milliseconds from now.
 #[no_mangle]
-pub extern "C" fn glutTimerFunc(ms: c_uint, f: IntFn, value: c_int) {
+pub extern "C" fn glutTimerFunc(ms: c_uint, f: Option<unsafe extern "C" fn(c_int)>, value: c_int) {
     guarded(|| {
         let mut g = glut();
         let seq = g.timer_seq;
@@ -431,7 +432,7 @@ pub extern "C" fn glutTimerFunc(ms: c_uint, f: IntFn, value: c_int) {
 // but never shown.
 
 #[no_mangle]
-pub extern "C" fn glutCreateMenu(_f: IntFn) -> c_int {
+pub extern "C" fn glutCreateMenu(_f: Option<unsafe extern "C" fn(c_int)>) -> c_int {
     guarded(|| {
         let mut g = glut();
         let id = g.next_menu_id;

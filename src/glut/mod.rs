@@ -69,7 +69,7 @@ pub struct Glut {
     pub timer_seq: u64,
     /// Virtual milliseconds since glutInit: advances a fixed step per frame.
     pub clock_ms: u64,
-    pub backend: Option<Box<dyn Backend + Send>>,
+    pub backend: Option<Box<dyn Backend>>,
     pub capture: capture::Capture,
     pub leave_main_loop: bool,
     pub action_on_close: i32,

@@ -4,9 +4,16 @@ use super::backend::{Backend, GlintBackend};
 use super::callbacks::Callbacks;
 use super::{glut, Window};
 
-/// The backend GLINT_BACKEND asks for (glint's own unless the reference backend is chosen).
-fn backend_from_env() -> Box<dyn Backend + Send> {
-    Box::new(GlintBackend)
+/// The backend GLINT_BACKEND asks for (glint's own unless the reference backend is chosen);
+/// when it cannot be had, the run ends with status 2 and the reason.
+fn backend_from_env() -> Box<dyn Backend> {
+    match crate::reference::backend_from_env(|| Box::new(GlintBackend)) {
+        Ok(backend) => backend,
+        Err(e) => {
+            eprintln!("glint: {e}");
+            unsafe { libc::_exit(2) }
+        }
+    }
 }
 
 /// glutCreateWindow: the first window gets a GL context of its size; its id is returned.

@@ -88,6 +88,10 @@ pub struct OsmesaBackend {
     buffer: Vec<u8>,
 }
 
+// SAFETY: the OSMesa context and library handle are plain handles; GLUT keeps the backend in a
+// mutex and uses it only from the thread running the program's GLUT calls.
+unsafe impl Send for OsmesaBackend {}
+
 impl OsmesaBackend {
     /// A backend that creates its context on the first `create_context`.
     pub fn new(library: OsmesaLibrary) -> OsmesaBackend {
