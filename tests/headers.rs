@@ -1,0 +1,102 @@
+//! glint's headers: they compile as course code uses them, together with the system's glu.h
+//! and glext.h, and they declare exactly what libglint.so exports.
+
+mod common;
+
+use common::*;
+use std::collections::BTreeSet;
+use std::process::Command;
+
+const SAMPLE: &str = "tests/c/header_sample.c";
+
+fn compile_sample(compiler: &str, flags: &[&str]) {
+    let object = scratch(&format!("headers-{compiler}-{}", flags.join("").replace(['-', '='], "")));
+    let mut command = Command::new(compiler);
+    command.args(["-Wall", "-Werror"]).args(flags).arg("-I").arg(repo().join("include"));
+    command.arg("-c").arg(repo().join(SAMPLE)).arg("-o").arg(object.join("sample.o"));
+    succeed(&mut command);
+}
+
+#[test]
+fn sample_compiles_as_c_without_warnings() {
+    compile_sample("gcc", &[]);
+    compile_sample("gcc", &["-Wextra", "-DGL_GLEXT_PROTOTYPES"]);
+}
+
+#[test]
+fn sample_compiles_as_strict_c89_and_c99() {
+    compile_sample("gcc", &["-std=c89", "-pedantic"]);
+    compile_sample("gcc", &["-std=c99", "-pedantic", "-Wextra"]);
+}
+
+#[test]
+fn sample_compiles_as_cpp() {
+    compile_sample("g++", &["-x", "c++"]);
+}
+
+/// Function names declared in a generated header (`GLAPI ... glFoo(` / `FGAPI ... glutFoo(`).
+fn declared_functions(header: &str, prefix: &str) -> BTreeSet<String> {
+    let text = std::fs::read_to_string(repo().join(header)).expect("header");
+    let mut names = BTreeSet::new();
+    let mut in_declaration = false;
+    for line in text.lines() {
+        if line.starts_with(prefix) {
+            in_declaration = true;
+        }
+        if in_declaration {
+            if let Some(before_paren) = line.split('(').next().filter(|_| line.contains('(')) {
+                if let Some(name) = before_paren.rsplit(|c: char| !c.is_alphanumeric() && c != '_').next() {
+                    names.insert(name.to_string());
+                }
+                in_declaration = false;
+            }
+        }
+    }
+    names
+}
+
+/// The exported symbols starting with `prefix` but not with `but_not`.
+fn exported(prefix: &str, but_not: &str) -> BTreeSet<String> {
+    defined_dynamic_symbols(&library())
+        .into_iter()
+        .filter(|s| s.starts_with(prefix) && !s.starts_with(but_not))
+        .collect()
+}
+
+#[test]
+fn gl_h_declares_exactly_the_exported_gl_functions() {
+    let declared = declared_functions("include/GL/gl.h", "GLAPI");
+    let exported = exported("gl", "glut");
+    assert_eq!(declared, exported, "include/GL/gl.h is stale: run `cargo build` and commit it");
+}
+
+#[test]
+fn glut_h_declares_exactly_the_exported_glut_functions() {
+    let declared = declared_functions("include/GL/glut.h", "FGAPI");
+    let fonts = font_symbols();
+    let exported: BTreeSet<String> = exported("glut", "-").difference(&fonts).cloned().collect();
+    assert_eq!(declared, exported, "include/GL/glut.h is stale: run `cargo build` and commit it");
+}
+
+/// The font data symbols glut.h declares by hand (`extern void *glutStrokeRoman;`).
+fn font_symbols() -> BTreeSet<String> {
+    let text = std::fs::read_to_string(repo().join("include/GL/glut.h")).expect("glut.h");
+    text.lines()
+        .filter_map(|l| l.strip_prefix("extern void *"))
+        .map(|rest| rest.trim_end_matches(';').to_string())
+        .collect()
+}
+
+#[test]
+fn committed_headers_match_the_build() {
+    // build.rs rewrote include/ for this build; a difference from the commit means a header
+    // change was not committed. Outside CI, uncommitted work in progress is normal.
+    let out = output(Command::new("git").arg("-C").arg(repo()).args(["status", "--porcelain", "--", "include"]));
+    let changes = String::from_utf8_lossy(&out.stdout).to_string();
+    if std::env::var_os("CI").is_some() {
+        assert!(out.status.success(), "git status failed");
+        assert!(changes.is_empty(), "generated headers differ from the committed ones:\n{changes}");
+    } else if !changes.is_empty() {
+        eprintln!("note: include/ has uncommitted changes (commit them with your change):\n{changes}");
+    }
+}
