@@ -175,8 +175,8 @@ extern void *glutBitmapHelvetica18;
 #define GLUT_APPSTATUS_RESUME 2
 #define GLUT_HAS_MULTI 1
 
-/*
- What glutGetProcAddress returns: any function, to be cast by the caller.
+/**
+ * What glutGetProcAddress returns: any function, to be cast by the caller.
  */
 typedef void (*GLUTproc)(void);
 
