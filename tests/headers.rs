@@ -100,3 +100,66 @@ fn committed_headers_match_the_build() {
         eprintln!("note: include/ has uncommitted changes (commit them with your change):\n{changes}");
     }
 }
+
+/// The `PREFIX ... ;` declarations of a system header (up to `end`, if given), comments removed.
+fn system_declarations(path: &str, prefix: &str, end: Option<&str>) -> Vec<String> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let text = &text[..end.and_then(|e| text.find(e)).unwrap_or(text.len())];
+    let without_comments = strip_c_comments(text);
+    without_comments
+        .split(';')
+        .filter_map(|segment| segment.rfind(&format!("{prefix} ")).map(|at| &segment[at..]))
+        .filter(|declaration| declaration.contains('(') && !declaration.contains(['#', '{', '}']))
+        .map(|declaration| format!("{};", declaration.split_whitespace().collect::<Vec<_>>().join(" ")))
+        .collect()
+}
+
+fn strip_c_comments(text: &str) -> String {
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(start) = rest.find("/*") {
+        out.push_str(&rest[..start]);
+        rest = rest[start..].find("*/").map_or("", |end| &rest[start + end + 2..]);
+    }
+    out + rest
+}
+
+/// Compiles glint's header followed by the system header's own prototypes: any function whose
+/// C signature differs from the system's is a conflicting declaration, in C and in C++.
+fn assert_prototypes_agree(name: &str, includes: &str, declarations: &[String]) {
+    assert!(declarations.len() > 100, "found only {} declarations", declarations.len());
+    let dir = scratch(&format!("prototypes-{name}"));
+    let source = dir.join(format!("{name}.c"));
+    std::fs::write(&source, format!("{includes}\n{}\n", declarations.join("\n"))).expect("write");
+    for (compiler, language) in [("gcc", "c"), ("g++", "c++")] {
+        let mut command = Command::new(compiler);
+        command.args(["-Wall", "-Werror", "-x", language, "-fsyntax-only"]);
+        // Mesa spells glLoadTransposeMatrixf's parameter `m[16]`, glint `*m`: the same type, but
+        // gcc's -Warray-parameter remarks on the different spelling.
+        command.arg("-Wno-array-parameter").arg("-I").arg(repo().join("include"));
+        succeed(command.arg(&source));
+    }
+}
+
+#[test]
+fn gl_h_prototypes_agree_with_mesa() {
+    let mesa = system_declarations("/usr/include/GL/gl.h", "GLAPI", Some("#endif /* GL_ARB_multitexture */"));
+    let wrapped: Vec<String> = std::iter::once("#ifdef __cplusplus\nextern \"C\" {\n#endif".to_string())
+        .chain(mesa)
+        .chain(std::iter::once("#ifdef __cplusplus\n}\n#endif".to_string()))
+        .collect();
+    assert_prototypes_agree("gl", "#include <GL/gl.h>", &wrapped);
+}
+
+#[test]
+fn glut_h_prototypes_agree_with_freeglut() {
+    let mut freeglut = system_declarations("/usr/include/GL/freeglut_std.h", "FGAPI", None);
+    freeglut.extend(system_declarations("/usr/include/GL/freeglut_ext.h", "FGAPI", None));
+    // The Windows-only __glut*WithExit hooks use __cdecl.
+    freeglut.retain(|d| !d.contains("__cdecl"));
+    let wrapped: Vec<String> = std::iter::once("#ifdef __cplusplus\nextern \"C\" {\n#endif".to_string())
+        .chain(freeglut)
+        .chain(std::iter::once("#ifdef __cplusplus\n}\n#endif".to_string()))
+        .collect();
+    assert_prototypes_agree("glut", "#include <GL/glut.h>\n#include <stdarg.h>", &wrapped);
+}
