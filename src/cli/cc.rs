@@ -25,9 +25,13 @@ pub fn main(args: &[String]) -> i32 {
             return 2;
         }
     };
-    let compiler = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
-    let full_args = compiler_args(args, &include_dir(), &lib_dir);
-    super::run_to_exit_code(Command::new(&compiler).args(&full_args), &compiler)
+    // $CC may carry words of its own ("ccache gcc", "gcc -m64").
+    let cc = std::env::var("CC").ok().filter(|cc| !cc.trim().is_empty()).unwrap_or_else(|| "cc".to_string());
+    let mut words = cc.split_whitespace();
+    let compiler = words.next().unwrap_or("cc");
+    let mut command = Command::new(compiler);
+    command.args(words).args(compiler_args(args, &include_dir(), &lib_dir));
+    super::run_to_exit_code(&mut command, compiler)
 }
 
 /// glint's headers: $GLINT_INCLUDE, an installed `<prefix>/include/glint` beside
