@@ -311,9 +311,9 @@ FGAPI void glutCopyColormap(int window);
 
 FGAPI int glutCreateMenu(void (*_f)(int));
 
-/*
- Subwindows are kept (their callbacks can be set) but, like further top-level windows, not
- drawn.
+/**
+ * Subwindows are kept (their callbacks can be set) but, like further top-level windows, not
+ * drawn.
  */
 FGAPI int glutCreateSubWindow(int _parent, int _x, int _y, int width, int height);
 
@@ -351,8 +351,8 @@ FGAPI int glutGameModeGet(GLenum query);
 
 FGAPI void glutGameModeString(const char *string);
 
-/*
- glutGet: window geometry and format, the virtual clock, and the init values.
+/**
+ * glutGet: window geometry and format, the virtual clock, and the init values.
  */
 FGAPI int glutGet(unsigned int what);
 
@@ -382,9 +382,9 @@ FGAPI void glutIdleFunc(void (*f)(void));
 
 FGAPI void glutIgnoreKeyRepeat(int _ignore);
 
-/*
- glutInit: takes the standard X11 options out of argv (updating argc), reads GLINT_FRAMES,
- and arranges for the frame to be written however the program ends.
+/**
+ * glutInit: takes the standard X11 options out of argv (updating argc), reads GLINT_FRAMES,
+ * and arranges for the frame to be written however the program ends.
  */
 FGAPI void glutInit(int *argcp, char **argv);
 
@@ -398,8 +398,8 @@ FGAPI void glutInitContextVersion(int majorVersion, int minorVersion);
 
 FGAPI void glutInitDisplayMode(unsigned int mode);
 
-/*
- glutInitDisplayString: every capability is accepted; "double" selects double buffering.
+/**
+ * glutInitDisplayString: every capability is accepted; "double" selects double buffering.
  */
 FGAPI void glutInitDisplayString(const char *spec);
 
@@ -423,8 +423,8 @@ FGAPI void glutLeaveMainLoop(void);
 
 FGAPI void glutMainLoop(void);
 
-/*
- glutMainLoopEvent: one pass of the loop is a frame in a headless run.
+/**
+ * glutMainLoopEvent: one pass of the loop is a frame in a headless run.
  */
 FGAPI void glutMainLoopEvent(void);
 
@@ -566,8 +566,8 @@ FGAPI int glutStrokeWidth(void *font, int character);
 
 FGAPI GLfloat glutStrokeWidthf(void *font, int character);
 
-/*
- glutSwapBuffers presents the frame: glint captures it here.
+/**
+ * glutSwapBuffers presents the frame: glint captures it here.
  */
 FGAPI void glutSwapBuffers(void);
 
@@ -575,8 +575,8 @@ FGAPI void glutTabletButtonFunc(void (*f)(int, int, int, int));
 
 FGAPI void glutTabletMotionFunc(void (*f)(int, int));
 
-/*
- glutTimerFunc: fires `ms` virtual milliseconds from now.
+/**
+ * glutTimerFunc: fires `ms` virtual milliseconds from now.
  */
 FGAPI void glutTimerFunc(unsigned int ms, void (*f)(int), int value);
 
