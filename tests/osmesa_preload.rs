@@ -10,6 +10,9 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+mod support;
+use support::{cargo_output_dir, fresh_libglint};
+
 const PROGRAM: &str = r#"
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -58,20 +61,6 @@ int main(int argc, char **argv)
     return 0;
 }
 "#;
-
-/// target/<profile>/, where cargo puts libglint.so next to the glint executable.
-fn cargo_output_dir() -> PathBuf {
-    Path::new(env!("CARGO_BIN_EXE_glint")).parent().unwrap().to_path_buf()
-}
-
-/// The libglint.so of this build. `cargo test` refreshes target/<profile>/deps/libglint.so but
-/// only `cargo build` copies it up to target/<profile>/, so take the newer of the two.
-fn fresh_libglint() -> PathBuf {
-    let candidates = [cargo_output_dir().join("deps/libglint.so"), cargo_output_dir().join("libglint.so")];
-    let modified = |p: &PathBuf| std::fs::metadata(p).and_then(|m| m.modified()).ok();
-    let newest = candidates.iter().filter(|p| modified(p).is_some()).max_by_key(|p| modified(p));
-    newest.unwrap_or_else(|| panic!("libglint.so is not built in {}", cargo_output_dir().display())).clone()
-}
 
 /// Builds the program against a libGL.so.1 that is libglint, once per test process.
 fn build_program() -> PathBuf {

@@ -270,8 +270,9 @@ fn create_file(path: &Path) -> Result<File, String> {
     File::create(path).map_err(|e| format!("cannot create {}: {}", path.display(), e))
 }
 
-/// Runs `command` in its own process group; kills the whole group when `timeout` passes.
-fn run_with_timeout(command: &mut Command, timeout: Duration) -> Result<ExitStatus, String> {
+/// Runs `command` in its own process group; kills the whole group when `timeout` passes
+/// (the group takes along whatever the command started, such as the program under test).
+pub fn run_with_timeout(command: &mut Command, timeout: Duration) -> Result<ExitStatus, String> {
     use std::os::unix::process::CommandExt;
     let mut child: Child = command.process_group(0).spawn().map_err(|e| format!("cannot start glint run: {e}"))?;
     let started = Instant::now();
