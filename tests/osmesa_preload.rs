@@ -1,6 +1,6 @@
 //! The OSMesa preload mechanism, end to end in a real C process: a program linked against
 //! libglint (as its libGL) is restarted by libglint's constructor with libOSMesa preloaded when
-//! `GLINT_BACKEND=osmesa`, so its own gl* calls reach OSMesa.
+//! `GLINT_BACKEND=osmesa`, so its own gl* calls, and libGLU's, reach OSMesa.
 //!
 //! The C program stands in for a GLUT program plus glint's GLUT: it creates the OSMesa context
 //! itself through `dlsym(RTLD_DEFAULT)` (as glint's GLUT backend does), then calls GL directly.
@@ -27,6 +27,10 @@ typedef unsigned int GLenum;
 void glClear(unsigned int mask);
 void glClearColor(float r, float g, float b, float a);
 void glReadPixels(int x, int y, int w, int h, GLenum format, GLenum type, void *pixels);
+#pragma weak glGetFloatv
+void glGetFloatv(GLenum pname, float *values);
+/* libGLU's own GL calls must reach OSMesa too */
+void gluOrtho2D(double left, double right, double bottom, double top);
 
 static const char *library_of(void *address)
 {
@@ -58,6 +62,10 @@ int main(int argc, char **argv)
     glClear(0x4000 /* GL_COLOR_BUFFER_BIT */);
     glReadPixels(3, 3, 1, 1, 0x1908 /* GL_RGBA */, 0x1401, pixel);
     printf("pixel=%d,%d,%d,%d\n", pixel[0], pixel[1], pixel[2], pixel[3]);
+    float matrix[16] = {0};
+    gluOrtho2D(0.0, 4.0, 0.0, 4.0);
+    glGetFloatv(0x0BA6 /* GL_MODELVIEW_MATRIX */, matrix);
+    printf("after gluOrtho2D m[0]=%g\n", matrix[0]);
     return 0;
 }
 "#;
@@ -67,7 +75,8 @@ fn build_program() -> PathBuf {
     let dir = cargo_output_dir().join("osmesa_preload_test");
     std::fs::create_dir_all(&dir).unwrap();
     let libglint = fresh_libglint();
-    for name in ["libGL.so", "libGL.so.1"] {
+    // The names glint run's library directory provides (libGLU NEEDs libOpenGL.so.0).
+    for name in ["libGL.so", "libGL.so.1", "libOpenGL.so.0"] {
         let link = dir.join(name);
         let _ = std::fs::remove_file(&link);
         std::os::unix::fs::symlink(&libglint, &link).unwrap();
@@ -80,8 +89,7 @@ fn build_program() -> PathBuf {
         .arg("-o")
         .arg(&exe)
         .arg(format!("-L{}", dir.display()))
-        .arg(format!("-Wl,-rpath,{}", dir.display()))
-        .args(["-Wl,--no-as-needed", "-lGL", "-ldl"])
+        .args(["-Wl,--no-as-needed", "-lGLU", "-lGL", "-ldl"])
         .status()
         .unwrap();
     assert!(status.success(), "gcc failed");
@@ -90,7 +98,9 @@ fn build_program() -> PathBuf {
 
 fn run(exe: &Path, env: &[(&str, &str)]) -> (Output, String) {
     let mut command = Command::new(exe);
+    let lib_dir = exe.parent().unwrap();
     command.args(["first arg", "--second"]).env_remove("LD_PRELOAD").env_remove("GLINT_BACKEND");
+    command.env("LD_LIBRARY_PATH", lib_dir);
     for (name, value) in env {
         command.env(name, value);
     }
@@ -120,6 +130,7 @@ fn preload_mechanism() {
     assert!(stdout.contains("glClear: osmesa\ndlsym glReadPixels: osmesa\n"), "{stdout}");
     // 0.5 * 255 = 127.5 rounds to 128 in softpipe (measured; GL allows either).
     assert!(stdout.contains("pixel=255,128,0,255\n"), "{stdout}");
+    assert!(stdout.contains("after gluOrtho2D m[0]=0.5\n"), "GLU's glOrtho went elsewhere: {stdout}");
 
     // The program's own LD_PRELOAD survives (libc.so.6 is already loaded, so preloading it is inert).
     let (output, stdout) = run(&exe, &[("GLINT_BACKEND", "osmesa"), ("LD_PRELOAD", "libc.so.6")]);
