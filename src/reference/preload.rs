@@ -7,7 +7,11 @@
 //! A marker variable stops a second restart; the restarted process then puts `LD_PRELOAD`
 //! back as it was, so the program's own child processes do not inherit OSMesa.
 //!
-//! With `GLINT_BACKEND` unset or `glint`, it does nothing at all.
+//! With `GLINT_BACKEND` unset or `glint`, it does nothing at all. It is also inert in any
+//! executable that links the glint crate statically (the `glint` command, test binaries).
+//!
+//! Known limit: a program that `dlopen`s libglint late (not linked against it) would be
+//! restarted from the beginning at that point; glint's programs link `-lGL` and never do this.
 
 use super::osmesa::OSMESA_SONAME;
 use super::{BackendKind, BACKEND_VAR};
