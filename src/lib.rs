@@ -10,7 +10,10 @@
 //!   and the `glint` command.
 
 pub mod abi;
+pub mod cli;
 pub mod context;
 pub mod glut;
+pub mod image;
 pub mod raster;
+pub mod reference;
 pub mod vertex;
