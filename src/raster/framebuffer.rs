@@ -1,6 +1,6 @@
 //! The pixels a context draws into: RGBA8 colour, 24-bit depth and 8-bit stencil.
 
-use super::{channel_to_u8, depth_to_u24, PixelRect};
+use super::{channel_to_u8, clear_depth_to_u24, PixelRect};
 
 /// Row 0 is the bottom row, as in GL window coordinates.
 pub struct Framebuffer {
@@ -66,7 +66,7 @@ impl Framebuffer {
     }
 
     pub fn clear_depth(&mut self, depth: f64, scissor: Option<PixelRect>) {
-        let value = depth_to_u24(depth as f32);
+        let value = clear_depth_to_u24(depth);
         let r = self.clear_rect(scissor);
         Self::for_each_in(&mut self.depth, self.width, r, |d| *d = value);
     }

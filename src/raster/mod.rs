@@ -6,7 +6,14 @@
 //! [`FragmentOps`] to the [`Framebuffer`]. The GL layer translates its state into these types.
 
 mod framebuffer;
+mod line;
+mod plane;
+mod point;
 mod primitives;
+mod triangle;
+
+#[cfg(test)]
+mod tests;
 
 pub use framebuffer::Framebuffer;
 pub use primitives::Rasterizer;
@@ -135,9 +142,31 @@ pub fn channel_to_u8(c: f32) -> u8 {
     (c * 255.0).round_ties_even() as u8
 }
 
-/// Converts a window depth in [0, 1] to the 24-bit depth buffer's integer.
+/// The largest value of the 24-bit depth buffer (window depth 1.0).
+pub const DEPTH_MAX: u32 = 0xFF_FFFF;
+
+/// Converts a depth in [0, 1] to the 24-bit depth buffer's integer as a clear does; see
+/// [`clear_depth_to_u24`], which takes the clear depth at its full (double) precision.
 #[inline]
 pub fn depth_to_u24(z: f32) -> u32 {
-    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) } as f64;
-    (z * 16_777_215.0).round() as u32
+    clear_depth_to_u24(z as f64)
+}
+
+/// Converts a clear depth in [0, 1] to the 24-bit depth buffer's integer as softpipe's clear
+/// does: in double precision, rounded to nearest (glClearDepth(0.5) stores 0x800000, 0.3 gives
+/// 5033164 where the f32 nearest 0.3 would give 5033165).
+#[inline]
+pub fn clear_depth_to_u24(z: f64) -> u32 {
+    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+    (z * DEPTH_MAX as f64).round() as u32
+}
+
+/// Converts a fragment's window depth to the 24-bit integer it is tested and stored as, the
+/// way softpipe does: multiplied by 2^24-1 in f32 and truncated (z = 0.5 gives 0x7FFFFF, one
+/// less than a clear to 0.5). Values outside [0, 1] are clamped.
+#[inline(always)]
+pub fn fragment_depth_to_u24(z: f32) -> u32 {
+    let scaled = z * DEPTH_MAX as f32;
+    // `as` saturates (NaN gives 0), so only the top needs clamping.
+    (scaled as u32).min(DEPTH_MAX)
 }

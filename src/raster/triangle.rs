@@ -1,0 +1,202 @@
+//! Triangle setup and scan conversion, in raster space (see `plane.rs`), following softpipe's
+//! arithmetic step by step so that coverage and interpolated values agree to the bit.
+//!
+//! The triangle is split at its middle vertex (in y) into two halves. Each covered raster row
+//! is the run of pixel centres between the left and the right edge: a row is covered when
+//! `y_top <= centre < y_bottom`, a pixel when `x_left < centre <= x_right` (so in GL's
+//! upward window coordinates the top and right edges are in, the bottom and left edges out).
+//! Both tests are done the way softpipe does them in f32, which makes shared edges watertight:
+//! the two triangles on either side of an edge compute the same edge crossing for each row.
+
+use super::plane::{FragmentSink, Interpolants, Plane};
+use super::{FragmentShader, Shading, MAX_VARYINGS};
+
+/// A vertex in raster space.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RasterPoint<'a> {
+    pub x: f32,
+    pub y: f32,
+    pub z: f32,
+    /// 1 / clip w.
+    pub w: f32,
+    pub varyings: &'a [f32; MAX_VARYINGS],
+}
+
+/// Pixel centres are at half-integers (GL's convention).
+const PIXEL_OFFSET: f32 = 0.5;
+
+/// One edge of the triangle, walked from its upper end downwards one raster row at a time.
+#[derive(Clone, Copy, Debug, Default)]
+struct Edge {
+    dx: f32,
+    dy: f32,
+    /// x step per row.
+    dxdy: f32,
+    /// x + PIXEL_OFFSET where the edge crosses the centre line of its first row.
+    start_x: f32,
+    /// That first row, as a float (an integer value).
+    start_y: f32,
+    /// How many rows the edge spans.
+    rows: i32,
+}
+
+impl Edge {
+    fn between(a: &RasterPoint, b: &RasterPoint) -> Edge {
+        Edge { dx: b.x - a.x, dy: b.y - a.y, ..Edge::default() }
+    }
+
+    /// Positions the edge at the first row centre at or below `top_y`, spanning the rows whose
+    /// centres lie above `bottom_y` (both already shifted by the pixel offset).
+    fn start(&mut self, top_x: f32, top_y: f32, bottom_y: f32) {
+        self.start_y = top_y.ceil();
+        self.rows = (bottom_y - self.start_y).ceil() as i32;
+        self.dxdy = if self.dy != 0.0 { self.dx / self.dy } else { 0.0 };
+        self.start_x = top_x + (self.start_y - top_y) * self.dxdy;
+    }
+
+    /// The first pixel column to the right of the edge crossing in row `i` of the edge.
+    #[inline(always)]
+    fn column(&self, i: i32) -> i32 {
+        (self.start_x + i as f32 * self.dxdy) as i32
+    }
+
+    /// Moves the start past `rows` rows, for the long edge when the second half begins.
+    fn advance(&mut self, rows: i32) {
+        self.start_x += rows as f32 * self.dxdy;
+        self.start_y += rows as f32;
+    }
+}
+
+/// Everything computed once per triangle.
+pub(crate) struct TriangleSetup {
+    interp: Interpolants,
+    /// Top half: (left, right, rows), then bottom half.
+    halves: [(Edge, Edge, i32); 2],
+}
+
+/// The plane through three values at the sorted vertices `p` (top, middle, bottom).
+fn plane_through(p: &[&RasterPoint; 3], e: &SortedEdges, values: [f32; 3]) -> Plane {
+    let bot_da = values[1] - values[0];
+    let maj_da = values[2] - values[0];
+    let a = e.bot.dy * maj_da - bot_da * e.maj.dy;
+    let b = e.maj.dx * bot_da - maj_da * e.bot.dx;
+    let dadx = a * e.one_over_area;
+    let dady = b * e.one_over_area;
+    let a0 = values[0] - (dadx * (p[0].x - PIXEL_OFFSET) + dady * (p[0].y - PIXEL_OFFSET));
+    Plane { a0, dadx, dady }
+}
+
+struct SortedEdges {
+    /// Top to middle vertex.
+    bot: Edge,
+    /// Top to bottom vertex (the long edge).
+    maj: Edge,
+    /// Middle to bottom vertex.
+    top: Edge,
+    one_over_area: f32,
+}
+
+/// Orders the vertices by raster y, with softpipe's tie-breaking (it decides which edge is the
+/// long one, and so the rounding of everything after).
+fn sort_by_y<'v, 'a>(v: &'v [RasterPoint<'a>; 3]) -> [&'v RasterPoint<'a>; 3] {
+    let (y0, y1, y2) = (v[0].y, v[1].y, v[2].y);
+    let [a, b, c] = if y0 <= y1 {
+        if y1 <= y2 {
+            [0, 1, 2]
+        } else if y2 <= y0 {
+            [2, 0, 1]
+        } else {
+            [0, 2, 1]
+        }
+    } else if y0 <= y2 {
+        [1, 0, 2]
+    } else if y2 <= y1 {
+        [2, 1, 0]
+    } else {
+        [1, 2, 0]
+    };
+    [&v[a], &v[b], &v[c]]
+}
+
+impl TriangleSetup {
+    /// Sets up a triangle; `None` when it covers nothing (zero or non-finite area).
+    pub fn new(v: &[RasterPoint; 3], shading: Shading, varying_count: usize) -> Option<TriangleSetup> {
+        let p = sort_by_y(v);
+        let mut e = SortedEdges {
+            bot: Edge::between(p[0], p[1]),
+            maj: Edge::between(p[0], p[2]),
+            top: Edge::between(p[1], p[2]),
+            one_over_area: 0.0,
+        };
+        let area = e.maj.dx * e.bot.dy - e.bot.dx * e.maj.dy;
+        e.one_over_area = 1.0 / area;
+        if !e.one_over_area.is_finite() {
+            return None;
+        }
+        let interp = Self::interpolants(&p, &e, v, shading, varying_count);
+
+        let top_x = p[0].x + PIXEL_OFFSET;
+        let mid_x = p[1].x + PIXEL_OFFSET;
+        let top_y = p[0].y - PIXEL_OFFSET;
+        let mid_y = p[1].y - PIXEL_OFFSET;
+        let bottom_y = p[2].y - PIXEL_OFFSET;
+        e.maj.start(top_x, top_y, bottom_y);
+        e.top.start(mid_x, mid_y, bottom_y);
+        e.bot.start(top_x, top_y, mid_y);
+
+        let first_rows = e.bot.rows;
+        let mut maj_second = e.maj;
+        maj_second.advance(first_rows);
+        // A negative area puts the long edge on the left.
+        let halves = if e.one_over_area < 0.0 {
+            [(e.maj, e.bot, first_rows), (maj_second, e.top, e.top.rows)]
+        } else {
+            [(e.bot, e.maj, first_rows), (e.top, maj_second, e.top.rows)]
+        };
+        Some(TriangleSetup { interp, halves })
+    }
+
+    fn interpolants(
+        p: &[&RasterPoint; 3],
+        e: &SortedEdges,
+        v: &[RasterPoint; 3],
+        shading: Shading,
+        count: usize,
+    ) -> Interpolants {
+        let z = plane_through(p, e, [p[0].z, p[1].z, p[2].z]);
+        let w = plane_through(p, e, [p[0].w, p[1].w, p[2].w]);
+        match shading {
+            // The GL layer puts the provoking vertex's values in vertex 0.
+            Shading::Flat => Interpolants::flat(z, w, v[0].varyings, count),
+            Shading::Smooth => {
+                let mut varyings = [Plane::default(); MAX_VARYINGS];
+                for (i, plane) in varyings.iter_mut().enumerate().take(count) {
+                    let premultiplied = [0, 1, 2].map(|k| p[k].varyings[i] * p[k].w);
+                    *plane = plane_through(p, e, premultiplied);
+                }
+                Interpolants { z, w, varyings, count, perspective: true }
+            }
+        }
+    }
+
+    /// Shades the covered pixels inside `sink.clip`. Splitting the framebuffer into clip
+    /// rectangles and drawing each gives the same pixels as drawing once.
+    pub fn rasterize<S: FragmentShader>(&self, sink: &mut FragmentSink<S>) {
+        let clip = sink.clip;
+        if clip.is_empty() {
+            return;
+        }
+        for (left, right, rows) in &self.halves {
+            let first_row = left.start_y as i32;
+            let begin = clip.min_y.max(first_row) - first_row;
+            let end = clip.max_y.min(first_row.saturating_add(*rows)) - first_row;
+            for i in begin..end {
+                let x0 = left.column(i).max(clip.min_x);
+                let x1 = right.column(i).min(clip.max_x);
+                if x0 < x1 {
+                    sink.span(&self.interp, first_row + i, x0, x1);
+                }
+            }
+        }
+    }
+}
