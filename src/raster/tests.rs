@@ -1,1 +1,380 @@
-//! Behaviour measured on Mesa OSMesa 22.3.6 with GALLIUM_DRIVER=softpipe.
+//! Behaviour pinned against Mesa OSMesa 22.3.6 with GALLIUM_DRIVER=softpipe.
+//!
+//! Every expected image below was measured with a throwaway C program against libOSMesa
+//! (`OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL)`, a `GL_UNSIGNED_BYTE` buffer of the
+//! size given, `glOrtho(0, W, 0, H, -1, 1)` so that window coordinates equal object
+//! coordinates, vertices sent as `glVertex4f(x*w, y*w, (1-2z)*w, w)` with `glColor4f`, read
+//! back with `glReadPixels`). Coordinates are multiples of 1/256 and w a power of two so that
+//! GL's vertex transform is exact and softpipe's rasterizer saw exactly these numbers.
+//! Images are written top row first; `.` is a black pixel, `#` any other.
+
+use super::*;
+
+const WHITE: [f32; 4] = [1.0; 4];
+
+fn vertex(x: f32, y: f32, z: f32, w: f32, rgba: [f32; 4]) -> RasterVertex {
+    let mut v = RasterVertex { x, y, z, inv_w: 1.0 / w, ..Default::default() };
+    v.varyings[..4].copy_from_slice(&rgba);
+    v
+}
+
+fn white(x: f32, y: f32) -> RasterVertex {
+    vertex(x, y, 0.0, 1.0, WHITE)
+}
+
+fn coverage(fb: &Framebuffer) -> Vec<String> {
+    (0..fb.height())
+        .rev()
+        .map(|y| (0..fb.width()).map(|x| if fb.color[y * fb.width() + x] == [0; 4] { '.' } else { '#' }).collect())
+        .collect()
+}
+
+fn colors(fb: &Framebuffer) -> Vec<String> {
+    (0..fb.height())
+        .rev()
+        .map(|y| {
+            (0..fb.width())
+                .map(|x| fb.color[y * fb.width() + x].iter().map(|c| format!("{c:02x}")).collect::<String>())
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect()
+}
+
+fn depths(fb: &Framebuffer) -> Vec<String> {
+    (0..fb.height())
+        .rev()
+        .map(|y| (0..fb.width()).map(|x| format!("{:06x}", fb.depth[y * fb.width() + x])).collect::<Vec<_>>().join(" "))
+        .collect()
+}
+
+fn draw_triangles(fb: &mut Framebuffer, tris: &[[RasterVertex; 3]], shading: Shading, ops: &FragmentOps) {
+    let prim = Primitive { varying_count: 4, shading, ops };
+    let mut r = Rasterizer::new();
+    for t in tris {
+        r.triangle(fb, t, &prim, &ColorShader);
+    }
+}
+
+fn smooth(fb: &mut Framebuffer, tris: &[[RasterVertex; 3]]) {
+    draw_triangles(fb, tris, Shading::Smooth, &FragmentOps::default());
+}
+
+/// A 12x12 buffer, quad (2.5,2.5)-(6.5,6.5) as two triangles: columns 3-6 and rows 3-6, so
+/// centres on the right and top edges are in, on the left and bottom edges out.
+#[test]
+fn fill_rule_takes_top_and_right_edges() {
+    let mut fb = Framebuffer::new(12, 12);
+    let (a, b, c, d) = (white(2.5, 2.5), white(6.5, 2.5), white(6.5, 6.5), white(2.5, 6.5));
+    smooth(&mut fb, &[[a, b, c], [a, c, d]]);
+    let expected = [
+        "............", "............", "............", "............", "............", "...####.....",
+        "...####.....", "...####.....", "...####.....", "............", "............", "............",
+    ];
+    assert_eq!(coverage(&fb), expected);
+}
+
+/// 10x10: vertices 1/256 either side of pixel centres (2.49609375 = 2.5 - 1/256 etc.).
+#[test]
+fn vertices_near_pixel_centres() {
+    let mut fb = Framebuffer::new(10, 10);
+    let (e, f) = (1.0 / 256.0, 1.0 / 256.0);
+    smooth(
+        &mut fb,
+        &[
+            [white(2.5 - e, 1.5), white(6.5 + e, 1.5), white(4.5, 6.5 - e)],
+            [white(2.5 + f, 7.5 + f), white(6.5 - f, 7.5 - f), white(4.5, 9.0)],
+        ],
+    );
+    let expected =
+        ["..........", "....#.....", ".....#....", "..........", "....#.....", "....#.....", "...###....", "...###....", "..........", ".........."];
+    assert_eq!(coverage(&fb), expected);
+}
+
+/// 10x10: triangles thinner than a pixel light only the centres they contain.
+#[test]
+fn slivers_thinner_than_a_pixel() {
+    let mut fb = Framebuffer::new(10, 10);
+    smooth(
+        &mut fb,
+        &[
+            [white(0.5, 1.0), white(9.5, 1.875), white(9.5, 1.25)],
+            [white(1.0, 3.0), white(9.0, 3.375), white(1.0, 3.3125)],
+            [white(2.0, 5.0), white(2.3125, 9.0), white(2.125, 9.0)],
+            [white(5.1875, 5.0), white(5.625, 9.0), white(5.3125, 9.0)],
+        ],
+    );
+    let expected =
+        ["..........", ".....#....", "..........", "..........", "..........", "..........", "..........", "..........", "......####", ".........."];
+    assert_eq!(coverage(&fb), expected);
+}
+
+/// 32x32: a fan of 64 triangles around (16.25, 15.75), radius 13, rim vertices rounded to
+/// 1/256, plus a strip of 80 triangles between y = 29 and 31.5 with vertical edges at
+/// x = 1 + 0.7i (rounded to 1/256). Drawn in softpipe with additive blending of 1/255:
+/// 616 pixels were hit exactly once, none twice.
+#[test]
+fn shared_edges_are_watertight() {
+    let g = |v: f32| (v * 256.0).round() / 256.0;
+    let (cx, cy, r, n) = (16.25f32, 15.75f32, 13.0f32, 64);
+    let rim: Vec<(f32, f32)> = (0..n)
+        .map(|i| {
+            let a = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+            (g(cx + r * a.cos() as f32), g(cy + r * a.sin() as f32))
+        })
+        .collect();
+    let mut tris = Vec::new();
+    for i in 0..n {
+        let (a, b) = (rim[i], rim[(i + 1) % n]);
+        tris.push([white(cx, cy), white(a.0, a.1), white(b.0, b.1)]);
+    }
+    for i in 0..40 {
+        let (x0, x1) = (g(1.0 + i as f32 * 0.7), g(1.0 + (i + 1) as f32 * 0.7));
+        tris.push([white(x0, 29.0), white(x1, 29.0), white(x1, 31.5)]);
+        tris.push([white(x0, 29.0), white(x1, 31.5), white(x0, 31.5)]);
+    }
+    let mut hits = vec![0u32; 32 * 32];
+    for t in &tris {
+        let mut fb = Framebuffer::new(32, 32);
+        smooth(&mut fb, std::slice::from_ref(t));
+        for (h, px) in hits.iter_mut().zip(fb.color.iter()) {
+            *h += (*px != [0; 4]) as u32;
+        }
+    }
+    assert_eq!(hits.iter().filter(|&&h| h == 1).count(), 616);
+    assert_eq!(hits.iter().max(), Some(&1));
+}
+
+/// 8x8, one perspective-correct triangle: (0.5,0.25,z=.25,w=1) red, (7.75,1,z=.5,w=2) green,
+/// (2,7.5,z=1,w=4) blue with alpha 0.5. Every channel of every pixel matches softpipe.
+#[test]
+fn smooth_colours_are_perspective_correct_to_the_bit() {
+    let mut fb = Framebuffer::new(8, 8);
+    smooth(&mut fb, &[perspective_triangle([[0.0, 0.0, 1.0, 0.5]; 1][0])]);
+    let expected = [
+        "00000000 00000000 00000000 00000000 00000000 00000000 00000000 00000000",
+        "00000000 00000000 2829aea8 00000000 00000000 00000000 00000000 00000000",
+        "00000000 00000000 662971c7 196481be 00000000 00000000 00000000 00000000",
+        "00000000 b80443dd 8d294ada 565852d6 0d965cd1 00000000 00000000 00000000",
+        "00000000 ca092ce9 a7292fe8 7d5032e6 488037e4 03bf3ce1 00000000 00000000",
+        "00000000 d80d1af2 bb291bf1 994a1cf1 6f721ef0 3ca41fef 00000000 00000000",
+        "00000000 e2100cf9 ca290cf9 ad460cf9 8c680cf9 63910bf9 31c30bfa 00000000",
+        "00000000 eb1301fe d62900ff 00000000 00000000 00000000 00000000 00000000",
+    ];
+    assert_eq!(colors(&fb), expected);
+}
+
+fn perspective_triangle(third: [f32; 4]) -> [RasterVertex; 3] {
+    [
+        vertex(0.5, 0.25, 0.25, 1.0, [1.0, 0.0, 0.0, 1.0]),
+        vertex(7.75, 1.0, 0.5, 2.0, [0.0, 1.0, 0.0, 1.0]),
+        vertex(2.0, 7.5, 1.0, 4.0, third),
+    ]
+}
+
+/// 8x8, glShadeModel(GL_FLAT): the same triangle with its last (provoking) vertex coloured
+/// (0.2, 0.4, 0.6, 0.8), then a smooth 3-pixel point at (5,5) w=2 coloured (0.1, 0.2, 0.3, 0.4).
+#[test]
+fn flat_triangle_and_point_colours() {
+    let mut fb = Framebuffer::new(8, 8);
+    let mut t = perspective_triangle([0.2, 0.4, 0.6, 0.8]);
+    t[0].varyings = t[2].varyings;
+    draw_triangles(&mut fb, &[t], Shading::Flat, &FragmentOps::default());
+    let ops = FragmentOps::default();
+    let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
+    Rasterizer::new().point(&mut fb, &vertex(5.0, 5.0, 0.0, 2.0, [0.1, 0.2, 0.3, 0.4]), 3.0, &prim, &ColorShader);
+    let (f, p, o) = ("336699cc", "1a334c66", "00000000");
+    let row = |cells: [&str; 8]| cells.join(" ");
+    let expected = [
+        row([o; 8]),
+        row([o, o, f, o, p, p, p, o]),
+        row([o, o, f, f, p, p, p, o]),
+        row([o, f, f, f, p, p, p, o]),
+        row([o, f, f, f, f, f, o, o]),
+        row([o, f, f, f, f, f, o, o]),
+        row([o, f, f, f, f, f, f, o]),
+        row([o, f, f, o, o, o, o, o]),
+    ];
+    assert_eq!(colors(&fb), expected);
+}
+
+/// 8x8, GL_LESS: the perspective triangle's depths (interpolated linearly in screen space,
+/// stored as trunc(z * (2^24-1)) in f32), then a second pass over it with GL_EQUAL and another
+/// colour passes at every covered pixel.
+#[test]
+fn depth_values_and_equal_second_pass() {
+    let mut fb = Framebuffer::new(8, 8);
+    let less = FragmentOps { depth_test: Some(DepthFunc::Less), ..Default::default() };
+    draw_triangles(&mut fb, &[perspective_triangle([0.0, 0.0, 1.0, 0.5])], Shading::Smooth, &less);
+    let expected_depth = [
+        "ffffff ffffff ffffff ffffff ffffff ffffff ffffff ffffff",
+        "ffffff ffffff e9ea38 ffffff ffffff ffffff ffffff ffffff",
+        "ffffff ffffff d0b824 d6f0c1 ffffff ffffff ffffff ffffff",
+        "ffffff b14d73 b7860f bdbeac c3f749 ffffff ffffff ffffff",
+        "ffffff 981b5e 9e53fb a48c98 aac535 b0fdd2 ffffff ffffff",
+        "ffffff 7ee94a 8521e6 8b5a83 919320 97cbbd ffffff ffffff",
+        "ffffff 65b735 6befd1 72286e 78610b 7e99a8 84d245 ffffff",
+        "ffffff 4c8521 52bdbd ffffff ffffff ffffff ffffff ffffff",
+    ];
+    assert_eq!(depths(&fb), expected_depth);
+    let equal = FragmentOps { depth_test: Some(DepthFunc::Equal), ..Default::default() };
+    let mut cyan = perspective_triangle([0.0, 1.0, 1.0, 1.0]);
+    for v in &mut cyan {
+        v.varyings[..4].copy_from_slice(&[0.0, 1.0, 1.0, 1.0]);
+    }
+    draw_triangles(&mut fb, &[cyan], Shading::Smooth, &equal);
+    let covered: Vec<String> = expected_depth.iter().map(|r| r.split(' ').map(|d| if d == "ffffff" { '.' } else { '#' }).collect()).collect();
+    assert_eq!(coverage(&fb), covered);
+    assert!(fb.color.iter().all(|px| *px == [0, 0, 0, 0] || *px == [0, 255, 255, 255]));
+}
+
+/// Fragment depth z = 0.5 is stored as 0x7FFFFF, 0.3 as 0x4CCCCC, 1.0 as 0xFFFFFF (measured with
+/// 1-pixel points and with triangles of constant z); glClearDepth(0.5) stores 0x800000 and
+/// glClearDepth(0.3) 5033164 (3000 clear values matched round-half-even of z * (2^24-1) in
+/// double precision).
+#[test]
+fn depth_conversions() {
+    assert_eq!(fragment_depth_to_u24(0.5), 0x7F_FFFF);
+    assert_eq!(fragment_depth_to_u24(0.3), 0x4C_CCCC);
+    assert_eq!(fragment_depth_to_u24(1.0), 0xFF_FFFF);
+    assert_eq!(fragment_depth_to_u24(0.0), 0);
+    let mut fb = Framebuffer::new(8, 8);
+    let less = FragmentOps { depth_test: Some(DepthFunc::Less), ..Default::default() };
+    let flat_z = |z| [vertex(1.0, 1.0, z, 1.0, WHITE), vertex(7.0, 1.0, z, 1.0, WHITE), vertex(1.0, 7.0, z, 1.0, WHITE)];
+    draw_triangles(&mut fb, &[flat_z(0.5)], Shading::Smooth, &less);
+    assert_eq!(fb.depth[2 * 8 + 2], 0x7F_FFFF);
+    draw_triangles(&mut fb, &[flat_z(0.3)], Shading::Smooth, &less);
+    assert_eq!(fb.depth[2 * 8 + 2], 0x4C_CCCC);
+    fb.clear_depth(0.5, None);
+    assert_eq!(fb.depth[0], 0x80_0000);
+    fb.clear_depth(0.3, None);
+    assert_eq!(fb.depth[0], 5_033_164);
+}
+
+/// Colours: clamp, x*255 in f32, round half to even; 65536 flat-coloured points (random floats
+/// and values near k/255) agreed with this formula exactly.
+#[test]
+fn channel_conversion() {
+    assert_eq!(channel_to_u8(0.5), 128);
+    assert_eq!(channel_to_u8(0.3), 76);
+    assert_eq!(channel_to_u8(1.5), 255);
+    assert_eq!(channel_to_u8(-0.1), 0);
+    assert_eq!(channel_to_u8(f32::NAN), 0);
+}
+
+/// 10x10, white lines of the given width between the given end points.
+#[test]
+fn lines() {
+    #[rustfmt::skip]
+    let cases: &[(f32, [f32; 2], [f32; 2], &[&str])] = &[
+        (1.0, [2.0, 2.0], [7.0, 2.0], &["..........","..........","..........","..........","..........","..........","..........","..........","..#####...",".........."]),
+        (1.0, [2.0, 2.5], [7.0, 2.5], &["..........","..........","..........","..........","..........","..........","..........","..#####...","..........",".........."]),
+        (1.0, [7.0, 2.0], [2.0, 2.0], &["..........","..........","..........","..........","..........","..........","..........","..........","...#####..",".........."]),
+        (1.0, [2.0, 2.0], [2.0, 7.0], &["..........","..........","..........","..........","..#.......","..#.......","..#.......","..#.......","..#.......",".........."]),
+        (1.0, [2.0, 7.0], [2.0, 2.0], &["..........","..........","..........","..#.......","..#.......","..#.......","..#.......","..#.......","..........",".........."]),
+        (1.0, [2.0, 2.0], [7.0, 7.0], &["..........","..........","..........","..........","......#...",".....#....","....#.....","...#......","..#.......",".........."]),
+        (1.0, [7.5, 2.5], [2.5, 7.5], &["..........","..........","..........","...#......","....#.....",".....#....","......#...",".......#..","..........",".........."]),
+        (2.0, [2.0, 2.0], [7.0, 2.0], &["..........","..........","..........","..........","..........","..........","..........","..#####...","..#####...",".........."]),
+        (2.0, [2.0, 2.0], [2.0, 7.0], &["..........","..........","..........",".##.......",".##.......",".##.......",".##.......",".##.......","..........",".........."]),
+        (3.0, [2.0, 2.0], [7.0, 2.0], &["..........","..........","..........","..........","..........","..........","..#####...","..#####...","..#####...",".........."]),
+        (5.0, [2.5, 4.5], [7.5, 4.5], &["..........","..........","..........","..#####...","..#####...","..#####...","..#####...","..#####...","..........",".........."]),
+        (2.0, [2.0, 2.0], [7.0, 7.0], &["..........","..........","..........","......##..",".....##...","....##....","...##.....","..##......","..........",".........."]),
+        (3.0, [2.0, 2.0], [7.0, 4.0], &["..........","..........","..........","..........","......#...","....###...","..#####...","..####....","..##......",".........."]),
+        (1.5, [1.0, 4.0], [8.0, 4.0], &["..........","..........","..........","..........","..........",".#######..",".#######..","..........","..........",".........."]),
+        (1.49, [1.0, 4.0], [8.0, 4.0], &["..........","..........","..........","..........","..........","..........",".#######..","..........","..........",".........."]),
+        (2.5, [1.0, 4.0], [8.0, 4.0], &["..........","..........","..........","..........","..........",".#######..",".#######..","..........","..........",".........."]),
+    ];
+    let ops = FragmentOps::default();
+    let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
+    for (width, a, b, expected) in cases {
+        let mut fb = Framebuffer::new(10, 10);
+        Rasterizer::new().line(&mut fb, &[white(a[0], a[1]), white(b[0], b[1])], *width, &prim, &ColorShader);
+        assert_eq!(coverage(&fb), *expected, "width {width} from {a:?} to {b:?}");
+    }
+}
+
+/// 8x8: a 1-pixel line (1,2,z=.25,w=1) red to (8,5,z=.75,w=2) blue, then a 3-pixel line
+/// (1,6.5) red to (7.5,6.5) green with alpha 0.5, same z and w.
+#[test]
+fn line_colours() {
+    let mut fb = Framebuffer::new(8, 8);
+    let ops = FragmentOps::default();
+    let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
+    let mut r = Rasterizer::new();
+    let red = [1.0, 0.0, 0.0, 1.0];
+    r.line(&mut fb, &[vertex(1.0, 2.0, 0.25, 1.0, red), vertex(8.0, 5.0, 0.75, 2.0, [0.0, 0.0, 1.0, 1.0])], 1.0, &prim, &ColorShader);
+    r.line(&mut fb, &[vertex(1.0, 6.5, 0.25, 1.0, red), vertex(7.5, 6.5, 0.75, 2.0, [0.0, 1.0, 0.0, 0.5])], 3.0, &prim, &ColorShader);
+    let expected = [
+        "00000000 ea1500f4 d12e00e8 b34c00d9 8e7100c6 609f00af 24db0092 00000000",
+        "00000000 ea1500f4 d12e00e8 b34c00d9 8e7100c6 609f00af 24db0092 00000000",
+        "00000000 ea1500f4 d12e00e8 b34c00d9 8e7100c6 609f00af 24db0092 00000000",
+        "00000000 00000000 00000000 00000000 00000000 00000000 00000000 2800d7ff",
+        "00000000 00000000 00000000 00000000 00000000 8c0073ff 690096ff 00000000",
+        "00000000 00000000 00000000 cd0032ff b5004aff 00000000 00000000 00000000",
+        "00000000 fb0004ff ea0015ff 00000000 00000000 00000000 00000000 00000000",
+        "00000000 00000000 00000000 00000000 00000000 00000000 00000000 00000000",
+    ];
+    assert_eq!(colors(&fb), expected);
+}
+
+/// 10x10, white square points of the given size at the given position.
+#[test]
+fn points() {
+    #[rustfmt::skip]
+    let cases: &[(f32, [f32; 2], &[&str])] = &[
+        (1.0, [5.0, 5.0], &["..........","..........","..........","..........","..........",".....#....","..........","..........","..........",".........."]),
+        (1.0, [5.5, 5.5], &["..........","..........","..........","..........",".....#....","..........","..........","..........","..........",".........."]),
+        (2.0, [5.0, 5.0], &["..........","..........","..........","..........","....##....","....##....","..........","..........","..........",".........."]),
+        (2.0, [5.5, 5.5], &["..........","..........","..........",".....##...",".....##...","..........","..........","..........","..........",".........."]),
+        (3.0, [5.0, 5.0], &["..........","..........","..........","....###...","....###...","....###...","..........","..........","..........",".........."]),
+        (3.0, [5.5, 5.5], &["..........","..........","..........","....###...","....###...","....###...","..........","..........","..........",".........."]),
+        (4.0, [5.0, 5.0], &["..........","..........","..........","...####...","...####...","...####...","...####...","..........","..........",".........."]),
+        (4.0, [5.5, 5.5], &["..........","..........","....####..","....####..","....####..","....####..","..........","..........","..........",".........."]),
+        (5.0, [5.0, 5.0], &["..........","..........","...#####..","...#####..","...#####..","...#####..","...#####..","..........","..........",".........."]),
+        (5.0, [5.5, 5.5], &["..........","..........","...#####..","...#####..","...#####..","...#####..","...#####..","..........","..........",".........."]),
+        (1.5, [5.0, 5.0], &["..........","..........","..........","..........",".....#....","..........","..........","..........","..........",".........."]),
+    ];
+    let ops = FragmentOps::default();
+    let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
+    for (size, p, expected) in cases {
+        let mut fb = Framebuffer::new(10, 10);
+        Rasterizer::new().point(&mut fb, &white(p[0], p[1]), *size, &prim, &ColorShader);
+        assert_eq!(coverage(&fb), *expected, "size {size} at {p:?}");
+    }
+}
+
+/// Not a softpipe measurement but the tiling contract: drawing a scene tile by tile (odd tile
+/// sizes, so tiles cut quads) gives the same colours and depths as drawing it whole.
+#[test]
+fn tiles_give_the_same_pixels() {
+    let (w, h) = (37usize, 29usize);
+    let mut tris = Vec::new();
+    let mut seed = 12345u32;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as f32 / (1u32 << 24) as f32
+    };
+    for _ in 0..40 {
+        let mut v = || vertex(rnd() * 40.0 - 2.0, rnd() * 32.0 - 2.0, rnd(), 1.0 + 3.0 * rnd(), [rnd(), rnd(), rnd(), rnd()]);
+        tris.push([v(), v(), v()]);
+    }
+    let ops = FragmentOps { depth_test: Some(DepthFunc::Less), ..Default::default() };
+    let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
+    let mut r = Rasterizer::new();
+    let mut whole = Framebuffer::new(w, h);
+    for t in &tris {
+        r.triangle(&mut whole, t, &prim, &ColorShader);
+    }
+    let mut tiled = Framebuffer::new(w, h);
+    for ty in (0..h as i32).step_by(7) {
+        for tx in (0..w as i32).step_by(5) {
+            let rect = PixelRect { x0: tx, y0: ty, x1: tx + 5, y1: ty + 7 };
+            for t in &tris {
+                r.triangle_in_rect(&mut tiled, t, &prim, &ColorShader, Some(rect));
+            }
+        }
+    }
+    assert!(whole.color.iter().any(|px| *px != [0; 4]));
+    assert_eq!(whole.color, tiled.color);
+    assert_eq!(whole.depth, tiled.depth);
+}
