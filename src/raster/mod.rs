@@ -13,6 +13,8 @@ mod primitives;
 mod triangle;
 
 #[cfg(test)]
+mod bench;
+#[cfg(test)]
 mod tests;
 
 pub use framebuffer::Framebuffer;
