@@ -141,7 +141,10 @@ impl FragmentShader for ColorShader {
 #[inline]
 pub fn channel_to_u8(c: f32) -> u8 {
     let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
-    (c * 255.0).round_ties_even() as u8
+    // Adding and removing 2^23 rounds a value in [0, 2^23) to an integer, ties to even, in
+    // plain IEEE arithmetic (the same result as `round_ties_even`, without a libm call).
+    const ROUNDER: f32 = 8_388_608.0;
+    ((c * 255.0 + ROUNDER) - ROUNDER) as u8
 }
 
 /// The largest value of the 24-bit depth buffer (window depth 1.0).

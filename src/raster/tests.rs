@@ -260,6 +260,12 @@ fn channel_conversion() {
     assert_eq!(channel_to_u8(1.5), 255);
     assert_eq!(channel_to_u8(-0.1), 0);
     assert_eq!(channel_to_u8(f32::NAN), 0);
+    // The 2^23 trick equals round-half-even of the f32 product for every input bit pattern in
+    // [0, 1] on a fine sampling.
+    for bits in (0..=1.0f32.to_bits()).step_by(97) {
+        let c = f32::from_bits(bits);
+        assert_eq!(channel_to_u8(c), (c * 255.0).round_ties_even() as u8, "{c}");
+    }
 }
 
 /// 10x10, white lines of the given width between the given end points.
