@@ -65,7 +65,13 @@ pub(crate) fn draw_thin_line<S: FragmentShader>(
     let increment = minor + minor;
     let mut error = increment - major;
     let decrement = error - major;
+    let clip = sink.clip;
     for _ in 0..major {
+        // Past the clip rectangle along the major axis nothing more can be drawn.
+        let (pos, step, lo, hi) = if dx > dy { (x, x_step, clip.min_x, clip.max_x) } else { (y, y_step, clip.min_y, clip.max_y) };
+        if (step > 0 && pos >= hi) || (step < 0 && pos < lo) {
+            break;
+        }
         sink.pixel(&interp, x, y);
         let step_minor = error >= 0;
         error += if step_minor { decrement } else { increment };

@@ -384,3 +384,22 @@ fn tiles_give_the_same_pixels() {
     assert_eq!(whole.color, tiled.color);
     assert_eq!(whole.depth, tiled.depth);
 }
+
+/// Not a softpipe measurement: garbage input (huge, infinite, NaN coordinates) draws nothing
+/// outside the buffer and does not panic.
+#[test]
+fn absurd_coordinates_do_not_panic() {
+    let mut fb = Framebuffer::new(8, 8);
+    let ops = FragmentOps { depth_test: Some(DepthFunc::Less), ..Default::default() };
+    let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
+    let mut r = Rasterizer::new();
+    let bad = [f32::NAN, f32::INFINITY, -f32::INFINITY, 3e9, -3e9, 1e30];
+    for &a in &bad {
+        r.triangle(&mut fb, &[white(a, 1.0), white(4.0, -a), white(7.0, 7.0)], &prim, &ColorShader);
+        r.triangle(&mut fb, &[white(-3e9, -3e9), white(3e9, -3e9), white(0.0, a)], &prim, &ColorShader);
+        r.line(&mut fb, &[white(a, 2.0), white(3.0, 4.0)], 3.0, &prim, &ColorShader);
+        r.line(&mut fb, &[white(3.0, 4.0), white(a, 2.0)], 1.0, &prim, &ColorShader);
+        r.point(&mut fb, &white(a, a), 5.0, &prim, &ColorShader);
+        r.point(&mut fb, &white(2.0, 2.0), a, &prim, &ColorShader);
+    }
+}

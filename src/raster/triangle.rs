@@ -187,14 +187,16 @@ impl TriangleSetup {
             return;
         }
         for (left, right, rows) in &self.halves {
-            let first_row = left.start_y as i32;
-            let begin = clip.min_y.max(first_row) - first_row;
-            let end = clip.max_y.min(first_row.saturating_add(*rows)) - first_row;
+            // In i64 so that absurd (unclipped) coordinates cannot overflow.
+            let first_row = left.start_y as i32 as i64;
+            let begin = (clip.min_y as i64).max(first_row) - first_row;
+            let end = (clip.max_y as i64).min(first_row + *rows as i64) - first_row;
             for i in begin..end {
-                let x0 = left.column(i).max(clip.min_x);
-                let x1 = right.column(i).min(clip.max_x);
+                // Inside the clip rectangle, so `i` and the row fit in i32.
+                let x0 = left.column(i as i32).max(clip.min_x);
+                let x1 = right.column(i as i32).min(clip.max_x);
                 if x0 < x1 {
-                    sink.span(&self.interp, first_row + i, x0, x1);
+                    sink.span(&self.interp, (first_row + i) as i32, x0, x1);
                 }
             }
         }
