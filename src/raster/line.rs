@@ -60,8 +60,9 @@ pub(crate) fn draw_thin_line<S: FragmentShader>(
     let Some(interp) = line_interpolants(ends, shading, count) else { return };
     let (x_step, y_step) = (dx.signum(), dy.signum());
     let (dx, dy) = (dx.saturating_abs(), dy.saturating_abs());
-    // Bresenham's decision variable, in the integer form softpipe uses.
-    let (major, minor) = if dx > dy { (dx, dy) } else { (dy, dx) };
+    // Bresenham's decision variable, in the integer form softpipe uses (in i64 so that the
+    // doubled deltas of absurd coordinates cannot overflow; real ones fit in i32 either way).
+    let (major, minor) = if dx > dy { (dx as i64, dy as i64) } else { (dy as i64, dx as i64) };
     let increment = minor + minor;
     let mut error = increment - major;
     let decrement = error - major;
