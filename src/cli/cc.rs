@@ -3,7 +3,8 @@
 //! `glint cc prog.c -o prog -lglut -lGLU -lGL` runs `cc` (or $CC) with every flag the user gave,
 //! plus `-I` glint's include directory; the GL and GLUT libraries (-lGL, -lglut, -lfreeglut,
 //! -lOpenGL) all become one `-lGL` found in glint-lib/, an rpath to glint-lib/ makes the program
-//! find glint at run time, and -lGLU stays the system's (it calls GL through glint too).
+//! find glint at run time, and -lGLU stays the system's (it calls GL through glint too; it is
+//! added when the user did not name it).
 
 use super::libdir;
 use std::path::{Path, PathBuf};
@@ -70,6 +71,10 @@ pub fn compiler_args(args: &[String], include: &Path, lib_dir: &Path) -> Vec<Str
         if !linked_glint {
             out.extend([format!("-L{lib_dir}"), "-lGL".to_string()]);
         }
+        // GLUT programs nearly always call GLU; `glint cc prog.c -o prog` links it like GL.
+        if !args.iter().any(|a| a == "-lGLU") {
+            out.push("-lGLU".to_string());
+        }
         out.extend([format!("-Wl,-rpath,{lib_dir}"), "-Wl,--disable-new-dtags".to_string(), "-lm".to_string()]);
     }
     out
@@ -115,7 +120,7 @@ mod tests {
 
     #[test]
     fn a_program_without_gl_flags_still_links_glint() {
-        let mut want = args(&["-I/inc", "p.c", "-L/t/glint-lib", "-lGL"]);
+        let mut want = args(&["-I/inc", "p.c", "-L/t/glint-lib", "-lGL", "-lGLU"]);
         want.extend(args(&LINK_TAIL));
         assert_eq!(run(&["p.c"]), want);
     }

@@ -225,7 +225,9 @@ impl<S: FragmentShader> ShaderDispatch for S {
 impl FragmentShader for &dyn ShaderDispatch {
     #[inline]
     fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
-        self.shade_dyn(v)
+        // Dispatch on the inner trait object; `self.shade_dyn` would pick the blanket impl for
+        // `&dyn ShaderDispatch` itself and recurse.
+        (**self).shade_dyn(v)
     }
 }
 
