@@ -114,6 +114,8 @@ impl Context {
         if dest.is_null() || width == 0 || height == 0 {
             return;
         }
+        // Queued primitives are drawn before their pixels are read.
+        self.framebuffer.finish();
         let components = match read {
             ReadFormat::Color(c) => c.len(),
             _ => 1,

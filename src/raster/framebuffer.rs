@@ -1,20 +1,76 @@
 //! The pixels a context draws into: RGBA8 colour, 24-bit depth and 8-bit stencil.
 
-use super::{channel_to_u8, clear_depth_to_u24, PixelRect};
+use super::deferred::{Deferred, RasterState, StateId};
+use super::{channel_to_u8, clear_depth_to_u24, PixelRect, RasterVertex, Shading};
 
 /// Row 0 is the bottom row, as in GL window coordinates.
+///
+/// Primitives can be queued on the framebuffer ([`Framebuffer::queue_triangle`] and friends)
+/// and are drawn later, on several threads (see `deferred.rs`). Its own methods draw the queue
+/// before they touch pixels; whoever reads `color`, `depth` or `stencil` directly must call
+/// [`Framebuffer::finish`] first.
 pub struct Framebuffer {
     width: usize,
     height: usize,
     pub color: Vec<[u8; 4]>,
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
+    queue: Deferred,
 }
 
 impl Framebuffer {
     pub fn new(width: usize, height: usize) -> Self {
         let n = width * height;
-        Framebuffer { width, height, color: vec![[0; 4]; n], depth: vec![0xFF_FFFF; n], stencil: vec![0; n] }
+        Framebuffer { width, height, color: vec![[0; 4]; n], depth: vec![0xFF_FFFF; n], stencil: vec![0; n], queue: Deferred::new(height) }
+    }
+
+    /// Draws everything queued and frees the registered states.
+    pub fn finish(&mut self) {
+        self.queue.draw(&mut self.color, &mut self.depth, self.width, self.height, true);
+    }
+
+    /// How many threads draw the queue (1 draws it on the calling thread). The default is
+    /// GLINT_THREADS, or the number of cores.
+    pub fn set_threads(&mut self, threads: usize) {
+        self.queue.set_threads(threads);
+    }
+
+    /// Registers the fragment state of primitives about to be queued.
+    pub fn register_state(&mut self, state: RasterState) -> StateId {
+        if self.queue.states_full() {
+            self.finish();
+        }
+        self.queue.register(state)
+    }
+
+    /// Whether `id` can still be used for queueing; once not, register the state again.
+    pub fn is_state_valid(&self, id: StateId) -> bool {
+        self.queue.is_valid(id)
+    }
+
+    /// Queues a triangle (GL window coordinates; either winding, culling is the caller's).
+    pub fn queue_triangle(&mut self, v: &[RasterVertex; 3], shading: Shading, state: StateId) {
+        self.make_room();
+        self.queue.triangle(v, shading, state, self.height);
+    }
+
+    /// Queues a line segment of `width` pixels, drawn as [`super::Rasterizer::line`] does.
+    pub fn queue_line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId) {
+        self.make_room();
+        self.queue.line(v, width, shading, state, self.height);
+    }
+
+    /// Queues a square point of `size` pixels.
+    pub fn queue_point(&mut self, v: &RasterVertex, size: f32, shading: Shading, state: StateId) {
+        self.make_room();
+        self.queue.point(v, size, shading, state, self.height);
+    }
+
+    /// Draws a full queue, keeping the states that queued primitives still refer to.
+    fn make_room(&mut self) {
+        if self.queue.is_full() {
+            self.queue.draw(&mut self.color, &mut self.depth, self.width, self.height, false);
+        }
     }
 
     pub fn width(&self) -> usize {
@@ -27,7 +83,9 @@ impl Framebuffer {
 
     /// Changes the size; the contents become undefined (here: cleared), as with a resized window.
     pub fn resize(&mut self, width: usize, height: usize) {
+        let threads = self.queue.threads();
         *self = Framebuffer::new(width, height);
+        self.set_threads(threads);
     }
 
     /// The rectangle a clear touches: the whole buffer, cut by the scissor box when it is on.
@@ -54,6 +112,7 @@ impl Framebuffer {
     }
 
     pub fn clear_color(&mut self, rgba: [f32; 4], mask: [bool; 4], scissor: Option<PixelRect>) {
+        self.finish();
         let value = rgba.map(channel_to_u8);
         let r = self.clear_rect(scissor);
         Self::for_each_in(&mut self.color, self.width, r, |px| {
@@ -66,17 +125,20 @@ impl Framebuffer {
     }
 
     pub fn clear_depth(&mut self, depth: f64, scissor: Option<PixelRect>) {
+        self.finish();
         let value = clear_depth_to_u24(depth);
         let r = self.clear_rect(scissor);
         Self::for_each_in(&mut self.depth, self.width, r, |d| *d = value);
     }
 
     pub fn clear_stencil(&mut self, value: u8, write_mask: u8, scissor: Option<PixelRect>) {
+        self.finish();
         let r = self.clear_rect(scissor);
         Self::for_each_in(&mut self.stencil, self.width, r, |s| *s = (*s & !write_mask) | (value & write_mask));
     }
 
-    /// The colour of pixel (x, y), or `None` outside the buffer.
+    /// The colour of pixel (x, y), or `None` outside the buffer. Call [`Framebuffer::finish`]
+    /// first if primitives may be queued.
     pub fn pixel(&self, x: usize, y: usize) -> Option<[u8; 4]> {
         (x < self.width && y < self.height).then(|| self.color[y * self.width + x])
     }

@@ -5,6 +5,7 @@
 //! [`FragmentShader`] for each fragment's colour, and applies the per-fragment operations of
 //! [`FragmentOps`] to the [`Framebuffer`]. The GL layer translates its state into these types.
 
+mod deferred;
 mod framebuffer;
 mod line;
 mod plane;
@@ -17,7 +18,9 @@ mod bench;
 #[cfg(test)]
 mod tests;
 
+pub use deferred::{BandJob, RasterState, ShaderProgram, StateId, BAND_ROWS};
 pub use framebuffer::Framebuffer;
+pub use plane::{Lanes, LANES};
 pub use primitives::Rasterizer;
 
 /// How many varyings a vertex carries at most (colour, secondary colour, eye position and normal
@@ -124,6 +127,24 @@ pub struct Primitive<'a> {
 /// clamped by the rasterizer before conversion to 8 bits.
 pub trait FragmentShader {
     fn shade(&self, varyings: &[f32; MAX_VARYINGS]) -> [f32; 4];
+
+    /// Shades [`LANES`] fragments at once: `varyings[i][k]` is varying `i` of fragment `k`
+    /// (only the first `count` varyings are set) and `rgba[c][k]` receives its channel `c`.
+    /// Shaders that are plain arithmetic on the varyings override this so that the lanes
+    /// become SIMD; the result must equal calling [`FragmentShader::shade`] per fragment.
+    #[inline(always)]
+    fn shade_lanes(&self, varyings: &[Lanes; MAX_VARYINGS], count: usize, rgba: &mut [Lanes; 4]) {
+        for k in 0..LANES {
+            let mut one = [0.0; MAX_VARYINGS];
+            for (v, lanes) in one.iter_mut().zip(varyings.iter()).take(count) {
+                *v = lanes[k];
+            }
+            let c = self.shade(&one);
+            for (channel, value) in rgba.iter_mut().zip(c) {
+                channel[k] = value;
+            }
+        }
+    }
 }
 
 /// The shader of unlit and vertex-lit primitives: varyings 0..4 are the colour.
@@ -133,6 +154,11 @@ impl FragmentShader for ColorShader {
     #[inline]
     fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
         [v[0], v[1], v[2], v[3]]
+    }
+
+    #[inline(always)]
+    fn shade_lanes(&self, v: &[Lanes; MAX_VARYINGS], _count: usize, rgba: &mut [Lanes; 4]) {
+        rgba.copy_from_slice(&v[..4]);
     }
 }
 

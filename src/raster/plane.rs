@@ -11,7 +11,7 @@
 //! adds `dadx` if it is in the right column, then `dady` if it is in the bottom row. The value of
 //! a pixel therefore depends only on its own coordinates, never on where a span or tile starts.
 
-use super::{channel_to_u8, fragment_depth_to_u24, FragmentOps, FragmentShader, Framebuffer, MAX_VARYINGS};
+use super::{DepthFunc, FragmentOps, FragmentShader, Framebuffer, DEPTH_MAX, MAX_VARYINGS};
 
 /// `a(x, y) = a0 + dadx * x + dady * y`, with `a0` the value at the centre of pixel (0, 0).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -30,20 +30,6 @@ impl Plane {
     #[inline(always)]
     fn row_term(&self, quad_y: f32) -> f32 {
         self.dady * quad_y
-    }
-
-    /// The value at pixel `x` of a row whose quad-row term is `row_term`.
-    #[inline(always)]
-    fn at(&self, x: i32, row_term: f32, bottom_of_quad: bool) -> f32 {
-        let quad_x = (x & !1) as f32;
-        let mut v = (self.a0 + self.dadx * quad_x) + row_term;
-        if x & 1 != 0 {
-            v += self.dadx;
-        }
-        if bottom_of_quad {
-            v += self.dady;
-        }
-        v
     }
 }
 
@@ -91,9 +77,157 @@ impl RasterClip {
     }
 }
 
-/// Where fragments go: the framebuffer, the per-fragment operations and the shader.
+/// How many pixels of a span are shaded together. The lanes are independent: each computes
+/// exactly what the one-pixel formula computes, so the compiler can use SIMD without changing
+/// a bit (no FMA, no reassociation).
+pub const LANES: usize = 8;
+
+/// One value per lane.
+pub type Lanes = [f32; LANES];
+
+/// Lanes start at an even x, so lane `k` is in the right column of its quad exactly when `k`
+/// is odd, and its quad's x is `x + (k & !1)`.
+#[inline(always)]
+fn quad_x_lanes(x: i32) -> Lanes {
+    let mut q = [0.0; LANES];
+    for (k, v) in q.iter_mut().enumerate() {
+        *v = (x + (k & !1) as i32) as f32;
+    }
+    q
+}
+
+impl Plane {
+    /// The value at every lane of a row whose quad-row term is `row_term`: the quad's base
+    /// value, plus `dadx` in the right column, plus `dady` in the bottom row (see the top).
+    #[inline(always)]
+    fn lanes<const BOTTOM: bool>(&self, quad_x: &Lanes, row_term: f32) -> Lanes {
+        let mut out = [0.0; LANES];
+        for k in 0..LANES {
+            let v = (self.a0 + self.dadx * quad_x[k]) + row_term;
+            // A select, not `v + (odd ? dadx : 0)`: adding zero would turn -0 into +0.
+            let v = if k & 1 == 1 { v + self.dadx } else { v };
+            out[k] = if BOTTOM { v + self.dady } else { v };
+        }
+        out
+    }
+}
+
+/// The pixels a sink writes: the rows `first_row..first_row + rows` of the framebuffer (GL row
+/// numbers, bottom up), so that threads can each own a band of rows.
+pub(crate) struct PixelTarget<'a> {
+    pub color: &'a mut [[u8; 4]],
+    pub depth: &'a mut [u32],
+    pub width: usize,
+    /// The framebuffer's full height, to turn raster rows into framebuffer rows.
+    pub height: usize,
+    pub first_row: usize,
+}
+
+impl<'a> PixelTarget<'a> {
+    pub fn whole(fb: &'a mut Framebuffer) -> PixelTarget<'a> {
+        let (width, height) = (fb.width(), fb.height());
+        PixelTarget { color: &mut fb.color, depth: &mut fb.depth, width, height, first_row: 0 }
+    }
+
+    /// The same pixels, borrowed again for a shorter time.
+    pub fn reborrow(&mut self) -> PixelTarget<'_> {
+        PixelTarget { color: self.color, depth: self.depth, width: self.width, height: self.height, first_row: self.first_row }
+    }
+
+    /// The index of the first pixel of raster row `row`, which the caller has clipped to the
+    /// target's rows.
+    #[inline(always)]
+    fn row_start(&self, row: i32) -> usize {
+        (self.height - 1 - row as usize - self.first_row) * self.width
+    }
+}
+
+/// The depth comparisons as constants, so that the span loop is compiled once per function.
+mod depth_code {
+    pub const NONE: u8 = 0;
+    pub const NEVER: u8 = 1;
+    pub const LESS: u8 = 2;
+    pub const EQUAL: u8 = 3;
+    pub const LEQUAL: u8 = 4;
+    pub const GREATER: u8 = 5;
+    pub const NOTEQUAL: u8 = 6;
+    pub const GEQUAL: u8 = 7;
+    pub const ALWAYS: u8 = 8;
+}
+
+fn depth_code(test: Option<DepthFunc>) -> u8 {
+    use depth_code::*;
+    match test {
+        None => NONE,
+        Some(DepthFunc::Never) => NEVER,
+        Some(DepthFunc::Less) => LESS,
+        Some(DepthFunc::Equal) => EQUAL,
+        Some(DepthFunc::LessEqual) => LEQUAL,
+        Some(DepthFunc::Greater) => GREATER,
+        Some(DepthFunc::NotEqual) => NOTEQUAL,
+        Some(DepthFunc::GreaterEqual) => GEQUAL,
+        Some(DepthFunc::Always) => ALWAYS,
+    }
+}
+
+#[inline(always)]
+fn depth_passes<const TEST: u8>(incoming: u32, stored: u32) -> bool {
+    use depth_code::*;
+    match TEST {
+        NEVER => false,
+        LESS => incoming < stored,
+        EQUAL => incoming == stored,
+        LEQUAL => incoming <= stored,
+        GREATER => incoming > stored,
+        NOTEQUAL => incoming != stored,
+        GEQUAL => incoming >= stored,
+        _ => true,
+    }
+}
+
+/// [`fragment_depth_to_u24`] on every lane, in a form that compiles to SIMD: the clamp first,
+/// then a truncation that cannot overflow.
+#[inline(always)]
+fn depth_lanes(z: &Lanes) -> [u32; LANES] {
+    let mut out = [0; LANES];
+    for k in 0..LANES {
+        let scaled = z[k] * DEPTH_MAX as f32;
+        // NaN and negatives give 0, everything from DEPTH_MAX up gives DEPTH_MAX: the same as
+        // a saturating `as u32` followed by `min(DEPTH_MAX)`.
+        let s = if scaled > 0.0 { scaled } else { 0.0 };
+        let s = if s < DEPTH_MAX as f32 { s } else { DEPTH_MAX as f32 };
+        // SAFETY: `s` is a number in [0, DEPTH_MAX], which an i32 holds.
+        out[k] = unsafe { s.to_int_unchecked::<i32>() } as u32;
+    }
+    out
+}
+
+/// [`channel_to_u8`](super::channel_to_u8) on every lane, as a byte in a u32.
+#[inline(always)]
+fn channel_lanes(c: &Lanes) -> [u32; LANES] {
+    const ROUNDER: f32 = 8_388_608.0;
+    let mut out = [0; LANES];
+    for k in 0..LANES {
+        // `c > 0` is false for NaN, so NaN becomes 0 as in `channel_to_u8`; -0 becomes +0,
+        // which converts to the same 0.
+        let v = if c[k] > 0.0 { c[k] } else { 0.0 };
+        let v = if v < 1.0 { v } else { 1.0 };
+        let rounded = (v * 255.0 + ROUNDER) - ROUNDER;
+        // SAFETY: `rounded` is a whole number in [0, 255].
+        out[k] = unsafe { rounded.to_int_unchecked::<i32>() } as u32;
+    }
+    out
+}
+
+/// All ones where `cond` holds, for bitwise selects.
+#[inline(always)]
+fn mask(cond: bool) -> u32 {
+    (cond as u32).wrapping_neg()
+}
+
+/// Where fragments go: the pixels, the per-fragment operations and the shader.
 pub(crate) struct FragmentSink<'a, S: FragmentShader> {
-    pub fb: &'a mut Framebuffer,
+    pub target: PixelTarget<'a>,
     pub ops: &'a FragmentOps,
     pub shader: &'a S,
     pub clip: RasterClip,
@@ -103,44 +237,66 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// Shades pixels `x0 <= x < x1` of raster row `row`; the caller has clipped them.
     #[inline]
     pub fn span(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
-        let quad_y = (row & !1) as f32;
+        use depth_code::*;
         let bottom = row & 1 != 0;
-        let width = self.fb.width();
-        let row_start = (self.fb.height() - 1 - row as usize) * width;
-        let z_row = interp.z.row_term(quad_y);
-        let w_row = interp.w.row_term(quad_y);
-        let mut varying_rows = [0.0f32; MAX_VARYINGS];
-        let n = interp.count;
-        for (t, p) in varying_rows.iter_mut().zip(interp.varyings.iter()).take(n) {
-            *t = p.row_term(quad_y);
+        match (depth_code(self.ops.depth_test), bottom) {
+            (NEVER, _) => {}
+            (NONE, false) => self.span_tested::<NONE, false>(interp, row, x0, x1),
+            (NONE, true) => self.span_tested::<NONE, true>(interp, row, x0, x1),
+            (LESS, false) => self.span_tested::<LESS, false>(interp, row, x0, x1),
+            (LESS, true) => self.span_tested::<LESS, true>(interp, row, x0, x1),
+            (LEQUAL, false) => self.span_tested::<LEQUAL, false>(interp, row, x0, x1),
+            (LEQUAL, true) => self.span_tested::<LEQUAL, true>(interp, row, x0, x1),
+            (EQUAL, b) => self.span_any_bottom::<EQUAL>(interp, row, x0, x1, b),
+            (GREATER, b) => self.span_any_bottom::<GREATER>(interp, row, x0, x1, b),
+            (NOTEQUAL, b) => self.span_any_bottom::<NOTEQUAL>(interp, row, x0, x1, b),
+            (GEQUAL, b) => self.span_any_bottom::<GEQUAL>(interp, row, x0, x1, b),
+            (_, b) => self.span_any_bottom::<ALWAYS>(interp, row, x0, x1, b),
         }
-        let depth_test = self.ops.depth_test;
-        let depth_write = self.ops.depth_write;
-        let mut values = [0.0f32; MAX_VARYINGS];
-        for x in x0..x1 {
+    }
+
+    /// The rarer depth functions: one copy for both rows of a quad.
+    #[inline(never)]
+    fn span_any_bottom<const TEST: u8>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32, bottom: bool) {
+        if bottom {
+            self.span_tested::<TEST, true>(interp, row, x0, x1)
+        } else {
+            self.span_tested::<TEST, false>(interp, row, x0, x1)
+        }
+    }
+
+    #[inline(always)]
+    fn span_tested<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
+        let quad_y = (row & !1) as f32;
+        let rows = RowTerms::new(interp, quad_y);
+        let row_start = self.target.row_start(row);
+        // Groups of lanes start at even x (see `quad_x_lanes`); pixels of a group outside
+        // x0..x1 are masked off.
+        let mut x = x0 & !1;
+        while x < x1 {
+            let first = (x0 - x).max(0) as usize;
+            let end = ((x1 - x) as usize).min(LANES);
             let idx = row_start + x as usize;
-            if let Some(func) = depth_test {
-                let z = fragment_depth_to_u24(interp.z.at(x, z_row, bottom));
-                let stored = &mut self.fb.depth[idx];
-                if !func.passes(z, *stored) {
-                    continue;
-                }
-                if depth_write {
-                    *stored = z;
-                }
-            }
-            if interp.perspective {
-                let w = interp.w.at(x, w_row, bottom);
-                for i in 0..n {
-                    values[i] = interp.varyings[i].at(x, varying_rows[i], bottom) / w;
-                }
+            if first == 0 && end == LANES {
+                let depth: &mut [u32; LANES] = (&mut self.target.depth[idx..idx + LANES]).try_into().unwrap();
+                let color: &mut [[u8; 4]; LANES] = (&mut self.target.color[idx..idx + LANES]).try_into().unwrap();
+                shade_lanes::<S, TEST, BOTTOM>(self.shader, self.ops, interp, &rows, x, [u32::MAX; LANES], depth, color);
             } else {
-                for i in 0..n {
-                    values[i] = interp.varyings[i].at(x, varying_rows[i], bottom);
+                let mut live = [0; LANES];
+                let mut depth = [0; LANES];
+                let mut color = [[0; 4]; LANES];
+                for k in first..end {
+                    live[k] = u32::MAX;
+                    depth[k] = self.target.depth[idx + k];
+                    color[k] = self.target.color[idx + k];
+                }
+                shade_lanes::<S, TEST, BOTTOM>(self.shader, self.ops, interp, &rows, x, live, &mut depth, &mut color);
+                for k in first..end {
+                    self.target.depth[idx + k] = depth[k];
+                    self.target.color[idx + k] = color[k];
                 }
             }
-            let rgba = self.shader.shade(&values);
-            write_color(&mut self.fb.color[idx], rgba, self.ops.color_mask);
+            x += LANES as i32;
         }
     }
 
@@ -153,11 +309,79 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     }
 }
 
+/// Depth tests, shades and writes the lanes from the even `x` whose `live` mask is set.
 #[inline(always)]
-fn write_color(px: &mut [u8; 4], rgba: [f32; 4], mask: [bool; 4]) {
-    for c in 0..4 {
-        if mask[c] {
-            px[c] = channel_to_u8(rgba[c]);
+#[allow(clippy::too_many_arguments)]
+fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool>(
+    shader: &S,
+    ops: &FragmentOps,
+    interp: &Interpolants,
+    rows: &RowTerms,
+    x: i32,
+    live: [u32; LANES],
+    depth: &mut [u32; LANES],
+    color: &mut [[u8; 4]; LANES],
+) {
+    let quad_x = quad_x_lanes(x);
+    let mut pass = live;
+    if TEST != depth_code::NONE {
+        let z = depth_lanes(&interp.z.lanes::<BOTTOM>(&quad_x, rows.z));
+        let mut any = 0;
+        for k in 0..LANES {
+            pass[k] &= mask(depth_passes::<TEST>(z[k], depth[k]));
+            any |= pass[k];
         }
+        if any == 0 {
+            return;
+        }
+        if ops.depth_write {
+            for k in 0..LANES {
+                depth[k] = (z[k] & pass[k]) | (depth[k] & !pass[k]);
+            }
+        }
+    }
+    let n = interp.count;
+    let mut values = [[0.0f32; LANES]; MAX_VARYINGS];
+    if interp.perspective {
+        let w = interp.w.lanes::<BOTTOM>(&quad_x, rows.w);
+        for i in 0..n {
+            let v = interp.varyings[i].lanes::<BOTTOM>(&quad_x, rows.varyings[i]);
+            for k in 0..LANES {
+                values[i][k] = v[k] / w[k];
+            }
+        }
+    } else {
+        for i in 0..n {
+            values[i] = interp.varyings[i].lanes::<BOTTOM>(&quad_x, rows.varyings[i]);
+        }
+    }
+    let mut rgba = [[0.0f32; LANES]; 4];
+    shader.shade_lanes(&values, n, &mut rgba);
+    let (r, g, b, a) = (channel_lanes(&rgba[0]), channel_lanes(&rgba[1]), channel_lanes(&rgba[2]), channel_lanes(&rgba[3]));
+    let m = ops.color_mask;
+    let write = u32::from_le_bytes([m[0], m[1], m[2], m[3]].map(|on| if on { 0xFF } else { 0 }));
+    for k in 0..LANES {
+        let new = r[k] | (g[k] << 8) | (b[k] << 16) | (a[k] << 24);
+        let old = u32::from_le_bytes(color[k]);
+        let keep = !(pass[k] & write);
+        color[k] = ((new & !keep) | (old & keep)).to_le_bytes();
+    }
+}
+
+/// The parts of the planes' values that are the same along a row.
+struct RowTerms {
+    z: f32,
+    w: f32,
+    varyings: [f32; MAX_VARYINGS],
+}
+
+impl RowTerms {
+    #[inline(always)]
+    fn new(interp: &Interpolants, quad_y: f32) -> RowTerms {
+        let mut varyings = [0.0; MAX_VARYINGS];
+        for (t, p) in varyings.iter_mut().zip(interp.varyings.iter()).take(interp.count) {
+            *t = p.row_term(quad_y);
+        }
+        RowTerms { z: interp.z.row_term(quad_y), w: interp.w.row_term(quad_y), varyings }
     }
 }

@@ -4,35 +4,89 @@
 //! `plane.rs`), set up once, and scan converted into the clip rectangle (framebuffer bounds,
 //! scissor box and, for tiled callers, a pixel rectangle).
 
-use super::line::{draw_thin_line, wide_line_triangles, is_wide};
-use super::plane::{FragmentSink, RasterClip};
+use super::line::{draw_thin_line, is_wide, wide_line_triangles};
+use super::plane::{FragmentSink, PixelTarget, RasterClip};
 use super::point::draw_square_point;
 use super::triangle::{RasterPoint, TriangleSetup};
-use super::{FragmentShader, Framebuffer, PixelRect, Primitive, RasterVertex, MAX_VARYINGS};
+use super::{FragmentOps, FragmentShader, Framebuffer, PixelRect, Primitive, RasterVertex, Shading, MAX_VARYINGS};
 
-/// Holds scratch state reused across primitives so that drawing allocates nothing (today the
-/// rasterizer needs none; the type stays so that callers need not change when it does).
+/// Draws primitives at once, for callers that want no deferral (tests, tools). GL contexts
+/// queue theirs on the framebuffer instead (see [`Framebuffer::queue_triangle`]).
 #[derive(Default)]
 pub struct Rasterizer {}
 
 /// Moves a vertex from GL window coordinates (y up) into raster space (y down).
-fn to_raster<'a>(v: &'a RasterVertex, height: f32) -> RasterPoint<'a> {
+fn to_raster(v: &RasterVertex, height: f32) -> RasterPoint<'_> {
     RasterPoint { x: v.x, y: height - v.y, z: v.z, w: v.inv_w, varyings: &v.varyings }
 }
 
-/// The clip rectangle in raster space: the framebuffer, cut by the scissor box and `rect` (both
-/// in GL window coordinates).
-fn raster_clip(fb: &Framebuffer, prim: &Primitive, rect: Option<PixelRect>) -> RasterClip {
-    let (w, h) = (fb.width() as i32, fb.height() as i32);
+/// The clip rectangle in raster space: the framebuffer of `height` rows and `width` columns,
+/// cut by the scissor box and `rect` (both in GL window coordinates).
+pub(crate) fn raster_clip(width: usize, height: usize, scissor: Option<PixelRect>, rect: Option<PixelRect>) -> RasterClip {
+    let (w, h) = (width as i32, height as i32);
     let mut r = PixelRect { x0: 0, y0: 0, x1: w, y1: h };
-    for cut in [prim.ops.scissor, rect].into_iter().flatten() {
+    for cut in [scissor, rect].into_iter().flatten() {
         r = PixelRect { x0: r.x0.max(cut.x0), y0: r.y0.max(cut.y0), x1: r.x1.min(cut.x1), y1: r.y1.min(cut.y1) };
     }
     RasterClip { min_x: r.x0, max_x: r.x1, min_y: h - r.y1, max_y: h - r.y0 }
 }
 
-fn varying_count(prim: &Primitive) -> usize {
-    prim.varying_count.min(MAX_VARYINGS)
+/// What every primitive draw needs: where the pixels go and how fragments are treated.
+pub(crate) struct DrawInto<'a, 'b, S: FragmentShader> {
+    pub target: PixelTarget<'a>,
+    pub ops: &'b FragmentOps,
+    pub shader: &'b S,
+    pub clip: RasterClip,
+    pub varying_count: usize,
+}
+
+impl<S: FragmentShader> DrawInto<'_, '_, S> {
+    fn sink(&mut self) -> FragmentSink<'_, S> {
+        FragmentSink { target: self.target.reborrow(), ops: self.ops, shader: self.shader, clip: self.clip }
+    }
+
+    fn count(&self) -> usize {
+        self.varying_count.min(MAX_VARYINGS)
+    }
+
+    pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading) {
+        if self.clip.is_empty() {
+            return;
+        }
+        let h = self.target.height as f32;
+        let points = [to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)];
+        if let Some(setup) = TriangleSetup::new(&points, shading, self.count()) {
+            setup.rasterize(&mut self.sink());
+        }
+    }
+
+    pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {
+        if self.clip.is_empty() {
+            return;
+        }
+        let h = self.target.height as f32;
+        let ends = [to_raster(&v[0], h), to_raster(&v[1], h)];
+        let count = self.count();
+        let mut sink = self.sink();
+        if is_wide(width) {
+            for tri in wide_line_triangles(&ends, width) {
+                if let Some(setup) = TriangleSetup::new(&tri, shading, count) {
+                    setup.rasterize(&mut sink);
+                }
+            }
+        } else {
+            draw_thin_line(&ends, shading, count, &mut sink);
+        }
+    }
+
+    pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading) {
+        if self.clip.is_empty() {
+            return;
+        }
+        let p = to_raster(v, self.target.height as f32);
+        let count = self.count();
+        draw_square_point(&p, size, shading, count, &mut self.sink());
+    }
 }
 
 impl Rasterizer {
@@ -40,100 +94,44 @@ impl Rasterizer {
         Rasterizer {}
     }
 
+    fn into<'a, 'b, S: FragmentShader>(fb: &'a mut Framebuffer, prim: &'b Primitive, shader: &'b S, rect: Option<PixelRect>) -> DrawInto<'a, 'b, S> {
+        // Anything queued earlier is drawn first, so that the order of primitives is kept.
+        fb.finish();
+        let clip = raster_clip(fb.width(), fb.height(), prim.ops.scissor, rect);
+        DrawInto { target: PixelTarget::whole(fb), ops: prim.ops, shader, clip, varying_count: prim.varying_count }
+    }
+
     /// Fills a triangle. Either winding is accepted; culling is the caller's business.
-    pub fn triangle<S: FragmentShader>(
-        &mut self,
-        fb: &mut Framebuffer,
-        v: &[RasterVertex; 3],
-        prim: &Primitive,
-        shader: &S,
-    ) {
+    pub fn triangle<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &[RasterVertex; 3], prim: &Primitive, shader: &S) {
         self.triangle_in_rect(fb, v, prim, shader, None);
     }
 
     /// Fills the part of a triangle inside `rect` (GL window coordinates), or all of it for
     /// `None`. A pixel gets the same value whichever rectangle it is drawn in, so a frame can
     /// be split into tiles drawn separately.
-    pub fn triangle_in_rect<S: FragmentShader>(
-        &mut self,
-        fb: &mut Framebuffer,
-        v: &[RasterVertex; 3],
-        prim: &Primitive,
-        shader: &S,
-        rect: Option<PixelRect>,
-    ) {
-        let h = fb.height() as f32;
-        let points = [to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)];
-        let Some(setup) = TriangleSetup::new(&points, prim.shading, varying_count(prim)) else { return };
-        let clip = raster_clip(fb, prim, rect);
-        setup.rasterize(&mut FragmentSink { fb, ops: prim.ops, shader, clip });
+    pub fn triangle_in_rect<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &[RasterVertex; 3], prim: &Primitive, shader: &S, rect: Option<PixelRect>) {
+        Self::into(fb, prim, shader, rect).triangle(v, prim.shading);
     }
 
     /// Draws a line segment of the given width. As in softpipe, widths below 1.5 give a thin
     /// Bresenham line without its last pixel; wider lines are a rectangle of exactly `width`
     /// (not rounded) across the minor axis, drawn as two triangles.
-    pub fn line<S: FragmentShader>(
-        &mut self,
-        fb: &mut Framebuffer,
-        v: &[RasterVertex; 2],
-        width: f32,
-        prim: &Primitive,
-        shader: &S,
-    ) {
+    pub fn line<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &[RasterVertex; 2], width: f32, prim: &Primitive, shader: &S) {
         self.line_in_rect(fb, v, width, prim, shader, None);
     }
 
     /// [`Rasterizer::line`] restricted to `rect`, like [`Rasterizer::triangle_in_rect`].
-    pub fn line_in_rect<S: FragmentShader>(
-        &mut self,
-        fb: &mut Framebuffer,
-        v: &[RasterVertex; 2],
-        width: f32,
-        prim: &Primitive,
-        shader: &S,
-        rect: Option<PixelRect>,
-    ) {
-        let h = fb.height() as f32;
-        let ends = [to_raster(&v[0], h), to_raster(&v[1], h)];
-        let clip = raster_clip(fb, prim, rect);
-        let count = varying_count(prim);
-        let mut sink = FragmentSink { fb, ops: prim.ops, shader, clip };
-        if is_wide(width) {
-            for tri in wide_line_triangles(&ends, width) {
-                if let Some(setup) = TriangleSetup::new(&tri, prim.shading, count) {
-                    setup.rasterize(&mut sink);
-                }
-            }
-        } else {
-            draw_thin_line(&ends, prim.shading, count, &mut sink);
-        }
+    pub fn line_in_rect<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &[RasterVertex; 2], width: f32, prim: &Primitive, shader: &S, rect: Option<PixelRect>) {
+        Self::into(fb, prim, shader, rect).line(v, width, prim.shading);
     }
 
     /// Draws a square (non-smooth) point of `size` pixels.
-    pub fn point<S: FragmentShader>(
-        &mut self,
-        fb: &mut Framebuffer,
-        v: &RasterVertex,
-        size: f32,
-        prim: &Primitive,
-        shader: &S,
-    ) {
+    pub fn point<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &RasterVertex, size: f32, prim: &Primitive, shader: &S) {
         self.point_in_rect(fb, v, size, prim, shader, None);
     }
 
     /// [`Rasterizer::point`] restricted to `rect`, like [`Rasterizer::triangle_in_rect`].
-    pub fn point_in_rect<S: FragmentShader>(
-        &mut self,
-        fb: &mut Framebuffer,
-        v: &RasterVertex,
-        size: f32,
-        prim: &Primitive,
-        shader: &S,
-        rect: Option<PixelRect>,
-    ) {
-        let p = to_raster(v, fb.height() as f32);
-        let clip = raster_clip(fb, prim, rect);
-        let count = varying_count(prim);
-        draw_square_point(&p, size, prim.shading, count, &mut FragmentSink { fb, ops: prim.ops, shader, clip });
+    pub fn point_in_rect<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &RasterVertex, size: f32, prim: &Primitive, shader: &S, rect: Option<PixelRect>) {
+        Self::into(fb, prim, shader, rect).point(v, size, prim.shading);
     }
 }

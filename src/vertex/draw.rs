@@ -6,7 +6,8 @@ use super::assemble::{assemble, Assembled, Mode};
 use super::clip::{clip_line, clip_triangle, outcode, ClipPolygon};
 use super::lighting::LightingPlan;
 use super::{layout, AttribLayout, ClipVertex};
-use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Primitive, RasterVertex, Rasterizer, Shading, MAX_VARYINGS};
+use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading, StateId, LANES, MAX_VARYINGS};
+use std::sync::Arc;
 use glam::Vec3;
 
 /// Which faces glCullFace discards.
@@ -71,6 +72,17 @@ pub struct PrimitiveStages {
     clipped: ClipPolygon,
     scratch: ClipPolygon,
     outcodes: Vec<u8>,
+    /// The window coordinates of the batch's vertices that are inside the view volume, each
+    /// computed once however many primitives share it.
+    window: Vec<RasterVertex>,
+    registered: Option<RegisteredStates>,
+}
+
+/// The rasterizer states registered for the last [`DrawState`] drawn.
+struct RegisteredStates {
+    draw: DrawState,
+    front: StateId,
+    back: StateId,
 }
 
 /// The shader for a primitive: plain colour, colour plus separate specular, or per-pixel lighting.
@@ -82,14 +94,24 @@ impl FragmentShader for ColorSumShader {
         // The secondary colour adds to RGB only; alpha comes from the primary colour.
         [v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]]
     }
+
+    #[inline(always)]
+    fn shade_lanes(&self, v: &[Lanes; MAX_VARYINGS], _count: usize, rgba: &mut [Lanes; 4]) {
+        for c in 0..3 {
+            for k in 0..LANES {
+                rgba[c][k] = v[c][k] + v[c + 4][k];
+            }
+        }
+        rgba[3] = v[3];
+    }
 }
 
-struct PixelLightingShader<'a> {
-    plan: &'a LightingPlan,
+struct PixelLightingShader {
+    plan: Arc<LightingPlan>,
     back_facing: bool,
 }
 
-impl FragmentShader for PixelLightingShader<'_> {
+impl FragmentShader for PixelLightingShader {
     #[inline]
     fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
         self.plan.shade_pixel(v, self.back_facing)
@@ -103,23 +125,65 @@ pub struct Target<'a> {
 }
 
 impl PrimitiveStages {
-    /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`.
+    /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`: they are
+    /// queued on the framebuffer, which draws them before anything reads it.
     pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
+        let ids = self.register(state, target.fb);
+        let n = state.layout.carried;
         self.outcodes.clear();
         self.outcodes.extend(verts.iter().map(|v| outcode(v.clip)));
+        self.window.clear();
+        self.window.extend(verts.iter().zip(&self.outcodes).map(|(v, &code)| {
+            if code == 0 { state.viewport.to_window(v, n) } else { RasterVertex::default() }
+        }));
         let codes = std::mem::take(&mut self.outcodes);
         assemble(mode, verts.len(), |prim| match prim {
-            Assembled::Triangle { v, provoking } => self.triangle(verts, &codes, v, provoking, state, target),
-            Assembled::Line { v, provoking } => self.line(verts, &codes, v, provoking, state, target),
-            Assembled::Point(i) => self.point(&verts[i], codes[i], state, target),
+            Assembled::Triangle { v, provoking } => self.triangle(verts, &codes, v, provoking, state, ids, target.fb),
+            Assembled::Line { v, provoking } => self.line(verts, &codes, v, provoking, state, ids, target.fb),
+            Assembled::Point(i) => self.point(i, codes[i], state, ids, target.fb),
         });
         self.outcodes = codes;
     }
 
-    fn triangle(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
+    /// The framebuffer states for `state`, front- and back-facing, registered again only when
+    /// the state changed or the framebuffer freed them.
+    fn register(&mut self, state: &DrawState, fb: &mut Framebuffer) -> [StateId; 2] {
+        if let Some(r) = &self.registered {
+            if fb.is_state_valid(r.front) && fb.is_state_valid(r.back) && r.draw == *state {
+                return [r.front, r.back];
+            }
+        }
+        let raster_state = |program: Arc<dyn ShaderProgram>| RasterState { ops: state.ops, varying_count: state.layout.rasterized, program };
+        let (front, back) = match (&state.pixel_lighting, state.layout.secondary) {
+            (Some(plan), _) => {
+                let plan = Arc::new(plan.clone());
+                let front = fb.register_state(raster_state(Arc::new(PixelLightingShader { plan: plan.clone(), back_facing: false })));
+                let back = fb.register_state(raster_state(Arc::new(PixelLightingShader { plan, back_facing: true })));
+                (front, back)
+            }
+            (None, true) => {
+                let id = fb.register_state(raster_state(Arc::new(ColorSumShader)));
+                (id, id)
+            }
+            (None, false) => {
+                let id = fb.register_state(raster_state(Arc::new(ColorShader)));
+                (id, id)
+            }
+        };
+        self.registered = Some(RegisteredStates { draw: state.clone(), front, back });
+        [front, back]
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn triangle(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 3], provoking: usize, state: &DrawState, ids: [StateId; 2], fb: &mut Framebuffer) {
         let c = v.map(|i| codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return; // wholly outside one plane
+        }
+        if c[0] | c[1] | c[2] == 0 {
+            // Wholly inside: clipping would hand back the same three vertices.
+            let mut window = v.map(|i| self.window[i]);
+            return polygon(&mut window, &verts[provoking], state, ids, fb);
         }
         let n = state.layout.carried;
         clip_triangle([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, n, &mut self.clipped, &mut self.scratch);
@@ -131,43 +195,11 @@ impl PrimitiveStages {
         for (k, cv) in poly.as_slice().iter().enumerate() {
             window[k] = state.viewport.to_window(cv, n);
         }
-        let window = &mut window[..poly.len];
-        let area = signed_area(window);
-        if !(area != 0.0) {
-            return; // degenerate (or NaN) in window space
-        }
-        let front = (area > 0.0) == state.front_face_ccw;
-        if let Some(cull) = state.cull {
-            if cull == CullFace::FrontAndBack || (cull == CullFace::Front) == front {
-                return;
-            }
-        }
-        let back_colors = state.layout.two_sided && !front;
-        if back_colors {
-            for w in window.iter_mut() {
-                select_back_colors(&mut w.varyings);
-            }
-        }
-        let shading = if state.flat && !state.layout.per_pixel_lighting {
-            let mut flat = verts[provoking].attrs;
-            if back_colors {
-                select_back_colors(&mut flat);
-            }
-            for w in window.iter_mut() {
-                w.varyings = flat;
-            }
-            Shading::Flat
-        } else {
-            Shading::Smooth
-        };
-        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
-        for k in 1..window.len() - 1 {
-            let tri = [window[0], window[k], window[k + 1]];
-            rasterize_triangle(&tri, &prim, state, !front, target);
-        }
+        polygon(&mut window[..poly.len], &verts[provoking], state, ids, fb);
     }
 
-    fn line(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 2], provoking: usize, state: &DrawState, target: &mut Target) {
+    #[allow(clippy::too_many_arguments)]
+    fn line(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 2], provoking: usize, state: &DrawState, ids: [StateId; 2], fb: &mut Framebuffer) {
         let n = state.layout.carried;
         let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n) else { return };
         let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
@@ -179,55 +211,51 @@ impl PrimitiveStages {
         } else {
             Shading::Smooth
         };
-        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
-        with_shader(state, false, |s| target.raster.line(target.fb, &w, state.line_width, &prim, &s));
+        fb.queue_line(&w, state.line_width, shading, ids[0]);
     }
 
-    fn point(&mut self, v: &ClipVertex, code: u8, state: &DrawState, target: &mut Target) {
+    fn point(&mut self, i: usize, code: u8, state: &DrawState, ids: [StateId; 2], fb: &mut Framebuffer) {
         if code != 0 {
             return;
         }
-        let w = state.viewport.to_window(v, state.layout.carried);
-        let prim = Primitive { varying_count: state.layout.rasterized, shading: Shading::Flat, ops: &state.ops };
-        with_shader(state, false, |s| target.raster.point(target.fb, &w, state.point_size, &prim, &s));
+        fb.queue_point(&self.window[i], state.point_size, Shading::Flat, ids[0]);
     }
 }
 
-/// Calls the rasterizer with the shader the state asks for.
-fn with_shader(state: &DrawState, back_facing: bool, mut f: impl FnMut(&dyn ShaderDispatch)) {
-    match (&state.pixel_lighting, state.layout.secondary) {
-        (Some(plan), _) => f(&PixelLightingShader { plan, back_facing }),
-        (None, true) => f(&ColorSumShader),
-        (None, false) => f(&ColorShader),
+/// Facing, culling, two-sided colour selection and flat shading for a convex polygon in window
+/// coordinates (a triangle, or what clipping made of one), then its fan of triangles.
+fn polygon(window: &mut [RasterVertex], provoking: &ClipVertex, state: &DrawState, ids: [StateId; 2], fb: &mut Framebuffer) {
+    let area = signed_area(window);
+    if !(area != 0.0) {
+        return; // degenerate (or NaN) in window space
     }
-}
-
-fn rasterize_triangle(tri: &[RasterVertex; 3], prim: &Primitive, state: &DrawState, back_facing: bool, target: &mut Target) {
-    match (&state.pixel_lighting, state.layout.secondary) {
-        (Some(plan), _) => target.raster.triangle(target.fb, tri, prim, &PixelLightingShader { plan, back_facing }),
-        (None, true) => target.raster.triangle(target.fb, tri, prim, &ColorSumShader),
-        (None, false) => target.raster.triangle(target.fb, tri, prim, &ColorShader),
+    let front = (area > 0.0) == state.front_face_ccw;
+    if let Some(cull) = state.cull {
+        if cull == CullFace::FrontAndBack || (cull == CullFace::Front) == front {
+            return;
+        }
     }
-}
-
-/// A shader behind a trait object, for lines and points where a virtual call per fragment is
-/// cheap next to the rest of the work.
-pub trait ShaderDispatch {
-    fn shade_dyn(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4];
-}
-
-impl<S: FragmentShader> ShaderDispatch for S {
-    fn shade_dyn(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
-        self.shade(v)
+    let back_colors = state.layout.two_sided && !front;
+    if back_colors {
+        for w in window.iter_mut() {
+            select_back_colors(&mut w.varyings);
+        }
     }
-}
-
-impl FragmentShader for &dyn ShaderDispatch {
-    #[inline]
-    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
-        // Dispatch on the inner trait object; `self.shade_dyn` would pick the blanket impl for
-        // `&dyn ShaderDispatch` itself and recurse.
-        (**self).shade_dyn(v)
+    let shading = if state.flat && !state.layout.per_pixel_lighting {
+        let mut flat = provoking.attrs;
+        if back_colors {
+            select_back_colors(&mut flat);
+        }
+        for w in window.iter_mut() {
+            w.varyings = flat;
+        }
+        Shading::Flat
+    } else {
+        Shading::Smooth
+    };
+    let id = if front { ids[0] } else { ids[1] };
+    for k in 1..window.len() - 1 {
+        fb.queue_triangle(&[window[0], window[k], window[k + 1]], shading, id);
     }
 }
 
