@@ -133,6 +133,17 @@ impl Context {
                 continue;
             }
             let row = base.add((j as usize + pack.skip_rows as usize) * row_bytes);
+            if matches!(read, ReadFormat::Color(&[0, 1, 2, 3])) && ty == GL_UNSIGNED_BYTE {
+                // RGBA bytes are stored as they are read (c / 255 * 255 rounds back to c): copy
+                // the part of the row inside the framebuffer.
+                let (x0, x1) = ((x as i64).max(0), (x as i64 + width as i64).min(fw));
+                if x0 < x1 {
+                    let src = &self.framebuffer.color[(sy * fw + x0) as usize..(sy * fw + x1) as usize];
+                    let at = row.add((pack.skip_pixels as usize + (x0 - x as i64) as usize) * 4);
+                    std::ptr::copy_nonoverlapping(src.as_ptr().cast::<u8>(), at, src.len() * 4);
+                }
+                continue;
+            }
             for i in 0..width as i64 {
                 let sx = x as i64 + i;
                 if sx < 0 || sx >= fw {

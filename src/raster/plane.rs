@@ -80,7 +80,7 @@ impl RasterClip {
 /// How many pixels of a span are shaded together. The lanes are independent: each computes
 /// exactly what the one-pixel formula computes, so the compiler can use SIMD without changing
 /// a bit (no FMA, no reassociation).
-pub const LANES: usize = 8;
+pub const LANES: usize = 4;
 
 /// One value per lane.
 pub type Lanes = [f32; LANES];
@@ -277,16 +277,20 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             let first = (x0 - x).max(0) as usize;
             let end = ((x1 - x) as usize).min(LANES);
             let idx = row_start + x as usize;
-            if first == 0 && end == LANES {
+            let mut live = [0; LANES];
+            for (k, l) in live.iter_mut().enumerate() {
+                *l = mask(k >= first && k < end);
+            }
+            if x as usize + LANES <= self.target.width {
+                // The whole group is in the row: masked-off pixels are loaded and stored back
+                // unchanged (they are in the same row, so no other thread owns them).
                 let depth: &mut [u32; LANES] = (&mut self.target.depth[idx..idx + LANES]).try_into().unwrap();
                 let color: &mut [[u8; 4]; LANES] = (&mut self.target.color[idx..idx + LANES]).try_into().unwrap();
-                shade_lanes::<S, TEST, BOTTOM>(self.shader, self.ops, interp, &rows, x, [u32::MAX; LANES], depth, color);
+                shade_lanes::<S, TEST, BOTTOM>(self.shader, self.ops, interp, &rows, x, live, depth, color);
             } else {
-                let mut live = [0; LANES];
                 let mut depth = [0; LANES];
                 let mut color = [[0; 4]; LANES];
                 for k in first..end {
-                    live[k] = u32::MAX;
                     depth[k] = self.target.depth[idx + k];
                     color[k] = self.target.color[idx + k];
                 }

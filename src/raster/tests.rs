@@ -403,3 +403,18 @@ fn absurd_coordinates_do_not_panic() {
         r.point(&mut fb, &white(2.0, 2.0), a, &prim, &ColorShader);
     }
 }
+
+#[test]
+fn inline_ceil_matches_the_library_bit_for_bit() {
+    let mut bits = 0x1234_5678u32;
+    let mut check = |x: f32| assert_eq!(super::triangle::ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x:e})");
+    for special in [0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 8_388_607.5, -8_388_607.5, 8_388_608.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, f32::MIN_POSITIVE, -f32::MIN_POSITIVE] {
+        check(special);
+    }
+    for _ in 0..2_000_000 {
+        bits = bits.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        check(f32::from_bits(bits));
+        // Coordinates the rasterizer meets: small values with fractions.
+        check((bits >> 8) as f32 / 4096.0 - 2048.0);
+    }
+}

@@ -22,6 +22,20 @@ pub(crate) struct RasterPoint<'a> {
     pub varyings: &'a [f32; MAX_VARYINGS],
 }
 
+/// `f32::ceil` without its libm call (x86_64's baseline has no rounding instruction): the same
+/// result for every input, the sign of zero included.
+#[inline(always)]
+pub(crate) fn ceil(x: f32) -> f32 {
+    // From 2^23 up every f32 is a whole number; NaN and the infinities stay as they are.
+    if !(x.abs() < 8_388_608.0) {
+        return x;
+    }
+    let truncated = x as i32 as f32;
+    let up = if truncated < x { truncated + 1.0 } else { truncated };
+    // Values in (-1, 0] round up to -0 when negative.
+    if up == 0.0 { 0.0f32.copysign(x) } else { up }
+}
+
 /// Pixel centres are at half-integers (GL's convention).
 const PIXEL_OFFSET: f32 = 0.5;
 
@@ -48,8 +62,8 @@ impl Edge {
     /// Positions the edge at the first row centre at or below `top_y`, spanning the rows whose
     /// centres lie above `bottom_y` (both already shifted by the pixel offset).
     fn start(&mut self, top_x: f32, top_y: f32, bottom_y: f32) {
-        self.start_y = top_y.ceil();
-        self.rows = (bottom_y - self.start_y).ceil() as i32;
+        self.start_y = ceil(top_y);
+        self.rows = ceil(bottom_y - self.start_y) as i32;
         self.dxdy = if self.dy != 0.0 { self.dx / self.dy } else { 0.0 };
         self.start_x = top_x + (self.start_y - top_y) * self.dxdy;
     }
