@@ -9,6 +9,7 @@
 //! Images are written top row first; `.` is a black pixel, `#` any other.
 
 use super::*;
+use super::deferred::RasterState;
 
 const WHITE: [f32; 4] = [1.0; 4];
 
@@ -416,5 +417,65 @@ fn inline_ceil_matches_the_library_bit_for_bit() {
         check(f32::from_bits(bits));
         // Coordinates the rasterizer meets: small values with fractions.
         check((bits >> 8) as f32 / 4096.0 - 2048.0);
+    }
+}
+
+/// A fixed pseudo-random scene of triangles of all sizes (some off screen, some huge), lines and
+/// points, queued on `fb` drawn with `threads` threads; also drawn at once with
+/// [`Rasterizer`] into `immediate`.
+fn queued_scene(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize) {
+    use std::sync::Arc;
+    fb.set_threads(threads);
+    let mut seed = 99u32;
+    let mut rnd = move || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as f32 / (1u32 << 24) as f32
+    };
+    let (w, h) = (fb.width() as f32, fb.height() as f32);
+    let ops = FragmentOps { depth_test: Some(DepthFunc::LessEqual), ..Default::default() };
+    let scissored = FragmentOps { scissor: Some(PixelRect { x0: 7, y0: 5, x1: 90, y1: 61 }), ..ops };
+    let mut r = Rasterizer::new();
+    let states = [ops, scissored].map(|ops| (ops, fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(ColorShader) })));
+    // More than the queue holds, so that it is also drawn while full.
+    for i in 0..10_000 {
+        let size = [2.0, 10.0, 60.0, 400.0][i % 4];
+        let (cx, cy) = (rnd() * (w + 40.0) - 20.0, rnd() * (h + 40.0) - 20.0);
+        let mut v = || vertex(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 1.0 + rnd(), [rnd(), rnd(), rnd(), 1.0]);
+        let tri = [v(), v(), v()];
+        let (ops, id) = &states[i % 7 / 6];
+        let shading = if i % 5 == 0 { Shading::Flat } else { Shading::Smooth };
+        let prim = Primitive { varying_count: 4, shading, ops };
+        match i % 11 {
+            0 => {
+                fb.queue_line(&[tri[0], tri[1]], 1.0 + (i % 3) as f32, shading, *id);
+                r.line(immediate, &[tri[0], tri[1]], 1.0 + (i % 3) as f32, &prim, &ColorShader);
+            }
+            1 => {
+                fb.queue_point(&tri[2], (i % 4) as f32 + 1.0, shading, *id);
+                r.point(immediate, &tri[2], (i % 4) as f32 + 1.0, &prim, &ColorShader);
+            }
+            _ => {
+                fb.queue_triangle(&tri, shading, *id);
+                r.triangle(immediate, &tri, &prim, &ColorShader);
+            }
+        }
+    }
+    fb.finish();
+}
+
+#[test]
+fn queued_primitives_give_the_same_bytes_on_any_number_of_threads() {
+    // Odd sizes, so that the last band is partial and groups of lanes meet the right edge.
+    let (w, h) = (131, 77);
+    let mut reference = Framebuffer::new(w, h);
+    let mut immediate = Framebuffer::new(w, h);
+    queued_scene(&mut reference, &mut immediate, 1);
+    assert!(reference.color == immediate.color && reference.depth == immediate.depth, "queued differs from immediate");
+    assert!(reference.depth.iter().filter(|&&d| d != DEPTH_MAX).count() > w * h / 2, "the scene covers the frame");
+    for threads in [2, 3, 8] {
+        let mut fb = Framebuffer::new(w, h);
+        queued_scene(&mut fb, &mut Framebuffer::new(w, h), threads);
+        assert!(fb.color == reference.color, "colour differs with {threads} threads");
+        assert!(fb.depth == reference.depth, "depth differs with {threads} threads");
     }
 }
