@@ -128,13 +128,13 @@ pub struct Primitive<'a> {
 pub trait FragmentShader {
     fn shade(&self, varyings: &[f32; MAX_VARYINGS]) -> [f32; 4];
 
-    /// Shades [`LANES`] fragments at once: `varyings[i][k]` is varying `i` of fragment `k`
+    /// Shades `L` fragments at once: `varyings[i][k]` is varying `i` of fragment `k`
     /// (only the first `count` varyings are set) and `rgba[c][k]` receives its channel `c`.
     /// Shaders that are plain arithmetic on the varyings override this so that the lanes
     /// become SIMD; the result must equal calling [`FragmentShader::shade`] per fragment.
     #[inline(always)]
-    fn shade_lanes(&self, varyings: &[Lanes; MAX_VARYINGS], count: usize, rgba: &mut [Lanes; 4]) {
-        for k in 0..LANES {
+    fn shade_lanes<const L: usize>(&self, varyings: &[Lanes<L>; MAX_VARYINGS], count: usize, rgba: &mut [Lanes<L>; 4]) {
+        for k in 0..L {
             let mut one = [0.0; MAX_VARYINGS];
             for (v, lanes) in one.iter_mut().zip(varyings.iter()).take(count) {
                 *v = lanes[k];
@@ -157,7 +157,7 @@ impl FragmentShader for ColorShader {
     }
 
     #[inline(always)]
-    fn shade_lanes(&self, v: &[Lanes; MAX_VARYINGS], _count: usize, rgba: &mut [Lanes; 4]) {
+    fn shade_lanes<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], _count: usize, rgba: &mut [Lanes<L>; 4]) {
         rgba.copy_from_slice(&v[..4]);
     }
 }

@@ -77,19 +77,36 @@ impl RasterClip {
     }
 }
 
-/// How many pixels of a span are shaded together. The lanes are independent: each computes
-/// exactly what the one-pixel formula computes, so the compiler can use SIMD without changing
-/// a bit (no FMA, no reassociation).
+/// How many pixels of a span are shaded together: 4 (SSE2, which every x86_64 has), or 8 on
+/// long spans when the CPU has AVX2. The lanes are independent: each computes exactly what the
+/// one-pixel formula computes, in the same order, so SIMD of any width gives the same bits (no
+/// FMA, no reassociation).
 pub const LANES: usize = 4;
+const WIDE_LANES: usize = 8;
+
+/// Spans at least this long use [`WIDE_LANES`] when the CPU allows.
+const WIDE_SPAN: i32 = 16;
 
 /// One value per lane.
-pub type Lanes = [f32; LANES];
+pub type Lanes<const L: usize = LANES> = [f32; L];
+
+/// Whether the CPU runs AVX2 (detected once).
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
 
 /// Lanes start at an even x, so lane `k` is in the right column of its quad exactly when `k`
 /// is odd, and its quad's x is `x + (k & !1)`.
 #[inline(always)]
-fn quad_x_lanes(x: i32) -> Lanes {
-    let mut q = [0.0; LANES];
+fn quad_x_lanes<const L: usize>(x: i32) -> Lanes<L> {
+    let mut q = [0.0; L];
     for (k, v) in q.iter_mut().enumerate() {
         *v = (x + (k & !1) as i32) as f32;
     }
@@ -100,9 +117,9 @@ impl Plane {
     /// The value at every lane of a row whose quad-row term is `row_term`: the quad's base
     /// value, plus `dadx` in the right column, plus `dady` in the bottom row (see the top).
     #[inline(always)]
-    fn lanes<const BOTTOM: bool>(&self, quad_x: &Lanes, row_term: f32) -> Lanes {
-        let mut out = [0.0; LANES];
-        for k in 0..LANES {
+    fn lanes<const BOTTOM: bool, const L: usize>(&self, quad_x: &Lanes<L>, row_term: f32) -> Lanes<L> {
+        let mut out = [0.0; L];
+        for k in 0..L {
             let v = (self.a0 + self.dadx * quad_x[k]) + row_term;
             // A select, not `v + (odd ? dadx : 0)`: adding zero would turn -0 into +0.
             let v = if k & 1 == 1 { v + self.dadx } else { v };
@@ -188,9 +205,9 @@ fn depth_passes<const TEST: u8>(incoming: u32, stored: u32) -> bool {
 /// [`fragment_depth_to_u24`] on every lane, in a form that compiles to SIMD: the clamp first,
 /// then a truncation that cannot overflow.
 #[inline(always)]
-fn depth_lanes(z: &Lanes) -> [u32; LANES] {
-    let mut out = [0; LANES];
-    for k in 0..LANES {
+fn depth_lanes<const L: usize>(z: &Lanes<L>) -> [u32; L] {
+    let mut out = [0; L];
+    for k in 0..L {
         let scaled = z[k] * DEPTH_MAX as f32;
         // NaN and negatives give 0, everything from DEPTH_MAX up gives DEPTH_MAX: the same as
         // a saturating `as u32` followed by `min(DEPTH_MAX)`.
@@ -204,10 +221,10 @@ fn depth_lanes(z: &Lanes) -> [u32; LANES] {
 
 /// [`channel_to_u8`](super::channel_to_u8) on every lane, as a byte in a u32.
 #[inline(always)]
-fn channel_lanes(c: &Lanes) -> [u32; LANES] {
+fn channel_lanes<const L: usize>(c: &Lanes<L>) -> [u32; L] {
     const ROUNDER: f32 = 8_388_608.0;
-    let mut out = [0; LANES];
-    for k in 0..LANES {
+    let mut out = [0; L];
+    for k in 0..L {
         // `c > 0` is false for NaN, so NaN becomes 0 as in `channel_to_u8`; -0 becomes +0,
         // which converts to the same 0.
         let v = if c[k] > 0.0 { c[k] } else { 0.0 };
@@ -265,8 +282,30 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         }
     }
 
+    /// A span in groups of [`LANES`], or of [`WIDE_LANES`] when it is long and AVX2 is there.
     #[inline(always)]
     fn span_tested<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
+        if x1 - x0 >= WIDE_SPAN && has_avx2() {
+            // SAFETY: the CPU has AVX2.
+            unsafe { self.span_avx2::<TEST, BOTTOM>(interp, row, x0, x1) }
+        } else {
+            self.span_lanes::<TEST, BOTTOM, LANES>(interp, row, x0, x1)
+        }
+    }
+
+    #[target_feature(enable = "avx2")]
+    #[cfg(target_arch = "x86_64")]
+    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
+        self.span_lanes::<TEST, BOTTOM, WIDE_LANES>(interp, row, x0, x1)
+    }
+
+    #[cfg(not(target_arch = "x86_64"))]
+    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
+        self.span_lanes::<TEST, BOTTOM, WIDE_LANES>(interp, row, x0, x1)
+    }
+
+    #[inline(always)]
+    fn span_lanes<const TEST: u8, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
         let quad_y = (row & !1) as f32;
         let rows = RowTerms::new(interp, quad_y);
         let row_start = self.target.row_start(row);
@@ -275,32 +314,32 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         let mut x = x0 & !1;
         while x < x1 {
             let first = (x0 - x).max(0) as usize;
-            let end = ((x1 - x) as usize).min(LANES);
+            let end = ((x1 - x) as usize).min(L);
             let idx = row_start + x as usize;
-            let mut live = [0; LANES];
+            let mut live = [0; L];
             for (k, l) in live.iter_mut().enumerate() {
                 *l = mask(k >= first && k < end);
             }
-            if x as usize + LANES <= self.target.width {
+            if x as usize + L <= self.target.width {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
                 // unchanged (they are in the same row, so no other thread owns them).
-                let depth: &mut [u32; LANES] = (&mut self.target.depth[idx..idx + LANES]).try_into().unwrap();
-                let color: &mut [[u8; 4]; LANES] = (&mut self.target.color[idx..idx + LANES]).try_into().unwrap();
-                shade_lanes::<S, TEST, BOTTOM>(self.shader, self.ops, interp, &rows, x, live, depth, color);
+                let depth: &mut [u32; L] = (&mut self.target.depth[idx..idx + L]).try_into().unwrap();
+                let color: &mut [[u8; 4]; L] = (&mut self.target.color[idx..idx + L]).try_into().unwrap();
+                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, self.ops, interp, &rows, x, live, depth, color);
             } else {
-                let mut depth = [0; LANES];
-                let mut color = [[0; 4]; LANES];
+                let mut depth = [0; L];
+                let mut color = [[0; 4]; L];
                 for k in first..end {
                     depth[k] = self.target.depth[idx + k];
                     color[k] = self.target.color[idx + k];
                 }
-                shade_lanes::<S, TEST, BOTTOM>(self.shader, self.ops, interp, &rows, x, live, &mut depth, &mut color);
+                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, self.ops, interp, &rows, x, live, &mut depth, &mut color);
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     self.target.color[idx + k] = color[k];
                 }
             }
-            x += LANES as i32;
+            x += L as i32;
         }
     }
 
@@ -316,22 +355,22 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
 /// Depth tests, shades and writes the lanes from the even `x` whose `live` mask is set.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool>(
+fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: usize>(
     shader: &S,
     ops: &FragmentOps,
     interp: &Interpolants,
     rows: &RowTerms,
     x: i32,
-    live: [u32; LANES],
-    depth: &mut [u32; LANES],
-    color: &mut [[u8; 4]; LANES],
+    live: [u32; L],
+    depth: &mut [u32; L],
+    color: &mut [[u8; 4]; L],
 ) {
     let quad_x = quad_x_lanes(x);
     let mut pass = live;
     if TEST != depth_code::NONE {
-        let z = depth_lanes(&interp.z.lanes::<BOTTOM>(&quad_x, rows.z));
+        let z = depth_lanes(&interp.z.lanes::<BOTTOM, L>(&quad_x, rows.z));
         let mut any = 0;
-        for k in 0..LANES {
+        for k in 0..L {
             pass[k] &= mask(depth_passes::<TEST>(z[k], depth[k]));
             any |= pass[k];
         }
@@ -339,32 +378,32 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool>(
             return;
         }
         if ops.depth_write {
-            for k in 0..LANES {
+            for k in 0..L {
                 depth[k] = (z[k] & pass[k]) | (depth[k] & !pass[k]);
             }
         }
     }
     let n = interp.count;
-    let mut values = [[0.0f32; LANES]; MAX_VARYINGS];
+    let mut values = [[0.0f32; L]; MAX_VARYINGS];
     if interp.perspective {
-        let w = interp.w.lanes::<BOTTOM>(&quad_x, rows.w);
+        let w = interp.w.lanes::<BOTTOM, L>(&quad_x, rows.w);
         for i in 0..n {
-            let v = interp.varyings[i].lanes::<BOTTOM>(&quad_x, rows.varyings[i]);
-            for k in 0..LANES {
+            let v = interp.varyings[i].lanes::<BOTTOM, L>(&quad_x, rows.varyings[i]);
+            for k in 0..L {
                 values[i][k] = v[k] / w[k];
             }
         }
     } else {
         for i in 0..n {
-            values[i] = interp.varyings[i].lanes::<BOTTOM>(&quad_x, rows.varyings[i]);
+            values[i] = interp.varyings[i].lanes::<BOTTOM, L>(&quad_x, rows.varyings[i]);
         }
     }
-    let mut rgba = [[0.0f32; LANES]; 4];
-    shader.shade_lanes(&values, n, &mut rgba);
+    let mut rgba = [[0.0f32; L]; 4];
+    shader.shade_lanes::<L>(&values, n, &mut rgba);
     let (r, g, b, a) = (channel_lanes(&rgba[0]), channel_lanes(&rgba[1]), channel_lanes(&rgba[2]), channel_lanes(&rgba[3]));
     let m = ops.color_mask;
     let write = u32::from_le_bytes([m[0], m[1], m[2], m[3]].map(|on| if on { 0xFF } else { 0 }));
-    for k in 0..LANES {
+    for k in 0..L {
         let new = r[k] | (g[k] << 8) | (b[k] << 16) | (a[k] << 24);
         let old = u32::from_le_bytes(color[k]);
         let keep = !(pass[k] & write);

@@ -6,7 +6,7 @@ use super::assemble::{assemble, Assembled, Mode};
 use super::clip::{clip_line, clip_triangle, outcode, ClipPolygon};
 use super::lighting::LightingPlan;
 use super::{layout, AttribLayout, ClipVertex};
-use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading, StateId, LANES, MAX_VARYINGS};
+use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading, StateId, MAX_VARYINGS};
 use std::sync::Arc;
 use glam::Vec3;
 
@@ -96,9 +96,9 @@ impl FragmentShader for ColorSumShader {
     }
 
     #[inline(always)]
-    fn shade_lanes(&self, v: &[Lanes; MAX_VARYINGS], _count: usize, rgba: &mut [Lanes; 4]) {
+    fn shade_lanes<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], _count: usize, rgba: &mut [Lanes<L>; 4]) {
         for c in 0..3 {
-            for k in 0..LANES {
+            for k in 0..L {
                 rgba[c][k] = v[c][k] + v[c + 4][k];
             }
         }
