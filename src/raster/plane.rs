@@ -90,8 +90,17 @@ const WIDE_SPAN: i32 = 16;
 /// One value per lane.
 pub type Lanes<const L: usize = LANES> = [f32; L];
 
+/// Tests turn the wide groups off to compare both widths (which must give the same bits, so
+/// other tests running meanwhile are unaffected).
+#[cfg(test)]
+pub(crate) static NARROW_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 /// Whether the CPU runs AVX2 (detected once).
 fn has_avx2() -> bool {
+    #[cfg(test)]
+    if NARROW_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
+        return false;
+    }
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("avx2")

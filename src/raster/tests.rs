@@ -479,3 +479,16 @@ fn queued_primitives_give_the_same_bytes_on_any_number_of_threads() {
         assert!(fb.depth == reference.depth, "depth differs with {threads} threads");
     }
 }
+
+#[test]
+fn wide_and_narrow_lane_groups_give_the_same_bytes() {
+    use std::sync::atomic::Ordering;
+    let (w, h) = (203, 64);
+    let mut wide = Framebuffer::new(w, h);
+    queued_scene(&mut wide, &mut Framebuffer::new(w, h), 1);
+    super::plane::NARROW_ONLY.store(true, Ordering::Relaxed);
+    let mut narrow = Framebuffer::new(w, h);
+    queued_scene(&mut narrow, &mut Framebuffer::new(w, h), 1);
+    super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
+    assert!(wide.color == narrow.color && wide.depth == narrow.depth);
+}
