@@ -29,11 +29,15 @@ pub fn make_current(context: Option<Context>) {
 /// default value so the user's program goes on.
 #[inline]
 pub fn with_context<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
-    if IN_CALL.swap(true, Ordering::Acquire) {
+    // A load and a store rather than a swap: the guard catches re-entry on the calling thread
+    // (GL contexts are used from one thread at a time), and plain moves cost nothing next to
+    // the locked exchange a swap compiles to, on every glVertex.
+    if IN_CALL.load(Ordering::Relaxed) {
         // A re-entrant call can only come from a bug in glint itself (GL never calls back).
         report_once("re-entrant GL call ignored");
         return R::default();
     }
+    IN_CALL.store(true, Ordering::Relaxed);
     // SAFETY: IN_CALL guarantees no other borrow of the context is live.
     let slot = unsafe { &mut *CURRENT.0.get() };
     let result = match slot.as_deref_mut() {
@@ -49,7 +53,7 @@ pub fn with_context<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
             R::default()
         }
     };
-    IN_CALL.store(false, Ordering::Release);
+    IN_CALL.store(false, Ordering::Relaxed);
     result
 }
 

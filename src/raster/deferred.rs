@@ -12,7 +12,7 @@
 
 use super::plane::PixelTarget;
 use super::primitives::{raster_clip, DrawInto};
-use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading};
+use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::sync::{Arc, OnceLock};
 
 /// Framebuffer rows per band: small enough to balance two threads on small frames, large
@@ -40,32 +40,43 @@ pub struct StateId {
     generation: u64,
 }
 
-/// A queued primitive, in GL window coordinates.
-#[derive(Clone, Copy, Debug)]
-enum Command {
-    Triangle { v: [RasterVertex; 3], shading: Shading, state: u32 },
-    Line { v: [RasterVertex; 2], width: f32, shading: Shading, state: u32 },
-    Point { v: RasterVertex, size: f32, shading: Shading, state: u32 },
+/// What a queued primitive is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Triangle,
+    Line,
+    Point,
 }
 
-impl Command {
-    fn state(&self) -> u32 {
-        match *self {
-            Command::Triangle { state, .. } | Command::Line { state, .. } | Command::Point { state, .. } => state,
+impl Kind {
+    fn vertices(self) -> usize {
+        match self {
+            Kind::Triangle => 3,
+            Kind::Line => 2,
+            Kind::Point => 1,
         }
     }
+}
 
-    /// The framebuffer rows the primitive may touch, generously rounded; `None` when it may
-    /// touch any row (coordinates that are not finite).
-    fn rows(&self) -> Option<(f32, f32)> {
-        let (lo, hi, margin) = match self {
-            Command::Triangle { v, .. } => (v[0].y.min(v[1].y).min(v[2].y), v[0].y.max(v[1].y).max(v[2].y), 0.0),
-            Command::Line { v, width, .. } => (v[0].y.min(v[1].y), v[0].y.max(v[1].y), width.abs() * 0.5),
-            Command::Point { v, size, .. } => (v.y, v.y, size.abs() * 0.5),
-        };
-        let (lo, hi) = (lo - margin - 2.0, hi + margin + 2.0);
-        (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
-    }
+/// A queued primitive. Its vertices are in [`Deferred::floats`] from `first_float`, each as
+/// x, y, z, 1/w and the state's varyings (only those: the rasterizer reads no others).
+#[derive(Clone, Copy, Debug)]
+struct Command {
+    kind: Kind,
+    shading: Shading,
+    state: u32,
+    /// Line width or point size.
+    size: f32,
+    first_float: u32,
+}
+
+/// The framebuffer rows `v` may touch, generously rounded (`margin` more on both sides); `None`
+/// when it may touch any row (coordinates that are not finite).
+fn rows_touched(v: &[RasterVertex], margin: f32) -> Option<(f32, f32)> {
+    let lo = v.iter().map(|v| v.y).fold(f32::INFINITY, f32::min);
+    let hi = v.iter().map(|v| v.y).fold(f32::NEG_INFINITY, f32::max);
+    let (lo, hi) = (lo - margin - 2.0, hi + margin + 2.0);
+    (lo.is_finite() && hi.is_finite() && v.iter().all(|v| v.y.is_finite())).then_some((lo, hi))
 }
 
 /// A fragment shader behind a trait object, called once per primitive and band (not per
@@ -83,6 +94,7 @@ impl<S: FragmentShader + Send + Sync> ShaderProgram for S {
 /// One queued primitive to draw into one band.
 pub struct BandJob<'a, 'b> {
     command: &'b Command,
+    floats: &'b [f32],
     state: &'b RasterState,
     target: PixelTarget<'a>,
     band: PixelRect,
@@ -92,11 +104,21 @@ impl BandJob<'_, '_> {
     fn run<S: FragmentShader>(self, shader: &S) {
         let s = self.state;
         let clip = raster_clip(self.target.width, self.target.height, s.ops.scissor, Some(self.band));
+        let count = s.varying_count.min(MAX_VARYINGS);
+        let mut v = [RasterVertex::default(); 3];
+        let stride = 4 + count;
+        let first = self.command.first_float as usize;
+        for (k, vertex) in v.iter_mut().enumerate().take(self.command.kind.vertices()) {
+            let f = &self.floats[first + k * stride..first + (k + 1) * stride];
+            *vertex = RasterVertex { x: f[0], y: f[1], z: f[2], inv_w: f[3], varyings: [0.0; MAX_VARYINGS] };
+            vertex.varyings[..count].copy_from_slice(&f[4..]);
+        }
         let mut into = DrawInto { target: self.target, ops: &s.ops, shader, clip, varying_count: s.varying_count };
-        match self.command {
-            Command::Triangle { v, shading, .. } => into.triangle(v, *shading),
-            Command::Line { v, width, shading, .. } => into.line(v, *width, *shading),
-            Command::Point { v, size, shading, .. } => into.point(v, *size, *shading),
+        let (shading, size) = (self.command.shading, self.command.size);
+        match self.command.kind {
+            Kind::Triangle => into.triangle(&v, shading),
+            Kind::Line => into.line(&[v[0], v[1]], size, shading),
+            Kind::Point => into.point(&v[0], size, shading),
         }
     }
 }
@@ -113,6 +135,8 @@ fn default_threads() -> usize {
 /// The queue of a framebuffer.
 pub struct Deferred {
     commands: Vec<Command>,
+    /// The queued vertices (see [`Command`]).
+    floats: Vec<f32>,
     states: Vec<RasterState>,
     /// Per band, the indices of the commands that may touch it, in submission order.
     bins: Vec<Vec<u32>>,
@@ -124,6 +148,7 @@ impl Deferred {
     pub fn new(height: usize) -> Self {
         Deferred {
             commands: Vec::new(),
+            floats: Vec::new(),
             states: Vec::new(),
             bins: (0..height.div_ceil(BAND_ROWS)).map(|_| Vec::new()).collect(),
             generation: 0,
@@ -158,10 +183,10 @@ impl Deferred {
         self.commands.len() >= QUEUE_LIMIT
     }
 
-    fn push(&mut self, command: Command, height: usize) {
-        let index = self.commands.len() as u32;
+    fn push(&mut self, kind: Kind, v: &[RasterVertex], size: f32, shading: Shading, state: StateId, height: usize) {
         let bands = self.bins.len();
-        let (first, last) = match command.rows() {
+        let margin = if kind == Kind::Triangle { 0.0 } else { size.abs() * 0.5 };
+        let (first, last) = match rows_touched(v, margin) {
             // Wholly above or below the framebuffer: nothing to draw.
             Some((lo, hi)) if hi < 0.0 || lo > height as f32 => return,
             Some((lo, hi)) => {
@@ -170,22 +195,29 @@ impl Deferred {
             }
             None => (0, bands.saturating_sub(1)),
         };
+        let Some(registered) = self.states.get(state.index as usize) else { return };
+        let count = registered.varying_count.min(MAX_VARYINGS);
+        let index = self.commands.len() as u32;
         for bin in &mut self.bins[first.min(bands)..(last + 1).min(bands)] {
             bin.push(index);
         }
-        self.commands.push(command);
+        self.commands.push(Command { kind, shading, state: state.index, size, first_float: self.floats.len() as u32 });
+        for vertex in v {
+            self.floats.extend_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
+            self.floats.extend_from_slice(&vertex.varyings[..count]);
+        }
     }
 
     pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading, state: StateId, height: usize) {
-        self.push(Command::Triangle { v: *v, shading, state: state.index }, height);
+        self.push(Kind::Triangle, v, 0.0, shading, state, height);
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId, height: usize) {
-        self.push(Command::Line { v: *v, width, shading, state: state.index }, height);
+        self.push(Kind::Line, v, width, shading, state, height);
     }
 
     pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading, state: StateId, height: usize) {
-        self.push(Command::Point { v: *v, size, shading, state: state.index }, height);
+        self.push(Kind::Point, std::slice::from_ref(v), size, shading, state, height);
     }
 
     /// Draws every queued primitive into `color` and `depth` (a framebuffer of `width` x
@@ -200,7 +232,7 @@ impl Deferred {
                     work[i % threads].push(Band { index: i, color: c, depth: d });
                 }
             }
-            let queue = Queue { commands: &self.commands, states: &self.states, bins: &self.bins, width, height };
+            let queue = Queue { commands: &self.commands, floats: &self.floats, states: &self.states, bins: &self.bins, width, height };
             let mut work = work.into_iter();
             let mine = work.next().unwrap_or_default();
             std::thread::scope(|scope| {
@@ -210,6 +242,7 @@ impl Deferred {
                 queue.draw_bands(mine);
             });
             self.commands.clear();
+            self.floats.clear();
             for bin in &mut self.bins {
                 bin.clear();
             }
@@ -232,6 +265,7 @@ struct Band<'a> {
 #[derive(Clone, Copy)]
 struct Queue<'q> {
     commands: &'q [Command],
+    floats: &'q [f32],
     states: &'q [RasterState],
     bins: &'q [Vec<u32>],
     width: usize,
@@ -246,9 +280,9 @@ impl Queue<'_> {
             let rect = PixelRect { x0: 0, y0: first_row as i32, x1: self.width as i32, y1: (first_row + rows) as i32 };
             for &c in &self.bins[index] {
                 let command = &self.commands[c as usize];
-                let Some(state) = self.states.get(command.state() as usize) else { continue };
+                let Some(state) = self.states.get(command.state as usize) else { continue };
                 let target = PixelTarget { color: &mut *color, depth: &mut *depth, width: self.width, height: self.height, first_row };
-                state.program.draw(BandJob { command, state, target, band: rect });
+                state.program.draw(BandJob { command, floats: self.floats, state, target, band: rect });
             }
         }
     }
