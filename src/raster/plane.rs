@@ -321,6 +321,8 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         // Groups of lanes start at even x (see `quad_x_lanes`); pixels of a group outside
         // x0..x1 are masked off.
         let mut x = x0 & !1;
+        // Varyings past the primitive's count stay zero, so this is cleared once per span.
+        let mut values = [[0.0f32; L]; MAX_VARYINGS];
         while x < x1 {
             let first = (x0 - x).max(0) as usize;
             let end = ((x1 - x) as usize).min(L);
@@ -334,7 +336,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 // unchanged (they are in the same row, so no other thread owns them).
                 let depth: &mut [u32; L] = (&mut self.target.depth[idx..idx + L]).try_into().unwrap();
                 let color: &mut [[u8; 4]; L] = (&mut self.target.color[idx..idx + L]).try_into().unwrap();
-                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, self.ops, interp, &rows, x, live, depth, color);
+                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, self.ops, interp, &rows, x, live, &mut values, depth, color);
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
@@ -342,7 +344,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     depth[k] = self.target.depth[idx + k];
                     color[k] = self.target.color[idx + k];
                 }
-                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, self.ops, interp, &rows, x, live, &mut depth, &mut color);
+                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, self.ops, interp, &rows, x, live, &mut values, &mut depth, &mut color);
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     self.target.color[idx + k] = color[k];
@@ -371,6 +373,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     rows: &RowTerms,
     x: i32,
     live: [u32; L],
+    values: &mut [Lanes<L>; MAX_VARYINGS],
     depth: &mut [u32; L],
     color: &mut [[u8; 4]; L],
 ) {
@@ -393,7 +396,6 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
         }
     }
     let n = interp.count;
-    let mut values = [[0.0f32; L]; MAX_VARYINGS];
     if interp.perspective {
         let w = interp.w.lanes::<BOTTOM, L>(&quad_x, rows.w);
         for i in 0..n {
@@ -408,7 +410,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
         }
     }
     let mut rgba = [[0.0f32; L]; 4];
-    shader.shade_lanes::<L>(&values, n, &mut rgba);
+    shader.shade_lanes::<L>(values, n, &mut rgba);
     let (r, g, b, a) = (channel_lanes(&rgba[0]), channel_lanes(&rgba[1]), channel_lanes(&rgba[2]), channel_lanes(&rgba[3]));
     let m = ops.color_mask;
     let write = u32::from_le_bytes([m[0], m[1], m[2], m[3]].map(|on| if on { 0xFF } else { 0 }));
