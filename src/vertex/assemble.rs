@@ -61,9 +61,12 @@ pub fn assemble(mode: Mode, count: usize, mut emit: impl FnMut(Assembled)) {
         Mode::Polygon => (1..count.saturating_sub(1)).for_each(|i| emit(tri([0, i, i + 1], 0))),
         Mode::Quads => (0..count / 4).for_each(|q| split_quad([4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 3], &mut emit)),
         Mode::QuadStrip => {
+            // Quad q of a strip has vertices 2q, 2q+1 on one side and 2q+2, 2q+3 on the other;
+            // softpipe splits it as the quad (2q+2, 2q, 2q+1, 2q+3), so 2q+3 (the provoking
+            // vertex GL names) comes last in both halves (measured on OSMesa 22.3.6).
             for q in 0..(count / 2).saturating_sub(1) {
                 let b = 2 * q;
-                split_quad([b, b + 1, b + 3, b + 2], &mut emit);
+                split_quad([b + 2, b, b + 1, b + 3], &mut emit);
             }
         }
     }
@@ -103,6 +106,12 @@ mod tests {
     fn line_loop_closes_back_to_first() {
         let l = collect(Mode::LineLoop, 3);
         assert_eq!(l.last(), Some(&Assembled::Line { v: [2, 0], provoking: 0 }));
+    }
+
+    #[test]
+    fn quad_strip_splits_like_softpipe_and_last_vertex_provokes() {
+        let q = collect(Mode::QuadStrip, 4);
+        assert_eq!(q, vec![Assembled::Triangle { v: [2, 0, 3], provoking: 3 }, Assembled::Triangle { v: [0, 1, 3], provoking: 3 }]);
     }
 
     #[test]
