@@ -45,6 +45,10 @@ impl Context {
     #[inline]
     pub fn color(&mut self, color: Vec4) {
         self.current.color = color;
+        if self.caps.is_on(GL_COLOR_MATERIAL) {
+            // The plan reads tracked colours from the vertex, so this needs no re-plan.
+            self.lighting.track_color(color);
+        }
     }
 
     #[inline]

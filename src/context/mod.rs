@@ -4,6 +4,7 @@
 pub mod caps;
 pub mod get;
 pub mod immediate;
+pub mod lighting;
 pub mod matrix;
 pub mod pixels;
 pub mod state;
@@ -124,6 +125,8 @@ pub struct Context {
     pub lighting: LightingState,
     pub pixel_store: pixels::PixelStore,
     batch: Option<Batch>,
+    /// glMaterial calls inside the open glBegin/glEnd.
+    material_segments: Vec<lighting::MaterialSegment>,
     /// Vertices kept between batches so that immediate mode allocates nothing in steady state.
     spare_vertices: Vec<ObjectVertex>,
     clip_vertices: Vec<ClipVertex>,
@@ -145,6 +148,7 @@ impl Context {
             lighting: LightingState::default(),
             pixel_store: pixels::PixelStore::default(),
             batch: None,
+            material_segments: Vec::new(),
             spare_vertices: Vec::new(),
             clip_vertices: Vec::new(),
             plans: None,
@@ -199,8 +203,8 @@ impl Context {
         let phong = self.state.shade_model == GL_PHONG_WIN;
         let color = match (lighting, phong) {
             (false, _) => ColorStage::PassThrough,
-            (true, false) => ColorStage::PerVertex(LightingPlan::new(&self.lighting)),
-            (true, true) => ColorStage::PerPixel(LightingPlan::new(&self.lighting)),
+            (true, false) => ColorStage::PerVertex(LightingPlan::new(&self.lighting, &self.light_enables())),
+            (true, true) => ColorStage::PerPixel(LightingPlan::new(&self.lighting, &self.light_enables())),
         };
         let vertex = VertexPlan {
             modelview,
@@ -262,6 +266,9 @@ impl Context {
 
     /// Runs a finished batch through the vertex and primitive stages into the framebuffer.
     fn draw_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
+        if self.has_material_segments() {
+            return self.draw_batch_with_material_segments(mode, vertices);
+        }
         if self.plans.is_none() {
             self.plans = Some(self.build_plans());
         }

@@ -23,6 +23,9 @@ impl Context {
         if on && !Caps::is_drawn(cap) {
             report_once(&format!("capability 0x{cap:04X} is accepted but not drawn yet"));
         }
+        if cap == GL_COLOR_MATERIAL {
+            self.color_material_changed();
+        }
         self.invalidate();
     }
 

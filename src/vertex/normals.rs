@@ -30,9 +30,11 @@ impl NormalTransform {
             NormalFixup::Normalize
         } else if rescale {
             // GL 1.2: the factor is 1 / length of the third row of the inverse's upper 3x3
-            // (the third column of its transpose), which undoes a uniform scale.
-            let len = inverse_transpose.z_axis.length();
-            NormalFixup::Rescale(if len > 0.0 && len.is_finite() { 1.0 / len } else { 1.0 })
+            // (the third column of its transpose), which undoes a uniform scale. Mesa computes
+            // it as 1/sqrt of the squared length and uses 1 when that is below 1e-12.
+            let z = inverse_transpose.z_axis;
+            let len2 = z.x * z.x + z.y * z.y + z.z * z.z;
+            NormalFixup::Rescale(if len2 >= 1e-12 && len2.is_finite() { 1.0 / len2.sqrt() } else { 1.0 })
         } else {
             NormalFixup::None
         };
@@ -45,9 +47,10 @@ impl NormalTransform {
         match self.fixup {
             NormalFixup::None => e,
             NormalFixup::Normalize => {
-                let len = e.length();
-                // A zero normal stays zero rather than becoming NaN.
-                if len > 0.0 && len.is_finite() { e / len } else { e }
+                // As Mesa's vertex program: times 1/sqrt of the squared length. A zero normal
+                // stays zero rather than becoming NaN.
+                let len2 = e.x * e.x + e.y * e.y + e.z * e.z;
+                if len2 > 0.0 && len2.is_finite() { e * (1.0 / len2.sqrt()) } else { e }
             }
             NormalFixup::Rescale(f) => e * f,
         }

@@ -46,6 +46,11 @@ impl VertexPlan {
     /// Runs the per-vertex stages over `input`, replacing the contents of `out`.
     pub fn run(&self, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
         out.clear();
+        self.run_appending(input, out);
+    }
+
+    /// Runs the per-vertex stages over `input`, appending to `out`.
+    pub fn run_appending(&self, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
         out.reserve(input.len());
         match &self.color {
             ColorStage::PassThrough => out.extend(input.iter().map(|v| self.pass_through(v))),

@@ -3,5 +3,6 @@
 
 pub mod get;
 pub mod immediate;
+pub mod lighting;
 pub mod matrix;
 pub mod state;

@@ -1,0 +1,315 @@
+//! glLight, glLightModel, glMaterial, glColorMaterial and their glGet forms, with GL's
+//! validation; and glMaterial between glBegin and glEnd, which changes the material from the
+//! next vertex on.
+
+use super::get::Values;
+use super::Context;
+use crate::abi::enums::*;
+use crate::abi::types::GLenum;
+use crate::vertex::assemble::Mode;
+use crate::vertex::lighting::{LightEnables, Material, BACK, FRONT, MAX_EXPONENT, MAX_LIGHTS};
+use crate::vertex::ObjectVertex;
+use glam::{Mat3, Vec3, Vec4};
+
+/// How many values a pname takes and whether integer forms map them linearly like colours
+/// (GL 1.5 section 2.14.1) or convert them by value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ParamShape {
+    pub count: usize,
+    pub color: bool,
+}
+
+const COLOR4: ParamShape = ParamShape { count: 4, color: true };
+const VALUE4: ParamShape = ParamShape { count: 4, color: false };
+const VALUE3: ParamShape = ParamShape { count: 3, color: false };
+const VALUE1: ParamShape = ParamShape { count: 1, color: false };
+
+/// The shape of a glLight pname; `None` for a pname glLight does not take.
+pub fn light_param(pname: GLenum) -> Option<ParamShape> {
+    Some(match pname {
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR => COLOR4,
+        GL_POSITION => VALUE4,
+        GL_SPOT_DIRECTION => VALUE3,
+        GL_SPOT_EXPONENT | GL_SPOT_CUTOFF | GL_CONSTANT_ATTENUATION | GL_LINEAR_ATTENUATION | GL_QUADRATIC_ATTENUATION => VALUE1,
+        _ => return None,
+    })
+}
+
+/// The shape of a glLightModel pname.
+pub fn light_model_param(pname: GLenum) -> Option<ParamShape> {
+    Some(match pname {
+        GL_LIGHT_MODEL_AMBIENT => COLOR4,
+        GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => VALUE1,
+        _ => return None,
+    })
+}
+
+/// The shape of a glMaterial pname.
+pub fn material_param(pname: GLenum) -> Option<ParamShape> {
+    Some(match pname {
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => COLOR4,
+        GL_SHININESS => VALUE1,
+        GL_COLOR_INDEXES => VALUE3,
+        _ => return None,
+    })
+}
+
+/// The material in effect from vertex `first_vertex` of the open batch on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MaterialSegment {
+    pub first_vertex: usize,
+    pub materials: [Material; 2],
+}
+
+fn light_index(light: GLenum) -> Option<usize> {
+    let i = light.wrapping_sub(GL_LIGHT0) as usize;
+    (i < MAX_LIGHTS).then_some(i)
+}
+
+/// The material indices a glMaterial or glColorMaterial face names.
+fn faces(face: GLenum) -> Option<&'static [usize]> {
+    match face {
+        GL_FRONT => Some(&[FRONT]),
+        GL_BACK => Some(&[BACK]),
+        GL_FRONT_AND_BACK => Some(&[FRONT, BACK]),
+        _ => None,
+    }
+}
+
+fn vec4(v: &[f32]) -> Vec4 {
+    Vec4::new(v[0], v[1], v[2], v[3])
+}
+
+fn vec3(v: &[f32]) -> Vec3 {
+    Vec3::new(v[0], v[1], v[2])
+}
+
+fn colour_values(c: Vec4) -> Values {
+    Values::normalized(&c.to_array().map(f64::from))
+}
+
+/// Whether `v` holds exactly the values `shape` asks for (the scalar entry points pass one value,
+/// so a vector pname given to glLightf is rejected here, as GL says).
+fn fits(shape: Option<ParamShape>, v: &[f32]) -> bool {
+    shape.is_some_and(|s| s.count == v.len())
+}
+
+impl Context {
+    /// The light enables and GL_COLOR_MATERIAL, for [`crate::vertex::lighting::LightingPlan`].
+    pub fn light_enables(&self) -> LightEnables {
+        LightEnables {
+            lights: std::array::from_fn(|i| self.caps.is_on(GL_LIGHT0 + i as GLenum)),
+            color_material: self.caps.is_on(GL_COLOR_MATERIAL),
+        }
+    }
+
+    /// glLight*: `v` holds the values already converted to float.
+    pub fn light(&mut self, light: GLenum, pname: GLenum, v: &[f32]) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let Some(index) = light_index(light) else { return self.record_error(GL_INVALID_ENUM) };
+        if !fits(light_param(pname), v) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        let modelview = *self.matrices.modelview.top();
+        let l = &mut self.lighting.lights[index];
+        match pname {
+            GL_AMBIENT => l.ambient = vec4(v),
+            GL_DIFFUSE => l.diffuse = vec4(v),
+            GL_SPECULAR => l.specular = vec4(v),
+            GL_POSITION => l.position = modelview * vec4(v),
+            GL_SPOT_DIRECTION => l.spot_direction = Mat3::from_mat4(modelview) * vec3(v),
+            GL_SPOT_EXPONENT if (0.0..=MAX_EXPONENT).contains(&v[0]) => l.spot_exponent = v[0],
+            GL_SPOT_CUTOFF if (0.0..=90.0).contains(&v[0]) || v[0] == 180.0 => l.spot_cutoff = v[0],
+            GL_CONSTANT_ATTENUATION if v[0] >= 0.0 => l.attenuation.x = v[0],
+            GL_LINEAR_ATTENUATION if v[0] >= 0.0 => l.attenuation.y = v[0],
+            GL_QUADRATIC_ATTENUATION if v[0] >= 0.0 => l.attenuation.z = v[0],
+            _ => return self.record_error(GL_INVALID_VALUE),
+        }
+        self.invalidate();
+    }
+
+    /// glLightModel*.
+    pub fn light_model(&mut self, pname: GLenum, v: &[f32]) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !fits(light_model_param(pname), v) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        let model = &mut self.lighting.model;
+        match pname {
+            GL_LIGHT_MODEL_AMBIENT => model.ambient = vec4(v),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => model.local_viewer = v[0] != 0.0,
+            GL_LIGHT_MODEL_TWO_SIDE => model.two_side = v[0] != 0.0,
+            _ => match v[0] as i64 as GLenum {
+                GL_SINGLE_COLOR => model.separate_specular = false,
+                GL_SEPARATE_SPECULAR_COLOR => model.separate_specular = true,
+                _ => return self.record_error(GL_INVALID_ENUM),
+            },
+        }
+        self.invalidate();
+    }
+
+    /// glMaterial*, also allowed between glBegin and glEnd. Colours that GL_COLOR_MATERIAL is
+    /// tracking are left alone, as Mesa does.
+    pub fn material(&mut self, face: GLenum, pname: GLenum, v: &[f32]) {
+        let Some(faces) = faces(face) else { return self.record_error(GL_INVALID_ENUM) };
+        if !fits(material_param(pname), v) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        if pname == GL_SHININESS && !(0.0..=MAX_EXPONENT).contains(&v[0]) {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        if self.in_begin_end() {
+            self.start_material_segment();
+        }
+        let tracking = self.caps.is_on(GL_COLOR_MATERIAL);
+        for &f in faces {
+            let tracked = if tracking { self.lighting.color_material.tracked(f) } else { Default::default() };
+            let m = &mut self.lighting.materials[f];
+            match pname {
+                GL_AMBIENT if !tracked.ambient => m.ambient = vec4(v),
+                GL_DIFFUSE if !tracked.diffuse => m.diffuse = vec4(v),
+                GL_SPECULAR if !tracked.specular => m.specular = vec4(v),
+                GL_EMISSION if !tracked.emission => m.emission = vec4(v),
+                GL_AMBIENT_AND_DIFFUSE => {
+                    if !tracked.ambient {
+                        m.ambient = vec4(v);
+                    }
+                    if !tracked.diffuse {
+                        m.diffuse = vec4(v);
+                    }
+                }
+                GL_SHININESS => m.shininess = v[0],
+                GL_COLOR_INDEXES => m.color_indexes = vec3(v),
+                _ => {}
+            }
+        }
+        if let Some(last) = self.material_segments.last_mut() {
+            last.materials = self.lighting.materials;
+        }
+        if !self.in_begin_end() {
+            self.invalidate();
+        }
+    }
+
+    /// glColorMaterial.
+    pub fn color_material(&mut self, face: GLenum, mode: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if faces(face).is_none() || !matches!(mode, GL_EMISSION | GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_AMBIENT_AND_DIFFUSE) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        self.lighting.color_material.face = face;
+        self.lighting.color_material.mode = mode;
+        self.color_material_changed();
+    }
+
+    /// After GL_COLOR_MATERIAL is enabled or its target changes: GL copies the current colour into
+    /// the tracked material colours at once.
+    pub fn color_material_changed(&mut self) {
+        if self.caps.is_on(GL_COLOR_MATERIAL) {
+            self.lighting.track_color(self.current.color);
+        }
+        self.invalidate();
+    }
+
+    /// glGetLight*: the value, or `None` with the error recorded.
+    pub fn get_light(&mut self, light: GLenum, pname: GLenum) -> Option<Values> {
+        if self.refuse_inside_begin_end() {
+            return None;
+        }
+        let Some(index) = light_index(light) else {
+            self.record_error(GL_INVALID_ENUM);
+            return None;
+        };
+        let l = &self.lighting.lights[index];
+        Some(match pname {
+            GL_AMBIENT => colour_values(l.ambient),
+            GL_DIFFUSE => colour_values(l.diffuse),
+            GL_SPECULAR => colour_values(l.specular),
+            GL_POSITION => Values::floats(&l.position.to_array()),
+            GL_SPOT_DIRECTION => Values::floats(&l.spot_direction.to_array()),
+            GL_SPOT_EXPONENT => Values::floats(&[l.spot_exponent]),
+            GL_SPOT_CUTOFF => Values::floats(&[l.spot_cutoff]),
+            GL_CONSTANT_ATTENUATION => Values::floats(&[l.attenuation.x]),
+            GL_LINEAR_ATTENUATION => Values::floats(&[l.attenuation.y]),
+            GL_QUADRATIC_ATTENUATION => Values::floats(&[l.attenuation.z]),
+            _ => {
+                self.record_error(GL_INVALID_ENUM);
+                return None;
+            }
+        })
+    }
+
+    /// glGetMaterial*: FRONT or BACK only.
+    pub fn get_material(&mut self, face: GLenum, pname: GLenum) -> Option<Values> {
+        if self.refuse_inside_begin_end() {
+            return None;
+        }
+        let index = match face {
+            GL_FRONT => FRONT,
+            GL_BACK => BACK,
+            _ => {
+                self.record_error(GL_INVALID_ENUM);
+                return None;
+            }
+        };
+        let m = &self.lighting.materials[index];
+        Some(match pname {
+            GL_AMBIENT => colour_values(m.ambient),
+            GL_DIFFUSE => colour_values(m.diffuse),
+            GL_SPECULAR => colour_values(m.specular),
+            GL_EMISSION => colour_values(m.emission),
+            GL_SHININESS => Values::floats(&[m.shininess]),
+            GL_COLOR_INDEXES => Values::floats(&m.color_indexes.to_array()),
+            _ => {
+                self.record_error(GL_INVALID_ENUM);
+                return None;
+            }
+        })
+    }
+
+    /// Records that the material changes at the next vertex of the open batch, keeping the
+    /// material the earlier vertices were given.
+    fn start_material_segment(&mut self) {
+        let next_vertex = self.batch.as_ref().map_or(0, |b| b.vertices.len());
+        if self.material_segments.is_empty() {
+            self.material_segments.push(MaterialSegment { first_vertex: 0, materials: self.lighting.materials });
+        }
+        if self.material_segments.last().is_some_and(|s| s.first_vertex != next_vertex) {
+            self.material_segments.push(MaterialSegment { first_vertex: next_vertex, materials: self.lighting.materials });
+        }
+    }
+
+    /// Whether the batch being drawn had glMaterial calls inside it.
+    pub(super) fn has_material_segments(&self) -> bool {
+        !self.material_segments.is_empty()
+    }
+
+    /// Draws a batch whose material changed between its vertices: each run of vertices is lit
+    /// with the material it was given, then the whole batch is assembled as one. Per-pixel
+    /// lighting uses the final material for the whole batch.
+    pub(super) fn draw_batch_with_material_segments(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
+        let segments = std::mem::take(&mut self.material_segments);
+        let final_materials = self.lighting.materials;
+        let mut lit = std::mem::take(&mut self.clip_vertices);
+        lit.clear();
+        for (k, segment) in segments.iter().enumerate() {
+            let end = segments.get(k + 1).map_or(vertices.len(), |s| s.first_vertex).min(vertices.len());
+            let start = segment.first_vertex.min(end);
+            self.lighting.materials = segment.materials;
+            let plans = self.build_plans();
+            plans.vertex.run_appending(&vertices[start..end], &mut lit);
+        }
+        self.lighting.materials = final_materials;
+        let plans = self.build_plans();
+        let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
+        self.stages.draw(mode, &lit, &plans.draw, &mut target);
+        self.clip_vertices = lit;
+        self.plans = Some(plans);
+    }
+}

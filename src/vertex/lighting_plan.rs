@@ -1,0 +1,386 @@
+//! The lighting equation, planned once per state change and evaluated per vertex or per pixel.
+//!
+//! The arithmetic follows the program Mesa generates for fixed-function lighting
+//! (ffvertex_prog.c, run by softpipe in f32): unit vectors by multiplying with 1/sqrt of the
+//! squared length, the half vector of an infinite viewer as normalize(L + (0, 0, 1)), distance
+//! attenuation as 1 / (kc + kl d + kq d^2) with d = 1 / (1/sqrt(|VP|^2)), the spot factor as
+//! (-L . s)^e when it is strictly above cos(cutoff), LIT's max(n.L, 0) and
+//! (n.L > 0 ? max(n.H, 0)^shininess : 0), and the terms summed in Mesa's order: scene colour, then
+//! per light ambient, diffuse, specular. As in Mesa, directional lights have neither spot nor
+//! attenuation, and the alpha is the diffuse material's alpha.
+//!
+//! The plan keeps only what the state needs: enabled lights, attenuation and spot factors only
+//! where they can differ from 1, the half vector only where a specular term can be non-zero and
+//! the shininess is not 0, the back face only under two-sided lighting.
+
+use super::{LightingState, LitColors, Material, Tracked, BACK, FRONT, MAX_LIGHTS};
+use glam::{Vec3, Vec4};
+
+/// The enables lighting reads (GL_LIGHTi and GL_COLOR_MATERIAL).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LightEnables {
+    pub lights: [bool; MAX_LIGHTS],
+    pub color_material: bool,
+}
+
+/// A light's colours times one face's material colours (GL's light products).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Products {
+    ambient: Vec4,
+    diffuse: Vec4,
+    specular: Vec4,
+}
+
+impl Products {
+    fn new(light: &LightColors, material: &Material) -> Self {
+        Products {
+            ambient: light.ambient * material.ambient,
+            diffuse: light.diffuse * material.diffuse,
+            specular: light.specular * material.specular,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LightColors {
+    ambient: Vec4,
+    diffuse: Vec4,
+    specular: Vec4,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Spot {
+    /// Unit spot direction in eye space.
+    direction: Vec3,
+    /// cos(cutoff), never below 0 (cutoffs are at most 90 degrees).
+    cos_cutoff: f32,
+    exponent: f32,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Geometry {
+    /// w = 0: a fixed unit vector towards the light, and the fixed half vector of an infinite
+    /// viewer.
+    Directional { to_light: Vec3, infinite_half: Vec3 },
+    /// w != 0: the light's position divided by w, with the factors that are not identically 1.
+    Positional { position: Vec3, attenuation: Option<Vec3>, spot: Option<Spot> },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct PlannedLight {
+    geometry: Geometry,
+    colors: LightColors,
+    /// Precomputed per face, used unless GL_COLOR_MATERIAL tracks a material colour.
+    products: [Products; 2],
+    /// Whether the specular term can be non-zero on a lit face.
+    specular: bool,
+}
+
+/// Where a vertex's light direction, half vector and attenuation come from.
+struct LightRay {
+    to_light: Vec3,
+    half: Option<Vec3>,
+    attenuation: Option<f32>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FacePlan {
+    material: Material,
+    /// Emission plus material ambient times global ambient, alpha from the diffuse material.
+    scene: Vec4,
+    tracked: Tracked,
+}
+
+/// The lighting work chosen once per state change.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightingPlan {
+    lights: Vec<PlannedLight>,
+    faces: [FacePlan; 2],
+    global_ambient: Vec4,
+    face_count: usize,
+    separate_specular: bool,
+    local_viewer: bool,
+    /// Some face's shininess is not 0 and some light has a specular term.
+    needs_half: bool,
+    color_material: bool,
+}
+
+impl LightingPlan {
+    pub fn new(state: &LightingState, enables: &LightEnables) -> Self {
+        let face_count = if state.model.two_side { 2 } else { 1 };
+        let global_ambient = state.model.ambient;
+        let faces = [FRONT, BACK].map(|f| {
+            let material = state.materials[f];
+            let tracked = if enables.color_material { state.color_material.tracked(f) } else { Tracked::default() };
+            FacePlan { material, scene: scene_color(&material, global_ambient), tracked }
+        });
+        let lights: Vec<PlannedLight> = (0..MAX_LIGHTS)
+            .filter(|&i| enables.lights[i])
+            .map(|i| plan_light(&state.lights[i], &faces, face_count))
+            .collect();
+        let shiny = faces[..face_count].iter().any(|f| f.material.shininess != 0.0);
+        let needs_half = shiny && lights.iter().any(|l| l.specular);
+        LightingPlan {
+            lights,
+            faces,
+            global_ambient,
+            face_count,
+            separate_specular: state.model.separate_specular,
+            local_viewer: state.model.local_viewer,
+            needs_half,
+            color_material: faces.iter().any(|f| f.tracked.any()),
+        }
+    }
+
+    pub fn two_sided(&self) -> bool {
+        self.face_count == 2
+    }
+
+    pub fn separate_specular(&self) -> bool {
+        self.separate_specular
+    }
+
+    /// Lights a point at eye position `eye` with eye-space normal `normal`; `color` is the
+    /// current colour (used by GL_COLOR_MATERIAL).
+    #[inline]
+    pub fn light(&self, eye: Vec4, normal: Vec3, color: Vec4, out: &mut LitColors) {
+        if self.color_material {
+            self.evaluate(eye.truncate(), normal, &Tracking { plan: self, color }, out)
+        } else {
+            self.evaluate(eye.truncate(), normal, &Fixed { plan: self }, out)
+        }
+    }
+
+    /// Per-pixel lighting (GL_PHONG_WIN) from interpolated inputs laid out as
+    /// [`super::super::layout`] says: eye position, eye normal (renormalised here), vertex colour.
+    pub fn shade_pixel(&self, v: &[f32; crate::raster::MAX_VARYINGS], back_facing: bool) -> [f32; 4] {
+        use super::super::layout::*;
+        let eye = Vec4::new(v[EYE_POSITION], v[EYE_POSITION + 1], v[EYE_POSITION + 2], 1.0);
+        let normal = unit_or_zero(Vec3::new(v[EYE_NORMAL], v[EYE_NORMAL + 1], v[EYE_NORMAL + 2]));
+        let color = Vec4::new(v[VERTEX_COLOR], v[VERTEX_COLOR + 1], v[VERTEX_COLOR + 2], v[VERTEX_COLOR + 3]);
+        let mut lit = LitColors::default();
+        self.light(eye, normal, color, &mut lit);
+        let (primary, secondary) =
+            if back_facing && self.two_sided() { (lit.back, lit.back_secondary) } else { (lit.front, lit.front_secondary) };
+        // The secondary colour adds to RGB only.
+        [primary.x + secondary.x, primary.y + secondary.y, primary.z + secondary.z, primary.w]
+    }
+
+    fn evaluate<M: MaterialSource>(&self, eye: Vec3, normal: Vec3, source: &M, out: &mut LitColors) {
+        let eye_dir = if self.local_viewer { unit(eye) } else { Vec3::ZERO };
+        let mut primary = [Vec4::ZERO; 2];
+        let mut secondary = [Vec4::ZERO; 2];
+        for face in 0..self.face_count {
+            primary[face] = source.scene(face);
+        }
+        for light in &self.lights {
+            let ray = self.ray(light, eye, eye_dir);
+            let n_dot_l = dot3(normal, ray.to_light);
+            let n_dot_h = ray.half.map(|h| dot3(normal, h));
+            for face in 0..self.face_count {
+                // The back face is lit with the negated normal.
+                let sign = if face == FRONT { 1.0 } else { -1.0 };
+                let shininess = self.faces[face].material.shininess;
+                let (mut diffuse, mut specular) = lit(sign * n_dot_l, n_dot_h.map(|d| sign * d), shininess);
+                let mut ambient = 1.0;
+                if let Some(att) = ray.attenuation {
+                    (ambient, diffuse, specular) = (att, diffuse * att, specular * att);
+                }
+                let products = source.products(light, face);
+                let mut sum = products.ambient * ambient + primary[face];
+                sum = products.diffuse * diffuse + sum;
+                if light.specular {
+                    if self.separate_specular {
+                        secondary[face] = products.specular * specular + secondary[face];
+                    } else {
+                        sum = products.specular * specular + sum;
+                    }
+                }
+                primary[face] = sum;
+            }
+        }
+        let finish = |c: Vec4, face: usize| clamp01(c.truncate().extend(source.diffuse_alpha(face)));
+        out.front = finish(primary[FRONT], FRONT);
+        out.front_secondary = clamp01(secondary[FRONT]);
+        if self.face_count == 2 {
+            out.back = finish(primary[BACK], BACK);
+            out.back_secondary = clamp01(secondary[BACK]);
+        }
+    }
+
+    #[inline]
+    fn ray(&self, light: &PlannedLight, eye: Vec3, eye_dir: Vec3) -> LightRay {
+        let half_from = |to_light: Vec3| {
+            if self.local_viewer { unit(to_light - eye_dir) } else { unit(to_light + Vec3::Z) }
+        };
+        match light.geometry {
+            Geometry::Directional { to_light, infinite_half } => {
+                let half = (self.needs_half && light.specular)
+                    .then(|| if self.local_viewer { half_from(to_light) } else { infinite_half });
+                LightRay { to_light, half, attenuation: None }
+            }
+            Geometry::Positional { position, attenuation, spot } => {
+                let v = position - eye;
+                let inv_dist = 1.0 / dot3(v, v).sqrt();
+                let to_light = v * inv_dist;
+                let spot_factor = spot.map(|s| {
+                    let c = dot3(-to_light, s.direction);
+                    if s.cos_cutoff < c { pow(c, s.exponent) } else { 0.0 }
+                });
+                let distance_factor = attenuation.map(|k| {
+                    let d = 1.0 / inv_dist;
+                    1.0 / (k.x * (inv_dist * d) + k.y * d + k.z * (d * d))
+                });
+                let attenuation = match (distance_factor, spot_factor) {
+                    (Some(d), Some(s)) => Some(d * s),
+                    (d, s) => d.or(s),
+                };
+                let half = (self.needs_half && light.specular).then(|| half_from(to_light));
+                LightRay { to_light, half, attenuation }
+            }
+        }
+    }
+}
+
+/// The material colours of a vertex: the planned constants, or with GL_COLOR_MATERIAL some of
+/// them replaced by the vertex colour. Chosen once per batch, so the per-vertex code is
+/// specialised for each.
+trait MaterialSource {
+    fn scene(&self, face: usize) -> Vec4;
+    fn products(&self, light: &PlannedLight, face: usize) -> Products;
+    fn diffuse_alpha(&self, face: usize) -> f32;
+}
+
+struct Fixed<'a> {
+    plan: &'a LightingPlan,
+}
+
+impl MaterialSource for Fixed<'_> {
+    #[inline]
+    fn scene(&self, face: usize) -> Vec4 {
+        self.plan.faces[face].scene
+    }
+    #[inline]
+    fn products(&self, light: &PlannedLight, face: usize) -> Products {
+        light.products[face]
+    }
+    #[inline]
+    fn diffuse_alpha(&self, face: usize) -> f32 {
+        self.plan.faces[face].material.diffuse.w
+    }
+}
+
+struct Tracking<'a> {
+    plan: &'a LightingPlan,
+    color: Vec4,
+}
+
+impl Tracking<'_> {
+    fn material(&self, face: usize) -> Material {
+        let f = &self.plan.faces[face];
+        f.tracked.apply(&f.material, self.color)
+    }
+}
+
+impl MaterialSource for Tracking<'_> {
+    #[inline]
+    fn scene(&self, face: usize) -> Vec4 {
+        let f = &self.plan.faces[face];
+        if f.tracked.ambient || f.tracked.diffuse || f.tracked.emission {
+            scene_color(&self.material(face), self.plan.global_ambient)
+        } else {
+            f.scene
+        }
+    }
+    #[inline]
+    fn products(&self, light: &PlannedLight, face: usize) -> Products {
+        if self.plan.faces[face].tracked.any() {
+            Products::new(&light.colors, &self.material(face))
+        } else {
+            light.products[face]
+        }
+    }
+    #[inline]
+    fn diffuse_alpha(&self, face: usize) -> f32 {
+        self.material(face).diffuse.w
+    }
+}
+
+/// Emission + material ambient * global ambient; alpha is the diffuse alpha.
+fn scene_color(m: &Material, global_ambient: Vec4) -> Vec4 {
+    (global_ambient * m.ambient + m.emission).truncate().extend(m.diffuse.w)
+}
+
+fn plan_light(light: &super::Light, faces: &[FacePlan; 2], face_count: usize) -> PlannedLight {
+    let colors = LightColors { ambient: light.ambient, diffuse: light.diffuse, specular: light.specular };
+    let products = faces.map(|f| Products::new(&colors, &f.material));
+    let light_specular = light.specular.truncate() != Vec3::ZERO;
+    let specular = light_specular
+        && faces[..face_count].iter().any(|f| f.tracked.specular || f.material.specular.truncate() != Vec3::ZERO);
+    PlannedLight { geometry: plan_geometry(light), colors, products, specular }
+}
+
+fn plan_geometry(light: &super::Light) -> Geometry {
+    let p = light.position;
+    if p.w == 0.0 {
+        let to_light = unit_or_zero(p.truncate());
+        return Geometry::Directional { to_light, infinite_half: unit_or_zero(to_light + Vec3::Z) };
+    }
+    let inv_w = 1.0 / p.w;
+    let position = p.truncate() * inv_w;
+    let attenuation = (light.attenuation != Vec3::new(1.0, 0.0, 0.0)).then_some(light.attenuation);
+    let spot = (light.spot_cutoff != 180.0).then(|| Spot {
+        direction: unit_or_zero(light.spot_direction),
+        // In f64 as Mesa does, then to f32.
+        cos_cutoff: ((light.spot_cutoff as f64).to_radians().cos() as f32).max(0.0),
+        exponent: light.spot_exponent,
+    });
+    Geometry::Positional { position, attenuation, spot }
+}
+
+/// ARB LIT: the diffuse factor max(n.L, 0) and the specular factor, 0 on the unlit side.
+/// Without a half vector (shininess 0 everywhere) the specular factor is 0^0 = 1.
+#[inline]
+fn lit(n_dot_l: f32, n_dot_h: Option<f32>, shininess: f32) -> (f32, f32) {
+    let diffuse = n_dot_l.max(0.0);
+    let specular = if n_dot_l > 0.0 {
+        match n_dot_h {
+            Some(d) => pow(d.max(0.0), shininess),
+            None => 1.0,
+        }
+    } else {
+        0.0
+    };
+    (diffuse, specular)
+}
+
+/// x^y in f32, evaluated in f64 and rounded once, so that the result does not depend on which
+/// libm variant (FMA or not) the machine picks. 0^0 is 1, as in GL.
+#[inline]
+fn pow(x: f32, y: f32) -> f32 {
+    (x as f64).powf(y as f64) as f32
+}
+
+/// The dot product summed left to right, as the vertex program's DP3 does.
+#[inline]
+fn dot3(a: Vec3, b: Vec3) -> f32 {
+    a.x * b.x + a.y * b.y + a.z * b.z
+}
+
+/// v / |v| as the vertex program computes it: v times 1/sqrt(v.v).
+#[inline]
+fn unit(v: Vec3) -> Vec3 {
+    v * (1.0 / dot3(v, v).sqrt())
+}
+
+/// [`unit`], leaving a zero vector zero rather than NaN.
+#[inline]
+fn unit_or_zero(v: Vec3) -> Vec3 {
+    let len2 = dot3(v, v);
+    if len2 > 0.0 { v * (1.0 / len2.sqrt()) } else { v }
+}
+
+#[inline]
+fn clamp01(c: Vec4) -> Vec4 {
+    c.max(Vec4::ZERO).min(Vec4::ONE)
+}
