@@ -82,6 +82,9 @@ impl Context {
         if let Some(on) = self.caps.get(pname) {
             return Some(Values::bools(&[on]));
         }
+        if let Some(on) = self.client_arrays.get(pname) {
+            return Some(Values::bools(&[on]));
+        }
         if let Some(v) = self.lighting.get(pname) {
             return Some(v);
         }

@@ -124,6 +124,8 @@ pub struct Context {
     pub current: CurrentAttribs,
     pub lighting: LightingState,
     pub pixel_store: pixels::PixelStore,
+    /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
+    pub client_arrays: state::ClientArrays,
     batch: Option<Batch>,
     /// glMaterial calls inside the open glBegin/glEnd.
     material_segments: Vec<lighting::MaterialSegment>,
@@ -147,6 +149,7 @@ impl Context {
             current: CurrentAttribs::default(),
             lighting: LightingState::default(),
             pixel_store: pixels::PixelStore::default(),
+            client_arrays: state::ClientArrays::default(),
             batch: None,
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),

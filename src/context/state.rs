@@ -33,12 +33,21 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return false;
         }
+        if let Some(on) = self.client_arrays.get(cap) {
+            return on;
+        }
         match self.caps.get(cap) {
             Some(on) => on,
             None => {
                 self.record_error(GL_INVALID_ENUM);
                 false
             }
+        }
+    }
+
+    pub fn set_client_state(&mut self, array: GLenum, on: bool) {
+        if !self.client_arrays.set(array, on) {
+            self.record_error(GL_INVALID_ENUM);
         }
     }
 
@@ -278,4 +287,30 @@ impl Context {
 
 fn clamp01(v: f64) -> f64 {
     if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) }
+}
+
+/// The six client arrays of GL 1.1, on or off.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ClientArrays {
+    bits: u8,
+}
+
+impl ClientArrays {
+    const ARRAYS: [GLenum; 6] =
+        [GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_INDEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY];
+
+    fn bit(array: GLenum) -> Option<u8> {
+        Self::ARRAYS.iter().position(|&a| a == array).map(|i| 1 << i)
+    }
+
+    /// Sets `array`; false when it is not a client array.
+    pub fn set(&mut self, array: GLenum, on: bool) -> bool {
+        let Some(bit) = Self::bit(array) else { return false };
+        if on { self.bits |= bit } else { self.bits &= !bit }
+        true
+    }
+
+    pub fn get(&self, array: GLenum) -> Option<bool> {
+        Self::bit(array).map(|bit| self.bits & bit != 0)
+    }
 }

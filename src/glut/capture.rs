@@ -3,15 +3,11 @@
 
 use super::gl_api::gl;
 use crate::abi::enums::*;
+use crate::image::RgbaImage;
 use std::path::PathBuf;
 
 /// A captured frame, rows top first (as image files store them).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Frame {
-    pub width: usize,
-    pub height: usize,
-    pub rgba: Vec<u8>,
-}
+pub type Frame = RgbaImage;
 
 pub struct Capture {
     /// Frames to present before writing and exiting (GLINT_FRAMES, default 1).
@@ -52,20 +48,7 @@ pub fn read_frame(width: usize, height: usize) -> Result<Frame, String> {
             (gl.pixel_storei)(*name, value);
         }
     }
-    flip_rows(&mut rgba, width * 4);
-    Ok(Frame { width, height, rgba })
-}
-
-/// GL's rows run bottom to top; image files run top to bottom.
-fn flip_rows(pixels: &mut [u8], row_bytes: usize) {
-    if row_bytes == 0 {
-        return;
-    }
-    let rows = pixels.len() / row_bytes;
-    for r in 0..rows / 2 {
-        let (top, bottom) = pixels.split_at_mut((rows - 1 - r) * row_bytes);
-        top[r * row_bytes..(r + 1) * row_bytes].swap_with_slice(&mut bottom[..row_bytes]);
-    }
+    RgbaImage::from_bottom_up_rgba(width as u32, height as u32, &rgba)
 }
 
 /// Where the frame goes: GLINT_OUT, or PROGRAM.png in the working directory (and then one line
@@ -79,8 +62,5 @@ pub fn output_path(program_name: &str) -> (PathBuf, bool) {
 
 /// Writes `frame` as PPM when the name ends in .ppm, PNG otherwise.
 pub fn write_frame(frame: &Frame, path: &std::path::Path) -> Result<(), String> {
-    let is_ppm = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("ppm"));
-    let image = crate::image::Image { width: frame.width, height: frame.height, rgba: frame.rgba.clone() };
-    let result = if is_ppm { image.write_ppm(path) } else { image.write_png(path) };
-    result.map_err(|e| format!("cannot write {}: {e}", path.display()))
+    frame.save(path)
 }

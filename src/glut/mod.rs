@@ -8,6 +8,12 @@ pub mod callbacks;
 pub mod capture;
 pub mod gl_api;
 pub mod mainloop;
+pub mod shapes;
+pub mod shapes_digests;
+pub mod shapes_osmesa_tests;
+pub mod shapes_polyhedra;
+pub mod shapes_teaset_data;
+pub mod teapot;
 pub mod window;
 
 use backend::Backend;
@@ -63,7 +69,7 @@ pub struct Glut {
     pub timer_seq: u64,
     /// Virtual milliseconds since glutInit: advances a fixed step per frame.
     pub clock_ms: u64,
-    pub backend: Option<Box<dyn Backend + Send>>,
+    pub backend: Option<Box<dyn Backend>>,
     pub capture: capture::Capture,
     pub leave_main_loop: bool,
     pub action_on_close: i32,

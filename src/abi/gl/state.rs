@@ -116,3 +116,13 @@ pub extern "C" fn glFinish() {
 pub extern "C" fn glGetError() -> GLenum {
     with_context(|c| c.take_error())
 }
+
+#[no_mangle]
+pub extern "C" fn glEnableClientState(array: GLenum) {
+    with_context(|c| c.set_client_state(array, true))
+}
+
+#[no_mangle]
+pub extern "C" fn glDisableClientState(array: GLenum) {
+    with_context(|c| c.set_client_state(array, false))
+}
