@@ -5,6 +5,7 @@
 
 pub mod get;
 pub mod immediate;
+pub mod lighting;
 pub mod matrix;
 pub mod proc_types;
 pub mod state;
