@@ -12,6 +12,7 @@
 pub mod abi;
 pub mod cli;
 pub mod context;
+pub mod demo;
 pub mod glut;
 pub mod image;
 pub mod raster;

@@ -13,5 +13,6 @@ pub mod unimplemented;
 
 pub use get::*;
 pub use immediate::*;
+pub use lighting::*;
 pub use matrix::*;
 pub use state::*;
