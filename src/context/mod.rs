@@ -7,6 +7,7 @@ pub mod immediate;
 pub mod lighting;
 pub mod matrix;
 pub mod pixels;
+pub mod select;
 pub mod state;
 
 use crate::abi::enums::*;
@@ -136,6 +137,8 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     rasterizer: Rasterizer,
     stages: PrimitiveStages,
+    /// GL_RENDER, GL_SELECT or GL_FEEDBACK, with the selection and feedback state.
+    pub render_modes: select::RenderModes,
 }
 
 impl Context {
@@ -158,6 +161,7 @@ impl Context {
             framebuffer: Framebuffer::new(width, height),
             rasterizer: Rasterizer::new(),
             stages: PrimitiveStages::default(),
+            render_modes: select::RenderModes::default(),
         }
     }
 
@@ -269,6 +273,9 @@ impl Context {
 
     /// Runs a finished batch through the vertex and primitive stages into the framebuffer.
     fn draw_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
+        if self.render_modes.mode() != select::RenderMode::Render {
+            return self.select_or_feedback_batch(mode, vertices);
+        }
         if self.has_material_segments() {
             return self.draw_batch_with_material_segments(mode, vertices);
         }

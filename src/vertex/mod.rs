@@ -6,6 +6,7 @@
 pub mod assemble;
 pub mod clip;
 pub mod draw;
+pub mod feedback;
 pub mod lighting;
 pub mod normals;
 pub mod transform;

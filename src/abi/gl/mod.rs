@@ -8,6 +8,7 @@ pub mod immediate;
 pub mod lighting;
 pub mod matrix;
 pub mod proc_types;
+pub mod select;
 pub mod state;
 pub mod unimplemented;
 
@@ -15,4 +16,5 @@ pub use get::*;
 pub use immediate::*;
 pub use lighting::*;
 pub use matrix::*;
+pub use select::*;
 pub use state::*;

@@ -123,12 +123,6 @@ pub extern "C" fn glPopClientAttrib() {
 }
 
 #[no_mangle]
-pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
-    unimplemented_call("glRenderMode");
-    0
-}
-
-#[no_mangle]
 pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
     unimplemented_call("glClearAccum");
 }
@@ -805,41 +799,6 @@ pub extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     unimplemented_call("glFogiv");
-}
-
-#[no_mangle]
-pub extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
-    unimplemented_call("glFeedbackBuffer");
-}
-
-#[no_mangle]
-pub extern "C" fn glPassThrough(token: GLfloat) {
-    unimplemented_call("glPassThrough");
-}
-
-#[no_mangle]
-pub extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
-    unimplemented_call("glSelectBuffer");
-}
-
-#[no_mangle]
-pub extern "C" fn glInitNames() {
-    unimplemented_call("glInitNames");
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadName(name: GLuint) {
-    unimplemented_call("glLoadName");
-}
-
-#[no_mangle]
-pub extern "C" fn glPushName(name: GLuint) {
-    unimplemented_call("glPushName");
-}
-
-#[no_mangle]
-pub extern "C" fn glPopName() {
-    unimplemented_call("glPopName");
 }
 
 // --- OpenGL 1.2 ---
