@@ -1151,6 +1151,10 @@ GLAPI void glEvalPoint1(GLint i);
 
 GLAPI void glEvalPoint2(GLint i, GLint j);
 
+/**
+ * # Safety
+ * `buffer` must hold `size` values for as long as feedback mode writes to it.
+ */
 GLAPI void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
 
 GLAPI void glFinish(void);
@@ -1673,6 +1677,10 @@ GLAPI void glScalef(GLfloat x, GLfloat y, GLfloat z);
 
 GLAPI void glScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 
+/**
+ * # Safety
+ * `buffer` must hold `size` values for as long as selection mode writes to it.
+ */
 GLAPI void glSelectBuffer(GLsizei size, GLuint *buffer);
 
 GLAPI

@@ -19,8 +19,8 @@ pub unsafe extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
 /// # Safety
 /// `buffer` must hold `size` values for as long as feedback mode writes to it.
 #[no_mangle]
-pub unsafe extern "C" fn glFeedbackBuffer(size: GLsizei, ty: GLenum, buffer: *mut GLfloat) {
-    with_context(|c| c.feedback_buffer(size, ty, buffer))
+pub unsafe extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
+    with_context(|c| c.feedback_buffer(size, type_, buffer))
 }
 
 #[no_mangle]
