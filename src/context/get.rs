@@ -91,6 +91,9 @@ impl Context {
         if let Some(v) = self.render_mode_get(pname) {
             return Some(v);
         }
+        if let Some(v) = self.accum_get(pname) {
+            return Some(v);
+        }
         let s = &self.state;
         let mat = |m: &glam::Mat4| Values::floats(&m.to_cols_array());
         Some(match pname {
@@ -139,9 +142,7 @@ impl Context {
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Values::ints(&[8]),
             GL_DEPTH_BITS => Values::ints(&[24]),
             GL_STENCIL_BITS => Values::ints(&[8]),
-            GL_INDEX_BITS | GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
-                Values::ints(&[0])
-            }
+            GL_INDEX_BITS => Values::ints(&[0]),
             GL_SUBPIXEL_BITS => Values::ints(&[8]),
             GL_RGBA_MODE => Values::bools(&[true]),
             GL_INDEX_MODE => Values::bools(&[false]),

@@ -1,6 +1,7 @@
 //! GL state: everything a context remembers between calls, the error flag, and the derivation
 //! of the vertex and primitive stages from that state (done once per state change).
 
+pub mod accum;
 pub mod caps;
 pub mod get;
 pub mod immediate;
@@ -139,6 +140,7 @@ pub struct Context {
     stages: PrimitiveStages,
     /// GL_RENDER, GL_SELECT or GL_FEEDBACK, with the selection and feedback state.
     pub render_modes: select::RenderModes,
+    pub accum: accum::AccumBuffer,
 }
 
 impl Context {
@@ -162,6 +164,7 @@ impl Context {
             rasterizer: Rasterizer::new(),
             stages: PrimitiveStages::default(),
             render_modes: select::RenderModes::default(),
+            accum: accum::AccumBuffer::default(),
         }
     }
 

@@ -91,6 +91,9 @@ impl Context {
         if mask & GL_STENCIL_BUFFER_BIT != 0 {
             self.framebuffer.clear_stencil(self.state.clear_stencil as u8, 0xFF, scissor);
         }
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_buffer();
+        }
     }
 
     /// glReadPixels. Pixels outside the framebuffer leave their destination untouched.

@@ -123,16 +123,6 @@ pub extern "C" fn glPopClientAttrib() {
 }
 
 #[no_mangle]
-pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
-    unimplemented_call("glClearAccum");
-}
-
-#[no_mangle]
-pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
-    unimplemented_call("glAccum");
-}
-
-#[no_mangle]
 pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
     unimplemented_call("glIsList");
     0
