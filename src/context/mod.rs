@@ -3,6 +3,7 @@
 
 pub mod accum;
 pub mod caps;
+pub mod eval;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
@@ -141,6 +142,7 @@ pub struct Context {
     /// GL_RENDER, GL_SELECT or GL_FEEDBACK, with the selection and feedback state.
     pub render_modes: select::RenderModes,
     pub accum: accum::AccumBuffer,
+    pub evaluators: eval::Evaluators,
 }
 
 impl Context {
@@ -165,6 +167,7 @@ impl Context {
             stages: PrimitiveStages::default(),
             render_modes: select::RenderModes::default(),
             accum: accum::AccumBuffer::default(),
+            evaluators: eval::Evaluators::default(),
         }
     }
 

@@ -4,6 +4,7 @@
 //! tools/gen_unimplemented.py): each records an error and says once on stderr what is missing.
 
 pub mod accum;
+pub mod eval;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
@@ -14,6 +15,7 @@ pub mod state;
 pub mod unimplemented;
 
 pub use accum::*;
+pub use eval::*;
 pub use get::*;
 pub use immediate::*;
 pub use lighting::*;
