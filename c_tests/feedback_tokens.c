@@ -1,5 +1,5 @@
 /* feedback_tokens: GL_FEEDBACK mode. Draws points, lines, strips, loops, triangles, quads,
- * polygons (some clipped, some culled, some lit) in every feedback type and prints the
+ * polygons (some clipped, some culled) in every feedback type and prints the
  * feedback buffers token by token. The harness compares this stdout with OSMesa softpipe's.
  * Floats are printed with %.3f so that last-bit differences in window coordinates do not
  * matter; tokens, vertex counts, ordering and clipping must be identical. */
@@ -222,12 +222,12 @@ static void clipped_triangles(void)
     end_case(GL_3D_COLOR, BUFSIZE);
 }
 
-static void culled_and_lit(void)
+/* Lighting is left out of this program: feedback mode with GL_LIGHTING on crashes OSMesa
+ * softpipe 22.3.6 (the reference), so a lit feedback buffer cannot be compared. */
+static void culled(void)
 {
-    GLfloat light_position[] = { 1.0, 1.0, 2.0, 0.0 };
-    GLfloat diffuse[] = { 0.8, 0.3, 0.2, 1.0 };
     perspective();
-    begin_case("GL_3D_COLOR culled back faces, lit triangle", GL_3D_COLOR, BUFSIZE);
+    begin_case("GL_3D_COLOR culled back faces", GL_3D_COLOR, BUFSIZE);
     glEnable(GL_CULL_FACE);
     glBegin(GL_TRIANGLES);
     glVertex3f(0.0, 0.0, 0.0); /* clockwise: culled */
@@ -237,20 +237,21 @@ static void culled_and_lit(void)
     glVertex3f(1.0, 0.0, 0.0);
     glVertex3f(0.0, 1.0, 0.0);
     glEnd();
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glLightfv(GL_LIGHT0, GL_POSITION, light_position);
-    glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
-    glBegin(GL_TRIANGLES);
-    glNormal3f(0.0, 0.0, 1.0);
-    glVertex3f(-1.0, -1.0, 0.0);
-    glNormal3f(0.6, 0.0, 0.8);
-    glVertex3f(0.0, -1.0, 0.0);
-    glNormal3f(0.0, 0.6, 0.8);
-    glVertex3f(-1.0, 0.0, 0.0);
+    glCullFace(GL_FRONT);
+    glBegin(GL_QUADS); /* front-facing quad crossing the left edge: culled after clipping */
+    glVertex3f(-4.0, -0.5, 0.0);
+    glVertex3f(-1.0, -0.5, 0.0);
+    glVertex3f(-1.0, 0.5, 0.0);
+    glVertex3f(-4.0, 0.5, 0.0);
     glEnd();
-    glDisable(GL_LIGHTING);
+    glBegin(GL_QUADS); /* the same quad back-facing: kept, clipped */
+    glVertex3f(-4.0, -0.5, 0.0);
+    glVertex3f(-4.0, 0.5, 0.0);
+    glVertex3f(-1.0, 0.5, 0.0);
+    glVertex3f(-1.0, -0.5, 0.0);
+    glEnd();
+    glCullFace(GL_BACK);
+    glDisable(GL_CULL_FACE);
     end_case(GL_3D_COLOR, BUFSIZE);
 }
 
@@ -344,7 +345,7 @@ static void display(void)
     strips_and_loops();
     polygons_in_perspective();
     clipped_triangles();
-    culled_and_lit();
+    culled();
     texture_and_4d();
     overflow_and_errors();
     fflush(stdout);
