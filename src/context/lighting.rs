@@ -313,3 +313,126 @@ impl Context {
         self.plans = Some(plans);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! Errors and state as the GL 1.5 specification fixes them (sections 2.14, 6.1).
+    use super::*;
+    use glam::Mat4;
+
+    fn context() -> Context {
+        Context::new(4, 4)
+    }
+
+    fn error_of(f: impl FnOnce(&mut Context)) -> GLenum {
+        let mut c = context();
+        f(&mut c);
+        c.take_error()
+    }
+
+    #[test]
+    fn bad_light_and_pname_are_invalid_enum() {
+        assert_eq!(error_of(|c| c.light(GL_LIGHT0 + 8, GL_AMBIENT, &[0.0; 4])), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| c.light(GL_LIGHT0, GL_SHININESS, &[1.0])), GL_INVALID_ENUM);
+        // The scalar forms take single-valued pnames only.
+        assert_eq!(error_of(|c| c.light(GL_LIGHT0, GL_POSITION, &[1.0])), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| c.light_model(GL_LIGHT_MODEL_AMBIENT, &[1.0])), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| c.light_model(GL_LIGHT_MODEL_COLOR_CONTROL, &[GL_FRONT as f32])), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| c.material(GL_FRONT, GL_POSITION, &[0.0; 4])), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| c.material(GL_LEFT, GL_SHININESS, &[1.0])), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| c.color_material(GL_FRONT, GL_SHININESS)), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| { c.get_material(GL_FRONT_AND_BACK, GL_DIFFUSE); }), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| { c.get_material(GL_FRONT, GL_AMBIENT_AND_DIFFUSE); }), GL_INVALID_ENUM);
+        assert_eq!(error_of(|c| { c.get_light(GL_LIGHT7 + 1, GL_DIFFUSE); }), GL_INVALID_ENUM);
+    }
+
+    #[test]
+    fn out_of_range_values_are_invalid_value_and_change_nothing() {
+        for (pname, bad, good) in [
+            (GL_SPOT_EXPONENT, 128.5, 128.0),
+            (GL_SPOT_EXPONENT, -0.5, 0.0),
+            (GL_SPOT_CUTOFF, 90.5, 90.0),
+            (GL_SPOT_CUTOFF, 179.0, 180.0),
+            (GL_SPOT_CUTOFF, -1.0, 0.0),
+            (GL_CONSTANT_ATTENUATION, -0.1, 0.0),
+            (GL_LINEAR_ATTENUATION, -0.1, 0.0),
+            (GL_QUADRATIC_ATTENUATION, -0.1, 0.0),
+        ] {
+            let mut c = context();
+            let before = c.get_light(GL_LIGHT1, pname);
+            c.light(GL_LIGHT1, pname, &[bad]);
+            assert_eq!(c.take_error(), GL_INVALID_VALUE, "pname 0x{pname:04X} value {bad}");
+            assert_eq!(c.get_light(GL_LIGHT1, pname), before);
+            c.light(GL_LIGHT1, pname, &[good]);
+            assert_eq!(c.take_error(), GL_NO_ERROR, "pname 0x{pname:04X} value {good}");
+        }
+        assert_eq!(error_of(|c| c.material(GL_FRONT, GL_SHININESS, &[128.5])), GL_INVALID_VALUE);
+        assert_eq!(error_of(|c| c.material(GL_BACK, GL_SHININESS, &[-1.0])), GL_INVALID_VALUE);
+        assert_eq!(error_of(|c| c.material(GL_BACK, GL_SHININESS, &[128.0])), GL_NO_ERROR);
+    }
+
+    #[test]
+    fn only_material_is_allowed_between_begin_and_end() {
+        let mut c = context();
+        c.begin(GL_TRIANGLES);
+        c.material(GL_FRONT, GL_SHININESS, &[5.0]);
+        assert_eq!(c.take_error(), GL_NO_ERROR);
+        c.light(GL_LIGHT0, GL_SPOT_EXPONENT, &[1.0]);
+        assert_eq!(c.take_error(), GL_INVALID_OPERATION);
+        c.light_model(GL_LIGHT_MODEL_TWO_SIDE, &[1.0]);
+        assert_eq!(c.take_error(), GL_INVALID_OPERATION);
+        c.color_material(GL_FRONT, GL_DIFFUSE);
+        assert_eq!(c.take_error(), GL_INVALID_OPERATION);
+        assert_eq!(c.get_light(GL_LIGHT0, GL_DIFFUSE), None);
+        assert_eq!(c.take_error(), GL_INVALID_OPERATION);
+        c.end();
+        assert_eq!(c.get_material(GL_FRONT, GL_SHININESS).map(|v| v.data[0]), Some(5.0));
+    }
+
+    #[test]
+    fn position_and_spot_direction_take_the_modelview_of_the_call() {
+        let mut c = context();
+        c.mult_matrix(Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)) * Mat4::from_scale(Vec3::splat(2.0)));
+        c.light(GL_LIGHT0, GL_POSITION, &[1.0, 0.0, 0.0, 1.0]);
+        c.light(GL_LIGHT0, GL_SPOT_DIRECTION, &[0.0, 1.0, 0.0]);
+        c.load_matrix(Mat4::IDENTITY); // later changes do not move the light
+        assert_eq!(c.get_light(GL_LIGHT0, GL_POSITION).unwrap().as_slice(), &[3.0, 2.0, 3.0, 1.0]);
+        // Directions ignore the translation.
+        assert_eq!(c.get_light(GL_LIGHT0, GL_SPOT_DIRECTION).unwrap().as_slice(), &[0.0, 2.0, 0.0]);
+    }
+
+    #[test]
+    fn initial_state_is_gl_s() {
+        let mut c = context();
+        let get = |c: &mut Context, l, p| c.get_light(l, p).unwrap().as_slice().to_vec();
+        assert_eq!(get(&mut c, GL_LIGHT0, GL_DIFFUSE), [1.0; 4]);
+        assert_eq!(get(&mut c, GL_LIGHT1, GL_DIFFUSE), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(get(&mut c, GL_LIGHT3, GL_POSITION), [0.0, 0.0, 1.0, 0.0]);
+        assert_eq!(get(&mut c, GL_LIGHT3, GL_SPOT_CUTOFF), [180.0]);
+        assert_eq!(c.get(GL_MAX_LIGHTS).unwrap().as_slice(), &[8.0]);
+        assert_eq!(c.get(GL_LIGHT_MODEL_COLOR_CONTROL).unwrap().as_slice(), &[GL_SINGLE_COLOR as f64]);
+        assert_eq!(c.get(GL_COLOR_MATERIAL_PARAMETER).unwrap().as_slice(), &[GL_AMBIENT_AND_DIFFUSE as f64]);
+        let ambient = c.get(GL_LIGHT_MODEL_AMBIENT).unwrap();
+        assert_eq!(ambient.as_slice(), &[0.2f32 as f64, 0.2f32 as f64, 0.2f32 as f64, 1.0]);
+    }
+
+    #[test]
+    fn color_material_tracks_the_current_colour_and_shields_it_from_material() {
+        let mut c = context();
+        let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
+        c.color(red);
+        c.color_material(GL_FRONT, GL_DIFFUSE);
+        c.set_capability(GL_COLOR_MATERIAL, true); // copies the current colour at once
+        let diffuse = |c: &mut Context, face| c.get_material(face, GL_DIFFUSE).unwrap().as_slice().to_vec();
+        assert_eq!(diffuse(&mut c, GL_FRONT), [1.0, 0.0, 0.0, 1.0]);
+        assert_eq!(diffuse(&mut c, GL_BACK), [0.8f32 as f64, 0.8f32 as f64, 0.8f32 as f64, 1.0]);
+        c.material(GL_FRONT_AND_BACK, GL_DIFFUSE, &[0.0, 0.0, 1.0, 1.0]);
+        assert_eq!(diffuse(&mut c, GL_FRONT), [1.0, 0.0, 0.0, 1.0], "tracked: glMaterial leaves it");
+        assert_eq!(diffuse(&mut c, GL_BACK), [0.0, 0.0, 1.0, 1.0]);
+        c.color(Vec4::new(0.0, 1.0, 0.0, 1.0));
+        assert_eq!(diffuse(&mut c, GL_FRONT), [0.0, 1.0, 0.0, 1.0]);
+        c.set_capability(GL_COLOR_MATERIAL, false);
+        c.color(red);
+        assert_eq!(diffuse(&mut c, GL_FRONT), [0.0, 1.0, 0.0, 1.0], "no tracking once disabled");
+    }
+}

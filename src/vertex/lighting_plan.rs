@@ -201,10 +201,12 @@ impl LightingPlan {
         }
         let finish = |c: Vec4, face: usize| clamp01(c.truncate().extend(source.diffuse_alpha(face)));
         out.front = finish(primary[FRONT], FRONT);
-        out.front_secondary = clamp01(secondary[FRONT]);
+        // The secondary colour has no alpha of its own (only its RGB is added).
+        let secondary_rgb = |c: Vec4| clamp01(c.truncate().extend(0.0));
+        out.front_secondary = secondary_rgb(secondary[FRONT]);
         if self.face_count == 2 {
             out.back = finish(primary[BACK], BACK);
-            out.back_secondary = clamp01(secondary[BACK]);
+            out.back_secondary = secondary_rgb(secondary[BACK]);
         }
     }
 
@@ -383,4 +385,112 @@ fn unit_or_zero(v: Vec3) -> Vec3 {
 #[inline]
 fn clamp01(c: Vec4) -> Vec4 {
     c.max(Vec4::ZERO).min(Vec4::ONE)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
+    use super::*;
+    use crate::abi::enums::*;
+    use crate::raster::MAX_VARYINGS;
+
+    /// Light 0 only, directional from +z, with the lecture's white light.
+    fn state() -> LightingState {
+        let mut s = LightingState::default();
+        s.model.ambient = Vec4::ZERO;
+        s.materials[FRONT].diffuse = Vec4::new(0.0, 1.0, 0.0, 1.0);
+        s.materials[BACK].diffuse = Vec4::new(1.0, 0.0, 0.0, 0.5);
+        s.materials[FRONT].ambient = Vec4::ZERO;
+        s.materials[BACK].ambient = Vec4::ZERO;
+        s
+    }
+
+    fn light0() -> LightEnables {
+        let mut e = LightEnables::default();
+        e.lights[0] = true;
+        e
+    }
+
+    fn pixel_inputs(eye: Vec3, normal: Vec3, color: Vec4) -> [f32; MAX_VARYINGS] {
+        let mut v = [0.0; MAX_VARYINGS];
+        v[EYE_POSITION..EYE_POSITION + 3].copy_from_slice(&eye.to_array());
+        v[EYE_NORMAL..EYE_NORMAL + 3].copy_from_slice(&normal.to_array());
+        v[VERTEX_COLOR..VERTEX_COLOR + 4].copy_from_slice(&color.to_array());
+        v
+    }
+
+    #[test]
+    fn two_sided_back_faces_use_the_back_material_and_the_negated_normal() {
+        let mut s = state();
+        s.model.two_side = true;
+        let plan = LightingPlan::new(&s, &light0());
+        // A normal facing away from the light: dark in front, lit from behind.
+        let v = pixel_inputs(Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 0.0, -2.0), Vec4::ONE);
+        assert_eq!(plan.shade_pixel(&v, true), [1.0, 0.0, 0.0, 0.5]);
+        assert_eq!(plan.shade_pixel(&v, false), [0.0, 0.0, 0.0, 1.0]);
+        // One-sided lighting ignores facing.
+        let one_sided = LightingPlan::new(&state(), &light0());
+        assert_eq!(one_sided.shade_pixel(&v, true), [0.0, 0.0, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn per_pixel_colour_material_uses_the_interpolated_colour() {
+        let mut enables = light0();
+        enables.color_material = true;
+        let plan = LightingPlan::new(&state(), &enables); // GL_AMBIENT_AND_DIFFUSE by default
+        let v = pixel_inputs(Vec3::new(0.0, 0.0, -3.0), Vec3::Z, Vec4::new(0.25, 0.5, 0.75, 1.0));
+        assert_eq!(plan.shade_pixel(&v, false), [0.25, 0.5, 0.75, 1.0]);
+    }
+
+    #[test]
+    fn per_pixel_and_per_vertex_lighting_agree_at_the_same_inputs() {
+        let mut s = state();
+        s.lights[0].position = Vec4::new(1.0, 2.0, 0.5, 1.0);
+        s.lights[0].spot_cutoff = 40.0;
+        s.lights[0].spot_direction = Vec3::new(-0.2, -1.0, -1.0);
+        s.lights[0].spot_exponent = 3.0;
+        s.lights[0].attenuation = Vec3::new(0.5, 0.1, 0.02);
+        s.materials[FRONT].specular = Vec4::new(0.5, 0.5, 0.5, 1.0);
+        s.materials[FRONT].shininess = 20.0;
+        s.model.local_viewer = true;
+        s.model.separate_specular = true;
+        let plan = LightingPlan::new(&s, &light0());
+        let (eye, normal) = (Vec3::new(0.1, -0.3, -2.0), Vec3::new(0.3, 0.8, 0.52).normalize());
+        let mut lit = LitColors::default();
+        plan.light(eye.extend(1.0), normal, Vec4::ONE, &mut lit);
+        assert!(lit.front.y > 0.0 && lit.front_secondary.x > 0.0, "inside the cone, lit: {lit:?}");
+        let sum = lit.front + lit.front_secondary;
+        assert_eq!(plan.shade_pixel(&pixel_inputs(eye, normal, Vec4::ONE), false), [sum.x, sum.y, sum.z, lit.front.w]);
+    }
+
+    #[test]
+    fn outside_the_spot_cone_even_the_light_s_ambient_is_cut_off() {
+        let mut s = state();
+        s.materials[FRONT].ambient = Vec4::ONE;
+        s.lights[0].ambient = Vec4::new(0.5, 0.5, 0.5, 1.0);
+        s.lights[0].position = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        s.lights[0].spot_cutoff = 10.0;
+        let plan = LightingPlan::new(&s, &light0());
+        let mut lit = LitColors::default();
+        plan.light(Vec4::new(0.0, 0.0, -5.0, 1.0), Vec3::Z, Vec4::ONE, &mut lit);
+        assert_eq!(lit.front.truncate(), Vec3::new(0.5, 1.0, 0.5), "inside: ambient + diffuse");
+        plan.light(Vec4::new(5.0, 0.0, -1.0, 1.0), Vec3::Z, Vec4::ONE, &mut lit);
+        assert_eq!(lit.front.truncate(), Vec3::ZERO, "outside: nothing");
+    }
+
+    #[test]
+    fn the_plan_skips_what_the_state_does_not_need() {
+        let s = state();
+        let plan = LightingPlan::new(&s, &LightEnables::default());
+        assert!(plan.lights.is_empty(), "no enabled light, no light work");
+        let plan = LightingPlan::new(&s, &light0());
+        assert!(!plan.lights[0].specular, "black specular material: no specular term");
+        assert!(!plan.needs_half);
+        assert!(matches!(plan.lights[0].geometry, Geometry::Directional { .. }));
+        let mut s = state();
+        s.lights[0].position = Vec4::new(0.0, 1.0, 0.0, 1.0);
+        let plan = LightingPlan::new(&s, &light0());
+        assert!(matches!(plan.lights[0].geometry, Geometry::Positional { attenuation: None, spot: None, .. }));
+        assert!(!plan.two_sided() && s.color_material.face == GL_FRONT_AND_BACK);
+    }
 }
