@@ -492,7 +492,7 @@ FGAPI void glutSetMenuData(void *_data);
 
 FGAPI void glutSetMenuFont(int menuID, void *font);
 
-FGAPI void glutSetOption(int what, int value);
+FGAPI void glutSetOption(unsigned int what, int value);
 
 FGAPI void glutSetVertexAttribCoord3(GLint attrib);
 
@@ -526,7 +526,7 @@ FGAPI void glutSolidOctahedron(void);
 
 FGAPI void glutSolidRhombicDodecahedron(void);
 
-FGAPI void glutSolidSierpinskiSponge(GLint levels, const GLdouble *offset, GLdouble scale);
+FGAPI void glutSolidSierpinskiSponge(GLint levels, GLdouble *offset, GLdouble scale);
 
 FGAPI void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks);
 
@@ -610,7 +610,7 @@ FGAPI void glutWireOctahedron(void);
 
 FGAPI void glutWireRhombicDodecahedron(void);
 
-FGAPI void glutWireSierpinskiSponge(GLint levels, const GLdouble *offset, GLdouble scale);
+FGAPI void glutWireSierpinskiSponge(GLint levels, GLdouble *offset, GLdouble scale);
 
 FGAPI void glutWireSphere(GLdouble radius, GLint slices, GLint stacks);
 

@@ -221,9 +221,9 @@ pub extern "C" fn glutMainLoopEvent() {
 }
 
 #[no_mangle]
-pub extern "C" fn glutSetOption(what: c_int, value: c_int) {
+pub extern "C" fn glutSetOption(what: c_uint, value: c_int) {
     guarded(|| {
-        if what == names::GLUT_ACTION_ON_WINDOW_CLOSE {
+        if what as c_int == names::GLUT_ACTION_ON_WINDOW_CLOSE {
             glut().action_on_close = value;
         }
     })

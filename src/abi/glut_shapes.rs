@@ -194,19 +194,19 @@ fn sponge(name: &str, levels: GLint, offset: *const GLdouble, scale: GLdouble, w
 #[no_mangle]
 pub extern "C" fn glutSolidSierpinskiSponge(
     levels: GLint,
-    offset: *const GLdouble,
+    offset: *mut GLdouble,
     scale: GLdouble,
 ) {
-    sponge("glutSolidSierpinskiSponge", levels, offset, scale, false);
+    sponge("glutSolidSierpinskiSponge", levels, offset as *const GLdouble, scale, false);
 }
 
 #[no_mangle]
 pub extern "C" fn glutWireSierpinskiSponge(
     levels: GLint,
-    offset: *const GLdouble,
+    offset: *mut GLdouble,
     scale: GLdouble,
 ) {
-    sponge("glutWireSierpinskiSponge", levels, offset, scale, true);
+    sponge("glutWireSierpinskiSponge", levels, offset as *const GLdouble, scale, true);
 }
 
 /// Draws a teaset object of `size`.

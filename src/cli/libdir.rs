@@ -27,12 +27,14 @@ pub const ALIASES: [&str; 7] = [
     "libglut.so",
 ];
 
-/// Finds libglint.so relative to the running `glint`: the same directory (a cargo build), then
-/// ../lib/glint (an installed layout: bin/glint, lib/glint/libglint.so).
+/// Finds libglint.so relative to the running `glint`: in a cargo build, the newer of the same
+/// directory's copy and deps/ (`cargo test` rebuilds deps/libglint.so without copying it up);
+/// then ../lib/glint (an installed layout: bin/glint, lib/glint/libglint.so).
 pub fn find_library() -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| format!("cannot locate the glint executable: {e}"))?;
     let exe_dir = exe.parent().ok_or("the glint executable has no directory")?;
-    let candidates = [exe_dir.join(LIBRARY_FILE), exe_dir.join("../lib/glint").join(LIBRARY_FILE)];
+    let cargo_build = newest([exe_dir.join(LIBRARY_FILE), exe_dir.join("deps").join(LIBRARY_FILE)]);
+    let candidates = [cargo_build, exe_dir.join("../lib/glint").join(LIBRARY_FILE)];
     candidates
         .iter()
         .find(|path| path.is_file())
@@ -41,6 +43,17 @@ pub fn find_library() -> Result<PathBuf, String> {
             let looked: Vec<String> = candidates.iter().map(|p| p.display().to_string()).collect();
             format!("cannot find {LIBRARY_FILE} (looked at {}); build it with `cargo build`", looked.join(", "))
         })
+}
+
+/// The most recently modified of `paths` that exists (the first one when none does).
+fn newest(paths: [PathBuf; 2]) -> PathBuf {
+    let modified = |p: &Path| fs::metadata(p).and_then(|m| m.modified()).ok();
+    let [a, b] = paths;
+    match (modified(&a), modified(&b)) {
+        (Some(ta), Some(tb)) if tb > ta => b,
+        (None, Some(_)) => b,
+        _ => a,
+    }
 }
 
 /// The alias directory for the library `glint` finds, created if needed.
