@@ -2,6 +2,7 @@
 //! of the vertex and primitive stages from that state (done once per state change).
 
 pub mod caps;
+pub mod fragment;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
@@ -123,6 +124,7 @@ pub struct Context {
     pub caps: Caps,
     pub current: CurrentAttribs,
     pub lighting: LightingState,
+    pub fragment: fragment::FragmentState,
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
@@ -148,6 +150,7 @@ impl Context {
             caps: Caps::default(),
             current: CurrentAttribs::default(),
             lighting: LightingState::default(),
+            fragment: fragment::FragmentState::default(),
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
             batch: None,
@@ -264,6 +267,7 @@ impl Context {
             depth_write: self.state.depth_mask,
             color_mask: self.state.color_mask,
             scissor: self.scissor_rect(),
+            ..self.fragment_test_ops()
         }
     }
 

@@ -89,7 +89,7 @@ impl Context {
             self.framebuffer.clear_depth(self.state.clear_depth, scissor);
         }
         if mask & GL_STENCIL_BUFFER_BIT != 0 {
-            self.framebuffer.clear_stencil(self.state.clear_stencil as u8, 0xFF, scissor);
+            self.framebuffer.clear_stencil(self.state.clear_stencil as u8, self.stencil_write_mask(), scissor);
         }
     }
 

@@ -5,6 +5,7 @@
 //! [`FragmentShader`] for each fragment's colour, and applies the per-fragment operations of
 //! [`FragmentOps`] to the [`Framebuffer`]. The GL layer translates its state into these types.
 
+mod fragment_ops;
 mod framebuffer;
 mod line;
 mod plane;
@@ -17,12 +18,13 @@ mod bench;
 #[cfg(test)]
 mod tests;
 
+pub use fragment_ops::{BlendEquation, BlendFactor, BlendState, FogMode, FogState, LogicOp, StencilOp, StencilState, StipplePattern};
 pub use framebuffer::Framebuffer;
 pub use primitives::Rasterizer;
 
 /// How many varyings a vertex carries at most (colour, secondary colour, eye position and normal
-/// for per-pixel lighting, texture coordinates).
-pub const MAX_VARYINGS: usize = 16;
+/// for per-pixel lighting, texture coordinates, and the fog coordinate after them).
+pub const MAX_VARYINGS: usize = 17;
 
 /// A vertex ready for rasterization.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,11 +96,30 @@ pub struct FragmentOps {
     pub color_mask: [bool; 4],
     /// Fragments outside are discarded (the scissor test); `None` when disabled.
     pub scissor: Option<PixelRect>,
+    /// The operations of `fragment_ops.rs`; any of them on sends fragments down its full path.
+    pub alpha_test: Option<(DepthFunc, f32)>,
+    pub stencil: Option<StencilState>,
+    pub blend: Option<BlendState>,
+    /// Replaces blending when on (GL_COLOR_LOGIC_OP).
+    pub logic_op: Option<LogicOp>,
+    pub fog: Option<FogState>,
+    pub polygon_stipple: Option<StipplePattern>,
 }
 
 impl Default for FragmentOps {
     fn default() -> Self {
-        FragmentOps { depth_test: None, depth_write: true, color_mask: [true; 4], scissor: None }
+        FragmentOps {
+            depth_test: None,
+            depth_write: true,
+            color_mask: [true; 4],
+            scissor: None,
+            alpha_test: None,
+            stencil: None,
+            blend: None,
+            logic_op: None,
+            fog: None,
+            polygon_stipple: None,
+        }
     }
 }
 

@@ -28,13 +28,13 @@ impl Plane {
 
     /// The part of the quad's base value that is the same for the whole quad row.
     #[inline(always)]
-    fn row_term(&self, quad_y: f32) -> f32 {
+    pub(crate) fn row_term(&self, quad_y: f32) -> f32 {
         self.dady * quad_y
     }
 
     /// The value at pixel `x` of a row whose quad-row term is `row_term`.
     #[inline(always)]
-    fn at(&self, x: i32, row_term: f32, bottom_of_quad: bool) -> f32 {
+    pub(crate) fn at(&self, x: i32, row_term: f32, bottom_of_quad: bool) -> f32 {
         let quad_x = (x & !1) as f32;
         let mut v = (self.a0 + self.dadx * quad_x) + row_term;
         if x & 1 != 0 {
@@ -103,6 +103,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// Shades pixels `x0 <= x < x1` of raster row `row`; the caller has clipped them.
     #[inline]
     pub fn span(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
+        if self.ops.needs_full_path() {
+            return super::fragment_ops::span_with_ops(self, interp, row, x0, x1);
+        }
         let quad_y = (row & !1) as f32;
         let bottom = row & 1 != 0;
         let width = self.fb.width();

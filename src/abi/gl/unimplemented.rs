@@ -33,21 +33,6 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
-    unimplemented_call("glAlphaFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
-    unimplemented_call("glBlendFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glLogicOp(opcode: GLenum) {
-    unimplemented_call("glLogicOp");
-}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
     unimplemented_call("glLineStipple");
 }
@@ -463,21 +448,6 @@ pub extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, 
 #[no_mangle]
 pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
     unimplemented_call("glCopyPixels");
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
-    unimplemented_call("glStencilFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilMask(mask: GLuint) {
-    unimplemented_call("glStencilMask");
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    unimplemented_call("glStencilOp");
 }
 
 #[no_mangle]
@@ -909,16 +879,6 @@ pub extern "C" fn glGetColorTableParameterfv(target: GLenum, pname: GLenum, para
 #[no_mangle]
 pub extern "C" fn glGetColorTableParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     unimplemented_call("glGetColorTableParameteriv");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendEquation(mode: GLenum) {
-    unimplemented_call("glBlendEquation");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    unimplemented_call("glBlendColor");
 }
 
 #[no_mangle]
