@@ -25,7 +25,7 @@ const CAPS: &[(GLenum, bool)] = &[
     (GL_BLEND, true),
     (GL_ALPHA_TEST, true),
     (GL_STENCIL_TEST, true),
-    (GL_FOG, false),
+    (GL_FOG, true),
     (GL_TEXTURE_1D, false),
     (GL_TEXTURE_2D, false),
     (GL_TEXTURE_3D, false),

@@ -88,6 +88,9 @@ impl Context {
         if let Some(v) = self.lighting.get(pname) {
             return Some(v);
         }
+        if let Some(v) = self.get_fog(pname) {
+            return Some(v);
+        }
         if let Some(v) = self.get_fragment(pname) {
             return Some(v);
         }

@@ -2,6 +2,7 @@
 //! of the vertex and primitive stages from that state (done once per state change).
 
 pub mod caps;
+pub mod fog;
 pub mod fragment;
 pub mod get;
 pub mod immediate;
@@ -125,6 +126,7 @@ pub struct Context {
     pub current: CurrentAttribs,
     pub lighting: LightingState,
     pub fragment: fragment::FragmentState,
+    pub fog: fog::FogParams,
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
@@ -151,6 +153,7 @@ impl Context {
             current: CurrentAttribs::default(),
             lighting: LightingState::default(),
             fragment: fragment::FragmentState::default(),
+            fog: fog::FogParams::default(),
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
             batch: None,
@@ -217,6 +220,7 @@ impl Context {
             modelview_projection: projection * modelview,
             normals: NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL)),
             color,
+            fog: self.fog_enabled(),
         };
         let pixel_lighting = match &vertex.color {
             ColorStage::PerPixel(plan) => Some(plan.clone()),
@@ -228,7 +232,7 @@ impl Context {
             front_face_ccw: self.state.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,
             layout: vertex.layout(),
-            ops: self.fragment_ops(),
+            ops: self.fragment_ops(vertex.layout().rasterized),
             line_width: self.state.line_width,
             point_size: self.state.point_size,
             pixel_lighting,
@@ -261,12 +265,15 @@ impl Context {
         })
     }
 
-    fn fragment_ops(&self) -> FragmentOps {
+    /// The per-fragment operations; `rasterized` attributes reach the rasterizer (the fog
+    /// coordinate, when fog is on, is the last).
+    fn fragment_ops(&self, rasterized: usize) -> FragmentOps {
         FragmentOps {
             depth_test: self.caps.is_on(GL_DEPTH_TEST).then(|| depth_func(self.state.depth_func)),
             depth_write: self.state.depth_mask,
             color_mask: self.state.color_mask,
             scissor: self.scissor_rect(),
+            fog: self.fog_enabled().then(|| self.fog.stage(rasterized - 1)),
             ..self.fragment_test_ops()
         }
     }

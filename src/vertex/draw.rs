@@ -4,6 +4,7 @@
 
 use super::assemble::{assemble, Assembled, Mode};
 use super::clip::{clip_line, clip_triangle, outcode, ClipPolygon};
+use super::fog;
 use super::lighting::LightingPlan;
 use super::{layout, AttribLayout, ClipVertex};
 use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Primitive, RasterVertex, Rasterizer, Shading, MAX_VARYINGS};
@@ -148,15 +149,19 @@ impl PrimitiveStages {
                 select_back_colors(&mut w.varyings);
             }
         }
+        let fogged = state.ops.fog.is_some();
+        if fogged {
+            window.iter_mut().for_each(|w| fog::place_for_raster(&mut w.varyings, &state.layout));
+        }
         let shading = if state.flat && !state.layout.per_pixel_lighting {
             let mut flat = verts[provoking].attrs;
             if back_colors {
                 select_back_colors(&mut flat);
             }
             for w in window.iter_mut() {
-                w.varyings = flat;
+                set_flat(&mut w.varyings, &flat, fogged, &state.layout);
             }
-            Shading::Flat
+            flat_shading(fogged)
         } else {
             Shading::Smooth
         };
@@ -171,11 +176,15 @@ impl PrimitiveStages {
         let n = state.layout.carried;
         let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n) else { return };
         let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
+        let fogged = state.ops.fog.is_some();
+        if fogged {
+            w.iter_mut().for_each(|x| fog::place_for_raster(&mut x.varyings, &state.layout));
+        }
         let shading = if state.flat {
             for x in w.iter_mut() {
-                x.varyings = verts[provoking].attrs;
+                set_flat(&mut x.varyings, &verts[provoking].attrs, fogged, &state.layout);
             }
-            Shading::Flat
+            flat_shading(fogged)
         } else {
             Shading::Smooth
         };
@@ -187,10 +196,28 @@ impl PrimitiveStages {
         if code != 0 {
             return;
         }
-        let w = state.viewport.to_window(v, state.layout.carried);
+        let mut w = state.viewport.to_window(v, state.layout.carried);
+        if state.ops.fog.is_some() {
+            fog::place_for_raster(&mut w.varyings, &state.layout);
+        }
         let prim = Primitive { varying_count: state.layout.rasterized, shading: Shading::Flat, ops: &state.ops };
         with_shader(state, false, |s| target.raster.point(target.fb, &w, state.point_size, &prim, &s));
     }
+}
+
+/// Gives a vertex the provoking vertex's attributes for GL_FLAT (only its colours with fog).
+fn set_flat(varyings: &mut [f32; MAX_VARYINGS], flat: &[f32; MAX_VARYINGS], fogged: bool, layout: &AttribLayout) {
+    if fogged {
+        fog::copy_flat_colors(varyings, flat, layout);
+    } else {
+        *varyings = *flat;
+    }
+}
+
+/// Flat colours are constant interpolants, unless a fog coordinate must still be interpolated
+/// (then the equal colours are interpolated too).
+fn flat_shading(fogged: bool) -> Shading {
+    if fogged { Shading::Smooth } else { Shading::Flat }
 }
 
 /// Calls the rasterizer with the shader the state asks for.

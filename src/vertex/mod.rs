@@ -6,6 +6,7 @@
 pub mod assemble;
 pub mod clip;
 pub mod draw;
+pub mod fog;
 pub mod lighting;
 pub mod normals;
 pub mod transform;

@@ -26,10 +26,17 @@ pub struct VertexPlan {
     pub modelview_projection: Mat4,
     pub normals: NormalTransform,
     pub color: ColorStage,
+    /// Whether a fog coordinate follows the other attributes (see `fog.rs`).
+    pub fog: bool,
 }
 
 impl VertexPlan {
     pub fn layout(&self) -> AttribLayout {
+        let layout = self.color_layout();
+        if self.fog { super::fog::with_fog(layout) } else { layout }
+    }
+
+    fn color_layout(&self) -> AttribLayout {
         match &self.color {
             ColorStage::PassThrough => AttribLayout { carried: 4, rasterized: 4, two_sided: false, secondary: false, per_pixel_lighting: false },
             ColorStage::PerVertex(plan) => {
@@ -52,10 +59,14 @@ impl VertexPlan {
     /// Runs the per-vertex stages over `input`, appending to `out`.
     pub fn run_appending(&self, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
         out.reserve(input.len());
+        let first = out.len();
         match &self.color {
             ColorStage::PassThrough => out.extend(input.iter().map(|v| self.pass_through(v))),
             ColorStage::PerVertex(plan) => out.extend(input.iter().map(|v| self.lit(plan, v))),
             ColorStage::PerPixel(_) => out.extend(input.iter().map(|v| self.per_pixel_inputs(v))),
+        }
+        if self.fog {
+            super::fog::write_coordinates(&self.modelview, input, &mut out[first..], self.layout().carried - 1);
         }
     }
 

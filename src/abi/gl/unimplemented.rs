@@ -758,26 +758,6 @@ pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2:
 }
 
 #[no_mangle]
-pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    unimplemented_call("glFogf");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    unimplemented_call("glFogi");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
-    unimplemented_call("glFogfv");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
-    unimplemented_call("glFogiv");
-}
-
-#[no_mangle]
 pub extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
     unimplemented_call("glFeedbackBuffer");
 }
