@@ -10,6 +10,7 @@ pub mod lighting;
 pub mod matrix;
 pub mod pixels;
 pub mod state;
+pub mod user_clip;
 
 use crate::abi::enums::*;
 use crate::abi::types::GLenum;
@@ -127,6 +128,8 @@ pub struct Context {
     pub lighting: LightingState,
     pub fragment: fragment::FragmentState,
     pub fog: fog::FogParams,
+    /// glClipPlane's planes, in eye coordinates.
+    pub eye_clip_planes: [Vec4; crate::vertex::user_clip::MAX_USER_PLANES],
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
@@ -154,6 +157,7 @@ impl Context {
             lighting: LightingState::default(),
             fragment: fragment::FragmentState::default(),
             fog: fog::FogParams::default(),
+            eye_clip_planes: [Vec4::ZERO; crate::vertex::user_clip::MAX_USER_PLANES],
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
             batch: None,
@@ -236,6 +240,7 @@ impl Context {
             line_width: self.state.line_width,
             point_size: self.state.point_size,
             pixel_lighting,
+            user_clip: self.user_clip_planes(),
         };
         Plans { vertex, draw }
     }

@@ -2,11 +2,29 @@
 //! (and, later, user planes), interpolating every carried attribute at the new vertices.
 //! Geometry crossing the near plane or the eye plane keeps its visible part.
 
+use super::user_clip::{UserPlanes, FIRST_USER_BIT, MAX_USER_PLANES};
 use super::ClipVertex;
 use glam::Vec4;
 
-/// Up to 3 vertices plus one per plane.
-pub const MAX_CLIPPED: usize = 3 + 6 + 6;
+/// Up to 3 vertices plus one per plane (six view planes, six user planes).
+pub const MAX_CLIPPED: usize = 3 + 6 + MAX_USER_PLANES;
+
+/// Bit i set when a vertex is outside plane i: the view planes, then the user planes.
+pub type ClipCode = u16;
+
+/// Plane `i` of the outcode bits.
+#[inline]
+fn plane_for_bit(i: usize, user: &UserPlanes) -> Vec4 {
+    if i < FIRST_USER_BIT { VIEW_PLANES[i] } else { user.plane(i - FIRST_USER_BIT) }
+}
+
+const PLANE_COUNT: usize = FIRST_USER_BIT + MAX_USER_PLANES;
+
+/// The outcode of a vertex against the view volume and the enabled user planes.
+#[inline]
+pub fn outcode_with(clip: Vec4, user: &UserPlanes) -> ClipCode {
+    outcode(clip) as ClipCode | user.outcode(clip)
+}
 
 /// The six view-volume planes as vectors p with p . clip >= 0 inside.
 const VIEW_PLANES: [Vec4; 6] = [
@@ -66,17 +84,17 @@ fn interpolate(inside: &ClipVertex, outside: &ClipVertex, t: f32, n: usize) -> C
 
 /// Clips triangle `tri` (carrying `n` attributes) against every plane its vertices are outside
 /// of, writing the resulting convex polygon into `out` (empty when nothing is visible).
-pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [u8; 3], n: usize, out: &mut ClipPolygon, scratch: &mut ClipPolygon) {
+pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [ClipCode; 3], n: usize, user: &UserPlanes, out: &mut ClipPolygon, scratch: &mut ClipPolygon) {
     out.len = 3;
     for (k, v) in tri.iter().enumerate() {
         out.verts[k] = **v;
     }
     let planes_crossed = codes[0] | codes[1] | codes[2];
-    for (i, plane) in VIEW_PLANES.iter().enumerate() {
+    for i in 0..PLANE_COUNT {
         if planes_crossed & (1 << i) == 0 {
             continue;
         }
-        clip_against(plane, n, out, scratch);
+        clip_against(&plane_for_bit(i, user), n, out, scratch);
         std::mem::swap(out, scratch);
         if out.len < 3 {
             out.len = 0;
@@ -116,15 +134,16 @@ fn push(poly: &mut ClipPolygon, v: ClipVertex) {
 }
 
 /// Clips a line segment; returns the visible part or `None`.
-pub fn clip_line(a: &ClipVertex, b: &ClipVertex, codes: [u8; 2], n: usize) -> Option<[ClipVertex; 2]> {
+pub fn clip_line(a: &ClipVertex, b: &ClipVertex, codes: [ClipCode; 2], n: usize, user: &UserPlanes) -> Option<[ClipVertex; 2]> {
     if codes[0] & codes[1] != 0 {
         return None;
     }
     let (mut t0, mut t1) = (0.0f32, 1.0f32);
-    for (i, plane) in VIEW_PLANES.iter().enumerate() {
+    for i in 0..PLANE_COUNT {
         if (codes[0] | codes[1]) & (1 << i) == 0 {
             continue;
         }
+        let plane = plane_for_bit(i, user);
         let (da, db) = (plane.dot(a.clip), plane.dot(b.clip));
         if da < 0.0 && db < 0.0 {
             return None;
@@ -155,9 +174,9 @@ mod tests {
     #[test]
     fn triangle_through_near_plane_keeps_visible_part() {
         let tri = [vertex(0.0, 0.0, -2.0, 1.0), vertex(0.5, 0.0, 0.0, 1.0), vertex(0.0, 0.5, 0.0, 1.0)];
-        let codes = tri.map(|v| outcode(v.clip));
+        let codes = tri.map(|v| outcode(v.clip) as ClipCode);
         let (mut out, mut scratch) = (ClipPolygon::new(), ClipPolygon::new());
-        clip_triangle([&tri[0], &tri[1], &tri[2]], codes, 0, &mut out, &mut scratch);
+        clip_triangle([&tri[0], &tri[1], &tri[2]], codes, 0, &UserPlanes::default(), &mut out, &mut scratch);
         assert_eq!(out.len, 4);
         assert!(out.as_slice().iter().all(|v| v.clip.z >= -v.clip.w - 1e-6));
     }

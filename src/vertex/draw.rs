@@ -3,7 +3,8 @@
 //! [`DrawState`] the GL layer builds once per state change.
 
 use super::assemble::{assemble, Assembled, Mode};
-use super::clip::{clip_line, clip_triangle, outcode, ClipPolygon};
+use super::clip::{clip_line, clip_triangle, outcode_with, ClipCode, ClipPolygon};
+use super::user_clip::UserPlanes;
 use super::fog;
 use super::lighting::LightingPlan;
 use super::{layout, AttribLayout, ClipVertex};
@@ -64,6 +65,8 @@ pub struct DrawState {
     pub point_size: f32,
     /// The lighting evaluated per pixel, for GL_PHONG_WIN.
     pub pixel_lighting: Option<LightingPlan>,
+    /// The enabled glClipPlane planes, in clip coordinates.
+    pub user_clip: UserPlanes,
 }
 
 /// Scratch storage reused across batches.
@@ -71,7 +74,7 @@ pub struct DrawState {
 pub struct PrimitiveStages {
     clipped: ClipPolygon,
     scratch: ClipPolygon,
-    outcodes: Vec<u8>,
+    outcodes: Vec<ClipCode>,
 }
 
 /// The shader for a primitive: plain colour, colour plus separate specular, or per-pixel lighting.
@@ -107,7 +110,7 @@ impl PrimitiveStages {
     /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`.
     pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
         self.outcodes.clear();
-        self.outcodes.extend(verts.iter().map(|v| outcode(v.clip)));
+        self.outcodes.extend(verts.iter().map(|v| outcode_with(v.clip, &state.user_clip)));
         let codes = std::mem::take(&mut self.outcodes);
         assemble(mode, verts.len(), |prim| match prim {
             Assembled::Triangle { v, provoking } => self.triangle(verts, &codes, v, provoking, state, target),
@@ -117,13 +120,13 @@ impl PrimitiveStages {
         self.outcodes = codes;
     }
 
-    fn triangle(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
+    fn triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
         let c = v.map(|i| codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return; // wholly outside one plane
         }
         let n = state.layout.carried;
-        clip_triangle([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, n, &mut self.clipped, &mut self.scratch);
+        clip_triangle([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, n, &state.user_clip, &mut self.clipped, &mut self.scratch);
         let poly = &self.clipped;
         if poly.len < 3 {
             return;
@@ -172,9 +175,9 @@ impl PrimitiveStages {
         }
     }
 
-    fn line(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 2], provoking: usize, state: &DrawState, target: &mut Target) {
+    fn line(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 2], provoking: usize, state: &DrawState, target: &mut Target) {
         let n = state.layout.carried;
-        let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n) else { return };
+        let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n, &state.user_clip) else { return };
         let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
         let fogged = state.ops.fog.is_some();
         if fogged {
@@ -192,7 +195,7 @@ impl PrimitiveStages {
         with_shader(state, false, |s| target.raster.line(target.fb, &w, state.line_width, &prim, &s));
     }
 
-    fn point(&mut self, v: &ClipVertex, code: u8, state: &DrawState, target: &mut Target) {
+    fn point(&mut self, v: &ClipVertex, code: ClipCode, state: &DrawState, target: &mut Target) {
         if code != 0 {
             return;
         }

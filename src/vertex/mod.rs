@@ -10,6 +10,7 @@ pub mod fog;
 pub mod lighting;
 pub mod normals;
 pub mod transform;
+pub mod user_clip;
 
 use crate::raster::MAX_VARYINGS;
 use glam::{Vec3, Vec4};

@@ -68,16 +68,6 @@ pub extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
 }
 
 #[no_mangle]
-pub extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
-    unimplemented_call("glClipPlane");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
-    unimplemented_call("glGetClipPlane");
-}
-
-#[no_mangle]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
     unimplemented_call("glDrawBuffer");
 }
