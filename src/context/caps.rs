@@ -38,7 +38,7 @@ const CAPS: &[(GLenum, bool)] = &[
     (GL_POLYGON_SMOOTH, false),
     (GL_POINT_SMOOTH, false),
     (GL_LINE_STIPPLE, false),
-    (GL_POLYGON_STIPPLE, false),
+    (GL_POLYGON_STIPPLE, true),
     (GL_POLYGON_OFFSET_FILL, false),
     (GL_POLYGON_OFFSET_LINE, false),
     (GL_POLYGON_OFFSET_POINT, false),

@@ -9,6 +9,7 @@ pub mod immediate;
 pub mod lighting;
 pub mod matrix;
 pub mod pixels;
+pub mod polygon;
 pub mod state;
 pub mod user_clip;
 
@@ -128,6 +129,8 @@ pub struct Context {
     pub lighting: LightingState,
     pub fragment: fragment::FragmentState,
     pub fog: fog::FogParams,
+    /// glPolygonStipple's pattern (all ones initially).
+    pub polygon_stipple: crate::raster::StipplePattern,
     /// glClipPlane's planes, in eye coordinates.
     pub eye_clip_planes: [Vec4; crate::vertex::user_clip::MAX_USER_PLANES],
     pub pixel_store: pixels::PixelStore,
@@ -157,6 +160,7 @@ impl Context {
             lighting: LightingState::default(),
             fragment: fragment::FragmentState::default(),
             fog: fog::FogParams::default(),
+            polygon_stipple: [u32::MAX; 32],
             eye_clip_planes: [Vec4::ZERO; crate::vertex::user_clip::MAX_USER_PLANES],
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
@@ -230,13 +234,15 @@ impl Context {
             ColorStage::PerPixel(plan) => Some(plan.clone()),
             _ => None,
         };
+        let ops = self.fragment_ops(vertex.layout().rasterized);
         let draw = DrawState {
+            polygon_ops: FragmentOps { polygon_stipple: self.polygon_stipple_pattern(), ..ops },
             viewport: self.viewport_transform(),
             cull: self.cull_mode(),
             front_face_ccw: self.state.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,
             layout: vertex.layout(),
-            ops: self.fragment_ops(vertex.layout().rasterized),
+            ops,
             line_width: self.state.line_width,
             point_size: self.state.point_size,
             pixel_lighting,

@@ -61,6 +61,8 @@ pub struct DrawState {
     pub flat: bool,
     pub layout: AttribLayout,
     pub ops: FragmentOps,
+    /// `ops` plus what applies to polygons only (the polygon stipple).
+    pub polygon_ops: FragmentOps,
     pub line_width: f32,
     pub point_size: f32,
     /// The lighting evaluated per pixel, for GL_PHONG_WIN.
@@ -168,7 +170,7 @@ impl PrimitiveStages {
         } else {
             Shading::Smooth
         };
-        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
+        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.polygon_ops };
         for k in 1..window.len() - 1 {
             let tri = [window[0], window[k], window[k + 1]];
             rasterize_triangle(&tri, &prim, state, !front, target);

@@ -48,16 +48,6 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glPolygonStipple(mask: *const GLubyte) {
-    unimplemented_call("glPolygonStipple");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
-    unimplemented_call("glGetPolygonStipple");
-}
-
-#[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
     unimplemented_call("glEdgeFlag");
 }
