@@ -926,6 +926,10 @@ GLAPI void glClientActiveTexture(GLenum texture);
 
 GLAPI void glClientActiveTextureARB(GLenum texture);
 
+/**
+ * # Safety
+ * `equation` must point to four doubles (or be null, which is ignored).
+ */
 GLAPI void glClipPlane(GLenum plane, const GLdouble *equation);
 
 GLAPI void glColor3b(GLbyte red, GLbyte green, GLbyte blue);
@@ -1159,10 +1163,20 @@ GLAPI void glFlush(void);
 
 GLAPI void glFogf(GLenum pname, GLfloat param);
 
+/**
+ * # Safety
+ * `params` must point to as many values as `pname` takes (or be null).
+ */
 GLAPI void glFogfv(GLenum pname, const GLfloat *params);
 
 GLAPI void glFogi(GLenum pname, GLint param);
 
+/**
+ * Integer colours map [-2^31, 2^31-1] linearly onto [-1, 1], as GL says for glFogiv.
+ *
+ * # Safety
+ * `params` must point to as many values as `pname` takes (or be null).
+ */
 GLAPI void glFogiv(GLenum pname, const GLint *params);
 
 GLAPI void glFrontFace(GLenum mode);
@@ -1175,6 +1189,10 @@ GLAPI void glGenTextures(GLsizei n, GLuint *textures);
 
 GLAPI void glGetBooleanv(GLenum pname, GLboolean *params);
 
+/**
+ * # Safety
+ * `equation` must point to room for four doubles (or be null, which is ignored).
+ */
 GLAPI void glGetClipPlane(GLenum plane, GLdouble *equation);
 
 GLAPI void glGetColorTable(GLenum target, GLenum format, GLenum type_, GLvoid *table);
@@ -1233,6 +1251,10 @@ GLAPI void glGetPixelMapusv(GLenum map, GLushort *values);
 
 GLAPI void glGetPointerv(GLenum pname, GLvoid **params);
 
+/**
+ * # Safety
+ * `mask` must point to room for 128 bytes (or be null, which is ignored).
+ */
 GLAPI void glGetPolygonStipple(GLubyte *mask);
 
 GLAPI void glGetSeparableFilter(GLenum target, GLenum format, GLenum type_, GLvoid *row, GLvoid *column, GLvoid *span);
@@ -1567,6 +1589,10 @@ GLAPI void glPolygonMode(GLenum face, GLenum mode);
 
 GLAPI void glPolygonOffset(GLfloat factor, GLfloat units);
 
+/**
+ * # Safety
+ * `mask` must point to 128 bytes (or be null, which is ignored).
+ */
 GLAPI void glPolygonStipple(const GLubyte *mask);
 
 GLAPI void glPopAttrib(void);
