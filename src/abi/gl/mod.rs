@@ -4,21 +4,29 @@
 //! tools/gen_unimplemented.py): each records an error and says once on stderr what is missing.
 
 pub mod accum;
+pub mod clip;
 pub mod eval;
+pub mod fog;
+pub mod fragment;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
 pub mod matrix;
+pub mod polygon;
 pub mod proc_types;
 pub mod select;
 pub mod state;
 pub mod unimplemented;
 
 pub use accum::*;
+pub use clip::*;
 pub use eval::*;
+pub use fog::*;
+pub use fragment::*;
 pub use get::*;
 pub use immediate::*;
 pub use lighting::*;
 pub use matrix::*;
+pub use polygon::*;
 pub use select::*;
 pub use state::*;
