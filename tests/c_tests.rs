@@ -15,7 +15,7 @@
 //! runs only the named programs. The table of figures is printed to stdout (uncaptured, so CI
 //! logs show it) and written to target/c_tests/results.txt.
 
-mod support;
+mod common;
 
 use glint::cli::diff::run_with_timeout;
 use glint::image::diff::{compare, format_percent, format_psnr, Comparison};
@@ -44,7 +44,7 @@ fn sources_dir() -> PathBuf {
 
 /// target/c_tests/, next to the profile directories.
 fn results_dir() -> PathBuf {
-    support::cargo_output_dir().parent().expect("target dir").join("c_tests")
+    common::cargo_output_dir().parent().expect("target dir").join("c_tests")
 }
 
 /// One row of tolerances.tsv.
@@ -379,7 +379,7 @@ fn failure_report(outcomes: &[Outcome]) -> String {
 
 #[test]
 fn c_programs_match_osmesa() {
-    support::fresh_libglint();
+    common::library();
     let tolerances = std::fs::read_to_string(sources_dir().join("tolerances.tsv")).unwrap_or_default();
     let table_rows = parse_tolerances(&tolerances).unwrap_or_else(|errors| panic!("{}", errors.join("\n")));
     let tests = discover(&table_rows).unwrap_or_else(|errors| panic!("{}", errors.join("\n")));

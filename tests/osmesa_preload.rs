@@ -10,8 +10,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-mod support;
-use support::{cargo_output_dir, fresh_libglint};
+mod common;
+use common::{cargo_output_dir, library as fresh_libglint};
 
 const PROGRAM: &str = r#"
 #define _GNU_SOURCE

@@ -12,9 +12,32 @@ pub fn glint() -> &'static Path {
     Path::new(env!("CARGO_BIN_EXE_glint"))
 }
 
-/// target/<profile>/libglint.so, built beside the glint executable.
+/// target/<profile>/, where cargo puts the glint executable and libglint.so.
+pub fn cargo_output_dir() -> PathBuf {
+    glint().parent().expect("glint has a directory").to_path_buf()
+}
+
+/// target/<profile>/libglint.so, made this build's library first.
+///
+/// `cargo test` rebuilds the library as target/<profile>/deps/libglint.so but only `cargo build`
+/// copies it up to target/<profile>/; without this, a test could inspect whatever libglint the
+/// last `cargo build` left.
 pub fn library() -> PathBuf {
-    glint().with_file_name("libglint.so")
+    let built = cargo_output_dir().join("deps/libglint.so");
+    let uplifted = cargo_output_dir().join("libglint.so");
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    match (modified(&built), modified(&uplifted)) {
+        (Some(b), Some(u)) if b <= u => {}
+        (Some(_), _) => {
+            // Copy, then rename: other test processes may be loading the library right now.
+            let partial = cargo_output_dir().join(format!("libglint.so.{}.partial", std::process::id()));
+            std::fs::copy(&built, &partial).expect("copy libglint.so");
+            std::fs::rename(&partial, &uplifted).expect("replace libglint.so");
+        }
+        (None, Some(_)) => {}
+        (None, None) => panic!("libglint.so is not built in {}", cargo_output_dir().display()),
+    }
+    uplifted
 }
 
 /// A fresh scratch directory for one test.
