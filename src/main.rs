@@ -7,8 +7,9 @@ fn main() {
         Some("cc") => glint::cli::cc::main(rest),
         Some("run") => glint::cli::run::main(rest),
         Some("diff") => glint::cli::diff::main_diff(rest),
+        Some("bench") => glint::cli::bench::main(rest),
         _ => {
-            eprintln!("usage: glint cc ARGS... | glint run [OPTIONS] -- PROGRAM [ARGS...] | glint diff [OPTIONS] -- PROGRAM [ARGS...]");
+            eprintln!("usage: glint cc ARGS... | glint run [OPTIONS] -- PROGRAM [ARGS...] | glint diff [OPTIONS] -- PROGRAM [ARGS...]\n       glint bench [--scene NAME] [--reps N] [--frames N] [--json] [--quick]");
             2
         }
     };

@@ -1,5 +1,6 @@
 //! The `glint` command's subcommands.
 
+pub mod bench;
 pub mod cc;
 pub mod diff;
 pub mod libdir;

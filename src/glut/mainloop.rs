@@ -124,6 +124,7 @@ fn take_due_timer(g: &mut Glut, jump: bool) -> Option<(unsafe extern "C" fn(i32)
 /// One frame: the display callback, presentation for single-buffered windows, and the end of
 /// the run once enough frames are done.
 fn display(callbacks: &Callbacks) {
+    let started = std::time::Instant::now();
     if let Some(f) = callbacks.display {
         unsafe { f() };
     }
@@ -136,8 +137,26 @@ fn display(callbacks: &Callbacks) {
     if !glut().double_buffered() {
         present();
     }
+    record_frame_time(started.elapsed());
     if done {
         finish_and_exit(0);
+    }
+}
+
+/// With GLINT_TIMING=FILE (set by `glint bench`), appends each frame's time in milliseconds
+/// (the display callback with its glutSwapBuffers, or the capture of a single-buffered frame:
+/// both end in glReadPixels, so the GL has finished the frame) to FILE, one line per frame.
+fn record_frame_time(elapsed: std::time::Duration) {
+    use std::io::Write;
+    use std::sync::{Mutex, OnceLock};
+    static FILE: OnceLock<Option<Mutex<std::fs::File>>> = OnceLock::new();
+    let file = FILE.get_or_init(|| {
+        let path = std::env::var_os("GLINT_TIMING").filter(|p| !p.is_empty())?;
+        let opened = std::fs::OpenOptions::new().create(true).append(true).open(&path);
+        opened.map_err(|e| eprintln!("glint: cannot write timings to {}: {e}", path.to_string_lossy())).ok().map(Mutex::new)
+    });
+    if let Some(Ok(mut f)) = file.as_ref().map(Mutex::lock) {
+        let _ = writeln!(f, "{:.4}", elapsed.as_secs_f64() * 1000.0);
     }
 }
 
