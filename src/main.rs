@@ -8,8 +8,9 @@ fn main() {
         Some("run") => glint::cli::run::main(rest),
         Some("diff") => glint::cli::diff::main_diff(rest),
         Some("bench") => glint::cli::bench::main(rest),
+        Some("tradeoff") => glint::cli::tradeoff::main(rest),
         _ => {
-            eprintln!("usage: glint cc ARGS... | glint run [OPTIONS] -- PROGRAM [ARGS...] | glint diff [OPTIONS] -- PROGRAM [ARGS...]\n       glint bench [--scene NAME] [--reps N] [--frames N] [--json] [--quick]");
+            eprintln!("usage: glint cc ARGS... | glint run [OPTIONS] -- PROGRAM [ARGS...] | glint diff [OPTIONS] -- PROGRAM [ARGS...]\n       glint bench [--scene NAME] [--reps N] [--frames N] [--json] [--quick]\n       glint tradeoff [--quick] [--out-dir DIR]");
             2
         }
     };

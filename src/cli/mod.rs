@@ -4,7 +4,10 @@ pub mod bench;
 pub mod cc;
 pub mod diff;
 pub mod libdir;
+pub mod plot;
 pub mod run;
+pub mod tradeoff;
+pub mod tradeoff_scene;
 
 use std::process::Command;
 
