@@ -14,6 +14,7 @@
 use super::plot::{self, Point};
 use super::tradeoff_scene::{self as scene, Mesh, Shape};
 use crate::abi::enums::*;
+use crate::abi::gl;
 use crate::abi::types::*;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -122,13 +123,6 @@ fn tradeoff(options: &TradeoffOptions) -> Result<String, String> {
         plot_path.display(),
         md_path.display()
     ))
-}
-
-/// Every exported gl* function, wherever it is defined: the lighting entry points move out of
-/// `unimplemented` as they are implemented, and each name is in exactly one of the two.
-mod gl {
-    pub use crate::abi::gl::unimplemented::*;
-    pub use crate::abi::gl::*;
 }
 
 /// The few gl* entry points tradeoff calls, as function pointers (safe or unsafe as exported).
