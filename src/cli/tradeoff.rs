@@ -93,36 +93,104 @@ pub fn main(args: &[String]) -> i32 {
     }
 }
 
-fn tradeoff(options: &TradeoffOptions) -> Result<String, String> {
-    let (size, levels, frames): (usize, &[usize], usize) = if options.quick { (160, &QUICK_LEVELS, 2) } else { (400, &LEVELS, 7) };
-    let mut rows = Vec::new();
+/// How much `glint tradeoff` renders and times.
+#[derive(Clone, Copy)]
+struct Settings {
+    size: usize,
+    levels: &'static [usize],
+    /// Interleaved rounds over all configurations; a row's time is the median over rounds.
+    rounds: usize,
+    /// Per round and configuration: at least this many frames, and `min_ms` in all.
+    frames: usize,
+    min_ms: f64,
+}
+
+const FULL: Settings = Settings { size: 400, levels: &LEVELS, rounds: 3, frames: 5, min_ms: 60.0 };
+const QUICK: Settings = Settings { size: 160, levels: &QUICK_LEVELS, rounds: 1, frames: 2, min_ms: 5.0 };
+
+/// One configuration to render.
+struct Config {
+    shape: Shape,
+    tessellation: String,
+    mesh: std::rc::Rc<Mesh>,
+    model: GLenum,
+    shading: &'static str,
+}
+
+fn configs(settings: &Settings) -> Vec<Config> {
+    let mut out = Vec::new();
     for shape in [Shape::Sphere, Shape::Teapot] {
-        eprintln!("glint tradeoff: exact {} at {size}x{size}", shape.name());
-        let exact = scene::exact_image(shape, size);
-        for &level in levels {
+        for &level in settings.levels {
             let (mesh, tessellation) = match shape {
                 Shape::Sphere => (scene::sphere_mesh(level, level / 2), format!("{level}x{}", level / 2)),
                 Shape::Teapot => (scene::teapot_mesh(level / 8), format!("{0}x{0}/patch", level / 8)),
             };
+            let mesh = std::rc::Rc::new(mesh);
             for (model, shading) in SHADINGS {
-                let (ms, frame) = render(shape, &mesh, model, size, frames);
-                let error = compare(&frame, &exact);
-                rows.push(Row { shape, tessellation: tessellation.clone(), triangles: mesh.triangles(), shading, ms, error, pareto: false });
+                out.push(Config { shape, tessellation: tessellation.clone(), mesh: mesh.clone(), model, shading });
             }
         }
     }
+    out
+}
+
+fn tradeoff(options: &TradeoffOptions) -> Result<String, String> {
+    let settings = if options.quick { QUICK } else { FULL };
+    let size = settings.size;
+    let configs = configs(&settings);
+    let exact: Vec<(Shape, scene::ExactImage)> = [Shape::Sphere, Shape::Teapot]
+        .into_iter()
+        .map(|shape| {
+            eprintln!("glint tradeoff: exact {} at {size}x{size}", shape.name());
+            (shape, scene::exact_image(shape, size))
+        })
+        .collect();
+    let mut times = vec![Vec::new(); configs.len()];
+    let mut errors = vec![ErrorStats::default(); configs.len()];
+    for round in 0..settings.rounds {
+        eprintln!("glint tradeoff: timing round {} of {}", round + 1, settings.rounds);
+        for (i, c) in configs.iter().enumerate() {
+            let (ms, frame) = render(c.shape, &c.mesh, c.model, &settings);
+            times[i].push(ms);
+            if round == 0 {
+                let reference = &exact.iter().find(|(s, _)| *s == c.shape).ok_or("no reference")?.1;
+                errors[i] = compare(&frame, reference);
+            }
+        }
+    }
+    let mut rows: Vec<Row> = configs
+        .iter()
+        .zip(times.iter().zip(errors))
+        .map(|(c, (t, error))| Row {
+            shape: c.shape,
+            tessellation: c.tessellation.clone(),
+            triangles: c.mesh.triangles(),
+            shading: c.shading,
+            ms: super::bench::median(t),
+            error,
+            pareto: false,
+        })
+        .collect();
     mark_pareto(&mut rows);
     std::fs::create_dir_all(&options.out_dir).map_err(|e| format!("cannot create {}: {e}", options.out_dir.display()))?;
     let plot_path = options.out_dir.join("tradeoff.png");
     plot::error_against_time(&plot_points(&rows)).save(&plot_path)?;
-    let table = table(&rows);
     let md_path = options.out_dir.join("tradeoff.md");
-    std::fs::write(&md_path, markdown(&rows, size, frames, &plot_path)).map_err(|e| format!("cannot write {}: {e}", md_path.display()))?;
+    std::fs::write(&md_path, markdown(&rows, &settings, &plot_path)).map_err(|e| format!("cannot write {}: {e}", md_path.display()))?;
     Ok(format!(
-        "glint tradeoff: {size}x{size}, median of {frames} frames; error against the exact f64 rendering\n\n{table}\n* = on the Pareto frontier (no other row of the same object is both faster and more accurate)\nplot: {}\nREADME text: {}\n",
+        "glint tradeoff: {size}x{size}; {}; error against the exact f64 rendering\n\n{}\n* = on the Pareto frontier (no other row of the same object is both faster and more accurate)\nplot: {}\nREADME text: {}\n",
+        how_timed(&settings),
+        table(&rows),
         plot_path.display(),
         md_path.display()
     ))
+}
+
+fn how_timed(settings: &Settings) -> String {
+    format!(
+        "ms/frame is the median over {} interleaved round(s) of all configurations, each round's figure the median of at least {} frames and {} ms after a warm-up frame",
+        settings.rounds, settings.frames, settings.min_ms
+    )
 }
 
 /// The few gl* entry points tradeoff calls, as function pointers (safe or unsafe as exported).
@@ -152,7 +220,8 @@ const GL: Gl = Gl {
 
 /// Draws `mesh` in a fresh glint context `frames` times; the median frame time in ms and the
 /// last frame's RGBA bytes (bottom row first).
-fn render(shape: Shape, mesh: &Mesh, model: GLenum, size: usize, frames: usize) -> (f64, Vec<u8>) {
+fn render(shape: Shape, mesh: &Mesh, model: GLenum, settings: &Settings) -> (f64, Vec<u8>) {
+    let (size, frames) = (settings.size, settings.frames);
     crate::abi::dispatch::make_current(Some(crate::context::Context::new(size, size)));
     let s = size as GLsizei;
     let mut rgba = vec![0u8; size * size * 4];
@@ -178,8 +247,11 @@ fn render(shape: Shape, mesh: &Mesh, model: GLenum, size: usize, frames: usize) 
         gl::glClearColor(0.0, 0.0, 0.0, 0.0);
         (GL.load_matrix_d)(shape.modelview().to_cols_array().as_ptr());
     }
-    let mut times = Vec::with_capacity(frames);
-    for _ in 0..frames {
+    // One frame to warm up (first-touch of the framebuffer, caches), then at least `frames`
+    // frames and `min_ms` in all, so that sub-millisecond frames are not one noisy sample.
+    let mut times = Vec::with_capacity(frames + 1);
+    let started_all = Instant::now();
+    while times.len() <= frames || started_all.elapsed().as_secs_f64() * 1000.0 < settings.min_ms {
         let started = Instant::now();
         // SAFETY: as above.
         unsafe {
@@ -189,6 +261,7 @@ fn render(shape: Shape, mesh: &Mesh, model: GLenum, size: usize, frames: usize) 
         }
         times.push(started.elapsed().as_secs_f64() * 1000.0);
     }
+    times.remove(0);
     crate::abi::dispatch::make_current(None);
     (super::bench::median(&times), rgba)
 }
@@ -278,13 +351,15 @@ pub fn table(rows: &[Row]) -> String {
 }
 
 /// The README section: how it was measured, the table, the plot.
-pub fn markdown(rows: &[Row], size: usize, frames: usize, plot_path: &Path) -> String {
+fn markdown(rows: &[Row], settings: &Settings, plot_path: &Path) -> String {
+    let size = settings.size;
+    let timing = how_timed(settings);
     let mut out = String::from("### Speed against accuracy (`glint tradeoff`)\n\n");
     let _ = write!(
         out,
         "A lit sphere and a lit Utah teapot, {size}x{size}, one directional light with a specular highlight, drawn by glint \
          in immediate mode (glNormal3f/glVertex3f quad strips, exact unit normals at the vertices) in GL_FLAT, GL_SMOOTH \
-         (Gouraud) and GL_PHONG_WIN (per-pixel lighting). Time: median of {frames} frames of clear, draw and glReadPixels. \
+         (Gouraud) and GL_PHONG_WIN (per-pixel lighting). Time: a frame is glClear, the draw and glReadPixels; {timing}. \
          Error: per colour channel against an exact per-pixel evaluation of the same lighting equation in f64, over every \
          pixel either picture covers. The sphere's reference meets the true sphere analytically at each pixel centre. The \
          teapot's reference is seeded per pixel from a 96x96-per-patch tessellation rasterized in f64 and refined by Newton's \

@@ -37,7 +37,7 @@ impl Shape {
             // Poles up and tilted towards the viewer, as a textbook sphere is shown.
             Shape::Sphere => DMat4::from_translation(DVec3::new(0.0, 0.0, -5.0)) * DMat4::from_rotation_x((-70f64).to_radians()),
             Shape::Teapot => {
-                DMat4::from_translation(DVec3::new(0.0, 0.0, -8.0))
+                DMat4::from_translation(DVec3::new(0.0, 0.0, -6.0))
                     * DMat4::from_rotation_x(25f64.to_radians())
                     * DMat4::from_rotation_y((-35f64).to_radians())
             }
@@ -419,7 +419,7 @@ mod tests {
         let size = 48;
         let image = exact_teapot(size);
         let covered = image.iter().filter(|p| p.is_some()).count();
-        assert!(covered > size * size / 10, "teapot covers {covered} of {} pixels", size * size);
+        assert!(covered > size * size / 5, "teapot covers {covered} of {} pixels", size * size);
     }
 
     #[test]
