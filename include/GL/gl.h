@@ -926,6 +926,10 @@ GLAPI void glClientActiveTexture(GLenum texture);
 
 GLAPI void glClientActiveTextureARB(GLenum texture);
 
+/**
+ * # Safety
+ * `equation` must point to four doubles (or be null, which is ignored).
+ */
 GLAPI void glClipPlane(GLenum plane, const GLdouble *equation);
 
 GLAPI void glColor3b(GLbyte red, GLbyte green, GLbyte blue);
@@ -1151,6 +1155,10 @@ GLAPI void glEvalPoint1(GLint i);
 
 GLAPI void glEvalPoint2(GLint i, GLint j);
 
+/**
+ * # Safety
+ * `buffer` must hold `size` values for as long as feedback mode writes to it.
+ */
 GLAPI void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
 
 GLAPI void glFinish(void);
@@ -1159,10 +1167,20 @@ GLAPI void glFlush(void);
 
 GLAPI void glFogf(GLenum pname, GLfloat param);
 
+/**
+ * # Safety
+ * `params` must point to as many values as `pname` takes (or be null).
+ */
 GLAPI void glFogfv(GLenum pname, const GLfloat *params);
 
 GLAPI void glFogi(GLenum pname, GLint param);
 
+/**
+ * Integer colours map [-2^31, 2^31-1] linearly onto [-1, 1], as GL says for glFogiv.
+ *
+ * # Safety
+ * `params` must point to as many values as `pname` takes (or be null).
+ */
 GLAPI void glFogiv(GLenum pname, const GLint *params);
 
 GLAPI void glFrontFace(GLenum mode);
@@ -1175,6 +1193,10 @@ GLAPI void glGenTextures(GLsizei n, GLuint *textures);
 
 GLAPI void glGetBooleanv(GLenum pname, GLboolean *params);
 
+/**
+ * # Safety
+ * `equation` must point to room for four doubles (or be null, which is ignored).
+ */
 GLAPI void glGetClipPlane(GLenum plane, GLdouble *equation);
 
 GLAPI void glGetColorTable(GLenum target, GLenum format, GLenum type_, GLvoid *table);
@@ -1233,6 +1255,10 @@ GLAPI void glGetPixelMapusv(GLenum map, GLushort *values);
 
 GLAPI void glGetPointerv(GLenum pname, GLvoid **params);
 
+/**
+ * # Safety
+ * `mask` must point to room for 128 bytes (or be null, which is ignored).
+ */
 GLAPI void glGetPolygonStipple(GLubyte *mask);
 
 GLAPI void glGetSeparableFilter(GLenum target, GLenum format, GLenum type_, GLvoid *row, GLvoid *column, GLvoid *span);
@@ -1567,6 +1593,10 @@ GLAPI void glPolygonMode(GLenum face, GLenum mode);
 
 GLAPI void glPolygonOffset(GLfloat factor, GLfloat units);
 
+/**
+ * # Safety
+ * `mask` must point to 128 bytes (or be null, which is ignored).
+ */
 GLAPI void glPolygonStipple(const GLubyte *mask);
 
 GLAPI void glPopAttrib(void);
@@ -1673,6 +1703,10 @@ GLAPI void glScalef(GLfloat x, GLfloat y, GLfloat z);
 
 GLAPI void glScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 
+/**
+ * # Safety
+ * `buffer` must hold `size` values for as long as selection mode writes to it.
+ */
 GLAPI void glSelectBuffer(GLsizei size, GLuint *buffer);
 
 GLAPI

@@ -1,13 +1,20 @@
 //! GL state: everything a context remembers between calls, the error flag, and the derivation
 //! of the vertex and primitive stages from that state (done once per state change).
 
+pub mod accum;
 pub mod caps;
+pub mod eval;
+pub mod fog;
+pub mod fragment;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
 pub mod matrix;
 pub mod pixels;
+pub mod polygon;
+pub mod select;
 pub mod state;
+pub mod user_clip;
 
 use crate::abi::enums::*;
 use crate::abi::types::GLenum;
@@ -123,6 +130,12 @@ pub struct Context {
     pub caps: Caps,
     pub current: CurrentAttribs,
     pub lighting: LightingState,
+    pub fragment: fragment::FragmentState,
+    pub fog: fog::FogParams,
+    /// glPolygonStipple's pattern (all ones initially).
+    pub polygon_stipple: crate::raster::StipplePattern,
+    /// glClipPlane's planes, in eye coordinates.
+    pub eye_clip_planes: [Vec4; crate::vertex::user_clip::MAX_USER_PLANES],
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
@@ -136,6 +149,10 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     rasterizer: Rasterizer,
     stages: PrimitiveStages,
+    /// GL_RENDER, GL_SELECT or GL_FEEDBACK, with the selection and feedback state.
+    pub render_modes: select::RenderModes,
+    pub accum: accum::AccumBuffer,
+    pub evaluators: eval::Evaluators,
 }
 
 impl Context {
@@ -148,6 +165,10 @@ impl Context {
             caps: Caps::default(),
             current: CurrentAttribs::default(),
             lighting: LightingState::default(),
+            fragment: fragment::FragmentState::default(),
+            fog: fog::FogParams::default(),
+            polygon_stipple: [u32::MAX; 32],
+            eye_clip_planes: [Vec4::ZERO; crate::vertex::user_clip::MAX_USER_PLANES],
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
             batch: None,
@@ -158,6 +179,9 @@ impl Context {
             framebuffer: Framebuffer::new(width, height),
             rasterizer: Rasterizer::new(),
             stages: PrimitiveStages::default(),
+            render_modes: select::RenderModes::default(),
+            accum: accum::AccumBuffer::default(),
+            evaluators: eval::Evaluators::default(),
         }
     }
 
@@ -214,21 +238,25 @@ impl Context {
             modelview_projection: projection * modelview,
             normals: NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL)),
             color,
+            fog: self.fog_enabled(),
         };
         let pixel_lighting = match &vertex.color {
             ColorStage::PerPixel(plan) => Some(plan.clone()),
             _ => None,
         };
+        let ops = self.fragment_ops(vertex.layout().rasterized);
         let draw = DrawState {
+            polygon_ops: FragmentOps { polygon_stipple: self.polygon_stipple_pattern(), ..ops },
             viewport: self.viewport_transform(),
             cull: self.cull_mode(),
             front_face_ccw: self.state.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,
             layout: vertex.layout(),
-            ops: self.fragment_ops(),
+            ops,
             line_width: self.state.line_width,
             point_size: self.state.point_size,
             pixel_lighting,
+            user_clip: self.user_clip_planes(),
         };
         Plans { vertex, draw }
     }
@@ -258,17 +286,24 @@ impl Context {
         })
     }
 
-    fn fragment_ops(&self) -> FragmentOps {
+    /// The per-fragment operations; `rasterized` attributes reach the rasterizer (the fog
+    /// coordinate, when fog is on, is the last).
+    fn fragment_ops(&self, rasterized: usize) -> FragmentOps {
         FragmentOps {
             depth_test: self.caps.is_on(GL_DEPTH_TEST).then(|| depth_func(self.state.depth_func)),
             depth_write: self.state.depth_mask,
             color_mask: self.state.color_mask,
             scissor: self.scissor_rect(),
+            fog: self.fog_enabled().then(|| self.fog.stage(rasterized - 1)),
+            ..self.fragment_test_ops()
         }
     }
 
     /// Runs a finished batch through the vertex and primitive stages into the framebuffer.
     fn draw_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
+        if self.render_modes.mode() != select::RenderMode::Render {
+            return self.select_or_feedback_batch(mode, vertices);
+        }
         if self.has_material_segments() {
             return self.draw_batch_with_material_segments(mode, vertices);
         }

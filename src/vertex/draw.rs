@@ -3,7 +3,9 @@
 //! [`DrawState`] the GL layer builds once per state change.
 
 use super::assemble::{assemble, Assembled, Mode};
-use super::clip::{clip_line, clip_triangle, outcode, ClipPolygon};
+use super::clip::{clip_line, clip_triangle, outcode_with, ClipCode, ClipPolygon};
+use super::user_clip::UserPlanes;
+use super::fog;
 use super::lighting::LightingPlan;
 use super::{layout, AttribLayout, ClipVertex};
 use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Primitive, RasterVertex, Rasterizer, Shading, MAX_VARYINGS};
@@ -59,10 +61,14 @@ pub struct DrawState {
     pub flat: bool,
     pub layout: AttribLayout,
     pub ops: FragmentOps,
+    /// `ops` plus what applies to polygons only (the polygon stipple).
+    pub polygon_ops: FragmentOps,
     pub line_width: f32,
     pub point_size: f32,
     /// The lighting evaluated per pixel, for GL_PHONG_WIN.
     pub pixel_lighting: Option<LightingPlan>,
+    /// The enabled glClipPlane planes, in clip coordinates.
+    pub user_clip: UserPlanes,
 }
 
 /// Scratch storage reused across batches.
@@ -70,7 +76,7 @@ pub struct DrawState {
 pub struct PrimitiveStages {
     clipped: ClipPolygon,
     scratch: ClipPolygon,
-    outcodes: Vec<u8>,
+    outcodes: Vec<ClipCode>,
 }
 
 /// The shader for a primitive: plain colour, colour plus separate specular, or per-pixel lighting.
@@ -106,7 +112,7 @@ impl PrimitiveStages {
     /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`.
     pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
         self.outcodes.clear();
-        self.outcodes.extend(verts.iter().map(|v| outcode(v.clip)));
+        self.outcodes.extend(verts.iter().map(|v| outcode_with(v.clip, &state.user_clip)));
         let codes = std::mem::take(&mut self.outcodes);
         assemble(mode, verts.len(), |prim| match prim {
             Assembled::Triangle { v, provoking } => self.triangle(verts, &codes, v, provoking, state, target),
@@ -116,13 +122,13 @@ impl PrimitiveStages {
         self.outcodes = codes;
     }
 
-    fn triangle(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
+    fn triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
         let c = v.map(|i| codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return; // wholly outside one plane
         }
         let n = state.layout.carried;
-        clip_triangle([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, n, &mut self.clipped, &mut self.scratch);
+        clip_triangle([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, n, &state.user_clip, &mut self.clipped, &mut self.scratch);
         let poly = &self.clipped;
         if poly.len < 3 {
             return;
@@ -148,34 +154,42 @@ impl PrimitiveStages {
                 select_back_colors(&mut w.varyings);
             }
         }
+        let fogged = state.ops.fog.is_some();
+        if fogged {
+            window.iter_mut().for_each(|w| fog::place_for_raster(&mut w.varyings, &state.layout));
+        }
         let shading = if state.flat && !state.layout.per_pixel_lighting {
             let mut flat = verts[provoking].attrs;
             if back_colors {
                 select_back_colors(&mut flat);
             }
             for w in window.iter_mut() {
-                w.varyings = flat;
+                set_flat(&mut w.varyings, &flat, fogged, &state.layout);
             }
-            Shading::Flat
+            flat_shading(fogged)
         } else {
             Shading::Smooth
         };
-        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
+        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.polygon_ops };
         for k in 1..window.len() - 1 {
             let tri = [window[0], window[k], window[k + 1]];
             rasterize_triangle(&tri, &prim, state, !front, target);
         }
     }
 
-    fn line(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 2], provoking: usize, state: &DrawState, target: &mut Target) {
+    fn line(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 2], provoking: usize, state: &DrawState, target: &mut Target) {
         let n = state.layout.carried;
-        let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n) else { return };
+        let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n, &state.user_clip) else { return };
         let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
+        let fogged = state.ops.fog.is_some();
+        if fogged {
+            w.iter_mut().for_each(|x| fog::place_for_raster(&mut x.varyings, &state.layout));
+        }
         let shading = if state.flat {
             for x in w.iter_mut() {
-                x.varyings = verts[provoking].attrs;
+                set_flat(&mut x.varyings, &verts[provoking].attrs, fogged, &state.layout);
             }
-            Shading::Flat
+            flat_shading(fogged)
         } else {
             Shading::Smooth
         };
@@ -183,14 +197,32 @@ impl PrimitiveStages {
         with_shader(state, false, |s| target.raster.line(target.fb, &w, state.line_width, &prim, &s));
     }
 
-    fn point(&mut self, v: &ClipVertex, code: u8, state: &DrawState, target: &mut Target) {
+    fn point(&mut self, v: &ClipVertex, code: ClipCode, state: &DrawState, target: &mut Target) {
         if code != 0 {
             return;
         }
-        let w = state.viewport.to_window(v, state.layout.carried);
+        let mut w = state.viewport.to_window(v, state.layout.carried);
+        if state.ops.fog.is_some() {
+            fog::place_for_raster(&mut w.varyings, &state.layout);
+        }
         let prim = Primitive { varying_count: state.layout.rasterized, shading: Shading::Flat, ops: &state.ops };
         with_shader(state, false, |s| target.raster.point(target.fb, &w, state.point_size, &prim, &s));
     }
+}
+
+/// Gives a vertex the provoking vertex's attributes for GL_FLAT (only its colours with fog).
+fn set_flat(varyings: &mut [f32; MAX_VARYINGS], flat: &[f32; MAX_VARYINGS], fogged: bool, layout: &AttribLayout) {
+    if fogged {
+        fog::copy_flat_colors(varyings, flat, layout);
+    } else {
+        *varyings = *flat;
+    }
+}
+
+/// Flat colours are constant interpolants, unless a fog coordinate must still be interpolated
+/// (then the equal colours are interpolated too).
+fn flat_shading(fogged: bool) -> Shading {
+    if fogged { Shading::Smooth } else { Shading::Flat }
 }
 
 /// Calls the rasterizer with the shader the state asks for.

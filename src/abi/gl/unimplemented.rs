@@ -33,21 +33,6 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
-    unimplemented_call("glAlphaFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
-    unimplemented_call("glBlendFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glLogicOp(opcode: GLenum) {
-    unimplemented_call("glLogicOp");
-}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
     unimplemented_call("glLineStipple");
 }
@@ -63,16 +48,6 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glPolygonStipple(mask: *const GLubyte) {
-    unimplemented_call("glPolygonStipple");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
-    unimplemented_call("glGetPolygonStipple");
-}
-
-#[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
     unimplemented_call("glEdgeFlag");
 }
@@ -80,16 +55,6 @@ pub extern "C" fn glEdgeFlag(flag: GLboolean) {
 #[no_mangle]
 pub extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
     unimplemented_call("glEdgeFlagv");
-}
-
-#[no_mangle]
-pub extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
-    unimplemented_call("glClipPlane");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
-    unimplemented_call("glGetClipPlane");
 }
 
 #[no_mangle]
@@ -120,22 +85,6 @@ pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
 #[no_mangle]
 pub extern "C" fn glPopClientAttrib() {
     unimplemented_call("glPopClientAttrib");
-}
-
-#[no_mangle]
-pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
-    unimplemented_call("glRenderMode");
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
-    unimplemented_call("glClearAccum");
-}
-
-#[no_mangle]
-pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
-    unimplemented_call("glAccum");
 }
 
 #[no_mangle]
@@ -466,21 +415,6 @@ pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsiz
 }
 
 #[no_mangle]
-pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
-    unimplemented_call("glStencilFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilMask(mask: GLuint) {
-    unimplemented_call("glStencilMask");
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    unimplemented_call("glStencilOp");
-}
-
-#[no_mangle]
 pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
     unimplemented_call("glTexGend");
 }
@@ -672,176 +606,6 @@ pub extern "C" fn glCopyTexSubImage2D(target: GLenum, level: GLint, xoffset: GLi
     unimplemented_call("glCopyTexSubImage2D");
 }
 
-#[no_mangle]
-pub extern "C" fn glMap1d(target: GLenum, u1: GLdouble, u2: GLdouble, stride: GLint, order: GLint, points: *const GLdouble) {
-    unimplemented_call("glMap1d");
-}
-
-#[no_mangle]
-pub extern "C" fn glMap1f(target: GLenum, u1: GLfloat, u2: GLfloat, stride: GLint, order: GLint, points: *const GLfloat) {
-    unimplemented_call("glMap1f");
-}
-
-#[no_mangle]
-pub extern "C" fn glMap2d(target: GLenum, u1: GLdouble, u2: GLdouble, ustride: GLint, uorder: GLint, v1: GLdouble, v2: GLdouble, vstride: GLint, vorder: GLint, points: *const GLdouble) {
-    unimplemented_call("glMap2d");
-}
-
-#[no_mangle]
-pub extern "C" fn glMap2f(target: GLenum, u1: GLfloat, u2: GLfloat, ustride: GLint, uorder: GLint, v1: GLfloat, v2: GLfloat, vstride: GLint, vorder: GLint, points: *const GLfloat) {
-    unimplemented_call("glMap2f");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetMapdv(target: GLenum, query: GLenum, v: *mut GLdouble) {
-    unimplemented_call("glGetMapdv");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetMapfv(target: GLenum, query: GLenum, v: *mut GLfloat) {
-    unimplemented_call("glGetMapfv");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint) {
-    unimplemented_call("glGetMapiv");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord1d(u: GLdouble) {
-    unimplemented_call("glEvalCoord1d");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord1f(u: GLfloat) {
-    unimplemented_call("glEvalCoord1f");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord1dv(u: *const GLdouble) {
-    unimplemented_call("glEvalCoord1dv");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord1fv(u: *const GLfloat) {
-    unimplemented_call("glEvalCoord1fv");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord2d(u: GLdouble, v: GLdouble) {
-    unimplemented_call("glEvalCoord2d");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord2f(u: GLfloat, v: GLfloat) {
-    unimplemented_call("glEvalCoord2f");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord2dv(u: *const GLdouble) {
-    unimplemented_call("glEvalCoord2dv");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord2fv(u: *const GLfloat) {
-    unimplemented_call("glEvalCoord2fv");
-}
-
-#[no_mangle]
-pub extern "C" fn glMapGrid1d(un: GLint, u1: GLdouble, u2: GLdouble) {
-    unimplemented_call("glMapGrid1d");
-}
-
-#[no_mangle]
-pub extern "C" fn glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) {
-    unimplemented_call("glMapGrid1f");
-}
-
-#[no_mangle]
-pub extern "C" fn glMapGrid2d(un: GLint, u1: GLdouble, u2: GLdouble, vn: GLint, v1: GLdouble, v2: GLdouble) {
-    unimplemented_call("glMapGrid2d");
-}
-
-#[no_mangle]
-pub extern "C" fn glMapGrid2f(un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) {
-    unimplemented_call("glMapGrid2f");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalPoint1(i: GLint) {
-    unimplemented_call("glEvalPoint1");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalPoint2(i: GLint, j: GLint) {
-    unimplemented_call("glEvalPoint2");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) {
-    unimplemented_call("glEvalMesh1");
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) {
-    unimplemented_call("glEvalMesh2");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    unimplemented_call("glFogf");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    unimplemented_call("glFogi");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
-    unimplemented_call("glFogfv");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
-    unimplemented_call("glFogiv");
-}
-
-#[no_mangle]
-pub extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
-    unimplemented_call("glFeedbackBuffer");
-}
-
-#[no_mangle]
-pub extern "C" fn glPassThrough(token: GLfloat) {
-    unimplemented_call("glPassThrough");
-}
-
-#[no_mangle]
-pub extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
-    unimplemented_call("glSelectBuffer");
-}
-
-#[no_mangle]
-pub extern "C" fn glInitNames() {
-    unimplemented_call("glInitNames");
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadName(name: GLuint) {
-    unimplemented_call("glLoadName");
-}
-
-#[no_mangle]
-pub extern "C" fn glPushName(name: GLuint) {
-    unimplemented_call("glPushName");
-}
-
-#[no_mangle]
-pub extern "C" fn glPopName() {
-    unimplemented_call("glPopName");
-}
-
 // --- OpenGL 1.2 ---
 
 #[no_mangle]
@@ -909,16 +673,6 @@ pub extern "C" fn glGetColorTableParameterfv(target: GLenum, pname: GLenum, para
 #[no_mangle]
 pub extern "C" fn glGetColorTableParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     unimplemented_call("glGetColorTableParameteriv");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendEquation(mode: GLenum) {
-    unimplemented_call("glBlendEquation");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    unimplemented_call("glBlendColor");
 }
 
 #[no_mangle]
