@@ -88,6 +88,9 @@ impl Context {
         if let Some(v) = self.lighting.get(pname) {
             return Some(v);
         }
+        if let Some(v) = self.array_get(pname).or_else(|| self.raster_get(pname)).or_else(|| self.pixel_transfer_get(pname)) {
+            return Some(v);
+        }
         let s = &self.state;
         let mat = |m: &glam::Mat4| Values::floats(&m.to_cols_array());
         Some(match pname {

@@ -1,12 +1,16 @@
 //! GL state: everything a context remembers between calls, the error flag, and the derivation
 //! of the vertex and primitive stages from that state (done once per state change).
 
+pub mod arrays;
 pub mod caps;
+pub mod draw_pixels;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
 pub mod matrix;
+pub mod pixel_formats;
 pub mod pixels;
+pub mod raster_pos;
 pub mod state;
 
 use crate::abi::enums::*;
@@ -126,6 +130,12 @@ pub struct Context {
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
+    /// Where each vertex array lives (glVertexPointer and friends).
+    pub arrays: arrays::VertexArrays,
+    /// The current raster position (glRasterPos).
+    pub raster: raster_pos::RasterPos,
+    /// glPixelTransfer and glPixelZoom.
+    pub pixel_transfer: draw_pixels::PixelTransfer,
     batch: Option<Batch>,
     /// glMaterial calls inside the open glBegin/glEnd.
     material_segments: Vec<lighting::MaterialSegment>,
@@ -150,6 +160,9 @@ impl Context {
             lighting: LightingState::default(),
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
+            arrays: arrays::VertexArrays::default(),
+            raster: raster_pos::RasterPos::default(),
+            pixel_transfer: draw_pixels::PixelTransfer::default(),
             batch: None,
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),

@@ -3,6 +3,8 @@
 use super::Context;
 use crate::abi::enums::*;
 use crate::abi::types::GLenum;
+use super::pixel_formats::{Component, ImageLayout, PixelFormat};
+use crate::raster::DEPTH_MAX;
 use std::ffi::c_void;
 
 /// glPixelStore's state for packing (reads) and unpacking (draws).
@@ -32,15 +34,6 @@ impl Default for PixelStore {
     fn default() -> Self {
         PixelStore { pack: PixelLayout::default(), unpack: PixelLayout::default() }
     }
-}
-
-/// What one pixel of glReadPixels' output holds.
-#[derive(Clone, Copy)]
-enum ReadFormat {
-    /// Indices into RGBA for each output component.
-    Color(&'static [usize]),
-    Depth,
-    Stencil,
 }
 
 impl Context {
@@ -93,7 +86,8 @@ impl Context {
         }
     }
 
-    /// glReadPixels. Pixels outside the framebuffer leave their destination untouched.
+    /// glReadPixels in every format and type of GL 1.3, through the pack modes and the pixel
+    /// transfer scale and bias. Pixels outside the framebuffer leave their destination untouched.
     ///
     /// # Safety
     /// `dest` must point to enough memory for the image as the pack state lays it out.
@@ -101,97 +95,49 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        let Some(read) = read_format(format) else { return self.record_error(GL_INVALID_ENUM) };
-        let component_size = match ty {
-            GL_UNSIGNED_BYTE | GL_BYTE => 1,
-            GL_UNSIGNED_SHORT | GL_SHORT => 2,
-            GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4,
-            _ => return self.record_error(GL_INVALID_ENUM),
+        let pixel_format = match PixelFormat::new(format, ty) {
+            Ok(f) => f,
+            Err(error) => return self.record_error(error),
         };
         if width < 0 || height < 0 {
             return self.record_error(GL_INVALID_VALUE);
         }
-        if dest.is_null() || width == 0 || height == 0 {
+        if dest.is_null() {
             return;
         }
-        let components = match read {
-            ReadFormat::Color(c) => c.len(),
-            _ => 1,
-        };
-        let pack = self.pixel_store.pack;
-        let pixel_bytes = components * component_size;
-        let row_pixels = if pack.row_length > 0 { pack.row_length as usize } else { width as usize };
-        let align = pack.alignment as usize;
-        let row_bytes = (row_pixels * pixel_bytes).div_ceil(align) * align;
-        let base = dest as *mut u8;
+        let layout = ImageLayout::new(&self.pixel_store.pack, pixel_format, width);
         let (fw, fh) = (self.framebuffer.width() as i64, self.framebuffer.height() as i64);
-        for j in 0..height as i64 {
-            let sy = y as i64 + j;
-            if sy < 0 || sy >= fh {
-                continue;
-            }
-            let row = base.add((j as usize + pack.skip_rows as usize) * row_bytes);
-            for i in 0..width as i64 {
-                let sx = x as i64 + i;
-                if sx < 0 || sx >= fw {
+        for row in 0..height as i64 {
+            let sy = y as i64 + row;
+            for col in 0..width as i64 {
+                let sx = x as i64 + col;
+                if sx < 0 || sx >= fw || sy < 0 || sy >= fh {
                     continue;
                 }
-                let at = row.add((i as usize + pack.skip_pixels as usize) * pixel_bytes);
-                let idx = (sy * fw + sx) as usize;
-                self.write_pixel(read, idx, ty, at);
+                let values = self.packed_values(pixel_format.components, (sy * fw + sx) as usize);
+                layout.write(dest as *mut u8, col as usize, row as usize, values);
             }
         }
     }
 
-    unsafe fn write_pixel(&self, read: ReadFormat, idx: usize, ty: GLenum, at: *mut u8) {
+    /// The components glReadPixels stores for framebuffer pixel `idx`, after pixel transfer.
+    fn packed_values(&self, components: &[Component], idx: usize) -> [f64; 4] {
         let fb = &self.framebuffer;
-        match read {
-            ReadFormat::Color(channels) => {
-                let px = fb.color[idx];
-                for (k, &c) in channels.iter().enumerate() {
-                    write_component(at, k, ty, px[c] as f64 / 255.0);
-                }
-            }
-            ReadFormat::Depth => write_component(at, 0, ty, fb.depth[idx] as f64 / 16_777_215.0),
-            ReadFormat::Stencil => write_index(at, ty, fb.stencil[idx] as u32),
+        let transfer = &self.pixel_transfer;
+        let rgba = transfer.color(fb.color[idx].map(|c| c as f32 / 255.0));
+        let mut out = [0.0f64; 4];
+        for (slot, c) in out.iter_mut().zip(components) {
+            *slot = match c {
+                Component::Red => rgba[0] as f64,
+                Component::Green => rgba[1] as f64,
+                Component::Blue => rgba[2] as f64,
+                Component::Alpha => rgba[3] as f64,
+                Component::Luminance => (rgba[0] + rgba[1] + rgba[2]).min(1.0) as f64,
+                Component::Depth => transfer.depth(fb.depth[idx] as f64 / DEPTH_MAX as f64),
+                Component::Stencil => transfer.stencil(fb.stencil[idx] as i64) as f64,
+            };
         }
+        out
     }
 }
 
-fn read_format(format: GLenum) -> Option<ReadFormat> {
-    Some(match format {
-        GL_RGBA => ReadFormat::Color(&[0, 1, 2, 3]),
-        GL_RGB => ReadFormat::Color(&[0, 1, 2]),
-        GL_RED => ReadFormat::Color(&[0]),
-        GL_GREEN => ReadFormat::Color(&[1]),
-        GL_BLUE => ReadFormat::Color(&[2]),
-        GL_ALPHA => ReadFormat::Color(&[3]),
-        GL_LUMINANCE => ReadFormat::Color(&[0]),
-        GL_LUMINANCE_ALPHA => ReadFormat::Color(&[0, 3]),
-        GL_DEPTH_COMPONENT => ReadFormat::Depth,
-        GL_STENCIL_INDEX => ReadFormat::Stencil,
-        _ => return None,
-    })
-}
-
-/// Writes component `k` of a pixel from a value in [0, 1], converted as GL's table 4.7 says.
-unsafe fn write_component(at: *mut u8, k: usize, ty: GLenum, v: f64) {
-    match ty {
-        GL_UNSIGNED_BYTE => *at.add(k) = (v * 255.0).round() as u8,
-        GL_BYTE => *(at.add(k) as *mut i8) = (v * 127.0).round() as i8,
-        GL_UNSIGNED_SHORT => (at as *mut u16).add(k).write_unaligned((v * 65535.0).round() as u16),
-        GL_SHORT => (at as *mut i16).add(k).write_unaligned((v * 32767.0).round() as i16),
-        GL_UNSIGNED_INT => (at as *mut u32).add(k).write_unaligned((v * 4_294_967_295.0).round() as u32),
-        GL_INT => (at as *mut i32).add(k).write_unaligned((v * 2_147_483_647.0).round() as i32),
-        _ => (at as *mut f32).add(k).write_unaligned(v as f32),
-    }
-}
-
-unsafe fn write_index(at: *mut u8, ty: GLenum, v: u32) {
-    match ty {
-        GL_UNSIGNED_BYTE | GL_BYTE => *at = v as u8,
-        GL_UNSIGNED_SHORT | GL_SHORT => (at as *mut u16).write_unaligned(v as u16),
-        GL_FLOAT => (at as *mut f32).write_unaligned(v as f32),
-        _ => (at as *mut u32).write_unaligned(v),
-    }
-}

@@ -7,6 +7,7 @@
 
 mod framebuffer;
 mod line;
+mod pixels;
 mod plane;
 mod point;
 mod primitives;
@@ -18,6 +19,7 @@ mod bench;
 mod tests;
 
 pub use framebuffer::Framebuffer;
+pub use pixels::{write_pixel_fragment, write_pixel_stencil, PixelFragment};
 pub use primitives::Rasterizer;
 
 /// How many varyings a vertex carries at most (colour, secondary colour, eye position and normal

@@ -10,12 +10,12 @@ use super::super::dispatch::with_context;
 use super::super::types::*;
 use glam::{Vec3, Vec4};
 
-fn byte_to_float(b: GLbyte) -> f32 { (2.0 * b as f32 + 1.0) * (1.0 / 255.0) }
-fn ubyte_to_float(b: GLubyte) -> f32 { b as f32 / 255.0 }
-fn short_to_float(s: GLshort) -> f32 { (2.0 * s as f32 + 1.0) * (1.0 / 65535.0) }
-fn ushort_to_float(s: GLushort) -> f32 { s as f32 * (1.0 / 65535.0) }
-pub(super) fn int_to_float(i: GLint) -> f32 { ((2.0 * i as f64 + 1.0) * (1.0 / 4294967295.0)) as f32 }
-fn uint_to_float(i: GLuint) -> f32 { (i as f64 / 4294967295.0) as f32 }
+pub(crate) fn byte_to_float(b: GLbyte) -> f32 { (2.0 * b as f32 + 1.0) * (1.0 / 255.0) }
+pub(crate) fn ubyte_to_float(b: GLubyte) -> f32 { b as f32 / 255.0 }
+pub(crate) fn short_to_float(s: GLshort) -> f32 { (2.0 * s as f32 + 1.0) * (1.0 / 65535.0) }
+pub(crate) fn ushort_to_float(s: GLushort) -> f32 { s as f32 * (1.0 / 65535.0) }
+pub(crate) fn int_to_float(i: GLint) -> f32 { ((2.0 * i as f64 + 1.0) * (1.0 / 4294967295.0)) as f32 }
+pub(crate) fn uint_to_float(i: GLuint) -> f32 { (i as f64 / 4294967295.0) as f32 }
 
 /// A C scalar that converts by value (positions, texture coordinates, rectangles).
 trait ByValue: Copy {

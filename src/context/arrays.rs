@@ -1,0 +1,410 @@
+//! Client-side vertex arrays: the gl*Pointer calls, glArrayElement, glDrawArrays,
+//! glDrawElements and glInterleavedArrays.
+//!
+//! An array draw builds the same [`ObjectVertex`] batch that glBegin/glVertex/glEnd would, so the
+//! two paths draw identical pixels. As in Mesa, glDrawArrays and glDrawElements leave the current
+//! colour, normal and texture coordinates alone (GL calls them indeterminate afterwards), while
+//! glArrayElement behaves like the glColor/glNormal/glTexCoord/glVertex calls it stands for.
+
+use super::Context;
+use crate::abi::enums::*;
+use crate::abi::gl::immediate::{ubyte_to_float, uint_to_float, ushort_to_float};
+use crate::abi::types::GLenum;
+use crate::context::get::Values;
+use crate::vertex::assemble::Mode;
+use crate::vertex::ObjectVertex;
+use glam::Vec4;
+use std::ffi::c_void;
+
+/// What one gl*Pointer call recorded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArrayPointer {
+    pub size: i32,
+    pub ty: GLenum,
+    /// The stride the program gave (0: tightly packed).
+    pub stride: i32,
+    pub pointer: usize,
+}
+
+impl ArrayPointer {
+    const fn new(size: i32, ty: GLenum) -> ArrayPointer {
+        ArrayPointer { size, ty, stride: 0, pointer: 0 }
+    }
+
+    /// The distance between consecutive elements in bytes.
+    fn step(&self) -> usize {
+        if self.stride > 0 {
+            self.stride as usize
+        } else {
+            self.size as usize * type_size(self.ty)
+        }
+    }
+
+    /// Reads element `index` as up to four floats, each converted by `convert`; unread slots keep
+    /// `default`.
+    ///
+    /// # Safety
+    /// The program promised, by enabling the array, that element `index` is readable.
+    unsafe fn fetch(&self, index: usize, default: Vec4, convert: Conversion) -> Vec4 {
+        let mut out = default.to_array();
+        let base = (self.pointer as *const u8).add(index * self.step());
+        let n = (self.size.clamp(0, 4)) as usize;
+        for (k, slot) in out.iter_mut().enumerate().take(n) {
+            *slot = read_component(base, k, self.ty, convert);
+        }
+        Vec4::from_array(out)
+    }
+}
+
+/// How an array component becomes a float.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Conversion {
+    /// Positions and texture coordinates: the value itself.
+    ByValue,
+    /// Colours and normals: integers map onto [0, 1] (unsigned) or [-1, 1] (signed). Signed
+    /// arrays use x / (2^(b-1) - 1), gallium's SNORM vertex fetch, which is what softpipe draws
+    /// (immediate-mode glColor3b keeps GL 1.x's (2x + 1) / (2^b - 1)).
+    Normalized,
+}
+
+unsafe fn read_component(base: *const u8, k: usize, ty: GLenum, convert: Conversion) -> f32 {
+    let norm = convert == Conversion::Normalized;
+    let snorm = |v: f64, max: f64| ((v / max) as f32).max(-1.0);
+    match ty {
+        GL_BYTE => {
+            let v = *(base.add(k) as *const i8);
+            if norm { snorm(v as f64, 127.0) } else { v as f32 }
+        }
+        GL_UNSIGNED_BYTE => {
+            let v = *base.add(k);
+            if norm { ubyte_to_float(v) } else { v as f32 }
+        }
+        GL_SHORT => {
+            let v = (base as *const i16).add(k).read_unaligned();
+            if norm { snorm(v as f64, 32767.0) } else { v as f32 }
+        }
+        GL_UNSIGNED_SHORT => {
+            let v = (base as *const u16).add(k).read_unaligned();
+            if norm { ushort_to_float(v) } else { v as f32 }
+        }
+        GL_INT => {
+            let v = (base as *const i32).add(k).read_unaligned();
+            if norm { snorm(v as f64, 2_147_483_647.0) } else { v as f32 }
+        }
+        GL_UNSIGNED_INT => {
+            let v = (base as *const u32).add(k).read_unaligned();
+            if norm { uint_to_float(v) } else { v as f32 }
+        }
+        GL_DOUBLE => (base as *const f64).add(k).read_unaligned() as f32,
+        _ => (base as *const f32).add(k).read_unaligned(),
+    }
+}
+
+/// The size in bytes of one component of a GL type (validated on entry).
+pub fn type_size(ty: GLenum) -> usize {
+    match ty {
+        GL_BYTE | GL_UNSIGNED_BYTE => 1,
+        GL_SHORT | GL_UNSIGNED_SHORT => 2,
+        GL_DOUBLE => 8,
+        _ => 4,
+    }
+}
+
+/// The arrays of GL 1.1 with their initial values (GL table 6.6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct VertexArrays {
+    pub vertex: ArrayPointer,
+    pub normal: ArrayPointer,
+    pub color: ArrayPointer,
+    pub index: ArrayPointer,
+    pub texcoord: ArrayPointer,
+    pub edge_flag: ArrayPointer,
+}
+
+impl Default for VertexArrays {
+    fn default() -> Self {
+        VertexArrays {
+            vertex: ArrayPointer::new(4, GL_FLOAT),
+            normal: ArrayPointer::new(3, GL_FLOAT),
+            color: ArrayPointer::new(4, GL_FLOAT),
+            index: ArrayPointer::new(1, GL_FLOAT),
+            texcoord: ArrayPointer::new(4, GL_FLOAT),
+            edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
+        }
+    }
+}
+
+/// Which array a gl*Pointer call sets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArrayKind {
+    Vertex,
+    Normal,
+    Color,
+    Index,
+    TexCoord,
+    EdgeFlag,
+}
+
+impl ArrayKind {
+    /// Whether `size` components of `ty` are allowed for this array (GL 1.1 section 2.8).
+    fn accepts(self, size: i32, ty: GLenum) -> Result<(), GLenum> {
+        let (sizes, types): (&[i32], &[GLenum]) = match self {
+            ArrayKind::Vertex => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+            ArrayKind::Normal => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+            ArrayKind::Color => (
+                &[3, 4],
+                &[GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE],
+            ),
+            ArrayKind::Index => (&[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+            ArrayKind::TexCoord => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+            ArrayKind::EdgeFlag => (&[1], &[GL_UNSIGNED_BYTE]),
+        };
+        if !sizes.contains(&size) {
+            return Err(GL_INVALID_VALUE);
+        }
+        if !types.contains(&ty) {
+            return Err(GL_INVALID_ENUM);
+        }
+        Ok(())
+    }
+}
+
+/// One of the 14 layouts of glInterleavedArrays: component counts (0: absent) and whether the
+/// colour is four unsigned bytes.
+struct InterleavedLayout {
+    texcoords: i32,
+    colors: i32,
+    ubyte_color: bool,
+    normal: bool,
+    vertices: i32,
+}
+
+fn interleaved_layout(format: GLenum) -> Option<InterleavedLayout> {
+    let l = |texcoords, colors, ubyte_color, normal, vertices| InterleavedLayout { texcoords, colors, ubyte_color, normal, vertices };
+    Some(match format {
+        GL_V2F => l(0, 0, false, false, 2),
+        GL_V3F => l(0, 0, false, false, 3),
+        GL_C4UB_V2F => l(0, 4, true, false, 2),
+        GL_C4UB_V3F => l(0, 4, true, false, 3),
+        GL_C3F_V3F => l(0, 3, false, false, 3),
+        GL_N3F_V3F => l(0, 0, false, true, 3),
+        GL_C4F_N3F_V3F => l(0, 4, false, true, 3),
+        GL_T2F_V3F => l(2, 0, false, false, 3),
+        GL_T4F_V4F => l(4, 0, false, false, 4),
+        GL_T2F_C4UB_V3F => l(2, 4, true, false, 3),
+        GL_T2F_C3F_V3F => l(2, 3, false, false, 3),
+        GL_T2F_N3F_V3F => l(2, 0, false, true, 3),
+        GL_T2F_C4F_N3F_V3F => l(2, 4, false, true, 3),
+        GL_T4F_C4F_N3F_V4F => l(4, 4, false, true, 4),
+        _ => return None,
+    })
+}
+
+impl Context {
+    /// glVertexPointer, glNormalPointer, ...: records where an array lives.
+    pub fn array_pointer(&mut self, kind: ArrayKind, size: i32, ty: GLenum, stride: i32, pointer: *const c_void) {
+        if let Err(error) = kind.accepts(size, ty) {
+            return self.record_error(error);
+        }
+        if stride < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        let slot = match kind {
+            ArrayKind::Vertex => &mut self.arrays.vertex,
+            ArrayKind::Normal => &mut self.arrays.normal,
+            ArrayKind::Color => &mut self.arrays.color,
+            ArrayKind::Index => &mut self.arrays.index,
+            ArrayKind::TexCoord => &mut self.arrays.texcoord,
+            ArrayKind::EdgeFlag => &mut self.arrays.edge_flag,
+        };
+        *slot = ArrayPointer { size, ty, stride, pointer: pointer as usize };
+    }
+
+    /// glInterleavedArrays: sets and enables the arrays of one of GL's packed layouts.
+    pub fn interleaved_arrays(&mut self, format: GLenum, stride: i32, pointer: *const c_void) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let Some(layout) = interleaved_layout(format) else { return self.record_error(GL_INVALID_ENUM) };
+        if stride < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        let float = std::mem::size_of::<f32>() as i32;
+        let color_bytes = if layout.ubyte_color { 4 } else { layout.colors * float };
+        let normal_bytes = if layout.normal { 3 * float } else { 0 };
+        let texcoord_bytes = layout.texcoords * float;
+        let packed = texcoord_bytes + color_bytes + normal_bytes + layout.vertices * float;
+        let stride = if stride == 0 { packed } else { stride };
+        let base = pointer as usize;
+        let at = |offset: i32| (base + offset as usize) as *const c_void;
+        for array in [GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY] {
+            self.client_arrays.set(array, false);
+        }
+        self.client_arrays.set(GL_TEXTURE_COORD_ARRAY, layout.texcoords > 0);
+        if layout.texcoords > 0 {
+            self.array_pointer(ArrayKind::TexCoord, layout.texcoords, GL_FLOAT, stride, at(0));
+        }
+        self.client_arrays.set(GL_COLOR_ARRAY, layout.colors > 0);
+        if layout.colors > 0 {
+            let ty = if layout.ubyte_color { GL_UNSIGNED_BYTE } else { GL_FLOAT };
+            self.array_pointer(ArrayKind::Color, layout.colors, ty, stride, at(texcoord_bytes));
+        }
+        self.client_arrays.set(GL_NORMAL_ARRAY, layout.normal);
+        if layout.normal {
+            self.array_pointer(ArrayKind::Normal, 3, GL_FLOAT, stride, at(texcoord_bytes + color_bytes));
+        }
+        self.client_arrays.set(GL_VERTEX_ARRAY, true);
+        self.array_pointer(ArrayKind::Vertex, layout.vertices, GL_FLOAT, stride, at(texcoord_bytes + color_bytes + normal_bytes));
+    }
+
+    fn array_on(&self, array: GLenum) -> bool {
+        self.client_arrays.get(array).unwrap_or(false)
+    }
+
+    /// The vertex element `index` of the enabled arrays makes, with the current values standing
+    /// in for disabled arrays.
+    ///
+    /// # Safety
+    /// Every enabled array must have element `index`.
+    unsafe fn array_vertex(&self, index: usize) -> ObjectVertex {
+        let a = &self.arrays;
+        let current = &self.current;
+        let normal = if self.array_on(GL_NORMAL_ARRAY) {
+            a.normal.fetch(index, current.normal.extend(0.0), Conversion::Normalized).truncate()
+        } else {
+            current.normal
+        };
+        let color = if self.array_on(GL_COLOR_ARRAY) {
+            a.color.fetch(index, Vec4::ONE, Conversion::Normalized)
+        } else {
+            current.color
+        };
+        let texcoord = if self.array_on(GL_TEXTURE_COORD_ARRAY) {
+            a.texcoord.fetch(index, Vec4::W, Conversion::ByValue)
+        } else {
+            current.texcoord
+        };
+        let position = a.vertex.fetch(index, Vec4::W, Conversion::ByValue);
+        ObjectVertex { position, normal, color, texcoord }
+    }
+
+    /// glArrayElement: the attribute calls for element `index`, then glVertex if the vertex array
+    /// is on. Like those calls, it updates the current values.
+    ///
+    /// # Safety
+    /// Every enabled array must have element `index`.
+    pub unsafe fn array_element(&mut self, index: i32) {
+        if index < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        let v = self.array_vertex(index as usize);
+        if self.array_on(GL_NORMAL_ARRAY) {
+            self.normal(v.normal);
+        }
+        if self.array_on(GL_COLOR_ARRAY) {
+            self.color(v.color);
+        }
+        if self.array_on(GL_TEXTURE_COORD_ARRAY) {
+            self.texcoord(v.texcoord);
+        }
+        if self.array_on(GL_VERTEX_ARRAY) {
+            self.vertex(v.position);
+        }
+    }
+
+    /// Validates a draw call's mode and count; None after recording the error.
+    fn array_draw_mode(&mut self, mode: GLenum, count: i32) -> Option<Mode> {
+        let Some(mode) = Mode::from_gl(mode) else {
+            self.record_error(GL_INVALID_ENUM);
+            return None;
+        };
+        if count < 0 {
+            self.record_error(GL_INVALID_VALUE);
+            return None;
+        }
+        if self.refuse_inside_begin_end() {
+            return None;
+        }
+        Some(mode)
+    }
+
+    /// Draws the elements `indices` yields as one batch of `mode`.
+    unsafe fn draw_array_elements(&mut self, mode: Mode, indices: impl Iterator<Item = usize>) {
+        if !self.array_on(GL_VERTEX_ARRAY) {
+            return;
+        }
+        let mut vertices = std::mem::take(&mut self.spare_vertices);
+        vertices.clear();
+        vertices.extend(indices.map(|i| self.array_vertex(i)));
+        self.draw_batch(mode, &vertices);
+        self.spare_vertices = vertices;
+    }
+
+    /// glDrawArrays.
+    ///
+    /// # Safety
+    /// Every enabled array must have elements `first .. first + count`.
+    pub unsafe fn draw_arrays(&mut self, mode: GLenum, first: i32, count: i32) {
+        let Some(mode) = self.array_draw_mode(mode, count) else { return };
+        if first < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        let first = first as usize;
+        self.draw_array_elements(mode, first..first + count as usize);
+    }
+
+    /// glDrawElements with indices of type `ty`.
+    ///
+    /// # Safety
+    /// `indices` must hold `count` indices, each naming an element every enabled array has.
+    pub unsafe fn draw_elements(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: *const c_void) {
+        let Some(mode) = self.array_draw_mode(mode, count) else { return };
+        let read: unsafe fn(*const c_void, usize) -> usize = match ty {
+            GL_UNSIGNED_BYTE => |p, i| *(p as *const u8).add(i) as usize,
+            GL_UNSIGNED_SHORT => |p, i| (p as *const u16).add(i).read_unaligned() as usize,
+            GL_UNSIGNED_INT => |p, i| (p as *const u32).add(i).read_unaligned() as usize,
+            _ => return self.record_error(GL_INVALID_ENUM),
+        };
+        if indices.is_null() {
+            return;
+        }
+        self.draw_array_elements(mode, (0..count as usize).map(|i| read(indices, i)));
+    }
+
+    /// glGetPointerv for the array pointers; None for other names.
+    pub fn array_pointer_value(&self, pname: GLenum) -> Option<usize> {
+        let a = &self.arrays;
+        Some(match pname {
+            GL_VERTEX_ARRAY_POINTER => a.vertex.pointer,
+            GL_NORMAL_ARRAY_POINTER => a.normal.pointer,
+            GL_COLOR_ARRAY_POINTER => a.color.pointer,
+            GL_INDEX_ARRAY_POINTER => a.index.pointer,
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord.pointer,
+            GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.pointer,
+            _ => return None,
+        })
+    }
+
+    /// The glGet values of the arrays' sizes, types and strides.
+    pub fn array_get(&self, pname: GLenum) -> Option<Values> {
+        let a = &self.arrays;
+        let int = |v: i32| Some(Values::ints(&[v]));
+        match pname {
+            GL_VERTEX_ARRAY_SIZE => int(a.vertex.size),
+            GL_VERTEX_ARRAY_TYPE => int(a.vertex.ty as i32),
+            GL_VERTEX_ARRAY_STRIDE => int(a.vertex.stride),
+            GL_NORMAL_ARRAY_TYPE => int(a.normal.ty as i32),
+            GL_NORMAL_ARRAY_STRIDE => int(a.normal.stride),
+            GL_COLOR_ARRAY_SIZE => int(a.color.size),
+            GL_COLOR_ARRAY_TYPE => int(a.color.ty as i32),
+            GL_COLOR_ARRAY_STRIDE => int(a.color.stride),
+            GL_INDEX_ARRAY_TYPE => int(a.index.ty as i32),
+            GL_INDEX_ARRAY_STRIDE => int(a.index.stride),
+            GL_TEXTURE_COORD_ARRAY_SIZE => int(a.texcoord.size),
+            GL_TEXTURE_COORD_ARRAY_TYPE => int(a.texcoord.ty as i32),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => int(a.texcoord.stride),
+            GL_EDGE_FLAG_ARRAY_STRIDE => int(a.edge_flag.stride),
+            _ => None,
+        }
+    }
+}

@@ -1,0 +1,308 @@
+//! Pixel rectangles drawn at the raster position: glBitmap, glDrawPixels and glCopyPixels, with
+//! glPixelZoom and glPixelTransfer's scale, bias, shift and offset.
+//!
+//! softpipe draws these as a screen-aligned quad textured with the image, so a pixel is written
+//! when its centre lies in the zoomed rectangle (left and top edges in, right and bottom edges
+//! out in its y-down raster space: in GL's y-up space a centre on the lower edge is out, one on
+//! the upper edge in), and takes the image pixel under that centre.
+
+use super::pixel_formats::{Component, ImageLayout, PixelFormat};
+use super::Context;
+use crate::abi::enums::*;
+use crate::abi::types::GLenum;
+use crate::context::get::Values;
+use crate::raster::{write_pixel_fragment, write_pixel_stencil, PixelFragment, DEPTH_MAX};
+use std::ffi::c_void;
+
+/// glPixelTransfer and glPixelZoom state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelTransfer {
+    pub zoom: [f32; 2],
+    /// RGBA scale and bias.
+    pub scale: [f32; 4],
+    pub bias: [f32; 4],
+    pub depth_scale: f32,
+    pub depth_bias: f32,
+    pub index_shift: i32,
+    pub index_offset: i32,
+    pub map_color: bool,
+    pub map_stencil: bool,
+}
+
+impl Default for PixelTransfer {
+    fn default() -> Self {
+        PixelTransfer {
+            zoom: [1.0, 1.0],
+            scale: [1.0; 4],
+            bias: [0.0; 4],
+            depth_scale: 1.0,
+            depth_bias: 0.0,
+            index_shift: 0,
+            index_offset: 0,
+            map_color: false,
+            map_stencil: false,
+        }
+    }
+}
+
+impl PixelTransfer {
+    /// Scale and bias, then the clamp to [0, 1] of a fixed-point framebuffer.
+    pub fn color(&self, rgba: [f32; 4]) -> [f32; 4] {
+        std::array::from_fn(|i| (rgba[i] * self.scale[i] + self.bias[i]).clamp(0.0, 1.0))
+    }
+
+    pub fn depth(&self, z: f64) -> f64 {
+        (z * self.depth_scale as f64 + self.depth_bias as f64).clamp(0.0, 1.0)
+    }
+
+    /// Index shift (left for positive, right for negative) and offset.
+    pub fn stencil(&self, index: i64) -> i64 {
+        let shifted = match self.index_shift {
+            s if s >= 0 => index.checked_shl(s as u32).unwrap_or(0),
+            s => index >> (-s).min(63),
+        };
+        shifted.wrapping_add(self.index_offset as i64)
+    }
+}
+
+/// What a source pixel of a rectangle turns into.
+enum SourcePixel {
+    Fragment(PixelFragment),
+    Stencil(u8),
+}
+
+/// The pixels `lo <= i < hi` whose centres lie in [a, b) (`upper_edge_in`: in (a, b]).
+fn covered_pixels(a: f32, b: f32, upper_edge_in: bool) -> (i32, i32) {
+    let (a, b) = if a <= b { (a, b) } else { (b, a) };
+    if upper_edge_in {
+        ((a - 0.5).floor() as i32 + 1, (b - 0.5).floor() as i32 + 1)
+    } else {
+        ((a - 0.5).ceil() as i32, (b - 0.5).ceil() as i32)
+    }
+}
+
+impl Context {
+    pub fn pixel_zoom(&mut self, x: f32, y: f32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.pixel_transfer.zoom = [x, y];
+    }
+
+    /// glPixelTransfer{f,i}.
+    pub fn set_pixel_transfer(&mut self, pname: GLenum, value: f32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let t = &mut self.pixel_transfer;
+        match pname {
+            GL_RED_SCALE => t.scale[0] = value,
+            GL_GREEN_SCALE => t.scale[1] = value,
+            GL_BLUE_SCALE => t.scale[2] = value,
+            GL_ALPHA_SCALE => t.scale[3] = value,
+            GL_RED_BIAS => t.bias[0] = value,
+            GL_GREEN_BIAS => t.bias[1] = value,
+            GL_BLUE_BIAS => t.bias[2] = value,
+            GL_ALPHA_BIAS => t.bias[3] = value,
+            GL_DEPTH_SCALE => t.depth_scale = value,
+            GL_DEPTH_BIAS => t.depth_bias = value,
+            GL_INDEX_SHIFT => t.index_shift = value.round() as i32,
+            GL_INDEX_OFFSET => t.index_offset = value.round() as i32,
+            GL_MAP_COLOR => t.map_color = value != 0.0,
+            GL_MAP_STENCIL => t.map_stencil = value != 0.0,
+            _ => return self.record_error(GL_INVALID_ENUM),
+        }
+        if t.map_color || t.map_stencil {
+            crate::abi::dispatch::report_once("GL_MAP_COLOR / GL_MAP_STENCIL are accepted but pixel maps are not applied");
+        }
+    }
+
+    /// The glGet values of the pixel transfer and zoom state.
+    pub fn pixel_transfer_get(&self, pname: GLenum) -> Option<Values> {
+        let t = &self.pixel_transfer;
+        let f = |v: f32| Some(Values::floats(&[v]));
+        match pname {
+            GL_ZOOM_X => f(t.zoom[0]),
+            GL_ZOOM_Y => f(t.zoom[1]),
+            GL_RED_SCALE => f(t.scale[0]),
+            GL_GREEN_SCALE => f(t.scale[1]),
+            GL_BLUE_SCALE => f(t.scale[2]),
+            GL_ALPHA_SCALE => f(t.scale[3]),
+            GL_RED_BIAS => f(t.bias[0]),
+            GL_GREEN_BIAS => f(t.bias[1]),
+            GL_BLUE_BIAS => f(t.bias[2]),
+            GL_ALPHA_BIAS => f(t.bias[3]),
+            GL_DEPTH_SCALE => f(t.depth_scale),
+            GL_DEPTH_BIAS => f(t.depth_bias),
+            GL_INDEX_SHIFT => Some(Values::ints(&[t.index_shift])),
+            GL_INDEX_OFFSET => Some(Values::ints(&[t.index_offset])),
+            GL_MAP_COLOR => Some(Values::bools(&[t.map_color])),
+            GL_MAP_STENCIL => Some(Values::bools(&[t.map_stencil])),
+            _ => None,
+        }
+    }
+
+    /// A fragment with the raster position's colour and depth.
+    fn raster_fragment(&self) -> PixelFragment {
+        PixelFragment { color: self.raster.color.to_array(), depth: self.raster.window.z }
+    }
+
+    /// glBitmap: a fragment of the raster colour for every set bit, the image's lower left corner
+    /// at floor(raster position - origin); then the raster position moves by (xmove, ymove).
+    ///
+    /// # Safety
+    /// `bitmap` must hold the image as the unpack state lays it out (or be null).
+    pub unsafe fn bitmap(&mut self, width: i32, height: i32, origin: [f32; 2], moves: [f32; 2], bitmap: *const u8) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        if !self.raster.valid {
+            return;
+        }
+        if !bitmap.is_null() && width > 0 && height > 0 {
+            // Mesa's nudge, so that a raster position a rounding error below an integer still
+            // lands on that pixel.
+            const EPSILON: f32 = 0.0001;
+            let x0 = (self.raster.window.x + EPSILON - origin[0]).floor() as i32;
+            let y0 = (self.raster.window.y + EPSILON - origin[1]).floor() as i32;
+            let Ok(format) = PixelFormat::new(GL_STENCIL_INDEX, GL_BITMAP) else { return };
+            let layout = ImageLayout::new(&self.pixel_store.unpack, format, width);
+            let fragment = self.raster_fragment();
+            let ops = self.fragment_ops();
+            for row in 0..height {
+                for col in 0..width {
+                    if layout.read(bitmap, col as usize, row as usize)[0] != 0.0 {
+                        write_pixel_fragment(&mut self.framebuffer, &ops, x0 + col, y0 + row, &fragment);
+                    }
+                }
+            }
+        }
+        self.advance_raster_pos(moves[0], moves[1]);
+    }
+
+    /// Writes a `width` x `height` rectangle at the raster position, zoomed, taking each pixel
+    /// from `source(col, row)`.
+    fn draw_rectangle(&mut self, width: i32, height: i32, mut source: impl FnMut(&Self, usize, usize) -> Option<SourcePixel>) {
+        let [zx, zy] = self.pixel_transfer.zoom;
+        let (x0, y0) = (self.raster.window.x, self.raster.window.y);
+        let (cols_lo, cols_hi) = covered_pixels(x0, x0 + width as f32 * zx, false);
+        let (rows_lo, rows_hi) = covered_pixels(y0, y0 + height as f32 * zy, true);
+        let (fw, fh) = (self.framebuffer.width() as i32, self.framebuffer.height() as i32);
+        let ops = self.fragment_ops();
+        let stencil_mask = 0xFF;
+        let texel = |centre: f32, origin: f32, zoom: f32, n: i32| (((centre - origin) / zoom).floor() as i32).clamp(0, n - 1) as usize;
+        for y in rows_lo.max(0)..rows_hi.min(fh) {
+            let row = texel(y as f32 + 0.5, y0, zy, height);
+            for x in cols_lo.max(0)..cols_hi.min(fw) {
+                let col = texel(x as f32 + 0.5, x0, zx, width);
+                match source(self, col, row) {
+                    Some(SourcePixel::Fragment(f)) => write_pixel_fragment(&mut self.framebuffer, &ops, x, y, &f),
+                    Some(SourcePixel::Stencil(s)) => write_pixel_stencil(&mut self.framebuffer, &ops, x, y, s, stencil_mask),
+                    None => {}
+                }
+            }
+        }
+    }
+
+    /// The fragment (or stencil value) that client pixel `values` of `components` becomes.
+    fn unpacked_pixel(&self, components: &[Component], values: [f32; 4]) -> SourcePixel {
+        let t = &self.pixel_transfer;
+        match components {
+            [Component::Depth] => {
+                let depth = t.depth(values[0] as f64) as f32;
+                SourcePixel::Fragment(PixelFragment { depth, ..self.raster_fragment() })
+            }
+            [Component::Stencil] => SourcePixel::Stencil(t.stencil(values[0] as i64) as u8),
+            _ => {
+                let mut rgba = [0.0, 0.0, 0.0, 1.0];
+                for (c, v) in components.iter().zip(values) {
+                    match c {
+                        Component::Red => rgba[0] = v,
+                        Component::Green => rgba[1] = v,
+                        Component::Blue => rgba[2] = v,
+                        Component::Alpha => rgba[3] = v,
+                        _ => rgba[..3].fill(v),
+                    }
+                }
+                SourcePixel::Fragment(PixelFragment { color: t.color(rgba), depth: self.raster.window.z })
+            }
+        }
+    }
+
+    /// glDrawPixels.
+    ///
+    /// # Safety
+    /// `pixels` must hold the image as the unpack state lays it out (or be null).
+    pub unsafe fn draw_pixels(&mut self, width: i32, height: i32, format: GLenum, ty: GLenum, pixels: *const c_void) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let pixel_format = match PixelFormat::new(format, ty) {
+            Ok(f) => f,
+            Err(error) => return self.record_error(error),
+        };
+        if width < 0 || height < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        if !self.raster.valid || pixels.is_null() || width == 0 || height == 0 {
+            return;
+        }
+        let layout = ImageLayout::new(&self.pixel_store.unpack, pixel_format, width);
+        let base = pixels as *const u8;
+        self.draw_rectangle(width, height, |ctx, col, row| {
+            Some(ctx.unpacked_pixel(pixel_format.components, layout.read(base, col, row)))
+        });
+    }
+
+    /// glCopyPixels: the framebuffer rectangle at (x, y) drawn again at the raster position, as
+    /// if read with glReadPixels and drawn with glDrawPixels. Source pixels outside the
+    /// framebuffer (undefined in GL) are not drawn.
+    pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let components: &'static [Component] = match ty {
+            GL_COLOR => &[Component::Red, Component::Green, Component::Blue, Component::Alpha],
+            GL_DEPTH => &[Component::Depth],
+            GL_STENCIL => &[Component::Stencil],
+            _ => return self.record_error(GL_INVALID_ENUM),
+        };
+        if width < 0 || height < 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        if !self.raster.valid {
+            return;
+        }
+        let snapshot = self.read_rectangle(x, y, width, height, components);
+        self.draw_rectangle(width, height, |ctx, col, row| {
+            snapshot[row * width as usize + col].map(|values| ctx.unpacked_pixel(components, values))
+        });
+    }
+
+    /// The framebuffer's values of a rectangle, row by row, as glDrawPixels would receive them
+    /// from a float image (None outside the framebuffer).
+    fn read_rectangle(&self, x: i32, y: i32, width: i32, height: i32, components: &[Component]) -> Vec<Option<[f32; 4]>> {
+        let fb = &self.framebuffer;
+        let (fw, fh) = (fb.width() as i64, fb.height() as i64);
+        let mut out = Vec::with_capacity(width as usize * height as usize);
+        for row in 0..height as i64 {
+            for col in 0..width as i64 {
+                let (sx, sy) = (x as i64 + col, y as i64 + row);
+                if sx < 0 || sy < 0 || sx >= fw || sy >= fh {
+                    out.push(None);
+                    continue;
+                }
+                let idx = (sy * fw + sx) as usize;
+                out.push(Some(match components {
+                    [Component::Depth] => [(fb.depth[idx] as f64 / DEPTH_MAX as f64) as f32, 0.0, 0.0, 0.0],
+                    [Component::Stencil] => [fb.stencil[idx] as f32, 0.0, 0.0, 0.0],
+                    _ => fb.color[idx].map(|c| c as f32 / 255.0),
+                }));
+            }
+        }
+        out
+    }
+}

@@ -1,0 +1,97 @@
+//! The current raster position (glRasterPos): where glBitmap, glDrawPixels and glCopyPixels
+//! put their lower left corner, with the colour, depth and texture coordinates their fragments
+//! take.
+
+use super::Context;
+use crate::abi::enums::*;
+use crate::abi::types::GLenum;
+use crate::context::get::Values;
+use crate::vertex::lighting::LitColors;
+use crate::vertex::transform::{clamp01, ColorStage};
+use glam::Vec4;
+
+/// GL's current raster position state (GL 1.3 section 2.12).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterPos {
+    /// Window x, y and z, and the clip w.
+    pub window: Vec4,
+    pub valid: bool,
+    /// The colour (lit, if lighting was on when it was set), clamped to [0, 1].
+    pub color: Vec4,
+    /// The eye-space distance from the eye to the point (used by fog).
+    pub distance: f32,
+    pub texcoord: Vec4,
+}
+
+impl Default for RasterPos {
+    fn default() -> Self {
+        RasterPos { window: Vec4::new(0.0, 0.0, 0.0, 1.0), valid: true, color: Vec4::ONE, distance: 0.0, texcoord: Vec4::W }
+    }
+}
+
+impl Context {
+    /// glRasterPos: transforms `position` as a vertex would be and, unless it is clipped, makes
+    /// it the current raster position. A clipped position only clears the valid flag.
+    pub fn set_raster_pos(&mut self, position: Vec4) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if self.plans.is_none() {
+            self.plans = Some(self.build_plans());
+        }
+        let Some(plans) = self.plans.as_ref() else { return };
+        let vertex = &plans.vertex;
+        let clip = vertex.modelview_projection * position;
+        if !inside_view_volume(clip) {
+            self.raster.valid = false;
+            return;
+        }
+        let eye = vertex.modelview * position;
+        let color = match &vertex.color {
+            ColorStage::PassThrough => clamp01(self.current.color),
+            ColorStage::PerVertex(plan) | ColorStage::PerPixel(plan) => {
+                let mut lit = LitColors::default();
+                plan.light(eye, vertex.normals.apply(self.current.normal), self.current.color, &mut lit);
+                clamp01(lit.front)
+            }
+        };
+        let viewport = &plans.draw.viewport;
+        let inv_w = 1.0 / clip.w;
+        let window = Vec4::new(
+            clip.x * inv_w * viewport.scale.x + viewport.translate.x,
+            clip.y * inv_w * viewport.scale.y + viewport.translate.y,
+            clip.z * inv_w * viewport.scale.z + viewport.translate.z,
+            clip.w,
+        );
+        self.raster = RasterPos { window, valid: true, color, distance: eye.truncate().length(), texcoord: self.current.texcoord };
+    }
+
+    /// Moves the raster position by (dx, dy) pixels, as glBitmap does after drawing.
+    pub fn advance_raster_pos(&mut self, dx: f32, dy: f32) {
+        if self.raster.valid {
+            self.raster.window.x += dx;
+            self.raster.window.y += dy;
+        }
+    }
+
+    /// The glGet values of the raster position state.
+    pub fn raster_get(&self, pname: GLenum) -> Option<Values> {
+        let r = &self.raster;
+        Some(match pname {
+            GL_CURRENT_RASTER_POSITION => Values::floats(&r.window.to_array()),
+            GL_CURRENT_RASTER_POSITION_VALID => Values::bools(&[r.valid]),
+            GL_CURRENT_RASTER_COLOR => Values::normalized(&r.color.to_array().map(f64::from)),
+            GL_CURRENT_RASTER_DISTANCE => Values::floats(&[r.distance]),
+            GL_CURRENT_RASTER_TEXTURE_COORDS => Values::floats(&r.texcoord.to_array()),
+            GL_CURRENT_RASTER_INDEX => Values::ints(&[1]),
+            _ => return None,
+        })
+    }
+}
+
+/// Whether a clip-space point lies inside -w <= x, y, z <= w (a raster position is either
+/// wholly in or wholly out).
+fn inside_view_volume(c: Vec4) -> bool {
+    let w = c.w;
+    -w <= c.x && c.x <= w && -w <= c.y && c.y <= w && -w <= c.z && c.z <= w
+}

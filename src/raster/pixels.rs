@@ -1,0 +1,57 @@
+//! Fragments of pixel rectangles (glBitmap, glDrawPixels, glCopyPixels): one fragment per
+//! pixel with a colour and a depth of its own, through the same per-fragment operations as
+//! primitives. Coordinates here are GL window coordinates (row 0 at the bottom).
+
+use super::{channel_to_u8, fragment_depth_to_u24, FragmentOps, Framebuffer};
+
+/// What a pixel-rectangle fragment carries.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelFragment {
+    /// RGBA, clamped to [0, 1] on conversion.
+    pub color: [f32; 4],
+    /// Window depth in [0, 1].
+    pub depth: f32,
+}
+
+/// The index of window pixel (x, y) if it is inside the framebuffer and the scissor box.
+fn writable_index(fb: &Framebuffer, ops: &FragmentOps, x: i32, y: i32) -> Option<usize> {
+    let (w, h) = (fb.width() as i32, fb.height() as i32);
+    if x < 0 || y < 0 || x >= w || y >= h {
+        return None;
+    }
+    if let Some(s) = ops.scissor {
+        if x < s.x0 || x >= s.x1 || y < s.y0 || y >= s.y1 {
+            return None;
+        }
+    }
+    Some(y as usize * w as usize + x as usize)
+}
+
+/// Writes one fragment at window pixel (x, y): scissor, depth test against the fragment's depth
+/// (converted as a primitive's would be), then the masked colour.
+pub fn write_pixel_fragment(fb: &mut Framebuffer, ops: &FragmentOps, x: i32, y: i32, fragment: &PixelFragment) {
+    let Some(idx) = writable_index(fb, ops, x, y) else { return };
+    if let Some(func) = ops.depth_test {
+        let z = fragment_depth_to_u24(fragment.depth);
+        if !func.passes(z, fb.depth[idx]) {
+            return;
+        }
+        if ops.depth_write {
+            fb.depth[idx] = z;
+        }
+    }
+    let px = &mut fb.color[idx];
+    for c in 0..4 {
+        if ops.color_mask[c] {
+            px[c] = channel_to_u8(fragment.color[c]);
+        }
+    }
+}
+
+/// Writes a stencil value at window pixel (x, y) through `write_mask` (glDrawPixels and
+/// glCopyPixels of GL_STENCIL_INDEX, which replace stencil values and touch nothing else).
+pub fn write_pixel_stencil(fb: &mut Framebuffer, ops: &FragmentOps, x: i32, y: i32, value: u8, write_mask: u8) {
+    let Some(idx) = writable_index(fb, ops, x, y) else { return };
+    let s = &mut fb.stencil[idx];
+    *s = (*s & !write_mask) | (value & write_mask);
+}
