@@ -1111,6 +1111,10 @@ GLAPI void glDrawElements(GLenum mode, GLsizei count, GLenum type_, const GLvoid
 
 GLAPI void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
 
+/**
+ * glDrawRangeElements (GL 1.2): the range is only a promise about the indices, so this draws
+ * exactly what glDrawElements would.
+ */
 GLAPI void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type_, const GLvoid *indices);
 
 GLAPI void glEdgeFlag(GLboolean flag);
