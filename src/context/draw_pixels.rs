@@ -81,6 +81,14 @@ fn covered_pixels(a: f32, b: f32, upper_edge_in: bool) -> (i32, i32) {
     }
 }
 
+/// The image pixel along one axis whose zoomed footprint holds `centre`. A centre exactly on
+/// the boundary of two image pixels (fractional zooms) is where softpipe's choice depends on the
+/// last bits of its texture-coordinate interpolation, which this does not reproduce.
+fn image_index(centre: f32, origin: f32, zoom: f32, n: i32) -> usize {
+    let at = (centre - origin) / zoom;
+    (at.floor() as i32).clamp(0, n - 1) as usize
+}
+
 impl Context {
     pub fn pixel_zoom(&mut self, x: f32, y: f32) {
         if self.refuse_inside_begin_end() {
@@ -193,11 +201,10 @@ impl Context {
         let (fw, fh) = (self.framebuffer.width() as i32, self.framebuffer.height() as i32);
         let ops = self.fragment_ops();
         let stencil_mask = 0xFF;
-        let texel = |centre: f32, origin: f32, zoom: f32, n: i32| (((centre - origin) / zoom).floor() as i32).clamp(0, n - 1) as usize;
         for y in rows_lo.max(0)..rows_hi.min(fh) {
-            let row = texel(y as f32 + 0.5, y0, zy, height);
+            let row = image_index(y as f32 + 0.5, y0, zy, height);
             for x in cols_lo.max(0)..cols_hi.min(fw) {
-                let col = texel(x as f32 + 0.5, x0, zx, width);
+                let col = image_index(x as f32 + 0.5, x0, zx, width);
                 match source(self, col, row) {
                     Some(SourcePixel::Fragment(f)) => write_pixel_fragment(&mut self.framebuffer, &ops, x, y, &f),
                     Some(SourcePixel::Stencil(s)) => write_pixel_stencil(&mut self.framebuffer, &ops, x, y, s, stencil_mask),
