@@ -293,8 +293,15 @@ FGAPI void glutBitmapCharacter(void *font, int character);
 
 FGAPI int glutBitmapHeight(void *font);
 
+/**
+ * The width of the widest line of `string`.
+ */
 FGAPI int glutBitmapLength(void *font, const unsigned char *string);
 
+/**
+ * glutBitmapString: the characters in a row; a newline goes back to where the string started
+ * and down one line.
+ */
 FGAPI void glutBitmapString(void *font, const unsigned char *string);
 
 FGAPI int glutBitmapWidth(void *font, int character);
@@ -560,6 +567,9 @@ FGAPI int glutStrokeLength(void *font, const unsigned char *string);
 
 FGAPI GLfloat glutStrokeLengthf(void *font, const unsigned char *string);
 
+/**
+ * glutStrokeString: a newline moves back to where the line started and down by the height.
+ */
 FGAPI void glutStrokeString(void *font, const unsigned char *string);
 
 FGAPI int glutStrokeWidth(void *font, int character);

@@ -13,7 +13,7 @@
 use crate::abi::dispatch::report_once;
 use crate::abi::glut_enums::GLUTproc;
 use crate::abi::types::*;
-use std::os::raw::{c_char, c_int, c_uchar, c_void};
+use std::os::raw::{c_char, c_int, c_void};
 
 /// What every unimplemented glut* call does: says so once.
 fn unimplemented_glut_call(name: &str) {
@@ -58,52 +58,6 @@ pub extern "C" fn glutHideOverlay() {
 #[no_mangle]
 pub extern "C" fn glutOverlayDisplayFunc(callback: Option<unsafe extern "C" fn()>) {
     unimplemented_glut_call("glutOverlayDisplayFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glutBitmapCharacter(font: *mut c_void, character: c_int) {
-    unimplemented_glut_call("glutBitmapCharacter");
-}
-
-#[no_mangle]
-pub extern "C" fn glutBitmapWidth(font: *mut c_void, character: c_int) -> c_int {
-    unimplemented_glut_call("glutBitmapWidth");
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
-    unimplemented_glut_call("glutStrokeCharacter");
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int {
-    unimplemented_glut_call("glutStrokeWidth");
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeWidthf(font: *mut c_void, character: c_int) -> GLfloat {
-    unimplemented_glut_call("glutStrokeWidthf");
-    0.0
-}
-
-#[no_mangle]
-pub extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
-    unimplemented_glut_call("glutBitmapLength");
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) -> c_int {
-    unimplemented_glut_call("glutStrokeLength");
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> GLfloat {
-    unimplemented_glut_call("glutStrokeLengthf");
-    0.0
 }
 
 #[no_mangle]
@@ -211,28 +165,6 @@ pub extern "C" fn glutSetWindowData(data: *mut c_void) {
 pub extern "C" fn glutGetMenuData() -> *mut c_void {
     unimplemented_glut_call("glutGetMenuData");
     std::ptr::null_mut()
-}
-
-#[no_mangle]
-pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
-    unimplemented_glut_call("glutBitmapHeight");
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
-    unimplemented_glut_call("glutStrokeHeight");
-    0.0
-}
-
-#[no_mangle]
-pub extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
-    unimplemented_glut_call("glutBitmapString");
-}
-
-#[no_mangle]
-pub extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
-    unimplemented_glut_call("glutStrokeString");
 }
 
 #[no_mangle]

@@ -6,6 +6,7 @@ pub mod enums;
 pub mod gl;
 pub mod glut;
 pub mod glut_shapes;
+pub mod glut_text;
 pub mod types;
 pub mod glut_enums;
 pub mod glut_fonts;

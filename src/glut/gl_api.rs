@@ -73,6 +73,8 @@ gl_api_table! {
     tex_coord2fv = glTexCoord2fv: fn(*const GLfloat);
     tex_coord4fv = glTexCoord4fv: fn(*const GLfloat);
     disable_client_state = glDisableClientState: fn(GLenum);
+    bitmap = glBitmap: fn(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, *const GLubyte);
+    vertex2f = glVertex2f: fn(GLfloat, GLfloat);
 }
 
 static GL: OnceLock<GlApi> = OnceLock::new();

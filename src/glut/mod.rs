@@ -6,6 +6,8 @@ pub mod args;
 pub mod backend;
 pub mod callbacks;
 pub mod capture;
+pub mod fonts;
+pub mod fonts_glyphs;
 pub mod gl_api;
 pub mod mainloop;
 pub mod shapes;
