@@ -50,9 +50,9 @@ fn bitmap_style(font: Font) -> Option<BitmapStyle> {
     let style = |scale_x, scale_y, bold, fixed_advance, spacing, line_height| BitmapStyle { scale_x, scale_y, bold, fixed_advance, spacing, line_height };
     Some(match font {
         Font::Bitmap8By13 => style(1, 1, false, Some(8), 0, 13),
-        Font::Bitmap9By15 => style(1, 2, false, Some(9), 0, 15),
+        Font::Bitmap9By15 => style(1, 1, true, Some(9), 0, 15),
         Font::BitmapTimesRoman10 => style(1, 1, false, None, 1, 10),
-        Font::BitmapTimesRoman24 => style(3, 3, false, None, 1, 24),
+        Font::BitmapTimesRoman24 => style(3, 3, false, None, 1, 28),
         Font::BitmapHelvetica10 => style(1, 1, false, None, 2, 10),
         Font::BitmapHelvetica12 => style(1, 1, true, None, 1, 12),
         Font::BitmapHelvetica18 => style(2, 2, true, None, 1, 18),
