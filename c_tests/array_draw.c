@@ -88,6 +88,34 @@ static void unlit(void)
     glColor3f(1, 1, 0);
     glTranslatef(0, 40, 0);
     glDrawArrays(GL_POINTS, 2, 7);
+    /* signed byte and short colours (x / 127 and x / 32767 in softpipe's array fetch), drawn
+     * by glDrawArrays and, above, through glArrayElement */
+    {
+        static const GLbyte bcol[4][3] = { { 64, 0, 127 }, { 100, 33, 0 }, { 1, 127, 77 }, { 50, 50, 50 } };
+        static const GLshort scol[4][4] = { { 16384, 0, 32767, 32767 }, { 1000, 20000, 300, 32767 },
+            { 32767, 12345, 0, 32767 }, { 8191, 8191, 8191, 32767 } };
+        static const GLint quad[4][2] = { { 0, 0 }, { 20, 0 }, { 20, 20 }, { 0, 20 } };
+        glLoadIdentity();
+        glTranslatef(10, 200, 0);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(2, GL_INT, 0, quad);
+        glColorPointer(3, GL_BYTE, 0, bcol);
+        glDrawArrays(GL_QUADS, 0, 4);
+        glTranslatef(0, 25, 0);
+        glBegin(GL_QUADS);
+        for (i = 0; i < 4; i++)
+            glArrayElement(i);
+        glEnd();
+        glTranslatef(30, -25, 0);
+        glColorPointer(4, GL_SHORT, 0, scol);
+        glDrawArrays(GL_QUADS, 0, 4);
+        glTranslatef(0, 25, 0);
+        glBegin(GL_QUADS);
+        for (i = 0; i < 4; i++)
+            glArrayElement(i);
+        glEnd();
+        glDisableClientState(GL_COLOR_ARRAY);
+    }
     glDisableClientState(GL_VERTEX_ARRAY);
     glPopMatrix();
     glMatrixMode(GL_PROJECTION);

@@ -8,7 +8,7 @@
 
 use super::Context;
 use crate::abi::enums::*;
-use crate::abi::gl::immediate::{ubyte_to_float, uint_to_float, ushort_to_float};
+use crate::abi::gl::immediate::{byte_to_float, int_to_float, short_to_float, ubyte_to_float, uint_to_float, ushort_to_float};
 use crate::abi::types::GLenum;
 use crate::context::get::Values;
 use crate::vertex::assemble::Mode;
@@ -61,19 +61,24 @@ impl ArrayPointer {
 enum Conversion {
     /// Positions and texture coordinates: the value itself.
     ByValue,
-    /// Colours and normals: integers map onto [0, 1] (unsigned) or [-1, 1] (signed). Signed
-    /// arrays use x / (2^(b-1) - 1), gallium's SNORM vertex fetch, which is what softpipe draws
-    /// (immediate-mode glColor3b keeps GL 1.x's (2x + 1) / (2^b - 1)).
+    /// Colours and normals drawn by glDrawArrays/glDrawElements: integers map onto [0, 1]
+    /// (unsigned) or [-1, 1] (signed), signed ones as x / (2^(b-1) - 1), gallium's SNORM vertex
+    /// fetch, which is what softpipe draws.
     Normalized,
+    /// Colours and normals of glArrayElement, which Mesa turns into glColor3bv-style calls:
+    /// signed integers as GL 1.x's (2x + 1) / (2^b - 1), like immediate mode (measured with
+    /// c_tests/array_draw.c, where the two differ by one step for GL_BYTE colours).
+    Immediate,
 }
 
 unsafe fn read_component(base: *const u8, k: usize, ty: GLenum, convert: Conversion) -> f32 {
-    let norm = convert == Conversion::Normalized;
+    let norm = convert != Conversion::ByValue;
+    let immediate = convert == Conversion::Immediate;
     let snorm = |v: f64, max: f64| ((v / max) as f32).max(-1.0);
     match ty {
         GL_BYTE => {
             let v = *(base.add(k) as *const i8);
-            if norm { snorm(v as f64, 127.0) } else { v as f32 }
+            if immediate { byte_to_float(v) } else if norm { snorm(v as f64, 127.0) } else { v as f32 }
         }
         GL_UNSIGNED_BYTE => {
             let v = *base.add(k);
@@ -81,7 +86,7 @@ unsafe fn read_component(base: *const u8, k: usize, ty: GLenum, convert: Convers
         }
         GL_SHORT => {
             let v = (base as *const i16).add(k).read_unaligned();
-            if norm { snorm(v as f64, 32767.0) } else { v as f32 }
+            if immediate { short_to_float(v) } else if norm { snorm(v as f64, 32767.0) } else { v as f32 }
         }
         GL_UNSIGNED_SHORT => {
             let v = (base as *const u16).add(k).read_unaligned();
@@ -89,7 +94,7 @@ unsafe fn read_component(base: *const u8, k: usize, ty: GLenum, convert: Convers
         }
         GL_INT => {
             let v = (base as *const i32).add(k).read_unaligned();
-            if norm { snorm(v as f64, 2_147_483_647.0) } else { v as f32 }
+            if immediate { int_to_float(v) } else if norm { snorm(v as f64, 2_147_483_647.0) } else { v as f32 }
         }
         GL_UNSIGNED_INT => {
             let v = (base as *const u32).add(k).read_unaligned();
@@ -262,20 +267,20 @@ impl Context {
     }
 
     /// The vertex element `index` of the enabled arrays makes, with the current values standing
-    /// in for disabled arrays.
+    /// in for disabled arrays; colours and normals converted by `normalized`.
     ///
     /// # Safety
     /// Every enabled array must have element `index`.
-    unsafe fn array_vertex(&self, index: usize) -> ObjectVertex {
+    unsafe fn array_vertex(&self, index: usize, normalized: Conversion) -> ObjectVertex {
         let a = &self.arrays;
         let current = &self.current;
         let normal = if self.array_on(GL_NORMAL_ARRAY) {
-            a.normal.fetch(index, current.normal.extend(0.0), Conversion::Normalized).truncate()
+            a.normal.fetch(index, current.normal.extend(0.0), normalized).truncate()
         } else {
             current.normal
         };
         let color = if self.array_on(GL_COLOR_ARRAY) {
-            a.color.fetch(index, Vec4::ONE, Conversion::Normalized)
+            a.color.fetch(index, Vec4::ONE, normalized)
         } else {
             current.color
         };
@@ -297,7 +302,7 @@ impl Context {
         if index < 0 {
             return self.record_error(GL_INVALID_VALUE);
         }
-        let v = self.array_vertex(index as usize);
+        let v = self.array_vertex(index as usize, Conversion::Immediate);
         if self.array_on(GL_NORMAL_ARRAY) {
             self.normal(v.normal);
         }
@@ -335,7 +340,7 @@ impl Context {
         }
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
-        vertices.extend(indices.map(|i| self.array_vertex(i)));
+        vertices.extend(indices.map(|i| self.array_vertex(i, Conversion::Normalized)));
         self.draw_batch(mode, &vertices);
         self.spare_vertices = vertices;
     }
