@@ -150,6 +150,13 @@ impl Context {
         }
     }
 
+    /// The per-fragment operations of pixel rectangles: those of primitives without fog or
+    /// polygon stipple.
+    fn pixel_fragment_ops(&self) -> crate::raster::FragmentOps {
+        let ops = self.fragment_ops(1);
+        crate::raster::FragmentOps { fog: None, polygon_stipple: None, ..ops }
+    }
+
     /// A fragment with the raster position's colour and depth.
     fn raster_fragment(&self) -> PixelFragment {
         PixelFragment { color: self.raster.color.to_array(), depth: self.raster.window.z }
@@ -179,7 +186,7 @@ impl Context {
             let Ok(format) = PixelFormat::new(GL_STENCIL_INDEX, GL_BITMAP) else { return };
             let layout = ImageLayout::new(&self.pixel_store.unpack, format, width);
             let fragment = self.raster_fragment();
-            let ops = self.fragment_ops();
+            let ops = self.pixel_fragment_ops();
             for row in 0..height {
                 for col in 0..width {
                     if layout.read(bitmap, col as usize, row as usize)[0] != 0.0 {
@@ -199,8 +206,8 @@ impl Context {
         let (cols_lo, cols_hi) = covered_pixels(x0, x0 + width as f32 * zx, false);
         let (rows_lo, rows_hi) = covered_pixels(y0, y0 + height as f32 * zy, true);
         let (fw, fh) = (self.framebuffer.width() as i32, self.framebuffer.height() as i32);
-        let ops = self.fragment_ops();
-        let stencil_mask = 0xFF;
+        let ops = self.pixel_fragment_ops();
+        let stencil_mask = self.stencil_write_mask();
         for y in rows_lo.max(0)..rows_hi.min(fh) {
             let row = image_index(y as f32 + 0.5, y0, zy, height);
             for x in cols_lo.max(0)..cols_hi.min(fw) {

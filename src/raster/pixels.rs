@@ -2,7 +2,8 @@
 //! pixel with a colour and a depth of its own, through the same per-fragment operations as
 //! primitives. Coordinates here are GL window coordinates (row 0 at the bottom).
 
-use super::{channel_to_u8, fragment_depth_to_u24, FragmentOps, Framebuffer};
+use super::fragment_ops::{compare_alpha, stencil_and_depth, write_fragment};
+use super::{fragment_depth_to_u24, FragmentOps, Framebuffer};
 
 /// What a pixel-rectangle fragment carries.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,25 +28,21 @@ fn writable_index(fb: &Framebuffer, ops: &FragmentOps, x: i32, y: i32) -> Option
     Some(y as usize * w as usize + x as usize)
 }
 
-/// Writes one fragment at window pixel (x, y): scissor, depth test against the fragment's depth
-/// (converted as a primitive's would be), then the masked colour.
+/// Writes one fragment at window pixel (x, y) through the per-fragment operations a primitive's
+/// fragment meets after shading: scissor, alpha test, stencil and depth tests against the
+/// fragment's depth (converted as a primitive's would be), then blending or the logic op and the
+/// colour mask. Fog and polygon stipple do not apply to pixel rectangles here.
 pub fn write_pixel_fragment(fb: &mut Framebuffer, ops: &FragmentOps, x: i32, y: i32, fragment: &PixelFragment) {
     let Some(idx) = writable_index(fb, ops, x, y) else { return };
-    if let Some(func) = ops.depth_test {
-        let z = fragment_depth_to_u24(fragment.depth);
-        if !func.passes(z, fb.depth[idx]) {
+    if let Some((func, reference)) = ops.alpha_test {
+        if !compare_alpha(func, fragment.color[3].clamp(0.0, 1.0), reference) {
             return;
         }
-        if ops.depth_write {
-            fb.depth[idx] = z;
-        }
     }
-    let px = &mut fb.color[idx];
-    for c in 0..4 {
-        if ops.color_mask[c] {
-            px[c] = channel_to_u8(fragment.color[c]);
-        }
+    if !stencil_and_depth(fb, ops, idx, fragment_depth_to_u24(fragment.depth)) {
+        return;
     }
+    write_fragment(&mut fb.color[idx], fragment.color, ops);
 }
 
 /// Writes a stencil value at window pixel (x, y) through `write_mask` (glDrawPixels and

@@ -4,19 +4,27 @@
 //! tools/gen_unimplemented.py): each records an error and says once on stderr what is missing.
 
 pub mod arrays;
+pub mod clip;
+pub mod fog;
+pub mod fragment;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
 pub mod matrix;
+pub mod polygon;
 pub mod proc_types;
 pub mod raster_pos;
 pub mod state;
 pub mod unimplemented;
 
 pub use arrays::*;
+pub use clip::*;
+pub use fog::*;
+pub use fragment::*;
 pub use get::*;
 pub use immediate::*;
 pub use lighting::*;
 pub use matrix::*;
+pub use polygon::*;
 pub use raster_pos::*;
 pub use state::*;
