@@ -6,7 +6,7 @@
 //! out in its y-down raster space: in GL's y-up space a centre on the lower edge is out, one on
 //! the upper edge in), and takes the image pixel under that centre.
 
-use super::pixel_formats::{Component, ImageLayout, PixelFormat};
+use super::pixel_formats::{unorm8_to_float, Component, ImageLayout, PixelFormat};
 use super::Context;
 use crate::abi::enums::*;
 use crate::abi::types::GLenum;
@@ -313,7 +313,7 @@ impl Context {
                 out.push(Some(match components {
                     [Component::Depth] => [(fb.depth[idx] as f64 / DEPTH_MAX as f64) as f32, 0.0, 0.0, 0.0],
                     [Component::Stencil] => [fb.stencil[idx] as f32, 0.0, 0.0, 0.0],
-                    _ => fb.color[idx].map(|c| c as f32 / 255.0),
+                    _ => fb.color[idx].map(unorm8_to_float),
                 }));
             }
         }

@@ -265,6 +265,9 @@ unsafe fn write_element(at: *mut u8, size: usize, raw: u32, swap: bool) {
 /// A stored element as a float: by value for indices, else normalised (signed types as
 /// max(x / (2^(b-1) - 1), -1), the conversion Mesa uses).
 fn scalar_to_float(raw: u32, ty: GLenum, index: bool) -> f32 {
+    if ty == GL_UNSIGNED_BYTE && !index {
+        return unorm8_to_float(raw as u8);
+    }
     let (value, max): (f64, f64) = match ty {
         GL_UNSIGNED_BYTE => (raw as u8 as f64, 255.0),
         GL_BYTE => (raw as u8 as i8 as f64, 127.0),
@@ -279,6 +282,13 @@ fn scalar_to_float(raw: u32, ty: GLenum, index: bool) -> f32 {
     } else {
         ((value / max) as f32).max(-1.0)
     }
+}
+
+/// An unsigned byte as softpipe's texture fetch turns it into a float: times 1/255 in single
+/// precision (not a division, which differs in the last bit for some values and so can move a
+/// blended result by one).
+pub fn unorm8_to_float(b: u8) -> f32 {
+    b as f32 * (1.0 / 255.0)
 }
 
 /// A float as a stored element: indices by value, else scaled to the type's range and rounded
