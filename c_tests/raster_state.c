@@ -95,6 +95,36 @@ static void display(void)
     glDisableClientState(GL_COLOR_ARRAY);
     print_error("no error so far");
 
+    /* the current colour and normal after array draws: glDrawArrays leaves them, while
+     * glArrayElement is the glColor/glNormal calls it stands for */
+    {
+        static const GLfloat pts[2][2] = { { 10, 10 }, { 20, 10 } };
+        static const GLubyte cols[2][4] = { { 255, 0, 0, 255 }, { 0, 255, 0, 255 } };
+        static const GLfloat norms[2][3] = { { 1, 0, 0 }, { 0, 1, 0 } };
+        GLfloat c[4], n[3];
+        glColor4f(0.25f, 0.25f, 0.25f, 1);
+        glNormal3f(0, 0, 1);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glVertexPointer(2, GL_FLOAT, 0, pts);
+        glColorPointer(4, GL_UNSIGNED_BYTE, 0, cols);
+        glNormalPointer(GL_FLOAT, 0, norms);
+        glDrawArrays(GL_POINTS, 0, 2);
+        glGetFloatv(GL_CURRENT_COLOR, c);
+        glGetFloatv(GL_CURRENT_NORMAL, n);
+        printf("after glDrawArrays: color %.3f %.3f %.3f normal %.1f %.1f %.1f\n", c[0], c[1], c[2], n[0], n[1], n[2]);
+        glBegin(GL_POINTS);
+        glArrayElement(1);
+        glEnd();
+        glGetFloatv(GL_CURRENT_COLOR, c);
+        glGetFloatv(GL_CURRENT_NORMAL, n);
+        printf("after glArrayElement: color %.3f %.3f %.3f normal %.1f %.1f %.1f\n", c[0], c[1], c[2], n[0], n[1], n[2]);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glDisableClientState(GL_COLOR_ARRAY);
+        glDisableClientState(GL_NORMAL_ARRAY);
+    }
+
     glVertexPointer(1, GL_FLOAT, 0, verts);
     print_error("glVertexPointer size 1");
     glVertexPointer(3, GL_UNSIGNED_BYTE, 0, verts);

@@ -305,3 +305,46 @@ fn float_to_scalar(v: f64, ty: GLenum, index: bool) -> u32 {
         _ => (v as f32).to_bits(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn layout(alignment: i32, row_length: i32, format: GLenum, ty: GLenum, width: i32) -> ImageLayout {
+        let store = PixelLayout { alignment, row_length, ..PixelLayout::default() };
+        ImageLayout::new(&store, PixelFormat::new(format, ty).expect("valid pair"), width)
+    }
+
+    #[test]
+    fn rows_are_padded_to_the_alignment_as_gl_section_3_6_4_says() {
+        assert_eq!(layout(4, 0, GL_RGB, GL_UNSIGNED_BYTE, 5).row_stride, 16);
+        assert_eq!(layout(1, 0, GL_RGB, GL_UNSIGNED_BYTE, 5).row_stride, 15);
+        assert_eq!(layout(8, 7, GL_LUMINANCE, GL_UNSIGNED_SHORT, 3).row_stride, 16);
+        // Elements at least as large as the alignment are never padded.
+        assert_eq!(layout(2, 0, GL_RGB, GL_FLOAT, 3).row_stride, 36);
+        // Bitmaps: the bits of a row rounded up to whole alignment units.
+        assert_eq!(layout(1, 0, GL_STENCIL_INDEX, GL_BITMAP, 12).row_stride, 2);
+        assert_eq!(layout(4, 0, GL_STENCIL_INDEX, GL_BITMAP, 12).row_stride, 4);
+    }
+
+    #[test]
+    fn packed_types_put_the_first_component_high_unless_reversed() {
+        let mut buf = [0u8; 2];
+        let plain = layout(1, 0, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 1);
+        unsafe { plain.write(buf.as_mut_ptr(), 0, 0, [1.0, 0.0, 0.0, 0.0]) };
+        assert_eq!(u16::from_ne_bytes(buf), 0xF800);
+        let reversed = layout(1, 0, GL_RGB, GL_UNSIGNED_SHORT_5_6_5_REV, 1);
+        unsafe { reversed.write(buf.as_mut_ptr(), 0, 0, [1.0, 0.0, 0.0, 0.0]) };
+        assert_eq!(u16::from_ne_bytes(buf), 0x001F);
+        let back = unsafe { reversed.read(buf.as_ptr(), 0, 0) };
+        assert_eq!(back[..3], [1.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn format_and_type_mismatches_are_the_errors_gl_names() {
+        assert_eq!(PixelFormat::new(GL_RGBA, GL_UNSIGNED_SHORT_5_6_5).err(), Some(GL_INVALID_OPERATION));
+        assert_eq!(PixelFormat::new(GL_RGB, GL_BITMAP).err(), Some(GL_INVALID_ENUM));
+        assert_eq!(PixelFormat::new(0x1234, GL_UNSIGNED_BYTE).err(), Some(GL_INVALID_ENUM));
+        assert_eq!(PixelFormat::new(GL_DEPTH_COMPONENT, GL_UNSIGNED_BYTE_3_3_2).err(), Some(GL_INVALID_OPERATION));
+    }
+}
