@@ -79,29 +79,21 @@ fn enum_value(e: GLenum) -> Values {
 impl Context {
     /// The value of `pname`, or `None` when glint has no such state (GL_INVALID_ENUM).
     pub fn get(&mut self, pname: GLenum) -> Option<Values> {
-        if let Some(on) = self.caps.get(pname) {
-            return Some(Values::bools(&[on]));
-        }
-        if let Some(on) = self.client_arrays.get(pname) {
-            return Some(Values::bools(&[on]));
-        }
-        if let Some(v) = self.lighting.get(pname) {
-            return Some(v);
-        }
-        if let Some(v) = self.render_mode_get(pname) {
-            return Some(v);
-        }
-        if let Some(v) = self.accum_get(pname) {
-            return Some(v);
-        }
-        if let Some(v) = self.eval_get(pname) {
-            return Some(v);
-        }
-        if let Some(v) = self.get_fog(pname) {
-            return Some(v);
-        }
-        if let Some(v) = self.get_fragment(pname) {
-            return Some(v);
+        let on_off = |on: bool| Values::bools(&[on]);
+        // Each state group answers for its own pnames; the core state below answers the rest.
+        let delegated = (self.caps.get(pname).map(on_off))
+            .or_else(|| self.client_arrays.get(pname).map(on_off))
+            .or_else(|| self.lighting.get(pname))
+            .or_else(|| self.render_mode_get(pname))
+            .or_else(|| self.accum_get(pname))
+            .or_else(|| self.eval_get(pname))
+            .or_else(|| self.array_get(pname))
+            .or_else(|| self.raster_get(pname))
+            .or_else(|| self.pixel_transfer_get(pname))
+            .or_else(|| self.get_fog(pname))
+            .or_else(|| self.get_fragment(pname));
+        if delegated.is_some() {
+            return delegated;
         }
         let s = &self.state;
         let mat = |m: &glam::Mat4| Values::floats(&m.to_cols_array());

@@ -2,7 +2,9 @@
 //! of the vertex and primitive stages from that state (done once per state change).
 
 pub mod accum;
+pub mod arrays;
 pub mod caps;
+pub mod draw_pixels;
 pub mod eval;
 pub mod fog;
 pub mod fragment;
@@ -10,8 +12,10 @@ pub mod get;
 pub mod immediate;
 pub mod lighting;
 pub mod matrix;
+pub mod pixel_formats;
 pub mod pixels;
 pub mod polygon;
+pub mod raster_pos;
 pub mod select;
 pub mod state;
 pub mod user_clip;
@@ -139,6 +143,12 @@ pub struct Context {
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
+    /// Where each vertex array lives (glVertexPointer and friends).
+    pub arrays: arrays::VertexArrays,
+    /// The current raster position (glRasterPos).
+    pub raster: raster_pos::RasterPos,
+    /// glPixelTransfer and glPixelZoom.
+    pub pixel_transfer: draw_pixels::PixelTransfer,
     batch: Option<Batch>,
     /// glMaterial calls inside the open glBegin/glEnd.
     material_segments: Vec<lighting::MaterialSegment>,
@@ -171,6 +181,9 @@ impl Context {
             eye_clip_planes: [Vec4::ZERO; crate::vertex::user_clip::MAX_USER_PLANES],
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
+            arrays: arrays::VertexArrays::default(),
+            raster: raster_pos::RasterPos::default(),
+            pixel_transfer: draw_pixels::PixelTransfer::default(),
             batch: None,
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),

@@ -8,7 +8,7 @@
 //! the logical operation on colours converted to bytes.
 
 use super::plane::{FragmentSink, Interpolants};
-use super::{channel_to_u8, fragment_depth_to_u24, DepthFunc, FragmentOps, FragmentShader, MAX_VARYINGS};
+use super::{channel_to_u8, fragment_depth_to_u24, DepthFunc, FragmentOps, FragmentShader, Framebuffer, MAX_VARYINGS};
 
 /// What glStencilOp does to the stored stencil value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -212,7 +212,7 @@ impl FragmentOps {
     }
 }
 
-fn compare_alpha(func: DepthFunc, alpha: f32, reference: f32) -> bool {
+pub(crate) fn compare_alpha(func: DepthFunc, alpha: f32, reference: f32) -> bool {
     match func {
         DepthFunc::Never => false,
         DepthFunc::Less => alpha < reference,
@@ -268,7 +268,7 @@ pub(crate) fn span_with_ops<S: FragmentShader>(sink: &mut FragmentSink<S>, inter
         }
         let idx = row_start + x as usize;
         let z = fragment_depth_to_u24(interp.z.at(x, z_row, bottom));
-        if !stencil_and_depth(sink, &ops, idx, z) {
+        if !stencil_and_depth(sink.fb, &ops, idx, z) {
             continue;
         }
         write_fragment(&mut sink.fb.color[idx], rgba, &ops);
@@ -277,9 +277,9 @@ pub(crate) fn span_with_ops<S: FragmentShader>(sink: &mut FragmentSink<S>, inter
 
 /// The stencil test, the depth test and their writes; true when the fragment survives both.
 #[inline]
-fn stencil_and_depth<S: FragmentShader>(sink: &mut FragmentSink<S>, ops: &FragmentOps, idx: usize, z: u32) -> bool {
+pub(crate) fn stencil_and_depth(fb: &mut Framebuffer, ops: &FragmentOps, idx: usize, z: u32) -> bool {
     if let Some(stencil) = &ops.stencil {
-        let stored = &mut sink.fb.stencil[idx];
+        let stored = &mut fb.stencil[idx];
         let masked_ref = stencil.reference & stencil.value_mask;
         if !stencil.func.passes(masked_ref as u32, (*stored & stencil.value_mask) as u32) {
             stencil.update(stored, stencil.fail);
@@ -289,7 +289,7 @@ fn stencil_and_depth<S: FragmentShader>(sink: &mut FragmentSink<S>, ops: &Fragme
     let depth_passes = match ops.depth_test {
         None => true,
         Some(func) => {
-            let stored = &mut sink.fb.depth[idx];
+            let stored = &mut fb.depth[idx];
             let passes = func.passes(z, *stored);
             if passes && ops.depth_write {
                 *stored = z;
@@ -299,14 +299,14 @@ fn stencil_and_depth<S: FragmentShader>(sink: &mut FragmentSink<S>, ops: &Fragme
     };
     if let Some(stencil) = &ops.stencil {
         let op = if depth_passes { stencil.depth_pass } else { stencil.depth_fail };
-        stencil.update(&mut sink.fb.stencil[idx], op);
+        stencil.update(&mut fb.stencil[idx], op);
     }
     depth_passes
 }
 
 /// Blends or combines the fragment with the pixel and writes the unmasked channels.
 #[inline]
-fn write_fragment(px: &mut [u8; 4], rgba: [f32; 4], ops: &FragmentOps) {
+pub(crate) fn write_fragment(px: &mut [u8; 4], rgba: [f32; 4], ops: &FragmentOps) {
     let src = rgba.map(clamp01);
     let out: [u8; 4] = if let Some(op) = ops.logic_op {
         [0, 1, 2, 3].map(|c| op.apply(channel_to_u8(src[c]), px[c]))

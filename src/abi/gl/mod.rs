@@ -4,6 +4,7 @@
 //! tools/gen_unimplemented.py): each records an error and says once on stderr what is missing.
 
 pub mod accum;
+pub mod arrays;
 pub mod clip;
 pub mod eval;
 pub mod fog;
@@ -14,11 +15,14 @@ pub mod lighting;
 pub mod matrix;
 pub mod polygon;
 pub mod proc_types;
+pub mod raster_pos;
 pub mod select;
 pub mod state;
 pub mod unimplemented;
 
 pub use accum::*;
+
+pub use arrays::*;
 pub use clip::*;
 pub use eval::*;
 pub use fog::*;
@@ -29,4 +33,5 @@ pub use lighting::*;
 pub use matrix::*;
 pub use polygon::*;
 pub use select::*;
+pub use raster_pos::*;
 pub use state::*;
