@@ -908,6 +908,9 @@ GLAPI void glBlendFunc(GLenum sfactor, GLenum dfactor);
 
 GLAPI void glCallList(GLuint list);
 
+/**
+ * The names are read now, in their C type; the list base is added when the call executes.
+ */
 GLAPI void glCallLists(GLsizei n, GLenum type_, const GLvoid *lists);
 
 GLAPI void glClear(GLbitfield mask);

@@ -1,6 +1,8 @@
 //! glGet{Boolean,Integer,Float,Double}v: every piece of state glint keeps, with GL's type
 //! conversions (section 6.1.2 of the specification).
 
+use super::attrib::MAX_ATTRIB_STACK_DEPTH;
+use super::lists::MAX_LIST_NESTING;
 use super::matrix::{self, MatrixMode};
 use super::state::MAX_VIEWPORT_DIM;
 use super::Context;
@@ -88,6 +90,9 @@ impl Context {
         if let Some(v) = self.lighting.get(pname) {
             return Some(v);
         }
+        if let Some(v) = self.lists.get(pname) {
+            return Some(v);
+        }
         let s = &self.state;
         let mat = |m: &glam::Mat4| Values::floats(&m.to_cols_array());
         Some(match pname {
@@ -145,8 +150,10 @@ impl Context {
             GL_DOUBLEBUFFER | GL_STEREO => Values::bools(&[false]),
             GL_MAX_CLIP_PLANES => Values::ints(&[6]),
             GL_MAX_TEXTURE_SIZE => Values::ints(&[2048]),
-            GL_MAX_LIST_NESTING => Values::ints(&[64]),
-            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::ints(&[16]),
+            GL_MAX_LIST_NESTING => Values::ints(&[MAX_LIST_NESTING as i32]),
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::ints(&[MAX_ATTRIB_STACK_DEPTH as i32]),
+            GL_ATTRIB_STACK_DEPTH => Values::ints(&[self.attrib_stacks.server_depth() as i32]),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => Values::ints(&[self.attrib_stacks.client_depth() as i32]),
             GL_MAX_NAME_STACK_DEPTH => Values::ints(&[64]),
             GL_MAX_EVAL_ORDER => Values::ints(&[30]),
             GL_MAX_PIXEL_MAP_TABLE => Values::ints(&[256]),

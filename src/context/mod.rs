@@ -1,10 +1,13 @@
 //! GL state: everything a context remembers between calls, the error flag, and the derivation
 //! of the vertex and primitive stages from that state (done once per state change).
 
+pub mod attrib;
 pub mod caps;
+pub mod command;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
+pub mod lists;
 pub mod matrix;
 pub mod pixels;
 pub mod state;
@@ -126,6 +129,10 @@ pub struct Context {
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
+    /// Display lists and the one being compiled.
+    pub lists: lists::DisplayLists,
+    /// glPushAttrib's and glPushClientAttrib's stacks.
+    pub attrib_stacks: attrib::AttribStacks,
     batch: Option<Batch>,
     /// glMaterial calls inside the open glBegin/glEnd.
     material_segments: Vec<lighting::MaterialSegment>,
@@ -150,6 +157,8 @@ impl Context {
             lighting: LightingState::default(),
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
+            lists: lists::DisplayLists::default(),
+            attrib_stacks: attrib::AttribStacks::default(),
             batch: None,
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),

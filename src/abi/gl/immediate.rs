@@ -6,8 +6,9 @@
 //! (2x + 1) / (2^b - 1)), with Mesa's float expressions so values match it bit for bit.
 //! Positions and texture coordinates convert by value.
 
-use super::super::dispatch::with_context;
 use super::super::types::*;
+use super::submit;
+use crate::context::command::Command;
 use glam::{Vec3, Vec4};
 
 fn byte_to_float(b: GLbyte) -> f32 { (2.0 * b as f32 + 1.0) * (1.0 / 255.0) }
@@ -50,7 +51,7 @@ fn padded<T: ByValue, const N: usize>(a: [T; N], default: Vec4) -> Vec4 {
 
 #[inline]
 fn vertex<T: ByValue, const N: usize>(a: [T; N]) {
-    with_context(|c| c.vertex(padded(a, Vec4::new(0.0, 0.0, 0.0, 1.0))))
+    submit!(Command::Vertex { position: padded(a, Vec4::new(0.0, 0.0, 0.0, 1.0)) })
 }
 #[inline]
 unsafe fn vertex_v<T: ByValue, const N: usize>(v: *const T) {
@@ -58,7 +59,7 @@ unsafe fn vertex_v<T: ByValue, const N: usize>(v: *const T) {
 }
 #[inline]
 fn texcoord<T: ByValue, const N: usize>(a: [T; N]) {
-    with_context(|c| c.texcoord(padded(a, Vec4::new(0.0, 0.0, 0.0, 1.0))))
+    submit!(Command::TexCoord { coords: padded(a, Vec4::new(0.0, 0.0, 0.0, 1.0)) })
 }
 #[inline]
 unsafe fn texcoord_v<T: ByValue, const N: usize>(v: *const T) {
@@ -70,7 +71,7 @@ fn color<T: Normalized, const N: usize>(a: [T; N]) {
     for (slot, x) in rgba.iter_mut().zip(a) {
         *slot = x.normalized();
     }
-    with_context(|c| c.color(Vec4::from_array(rgba)))
+    submit!(Command::Color { rgba: Vec4::from_array(rgba) })
 }
 #[inline]
 unsafe fn color_v<T: Normalized, const N: usize>(v: *const T) {
@@ -78,7 +79,7 @@ unsafe fn color_v<T: Normalized, const N: usize>(v: *const T) {
 }
 #[inline]
 fn normal<T: Normalized>(a: [T; 3]) {
-    with_context(|c| c.normal(Vec3::new(a[0].normalized(), a[1].normalized(), a[2].normalized())))
+    submit!(Command::Normal { normal: Vec3::new(a[0].normalized(), a[1].normalized(), a[2].normalized()) })
 }
 #[inline]
 unsafe fn normal_v<T: Normalized>(v: *const T) {
@@ -86,7 +87,7 @@ unsafe fn normal_v<T: Normalized>(v: *const T) {
 }
 #[inline]
 fn rect<T: ByValue>(a: [T; 4]) {
-    with_context(|c| c.rect(a[0].value(), a[1].value(), a[2].value(), a[3].value()))
+    submit!(Command::Rect { x1: a[0].value(), y1: a[1].value(), x2: a[2].value(), y2: a[3].value() })
 }
 #[inline]
 unsafe fn rect_v<T: ByValue>(v1: *const T, v2: *const T) {
@@ -95,12 +96,12 @@ unsafe fn rect_v<T: ByValue>(v1: *const T, v2: *const T) {
 
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
-    with_context(|c| c.begin(mode))
+    submit!(Command::Begin { mode })
 }
 
 #[no_mangle]
 pub extern "C" fn glEnd() {
-    with_context(|c| c.end())
+    submit!(Command::End {})
 }
 
 #[no_mangle] pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) { vertex([x, y]) }

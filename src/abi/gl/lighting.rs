@@ -8,9 +8,10 @@
 use super::super::dispatch::with_context;
 use super::super::types::*;
 use super::immediate::int_to_float;
+use super::submit;
+use crate::context::command::{Command, Params};
 use crate::context::get::Values;
 use crate::context::lighting::{light_model_param, light_param, material_param, ParamShape};
-use crate::context::Context;
 
 /// A C scalar given to the lighting calls.
 trait LightingScalar: Copy {
@@ -39,19 +40,15 @@ unsafe fn read_params<T: LightingScalar>(shape: Option<ParamShape>, params: *con
     shape.count
 }
 
-/// The vector forms: `set` receives the converted values.
-unsafe fn set_v<T: LightingScalar>(
-    pname: GLenum,
-    params: *const T,
-    shape_of: fn(GLenum) -> Option<ParamShape>,
-    set: impl FnOnce(&mut Context, &[f32]),
-) {
+/// The vector forms: the values `pname` takes, read and converted now (a list keeps values, not
+/// pointers); `None` for a null pointer, which makes the call do nothing.
+unsafe fn read_v<T: LightingScalar>(pname: GLenum, params: *const T, shape_of: fn(GLenum) -> Option<ParamShape>) -> Option<Params> {
     if params.is_null() {
-        return;
+        return None;
     }
     let mut v = [0.0f32; 4];
     let n = read_params(shape_of(pname), params, &mut v);
-    with_context(|c| set(c, &v[..n]))
+    Some(Params::new(&v[..n]))
 }
 
 /// Writes `values` through `out` (the count the pname has), converted by `convert`.
@@ -65,67 +62,79 @@ unsafe fn write_values<T>(values: Option<Values>, out: *mut T, convert: impl Fn(
 
 #[no_mangle]
 pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
-    with_context(|c| c.light(light, pname, &[param]))
+    submit!(Command::Light { light, pname, params: Params::new(&[param]) })
 }
 
 #[no_mangle]
 pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
-    with_context(|c| c.light(light, pname, &[param as f32]))
+    submit!(Command::Light { light, pname, params: Params::new(&[param as f32]) })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
-    set_v(pname, params, light_param, |c, v| c.light(light, pname, v))
+    if let Some(params) = read_v(pname, params, light_param) {
+        submit!(Command::Light { light, pname, params })
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
-    set_v(pname, params, light_param, |c, v| c.light(light, pname, v))
+    if let Some(params) = read_v(pname, params, light_param) {
+        submit!(Command::Light { light, pname, params })
+    }
 }
 
 #[no_mangle]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
-    with_context(|c| c.light_model(pname, &[param]))
+    submit!(Command::LightModel { pname, params: Params::new(&[param]) })
 }
 
 #[no_mangle]
 pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
-    with_context(|c| c.light_model(pname, &[param as f32]))
+    submit!(Command::LightModel { pname, params: Params::new(&[param as f32]) })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
-    set_v(pname, params, light_model_param, |c, v| c.light_model(pname, v))
+    if let Some(params) = read_v(pname, params, light_model_param) {
+        submit!(Command::LightModel { pname, params })
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
-    set_v(pname, params, light_model_param, |c, v| c.light_model(pname, v))
+    if let Some(params) = read_v(pname, params, light_model_param) {
+        submit!(Command::LightModel { pname, params })
+    }
 }
 
 #[no_mangle]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    with_context(|c| c.material(face, pname, &[param]))
+    submit!(Command::Material { face, pname, params: Params::new(&[param]) })
 }
 
 #[no_mangle]
 pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
-    with_context(|c| c.material(face, pname, &[param as f32]))
+    submit!(Command::Material { face, pname, params: Params::new(&[param as f32]) })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
-    set_v(pname, params, material_param, |c, v| c.material(face, pname, v))
+    if let Some(params) = read_v(pname, params, material_param) {
+        submit!(Command::Material { face, pname, params })
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
-    set_v(pname, params, material_param, |c, v| c.material(face, pname, v))
+    if let Some(params) = read_v(pname, params, material_param) {
+        submit!(Command::Material { face, pname, params })
+    }
 }
 
 #[no_mangle]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    with_context(|c| c.color_material(face, mode))
+    submit!(Command::ColorMaterial { face, mode })
 }
 
 #[no_mangle]

@@ -1,18 +1,19 @@
 //! The matrix calls, in their f and d forms.
 
-use super::super::dispatch::with_context;
 use super::super::types::*;
+use super::submit;
+use crate::context::command::Command;
 use crate::context::matrix::from_column_major;
 use glam::Vec3;
 
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    with_context(|c| c.matrix_mode(mode))
+    submit!(Command::MatrixMode { mode })
 }
 
 #[no_mangle]
 pub extern "C" fn glLoadIdentity() {
-    with_context(|c| c.load_matrix(glam::Mat4::IDENTITY))
+    submit!(Command::LoadMatrix { m: glam::Mat4::IDENTITY })
 }
 
 /// Reads a column-major 4x4 matrix; null reads nothing.
@@ -23,34 +24,34 @@ unsafe fn read_matrix<T: Copy + Into<f64>>(m: *const T) -> Option<glam::Mat4> {
 #[no_mangle]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     if let Some(m) = read_matrix(m) {
-        with_context(|c| c.load_matrix(m))
+        submit!(Command::LoadMatrix { m })
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     if let Some(m) = read_matrix(m) {
-        with_context(|c| c.load_matrix(m))
+        submit!(Command::LoadMatrix { m })
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     if let Some(m) = read_matrix(m) {
-        with_context(|c| c.mult_matrix(m))
+        submit!(Command::MultMatrix { m })
     }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     if let Some(m) = read_matrix(m) {
-        with_context(|c| c.mult_matrix(m))
+        submit!(Command::MultMatrix { m })
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_context(|c| c.translate(Vec3::new(x, y, z)))
+    submit!(Command::Translate { v: Vec3::new(x, y, z) })
 }
 
 #[no_mangle]
@@ -60,7 +61,7 @@ pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
 
 #[no_mangle]
 pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_context(|c| c.scale(Vec3::new(x, y, z)))
+    submit!(Command::Scale { v: Vec3::new(x, y, z) })
 }
 
 #[no_mangle]
@@ -70,7 +71,7 @@ pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
 
 #[no_mangle]
 pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_context(|c| c.rotate(angle, Vec3::new(x, y, z)))
+    submit!(Command::Rotate { degrees: angle, axis: Vec3::new(x, y, z) })
 }
 
 #[no_mangle]
@@ -80,20 +81,20 @@ pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdoub
 
 #[no_mangle]
 pub extern "C" fn glFrustum(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble, near: GLdouble, far: GLdouble) {
-    with_context(|c| c.frustum(left, right, bottom, top, near, far))
+    submit!(Command::Frustum { planes: [left, right, bottom, top, near, far] })
 }
 
 #[no_mangle]
 pub extern "C" fn glOrtho(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble, near: GLdouble, far: GLdouble) {
-    with_context(|c| c.ortho(left, right, bottom, top, near, far))
+    submit!(Command::Ortho { planes: [left, right, bottom, top, near, far] })
 }
 
 #[no_mangle]
 pub extern "C" fn glPushMatrix() {
-    with_context(|c| c.push_matrix())
+    submit!(Command::PushMatrix {})
 }
 
 #[no_mangle]
 pub extern "C" fn glPopMatrix() {
-    with_context(|c| c.pop_matrix())
+    submit!(Command::PopMatrix {})
 }

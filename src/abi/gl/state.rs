@@ -1,7 +1,11 @@
 //! Enables, viewport, depth, masks, faces, shading, sizes, hints, flush and errors.
+//! Everything but glIsEnabled, glFlush/glFinish, glGetError and the client state is recorded
+//! in display lists (GL executes those at once even while compiling).
 
 use super::super::dispatch::with_context;
 use super::super::types::*;
+use super::submit;
+use crate::context::command::Command;
 
 fn gl_bool(b: GLboolean) -> bool {
     b != 0
@@ -9,12 +13,12 @@ fn gl_bool(b: GLboolean) -> bool {
 
 #[no_mangle]
 pub extern "C" fn glEnable(cap: GLenum) {
-    with_context(|c| c.set_capability(cap, true))
+    submit!(Command::SetCapability { cap, on: true })
 }
 
 #[no_mangle]
 pub extern "C" fn glDisable(cap: GLenum) {
-    with_context(|c| c.set_capability(cap, false))
+    submit!(Command::SetCapability { cap, on: false })
 }
 
 #[no_mangle]
@@ -24,82 +28,82 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
 
 #[no_mangle]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    with_context(|c| c.viewport(x, y, width, height))
+    submit!(Command::Viewport { x, y, width, height })
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthRange(near: GLclampd, far: GLclampd) {
-    with_context(|c| c.depth_range(near, far))
+    submit!(Command::DepthRange { near, far })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    with_context(|c| c.clear_color([red, green, blue, alpha]))
+    submit!(Command::ClearColor { rgba: [red, green, blue, alpha] })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    with_context(|c| c.clear_depth(depth))
+    submit!(Command::ClearDepth { depth })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearStencil(s: GLint) {
-    with_context(|c| c.clear_stencil(s))
+    submit!(Command::ClearStencil { s })
 }
 
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    with_context(|c| c.clear(mask))
+    submit!(Command::Clear { mask })
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    with_context(|c| c.depth_func(func))
+    submit!(Command::DepthFunc { func })
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    with_context(|c| c.depth_mask(gl_bool(flag)))
+    submit!(Command::DepthMask { on: gl_bool(flag) })
 }
 
 #[no_mangle]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
-    with_context(|c| c.color_mask([red, green, blue, alpha].map(gl_bool)))
+    submit!(Command::ColorMask { mask: [red, green, blue, alpha].map(gl_bool) })
 }
 
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    with_context(|c| c.cull_face(mode))
+    submit!(Command::CullFace { mode })
 }
 
 #[no_mangle]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    with_context(|c| c.front_face(mode))
+    submit!(Command::FrontFace { mode })
 }
 
 #[no_mangle]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    with_context(|c| c.shade_model(mode))
+    submit!(Command::ShadeModel { mode })
 }
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    with_context(|c| c.line_width(width))
+    submit!(Command::LineWidth { width })
 }
 
 #[no_mangle]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    with_context(|c| c.point_size(size))
+    submit!(Command::PointSize { size })
 }
 
 #[no_mangle]
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    with_context(|c| c.scissor(x, y, width, height))
+    submit!(Command::Scissor { x, y, width, height })
 }
 
 #[no_mangle]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    with_context(|c| c.hint(target, mode))
+    submit!(Command::Hint { target, mode })
 }
 
 #[no_mangle]

@@ -103,26 +103,6 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
 }
 
 #[no_mangle]
-pub extern "C" fn glPushAttrib(mask: GLbitfield) {
-    unimplemented_call("glPushAttrib");
-}
-
-#[no_mangle]
-pub extern "C" fn glPopAttrib() {
-    unimplemented_call("glPopAttrib");
-}
-
-#[no_mangle]
-pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
-    unimplemented_call("glPushClientAttrib");
-}
-
-#[no_mangle]
-pub extern "C" fn glPopClientAttrib() {
-    unimplemented_call("glPopClientAttrib");
-}
-
-#[no_mangle]
 pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
     unimplemented_call("glRenderMode");
     0
@@ -136,48 +116,6 @@ pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alph
 #[no_mangle]
 pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
     unimplemented_call("glAccum");
-}
-
-#[no_mangle]
-pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
-    unimplemented_call("glIsList");
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
-    unimplemented_call("glDeleteLists");
-}
-
-#[no_mangle]
-pub extern "C" fn glGenLists(range: GLsizei) -> GLuint {
-    unimplemented_call("glGenLists");
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
-    unimplemented_call("glNewList");
-}
-
-#[no_mangle]
-pub extern "C" fn glEndList() {
-    unimplemented_call("glEndList");
-}
-
-#[no_mangle]
-pub extern "C" fn glCallList(list: GLuint) {
-    unimplemented_call("glCallList");
-}
-
-#[no_mangle]
-pub extern "C" fn glCallLists(n: GLsizei, type_: GLenum, lists: *const GLvoid) {
-    unimplemented_call("glCallLists");
-}
-
-#[no_mangle]
-pub extern "C" fn glListBase(base: GLuint) {
-    unimplemented_call("glListBase");
 }
 
 #[no_mangle]

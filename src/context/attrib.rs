@@ -1,0 +1,222 @@
+//! glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib.
+//!
+//! A push copies the state structs the attribute groups live in; a pop puts back, group by group,
+//! only what the pushed mask named. Each group is one entry of [`SERVER_GROUPS`]: the fields it
+//! restores and the capabilities (glEnable flags) that belong to it besides GL_ENABLE_BIT.
+//! New state joins a group by adding its struct to [`ServerSnapshot`] (if it is not in one
+//! already) and a line to that group's restore function.
+
+use super::caps::Caps;
+use super::matrix::MatrixMode;
+use super::pixels::PixelStore;
+use super::state::ClientArrays;
+use super::{Context, CurrentAttribs, RenderState};
+use crate::abi::enums::*;
+use crate::abi::types::{GLbitfield, GLenum, GLuint};
+use crate::vertex::lighting::LightingState;
+
+/// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (Mesa's values too).
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+
+/// The server state glPushAttrib can save.
+#[derive(Clone, Debug)]
+struct ServerSnapshot {
+    state: RenderState,
+    caps: Caps,
+    current: CurrentAttribs,
+    lighting: LightingState,
+    matrix_mode: MatrixMode,
+    list_base: GLuint,
+}
+
+/// The client state glPushClientAttrib can save.
+#[derive(Clone, Debug)]
+struct ClientSnapshot {
+    pixel_store: PixelStore,
+    client_arrays: ClientArrays,
+}
+
+#[derive(Debug)]
+struct Frame<T> {
+    mask: GLbitfield,
+    saved: T,
+}
+
+/// Both attribute stacks.
+#[derive(Debug, Default)]
+pub struct AttribStacks {
+    server: Vec<Frame<ServerSnapshot>>,
+    client: Vec<Frame<ClientSnapshot>>,
+}
+
+impl AttribStacks {
+    pub fn server_depth(&self) -> usize {
+        self.server.len()
+    }
+
+    pub fn client_depth(&self) -> usize {
+        self.client.len()
+    }
+}
+
+/// One attribute group: its bit, the capabilities it saves, and how it restores its fields.
+struct Group {
+    bit: GLbitfield,
+    caps: &'static [GLenum],
+    restore: fn(&mut Context, &ServerSnapshot),
+}
+
+const LIGHT_CAPS: &[GLenum] = &[
+    GL_LIGHTING, GL_COLOR_MATERIAL, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7,
+];
+const CLIP_PLANE_CAPS: &[GLenum] =
+    &[GL_NORMALIZE, GL_RESCALE_NORMAL, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5];
+const POLYGON_CAPS: &[GLenum] =
+    &[GL_CULL_FACE, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT];
+const COLOR_BUFFER_CAPS: &[GLenum] = &[GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP];
+
+/// The groups of GL 1.3's table 6.x that glint keeps state for. GL_ENABLE_BIT restores every
+/// capability; the others restore their own fields and the capabilities listed with them.
+const SERVER_GROUPS: &[Group] = &[
+    Group { bit: GL_CURRENT_BIT, caps: &[], restore: |c, s| c.current = s.current },
+    Group { bit: GL_POINT_BIT, caps: &[GL_POINT_SMOOTH], restore: |c, s| c.state.point_size = s.state.point_size },
+    Group { bit: GL_LINE_BIT, caps: &[GL_LINE_SMOOTH, GL_LINE_STIPPLE], restore: |c, s| c.state.line_width = s.state.line_width },
+    Group { bit: GL_POLYGON_BIT, caps: POLYGON_CAPS, restore: restore_polygon },
+    Group { bit: GL_LIGHTING_BIT, caps: LIGHT_CAPS, restore: restore_lighting },
+    Group { bit: GL_FOG_BIT, caps: &[GL_FOG], restore: |_, _| {} },
+    Group { bit: GL_DEPTH_BUFFER_BIT, caps: &[GL_DEPTH_TEST], restore: restore_depth_buffer },
+    Group { bit: GL_STENCIL_BUFFER_BIT, caps: &[GL_STENCIL_TEST], restore: |c, s| c.state.clear_stencil = s.state.clear_stencil },
+    Group { bit: GL_VIEWPORT_BIT, caps: &[], restore: restore_viewport },
+    Group { bit: GL_TRANSFORM_BIT, caps: CLIP_PLANE_CAPS, restore: |c, s| c.matrices.mode = s.matrix_mode },
+    Group { bit: GL_ENABLE_BIT, caps: &[], restore: |c, s| c.caps = s.caps.clone() },
+    Group { bit: GL_COLOR_BUFFER_BIT, caps: COLOR_BUFFER_CAPS, restore: restore_color_buffer },
+    Group { bit: GL_HINT_BIT, caps: &[], restore: |c, s| c.state.hints = s.state.hints.clone() },
+    Group { bit: GL_LIST_BIT, caps: &[], restore: |c, s| c.lists.base = s.list_base },
+    Group { bit: GL_SCISSOR_BIT, caps: &[GL_SCISSOR_TEST], restore: |c, s| c.state.scissor = s.state.scissor },
+    Group { bit: GL_MULTISAMPLE_BIT, caps: &[GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE], restore: |_, _| {} },
+];
+
+fn restore_polygon(c: &mut Context, s: &ServerSnapshot) {
+    c.state.cull_face = s.state.cull_face;
+    c.state.front_face = s.state.front_face;
+}
+
+fn restore_lighting(c: &mut Context, s: &ServerSnapshot) {
+    c.lighting = s.lighting.clone();
+    c.state.shade_model = s.state.shade_model;
+}
+
+fn restore_depth_buffer(c: &mut Context, s: &ServerSnapshot) {
+    c.state.depth_func = s.state.depth_func;
+    c.state.clear_depth = s.state.clear_depth;
+    c.state.depth_mask = s.state.depth_mask;
+}
+
+fn restore_viewport(c: &mut Context, s: &ServerSnapshot) {
+    c.state.viewport = s.state.viewport;
+    c.state.depth_range = s.state.depth_range;
+}
+
+fn restore_color_buffer(c: &mut Context, s: &ServerSnapshot) {
+    c.state.clear_color = s.state.clear_color;
+    c.state.color_mask = s.state.color_mask;
+}
+
+impl Context {
+    pub fn push_attrib(&mut self, mask: GLbitfield) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if self.attrib_stacks.server.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return self.record_error(GL_STACK_OVERFLOW);
+        }
+        let saved = ServerSnapshot {
+            state: self.state.clone(),
+            caps: self.caps.clone(),
+            current: self.current,
+            lighting: self.lighting.clone(),
+            matrix_mode: self.matrices.mode,
+            list_base: self.lists.base,
+        };
+        self.attrib_stacks.server.push(Frame { mask, saved });
+    }
+
+    pub fn pop_attrib(&mut self) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let Some(Frame { mask, saved }) = self.attrib_stacks.server.pop() else {
+            return self.record_error(GL_STACK_UNDERFLOW);
+        };
+        for group in SERVER_GROUPS.iter().filter(|g| mask & g.bit != 0) {
+            for &cap in group.caps {
+                self.caps.set(cap, saved.caps.is_on(cap));
+            }
+            (group.restore)(self, &saved);
+        }
+        self.invalidate();
+    }
+
+    pub fn push_client_attrib(&mut self, mask: GLbitfield) {
+        if self.attrib_stacks.client.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return self.record_error(GL_STACK_OVERFLOW);
+        }
+        let saved = ClientSnapshot { pixel_store: self.pixel_store, client_arrays: self.client_arrays };
+        self.attrib_stacks.client.push(Frame { mask, saved });
+    }
+
+    pub fn pop_client_attrib(&mut self) {
+        let Some(Frame { mask, saved }) = self.attrib_stacks.client.pop() else {
+            return self.record_error(GL_STACK_UNDERFLOW);
+        };
+        if mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
+            self.pixel_store = saved.pixel_store;
+        }
+        if mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
+            self.client_arrays = saved.client_arrays;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn groups_are_distinct_bits() {
+        let mut seen = 0;
+        for g in SERVER_GROUPS {
+            assert_eq!(g.bit.count_ones(), 1);
+            assert_eq!(seen & g.bit, 0, "0x{:X} twice", g.bit);
+            seen |= g.bit;
+        }
+    }
+
+    #[test]
+    fn pop_restores_only_the_pushed_groups() {
+        let mut c = Context::new(8, 8);
+        c.push_attrib(GL_DEPTH_BUFFER_BIT);
+        c.set_capability(GL_DEPTH_TEST, true);
+        c.depth_func(GL_GREATER);
+        c.set_capability(GL_CULL_FACE, true);
+        c.pop_attrib();
+        assert!(!c.caps.is_on(GL_DEPTH_TEST));
+        assert_eq!(c.state.depth_func, GL_LESS);
+        assert!(c.caps.is_on(GL_CULL_FACE), "not in GL_DEPTH_BUFFER_BIT");
+        assert_eq!(c.take_error(), GL_NO_ERROR);
+    }
+
+    #[test]
+    fn stack_limits() {
+        let mut c = Context::new(8, 8);
+        c.pop_attrib();
+        assert_eq!(c.take_error(), GL_STACK_UNDERFLOW);
+        for _ in 0..MAX_ATTRIB_STACK_DEPTH {
+            c.push_attrib(GL_ALL_ATTRIB_BITS);
+        }
+        assert_eq!(c.take_error(), GL_NO_ERROR);
+        c.push_attrib(GL_ALL_ATTRIB_BITS);
+        assert_eq!(c.take_error(), GL_STACK_OVERFLOW);
+        assert_eq!(c.attrib_stacks.server_depth(), MAX_ATTRIB_STACK_DEPTH);
+    }
+}
