@@ -6,9 +6,11 @@
 pub mod assemble;
 pub mod clip;
 pub mod draw;
+pub mod fog;
 pub mod lighting;
 pub mod normals;
 pub mod transform;
+pub mod user_clip;
 
 use crate::raster::MAX_VARYINGS;
 use glam::{Vec3, Vec4};

@@ -46,9 +46,9 @@ pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
 }
 
 /// What glGetString answers. The version says 1.1 because that is the level glint aims at; the
-/// renderer string says that parts of it (texturing, display lists) are not there yet.
+/// renderer string says that texturing is not there yet.
 const VENDOR: &[u8] = b"glint\0";
-const RENDERER: &[u8] = b"glint CPU rasterizer (OpenGL 1.1 subset: no texturing or display lists yet)\0";
+const RENDERER: &[u8] = b"glint CPU rasterizer (OpenGL 1.1 subset: no texturing yet)\0";
 const VERSION: &[u8] = b"1.1 glint 0.1.0\0";
 const EXTENSIONS: &[u8] = b"GL_WIN_phong_shading\0";
 

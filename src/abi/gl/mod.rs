@@ -7,21 +7,29 @@
 //! crate::context::command for the table of those calls.
 
 pub mod attrib;
+pub mod clip;
+pub mod fog;
+pub mod fragment;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
+pub mod polygon;
 pub mod proc_types;
 pub mod state;
 pub mod unimplemented;
 
 pub use attrib::*;
+pub use clip::*;
+pub use fog::*;
+pub use fragment::*;
 pub use get::*;
 pub use immediate::*;
 pub use lighting::*;
 pub use lists::*;
 pub use matrix::*;
+pub use polygon::*;
 pub use state::*;
 
 /// `submit!(command)`: records the command in the display list being compiled, or executes it

@@ -33,21 +33,6 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
-    unimplemented_call("glAlphaFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
-    unimplemented_call("glBlendFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glLogicOp(opcode: GLenum) {
-    unimplemented_call("glLogicOp");
-}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
     unimplemented_call("glLineStipple");
 }
@@ -63,16 +48,6 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glPolygonStipple(mask: *const GLubyte) {
-    unimplemented_call("glPolygonStipple");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
-    unimplemented_call("glGetPolygonStipple");
-}
-
-#[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
     unimplemented_call("glEdgeFlag");
 }
@@ -80,16 +55,6 @@ pub extern "C" fn glEdgeFlag(flag: GLboolean) {
 #[no_mangle]
 pub extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
     unimplemented_call("glEdgeFlagv");
-}
-
-#[no_mangle]
-pub extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
-    unimplemented_call("glClipPlane");
-}
-
-#[no_mangle]
-pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
-    unimplemented_call("glGetClipPlane");
 }
 
 #[no_mangle]
@@ -404,21 +369,6 @@ pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsiz
 }
 
 #[no_mangle]
-pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
-    unimplemented_call("glStencilFunc");
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilMask(mask: GLuint) {
-    unimplemented_call("glStencilMask");
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    unimplemented_call("glStencilOp");
-}
-
-#[no_mangle]
 pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
     unimplemented_call("glTexGend");
 }
@@ -726,26 +676,6 @@ pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2:
 }
 
 #[no_mangle]
-pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    unimplemented_call("glFogf");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    unimplemented_call("glFogi");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
-    unimplemented_call("glFogfv");
-}
-
-#[no_mangle]
-pub extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
-    unimplemented_call("glFogiv");
-}
-
-#[no_mangle]
 pub extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
     unimplemented_call("glFeedbackBuffer");
 }
@@ -847,16 +777,6 @@ pub extern "C" fn glGetColorTableParameterfv(target: GLenum, pname: GLenum, para
 #[no_mangle]
 pub extern "C" fn glGetColorTableParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     unimplemented_call("glGetColorTableParameteriv");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendEquation(mode: GLenum) {
-    unimplemented_call("glBlendEquation");
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    unimplemented_call("glBlendColor");
 }
 
 #[no_mangle]
