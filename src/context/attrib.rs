@@ -13,7 +13,12 @@ use super::state::ClientArrays;
 use super::{Context, CurrentAttribs, RenderState};
 use crate::abi::enums::*;
 use crate::abi::types::{GLbitfield, GLenum, GLuint};
+use super::fog::FogParams;
+use super::fragment::FragmentState;
+use crate::raster::StipplePattern;
 use crate::vertex::lighting::LightingState;
+use crate::vertex::user_clip::MAX_USER_PLANES;
+use glam::Vec4;
 
 /// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (Mesa's values too).
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
@@ -25,6 +30,10 @@ struct ServerSnapshot {
     caps: Caps,
     current: CurrentAttribs,
     lighting: LightingState,
+    fragment: FragmentState,
+    fog: FogParams,
+    polygon_stipple: StipplePattern,
+    eye_clip_planes: [Vec4; MAX_USER_PLANES],
     matrix_mode: MatrixMode,
     list_base: GLuint,
 }
@@ -83,11 +92,12 @@ const SERVER_GROUPS: &[Group] = &[
     Group { bit: GL_LINE_BIT, caps: &[GL_LINE_SMOOTH, GL_LINE_STIPPLE], restore: |c, s| c.state.line_width = s.state.line_width },
     Group { bit: GL_POLYGON_BIT, caps: POLYGON_CAPS, restore: restore_polygon },
     Group { bit: GL_LIGHTING_BIT, caps: LIGHT_CAPS, restore: restore_lighting },
-    Group { bit: GL_FOG_BIT, caps: &[GL_FOG], restore: |_, _| {} },
+    Group { bit: GL_POLYGON_STIPPLE_BIT, caps: &[], restore: |c, s| c.polygon_stipple = s.polygon_stipple },
+    Group { bit: GL_FOG_BIT, caps: &[GL_FOG], restore: |c, s| c.fog = s.fog.clone() },
     Group { bit: GL_DEPTH_BUFFER_BIT, caps: &[GL_DEPTH_TEST], restore: restore_depth_buffer },
-    Group { bit: GL_STENCIL_BUFFER_BIT, caps: &[GL_STENCIL_TEST], restore: |c, s| c.state.clear_stencil = s.state.clear_stencil },
+    Group { bit: GL_STENCIL_BUFFER_BIT, caps: &[GL_STENCIL_TEST], restore: restore_stencil_buffer },
     Group { bit: GL_VIEWPORT_BIT, caps: &[], restore: restore_viewport },
-    Group { bit: GL_TRANSFORM_BIT, caps: CLIP_PLANE_CAPS, restore: |c, s| c.matrices.mode = s.matrix_mode },
+    Group { bit: GL_TRANSFORM_BIT, caps: CLIP_PLANE_CAPS, restore: restore_transform },
     Group { bit: GL_ENABLE_BIT, caps: &[], restore: |c, s| c.caps = s.caps.clone() },
     Group { bit: GL_COLOR_BUFFER_BIT, caps: COLOR_BUFFER_CAPS, restore: restore_color_buffer },
     Group { bit: GL_HINT_BIT, caps: &[], restore: |c, s| c.state.hints = s.state.hints.clone() },
@@ -112,6 +122,23 @@ fn restore_depth_buffer(c: &mut Context, s: &ServerSnapshot) {
     c.state.depth_mask = s.state.depth_mask;
 }
 
+fn restore_stencil_buffer(c: &mut Context, s: &ServerSnapshot) {
+    let (to, from) = (&mut c.fragment, &s.fragment);
+    to.stencil_func = from.stencil_func;
+    to.stencil_ref = from.stencil_ref;
+    to.stencil_value_mask = from.stencil_value_mask;
+    to.stencil_write_mask = from.stencil_write_mask;
+    to.stencil_fail = from.stencil_fail;
+    to.stencil_depth_fail = from.stencil_depth_fail;
+    to.stencil_depth_pass = from.stencil_depth_pass;
+    c.state.clear_stencil = s.state.clear_stencil;
+}
+
+fn restore_transform(c: &mut Context, s: &ServerSnapshot) {
+    c.matrices.mode = s.matrix_mode;
+    c.eye_clip_planes = s.eye_clip_planes;
+}
+
 fn restore_viewport(c: &mut Context, s: &ServerSnapshot) {
     c.state.viewport = s.state.viewport;
     c.state.depth_range = s.state.depth_range;
@@ -120,6 +147,14 @@ fn restore_viewport(c: &mut Context, s: &ServerSnapshot) {
 fn restore_color_buffer(c: &mut Context, s: &ServerSnapshot) {
     c.state.clear_color = s.state.clear_color;
     c.state.color_mask = s.state.color_mask;
+    let (to, from) = (&mut c.fragment, &s.fragment);
+    to.blend_src = from.blend_src;
+    to.blend_dst = from.blend_dst;
+    to.blend_equation = from.blend_equation;
+    to.blend_color = from.blend_color;
+    to.alpha_func = from.alpha_func;
+    to.alpha_ref = from.alpha_ref;
+    to.logic_op = from.logic_op;
 }
 
 impl Context {
@@ -135,6 +170,10 @@ impl Context {
             caps: self.caps.clone(),
             current: self.current,
             lighting: self.lighting.clone(),
+            fragment: self.fragment.clone(),
+            fog: self.fog.clone(),
+            polygon_stipple: self.polygon_stipple,
+            eye_clip_planes: self.eye_clip_planes,
             matrix_mode: self.matrices.mode,
             list_base: self.lists.base,
         };

@@ -118,6 +118,20 @@ commands! {
     Material { face: GLenum, pname: GLenum, params: Params } => |c| c.material(face, pname, params.as_slice());
     ColorMaterial { face: GLenum, mode: GLenum } => |c| c.color_material(face, mode);
 
+    // Per-fragment operations, fog, clip planes, polygon stipple
+    BlendFunc { src: GLenum, dst: GLenum } => |c| c.blend_func(src, dst);
+    BlendEquation { mode: GLenum } => |c| c.blend_equation(mode);
+    BlendColor { rgba: [f32; 4] } => |c| c.blend_color(rgba);
+    AlphaFunc { func: GLenum, reference: f32 } => |c| c.alpha_func(func, reference);
+    StencilFunc { func: GLenum, reference: i32, mask: GLuint } => |c| c.stencil_func(func, reference, mask);
+    StencilOp { fail: GLenum, zfail: GLenum, zpass: GLenum } => |c| c.stencil_op(fail, zfail, zpass);
+    StencilMask { mask: GLuint } => |c| c.stencil_mask(mask);
+    LogicOp { opcode: GLenum } => |c| c.logic_op(opcode);
+    Fog { pname: GLenum, params: Params } => |c| c.fog(pname, params.as_slice());
+    ClipPlane { plane: GLenum, equation: [f64; 4] } => |c| c.clip_plane(plane, equation);
+    /// The 32x32 pattern as glPolygonStipple's 128 bytes (unpacked when the call is made).
+    PolygonStipple { mask: Arc<[u8; 128]> } => |c| c.polygon_stipple(&mask[..]);
+
     // Display lists and attribute stacks
     CallList { list: GLuint } => |c| c.call_list(list);
     CallLists { offsets: ListOffsets } => |c| c.call_lists(offsets);

@@ -1,6 +1,8 @@
 //! glClipPlane and glGetClipPlane.
 
 use super::super::dispatch::with_context;
+use super::submit;
+use crate::context::command::Command;
 use super::super::types::*;
 
 /// # Safety
@@ -11,7 +13,7 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
         return;
     }
     let eq = [*equation, *equation.add(1), *equation.add(2), *equation.add(3)];
-    with_context(|c| c.clip_plane(plane, eq))
+    submit!(Command::ClipPlane { plane, equation: eq })
 }
 
 /// # Safety

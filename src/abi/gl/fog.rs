@@ -1,6 +1,7 @@
 //! glFog{f,i}{,v}.
 
-use super::super::dispatch::with_context;
+use super::submit;
+use crate::context::command::{Command, Params};
 use super::super::enums::GL_FOG_COLOR;
 use super::super::types::*;
 
@@ -11,12 +12,12 @@ fn value_count(pname: GLenum) -> usize {
 
 #[no_mangle]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    with_context(|c| c.fog(pname, &[param]))
+    submit!(Command::Fog { pname, params: Params::new(&[param]) })
 }
 
 #[no_mangle]
 pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    with_context(|c| c.fog(pname, &[param as f32]))
+    submit!(Command::Fog { pname, params: Params::new(&[param as f32]) })
 }
 
 /// # Safety
@@ -24,10 +25,10 @@ pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
     if params.is_null() {
-        return with_context(|c| c.fog(pname, &[]));
+        return submit!(Command::Fog { pname, params: Params::new(&[]) });
     }
     let values = std::slice::from_raw_parts(params, value_count(pname));
-    with_context(|c| c.fog(pname, values))
+    submit!(Command::Fog { pname, params: Params::new(values) })
 }
 
 /// Integer colours map [-2^31, 2^31-1] linearly onto [-1, 1], as GL says for glFogiv.
@@ -37,7 +38,7 @@ pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
 #[no_mangle]
 pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     if params.is_null() {
-        return with_context(|c| c.fog(pname, &[]));
+        return submit!(Command::Fog { pname, params: Params::new(&[]) });
     }
     let ints = std::slice::from_raw_parts(params, value_count(pname));
     let values: Vec<f32> = if pname == GL_FOG_COLOR {
@@ -45,5 +46,5 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     } else {
         ints.iter().map(|&i| i as f32).collect()
     };
-    with_context(|c| c.fog(pname, &values))
+    submit!(Command::Fog { pname, params: Params::new(&values) })
 }

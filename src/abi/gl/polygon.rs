@@ -1,6 +1,9 @@
 //! glPolygonStipple and glGetPolygonStipple.
 
 use super::super::dispatch::with_context;
+use super::submit;
+use crate::context::command::Command;
+use std::sync::Arc;
 use super::super::types::*;
 
 /// # Safety
@@ -10,8 +13,8 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     if mask.is_null() {
         return;
     }
-    let bytes = std::slice::from_raw_parts(mask, 128);
-    with_context(|c| c.polygon_stipple(bytes))
+    let bytes = std::ptr::read_unaligned(mask as *const [u8; 128]);
+    submit!(Command::PolygonStipple { mask: Arc::new(bytes) })
 }
 
 /// # Safety
