@@ -132,6 +132,23 @@ commands! {
     /// The 32x32 pattern as glPolygonStipple's 128 bytes (unpacked when the call is made).
     PolygonStipple { mask: Arc<[u8; 128]> } => |c| c.polygon_stipple(&mask[..]);
 
+    // Accumulation buffer, selection and feedback, evaluators (glMap* is not recorded yet)
+    Accum { op: GLenum, value: f32 } => |c| c.accum(op, value);
+    ClearAccum { rgba: [f32; 4] } => |c| c.clear_accum(rgba);
+    PassThrough { token: f32 } => |c| c.pass_through(token);
+    InitNames {} => |c| c.init_names();
+    LoadName { name: GLuint } => |c| c.load_name(name);
+    PushName { name: GLuint } => |c| c.push_name(name);
+    PopName {} => |c| c.pop_name();
+    EvalCoord1 { u: f32 } => |c| c.eval_coord1(u);
+    EvalCoord2 { u: f32, v: f32 } => |c| c.eval_coord2(u, v);
+    /// glMapGrid1 (`dims` 0) and glMapGrid2 (`dims` 1).
+    MapGrid { dims: usize, n: [i32; 2], from: [f32; 2], to: [f32; 2] } => |c| c.map_grid(dims, n, from, to);
+    EvalMesh1 { mode: GLenum, i1: i32, i2: i32 } => |c| c.eval_mesh1(mode, i1, i2);
+    EvalMesh2 { mode: GLenum, i1: i32, i2: i32, j1: i32, j2: i32 } => |c| c.eval_mesh2(mode, i1, i2, j1, j2);
+    EvalPoint1 { i: i32 } => |c| c.eval_point1(i);
+    EvalPoint2 { i: i32, j: i32 } => |c| c.eval_point2(i, j);
+
     // Display lists and attribute stacks
     CallList { list: GLuint } => |c| c.call_list(list);
     CallLists { offsets: ListOffsets } => |c| c.call_lists(offsets);

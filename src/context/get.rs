@@ -93,6 +93,15 @@ impl Context {
         if let Some(v) = self.lists.get(pname) {
             return Some(v);
         }
+        if let Some(v) = self.render_mode_get(pname) {
+            return Some(v);
+        }
+        if let Some(v) = self.accum_get(pname) {
+            return Some(v);
+        }
+        if let Some(v) = self.eval_get(pname) {
+            return Some(v);
+        }
         if let Some(v) = self.get_fog(pname) {
             return Some(v);
         }
@@ -147,9 +156,7 @@ impl Context {
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Values::ints(&[8]),
             GL_DEPTH_BITS => Values::ints(&[24]),
             GL_STENCIL_BITS => Values::ints(&[8]),
-            GL_INDEX_BITS | GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
-                Values::ints(&[0])
-            }
+            GL_INDEX_BITS => Values::ints(&[0]),
             GL_SUBPIXEL_BITS => Values::ints(&[8]),
             GL_RGBA_MODE => Values::bools(&[true]),
             GL_INDEX_MODE => Values::bools(&[false]),

@@ -1,9 +1,11 @@
 //! GL state: everything a context remembers between calls, the error flag, and the derivation
 //! of the vertex and primitive stages from that state (done once per state change).
 
+pub mod accum;
 pub mod attrib;
 pub mod caps;
 pub mod command;
+pub mod eval;
 pub mod fog;
 pub mod fragment;
 pub mod get;
@@ -13,6 +15,7 @@ pub mod lists;
 pub mod matrix;
 pub mod pixels;
 pub mod polygon;
+pub mod select;
 pub mod state;
 pub mod user_clip;
 
@@ -153,6 +156,10 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     rasterizer: Rasterizer,
     stages: PrimitiveStages,
+    /// GL_RENDER, GL_SELECT or GL_FEEDBACK, with the selection and feedback state.
+    pub render_modes: select::RenderModes,
+    pub accum: accum::AccumBuffer,
+    pub evaluators: eval::Evaluators,
 }
 
 impl Context {
@@ -181,6 +188,9 @@ impl Context {
             framebuffer: Framebuffer::new(width, height),
             rasterizer: Rasterizer::new(),
             stages: PrimitiveStages::default(),
+            render_modes: select::RenderModes::default(),
+            accum: accum::AccumBuffer::default(),
+            evaluators: eval::Evaluators::default(),
         }
     }
 
@@ -300,6 +310,9 @@ impl Context {
 
     /// Runs a finished batch through the vertex and primitive stages into the framebuffer.
     fn draw_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
+        if self.render_modes.mode() != select::RenderMode::Render {
+            return self.select_or_feedback_batch(mode, vertices);
+        }
         if self.has_material_segments() {
             return self.draw_batch_with_material_segments(mode, vertices);
         }

@@ -6,8 +6,10 @@
 //! A call that display lists record builds a [`Command`] and hands it to [`submit`]; see
 //! crate::context::command for the table of those calls.
 
+pub mod accum;
 pub mod attrib;
 pub mod clip;
+pub mod eval;
 pub mod fog;
 pub mod fragment;
 pub mod get;
@@ -17,11 +19,14 @@ pub mod lists;
 pub mod matrix;
 pub mod polygon;
 pub mod proc_types;
+pub mod select;
 pub mod state;
 pub mod unimplemented;
 
+pub use accum::*;
 pub use attrib::*;
 pub use clip::*;
+pub use eval::*;
 pub use fog::*;
 pub use fragment::*;
 pub use get::*;
@@ -30,6 +35,7 @@ pub use lighting::*;
 pub use lists::*;
 pub use matrix::*;
 pub use polygon::*;
+pub use select::*;
 pub use state::*;
 
 /// `submit!(command)`: records the command in the display list being compiled, or executes it
