@@ -3,7 +3,9 @@
 
 pub mod accum;
 pub mod arrays;
+pub mod attrib;
 pub mod caps;
+pub mod command;
 pub mod draw_pixels;
 pub mod eval;
 pub mod fog;
@@ -11,6 +13,7 @@ pub mod fragment;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
+pub mod lists;
 pub mod matrix;
 pub mod pixel_formats;
 pub mod pixels;
@@ -149,6 +152,10 @@ pub struct Context {
     pub raster: raster_pos::RasterPos,
     /// glPixelTransfer and glPixelZoom.
     pub pixel_transfer: draw_pixels::PixelTransfer,
+    /// Display lists and the one being compiled.
+    pub lists: lists::DisplayLists,
+    /// glPushAttrib's and glPushClientAttrib's stacks.
+    pub attrib_stacks: attrib::AttribStacks,
     batch: Option<Batch>,
     /// glMaterial calls inside the open glBegin/glEnd.
     material_segments: Vec<lighting::MaterialSegment>,
@@ -184,6 +191,8 @@ impl Context {
             arrays: arrays::VertexArrays::default(),
             raster: raster_pos::RasterPos::default(),
             pixel_transfer: draw_pixels::PixelTransfer::default(),
+            lists: lists::DisplayLists::default(),
+            attrib_stacks: attrib::AttribStacks::default(),
             batch: None,
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),

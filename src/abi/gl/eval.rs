@@ -2,6 +2,8 @@
 
 use super::super::dispatch::with_context;
 use super::super::types::*;
+use super::submit;
+use crate::context::command::Command;
 use crate::context::eval::ControlPoints;
 
 /// Control points of a glMap call from a C array of `T`; null records GL_INVALID_VALUE.
@@ -56,18 +58,18 @@ pub unsafe extern "C" fn glMap2d(
     map(target, [u1, u2, v1, v2], [ustride, vstride], [uorder, vorder], points)
 }
 
-#[no_mangle] pub extern "C" fn glEvalCoord1f(u: GLfloat) { with_context(|c| c.eval_coord1(u)) }
+#[no_mangle] pub extern "C" fn glEvalCoord1f(u: GLfloat) { submit!(Command::EvalCoord1 { u }) }
 #[no_mangle] pub extern "C" fn glEvalCoord1d(u: GLdouble) { glEvalCoord1f(u as f32) }
 #[no_mangle] pub unsafe extern "C" fn glEvalCoord1fv(u: *const GLfloat) { if !u.is_null() { glEvalCoord1f(u.read_unaligned()) } }
 #[no_mangle] pub unsafe extern "C" fn glEvalCoord1dv(u: *const GLdouble) { if !u.is_null() { glEvalCoord1d(u.read_unaligned()) } }
-#[no_mangle] pub extern "C" fn glEvalCoord2f(u: GLfloat, v: GLfloat) { with_context(|c| c.eval_coord2(u, v)) }
+#[no_mangle] pub extern "C" fn glEvalCoord2f(u: GLfloat, v: GLfloat) { submit!(Command::EvalCoord2 { u, v }) }
 #[no_mangle] pub extern "C" fn glEvalCoord2d(u: GLdouble, v: GLdouble) { glEvalCoord2f(u as f32, v as f32) }
 #[no_mangle] pub unsafe extern "C" fn glEvalCoord2fv(u: *const GLfloat) { if !u.is_null() { glEvalCoord2f(u.read_unaligned(), u.add(1).read_unaligned()) } }
 #[no_mangle] pub unsafe extern "C" fn glEvalCoord2dv(u: *const GLdouble) { if !u.is_null() { glEvalCoord2d(u.read_unaligned(), u.add(1).read_unaligned()) } }
 
 #[no_mangle]
 pub extern "C" fn glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) {
-    with_context(|c| c.map_grid(0, [un, 1], [u1, 0.0], [u2, 1.0]))
+    submit!(Command::MapGrid { dims: 0, n: [un, 1], from: [u1, 0.0], to: [u2, 1.0] })
 }
 
 #[no_mangle]
@@ -77,7 +79,7 @@ pub extern "C" fn glMapGrid1d(un: GLint, u1: GLdouble, u2: GLdouble) {
 
 #[no_mangle]
 pub extern "C" fn glMapGrid2f(un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) {
-    with_context(|c| c.map_grid(1, [un, vn], [u1, v1], [u2, v2]))
+    submit!(Command::MapGrid { dims: 1, n: [un, vn], from: [u1, v1], to: [u2, v2] })
 }
 
 #[no_mangle]
@@ -87,22 +89,22 @@ pub extern "C" fn glMapGrid2d(un: GLint, u1: GLdouble, u2: GLdouble, vn: GLint, 
 
 #[no_mangle]
 pub extern "C" fn glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) {
-    with_context(|c| c.eval_mesh1(mode, i1, i2))
+    submit!(Command::EvalMesh1 { mode, i1, i2 })
 }
 
 #[no_mangle]
 pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) {
-    with_context(|c| c.eval_mesh2(mode, i1, i2, j1, j2))
+    submit!(Command::EvalMesh2 { mode, i1, i2, j1, j2 })
 }
 
 #[no_mangle]
 pub extern "C" fn glEvalPoint1(i: GLint) {
-    with_context(|c| c.eval_point1(i))
+    submit!(Command::EvalPoint1 { i })
 }
 
 #[no_mangle]
 pub extern "C" fn glEvalPoint2(i: GLint, j: GLint) {
-    with_context(|c| c.eval_point2(i, j))
+    submit!(Command::EvalPoint2 { i, j })
 }
 
 #[no_mangle]

@@ -2,6 +2,8 @@
 //! glPassThrough.
 
 use super::super::dispatch::with_context;
+use super::submit;
+use crate::context::command::Command;
 use super::super::types::*;
 
 #[no_mangle]
@@ -25,25 +27,25 @@ pub unsafe extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: 
 
 #[no_mangle]
 pub extern "C" fn glPassThrough(token: GLfloat) {
-    with_context(|c| c.pass_through(token))
+    submit!(Command::PassThrough { token })
 }
 
 #[no_mangle]
 pub extern "C" fn glInitNames() {
-    with_context(|c| c.init_names())
+    submit!(Command::InitNames {})
 }
 
 #[no_mangle]
 pub extern "C" fn glLoadName(name: GLuint) {
-    with_context(|c| c.load_name(name))
+    submit!(Command::LoadName { name })
 }
 
 #[no_mangle]
 pub extern "C" fn glPushName(name: GLuint) {
-    with_context(|c| c.push_name(name))
+    submit!(Command::PushName { name })
 }
 
 #[no_mangle]
 pub extern "C" fn glPopName() {
-    with_context(|c| c.pop_name())
+    submit!(Command::PopName {})
 }
