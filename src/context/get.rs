@@ -94,6 +94,9 @@ impl Context {
         if let Some(v) = self.get_fragment(pname) {
             return Some(v);
         }
+        if let Some(v) = self.get_polygon(pname) {
+            return Some(v);
+        }
         let s = &self.state;
         let mat = |m: &glam::Mat4| Values::floats(&m.to_cols_array());
         Some(match pname {

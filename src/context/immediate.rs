@@ -38,6 +38,7 @@ impl Context {
                 normal: self.current.normal,
                 color: self.current.color,
                 texcoord: self.current.texcoord,
+                edge_flag: self.current.edge_flag,
             });
         }
     }

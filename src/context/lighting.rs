@@ -308,6 +308,7 @@ impl Context {
         self.lighting.materials = final_materials;
         let plans = self.build_plans();
         let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
+        self.stages.capture_edge_flags(&plans.draw, vertices.iter().map(|v| v.edge_flag));
         self.stages.draw(mode, &lit, &plans.draw, &mut target);
         self.clip_vertices = lit;
         self.plans = Some(plans);

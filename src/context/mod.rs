@@ -32,11 +32,12 @@ pub struct CurrentAttribs {
     pub color: Vec4,
     pub normal: Vec3,
     pub texcoord: Vec4,
+    pub edge_flag: bool,
 }
 
 impl Default for CurrentAttribs {
     fn default() -> Self {
-        CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::W }
+        CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::W, edge_flag: true }
     }
 }
 
@@ -131,6 +132,8 @@ pub struct Context {
     pub fog: fog::FogParams,
     /// glPolygonStipple's pattern (all ones initially).
     pub polygon_stipple: crate::raster::StipplePattern,
+    /// glPolygonMode, glPolygonOffset and glLineStipple.
+    pub polygon: polygon::PolygonState,
     /// glClipPlane's planes, in eye coordinates.
     pub eye_clip_planes: [Vec4; crate::vertex::user_clip::MAX_USER_PLANES],
     pub pixel_store: pixels::PixelStore,
@@ -161,6 +164,7 @@ impl Context {
             fragment: fragment::FragmentState::default(),
             fog: fog::FogParams::default(),
             polygon_stipple: [u32::MAX; 32],
+            polygon: polygon::PolygonState::default(),
             eye_clip_planes: [Vec4::ZERO; crate::vertex::user_clip::MAX_USER_PLANES],
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
@@ -247,6 +251,9 @@ impl Context {
             point_size: self.state.point_size,
             pixel_lighting,
             user_clip: self.user_clip_planes(),
+            polygon_modes: self.polygon_modes(),
+            offset: self.polygon_offset_stage(),
+            line_stipple: self.line_stipple(),
         };
         Plans { vertex, draw }
     }
@@ -299,6 +306,7 @@ impl Context {
         }
         let Some(plans) = self.plans.as_ref() else { return };
         plans.vertex.run(vertices, &mut self.clip_vertices);
+        self.stages.capture_edge_flags(&plans.draw, vertices.iter().map(|v| v.edge_flag));
         let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
         self.stages.draw(mode, &self.clip_vertices, &plans.draw, &mut target);
     }

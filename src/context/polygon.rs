@@ -1,8 +1,39 @@
-//! Polygon state: glPolygonStipple and glGetPolygonStipple.
+//! Polygon and line state: glPolygonMode, glPolygonOffset, glLineStipple, glEdgeFlag,
+//! glPolygonStipple and glGetPolygonStipple.
 
+use super::get::Values;
 use super::Context;
 use crate::abi::enums::*;
-use crate::raster::StipplePattern;
+use crate::abi::types::GLenum;
+use crate::raster::{LineStipple, StipplePattern};
+use crate::vertex::offset::PolygonOffset;
+use crate::vertex::unfilled::{FillMode, PolygonModes};
+
+/// glPolygonMode, glPolygonOffset and glLineStipple as GL keeps them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolygonState {
+    pub front_mode: GLenum,
+    pub back_mode: GLenum,
+    pub offset_factor: f32,
+    pub offset_units: f32,
+    pub line_stipple_pattern: u16,
+    /// Clamped to 1..=256 when set.
+    pub line_stipple_repeat: i32,
+}
+
+impl Default for PolygonState {
+    fn default() -> Self {
+        PolygonState { front_mode: GL_FILL, back_mode: GL_FILL, offset_factor: 0.0, offset_units: 0.0, line_stipple_pattern: 0xFFFF, line_stipple_repeat: 1 }
+    }
+}
+
+fn fill_mode(mode: GLenum) -> FillMode {
+    match mode {
+        GL_LINE => FillMode::Line,
+        GL_POINT => FillMode::Point,
+        _ => FillMode::Fill,
+    }
+}
 
 /// The stipple is 32 rows of 32 bits, 4 bytes a row (the unpack alignment never pads them).
 const STIPPLE_BYTES: usize = 32 * 4;
@@ -14,6 +45,80 @@ fn ordered(byte: u8, lsb_first: bool) -> u8 {
 }
 
 impl Context {
+    /// glPolygonMode(face, mode).
+    pub fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if !matches!(face, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK) || !matches!(mode, GL_POINT | GL_LINE | GL_FILL) {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        if face != GL_BACK {
+            self.polygon.front_mode = mode;
+        }
+        if face != GL_FRONT {
+            self.polygon.back_mode = mode;
+        }
+        self.invalidate();
+    }
+
+    /// glPolygonOffset(factor, units).
+    pub fn polygon_offset(&mut self, factor: f32, units: f32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.polygon.offset_factor = factor;
+        self.polygon.offset_units = units;
+        self.invalidate();
+    }
+
+    /// glLineStipple(factor, pattern); the factor is clamped to [1, 256].
+    pub fn line_stipple_pattern(&mut self, factor: i32, pattern: u16) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.polygon.line_stipple_repeat = factor.clamp(1, 256);
+        self.polygon.line_stipple_pattern = pattern;
+        self.invalidate();
+    }
+
+    /// glEdgeFlag: allowed between glBegin and glEnd, taken by the following vertices.
+    pub fn edge_flag(&mut self, flag: bool) {
+        self.current.edge_flag = flag;
+    }
+
+    /// The polygon modes the primitive stages draw with.
+    pub fn polygon_modes(&self) -> PolygonModes {
+        PolygonModes { front: fill_mode(self.polygon.front_mode), back: fill_mode(self.polygon.back_mode) }
+    }
+
+    /// The polygon offset, when enabled for some mode.
+    pub fn polygon_offset_stage(&self) -> Option<PolygonOffset> {
+        let p = &self.polygon;
+        let on = |cap| self.caps.is_on(cap);
+        PolygonOffset::new(p.offset_factor, p.offset_units, on(GL_POLYGON_OFFSET_FILL), on(GL_POLYGON_OFFSET_LINE), on(GL_POLYGON_OFFSET_POINT))
+    }
+
+    /// The line stipple, when GL_LINE_STIPPLE is on.
+    pub fn line_stipple(&self) -> Option<LineStipple> {
+        let p = &self.polygon;
+        self.caps.is_on(GL_LINE_STIPPLE).then_some(LineStipple { pattern: p.line_stipple_pattern, factor: p.line_stipple_repeat as u16 })
+    }
+
+    /// glGet of the state here, `None` for other names.
+    pub fn get_polygon(&self, pname: GLenum) -> Option<Values> {
+        let p = &self.polygon;
+        Some(match pname {
+            GL_POLYGON_MODE => Values::ints(&[p.front_mode as i32, p.back_mode as i32]),
+            GL_POLYGON_OFFSET_FACTOR => Values::floats(&[p.offset_factor]),
+            GL_POLYGON_OFFSET_UNITS => Values::floats(&[p.offset_units]),
+            GL_LINE_STIPPLE_PATTERN => Values::ints(&[p.line_stipple_pattern as i32]),
+            GL_LINE_STIPPLE_REPEAT => Values::ints(&[p.line_stipple_repeat]),
+            GL_EDGE_FLAG => Values::bools(&[self.current.edge_flag]),
+            _ => return None,
+        })
+    }
+
     /// glPolygonStipple from 128 bytes (row 0 is the bottom row of each 32x32 tile).
     pub fn polygon_stipple(&mut self, bytes: &[u8]) {
         if self.refuse_inside_begin_end() {

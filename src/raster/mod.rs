@@ -8,6 +8,7 @@
 mod fragment_ops;
 mod framebuffer;
 mod line;
+mod line_stipple;
 mod plane;
 mod point;
 mod primitives;
@@ -20,6 +21,7 @@ mod tests;
 
 pub use fragment_ops::{BlendEquation, BlendFactor, BlendState, FogMode, FogState, LogicOp, StencilOp, StencilState, StipplePattern};
 pub use framebuffer::Framebuffer;
+pub use line_stipple::{LineStipple, StippleCounter};
 pub use primitives::Rasterizer;
 
 /// How many varyings a vertex carries at most (colour, secondary colour, eye position and normal

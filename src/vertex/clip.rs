@@ -52,12 +52,16 @@ pub fn outcode(clip: Vec4) -> u8 {
 /// A polygon being clipped, held in fixed storage so clipping allocates nothing.
 pub struct ClipPolygon {
     pub verts: [ClipVertex; MAX_CLIPPED],
+    /// Whether the edge from vertex k to vertex k+1 is drawn by glPolygonMode(GL_LINE) (and
+    /// vertex k by GL_POINT): as in softpipe's draw module, edges cut along a view plane are
+    /// not, edges cut along a user plane are.
+    pub edges: [bool; MAX_CLIPPED],
     pub len: usize,
 }
 
 impl ClipPolygon {
     pub fn new() -> Self {
-        ClipPolygon { verts: [ClipVertex::default(); MAX_CLIPPED], len: 0 }
+        ClipPolygon { verts: [ClipVertex::default(); MAX_CLIPPED], edges: [true; MAX_CLIPPED], len: 0 }
     }
 
     pub fn as_slice(&self) -> &[ClipVertex] {
@@ -85,7 +89,13 @@ fn interpolate(inside: &ClipVertex, outside: &ClipVertex, t: f32, n: usize) -> C
 /// Clips triangle `tri` (carrying `n` attributes) against every plane its vertices are outside
 /// of, writing the resulting convex polygon into `out` (empty when nothing is visible).
 pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [ClipCode; 3], n: usize, user: &UserPlanes, out: &mut ClipPolygon, scratch: &mut ClipPolygon) {
+    clip_triangle_with_edges(tri, codes, [true; 3], n, user, out, scratch)
+}
+
+/// [`clip_triangle`] for a triangle whose edges (k to k+1) are drawn as `edges` says.
+pub fn clip_triangle_with_edges(tri: [&ClipVertex; 3], codes: [ClipCode; 3], edges: [bool; 3], n: usize, user: &UserPlanes, out: &mut ClipPolygon, scratch: &mut ClipPolygon) {
     out.len = 3;
+    out.edges[..3].copy_from_slice(&edges);
     for (k, v) in tri.iter().enumerate() {
         out.verts[k] = **v;
     }
@@ -94,7 +104,7 @@ pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [ClipCode; 3], n: usize, user
         if planes_crossed & (1 << i) == 0 {
             continue;
         }
-        clip_against(&plane_for_bit(i, user), n, out, scratch);
+        clip_against(&plane_for_bit(i, user), i >= FIRST_USER_BIT, n, out, scratch);
         std::mem::swap(out, scratch);
         if out.len < 3 {
             out.len = 0;
@@ -103,7 +113,7 @@ pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [ClipCode; 3], n: usize, user
     }
 }
 
-fn clip_against(plane: &Vec4, n: usize, input: &ClipPolygon, output: &mut ClipPolygon) {
+fn clip_against(plane: &Vec4, user_plane: bool, n: usize, input: &ClipPolygon, output: &mut ClipPolygon) {
     output.len = 0;
     let count = input.len;
     for k in 0..count {
@@ -111,8 +121,9 @@ fn clip_against(plane: &Vec4, n: usize, input: &ClipPolygon, output: &mut ClipPo
         let b = &input.verts[(k + 1) % count];
         let (da, db) = (plane.dot(a.clip), plane.dot(b.clip));
         let (a_in, b_in) = (da >= 0.0, db >= 0.0);
+        let a_edge = input.edges[k];
         if a_in {
-            push(output, *a);
+            push(output, *a, a_edge);
         }
         if a_in != b_in {
             let v = if a_in {
@@ -120,15 +131,17 @@ fn clip_against(plane: &Vec4, n: usize, input: &ClipPolygon, output: &mut ClipPo
             } else {
                 interpolate(b, a, db / (db - da), n)
             };
-            push(output, v);
+            // Leaving, the new edge runs along the plane; coming back in, it is part of a-b.
+            push(output, v, if a_in { user_plane } else { a_edge });
         }
     }
 }
 
 #[inline]
-fn push(poly: &mut ClipPolygon, v: ClipVertex) {
+fn push(poly: &mut ClipPolygon, v: ClipVertex, edge: bool) {
     if poly.len < MAX_CLIPPED {
         poly.verts[poly.len] = v;
+        poly.edges[poly.len] = edge;
         poly.len += 1;
     }
 }

@@ -3,12 +3,14 @@
 //! [`DrawState`] the GL layer builds once per state change.
 
 use super::assemble::{assemble, Assembled, Mode};
-use super::clip::{clip_line, clip_triangle, outcode_with, ClipCode, ClipPolygon};
+use super::clip::{clip_line, clip_triangle_with_edges, outcode_with, ClipCode, ClipPolygon};
+use super::offset::PolygonOffset;
+use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
 use super::user_clip::UserPlanes;
 use super::fog;
 use super::lighting::LightingPlan;
 use super::{layout, AttribLayout, ClipVertex};
-use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Primitive, RasterVertex, Rasterizer, Shading, MAX_VARYINGS};
+use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, LineStipple, Primitive, RasterVertex, Rasterizer, Shading, StippleCounter, MAX_VARYINGS};
 use glam::Vec3;
 
 /// Which faces glCullFace discards.
@@ -69,6 +71,12 @@ pub struct DrawState {
     pub pixel_lighting: Option<LightingPlan>,
     /// The enabled glClipPlane planes, in clip coordinates.
     pub user_clip: UserPlanes,
+    /// glPolygonMode for each face.
+    pub polygon_modes: PolygonModes,
+    /// glPolygonOffset, when enabled for some polygon mode.
+    pub offset: Option<PolygonOffset>,
+    /// glLineStipple, when GL_LINE_STIPPLE is on.
+    pub line_stipple: Option<LineStipple>,
 }
 
 /// Scratch storage reused across batches.
@@ -77,6 +85,9 @@ pub struct PrimitiveStages {
     clipped: ClipPolygon,
     scratch: ClipPolygon,
     outcodes: Vec<ClipCode>,
+    /// glEdgeFlag of each vertex of the batch (empty when every polygon is filled).
+    edge_flags: Vec<bool>,
+    stipple: StippleCounter,
 }
 
 /// The shader for a primitive: plain colour, colour plus separate specular, or per-pixel lighting.
@@ -109,26 +120,43 @@ pub struct Target<'a> {
 }
 
 impl PrimitiveStages {
+    /// Keeps the batch's edge flags for glPolygonMode(GL_LINE / GL_POINT); call before [`Self::draw`].
+    pub fn capture_edge_flags(&mut self, state: &DrawState, flags: impl Iterator<Item = bool>) {
+        self.edge_flags.clear();
+        if !state.polygon_modes.all_filled() {
+            self.edge_flags.extend(flags);
+        }
+    }
+
     /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`.
     pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
         self.outcodes.clear();
         self.outcodes.extend(verts.iter().map(|v| outcode_with(v.clip, &state.user_clip)));
         let codes = std::mem::take(&mut self.outcodes);
+        let mut triangle_index = 0;
         assemble(mode, verts.len(), |prim| match prim {
-            Assembled::Triangle { v, provoking } => self.triangle(verts, &codes, v, provoking, state, target),
-            Assembled::Line { v, provoking } => self.line(verts, &codes, v, provoking, state, target),
+            Assembled::Triangle { v, provoking } => {
+                let edges = unfilled::triangle_edges(mode, triangle_index, verts.len(), v, &self.edge_flags);
+                triangle_index += 1;
+                self.triangle(verts, &codes, v, provoking, edges, state, target)
+            }
+            Assembled::Line { v, provoking } => {
+                let starts_primitive = mode == Mode::Lines || v == [0, 1];
+                self.line(verts, &codes, v, provoking, starts_primitive, state, target)
+            }
             Assembled::Point(i) => self.point(&verts[i], codes[i], state, target),
         });
         self.outcodes = codes;
     }
 
-    fn triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
+    #[allow(clippy::too_many_arguments)]
+    fn triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, edges: TriangleEdges, state: &DrawState, target: &mut Target) {
         let c = v.map(|i| codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return; // wholly outside one plane
         }
         let n = state.layout.carried;
-        clip_triangle([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, n, &state.user_clip, &mut self.clipped, &mut self.scratch);
+        clip_triangle_with_edges([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, edges.drawn, n, &state.user_clip, &mut self.clipped, &mut self.scratch);
         let poly = &self.clipped;
         if poly.len < 3 {
             return;
@@ -170,16 +198,59 @@ impl PrimitiveStages {
         } else {
             Shading::Smooth
         };
+        let fill_mode = state.polygon_modes.for_face(front);
+        if fill_mode != FillMode::Fill {
+            let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
+            let drawn = self.clipped.edges;
+            let pieces = |p: Piece| self.unfilled_piece(&p, &prim, state, !front, target);
+            return unfilled::decompose(window, &drawn[..window.len()], edges.order, edges.starts_primitive, fill_mode, state.offset.as_ref(), pieces);
+        }
+        self.stipple.reset();
         let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.polygon_ops };
+        let offset = state.offset.filter(|o| o.fill);
+        let order = if window.len() > 3 { [1, 2, 0] } else { edges.order };
         for k in 1..window.len() - 1 {
-            let tri = [window[0], window[k], window[k + 1]];
+            let mut tri = [window[0], window[k], window[k + 1]];
+            if let Some(off) = &offset {
+                // Offset in the draw module's vertex order, then drawn in glint's.
+                let mut ordered = order.map(|i| tri[i]);
+                off.apply(&mut ordered);
+                for (i, o) in order.iter().zip(ordered.iter()) {
+                    tri[*i].z = o.z;
+                }
+            }
             rasterize_triangle(&tri, &prim, state, !front, target);
         }
     }
 
-    fn line(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 2], provoking: usize, state: &DrawState, target: &mut Target) {
+    /// Draws a line or point of a glPolygonMode(GL_LINE / GL_POINT) polygon.
+    fn unfilled_piece(&mut self, piece: &Piece, prim: &Primitive, state: &DrawState, back_facing: bool, target: &mut Target) {
+        match piece {
+            Piece::RestartStipple => self.stipple.reset(),
+            Piece::Line(w) => self.raster_line(w, prim, state, back_facing, target),
+            Piece::Point(p) => with_shader(state, back_facing, |s| target.raster.point(target.fb, p, state.point_size, prim, &s)),
+        }
+    }
+
+    /// Draws a window-space line, cut into its "on" pieces when the line stipple is on.
+    fn raster_line(&mut self, w: &[RasterVertex; 2], prim: &Primitive, state: &DrawState, back_facing: bool, target: &mut Target) {
+        match &state.line_stipple {
+            Some(stipple) => stipple.split(w, &mut self.stipple, |piece| {
+                with_shader(state, back_facing, |s| target.raster.line(target.fb, piece, state.line_width, prim, &s))
+            }),
+            None => with_shader(state, back_facing, |s| target.raster.line(target.fb, w, state.line_width, prim, &s)),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn line(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 2], provoking: usize, starts_primitive: bool, state: &DrawState, target: &mut Target) {
         let n = state.layout.carried;
         let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n, &state.user_clip) else { return };
+        // Only a line that is drawn restarts the stipple (as in the draw module, where the
+        // restart travels with the line).
+        if starts_primitive {
+            self.stipple.reset();
+        }
         let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
         let fogged = state.ops.fog.is_some();
         if fogged {
@@ -194,13 +265,14 @@ impl PrimitiveStages {
             Shading::Smooth
         };
         let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
-        with_shader(state, false, |s| target.raster.line(target.fb, &w, state.line_width, &prim, &s));
+        self.raster_line(&w, &prim, state, false, target);
     }
 
     fn point(&mut self, v: &ClipVertex, code: ClipCode, state: &DrawState, target: &mut Target) {
         if code != 0 {
             return;
         }
+        self.stipple.reset();
         let mut w = state.viewport.to_window(v, state.layout.carried);
         if state.ops.fog.is_some() {
             fog::place_for_raster(&mut w.varyings, &state.layout);

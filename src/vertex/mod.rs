@@ -9,7 +9,9 @@ pub mod draw;
 pub mod fog;
 pub mod lighting;
 pub mod normals;
+pub mod offset;
 pub mod transform;
+pub mod unfilled;
 pub mod user_clip;
 
 use crate::raster::MAX_VARYINGS;
@@ -22,6 +24,8 @@ pub struct ObjectVertex {
     pub normal: Vec3,
     pub color: Vec4,
     pub texcoord: Vec4,
+    /// glEdgeFlag: whether the polygon edge starting at this vertex is a boundary edge.
+    pub edge_flag: bool,
 }
 
 /// A vertex after the per-vertex stages: clip coordinates and the attributes that are

@@ -1,4 +1,5 @@
-//! glPolygonStipple and glGetPolygonStipple.
+//! glPolygonMode, glPolygonOffset, glLineStipple, glEdgeFlag(v), glPolygonStipple and
+//! glGetPolygonStipple.
 
 use super::super::dispatch::with_context;
 use super::super::types::*;
@@ -24,4 +25,35 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
     if let Some(bytes) = with_context(|c| c.get_polygon_stipple()) {
         std::ptr::copy_nonoverlapping(bytes.as_ptr(), mask, bytes.len());
     }
+}
+
+#[no_mangle]
+pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
+    with_context(|c| c.polygon_mode(face, mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    with_context(|c| c.polygon_offset(factor, units))
+}
+
+#[no_mangle]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    with_context(|c| c.line_stipple_pattern(factor, pattern))
+}
+
+#[no_mangle]
+pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    with_context(|c| c.edge_flag(flag != 0))
+}
+
+/// # Safety
+/// `flag` must point to one GLboolean (or be null, which is ignored).
+#[no_mangle]
+pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    if flag.is_null() {
+        return;
+    }
+    let value = *flag != 0;
+    with_context(|c| c.edge_flag(value))
 }

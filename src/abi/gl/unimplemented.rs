@@ -33,31 +33,6 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
-    unimplemented_call("glLineStipple");
-}
-
-#[no_mangle]
-pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    unimplemented_call("glPolygonMode");
-}
-
-#[no_mangle]
-pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
-    unimplemented_call("glPolygonOffset");
-}
-
-#[no_mangle]
-pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    unimplemented_call("glEdgeFlag");
-}
-
-#[no_mangle]
-pub extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
-    unimplemented_call("glEdgeFlagv");
-}
-
-#[no_mangle]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
     unimplemented_call("glDrawBuffer");
 }
