@@ -1121,6 +1121,10 @@ GLAPI void glEdgeFlag(GLboolean flag);
 
 GLAPI void glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr);
 
+/**
+ * # Safety
+ * `flag` must point to one GLboolean (or be null, which is ignored).
+ */
 GLAPI void glEdgeFlagv(const GLboolean *flag);
 
 GLAPI void glEnable(GLenum cap);
