@@ -290,7 +290,8 @@ impl Context {
             current.texcoord
         };
         let position = a.vertex.fetch(index, Vec4::W, Conversion::ByValue);
-        ObjectVertex { position, normal, color, texcoord }
+        // Edge-flag arrays are not read yet: every vertex takes the current edge flag.
+        ObjectVertex { position, normal, color, texcoord, edge_flag: current.edge_flag }
     }
 
     /// glArrayElement: the attribute calls for element `index`, then glVertex if the vertex array

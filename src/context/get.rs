@@ -98,6 +98,9 @@ impl Context {
         if delegated.is_some() {
             return delegated;
         }
+        if let Some(v) = self.get_polygon(pname) {
+            return Some(v);
+        }
         let s = &self.state;
         let mat = |m: &glam::Mat4| Values::floats(&m.to_cols_array());
         Some(match pname {

@@ -9,6 +9,7 @@ mod fragment_ops;
 mod framebuffer;
 mod line;
 mod pixels;
+mod line_stipple;
 mod plane;
 mod point;
 mod primitives;
@@ -22,6 +23,7 @@ mod tests;
 pub use fragment_ops::{BlendEquation, BlendFactor, BlendState, FogMode, FogState, LogicOp, StencilOp, StencilState, StipplePattern};
 pub use framebuffer::Framebuffer;
 pub use pixels::{write_pixel_fragment, write_pixel_stencil, PixelFragment};
+pub use line_stipple::{LineStipple, StippleCounter};
 pub use primitives::Rasterizer;
 
 /// How many varyings a vertex carries at most (colour, secondary colour, eye position and normal
