@@ -9,12 +9,13 @@ use glam::{Vec3, Vec4};
 
 impl Context {
     pub fn begin(&mut self, mode: GLenum) {
-        let Some(mode) = Mode::from_gl(mode) else {
-            return self.record_error(GL_INVALID_ENUM);
-        };
+        // A nested glBegin is GL_INVALID_OPERATION whatever its mode, as in Mesa.
         if self.refuse_inside_begin_end() {
             return;
         }
+        let Some(mode) = Mode::from_gl(mode) else {
+            return self.record_error(GL_INVALID_ENUM);
+        };
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
         self.batch = Some(Batch { mode, vertices });

@@ -164,8 +164,12 @@ impl Context {
         }
     }
 
-    /// glGetError: returns and clears the recorded error.
+    /// glGetError: returns and clears the recorded error. Between glBegin and glEnd it is itself
+    /// an invalid call: it records GL_INVALID_OPERATION and returns 0, as Mesa does.
     pub fn take_error(&mut self) -> GLenum {
+        if self.refuse_inside_begin_end() {
+            return GL_NO_ERROR;
+        }
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 

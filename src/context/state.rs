@@ -43,6 +43,9 @@ impl Context {
     }
 
     pub fn set_client_state(&mut self, array: GLenum, on: bool) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         if !self.client_arrays.set(array, on) {
             self.record_error(GL_INVALID_ENUM);
         }
@@ -91,6 +94,9 @@ impl Context {
     }
 
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
             return self.record_error(GL_INVALID_VALUE);
         }
@@ -98,6 +104,9 @@ impl Context {
     }
 
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         if l == r || b == t || n == f {
             return self.record_error(GL_INVALID_VALUE);
         }
