@@ -7,7 +7,7 @@
 use crate::context::Context;
 use std::cell::UnsafeCell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 struct CurrentContext(UnsafeCell<Option<Box<Context>>>);
 
@@ -17,6 +17,7 @@ unsafe impl Sync for CurrentContext {}
 
 static CURRENT: CurrentContext = CurrentContext(UnsafeCell::new(None));
 static IN_CALL: AtomicBool = AtomicBool::new(false);
+static CAUGHT_PANICS: AtomicU64 = AtomicU64::new(0);
 
 /// Makes `context` the current one, dropping any previous context.
 pub fn make_current(context: Option<Context>) {
@@ -40,7 +41,7 @@ pub fn with_context<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
         Some(ctx) => match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
             Ok(r) => r,
             Err(_) => {
-                report_once("internal error in a GL call (caught; the call had no effect)");
+                report_caught_panic("internal error in a GL call (caught; the call had no effect)");
                 R::default()
             }
         },
@@ -57,6 +58,18 @@ pub fn with_context<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
 pub fn has_context() -> bool {
     // SAFETY: a read of the Option's discriminant while no call is in flight.
     unsafe { (*CURRENT.0.get()).is_some() }
+}
+
+/// Counts a panic caught at the C boundary and reports it once. The program goes on, but a
+/// caught panic is still a bug in glint: tests read [`caught_panics`] to find them.
+pub fn report_caught_panic(message: &str) {
+    CAUGHT_PANICS.fetch_add(1, Ordering::Relaxed);
+    report_once(message);
+}
+
+/// How many panics the C boundary has caught in this process so far.
+pub fn caught_panics() -> u64 {
+    CAUGHT_PANICS.load(Ordering::Relaxed)
 }
 
 /// Prints `message` on stderr the first time it is seen.

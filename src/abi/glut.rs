@@ -8,7 +8,7 @@ use std::ffi::{c_char, c_int, c_uchar, c_uint, c_void, CStr};
 /// Runs `f` unless it panics; GLUT entry points must never unwind into C.
 fn guarded<R: Default>(f: impl FnOnce() -> R) -> R {
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|_| {
-        crate::abi::dispatch::report_once("internal error in a GLUT call (caught)");
+        crate::abi::dispatch::report_caught_panic("internal error in a GLUT call (caught)");
         R::default()
     })
 }

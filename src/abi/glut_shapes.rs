@@ -4,7 +4,7 @@
 //! program uses. Sizes arrive as doubles and, as in freeglut, are narrowed to float first.
 //! A panic while building a mesh is caught here so it never unwinds into C.
 
-use crate::abi::dispatch::report_once;
+use crate::abi::dispatch::{report_caught_panic, report_once};
 use crate::abi::types::*;
 use crate::glut::shapes::{self, Mesh};
 use crate::glut::shapes_polyhedra::{self as polyhedra, Polyhedron};
@@ -15,7 +15,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 fn draw_shape(name: &str, build: impl FnOnce() -> Option<Mesh>) {
     match catch_unwind(AssertUnwindSafe(build)) {
         Ok(mesh) => shapes::draw(mesh),
-        Err(_) => report_once(&format!("internal error in {name} (caught; nothing drawn)")),
+        Err(_) => report_caught_panic(&format!("internal error in {name} (caught; nothing drawn)")),
     }
 }
 

@@ -28,6 +28,9 @@ fn raster_clip(fb: &Framebuffer, prim: &Primitive, rect: Option<PixelRect>) -> R
     for cut in [prim.ops.scissor, rect].into_iter().flatten() {
         r = PixelRect { x0: r.x0.max(cut.x0), y0: r.y0.max(cut.y0), x1: r.x1.min(cut.x1), y1: r.y1.min(cut.y1) };
     }
+    // A scissor box far outside the window leaves an empty rectangle anywhere in i32; keep it
+    // inside the framebuffer so that flipping y cannot overflow.
+    let r = PixelRect { x0: r.x0.clamp(0, w), y0: r.y0.clamp(0, h), x1: r.x1.clamp(0, w), y1: r.y1.clamp(0, h) };
     RasterClip { min_x: r.x0, max_x: r.x1, min_y: h - r.y1, max_y: h - r.y0 }
 }
 

@@ -1,0 +1,798 @@
+//! Fuzzing glint's C ABI in-process: random sequences of exported gl* calls (and the GLUT calls
+//! that make sense without a window) with random arguments — NaN, infinities, huge, tiny,
+//! negative and zero values, enums next to the valid ones, null pointers, correctly sized
+//! buffers — called through the `extern "C"` functions exactly as a C program would call them.
+//!
+//! After every burst of calls the harness checks what a user would see:
+//! - no panic: none escaped (that would abort the test binary) and none was caught at the C
+//!   boundary either (`glint::abi::dispatch::caught_panics`; a caught panic is still a bug);
+//! - no hang: a watchdog fails the test when one call takes longer than [`HANG_LIMIT`];
+//! - glGetError only ever returns one of GL's error codes;
+//! - no buffer overrun: every output buffer has a guard zone after the size GL allows;
+//! - the depth buffer holds only 24-bit values, and a known clean draw after resetting the
+//!   state gives exactly the pixels and depths it gives on a fresh context, so no NaN or
+//!   infinity from the poisoned calls survives in any state.
+//!
+//! The run is seeded and deterministic. `GLINT_FUZZ_CALLS=N` sets the number of calls (default
+//! [`DEFAULT_CALLS`], a few seconds), `GLINT_FUZZ_SEED=S` the seed, and `GLINT_FUZZ_TRACE=1`
+//! prints every call on stderr (to find the call that aborted a run).
+
+use glint::abi::dispatch::{caught_panics, make_current, with_context};
+use glint::abi::enums::*;
+use glint::abi::gl::unimplemented::*;
+use glint::abi::gl::*;
+use glint::abi::glut::{glutDeviceGet, glutExtensionSupported, glutGet, glutGetModifiers, glutPostRedisplay};
+use glint::abi::glut_shapes::*;
+use glint::abi::types::*;
+use glint::context::Context;
+use std::ffi::c_void;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+const WIDTH: i32 = 32;
+const HEIGHT: i32 = 24;
+const DEFAULT_CALLS: u64 = 300_000;
+const DEFAULT_SEED: u64 = 0x9E37_79B9_7F4A_7C15;
+/// The longest any single call may take before the run counts as hung.
+const HANG_LIMIT: Duration = Duration::from_secs(20);
+/// Random calls between two clean-draw checks, at most.
+const MAX_BURST: u64 = 400;
+
+/// xorshift64* (Vigna): tiny, fast, and good enough to pick calls and arguments.
+struct Rng(u64);
+
+impl Rng {
+    fn new(seed: u64) -> Rng {
+        Rng(seed | 1)
+    }
+
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+
+    fn one_in(&mut self, n: u64) -> bool {
+        self.below(n) == 0
+    }
+
+    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+        items[self.below(items.len() as u64) as usize]
+    }
+
+    /// Uniform in [lo, hi).
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
+const SPECIAL_DOUBLES: &[f64] = &[
+    0.0, -0.0, 1.0, -1.0, 0.5, 2.0, 128.0, 180.0, 90.0, 1e-30, -1e-30, 1e30, -1e30, 1e38, -1e38,
+    3.5e38, 1e300, -1e300, 1e-300, 5e-324, 1e-45, f32::MAX as f64, f32::MIN_POSITIVE as f64,
+    f64::NAN, -f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e6, -1e6, 16384.0, 1e-6,
+];
+
+const SPECIAL_INTS: &[i32] =
+    &[0, 1, -1, 2, 3, 4, 8, 16, 255, 256, 16384, 16385, 65535, i32::MAX, i32::MIN, i32::MAX - 1, 1 << 30, -(1 << 30)];
+
+/// Enums near which bad values are most telling; the fuzzer also adds +-1 to them.
+const ENUMS: &[GLenum] = &[
+    GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN,
+    GL_QUADS, GL_QUAD_STRIP, GL_POLYGON, GL_DEPTH_TEST, GL_CULL_FACE, GL_LIGHTING, GL_LIGHT0, GL_LIGHT1,
+    GL_LIGHT7, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_COLOR_MATERIAL, GL_SCISSOR_TEST, GL_DITHER, GL_BLEND,
+    GL_TEXTURE_2D, GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE, GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL,
+    GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS, GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_CW, GL_CCW,
+    GL_FLAT, GL_SMOOTH, GL_PHONG_WIN, GL_FASTEST, GL_NICEST, GL_DONT_CARE, GL_PERSPECTIVE_CORRECTION_HINT,
+    GL_FOG_HINT, GL_PHONG_HINT_WIN, GL_VIEWPORT, GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX,
+    GL_CURRENT_COLOR, GL_CURRENT_NORMAL, GL_DEPTH_RANGE, GL_MAX_VIEWPORT_DIMS, GL_MODELVIEW_STACK_DEPTH,
+    GL_LINE_WIDTH, GL_POINT_SIZE, GL_COLOR_CLEAR_VALUE, GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH,
+    GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_UNPACK_ALIGNMENT, GL_RGBA, GL_RGB, GL_RED, GL_ALPHA,
+    GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, GL_BYTE,
+    GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT, GL_VENDOR, GL_RENDERER, GL_VERSION,
+    GL_EXTENSIONS, GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR,
+    GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION,
+    GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION, GL_EMISSION, GL_SHININESS, GL_AMBIENT_AND_DIFFUSE,
+    GL_COLOR_INDEXES, GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE,
+    GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR, GL_SINGLE_COLOR,
+];
+
+/// GL's error codes: all glGetError may return.
+const GL_ERRORS: &[GLenum] =
+    &[GL_NO_ERROR, GL_INVALID_ENUM, GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW, GL_OUT_OF_MEMORY];
+
+/// Bytes after every output buffer that no call may touch.
+const GUARD: usize = 64;
+const GUARD_BYTE: u8 = 0xA5;
+
+/// The fuzzer: the generator, scratch buffers, and what the watchdog needs to see.
+struct Fuzzer {
+    rng: Rng,
+    trace: bool,
+    /// Names of the most recent calls, newest last, for failure messages.
+    recent: Vec<&'static str>,
+    inputs: [f64; 16],
+    input_f32: [f32; 16],
+    input_i32: [i32; 16],
+    input_i16: [i16; 16],
+    input_u8: [u8; 16],
+    output: Vec<u8>,
+    progress: Arc<AtomicU64>,
+    calls: u64,
+}
+
+/// `call!(fz, glName(a = expr, b = expr))`: evaluates the arguments, notes the call (printing it
+/// when tracing), then makes it.
+macro_rules! call {
+    ($fz:ident, $f:ident($($arg:ident = $val:expr),*)) => {{
+        $(let $arg = $val;)*
+        if $fz.trace {
+            eprintln!(concat!(stringify!($f), "(", $(stringify!($arg), "={:?} ",)* ")") $(, $arg)*);
+        }
+        $fz.note(stringify!($f));
+        #[allow(unused_unsafe)]
+        let result = unsafe { $f($($arg),*) };
+        result
+    }};
+}
+
+impl Fuzzer {
+    fn new(seed: u64, progress: Arc<AtomicU64>) -> Fuzzer {
+        Fuzzer {
+            rng: Rng::new(seed),
+            trace: std::env::var_os("GLINT_FUZZ_TRACE").is_some(),
+            recent: Vec::new(),
+            inputs: [0.0; 16],
+            input_f32: [0.0; 16],
+            input_i32: [0; 16],
+            input_i16: [0; 16],
+            input_u8: [0; 16],
+            output: Vec::new(),
+            progress,
+            calls: 0,
+        }
+    }
+
+    fn note(&mut self, name: &'static str) {
+        if self.recent.len() == 32 {
+            self.recent.remove(0);
+        }
+        self.recent.push(name);
+        self.calls += 1;
+        self.progress.store(self.calls, Ordering::Relaxed);
+    }
+
+    fn context(&self) -> String {
+        format!("after {} calls; the last ones: {}", self.calls, self.recent.join(", "))
+    }
+
+    // --- argument generators ---
+
+    /// Mostly coordinates in view, sometimes the special values, sometimes any bit pattern.
+    fn double(&mut self) -> f64 {
+        match self.rng.below(10) {
+            0..=5 => self.rng.uniform(-1.5, 1.5),
+            6 => self.rng.pick(SPECIAL_DOUBLES),
+            7 => self.rng.uniform(-100.0, 100.0),
+            8 => f64::from_bits(self.rng.next()),
+            _ => f32::from_bits(self.rng.next() as u32) as f64,
+        }
+    }
+
+    fn float(&mut self) -> f32 {
+        self.double() as f32
+    }
+
+    fn int(&mut self) -> i32 {
+        match self.rng.below(6) {
+            0..=2 => self.rng.below(70) as i32 - 4,
+            3 => self.rng.pick(SPECIAL_INTS),
+            4 => self.rng.below(100_000) as i32 - 50_000,
+            _ => self.rng.next() as i32,
+        }
+    }
+
+    /// A size or count: mostly small, sometimes negative or huge.
+    fn size(&mut self) -> i32 {
+        match self.rng.below(8) {
+            0..=5 => self.rng.below(48) as i32,
+            6 => -(self.rng.below(3) as i32) - 1,
+            _ => self.rng.pick(SPECIAL_INTS),
+        }
+    }
+
+    /// Slices, stacks and levels for GLUT shapes: small (freeglut's meshes grow as their product).
+    fn detail(&mut self) -> i32 {
+        self.rng.below(40) as i32 - 3
+    }
+
+    fn gl_enum(&mut self) -> GLenum {
+        match self.rng.below(10) {
+            0..=6 => self.rng.pick(ENUMS),
+            7 => self.rng.pick(ENUMS).wrapping_add(self.rng.below(3) as u32).wrapping_sub(1),
+            8 => self.rng.below(0x10) as GLenum,
+            _ => self.rng.next() as GLenum,
+        }
+    }
+
+    fn boolean(&mut self) -> GLboolean {
+        match self.rng.below(8) {
+            0..=3 => 0,
+            4..=6 => 1,
+            _ => self.rng.next() as GLboolean,
+        }
+    }
+
+    fn bitfield(&mut self) -> GLbitfield {
+        let bits = [GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT, GL_ACCUM_BUFFER_BIT];
+        match self.rng.below(6) {
+            0..=4 => bits.iter().filter(|_| self.rng.one_in(2)).fold(0, |m, b| m | b),
+            _ => self.rng.next() as GLbitfield,
+        }
+    }
+
+    /// Refills the input arrays; null one time in 40 (every vector call treats null as no call).
+    fn refill(&mut self) -> bool {
+        for i in 0..16 {
+            self.inputs[i] = self.double();
+            self.input_f32[i] = self.inputs[i] as f32;
+            self.input_i32[i] = self.int();
+            self.input_i16[i] = self.int() as i16;
+            self.input_u8[i] = self.rng.next() as u8;
+        }
+        !self.rng.one_in(40)
+    }
+
+    fn doubles(&mut self) -> *const f64 {
+        if self.refill() { self.inputs.as_ptr() } else { std::ptr::null() }
+    }
+    fn floats(&mut self) -> *const f32 {
+        if self.refill() { self.input_f32.as_ptr() } else { std::ptr::null() }
+    }
+    fn ints(&mut self) -> *const i32 {
+        if self.refill() { self.input_i32.as_ptr() } else { std::ptr::null() }
+    }
+    fn shorts(&mut self) -> *const i16 {
+        if self.refill() { self.input_i16.as_ptr() } else { std::ptr::null() }
+    }
+    fn ubytes(&mut self) -> *const u8 {
+        if self.refill() { self.input_u8.as_ptr() } else { std::ptr::null() }
+    }
+
+    /// An output buffer of `bytes` followed by the guard zone (null one time in 40).
+    fn out<T>(&mut self, bytes: usize) -> *mut T {
+        self.output.clear();
+        self.output.resize(bytes + GUARD, GUARD_BYTE);
+        if self.rng.one_in(40) { std::ptr::null_mut() } else { self.output.as_mut_ptr() as *mut T }
+    }
+
+    /// Fails when a call wrote past the `bytes` GL allowed it.
+    fn check_guard(&self, bytes: usize, what: &str) {
+        if self.output.len() >= bytes + GUARD {
+            let guard = &self.output[bytes..bytes + GUARD];
+            assert!(guard.iter().all(|&b| b == GUARD_BYTE), "{what} wrote past its buffer, {}", self.context());
+        }
+    }
+
+    fn check_error_code(&self, e: GLenum) {
+        assert!(GL_ERRORS.contains(&e), "glGetError returned 0x{e:X}, {}", self.context());
+    }
+
+    // --- the calls ---
+
+    /// One random call. Weighted towards immediate mode so that the poisoned values get drawn.
+    fn one_call(&mut self) {
+        match self.rng.below(100) {
+            0..=29 => self.vertex_call(),
+            30..=39 => self.attribute_call(),
+            40..=45 => self.begin_end_call(),
+            46..=59 => self.matrix_call(),
+            60..=75 => self.state_call(),
+            76..=83 => self.lighting_call(),
+            84..=91 => self.query_call(),
+            92..=95 => self.glut_call(),
+            _ => self.unimplemented_call(),
+        }
+    }
+
+    fn vertex_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(24) {
+            0 => call!(fz, glVertex2f(x = fz.float(), y = fz.float())),
+            1 => call!(fz, glVertex3f(x = fz.float(), y = fz.float(), z = fz.float())),
+            2 => call!(fz, glVertex4f(x = fz.float(), y = fz.float(), z = fz.float(), w = fz.float())),
+            3 => call!(fz, glVertex2d(x = fz.double(), y = fz.double())),
+            4 => call!(fz, glVertex3d(x = fz.double(), y = fz.double(), z = fz.double())),
+            5 => call!(fz, glVertex4d(x = fz.double(), y = fz.double(), z = fz.double(), w = fz.double())),
+            6 => call!(fz, glVertex2i(x = fz.int(), y = fz.int())),
+            7 => call!(fz, glVertex3i(x = fz.int(), y = fz.int(), z = fz.int())),
+            8 => call!(fz, glVertex4i(x = fz.int(), y = fz.int(), z = fz.int(), w = fz.int())),
+            9 => call!(fz, glVertex2s(x = fz.int() as i16, y = fz.int() as i16)),
+            10 => call!(fz, glVertex3s(x = fz.int() as i16, y = fz.int() as i16, z = fz.int() as i16)),
+            11 => call!(fz, glVertex4s(x = fz.int() as i16, y = fz.int() as i16, z = fz.int() as i16, w = fz.int() as i16)),
+            12 => call!(fz, glVertex2fv(v = fz.floats())),
+            13 => call!(fz, glVertex3fv(v = fz.floats())),
+            14 => call!(fz, glVertex4fv(v = fz.floats())),
+            15 => call!(fz, glVertex2dv(v = fz.doubles())),
+            16 => call!(fz, glVertex3dv(v = fz.doubles())),
+            17 => call!(fz, glVertex4dv(v = fz.doubles())),
+            18 => call!(fz, glVertex3iv(v = fz.ints())),
+            19 => call!(fz, glVertex4sv(v = fz.shorts())),
+            20 => call!(fz, glRectf(a = fz.float(), b = fz.float(), c = fz.float(), d = fz.float())),
+            21 => call!(fz, glRectd(a = fz.double(), b = fz.double(), c = fz.double(), d = fz.double())),
+            22 => call!(fz, glRecti(a = fz.int(), b = fz.int(), c = fz.int(), d = fz.int())),
+            _ => call!(fz, glRectfv(a = fz.floats(), b = fz.floats())),
+        }
+    }
+
+    fn attribute_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(20) {
+            0 => call!(fz, glColor3f(r = fz.float(), g = fz.float(), b = fz.float())),
+            1 => call!(fz, glColor4f(r = fz.float(), g = fz.float(), b = fz.float(), a = fz.float())),
+            2 => call!(fz, glColor3d(r = fz.double(), g = fz.double(), b = fz.double())),
+            3 => call!(fz, glColor4d(r = fz.double(), g = fz.double(), b = fz.double(), a = fz.double())),
+            4 => call!(fz, glColor3ub(r = fz.rng.next() as u8, g = fz.rng.next() as u8, b = fz.rng.next() as u8)),
+            5 => call!(fz, glColor4i(r = fz.int(), g = fz.int(), b = fz.int(), a = fz.int())),
+            6 => call!(fz, glColor3fv(v = fz.floats())),
+            7 => call!(fz, glColor4dv(v = fz.doubles())),
+            8 => call!(fz, glColor4ubv(v = fz.ubytes())),
+            9 => call!(fz, glColor3sv(v = fz.shorts())),
+            10 => call!(fz, glNormal3f(x = fz.float(), y = fz.float(), z = fz.float())),
+            11 => call!(fz, glNormal3d(x = fz.double(), y = fz.double(), z = fz.double())),
+            12 => call!(fz, glNormal3i(x = fz.int(), y = fz.int(), z = fz.int())),
+            13 => call!(fz, glNormal3b(x = fz.rng.next() as i8, y = fz.rng.next() as i8, z = fz.rng.next() as i8)),
+            14 => call!(fz, glNormal3fv(v = fz.floats())),
+            15 => call!(fz, glNormal3dv(v = fz.doubles())),
+            16 => call!(fz, glTexCoord2f(s = fz.float(), t = fz.float())),
+            17 => call!(fz, glTexCoord4d(s = fz.double(), t = fz.double(), r = fz.double(), q = fz.double())),
+            18 => call!(fz, glTexCoord3fv(v = fz.floats())),
+            _ => call!(fz, glTexCoord1i(s = fz.int())),
+        }
+    }
+
+    fn begin_end_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(3) {
+            0 => call!(fz, glEnd()),
+            _ => {
+                let mode = if fz.rng.one_in(8) { fz.gl_enum() } else { fz.rng.below(10) as GLenum };
+                call!(fz, glBegin(mode = mode))
+            }
+        }
+    }
+
+    fn matrix_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(20) {
+            0 => {
+                let mode = fz.rng.pick(&[GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE, GL_MODELVIEW - 1, 0]);
+                call!(fz, glMatrixMode(mode = mode))
+            }
+            1 | 2 => call!(fz, glLoadIdentity()),
+            3 => call!(fz, glPushMatrix()),
+            4 => call!(fz, glPopMatrix()),
+            5 => call!(fz, glLoadMatrixf(m = fz.floats())),
+            6 => call!(fz, glLoadMatrixd(m = fz.doubles())),
+            7 => call!(fz, glMultMatrixf(m = fz.floats())),
+            8 => call!(fz, glMultMatrixd(m = fz.doubles())),
+            9 => call!(fz, glTranslatef(x = fz.float(), y = fz.float(), z = fz.float())),
+            10 => call!(fz, glTranslated(x = fz.double(), y = fz.double(), z = fz.double())),
+            11 => call!(fz, glScalef(x = fz.float(), y = fz.float(), z = fz.float())),
+            12 => call!(fz, glScaled(x = fz.double(), y = fz.double(), z = fz.double())),
+            13 => call!(fz, glRotatef(a = fz.float() * 180.0, x = fz.float(), y = fz.float(), z = fz.float())),
+            14 => call!(fz, glRotated(a = fz.double() * 180.0, x = fz.double(), y = fz.double(), z = fz.double())),
+            15 | 16 => call!(fz, glFrustum(l = fz.double(), r = fz.double(), b = fz.double(), t = fz.double(), n = fz.double(), f = fz.double() * 50.0)),
+            _ => call!(fz, glOrtho(l = fz.double(), r = fz.double(), b = fz.double(), t = fz.double(), n = fz.double(), f = fz.double())),
+        }
+    }
+
+    fn state_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(26) {
+            0..=2 => call!(fz, glEnable(cap = fz.gl_enum())),
+            3 | 4 => call!(fz, glDisable(cap = fz.gl_enum())),
+            5 => call!(fz, glViewport(x = fz.int(), y = fz.int(), w = fz.size(), h = fz.size())),
+            6 => call!(fz, glDepthRange(n = fz.double(), f = fz.double())),
+            7 => call!(fz, glClearColor(r = fz.float(), g = fz.float(), b = fz.float(), a = fz.float())),
+            8 => call!(fz, glClearDepth(d = fz.double())),
+            9 => call!(fz, glClearStencil(s = fz.int())),
+            10 => call!(fz, glClear(mask = fz.bitfield())),
+            11 => call!(fz, glDepthFunc(f = fz.gl_enum())),
+            12 => call!(fz, glDepthMask(b = fz.boolean())),
+            13 => call!(fz, glColorMask(r = fz.boolean(), g = fz.boolean(), b = fz.boolean(), a = fz.boolean())),
+            14 => call!(fz, glCullFace(m = fz.gl_enum())),
+            15 => call!(fz, glFrontFace(m = fz.gl_enum())),
+            16 => call!(fz, glShadeModel(m = fz.gl_enum())),
+            17 => call!(fz, glLineWidth(w = fz.float().abs() * 3.0)),
+            18 => call!(fz, glPointSize(s = fz.float().abs() * 3.0)),
+            19 => call!(fz, glScissor(x = fz.int(), y = fz.int(), w = fz.size(), h = fz.size())),
+            20 => call!(fz, glHint(t = fz.gl_enum(), m = fz.gl_enum())),
+            21 => call!(fz, glFlush()),
+            22 => call!(fz, glFinish()),
+            23 => call!(fz, glEnableClientState(a = fz.gl_enum())),
+            24 => call!(fz, glDisableClientState(a = fz.gl_enum())),
+            _ => call!(fz, glPixelStorei(p = fz.gl_enum(), v = fz.size())),
+        }
+    }
+
+    fn lighting_call(&mut self) {
+        let fz = self;
+        let light = |fz: &mut Fuzzer| if fz.rng.one_in(6) { fz.gl_enum() } else { GL_LIGHT0 + fz.rng.below(8) as GLenum };
+        let face = |fz: &mut Fuzzer| if fz.rng.one_in(6) { fz.gl_enum() } else { fz.rng.pick(&[GL_FRONT, GL_BACK, GL_FRONT_AND_BACK]) };
+        match fz.rng.below(14) {
+            0 => call!(fz, glLightf(l = light(fz), p = fz.gl_enum(), v = fz.float())),
+            1 => call!(fz, glLighti(l = light(fz), p = fz.gl_enum(), v = fz.int())),
+            2 | 3 => call!(fz, glLightfv(l = light(fz), p = fz.gl_enum(), v = fz.floats())),
+            4 => call!(fz, glLightiv(l = light(fz), p = fz.gl_enum(), v = fz.ints())),
+            5 => call!(fz, glLightModelf(p = fz.gl_enum(), v = fz.float())),
+            6 => call!(fz, glLightModeli(p = fz.gl_enum(), v = fz.int())),
+            7 => call!(fz, glLightModelfv(p = fz.gl_enum(), v = fz.floats())),
+            8 => call!(fz, glLightModeliv(p = fz.gl_enum(), v = fz.ints())),
+            9 => call!(fz, glMaterialf(f = face(fz), p = fz.gl_enum(), v = fz.float())),
+            10 => call!(fz, glMateriali(f = face(fz), p = fz.gl_enum(), v = fz.int())),
+            11 => call!(fz, glMaterialfv(f = face(fz), p = fz.gl_enum(), v = fz.floats())),
+            12 => call!(fz, glMaterialiv(f = face(fz), p = fz.gl_enum(), v = fz.ints())),
+            _ => call!(fz, glColorMaterial(f = face(fz), m = fz.gl_enum())),
+        }
+    }
+
+    fn query_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(14) {
+            0 | 1 => {
+                let e = call!(fz, glGetError());
+                fz.check_error_code(e);
+            }
+            2 => self_checked(fz, 16 * 4, |fz, out| call!(fz, glGetIntegerv(p = fz.gl_enum(), out = out as *mut GLint))),
+            3 => self_checked(fz, 16 * 4, |fz, out| call!(fz, glGetFloatv(p = fz.gl_enum(), out = out as *mut GLfloat))),
+            4 => self_checked(fz, 16 * 8, |fz, out| call!(fz, glGetDoublev(p = fz.gl_enum(), out = out as *mut GLdouble))),
+            5 => self_checked(fz, 16, |fz, out| call!(fz, glGetBooleanv(p = fz.gl_enum(), out = out as *mut GLboolean))),
+            6 => self_checked(fz, 4 * 4, |fz, out| call!(fz, glGetLightfv(l = GL_LIGHT0 + fz.rng.below(9) as GLenum, p = fz.gl_enum(), out = out as *mut GLfloat))),
+            7 => self_checked(fz, 4 * 4, |fz, out| call!(fz, glGetMaterialiv(f = fz.gl_enum(), p = fz.gl_enum(), out = out as *mut GLint))),
+            8 => {
+                let s = call!(fz, glGetString(name = fz.gl_enum()));
+                if !s.is_null() {
+                    // SAFETY: glGetString returns a NUL-terminated static string or null.
+                    let text = unsafe { std::ffi::CStr::from_ptr(s as *const std::ffi::c_char) };
+                    assert!(!text.to_bytes().is_empty(), "glGetString returned an empty string, {}", fz.context());
+                }
+            }
+            9 => {
+                call!(fz, glIsEnabled(cap = fz.gl_enum()));
+            }
+            _ => fz.read_pixels(),
+        }
+    }
+
+    /// glReadPixels into a buffer of exactly the size the pack state and the arguments call for.
+    fn read_pixels(&mut self) {
+        let (x, y) = (self.rng.below(60) as i32 - 20, self.rng.below(60) as i32 - 20);
+        let (w, h) = (self.size().min(64), self.size().min(64));
+        let format = if self.rng.one_in(8) {
+            self.gl_enum()
+        } else {
+            self.rng.pick(&[GL_RGBA, GL_RGB, GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX])
+        };
+        let ty = if self.rng.one_in(8) {
+            self.gl_enum()
+        } else {
+            self.rng.pick(&[GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT])
+        };
+        let Some(bytes) = pack_size(w, h, format, ty) else { return };
+        let out: *mut c_void = self.out(bytes);
+        let fz = self;
+        call!(fz, glReadPixels(x = x, y = y, w = w, h = h, format = format, ty = ty, out = out));
+        fz.check_guard(bytes, "glReadPixels");
+    }
+
+    fn glut_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(24) {
+            0 => call!(fz, glutSolidSphere(r = fz.double(), s = fz.detail(), t = fz.detail())),
+            1 => call!(fz, glutWireSphere(r = fz.double(), s = fz.detail(), t = fz.detail())),
+            2 => call!(fz, glutSolidCone(b = fz.double(), h = fz.double(), s = fz.detail(), t = fz.detail())),
+            3 => call!(fz, glutWireCone(b = fz.double(), h = fz.double(), s = fz.detail(), t = fz.detail())),
+            4 => call!(fz, glutSolidTorus(i = fz.double(), o = fz.double(), s = fz.detail(), r = fz.detail())),
+            5 => call!(fz, glutWireTorus(i = fz.double(), o = fz.double(), s = fz.detail(), r = fz.detail())),
+            6 => call!(fz, glutSolidCylinder(r = fz.double(), h = fz.double(), s = fz.detail(), t = fz.detail())),
+            7 => call!(fz, glutSolidCube(s = fz.double())),
+            8 => call!(fz, glutWireCube(s = fz.double())),
+            9 => call!(fz, glutSolidTeapot(s = fz.double())),
+            10 => call!(fz, glutWireTeapot(s = fz.double())),
+            11 => call!(fz, glutSolidTeacup(s = fz.double())),
+            12 => call!(fz, glutSolidIcosahedron()),
+            13 => call!(fz, glutWireDodecahedron()),
+            14 => call!(fz, glutSolidRhombicDodecahedron()),
+            15 => call!(fz, glutSolidSierpinskiSponge(l = fz.detail() / 8, o = fz.doubles(), s = fz.double())),
+            16 => call!(fz, glutWireSierpinskiSponge(l = fz.detail() / 8, o = fz.doubles(), s = fz.double())),
+            17 => call!(fz, glutSolidOctahedron()),
+            18 => call!(fz, glutWireTetrahedron()),
+            19 => {
+                call!(fz, glutGet(w = fz.gl_enum()));
+            }
+            20 => {
+                call!(fz, glutDeviceGet(w = fz.gl_enum()));
+                call!(fz, glutGetModifiers());
+            }
+            21 => {
+                let name: *const std::ffi::c_char = if fz.rng.one_in(2) { std::ptr::null() } else { c"GL_WIN_phong_shading".as_ptr() };
+                call!(fz, glutExtensionSupported(name = name));
+            }
+            22 => call!(fz, glutPostRedisplay()),
+            _ => call!(fz, glutSolidTeaspoon(s = fz.double())),
+        }
+    }
+
+    /// A few of the stubs of what glint does not implement yet: they must flag an error and
+    /// nothing else, with any arguments.
+    fn unimplemented_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(6) {
+            0 => call!(fz, glBlendFunc(s = fz.gl_enum(), d = fz.gl_enum())),
+            1 => call!(fz, glPolygonMode(f = fz.gl_enum(), m = fz.gl_enum())),
+            2 => call!(fz, glDrawArrays(m = fz.gl_enum(), first = fz.int(), count = fz.size())),
+            3 => call!(fz, glRasterPos3f(x = fz.float(), y = fz.float(), z = fz.float())),
+            4 => call!(fz, glEdgeFlag(f = fz.boolean())),
+            _ => call!(fz, glPushAttrib(mask = fz.bitfield())),
+        }
+    }
+}
+
+/// Runs `f` with an output buffer of `bytes` (plus the guard) and checks the guard after.
+fn self_checked(fz: &mut Fuzzer, bytes: usize, f: impl FnOnce(&mut Fuzzer, *mut u8)) {
+    let out = fz.out::<u8>(bytes);
+    f(fz, out);
+    fz.check_guard(bytes, fz.recent.last().copied().unwrap_or("a query"));
+}
+
+/// The bytes glReadPixels may write for the current pack state (GL 1.5 section 4.3.2), or None
+/// when that is more than this harness wants to allocate. Invalid formats and types get room
+/// for the largest pixel, so that an implementation wrongly accepting them is still caught by
+/// its guard only if it writes far out of bounds.
+fn pack_size(w: i32, h: i32, format: GLenum, ty: GLenum) -> Option<usize> {
+    if w <= 0 || h <= 0 {
+        return Some(0);
+    }
+    let components = match format {
+        GL_RGBA => 4,
+        GL_RGB => 3,
+        GL_LUMINANCE_ALPHA => 2,
+        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_DEPTH_COMPONENT | GL_STENCIL_INDEX => 1,
+        _ => 4,
+    };
+    let component_bytes = match ty {
+        GL_UNSIGNED_BYTE | GL_BYTE => 1,
+        GL_UNSIGNED_SHORT | GL_SHORT => 2,
+        _ => 4,
+    };
+    let pack = |pname| {
+        let mut v = 0;
+        unsafe { glGetIntegerv(pname, &mut v) };
+        v as usize
+    };
+    let (alignment, row_length) = (pack(GL_PACK_ALIGNMENT).max(1), pack(GL_PACK_ROW_LENGTH));
+    let (skip_rows, skip_pixels) = (pack(GL_PACK_SKIP_ROWS), pack(GL_PACK_SKIP_PIXELS));
+    let pixel_bytes = components * component_bytes;
+    let row_pixels = if row_length > 0 { row_length } else { w as usize };
+    let row_bytes = (row_pixels * pixel_bytes).div_ceil(alignment) * alignment;
+    let bytes = (skip_rows + h as usize - 1) * row_bytes + (skip_pixels + w as usize) * pixel_bytes;
+    (bytes <= 1 << 24).then_some(bytes)
+}
+
+/// Puts every piece of state a clean draw depends on back to GL's initial values, through the
+/// C ABI; errors the resetting calls record are read and dropped.
+fn reset_state() {
+    {
+        glEnd();
+        for mode in [GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW] {
+            glMatrixMode(mode);
+            for _ in 0..40 {
+                glPopMatrix();
+            }
+            glLoadIdentity();
+        }
+        for cap in [
+            GL_DEPTH_TEST, GL_CULL_FACE, GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_COLOR_MATERIAL,
+            GL_SCISSOR_TEST, GL_BLEND, GL_ALPHA_TEST, GL_TEXTURE_2D,
+        ] {
+            glDisable(cap);
+        }
+        glViewport(0, 0, WIDTH, HEIGHT);
+        glDepthRange(0.0, 1.0);
+        glDepthFunc(GL_LESS);
+        glColorMask(1, 1, 1, 1);
+        glDepthMask(1);
+        glShadeModel(GL_SMOOTH);
+        glFrontFace(GL_CCW);
+        glLineWidth(1.0);
+        glPointSize(1.0);
+        for (pname, value) in [(GL_PACK_ALIGNMENT, 4), (GL_PACK_ROW_LENGTH, 0), (GL_PACK_SKIP_ROWS, 0), (GL_PACK_SKIP_PIXELS, 0), (GL_PACK_SWAP_BYTES, 0)] {
+            glPixelStorei(pname, value);
+        }
+        glClearColor(0.0, 0.0, 0.0, 0.0);
+        glClearDepth(1.0);
+        for _ in 0..8 {
+            glGetError();
+        }
+    }
+}
+
+/// What a clean draw leaves: colour and depth of every pixel.
+#[derive(PartialEq)]
+struct Frame {
+    color: Vec<u8>,
+    depth: Vec<u32>,
+}
+
+/// Clears, then draws a smooth triangle under a perspective projection and a depth-tested flat
+/// rectangle through it, and reads the result back.
+fn clean_draw() -> Frame {
+    unsafe {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glMatrixMode(GL_PROJECTION);
+        glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+        glMatrixMode(GL_MODELVIEW);
+        glTranslatef(0.0, 0.0, -2.0);
+        glEnable(GL_DEPTH_TEST);
+        glBegin(GL_TRIANGLES);
+        glColor3f(1.0, 0.0, 0.0);
+        glVertex3f(-1.5, -1.5, -1.0);
+        glColor3f(0.0, 1.0, 0.0);
+        glVertex3f(1.5, -1.5, 1.0);
+        glColor3f(0.0, 0.0, 1.0);
+        glVertex3f(0.0, 1.5, 0.0);
+        glEnd();
+        glColor4f(0.25, 0.5, 0.75, 1.0);
+        glRectf(-0.6, -0.6, 0.6, 0.6);
+        let pixels = (WIDTH * HEIGHT) as usize;
+        let mut frame = Frame { color: vec![0; pixels * 4], depth: vec![0; pixels] };
+        glReadPixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, frame.color.as_mut_ptr() as *mut c_void);
+        glReadPixels(0, 0, WIDTH, HEIGHT, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, frame.depth.as_mut_ptr() as *mut c_void);
+        frame
+    }
+}
+
+/// Every value in the depth buffer fits its 24 bits.
+fn depth_buffer_is_sound() -> bool {
+    with_context(|c| c.framebuffer.depth.iter().all(|&d| d <= 0xFF_FFFF))
+}
+
+/// The panic messages caught at the C boundary (the hook sees them before catch_unwind does).
+fn record_panic_messages() -> Arc<Mutex<Vec<String>>> {
+    let messages = Arc::new(Mutex::new(Vec::new()));
+    let sink = messages.clone();
+    let print = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if let Ok(mut m) = sink.lock() {
+            m.push(info.to_string());
+        }
+        print(info);
+    }));
+    messages
+}
+
+fn setting(name: &str, default: u64) -> u64 {
+    std::env::var(name).ok().and_then(|v| v.trim().parse().ok()).unwrap_or(default)
+}
+
+/// Runs `calls` random calls from `seed`, checking after every burst.
+fn fuzz(seed: u64, calls: u64, progress: Arc<AtomicU64>) -> u64 {
+    make_current(Some(Context::new(WIDTH as usize, HEIGHT as usize)));
+    let expected = clean_draw();
+    assert!(expected.color.chunks(4).any(|p| p == [64, 128, 191, 255]), "the clean draw shows its rectangle");
+    assert!(expected.color.chunks(4).any(|p| p[0] > 0 && p[1] > 0 && p[2] < 191), "the clean draw shows its triangle");
+    assert_eq!(glGetError(), GL_NO_ERROR, "the clean draw is error free");
+    let panics_before = caught_panics();
+    let mut fz = Fuzzer::new(seed, progress);
+    let mut bursts = 0u64;
+    while fz.calls < calls {
+        let burst = 1 + fz.rng.below(MAX_BURST);
+        for _ in 0..burst {
+            fz.one_call();
+        }
+        assert_eq!(caught_panics(), panics_before, "a panic was caught at the C boundary, {}", fz.context());
+        assert!(depth_buffer_is_sound(), "a depth value beyond 24 bits, {}", fz.context());
+        reset_state();
+        let frame = clean_draw();
+        let e = glGetError();
+        assert_eq!(e, GL_NO_ERROR, "the clean draw recorded 0x{e:X}, {}", fz.context());
+        if frame != expected {
+            let wrong = frame.color.chunks(4).zip(expected.color.chunks(4)).filter(|(a, b)| a != b).count();
+            let wrong_depth = frame.depth.iter().zip(&expected.depth).filter(|(a, b)| a != b).count();
+            panic!("the clean draw differs ({wrong} colours, {wrong_depth} depths), {}", fz.context());
+        }
+        bursts += 1;
+    }
+    make_current(None);
+    bursts
+}
+
+/// The tests share glint's one process-wide current context, so they take turns.
+static ONE_CONTEXT_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+#[test]
+fn random_calls_through_the_c_abi() {
+    let _turn = ONE_CONTEXT_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let calls = setting("GLINT_FUZZ_CALLS", DEFAULT_CALLS);
+    let seed = setting("GLINT_FUZZ_SEED", DEFAULT_SEED);
+    let messages = record_panic_messages();
+    let progress = Arc::new(AtomicU64::new(0));
+    let finished = Arc::new(AtomicBool::new(false));
+    let started = Instant::now();
+    let worker = {
+        let (progress, finished) = (progress.clone(), finished.clone());
+        std::thread::spawn(move || {
+            let bursts = fuzz(seed, calls, progress);
+            finished.store(true, Ordering::Release);
+            bursts
+        })
+    };
+    // The watchdog: the worker must make progress.
+    let (mut last, mut last_change) = (0, Instant::now());
+    while !finished.load(Ordering::Acquire) && !worker.is_finished() {
+        std::thread::sleep(Duration::from_millis(50));
+        let now = progress.load(Ordering::Relaxed);
+        if now != last {
+            (last, last_change) = (now, Instant::now());
+        }
+        assert!(
+            last_change.elapsed() < HANG_LIMIT,
+            "call {} (seed {seed}) has run for {:?}: glint hangs (rerun with GLINT_FUZZ_TRACE=1 to see it)",
+            now,
+            HANG_LIMIT
+        );
+    }
+    let outcome = worker.join();
+    let caught = messages.lock().map(|m| m.join("\n")).unwrap_or_default();
+    let bursts = outcome.unwrap_or_else(|_| panic!("the fuzz run failed (seed {seed}):\n{caught}"));
+    let line = format!(
+        "fuzz_abi: {} calls survived in {:.1?} (seed {seed}, {bursts} clean-draw checks)\n",
+        progress.load(Ordering::Relaxed),
+        started.elapsed()
+    );
+    use std::io::Write;
+    let _ = std::io::stdout().write_all(line.as_bytes());
+}
+
+/// Calls the fuzzer once found broken, each on a fresh context; none may panic, and the clean
+/// draw after them must be right.
+#[test]
+fn calls_the_fuzzer_found() {
+    let _turn = ONE_CONTEXT_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let cases: &[(&str, fn())] = &[
+        // Flipping a scissor box far below the window to raster space overflowed i32.
+        ("scissor box at i32::MIN", || {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(0, i32::MIN, 10, 0);
+            glRectf(-1.0, -1.0, 1.0, 1.0);
+        }),
+    ];
+    for (name, case) in cases {
+        make_current(Some(Context::new(WIDTH as usize, HEIGHT as usize)));
+        let expected = clean_draw();
+        let panics_before = caught_panics();
+        reset_state();
+        case();
+        assert_eq!(caught_panics(), panics_before, "{name}: a panic was caught at the C boundary");
+        reset_state();
+        assert!(clean_draw() == expected, "{name}: the clean draw after it differs");
+        make_current(None);
+    }
+}
+
+#[test]
+fn the_generator_is_deterministic_and_spread() {
+    let (mut a, mut b) = (Rng::new(7), Rng::new(7));
+    let draws: Vec<u64> = (0..1000).map(|_| a.below(10)).collect();
+    assert!(draws.iter().zip((0..1000).map(|_| b.below(10))).all(|(x, y)| *x == y));
+    for digit in 0..10 {
+        let n = draws.iter().filter(|&&d| d == digit).count();
+        assert!((60..140).contains(&n), "digit {digit} drawn {n} times of 1000");
+    }
+}
