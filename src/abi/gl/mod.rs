@@ -5,6 +5,7 @@
 
 pub mod get;
 pub mod immediate;
+pub mod lighting;
 pub mod matrix;
 pub mod proc_types;
 pub mod state;
@@ -12,5 +13,6 @@ pub mod unimplemented;
 
 pub use get::*;
 pub use immediate::*;
+pub use lighting::*;
 pub use matrix::*;
 pub use state::*;
