@@ -374,18 +374,19 @@ mod tests {
     #[test]
     fn only_material_is_allowed_between_begin_and_end() {
         let mut c = context();
-        c.begin(GL_TRIANGLES);
-        c.material(GL_FRONT, GL_SHININESS, &[5.0]);
-        assert_eq!(c.take_error(), GL_NO_ERROR);
-        c.light(GL_LIGHT0, GL_SPOT_EXPONENT, &[1.0]);
-        assert_eq!(c.take_error(), GL_INVALID_OPERATION);
-        c.light_model(GL_LIGHT_MODEL_TWO_SIDE, &[1.0]);
-        assert_eq!(c.take_error(), GL_INVALID_OPERATION);
-        c.color_material(GL_FRONT, GL_DIFFUSE);
-        assert_eq!(c.take_error(), GL_INVALID_OPERATION);
-        assert_eq!(c.get_light(GL_LIGHT0, GL_DIFFUSE), None);
-        assert_eq!(c.take_error(), GL_INVALID_OPERATION);
-        c.end();
+        // Each call alone in a glBegin/glEnd, its error read after glEnd (glGetError itself
+        // is refused inside, as in Mesa).
+        let mut error_inside = |call: &dyn Fn(&mut Context)| {
+            c.begin(GL_TRIANGLES);
+            call(&mut c);
+            c.end();
+            c.take_error()
+        };
+        assert_eq!(error_inside(&|c| c.material(GL_FRONT, GL_SHININESS, &[5.0])), GL_NO_ERROR);
+        assert_eq!(error_inside(&|c| c.light(GL_LIGHT0, GL_SPOT_EXPONENT, &[1.0])), GL_INVALID_OPERATION);
+        assert_eq!(error_inside(&|c| c.light_model(GL_LIGHT_MODEL_TWO_SIDE, &[1.0])), GL_INVALID_OPERATION);
+        assert_eq!(error_inside(&|c| c.color_material(GL_FRONT, GL_DIFFUSE)), GL_INVALID_OPERATION);
+        assert_eq!(error_inside(&|c| assert_eq!(c.get_light(GL_LIGHT0, GL_DIFFUSE), None)), GL_INVALID_OPERATION);
         assert_eq!(c.get_material(GL_FRONT, GL_SHININESS).map(|v| v.data[0]), Some(5.0));
     }
 

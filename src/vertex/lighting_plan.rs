@@ -342,12 +342,18 @@ fn plan_geometry(light: &super::Light) -> Geometry {
 
 /// ARB LIT: the diffuse factor max(n.L, 0) and the specular factor, 0 on the unlit side.
 /// Without a half vector (shininess 0 everywhere) the specular factor is 0^0 = 1.
+///
+/// Both stay finite: a huge unnormalized normal (1e30) makes (n.H)^s overflow to infinity, and
+/// infinity times a zero material or light channel is NaN, which would turn a channel exact
+/// arithmetic saturates into 0 (softpipe's result). Capped at f32::MAX the factor still
+/// saturates every channel it multiplies by a positive colour, and 0 stays 0
+/// (tests/extremes_exact.rs, huge_normal_1e30_no_blue_specular).
 #[inline]
 fn lit(n_dot_l: f32, n_dot_h: Option<f32>, shininess: f32) -> (f32, f32) {
-    let diffuse = n_dot_l.max(0.0);
+    let diffuse = n_dot_l.max(0.0).min(f32::MAX);
     let specular = if n_dot_l > 0.0 {
         match n_dot_h {
-            Some(d) => pow(d.max(0.0), shininess),
+            Some(d) => pow(d.max(0.0), shininess).min(f32::MAX),
             None => 1.0,
         }
     } else {
