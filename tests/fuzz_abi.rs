@@ -124,6 +124,8 @@ struct Fuzzer {
     output: Vec<u8>,
     progress: Arc<AtomicU64>,
     calls: u64,
+    /// The slowest call so far: how long it took, its name and its number.
+    slowest: (Duration, &'static str, u64),
 }
 
 /// `call!(fz, glName(a = expr, b = expr))`: evaluates the arguments, notes the call (printing it
@@ -155,6 +157,7 @@ impl Fuzzer {
             output: Vec::new(),
             progress,
             calls: 0,
+            slowest: (Duration::ZERO, "", 0),
         }
     }
 
@@ -287,6 +290,15 @@ impl Fuzzer {
 
     /// One random call. Weighted towards immediate mode so that the poisoned values get drawn.
     fn one_call(&mut self) {
+        let started = Instant::now();
+        self.any_call();
+        let took = started.elapsed();
+        if took > self.slowest.0 {
+            self.slowest = (took, self.recent.last().copied().unwrap_or(""), self.calls);
+        }
+    }
+
+    fn any_call(&mut self) {
         match self.rng.below(100) {
             0..=29 => self.vertex_call(),
             30..=39 => self.attribute_call(),
@@ -509,8 +521,8 @@ impl Fuzzer {
             12 => call!(fz, glutSolidIcosahedron()),
             13 => call!(fz, glutWireDodecahedron()),
             14 => call!(fz, glutSolidRhombicDodecahedron()),
-            15 => call!(fz, glutSolidSierpinskiSponge(l = fz.detail() / 8, o = fz.doubles(), s = fz.double())),
-            16 => call!(fz, glutWireSierpinskiSponge(l = fz.detail() / 8, o = fz.doubles(), s = fz.double())),
+            15 => call!(fz, glutSolidSierpinskiSponge(l = fz.detail() / 8, o = fz.doubles() as *mut f64, s = fz.double())),
+            16 => call!(fz, glutWireSierpinskiSponge(l = fz.detail() / 8, o = fz.doubles() as *mut f64, s = fz.double())),
             17 => call!(fz, glutSolidOctahedron()),
             18 => call!(fz, glutWireTetrahedron()),
             19 => {
@@ -682,7 +694,7 @@ fn setting(name: &str, default: u64) -> u64 {
 }
 
 /// Runs `calls` random calls from `seed`, checking after every burst.
-fn fuzz(seed: u64, calls: u64, progress: Arc<AtomicU64>) -> u64 {
+fn fuzz(seed: u64, calls: u64, progress: Arc<AtomicU64>) -> (u64, String) {
     make_current(Some(Context::new(WIDTH as usize, HEIGHT as usize)));
     let expected = clean_draw();
     assert!(expected.color.chunks(4).any(|p| p == [64, 128, 191, 255]), "the clean draw shows its rectangle");
@@ -710,7 +722,8 @@ fn fuzz(seed: u64, calls: u64, progress: Arc<AtomicU64>) -> u64 {
         bursts += 1;
     }
     make_current(None);
-    bursts
+    let (took, name, number) = fz.slowest;
+    (bursts, format!("slowest call: {name} (call {number}) {took:.1?}"))
 }
 
 /// The tests share glint's one process-wide current context, so they take turns.
@@ -750,15 +763,18 @@ fn random_calls_through_the_c_abi() {
     }
     let outcome = worker.join();
     let caught = messages.lock().map(|m| m.join("\n")).unwrap_or_default();
-    let bursts = outcome.unwrap_or_else(|_| panic!("the fuzz run failed (seed {seed}):\n{caught}"));
+    let (bursts, slowest) = outcome.unwrap_or_else(|_| panic!("the fuzz run failed (seed {seed}):\n{caught}"));
     let line = format!(
-        "fuzz_abi: {} calls survived in {:.1?} (seed {seed}, {bursts} clean-draw checks)\n",
+        "fuzz_abi: {} calls survived in {:.1?} (seed {seed}, {bursts} clean-draw checks, {slowest})\n",
         progress.load(Ordering::Relaxed),
         started.elapsed()
     );
     use std::io::Write;
     let _ = std::io::stdout().write_all(line.as_bytes());
 }
+
+/// Each case runs in microseconds; the bugs they pin took seconds.
+const CASE_TIME_LIMIT: Duration = Duration::from_secs(1);
 
 /// Calls the fuzzer once found broken, each on a fresh context; none may panic, and the clean
 /// draw after them must be right.
@@ -772,13 +788,32 @@ fn calls_the_fuzzer_found() {
             glScissor(0, i32::MIN, 10, 0);
             glRectf(-1.0, -1.0, 1.0, 1.0);
         }),
+        // A line to a point at infinity: clipping kept the infinite end point, and the raster
+        // walked 2^31 pixels towards the window (a wire cube of size 2e204 did it).
+        ("line to infinity", || {
+            glBegin(GL_LINES);
+            glVertex3f(0.0, 0.0, 0.0);
+            glVertex3f(f32::INFINITY, 0.0, 0.0);
+            glVertex3f(f32::NEG_INFINITY, 0.5, 0.0);
+            glVertex3f(0.0, 0.5, 0.0);
+            glEnd();
+        }),
+        // A NaN end point passed the line clipper and was drawn from pixel (0, 0).
+        ("line to NaN", || {
+            glBegin(GL_LINES);
+            glVertex3f(f32::NAN, 0.0, 0.0);
+            glVertex3f(0.2, 0.2, 0.0);
+            glEnd();
+        }),
     ];
     for (name, case) in cases {
         make_current(Some(Context::new(WIDTH as usize, HEIGHT as usize)));
         let expected = clean_draw();
         let panics_before = caught_panics();
         reset_state();
+        let started = Instant::now();
         case();
+        assert!(started.elapsed() < CASE_TIME_LIMIT, "{name} took {:?}", started.elapsed());
         assert_eq!(caught_panics(), panics_before, "{name}: a panic was caught at the C boundary");
         reset_state();
         assert!(clean_draw() == expected, "{name}: the clean draw after it differs");

@@ -67,7 +67,27 @@ pub(crate) fn draw_thin_line<S: FragmentShader>(
     let mut error = increment - major;
     let decrement = error - major;
     let clip = sink.clip;
-    for _ in 0..major {
+    // A line starting far outside the clip rectangle along its major axis (an end point near
+    // i32::MAX after clipping overflowed f32) would walk billions of pixels to reach it: jump
+    // there in one step instead, to the very state the walk would reach.
+    let (pos, step, lo, hi) = if dx > dy { (x, x_step, clip.min_x, clip.max_x) } else { (y, y_step, clip.min_y, clip.max_y) };
+    let skip = steps_to_enter(pos, step, lo, hi);
+    if skip >= major {
+        return;
+    }
+    if skip > 0 {
+        let minor_steps = bresenham_minor_steps(skip, increment, major);
+        error += skip * increment - 2 * major * minor_steps;
+        let (major_moved, minor_moved) = (skip as i32 * (if dx > dy { x_step } else { y_step }), minor_steps as i32);
+        if dx > dy {
+            x = x.saturating_add(major_moved);
+            y = y.saturating_add(minor_moved * y_step);
+        } else {
+            y = y.saturating_add(major_moved);
+            x = x.saturating_add(minor_moved * x_step);
+        }
+    }
+    for _ in skip..major {
         // Past the clip rectangle along the major axis nothing more can be drawn.
         let (pos, step, lo, hi) = if dx > dy { (x, x_step, clip.min_x, clip.max_x) } else { (y, y_step, clip.min_y, clip.max_y) };
         if (step > 0 && pos >= hi) || (step < 0 && pos < lo) {
@@ -88,6 +108,24 @@ pub(crate) fn draw_thin_line<S: FragmentShader>(
             }
         }
     }
+}
+
+/// How many steps of `step` (+1 or -1) take `pos` into [lo, hi) (0 when already there or
+/// moving away, where the walk stops at once).
+fn steps_to_enter(pos: i32, step: i32, lo: i32, hi: i32) -> i64 {
+    match step {
+        1 if pos < lo => lo as i64 - pos as i64,
+        -1 if pos >= hi => pos as i64 - (hi as i64 - 1),
+        _ => 0,
+    }
+}
+
+/// How many of the first `k` Bresenham steps also step along the minor axis. The decision
+/// variable starts at increment - major and stays in [increment - 2 major, increment), which
+/// makes the count (k increment + major) / (2 major); i128 because k and the increment can both
+/// be near 2^32.
+fn bresenham_minor_steps(k: i64, increment: i64, major: i64) -> i64 {
+    ((k as i128 * increment as i128 + major as i128) / (2 * major as i128)) as i64
 }
 
 /// The two triangles softpipe's draw module makes of a wide line: the segment stretched by
@@ -113,4 +151,62 @@ pub(crate) fn wide_line_triangles<'a>(ends: &[RasterPoint<'a>; 2], width: f32) -
         }
     }
     [[a_lo, b_lo, b_hi], [a_lo, b_hi, a_hi]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The walk of draw_thin_line, step by step: (minor steps taken, decision variable).
+    fn walk(k: i64, major: i64, minor: i64) -> (i64, i64) {
+        let increment = minor + minor;
+        let mut error = increment - major;
+        let decrement = error - major;
+        let mut minor_steps = 0;
+        for _ in 0..k {
+            let step_minor = error >= 0;
+            error += if step_minor { decrement } else { increment };
+            minor_steps += step_minor as i64;
+        }
+        (minor_steps, error)
+    }
+
+    #[test]
+    fn skipping_ahead_reaches_the_state_of_the_walk() {
+        for major in 1..40 {
+            for minor in 0..=major {
+                for k in 0..=major {
+                    let increment = 2 * minor;
+                    let steps = bresenham_minor_steps(k, increment, major);
+                    let error = increment - major + k * increment - 2 * major * steps;
+                    assert_eq!((steps, error), walk(k, major, minor), "major {major} minor {minor} k {k}");
+                }
+            }
+        }
+    }
+
+    /// A line from far beyond the framebuffer (an end point clipping left near i32::MAX) draws
+    /// the pixels of the whole walk at once: before the skip it took seconds to get there.
+    #[test]
+    fn a_line_from_far_outside_draws_its_visible_pixels_at_once() {
+        use crate::raster::{ColorShader, FragmentOps, Framebuffer, Primitive, RasterVertex, Rasterizer, Shading};
+        let end = |x: f32, y: f32| RasterVertex { x, y, z: 0.5, inv_w: 1.0, varyings: [1.0; crate::raster::MAX_VARYINGS] };
+        let ops = FragmentOps::default();
+        let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
+        let mut fb = Framebuffer::new(10, 10);
+        let started = std::time::Instant::now();
+        Rasterizer::new().line(&mut fb, &[end(2.0e9, 2.5), end(2.0, 2.5)], 1.0, &prim, &ColorShader);
+        assert!(started.elapsed() < std::time::Duration::from_secs(1), "took {:?}", started.elapsed());
+        // A horizontal line y = 2.5 from the right edge to x = 3 (the last pixel left out).
+        let lit: Vec<usize> = (0..10).filter(|&x| fb.pixel(x, 2) == Some([255; 4])).collect();
+        assert_eq!(lit, (3..10).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn entering_the_clip_range() {
+        assert_eq!(steps_to_enter(-5, 1, 0, 10), 5);
+        assert_eq!(steps_to_enter(i32::MAX, -1, 0, 10), i32::MAX as i64 - 9);
+        assert_eq!(steps_to_enter(3, 1, 0, 10), 0);
+        assert_eq!(steps_to_enter(-5, -1, 0, 10), 0);
+    }
 }
