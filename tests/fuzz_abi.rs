@@ -776,8 +776,9 @@ fn random_calls_through_the_c_abi() {
 /// Each case runs in microseconds; the bugs they pin took seconds.
 const CASE_TIME_LIMIT: Duration = Duration::from_secs(1);
 
-/// Calls the fuzzer once found broken, each on a fresh context; none may panic, and the clean
-/// draw after them must be right.
+/// Calls the fuzzer found broken, or that lead to where it did, each on a fresh context: none
+/// may panic or take long, and the clean draw after them must be right. (The thin-line walk
+/// the fuzzer found taking 12.7 s is pinned by a raster unit test, src/raster/line.rs.)
 #[test]
 fn calls_the_fuzzer_found() {
     let _turn = ONE_CONTEXT_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
@@ -788,8 +789,8 @@ fn calls_the_fuzzer_found() {
             glScissor(0, i32::MIN, 10, 0);
             glRectf(-1.0, -1.0, 1.0, 1.0);
         }),
-        // A line to a point at infinity: clipping kept the infinite end point, and the raster
-        // walked 2^31 pixels towards the window (a wire cube of size 2e204 did it).
+        // Lines to points at infinity and at NaN: the clipped end point is NaN, which the line
+        // set-up must drop at once rather than walk from (its cast to i32 is 0 or i32::MAX).
         ("line to infinity", || {
             glBegin(GL_LINES);
             glVertex3f(0.0, 0.0, 0.0);
@@ -798,7 +799,6 @@ fn calls_the_fuzzer_found() {
             glVertex3f(0.0, 0.5, 0.0);
             glEnd();
         }),
-        // A NaN end point passed the line clipper and was drawn from pixel (0, 0).
         ("line to NaN", || {
             glBegin(GL_LINES);
             glVertex3f(f32::NAN, 0.0, 0.0);
