@@ -13,7 +13,7 @@
 //! softpipe (no more pixels off by more than 1, and no larger worst error). The figures are
 //! printed and written to target/extremes_exact/results.txt.
 
-mod support;
+mod common;
 
 use glint::cli::diff::run_with_timeout;
 use glint::image::RgbaImage;
@@ -224,7 +224,7 @@ fn distance(a: &RgbaImage, b: &RgbaImage, panel: &Panel) -> Distance {
 }
 
 fn results_dir() -> PathBuf {
-    support::cargo_output_dir().parent().expect("target dir").join("extremes_exact")
+    common::cargo_output_dir().parent().expect("target dir").join("extremes_exact")
 }
 
 fn glint_exe() -> &'static Path {
@@ -289,7 +289,7 @@ fn figures(d: Distance) -> String {
 
 #[test]
 fn glint_is_at_least_as_close_to_exact_as_softpipe() {
-    support::fresh_libglint();
+    common::library();
     std::fs::create_dir_all(results_dir()).expect("results dir");
     let mut table = format!(
         "{:<27} {:<34} {:>10} {:>10} {:>10}  (pixels off by >1, max difference)\n",

@@ -19,7 +19,6 @@
 
 use glint::abi::dispatch::{caught_panics, make_current, with_context};
 use glint::abi::enums::*;
-use glint::abi::gl::unimplemented::*;
 use glint::abi::gl::*;
 use glint::abi::glut::{glutDeviceGet, glutExtensionSupported, glutGet, glutGetModifiers, glutPostRedisplay};
 use glint::abi::glut_shapes::*;

@@ -114,6 +114,8 @@ impl Context {
             GL_DEPTH_WRITEMASK => Values::bools(&[s.depth_mask]),
             GL_COLOR_WRITEMASK => Values::bools(&s.color_mask),
             GL_CULL_FACE_MODE => enum_value(s.cull_face),
+            GL_DRAW_BUFFER => enum_value(s.draw_buffer),
+            GL_READ_BUFFER => enum_value(s.read_buffer),
             GL_FRONT_FACE => enum_value(s.front_face),
             GL_SHADE_MODEL => enum_value(s.shade_model),
             GL_LINE_WIDTH => Values::floats(&[s.line_width]),

@@ -93,6 +93,9 @@ pub struct RenderState {
     pub point_size: f32,
     pub scissor: [i32; 4],
     pub hints: Hints,
+    /// glDrawBuffer and glReadBuffer: glint has one colour buffer, so these only remember.
+    pub draw_buffer: GLenum,
+    pub read_buffer: GLenum,
 }
 
 impl RenderState {
@@ -113,6 +116,8 @@ impl RenderState {
             point_size: 1.0,
             scissor: [0, 0, width, height],
             hints: Hints::default(),
+            draw_buffer: GL_FRONT,
+            read_buffer: GL_FRONT,
         }
     }
 }

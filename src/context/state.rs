@@ -288,6 +288,25 @@ impl Context {
         *slot = mode;
     }
 
+    /// glDrawBuffer / glReadBuffer: every colour buffer name is accepted and remembered; glint
+    /// draws to and reads from its one colour buffer whatever the name.
+    pub fn select_buffer_name(&mut self, buffer: GLenum, for_drawing: bool) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        const NAMES: [GLenum; 9] =
+            [GL_NONE, GL_FRONT, GL_BACK, GL_LEFT, GL_RIGHT, GL_FRONT_LEFT, GL_FRONT_RIGHT, GL_BACK_LEFT, GL_BACK_RIGHT];
+        let valid = NAMES.contains(&buffer) || (for_drawing && buffer == GL_FRONT_AND_BACK);
+        if !valid {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        if for_drawing {
+            self.state.draw_buffer = buffer;
+        } else {
+            self.state.read_buffer = buffer;
+        }
+    }
+
     /// glFlush and glFinish: glint draws synchronously, so only the begin/end check remains.
     pub fn finish(&mut self) {
         self.refuse_inside_begin_end();

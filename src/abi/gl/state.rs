@@ -130,3 +130,13 @@ pub extern "C" fn glEnableClientState(array: GLenum) {
 pub extern "C" fn glDisableClientState(array: GLenum) {
     with_context(|c| c.set_client_state(array, false))
 }
+
+#[no_mangle]
+pub extern "C" fn glDrawBuffer(mode: GLenum) {
+    with_context(|c| c.select_buffer_name(mode, true))
+}
+
+#[no_mangle]
+pub extern "C" fn glReadBuffer(mode: GLenum) {
+    with_context(|c| c.select_buffer_name(mode, false))
+}

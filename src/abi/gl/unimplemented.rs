@@ -33,16 +33,6 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glDrawBuffer(mode: GLenum) {
-    unimplemented_call("glDrawBuffer");
-}
-
-#[no_mangle]
-pub extern "C" fn glReadBuffer(mode: GLenum) {
-    unimplemented_call("glReadBuffer");
-}
-
-#[no_mangle]
 pub extern "C" fn glIndexd(c: GLdouble) {
     unimplemented_call("glIndexd");
 }
