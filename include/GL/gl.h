@@ -908,6 +908,9 @@ GLAPI void glBlendFunc(GLenum sfactor, GLenum dfactor);
 
 GLAPI void glCallList(GLuint list);
 
+/**
+ * The names are read now, in their C type; the list base is added when the call executes.
+ */
 GLAPI void glCallLists(GLsizei n, GLenum type_, const GLvoid *lists);
 
 GLAPI void glClear(GLbitfield mask);
@@ -926,6 +929,10 @@ GLAPI void glClientActiveTexture(GLenum texture);
 
 GLAPI void glClientActiveTextureARB(GLenum texture);
 
+/**
+ * # Safety
+ * `equation` must point to four doubles (or be null, which is ignored).
+ */
 GLAPI void glClipPlane(GLenum plane, const GLdouble *equation);
 
 GLAPI void glColor3b(GLbyte red, GLbyte green, GLbyte blue);
@@ -1111,12 +1118,20 @@ GLAPI void glDrawElements(GLenum mode, GLsizei count, GLenum type_, const GLvoid
 
 GLAPI void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
 
+/**
+ * glDrawRangeElements (GL 1.2): the range is only a promise about the indices, so this draws
+ * exactly what glDrawElements would.
+ */
 GLAPI void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type_, const GLvoid *indices);
 
 GLAPI void glEdgeFlag(GLboolean flag);
 
 GLAPI void glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr);
 
+/**
+ * # Safety
+ * `flag` must point to one GLboolean (or be null, which is ignored).
+ */
 GLAPI void glEdgeFlagv(const GLboolean *flag);
 
 GLAPI void glEnable(GLenum cap);
@@ -1151,6 +1166,10 @@ GLAPI void glEvalPoint1(GLint i);
 
 GLAPI void glEvalPoint2(GLint i, GLint j);
 
+/**
+ * # Safety
+ * `buffer` must hold `size` values for as long as feedback mode writes to it.
+ */
 GLAPI void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
 
 GLAPI void glFinish(void);
@@ -1159,10 +1178,20 @@ GLAPI void glFlush(void);
 
 GLAPI void glFogf(GLenum pname, GLfloat param);
 
+/**
+ * # Safety
+ * `params` must point to as many values as `pname` takes (or be null).
+ */
 GLAPI void glFogfv(GLenum pname, const GLfloat *params);
 
 GLAPI void glFogi(GLenum pname, GLint param);
 
+/**
+ * Integer colours map [-2^31, 2^31-1] linearly onto [-1, 1], as GL says for glFogiv.
+ *
+ * # Safety
+ * `params` must point to as many values as `pname` takes (or be null).
+ */
 GLAPI void glFogiv(GLenum pname, const GLint *params);
 
 GLAPI void glFrontFace(GLenum mode);
@@ -1175,6 +1204,10 @@ GLAPI void glGenTextures(GLsizei n, GLuint *textures);
 
 GLAPI void glGetBooleanv(GLenum pname, GLboolean *params);
 
+/**
+ * # Safety
+ * `equation` must point to room for four doubles (or be null, which is ignored).
+ */
 GLAPI void glGetClipPlane(GLenum plane, GLdouble *equation);
 
 GLAPI void glGetColorTable(GLenum target, GLenum format, GLenum type_, GLvoid *table);
@@ -1233,6 +1266,10 @@ GLAPI void glGetPixelMapusv(GLenum map, GLushort *values);
 
 GLAPI void glGetPointerv(GLenum pname, GLvoid **params);
 
+/**
+ * # Safety
+ * `mask` must point to room for 128 bytes (or be null, which is ignored).
+ */
 GLAPI void glGetPolygonStipple(GLubyte *mask);
 
 GLAPI void glGetSeparableFilter(GLenum target, GLenum format, GLenum type_, GLvoid *row, GLvoid *column, GLvoid *span);
@@ -1567,6 +1604,10 @@ GLAPI void glPolygonMode(GLenum face, GLenum mode);
 
 GLAPI void glPolygonOffset(GLfloat factor, GLfloat units);
 
+/**
+ * # Safety
+ * `mask` must point to 128 bytes (or be null, which is ignored).
+ */
 GLAPI void glPolygonStipple(const GLubyte *mask);
 
 GLAPI void glPopAttrib(void);
@@ -1673,6 +1714,10 @@ GLAPI void glScalef(GLfloat x, GLfloat y, GLfloat z);
 
 GLAPI void glScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 
+/**
+ * # Safety
+ * `buffer` must hold `size` values for as long as selection mode writes to it.
+ */
 GLAPI void glSelectBuffer(GLsizei size, GLuint *buffer);
 
 GLAPI

@@ -293,8 +293,15 @@ FGAPI void glutBitmapCharacter(void *font, int character);
 
 FGAPI int glutBitmapHeight(void *font);
 
+/**
+ * The width of the widest line of `string`.
+ */
 FGAPI int glutBitmapLength(void *font, const unsigned char *string);
 
+/**
+ * glutBitmapString: the characters in a row; a newline goes back to where the string started
+ * and down one line.
+ */
 FGAPI void glutBitmapString(void *font, const unsigned char *string);
 
 FGAPI int glutBitmapWidth(void *font, int character);
@@ -492,7 +499,7 @@ FGAPI void glutSetMenuData(void *_data);
 
 FGAPI void glutSetMenuFont(int menuID, void *font);
 
-FGAPI void glutSetOption(int what, int value);
+FGAPI void glutSetOption(unsigned int what, int value);
 
 FGAPI void glutSetVertexAttribCoord3(GLint attrib);
 
@@ -526,7 +533,7 @@ FGAPI void glutSolidOctahedron(void);
 
 FGAPI void glutSolidRhombicDodecahedron(void);
 
-FGAPI void glutSolidSierpinskiSponge(GLint levels, const GLdouble *offset, GLdouble scale);
+FGAPI void glutSolidSierpinskiSponge(GLint levels, GLdouble *offset, GLdouble scale);
 
 FGAPI void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks);
 
@@ -560,6 +567,9 @@ FGAPI int glutStrokeLength(void *font, const unsigned char *string);
 
 FGAPI GLfloat glutStrokeLengthf(void *font, const unsigned char *string);
 
+/**
+ * glutStrokeString: a newline moves back to where the line started and down by the height.
+ */
 FGAPI void glutStrokeString(void *font, const unsigned char *string);
 
 FGAPI int glutStrokeWidth(void *font, int character);
@@ -610,7 +620,7 @@ FGAPI void glutWireOctahedron(void);
 
 FGAPI void glutWireRhombicDodecahedron(void);
 
-FGAPI void glutWireSierpinskiSponge(GLint levels, const GLdouble *offset, GLdouble scale);
+FGAPI void glutWireSierpinskiSponge(GLint levels, GLdouble *offset, GLdouble scale);
 
 FGAPI void glutWireSphere(GLdouble radius, GLint slices, GLint stacks);
 

@@ -1,6 +1,8 @@
 //! glGet{Boolean,Integer,Float,Double}v: every piece of state glint keeps, with GL's type
 //! conversions (section 6.1.2 of the specification).
 
+use super::attrib::MAX_ATTRIB_STACK_DEPTH;
+use super::lists::MAX_LIST_NESTING;
 use super::matrix::{self, MatrixMode};
 use super::state::MAX_VIEWPORT_DIM;
 use super::Context;
@@ -79,13 +81,24 @@ fn enum_value(e: GLenum) -> Values {
 impl Context {
     /// The value of `pname`, or `None` when glint has no such state (GL_INVALID_ENUM).
     pub fn get(&mut self, pname: GLenum) -> Option<Values> {
-        if let Some(on) = self.caps.get(pname) {
-            return Some(Values::bools(&[on]));
+        let on_off = |on: bool| Values::bools(&[on]);
+        // Each state group answers for its own pnames; the core state below answers the rest.
+        let delegated = (self.caps.get(pname).map(on_off))
+            .or_else(|| self.client_arrays.get(pname).map(on_off))
+            .or_else(|| self.lighting.get(pname))
+            .or_else(|| self.lists.get(pname))
+            .or_else(|| self.render_mode_get(pname))
+            .or_else(|| self.accum_get(pname))
+            .or_else(|| self.eval_get(pname))
+            .or_else(|| self.array_get(pname))
+            .or_else(|| self.raster_get(pname))
+            .or_else(|| self.pixel_transfer_get(pname))
+            .or_else(|| self.get_fog(pname))
+            .or_else(|| self.get_fragment(pname));
+        if delegated.is_some() {
+            return delegated;
         }
-        if let Some(on) = self.client_arrays.get(pname) {
-            return Some(Values::bools(&[on]));
-        }
-        if let Some(v) = self.lighting.get(pname) {
+        if let Some(v) = self.get_polygon(pname) {
             return Some(v);
         }
         let s = &self.state;
@@ -101,6 +114,8 @@ impl Context {
             GL_DEPTH_WRITEMASK => Values::bools(&[s.depth_mask]),
             GL_COLOR_WRITEMASK => Values::bools(&s.color_mask),
             GL_CULL_FACE_MODE => enum_value(s.cull_face),
+            GL_DRAW_BUFFER => enum_value(s.draw_buffer),
+            GL_READ_BUFFER => enum_value(s.read_buffer),
             GL_FRONT_FACE => enum_value(s.front_face),
             GL_SHADE_MODEL => enum_value(s.shade_model),
             GL_LINE_WIDTH => Values::floats(&[s.line_width]),
@@ -136,17 +151,17 @@ impl Context {
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Values::ints(&[8]),
             GL_DEPTH_BITS => Values::ints(&[24]),
             GL_STENCIL_BITS => Values::ints(&[8]),
-            GL_INDEX_BITS | GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
-                Values::ints(&[0])
-            }
+            GL_INDEX_BITS => Values::ints(&[0]),
             GL_SUBPIXEL_BITS => Values::ints(&[8]),
             GL_RGBA_MODE => Values::bools(&[true]),
             GL_INDEX_MODE => Values::bools(&[false]),
             GL_DOUBLEBUFFER | GL_STEREO => Values::bools(&[false]),
             GL_MAX_CLIP_PLANES => Values::ints(&[6]),
             GL_MAX_TEXTURE_SIZE => Values::ints(&[2048]),
-            GL_MAX_LIST_NESTING => Values::ints(&[64]),
-            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::ints(&[16]),
+            GL_MAX_LIST_NESTING => Values::ints(&[MAX_LIST_NESTING as i32]),
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::ints(&[MAX_ATTRIB_STACK_DEPTH as i32]),
+            GL_ATTRIB_STACK_DEPTH => Values::ints(&[self.attrib_stacks.server_depth() as i32]),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => Values::ints(&[self.attrib_stacks.client_depth() as i32]),
             GL_MAX_NAME_STACK_DEPTH => Values::ints(&[64]),
             GL_MAX_EVAL_ORDER => Values::ints(&[30]),
             GL_MAX_PIXEL_MAP_TABLE => Values::ints(&[256]),

@@ -9,12 +9,13 @@ use glam::{Vec3, Vec4};
 
 impl Context {
     pub fn begin(&mut self, mode: GLenum) {
-        let Some(mode) = Mode::from_gl(mode) else {
-            return self.record_error(GL_INVALID_ENUM);
-        };
+        // A nested glBegin is GL_INVALID_OPERATION whatever its mode, as in Mesa.
         if self.refuse_inside_begin_end() {
             return;
         }
+        let Some(mode) = Mode::from_gl(mode) else {
+            return self.record_error(GL_INVALID_ENUM);
+        };
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
         self.batch = Some(Batch { mode, vertices });
@@ -38,6 +39,7 @@ impl Context {
                 normal: self.current.normal,
                 color: self.current.color,
                 texcoord: self.current.texcoord,
+                edge_flag: self.current.edge_flag,
             });
         }
     }
@@ -45,6 +47,10 @@ impl Context {
     #[inline]
     pub fn color(&mut self, color: Vec4) {
         self.current.color = color;
+        if self.caps.is_on(GL_COLOR_MATERIAL) {
+            // The plan reads tracked colours from the vertex, so this needs no re-plan.
+            self.lighting.track_color(color);
+        }
     }
 
     #[inline]

@@ -1,12 +1,27 @@
 //! GL state: everything a context remembers between calls, the error flag, and the derivation
 //! of the vertex and primitive stages from that state (done once per state change).
 
+pub mod accum;
+pub mod arrays;
+pub mod attrib;
 pub mod caps;
+pub mod command;
+pub mod draw_pixels;
+pub mod eval;
+pub mod fog;
+pub mod fragment;
 pub mod get;
 pub mod immediate;
+pub mod lighting;
+pub mod lists;
 pub mod matrix;
+pub mod pixel_formats;
 pub mod pixels;
+pub mod polygon;
+pub mod raster_pos;
+pub mod select;
 pub mod state;
+pub mod user_clip;
 
 use crate::abi::enums::*;
 use crate::abi::types::GLenum;
@@ -27,11 +42,12 @@ pub struct CurrentAttribs {
     pub color: Vec4,
     pub normal: Vec3,
     pub texcoord: Vec4,
+    pub edge_flag: bool,
 }
 
 impl Default for CurrentAttribs {
     fn default() -> Self {
-        CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::W }
+        CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::W, edge_flag: true }
     }
 }
 
@@ -77,6 +93,9 @@ pub struct RenderState {
     pub point_size: f32,
     pub scissor: [i32; 4],
     pub hints: Hints,
+    /// glDrawBuffer and glReadBuffer: glint has one colour buffer, so these only remember.
+    pub draw_buffer: GLenum,
+    pub read_buffer: GLenum,
 }
 
 impl RenderState {
@@ -97,6 +116,8 @@ impl RenderState {
             point_size: 1.0,
             scissor: [0, 0, width, height],
             hints: Hints::default(),
+            draw_buffer: GL_FRONT,
+            read_buffer: GL_FRONT,
         }
     }
 }
@@ -122,10 +143,30 @@ pub struct Context {
     pub caps: Caps,
     pub current: CurrentAttribs,
     pub lighting: LightingState,
+    pub fragment: fragment::FragmentState,
+    pub fog: fog::FogParams,
+    /// glPolygonStipple's pattern (all ones initially).
+    pub polygon_stipple: crate::raster::StipplePattern,
+    /// glPolygonMode, glPolygonOffset and glLineStipple.
+    pub polygon: polygon::PolygonState,
+    /// glClipPlane's planes, in eye coordinates.
+    pub eye_clip_planes: [Vec4; crate::vertex::user_clip::MAX_USER_PLANES],
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
+    /// Where each vertex array lives (glVertexPointer and friends).
+    pub arrays: arrays::VertexArrays,
+    /// The current raster position (glRasterPos).
+    pub raster: raster_pos::RasterPos,
+    /// glPixelTransfer and glPixelZoom.
+    pub pixel_transfer: draw_pixels::PixelTransfer,
+    /// Display lists and the one being compiled.
+    pub lists: lists::DisplayLists,
+    /// glPushAttrib's and glPushClientAttrib's stacks.
+    pub attrib_stacks: attrib::AttribStacks,
     batch: Option<Batch>,
+    /// glMaterial calls inside the open glBegin/glEnd.
+    material_segments: Vec<lighting::MaterialSegment>,
     /// Vertices kept between batches so that immediate mode allocates nothing in steady state.
     spare_vertices: Vec<ObjectVertex>,
     clip_vertices: Vec<ClipVertex>,
@@ -133,6 +174,10 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     rasterizer: Rasterizer,
     stages: PrimitiveStages,
+    /// GL_RENDER, GL_SELECT or GL_FEEDBACK, with the selection and feedback state.
+    pub render_modes: select::RenderModes,
+    pub accum: accum::AccumBuffer,
+    pub evaluators: eval::Evaluators,
 }
 
 impl Context {
@@ -145,15 +190,29 @@ impl Context {
             caps: Caps::default(),
             current: CurrentAttribs::default(),
             lighting: LightingState::default(),
+            fragment: fragment::FragmentState::default(),
+            fog: fog::FogParams::default(),
+            polygon_stipple: [u32::MAX; 32],
+            polygon: polygon::PolygonState::default(),
+            eye_clip_planes: [Vec4::ZERO; crate::vertex::user_clip::MAX_USER_PLANES],
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
+            arrays: arrays::VertexArrays::default(),
+            raster: raster_pos::RasterPos::default(),
+            pixel_transfer: draw_pixels::PixelTransfer::default(),
+            lists: lists::DisplayLists::default(),
+            attrib_stacks: attrib::AttribStacks::default(),
             batch: None,
+            material_segments: Vec::new(),
             spare_vertices: Vec::new(),
             clip_vertices: Vec::new(),
             plans: None,
             framebuffer: Framebuffer::new(width, height),
             rasterizer: Rasterizer::new(),
             stages: PrimitiveStages::default(),
+            render_modes: select::RenderModes::default(),
+            accum: accum::AccumBuffer::default(),
+            evaluators: eval::Evaluators::default(),
         }
     }
 
@@ -164,8 +223,12 @@ impl Context {
         }
     }
 
-    /// glGetError: returns and clears the recorded error.
+    /// glGetError: returns and clears the recorded error. Between glBegin and glEnd it is itself
+    /// an invalid call: it records GL_INVALID_OPERATION and returns 0, as Mesa does.
     pub fn take_error(&mut self) -> GLenum {
+        if self.refuse_inside_begin_end() {
+            return GL_NO_ERROR;
+        }
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
@@ -202,29 +265,36 @@ impl Context {
         let phong = self.state.shade_model == GL_PHONG_WIN;
         let color = match (lighting, phong) {
             (false, _) => ColorStage::PassThrough,
-            (true, false) => ColorStage::PerVertex(LightingPlan::new(&self.lighting)),
-            (true, true) => ColorStage::PerPixel(LightingPlan::new(&self.lighting)),
+            (true, false) => ColorStage::PerVertex(LightingPlan::new(&self.lighting, &self.light_enables())),
+            (true, true) => ColorStage::PerPixel(LightingPlan::new(&self.lighting, &self.light_enables())),
         };
         let vertex = VertexPlan {
             modelview,
             modelview_projection: projection * modelview,
             normals: NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL)),
             color,
+            fog: self.fog_enabled(),
         };
         let pixel_lighting = match &vertex.color {
             ColorStage::PerPixel(plan) => Some(plan.clone()),
             _ => None,
         };
+        let ops = self.fragment_ops(vertex.layout().rasterized);
         let draw = DrawState {
+            polygon_ops: FragmentOps { polygon_stipple: self.polygon_stipple_pattern(), ..ops },
             viewport: self.viewport_transform(),
             cull: self.cull_mode(),
             front_face_ccw: self.state.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,
             layout: vertex.layout(),
-            ops: self.fragment_ops(),
+            ops,
             line_width: self.state.line_width,
             point_size: self.state.point_size,
             pixel_lighting,
+            user_clip: self.user_clip_planes(),
+            polygon_modes: self.polygon_modes(),
+            offset: self.polygon_offset_stage(),
+            line_stipple: self.line_stipple(),
         };
         Plans { vertex, draw }
     }
@@ -254,22 +324,33 @@ impl Context {
         })
     }
 
-    fn fragment_ops(&self) -> FragmentOps {
+    /// The per-fragment operations; `rasterized` attributes reach the rasterizer (the fog
+    /// coordinate, when fog is on, is the last).
+    fn fragment_ops(&self, rasterized: usize) -> FragmentOps {
         FragmentOps {
             depth_test: self.caps.is_on(GL_DEPTH_TEST).then(|| depth_func(self.state.depth_func)),
             depth_write: self.state.depth_mask,
             color_mask: self.state.color_mask,
             scissor: self.scissor_rect(),
+            fog: self.fog_enabled().then(|| self.fog.stage(rasterized - 1)),
+            ..self.fragment_test_ops()
         }
     }
 
     /// Runs a finished batch through the vertex and primitive stages into the framebuffer.
     fn draw_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
+        if self.render_modes.mode() != select::RenderMode::Render {
+            return self.select_or_feedback_batch(mode, vertices);
+        }
+        if self.has_material_segments() {
+            return self.draw_batch_with_material_segments(mode, vertices);
+        }
         if self.plans.is_none() {
             self.plans = Some(self.build_plans());
         }
         let Some(plans) = self.plans.as_ref() else { return };
         plans.vertex.run(vertices, &mut self.clip_vertices);
+        self.stages.capture_edge_flags(&plans.draw, vertices.iter().map(|v| v.edge_flag));
         let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
         self.stages.draw(mode, &self.clip_vertices, &plans.draw, &mut target);
     }

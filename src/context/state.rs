@@ -23,6 +23,9 @@ impl Context {
         if on && !Caps::is_drawn(cap) {
             report_once(&format!("capability 0x{cap:04X} is accepted but not drawn yet"));
         }
+        if cap == GL_COLOR_MATERIAL {
+            self.color_material_changed();
+        }
         self.invalidate();
     }
 
@@ -43,6 +46,9 @@ impl Context {
     }
 
     pub fn set_client_state(&mut self, array: GLenum, on: bool) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         if !self.client_arrays.set(array, on) {
             self.record_error(GL_INVALID_ENUM);
         }
@@ -91,6 +97,9 @@ impl Context {
     }
 
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
             return self.record_error(GL_INVALID_VALUE);
         }
@@ -98,6 +107,9 @@ impl Context {
     }
 
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         if l == r || b == t || n == f {
             return self.record_error(GL_INVALID_VALUE);
         }
@@ -274,6 +286,25 @@ impl Context {
             _ => return self.record_error(GL_INVALID_ENUM),
         };
         *slot = mode;
+    }
+
+    /// glDrawBuffer / glReadBuffer: every colour buffer name is accepted and remembered; glint
+    /// draws to and reads from its one colour buffer whatever the name.
+    pub fn select_buffer_name(&mut self, buffer: GLenum, for_drawing: bool) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        const NAMES: [GLenum; 9] =
+            [GL_NONE, GL_FRONT, GL_BACK, GL_LEFT, GL_RIGHT, GL_FRONT_LEFT, GL_FRONT_RIGHT, GL_BACK_LEFT, GL_BACK_RIGHT];
+        let valid = NAMES.contains(&buffer) || (for_drawing && buffer == GL_FRONT_AND_BACK);
+        if !valid {
+            return self.record_error(GL_INVALID_ENUM);
+        }
+        if for_drawing {
+            self.state.draw_buffer = buffer;
+        } else {
+            self.state.read_buffer = buffer;
+        }
     }
 
     /// glFlush and glFinish: glint draws synchronously, so only the begin/end check remains.

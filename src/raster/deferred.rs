@@ -222,14 +222,15 @@ impl Deferred {
 
     /// Draws every queued primitive into `color` and `depth` (a framebuffer of `width` x
     /// `height`) and empties the queue. With `free_states`, the registered states go too.
-    pub fn draw(&mut self, color: &mut [[u8; 4]], depth: &mut [u32], width: usize, height: usize, free_states: bool) {
+    pub fn draw(&mut self, color: &mut [[u8; 4]], depth: &mut [u32], stencil: &mut [u8], width: usize, height: usize, free_states: bool) {
         if !self.commands.is_empty() && width > 0 {
             let band_len = BAND_ROWS * width;
             let threads = self.threads.min(self.bins.len()).max(1);
             let mut work: Vec<Vec<Band>> = (0..threads).map(|_| Vec::new()).collect();
-            for (i, (c, d)) in color.chunks_mut(band_len).zip(depth.chunks_mut(band_len)).enumerate() {
+            let bands = color.chunks_mut(band_len).zip(depth.chunks_mut(band_len)).zip(stencil.chunks_mut(band_len));
+            for (i, ((color, depth), stencil)) in bands.enumerate() {
                 if !self.bins[i].is_empty() {
-                    work[i % threads].push(Band { index: i, color: c, depth: d });
+                    work[i % threads].push(Band { index: i, color, depth, stencil });
                 }
             }
             let queue = Queue { commands: &self.commands, floats: &self.floats, states: &self.states, bins: &self.bins, width, height };
@@ -247,7 +248,7 @@ impl Deferred {
                 bin.clear();
             }
         }
-        if free_states {
+        if free_states && !self.states.is_empty() {
             self.states.clear();
             self.generation += 1;
         }
@@ -259,6 +260,7 @@ struct Band<'a> {
     index: usize,
     color: &'a mut [[u8; 4]],
     depth: &'a mut [u32],
+    stencil: &'a mut [u8],
 }
 
 /// What all threads read while drawing a queue.
@@ -274,14 +276,14 @@ struct Queue<'q> {
 
 impl Queue<'_> {
     fn draw_bands(&self, bands: Vec<Band>) {
-        for Band { index, color, depth } in bands {
+        for Band { index, color, depth, stencil } in bands {
             let first_row = index * BAND_ROWS;
             let rows = color.len() / self.width;
             let rect = PixelRect { x0: 0, y0: first_row as i32, x1: self.width as i32, y1: (first_row + rows) as i32 };
             for &c in &self.bins[index] {
                 let command = &self.commands[c as usize];
                 let Some(state) = self.states.get(command.state as usize) else { continue };
-                let target = PixelTarget { color: &mut *color, depth: &mut *depth, width: self.width, height: self.height, first_row };
+                let target = PixelTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, height: self.height, first_row };
                 state.program.draw(BandJob { command, floats: self.floats, state, target, band: rect });
             }
         }

@@ -26,7 +26,7 @@ impl Framebuffer {
 
     /// Draws everything queued and frees the registered states.
     pub fn finish(&mut self) {
-        self.queue.draw(&mut self.color, &mut self.depth, self.width, self.height, true);
+        self.queue.draw(&mut self.color, &mut self.depth, &mut self.stencil, self.width, self.height, true);
     }
 
     /// How many threads draw the queue (1 draws it on the calling thread). The default is
@@ -69,7 +69,7 @@ impl Framebuffer {
     /// Draws a full queue, keeping the states that queued primitives still refer to.
     fn make_room(&mut self) {
         if self.queue.is_full() {
-            self.queue.draw(&mut self.color, &mut self.depth, self.width, self.height, false);
+            self.queue.draw(&mut self.color, &mut self.depth, &mut self.stencil, self.width, self.height, false);
         }
     }
 

@@ -28,8 +28,22 @@ impl Plane {
 
     /// The part of the quad's base value that is the same for the whole quad row.
     #[inline(always)]
-    fn row_term(&self, quad_y: f32) -> f32 {
+    pub(crate) fn row_term(&self, quad_y: f32) -> f32 {
         self.dady * quad_y
+    }
+
+    /// The value at pixel `x` of a row whose quad-row term is `row_term`.
+    #[inline(always)]
+    pub(crate) fn at(&self, x: i32, row_term: f32, bottom_of_quad: bool) -> f32 {
+        let quad_x = (x & !1) as f32;
+        let mut v = (self.a0 + self.dadx * quad_x) + row_term;
+        if x & 1 != 0 {
+            v += self.dadx;
+        }
+        if bottom_of_quad {
+            v += self.dady;
+        }
+        v
     }
 }
 
@@ -143,6 +157,7 @@ impl Plane {
 pub(crate) struct PixelTarget<'a> {
     pub color: &'a mut [[u8; 4]],
     pub depth: &'a mut [u32],
+    pub stencil: &'a mut [u8],
     pub width: usize,
     /// The framebuffer's full height, to turn raster rows into framebuffer rows.
     pub height: usize,
@@ -152,18 +167,18 @@ pub(crate) struct PixelTarget<'a> {
 impl<'a> PixelTarget<'a> {
     pub fn whole(fb: &'a mut Framebuffer) -> PixelTarget<'a> {
         let (width, height) = (fb.width(), fb.height());
-        PixelTarget { color: &mut fb.color, depth: &mut fb.depth, width, height, first_row: 0 }
+        PixelTarget { color: &mut fb.color, depth: &mut fb.depth, stencil: &mut fb.stencil, width, height, first_row: 0 }
     }
 
     /// The same pixels, borrowed again for a shorter time.
     pub fn reborrow(&mut self) -> PixelTarget<'_> {
-        PixelTarget { color: self.color, depth: self.depth, width: self.width, height: self.height, first_row: self.first_row }
+        PixelTarget { color: self.color, depth: self.depth, stencil: self.stencil, width: self.width, height: self.height, first_row: self.first_row }
     }
 
     /// The index of the first pixel of raster row `row`, which the caller has clipped to the
     /// target's rows.
     #[inline(always)]
-    fn row_start(&self, row: i32) -> usize {
+    pub(crate) fn row_start(&self, row: i32) -> usize {
         (self.height - 1 - row as usize - self.first_row) * self.width
     }
 }
@@ -263,6 +278,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// Shades pixels `x0 <= x < x1` of raster row `row`; the caller has clipped them.
     #[inline]
     pub fn span(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
+        if self.ops.needs_full_path() {
+            return super::fragment_ops::span_with_ops(self, interp, row, x0, x1);
+        }
         use depth_code::*;
         let bottom = row & 1 != 0;
         match (depth_code(self.ops.depth_test), bottom) {

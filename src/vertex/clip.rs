@@ -2,11 +2,29 @@
 //! (and, later, user planes), interpolating every carried attribute at the new vertices.
 //! Geometry crossing the near plane or the eye plane keeps its visible part.
 
+use super::user_clip::{UserPlanes, FIRST_USER_BIT, MAX_USER_PLANES};
 use super::ClipVertex;
 use glam::Vec4;
 
-/// Up to 3 vertices plus one per plane.
-pub const MAX_CLIPPED: usize = 3 + 6 + 6;
+/// Up to 3 vertices plus one per plane (six view planes, six user planes).
+pub const MAX_CLIPPED: usize = 3 + 6 + MAX_USER_PLANES;
+
+/// Bit i set when a vertex is outside plane i: the view planes, then the user planes.
+pub type ClipCode = u16;
+
+/// Plane `i` of the outcode bits.
+#[inline]
+fn plane_for_bit(i: usize, user: &UserPlanes) -> Vec4 {
+    if i < FIRST_USER_BIT { VIEW_PLANES[i] } else { user.plane(i - FIRST_USER_BIT) }
+}
+
+const PLANE_COUNT: usize = FIRST_USER_BIT + MAX_USER_PLANES;
+
+/// The outcode of a vertex against the view volume and the enabled user planes.
+#[inline]
+pub fn outcode_with(clip: Vec4, user: &UserPlanes) -> ClipCode {
+    outcode(clip) as ClipCode | user.outcode(clip)
+}
 
 /// The six view-volume planes as vectors p with p . clip >= 0 inside.
 const VIEW_PLANES: [Vec4; 6] = [
@@ -34,12 +52,16 @@ pub fn outcode(clip: Vec4) -> u8 {
 /// A polygon being clipped, held in fixed storage so clipping allocates nothing.
 pub struct ClipPolygon {
     pub verts: [ClipVertex; MAX_CLIPPED],
+    /// Whether the edge from vertex k to vertex k+1 is drawn by glPolygonMode(GL_LINE) (and
+    /// vertex k by GL_POINT): as in softpipe's draw module, edges cut along a view plane are
+    /// not, edges cut along a user plane are.
+    pub edges: [bool; MAX_CLIPPED],
     pub len: usize,
 }
 
 impl ClipPolygon {
     pub fn new() -> Self {
-        ClipPolygon { verts: [ClipVertex::default(); MAX_CLIPPED], len: 0 }
+        ClipPolygon { verts: [ClipVertex::default(); MAX_CLIPPED], edges: [true; MAX_CLIPPED], len: 0 }
     }
 
     pub fn as_slice(&self) -> &[ClipVertex] {
@@ -66,17 +88,23 @@ fn interpolate(inside: &ClipVertex, outside: &ClipVertex, t: f32, n: usize) -> C
 
 /// Clips triangle `tri` (carrying `n` attributes) against every plane its vertices are outside
 /// of, writing the resulting convex polygon into `out` (empty when nothing is visible).
-pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [u8; 3], n: usize, out: &mut ClipPolygon, scratch: &mut ClipPolygon) {
+pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [ClipCode; 3], n: usize, user: &UserPlanes, out: &mut ClipPolygon, scratch: &mut ClipPolygon) {
+    clip_triangle_with_edges(tri, codes, [true; 3], n, user, out, scratch)
+}
+
+/// [`clip_triangle`] for a triangle whose edges (k to k+1) are drawn as `edges` says.
+pub fn clip_triangle_with_edges(tri: [&ClipVertex; 3], codes: [ClipCode; 3], edges: [bool; 3], n: usize, user: &UserPlanes, out: &mut ClipPolygon, scratch: &mut ClipPolygon) {
     out.len = 3;
+    out.edges[..3].copy_from_slice(&edges);
     for (k, v) in tri.iter().enumerate() {
         out.verts[k] = **v;
     }
     let planes_crossed = codes[0] | codes[1] | codes[2];
-    for (i, plane) in VIEW_PLANES.iter().enumerate() {
+    for i in 0..PLANE_COUNT {
         if planes_crossed & (1 << i) == 0 {
             continue;
         }
-        clip_against(plane, n, out, scratch);
+        clip_against(&plane_for_bit(i, user), i >= FIRST_USER_BIT, n, out, scratch);
         std::mem::swap(out, scratch);
         if out.len < 3 {
             out.len = 0;
@@ -85,7 +113,7 @@ pub fn clip_triangle(tri: [&ClipVertex; 3], codes: [u8; 3], n: usize, out: &mut 
     }
 }
 
-fn clip_against(plane: &Vec4, n: usize, input: &ClipPolygon, output: &mut ClipPolygon) {
+fn clip_against(plane: &Vec4, user_plane: bool, n: usize, input: &ClipPolygon, output: &mut ClipPolygon) {
     output.len = 0;
     let count = input.len;
     for k in 0..count {
@@ -93,8 +121,9 @@ fn clip_against(plane: &Vec4, n: usize, input: &ClipPolygon, output: &mut ClipPo
         let b = &input.verts[(k + 1) % count];
         let (da, db) = (plane.dot(a.clip), plane.dot(b.clip));
         let (a_in, b_in) = (da >= 0.0, db >= 0.0);
+        let a_edge = input.edges[k];
         if a_in {
-            push(output, *a);
+            push(output, *a, a_edge);
         }
         if a_in != b_in {
             let v = if a_in {
@@ -102,29 +131,32 @@ fn clip_against(plane: &Vec4, n: usize, input: &ClipPolygon, output: &mut ClipPo
             } else {
                 interpolate(b, a, db / (db - da), n)
             };
-            push(output, v);
+            // Leaving, the new edge runs along the plane; coming back in, it is part of a-b.
+            push(output, v, if a_in { user_plane } else { a_edge });
         }
     }
 }
 
 #[inline]
-fn push(poly: &mut ClipPolygon, v: ClipVertex) {
+fn push(poly: &mut ClipPolygon, v: ClipVertex, edge: bool) {
     if poly.len < MAX_CLIPPED {
         poly.verts[poly.len] = v;
+        poly.edges[poly.len] = edge;
         poly.len += 1;
     }
 }
 
 /// Clips a line segment; returns the visible part or `None`.
-pub fn clip_line(a: &ClipVertex, b: &ClipVertex, codes: [u8; 2], n: usize) -> Option<[ClipVertex; 2]> {
+pub fn clip_line(a: &ClipVertex, b: &ClipVertex, codes: [ClipCode; 2], n: usize, user: &UserPlanes) -> Option<[ClipVertex; 2]> {
     if codes[0] & codes[1] != 0 {
         return None;
     }
     let (mut t0, mut t1) = (0.0f32, 1.0f32);
-    for (i, plane) in VIEW_PLANES.iter().enumerate() {
+    for i in 0..PLANE_COUNT {
         if (codes[0] | codes[1]) & (1 << i) == 0 {
             continue;
         }
+        let plane = plane_for_bit(i, user);
         let (da, db) = (plane.dot(a.clip), plane.dot(b.clip));
         if da < 0.0 && db < 0.0 {
             return None;
@@ -155,9 +187,9 @@ mod tests {
     #[test]
     fn triangle_through_near_plane_keeps_visible_part() {
         let tri = [vertex(0.0, 0.0, -2.0, 1.0), vertex(0.5, 0.0, 0.0, 1.0), vertex(0.0, 0.5, 0.0, 1.0)];
-        let codes = tri.map(|v| outcode(v.clip));
+        let codes = tri.map(|v| outcode(v.clip) as ClipCode);
         let (mut out, mut scratch) = (ClipPolygon::new(), ClipPolygon::new());
-        clip_triangle([&tri[0], &tri[1], &tri[2]], codes, 0, &mut out, &mut scratch);
+        clip_triangle([&tri[0], &tri[1], &tri[2]], codes, 0, &UserPlanes::default(), &mut out, &mut scratch);
         assert_eq!(out.len, 4);
         assert!(out.as_slice().iter().all(|v| v.clip.z >= -v.clip.w - 1e-6));
     }

@@ -3,12 +3,19 @@
 //! [`DrawState`] the GL layer builds once per state change.
 
 use super::assemble::{assemble, Assembled, Mode};
-use super::clip::{clip_line, clip_triangle, outcode, ClipPolygon};
+use super::clip::{clip_line, clip_triangle_with_edges, outcode_with, ClipCode, ClipPolygon};
+use super::offset::PolygonOffset;
+use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
+use super::user_clip::UserPlanes;
+use super::fog;
 use super::lighting::LightingPlan;
 use super::{layout, AttribLayout, ClipVertex};
-use crate::raster::{ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading, StateId, MAX_VARYINGS};
-use std::sync::Arc;
+use crate::raster::{
+    ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading,
+    StateId, StippleCounter, MAX_VARYINGS,
+};
 use glam::Vec3;
+use std::sync::Arc;
 
 /// Which faces glCullFace discards.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,10 +67,20 @@ pub struct DrawState {
     pub flat: bool,
     pub layout: AttribLayout,
     pub ops: FragmentOps,
+    /// `ops` plus what applies to polygons only (the polygon stipple).
+    pub polygon_ops: FragmentOps,
     pub line_width: f32,
     pub point_size: f32,
     /// The lighting evaluated per pixel, for GL_PHONG_WIN.
     pub pixel_lighting: Option<LightingPlan>,
+    /// The enabled glClipPlane planes, in clip coordinates.
+    pub user_clip: UserPlanes,
+    /// glPolygonMode for each face.
+    pub polygon_modes: PolygonModes,
+    /// glPolygonOffset, when enabled for some polygon mode.
+    pub offset: Option<PolygonOffset>,
+    /// glLineStipple, when GL_LINE_STIPPLE is on.
+    pub line_stipple: Option<LineStipple>,
 }
 
 /// Scratch storage reused across batches.
@@ -71,18 +88,45 @@ pub struct DrawState {
 pub struct PrimitiveStages {
     clipped: ClipPolygon,
     scratch: ClipPolygon,
-    outcodes: Vec<u8>,
+    outcodes: Vec<ClipCode>,
+    /// glEdgeFlag of each vertex of the batch (empty when every polygon is filled).
+    edge_flags: Vec<bool>,
+    stipple: StippleCounter,
     /// The window coordinates of the batch's vertices that are inside the view volume, each
     /// computed once however many primitives share it.
     window: Vec<RasterVertex>,
     registered: Option<RegisteredStates>,
+    /// The framebuffer states of the batch being drawn.
+    ids: StateIds,
 }
 
-/// The rasterizer states registered for the last [`DrawState`] drawn.
+/// The framebuffer states for one [`DrawState`]: polygons (whose fragment operations include
+/// the polygon stipple) and other primitives, each front- and back-facing (which only per-pixel
+/// lighting tells apart).
+#[derive(Clone, Copy, Debug, Default)]
+struct StateIds {
+    polygon: [Option<StateId>; 2],
+    other: [Option<StateId>; 2],
+}
+
+impl StateIds {
+    fn polygon(&self, back_facing: bool) -> Option<StateId> {
+        self.polygon[back_facing as usize]
+    }
+
+    fn other(&self, back_facing: bool) -> Option<StateId> {
+        self.other[back_facing as usize]
+    }
+
+    fn all_valid(&self, fb: &Framebuffer) -> bool {
+        self.polygon.iter().chain(&self.other).all(|id| id.is_some_and(|id| fb.is_state_valid(id)))
+    }
+}
+
+/// The states registered for the last [`DrawState`] drawn.
 struct RegisteredStates {
     draw: DrawState,
-    front: StateId,
-    back: StateId,
+    ids: StateIds,
 }
 
 /// The shader for a primitive: plain colour, colour plus separate specular, or per-pixel lighting.
@@ -125,68 +169,90 @@ pub struct Target<'a> {
 }
 
 impl PrimitiveStages {
+    /// Keeps the batch's edge flags for glPolygonMode(GL_LINE / GL_POINT); call before [`Self::draw`].
+    pub fn capture_edge_flags(&mut self, state: &DrawState, flags: impl Iterator<Item = bool>) {
+        self.edge_flags.clear();
+        if !state.polygon_modes.all_filled() {
+            self.edge_flags.extend(flags);
+        }
+    }
+
     /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`: they are
     /// queued on the framebuffer, which draws them before anything reads it.
     pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
-        let ids = self.register(state, target.fb);
-        let n = state.layout.carried;
+        self.ids = self.register(state, target.fb);
         self.outcodes.clear();
-        self.outcodes.extend(verts.iter().map(|v| outcode(v.clip)));
+        self.outcodes.extend(verts.iter().map(|v| outcode_with(v.clip, &state.user_clip)));
+        let n = state.layout.carried;
         self.window.clear();
         self.window.extend(verts.iter().zip(&self.outcodes).map(|(v, &code)| {
             if code == 0 { state.viewport.to_window(v, n) } else { RasterVertex::default() }
         }));
         let codes = std::mem::take(&mut self.outcodes);
+        let mut triangle_index = 0;
         assemble(mode, verts.len(), |prim| match prim {
-            Assembled::Triangle { v, provoking } => self.triangle(verts, &codes, v, provoking, state, ids, target.fb),
-            Assembled::Line { v, provoking } => self.line(verts, &codes, v, provoking, state, ids, target.fb),
-            Assembled::Point(i) => self.point(i, codes[i], state, ids, target.fb),
+            Assembled::Triangle { v, provoking } => {
+                let edges = unfilled::triangle_edges(mode, triangle_index, verts.len(), v, &self.edge_flags);
+                triangle_index += 1;
+                self.triangle(verts, &codes, v, provoking, edges, state, target)
+            }
+            Assembled::Line { v, provoking } => {
+                let starts_primitive = mode == Mode::Lines || v == [0, 1];
+                self.line(verts, &codes, v, provoking, starts_primitive, state, target)
+            }
+            Assembled::Point(i) => self.point(i, codes[i], state, target),
         });
         self.outcodes = codes;
     }
 
-    /// The framebuffer states for `state`, front- and back-facing, registered again only when
-    /// the state changed or the framebuffer freed them.
-    fn register(&mut self, state: &DrawState, fb: &mut Framebuffer) -> [StateId; 2] {
+    /// The framebuffer states for `state`, registered again only when the state changed or the
+    /// framebuffer freed them.
+    fn register(&mut self, state: &DrawState, fb: &mut Framebuffer) -> StateIds {
         if let Some(r) = &self.registered {
-            if fb.is_state_valid(r.front) && fb.is_state_valid(r.back) && r.draw == *state {
-                return [r.front, r.back];
+            if r.draw == *state && r.ids.all_valid(fb) {
+                return r.ids;
             }
         }
-        let raster_state = |program: Arc<dyn ShaderProgram>| RasterState { ops: state.ops, varying_count: state.layout.rasterized, program };
-        let (front, back) = match (&state.pixel_lighting, state.layout.secondary) {
+        let programs: [Arc<dyn ShaderProgram>; 2] = match (&state.pixel_lighting, state.layout.secondary) {
             (Some(plan), _) => {
                 let plan = Arc::new(plan.clone());
-                let front = fb.register_state(raster_state(Arc::new(PixelLightingShader { plan: plan.clone(), back_facing: false })));
-                let back = fb.register_state(raster_state(Arc::new(PixelLightingShader { plan, back_facing: true })));
-                (front, back)
+                [Arc::new(PixelLightingShader { plan: plan.clone(), back_facing: false }), Arc::new(PixelLightingShader { plan, back_facing: true })]
             }
             (None, true) => {
-                let id = fb.register_state(raster_state(Arc::new(ColorSumShader)));
-                (id, id)
+                let program: Arc<dyn ShaderProgram> = Arc::new(ColorSumShader);
+                [program.clone(), program]
             }
             (None, false) => {
-                let id = fb.register_state(raster_state(Arc::new(ColorShader)));
-                (id, id)
+                let program: Arc<dyn ShaderProgram> = Arc::new(ColorShader);
+                [program.clone(), program]
             }
         };
-        self.registered = Some(RegisteredStates { draw: state.clone(), front, back });
-        [front, back]
+        let mut register = |ops: FragmentOps, program: &Arc<dyn ShaderProgram>| {
+            Some(fb.register_state(RasterState { ops, varying_count: state.layout.rasterized, program: program.clone() }))
+        };
+        let mut ids = StateIds::default();
+        for (back, program) in programs.iter().enumerate() {
+            ids.polygon[back] = register(state.polygon_ops, program);
+            ids.other[back] = register(state.ops, program);
+        }
+        self.registered = Some(RegisteredStates { draw: state.clone(), ids });
+        ids
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn triangle(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 3], provoking: usize, state: &DrawState, ids: [StateId; 2], fb: &mut Framebuffer) {
+    fn triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, edges: TriangleEdges, state: &DrawState, target: &mut Target) {
         let c = v.map(|i| codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return; // wholly outside one plane
         }
         if c[0] | c[1] | c[2] == 0 {
-            // Wholly inside: clipping would hand back the same three vertices.
+            // Wholly inside: clipping would hand back the same three vertices and edge flags.
+            self.clipped.edges[..3].copy_from_slice(&edges.drawn);
             let mut window = v.map(|i| self.window[i]);
-            return polygon(&mut window, &verts[provoking], state, ids, fb);
+            return self.polygon(&mut window, &verts[provoking], edges, state, target);
         }
         let n = state.layout.carried;
-        clip_triangle([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, n, &mut self.clipped, &mut self.scratch);
+        clip_triangle_with_edges([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, edges.drawn, n, &state.user_clip, &mut self.clipped, &mut self.scratch);
         let poly = &self.clipped;
         if poly.len < 3 {
             return;
@@ -195,68 +261,149 @@ impl PrimitiveStages {
         for (k, cv) in poly.as_slice().iter().enumerate() {
             window[k] = state.viewport.to_window(cv, n);
         }
-        polygon(&mut window[..poly.len], &verts[provoking], state, ids, fb);
+        let len = poly.len;
+        self.polygon(&mut window[..len], &verts[provoking], edges, state, target);
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn line(&mut self, verts: &[ClipVertex], codes: &[u8], v: [usize; 2], provoking: usize, state: &DrawState, ids: [StateId; 2], fb: &mut Framebuffer) {
-        let n = state.layout.carried;
-        let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n) else { return };
-        let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
-        let shading = if state.flat {
-            for x in w.iter_mut() {
-                x.varyings = verts[provoking].attrs;
+    /// Facing, culling, two-sided colours, fog, flat shading, polygon mode and offset for a
+    /// convex polygon in window coordinates (a triangle, or what clipping made of one, whose
+    /// edge flags are in `self.clipped`), then its fan of triangles.
+    fn polygon(&mut self, window: &mut [RasterVertex], provoking: &ClipVertex, edges: TriangleEdges, state: &DrawState, target: &mut Target) {
+        let area = signed_area(window);
+        if !(area != 0.0) {
+            return; // degenerate (or NaN) in window space
+        }
+        let front = (area > 0.0) == state.front_face_ccw;
+        if let Some(cull) = state.cull {
+            if cull == CullFace::FrontAndBack || (cull == CullFace::Front) == front {
+                return;
             }
-            Shading::Flat
+        }
+        let back_colors = state.layout.two_sided && !front;
+        if back_colors {
+            for w in window.iter_mut() {
+                select_back_colors(&mut w.varyings);
+            }
+        }
+        let fogged = state.ops.fog.is_some();
+        if fogged {
+            window.iter_mut().for_each(|w| fog::place_for_raster(&mut w.varyings, &state.layout));
+        }
+        let shading = if state.flat && !state.layout.per_pixel_lighting {
+            let mut flat = provoking.attrs;
+            if back_colors {
+                select_back_colors(&mut flat);
+            }
+            for w in window.iter_mut() {
+                set_flat(&mut w.varyings, &flat, fogged, &state.layout);
+            }
+            flat_shading(fogged)
         } else {
             Shading::Smooth
         };
-        fb.queue_line(&w, state.line_width, shading, ids[0]);
+        let fill_mode = state.polygon_modes.for_face(front);
+        if fill_mode != FillMode::Fill {
+            let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
+            let drawn = self.clipped.edges;
+            let pieces = |p: Piece| self.unfilled_piece(&p, &prim, state, !front, target);
+            return unfilled::decompose(window, &drawn[..window.len()], edges.order, edges.starts_primitive, fill_mode, state.offset.as_ref(), pieces);
+        }
+        self.stipple.reset();
+        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.polygon_ops };
+        let offset = state.offset.filter(|o| o.fill);
+        let order = if window.len() > 3 { [1, 2, 0] } else { edges.order };
+        for k in 1..window.len() - 1 {
+            let mut tri = [window[0], window[k], window[k + 1]];
+            if let Some(off) = &offset {
+                // Offset in the draw module's vertex order, then drawn in glint's.
+                let mut ordered = order.map(|i| tri[i]);
+                off.apply(&mut ordered);
+                for (i, o) in order.iter().zip(ordered.iter()) {
+                    tri[*i].z = o.z;
+                }
+            }
+            if let Some(id) = self.ids.polygon(!front) {
+                target.fb.queue_triangle(&tri, prim.shading, id);
+            }
+        }
     }
 
-    fn point(&mut self, i: usize, code: u8, state: &DrawState, ids: [StateId; 2], fb: &mut Framebuffer) {
+    /// Draws a line or point of a glPolygonMode(GL_LINE / GL_POINT) polygon.
+    fn unfilled_piece(&mut self, piece: &Piece, prim: &Primitive, state: &DrawState, back_facing: bool, target: &mut Target) {
+        match piece {
+            Piece::RestartStipple => self.stipple.reset(),
+            Piece::Line(w) => self.raster_line(w, prim, state, back_facing, target),
+            Piece::Point(p) => {
+                if let Some(id) = self.ids.other(back_facing) {
+                    target.fb.queue_point(p, state.point_size, prim.shading, id);
+                }
+            }
+        }
+    }
+
+    /// Draws a window-space line, cut into its "on" pieces when the line stipple is on.
+    fn raster_line(&mut self, w: &[RasterVertex; 2], prim: &Primitive, state: &DrawState, back_facing: bool, target: &mut Target) {
+        let Some(id) = self.ids.other(back_facing) else { return };
+        match &state.line_stipple {
+            Some(stipple) => stipple.split(w, &mut self.stipple, |piece| target.fb.queue_line(piece, state.line_width, prim.shading, id)),
+            None => target.fb.queue_line(w, state.line_width, prim.shading, id),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn line(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 2], provoking: usize, starts_primitive: bool, state: &DrawState, target: &mut Target) {
+        let n = state.layout.carried;
+        let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n, &state.user_clip) else { return };
+        // Only a line that is drawn restarts the stipple (as in the draw module, where the
+        // restart travels with the line).
+        if starts_primitive {
+            self.stipple.reset();
+        }
+        let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
+        let fogged = state.ops.fog.is_some();
+        if fogged {
+            w.iter_mut().for_each(|x| fog::place_for_raster(&mut x.varyings, &state.layout));
+        }
+        let shading = if state.flat {
+            for x in w.iter_mut() {
+                set_flat(&mut x.varyings, &verts[provoking].attrs, fogged, &state.layout);
+            }
+            flat_shading(fogged)
+        } else {
+            Shading::Smooth
+        };
+        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
+        self.raster_line(&w, &prim, state, false, target);
+    }
+
+    fn point(&mut self, i: usize, code: ClipCode, state: &DrawState, target: &mut Target) {
         if code != 0 {
             return;
         }
-        fb.queue_point(&self.window[i], state.point_size, Shading::Flat, ids[0]);
+        self.stipple.reset();
+        let mut w = self.window[i];
+        if state.ops.fog.is_some() {
+            fog::place_for_raster(&mut w.varyings, &state.layout);
+        }
+        if let Some(id) = self.ids.other(false) {
+            target.fb.queue_point(&w, state.point_size, Shading::Flat, id);
+        }
     }
 }
 
-/// Facing, culling, two-sided colour selection and flat shading for a convex polygon in window
-/// coordinates (a triangle, or what clipping made of one), then its fan of triangles.
-fn polygon(window: &mut [RasterVertex], provoking: &ClipVertex, state: &DrawState, ids: [StateId; 2], fb: &mut Framebuffer) {
-    let area = signed_area(window);
-    if !(area != 0.0) {
-        return; // degenerate (or NaN) in window space
-    }
-    let front = (area > 0.0) == state.front_face_ccw;
-    if let Some(cull) = state.cull {
-        if cull == CullFace::FrontAndBack || (cull == CullFace::Front) == front {
-            return;
-        }
-    }
-    let back_colors = state.layout.two_sided && !front;
-    if back_colors {
-        for w in window.iter_mut() {
-            select_back_colors(&mut w.varyings);
-        }
-    }
-    let shading = if state.flat && !state.layout.per_pixel_lighting {
-        let mut flat = provoking.attrs;
-        if back_colors {
-            select_back_colors(&mut flat);
-        }
-        for w in window.iter_mut() {
-            w.varyings = flat;
-        }
-        Shading::Flat
+/// Gives a vertex the provoking vertex's attributes for GL_FLAT (only its colours with fog).
+fn set_flat(varyings: &mut [f32; MAX_VARYINGS], flat: &[f32; MAX_VARYINGS], fogged: bool, layout: &AttribLayout) {
+    if fogged {
+        fog::copy_flat_colors(varyings, flat, layout);
     } else {
-        Shading::Smooth
-    };
-    let id = if front { ids[0] } else { ids[1] };
-    for k in 1..window.len() - 1 {
-        fb.queue_triangle(&[window[0], window[k], window[k + 1]], shading, id);
+        *varyings = *flat;
     }
+}
+
+/// Flat colours are constant interpolants, unless a fog coordinate must still be interpolated
+/// (then the equal colours are interpolated too).
+fn flat_shading(fogged: bool) -> Shading {
+    if fogged { Shading::Smooth } else { Shading::Flat }
 }
 
 /// Twice the signed area of a window-space polygon (positive when counter-clockwise).
