@@ -148,7 +148,8 @@ impl ImageLayout {
         }
     }
 
-    fn pixel_offset(&self, col: usize, row: usize) -> usize {
+    /// Where pixel (col, row) starts, in bytes from the image's base.
+    pub fn pixel_offset(&self, col: usize, row: usize) -> usize {
         (row + self.skip_rows) * self.row_stride + (col + self.skip_pixels) * self.pixel_bytes
     }
 

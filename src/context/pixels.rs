@@ -112,8 +112,23 @@ impl Context {
         self.framebuffer.finish();
         let layout = ImageLayout::new(&self.pixel_store.pack, pixel_format, width);
         let (fw, fh) = (self.framebuffer.width() as i64, self.framebuffer.height() as i64);
+        // RGBA bytes without pixel transfer are the stored bytes (c / 255 * 255 rounds back to
+        // c): each row's part inside the framebuffer is copied as it is. GLUT reads every frame
+        // this way.
+        let plain_bytes = pixel_format.components == [Component::Red, Component::Green, Component::Blue, Component::Alpha]
+            && ty == GL_UNSIGNED_BYTE
+            && self.pixel_transfer == super::draw_pixels::PixelTransfer::default();
         for row in 0..height as i64 {
             let sy = y as i64 + row;
+            if plain_bytes {
+                let (x0, x1) = ((x as i64).max(0), (x as i64 + width as i64).min(fw));
+                if (0..fh).contains(&sy) && x0 < x1 {
+                    let src = &self.framebuffer.color[(sy * fw + x0) as usize..(sy * fw + x1) as usize];
+                    let at = (dest as *mut u8).add(layout.pixel_offset((x0 - x as i64) as usize, row as usize));
+                    std::ptr::copy_nonoverlapping(src.as_ptr().cast::<u8>(), at, src.len() * 4);
+                }
+                continue;
+            }
             for col in 0..width as i64 {
                 let sx = x as i64 + col;
                 if sx < 0 || sx >= fw || sy < 0 || sy >= fh {
