@@ -70,12 +70,23 @@ struct Command {
     first_float: u32,
 }
 
-/// The framebuffer rows `v` may touch, generously rounded (`margin` more on both sides); `None`
-/// when it may touch any row (coordinates that are not finite).
-fn rows_touched(v: &[RasterVertex], margin: f32) -> Option<(f32, f32)> {
+/// The framebuffer rows a primitive with vertices `v` may touch, as a range of row numbers
+/// (fractions rounded down later); `None` when it may touch any row (coordinates that are not
+/// finite).
+///
+/// A triangle covers row j only if the row's centre j + 0.5 lies between its lowest and highest
+/// vertex; the slack (a quarter pixel, more for coordinates so large that the rasterizer's flip
+/// to raster space rounds) keeps rows whose centre rounds onto an edge. Lines and points reach
+/// further (widths, point sizes, softpipe's half-pixel shifts): `margin` plus two rows.
+fn rows_touched(v: &[RasterVertex], kind: Kind, margin: f32) -> Option<(f32, f32)> {
     let lo = v.iter().map(|v| v.y).fold(f32::INFINITY, f32::min);
     let hi = v.iter().map(|v| v.y).fold(f32::NEG_INFINITY, f32::max);
-    let (lo, hi) = (lo - margin - 2.0, hi + margin + 2.0);
+    let (lo, hi) = if kind == Kind::Triangle {
+        let slack = 0.25 + lo.abs().max(hi.abs()) * (1.0 / 1_048_576.0);
+        (lo - 0.5 - slack, hi - 0.5 + slack)
+    } else {
+        (lo - margin - 2.0, hi + margin + 2.0)
+    };
     (lo.is_finite() && hi.is_finite() && v.iter().all(|v| v.y.is_finite())).then_some((lo, hi))
 }
 
@@ -186,7 +197,7 @@ impl Deferred {
     fn push(&mut self, kind: Kind, v: &[RasterVertex], size: f32, shading: Shading, state: StateId, height: usize) {
         let bands = self.bins.len();
         let margin = if kind == Kind::Triangle { 0.0 } else { size.abs() * 0.5 };
-        let (first, last) = match rows_touched(v, margin) {
+        let (first, last) = match rows_touched(v, kind, margin) {
             // Wholly above or below the framebuffer: nothing to draw.
             Some((lo, hi)) if hi < 0.0 || lo > height as f32 => return,
             Some((lo, hi)) => {

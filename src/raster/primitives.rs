@@ -58,6 +58,14 @@ impl<S: FragmentShader> DrawInto<'_, '_, S> {
         }
         let h = self.target.height as f32;
         let points = [to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)];
+        // A triangle whose rows all lie a pixel or more outside the clip rectangle's (as in a
+        // band it was binned into for a neighbouring row) needs no setup. NaNs compare false
+        // and go on to the setup, which rejects them.
+        let top = points[0].y.min(points[1].y).min(points[2].y);
+        let bottom = points[0].y.max(points[1].y).max(points[2].y);
+        if bottom + 1.0 < self.clip.min_y as f32 || top - 1.0 > self.clip.max_y as f32 {
+            return;
+        }
         if let Some(setup) = TriangleSetup::new(&points, shading, self.count()) {
             setup.rasterize(&mut self.sink());
         }

@@ -424,6 +424,11 @@ fn inline_ceil_matches_the_library_bit_for_bit() {
 /// points, queued on `fb` drawn with `threads` threads; also drawn at once with
 /// [`Rasterizer`] into `immediate`.
 fn queued_scene(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize) {
+    queued_scene_of(fb, immediate, threads, &[2.0, 10.0, 60.0, 400.0, 0.7, 3.0]);
+}
+
+/// [`queued_scene`] with triangles of the given sizes.
+fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize, sizes: &[f32]) {
     use std::sync::Arc;
     fb.set_threads(threads);
     let mut seed = 99u32;
@@ -438,7 +443,7 @@ fn queued_scene(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usiz
     let states = [ops, scissored].map(|ops| (ops, fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(ColorShader) })));
     // More than the queue holds, so that it is also drawn while full.
     for i in 0..10_000 {
-        let size = [2.0, 10.0, 60.0, 400.0][i % 4];
+        let size = sizes[i % sizes.len()];
         let (cx, cy) = (rnd() * (w + 40.0) - 20.0, rnd() * (h + 40.0) - 20.0);
         let mut v = || vertex(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 1.0 + rnd(), [rnd(), rnd(), rnd(), 1.0]);
         let tri = [v(), v(), v()];
@@ -491,4 +496,16 @@ fn wide_and_narrow_lane_groups_give_the_same_bytes() {
     queued_scene(&mut narrow, &mut Framebuffer::new(w, h), 1);
     super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
     assert!(wide.color == narrow.color && wide.depth == narrow.depth);
+}
+
+#[test]
+fn small_queued_triangles_reach_every_band_they_touch() {
+    // Without large triangles drawn over them, a row lost at a band boundary would show.
+    let (w, h) = (97, 83);
+    for threads in [1, 2] {
+        let mut queued = Framebuffer::new(w, h);
+        let mut immediate = Framebuffer::new(w, h);
+        queued_scene_of(&mut queued, &mut immediate, threads, &[0.7, 1.5, 2.5, 4.0]);
+        assert!(queued.color == immediate.color && queued.depth == immediate.depth, "{threads} threads");
+    }
 }
