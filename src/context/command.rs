@@ -14,8 +14,13 @@
 //!
 //! To make a new call recordable: add a line to the table, and make its entry point
 //! `submit(Command::Name { .. })`. Calls GL never records (glGet*, glReadPixels, glPixelStore,
-//! glFinish, list management, client state...) keep calling the context directly.
+//! glFinish, list management, client state...) keep calling the context directly. The vertex
+//! array draws (glArrayElement, glDrawArrays, glDrawElements) have no line of their own: GL
+//! compiles them as the glColor/glNormal/glTexCoord/glEdgeFlag/glVertex calls they stand for,
+//! with the array data read at compile time, and so does glint (see context::arrays).
 
+use super::draw_pixels::{BitmapImage, PixelImage};
+use super::eval::NewMap;
 use super::Context;
 use crate::abi::types::{GLbitfield, GLenum, GLuint};
 use glam::{Mat4, Vec3, Vec4};
@@ -131,8 +136,21 @@ commands! {
     ClipPlane { plane: GLenum, equation: [f64; 4] } => |c| c.clip_plane(plane, equation);
     /// The 32x32 pattern as glPolygonStipple's 128 bytes (unpacked when the call is made).
     PolygonStipple { mask: Arc<[u8; 128]> } => |c| c.polygon_stipple(&mask[..]);
+    PolygonMode { face: GLenum, mode: GLenum } => |c| c.polygon_mode(face, mode);
+    PolygonOffset { factor: f32, units: f32 } => |c| c.polygon_offset(factor, units);
+    LineStipple { factor: i32, pattern: u16 } => |c| c.line_stipple_pattern(factor, pattern);
+    EdgeFlag { flag: bool } => |c| c.edge_flag(flag);
 
-    // Accumulation buffer, selection and feedback, evaluators (glMap* is not recorded yet)
+    // Raster position and pixel rectangles (images are read from client memory when the call
+    // is made, under the unpack state of that moment)
+    RasterPos { position: Vec4 } => |c| c.set_raster_pos(position);
+    Bitmap { image: BitmapImage } => |c| c.bitmap(image);
+    DrawPixels { image: PixelImage } => |c| c.draw_pixels(image);
+    CopyPixels { x: i32, y: i32, width: i32, height: i32, ty: GLenum } => |c| c.copy_pixels(x, y, width, height, ty);
+    PixelZoom { x: f32, y: f32 } => |c| c.pixel_zoom(x, y);
+    PixelTransfer { pname: GLenum, value: f32 } => |c| c.set_pixel_transfer(pname, value);
+
+    // Accumulation buffer, selection and feedback, evaluators
     Accum { op: GLenum, value: f32 } => |c| c.accum(op, value);
     ClearAccum { rgba: [f32; 4] } => |c| c.clear_accum(rgba);
     PassThrough { token: f32 } => |c| c.pass_through(token);
@@ -140,6 +158,8 @@ commands! {
     LoadName { name: GLuint } => |c| c.load_name(name);
     PushName { name: GLuint } => |c| c.push_name(name);
     PopName {} => |c| c.pop_name();
+    /// glMap1 and glMap2, with the control points copied when the call is made.
+    Map { map: NewMap } => |c| c.map(map);
     EvalCoord1 { u: f32 } => |c| c.eval_coord1(u);
     EvalCoord2 { u: f32, v: f32 } => |c| c.eval_coord2(u, v);
     /// glMapGrid1 (`dims` 0) and glMapGrid2 (`dims` 1).
@@ -155,4 +175,8 @@ commands! {
     ListBase { base: GLuint } => |c| c.list_base(base);
     PushAttrib { mask: GLbitfield } => |c| c.push_attrib(mask);
     PopAttrib {} => |c| c.pop_attrib();
+
+    /// An error found while converting a call's arguments, raised when the call executes (as GL
+    /// raises a compiled call's errors).
+    Error { error: GLenum } => |c| c.record_error(error);
 }

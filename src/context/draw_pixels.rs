@@ -12,7 +12,9 @@ use crate::abi::enums::*;
 use crate::abi::types::GLenum;
 use crate::context::get::Values;
 use crate::raster::{write_pixel_fragment, write_pixel_stencil, PixelFragment, DEPTH_MAX};
+use super::pixels::PixelLayout;
 use std::ffi::c_void;
+use std::sync::Arc;
 
 /// glPixelTransfer and glPixelZoom state.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,6 +64,79 @@ impl PixelTransfer {
             s => index >> (-s).min(63),
         };
         shifted.wrapping_add(self.index_offset as i64)
+    }
+}
+
+/// A client image copied out of the program's memory when the call that names it is made (GL
+/// unpacks a compiled glBitmap or glDrawPixels image at compile time).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClientImage {
+    layout: ImageLayout,
+    bytes: Arc<[u8]>,
+}
+
+impl ClientImage {
+    /// Copies the `width` x `height` image of `format` at `pixels` as `store` lays it out; None
+    /// for a null pointer, an empty image or one whose size overflows.
+    ///
+    /// # Safety
+    /// `pixels` must hold the image as `store` lays it out (or be null).
+    pub unsafe fn copy(store: &PixelLayout, format: PixelFormat, width: i32, height: i32, pixels: *const c_void) -> Option<ClientImage> {
+        if pixels.is_null() || width <= 0 || height <= 0 {
+            return None;
+        }
+        let layout = ImageLayout::new(store, format, width);
+        let (layout, bytes) = layout.copy_image(pixels as *const u8, width as usize, height as usize)?;
+        Some(ClientImage { layout, bytes: bytes.into() })
+    }
+
+    /// The pixel at (col, row), as [`ImageLayout::read`] gives it.
+    fn read(&self, col: usize, row: usize) -> [f32; 4] {
+        // SAFETY: the copy holds every pixel of the image and callers stay inside it.
+        unsafe { self.layout.read(self.bytes.as_ptr(), col, row) }
+    }
+}
+
+/// glBitmap's arguments with its image copied.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BitmapImage {
+    pub width: i32,
+    pub height: i32,
+    pub origin: [f32; 2],
+    pub moves: [f32; 2],
+    pub image: Option<ClientImage>,
+}
+
+/// glDrawPixels' arguments with its image copied.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PixelImage {
+    pub width: i32,
+    pub height: i32,
+    /// The format and type, or the error they give.
+    pub format: Result<PixelFormat, GLenum>,
+    pub image: Option<ClientImage>,
+}
+
+impl Context {
+    /// glBitmap's image, read now under the unpack state.
+    ///
+    /// # Safety
+    /// `bitmap` must hold the image as the unpack state lays it out (or be null).
+    pub unsafe fn read_bitmap(&self, width: i32, height: i32, origin: [f32; 2], moves: [f32; 2], bitmap: *const u8) -> BitmapImage {
+        let image = PixelFormat::new(GL_STENCIL_INDEX, GL_BITMAP)
+            .ok()
+            .and_then(|format| ClientImage::copy(&self.pixel_store.unpack, format, width, height, bitmap as *const c_void));
+        BitmapImage { width, height, origin, moves, image }
+    }
+
+    /// glDrawPixels' image, read now under the unpack state.
+    ///
+    /// # Safety
+    /// `pixels` must hold the image as the unpack state lays it out (or be null).
+    pub unsafe fn read_pixel_image(&self, width: i32, height: i32, format: GLenum, ty: GLenum, pixels: *const c_void) -> PixelImage {
+        let format = PixelFormat::new(format, ty);
+        let image = format.ok().and_then(|f| ClientImage::copy(&self.pixel_store.unpack, f, width, height, pixels));
+        PixelImage { width, height, format, image }
     }
 }
 
@@ -164,32 +239,28 @@ impl Context {
 
     /// glBitmap: a fragment of the raster colour for every set bit, the image's lower left corner
     /// at floor(raster position - origin); then the raster position moves by (xmove, ymove).
-    ///
-    /// # Safety
-    /// `bitmap` must hold the image as the unpack state lays it out (or be null).
-    pub unsafe fn bitmap(&mut self, width: i32, height: i32, origin: [f32; 2], moves: [f32; 2], bitmap: *const u8) {
+    pub fn bitmap(&mut self, bitmap: BitmapImage) {
         if self.refuse_inside_begin_end() {
             return;
         }
+        let BitmapImage { width, height, origin, moves, image } = bitmap;
         if width < 0 || height < 0 {
             return self.record_error(GL_INVALID_VALUE);
         }
         if !self.raster.valid {
             return;
         }
-        if !bitmap.is_null() && width > 0 && height > 0 {
+        if let Some(image) = image {
             // Mesa's nudge, so that a raster position a rounding error below an integer still
             // lands on that pixel.
             const EPSILON: f32 = 0.0001;
             let x0 = (self.raster.window.x + EPSILON - origin[0]).floor() as i32;
             let y0 = (self.raster.window.y + EPSILON - origin[1]).floor() as i32;
-            let Ok(format) = PixelFormat::new(GL_STENCIL_INDEX, GL_BITMAP) else { return };
-            let layout = ImageLayout::new(&self.pixel_store.unpack, format, width);
             let fragment = self.raster_fragment();
             let ops = self.pixel_fragment_ops();
             for row in 0..height {
                 for col in 0..width {
-                    if layout.read(bitmap, col as usize, row as usize)[0] != 0.0 {
+                    if image.read(col as usize, row as usize)[0] != 0.0 {
                         write_pixel_fragment(&mut self.framebuffer, &ops, x0 + col, y0 + row, &fragment);
                     }
                 }
@@ -246,29 +317,21 @@ impl Context {
         }
     }
 
-    /// glDrawPixels.
-    ///
-    /// # Safety
-    /// `pixels` must hold the image as the unpack state lays it out (or be null).
-    pub unsafe fn draw_pixels(&mut self, width: i32, height: i32, format: GLenum, ty: GLenum, pixels: *const c_void) {
+    /// glDrawPixels of an image read when the call was made.
+    pub fn draw_pixels(&mut self, pixels: PixelImage) {
         if self.refuse_inside_begin_end() {
             return;
         }
-        let pixel_format = match PixelFormat::new(format, ty) {
+        let PixelImage { width, height, format, image } = pixels;
+        let format = match format {
             Ok(f) => f,
             Err(error) => return self.record_error(error),
         };
         if width < 0 || height < 0 {
             return self.record_error(GL_INVALID_VALUE);
         }
-        if !self.raster.valid || pixels.is_null() || width == 0 || height == 0 {
-            return;
-        }
-        let layout = ImageLayout::new(&self.pixel_store.unpack, pixel_format, width);
-        let base = pixels as *const u8;
-        self.draw_rectangle(width, height, |ctx, col, row| {
-            Some(ctx.unpacked_pixel(pixel_format.components, layout.read(base, col, row)))
-        });
+        let Some(image) = image.filter(|_| self.raster.valid && width > 0 && height > 0) else { return };
+        self.draw_rectangle(width, height, |ctx, col, row| Some(ctx.unpacked_pixel(format.components, image.read(col, row))));
     }
 
     /// glCopyPixels: the framebuffer rectangle at (x, y) drawn again at the raster position, as

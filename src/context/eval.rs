@@ -14,6 +14,7 @@ use crate::abi::enums::*;
 use crate::abi::types::GLenum;
 use crate::context::get::Values;
 use glam::{Vec3, Vec4};
+use std::sync::Arc;
 
 /// GL_MAX_EVAL_ORDER.
 pub const MAX_EVAL_ORDER: usize = 30;
@@ -127,6 +128,44 @@ pub struct ControlPoints<'a> {
     pub domain: [f32; 4],
 }
 
+/// A glMap call's map, built from its control points when the call is made (GL copies them
+/// then, also into a display list), or the error the call raises when it executes.
+pub type NewMap = Result<Arc<DefinedMap>, GLenum>;
+
+/// A map and the target it is for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DefinedMap {
+    dims: usize,
+    kind: usize,
+    map: Map,
+}
+
+/// Validates a glMap1 (`points.order[1]` unused) or glMap2 call and copies its control points.
+pub fn read_map(target: GLenum, points: &ControlPoints) -> NewMap {
+    let (dims, kind) = target_of(target).ok_or(GL_INVALID_ENUM)?;
+    let axes = dims + 1;
+    let dim = COMPONENTS[kind];
+    for a in 0..axes {
+        let order = points.order[a];
+        if points.domain[2 * a] == points.domain[2 * a + 1] || !(1..=MAX_EVAL_ORDER as i32).contains(&order) || points.stride[a] < dim as i32 {
+            return Err(GL_INVALID_VALUE);
+        }
+    }
+    let order = [points.order[0] as usize, if dims == 1 { points.order[1] as usize } else { 1 }];
+    let stride = [points.stride[0] as usize, if dims == 1 { points.stride[1] as usize } else { 0 }];
+    let mut values = Vec::with_capacity(order[0] * order[1] * dim);
+    for i in 0..order[0] {
+        for j in 0..order[1] {
+            for k in 0..dim {
+                values.push((points.read)(i * stride[0] + j * stride[1] + k));
+            }
+        }
+    }
+    let domain = if dims == 1 { points.domain } else { [points.domain[0], points.domain[1], 0.0, 1.0] };
+    let inv_span = [1.0 / (domain[1] - domain[0]), 1.0 / (domain[3] - domain[2])];
+    Ok(Arc::new(DefinedMap { dims, kind, map: Map { order, domain, inv_span, points: values } }))
+}
+
 /// Horner's scheme for a Bezier curve of `order` points of `dim` components at `t`, as Mesa
 /// computes it (s = 1 - t; c(t) = ((b0 s + C1 t b1) s + C2 t^2 b2) s + ...).
 fn horner_curve(points: &[f32], stride: usize, dim: usize, order: usize, t: f32, out: &mut [f32]) {
@@ -238,33 +277,15 @@ impl Context {
         self.caps.is_on(target_enum(dims, kind))
     }
 
-    /// glMap1 and glMap2 (`dims` 0 and 1).
-    pub fn map(&mut self, target: GLenum, points: &ControlPoints) {
+    /// glMap1 and glMap2: installs a map built when the call was made.
+    pub fn map(&mut self, map: NewMap) {
         if self.refuse_inside_begin_end() {
             return;
         }
-        let Some((dims, kind)) = target_of(target) else { return self.record_error(GL_INVALID_ENUM) };
-        let axes = dims + 1;
-        let dim = COMPONENTS[kind];
-        for a in 0..axes {
-            let order = points.order[a];
-            if points.domain[2 * a] == points.domain[2 * a + 1] || !(1..=MAX_EVAL_ORDER as i32).contains(&order) || points.stride[a] < dim as i32 {
-                return self.record_error(GL_INVALID_VALUE);
-            }
+        match map {
+            Err(error) => self.record_error(error),
+            Ok(defined) => self.evaluators.maps[defined.dims][defined.kind] = defined.map.clone(),
         }
-        let order = [points.order[0] as usize, if dims == 1 { points.order[1] as usize } else { 1 }];
-        let stride = [points.stride[0] as usize, if dims == 1 { points.stride[1] as usize } else { 0 }];
-        let mut values = Vec::with_capacity(order[0] * order[1] * dim);
-        for i in 0..order[0] {
-            for j in 0..order[1] {
-                for k in 0..dim {
-                    values.push((points.read)(i * stride[0] + j * stride[1] + k));
-                }
-            }
-        }
-        let domain = if dims == 1 { points.domain } else { [points.domain[0], points.domain[1], 0.0, 1.0] };
-        let inv_span = [1.0 / (domain[1] - domain[0]), 1.0 / (domain[3] - domain[2])];
-        self.evaluators.maps[dims][kind] = Map { order, domain, inv_span, points: values };
     }
 
     /// glMapGrid1 and glMapGrid2: `n`, `from` and `to` per direction (one or two).
@@ -520,12 +541,12 @@ mod tests {
         let mut c = Context::new(4, 4);
         let read = |_: usize| 0.0f32;
         let bad_order = ControlPoints { read: &read, stride: [3, 0], order: [31, 1], domain: [0.0, 1.0, 0.0, 1.0] };
-        c.map(GL_MAP1_VERTEX_3, &bad_order);
+        c.map(read_map(GL_MAP1_VERTEX_3, &bad_order));
         assert_eq!(c.take_error(), GL_INVALID_VALUE);
         let short_stride = ControlPoints { read: &read, stride: [2, 0], order: [2, 1], domain: [0.0, 1.0, 0.0, 1.0] };
-        c.map(GL_MAP1_VERTEX_3, &short_stride);
+        c.map(read_map(GL_MAP1_VERTEX_3, &short_stride));
         assert_eq!(c.take_error(), GL_INVALID_VALUE);
-        c.map(GL_LINE, &short_stride);
+        c.map(read_map(GL_LINE, &short_stride));
         assert_eq!(c.take_error(), GL_INVALID_ENUM);
     }
 }

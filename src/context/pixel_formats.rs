@@ -77,7 +77,7 @@ pub fn data_type(ty: GLenum) -> Option<DataType> {
 }
 
 /// A format and type pair that GL accepts together.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PixelFormat {
     pub components: &'static [Component],
     pub data: DataType,
@@ -110,7 +110,7 @@ impl PixelFormat {
 }
 
 /// Where the pixels of a `width` x `height` client image lie, under one set of pixel-store modes.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ImageLayout {
     format: PixelFormat,
     /// Bytes from one row to the next.
@@ -146,6 +146,35 @@ impl ImageLayout {
             swap_bytes: store.swap_bytes,
             lsb_first: store.lsb_first,
         }
+    }
+
+    /// Copies the `width` x `height` image at `base` into memory of its own, packed tightly
+    /// (rows one byte aligned, nothing skipped, bitmaps most significant bit first; bytes keep
+    /// their order and the layout returned still swaps them if this one does), for a display
+    /// list to keep. None when the image could not be addressed (its size overflows).
+    ///
+    /// # Safety
+    /// The image at `base` must cover every pixel as this layout places it.
+    pub unsafe fn copy_image(&self, base: *const u8, width: usize, height: usize) -> Option<(ImageLayout, Vec<u8>)> {
+        let row_stride = match self.format.data {
+            DataType::Bitmap => width.div_ceil(8),
+            _ => width.checked_mul(self.pixel_bytes)?,
+        };
+        let tight = ImageLayout { row_stride, skip_rows: 0, skip_pixels: 0, lsb_first: false, ..*self };
+        let mut bytes = vec![0u8; row_stride.checked_mul(height)?];
+        for row in 0..height {
+            let to = &mut bytes[row * row_stride..][..row_stride];
+            if self.format.data == DataType::Bitmap {
+                for col in 0..width {
+                    if self.read(base, col, row)[0] != 0.0 {
+                        to[col / 8] |= 0x80 >> (col % 8);
+                    }
+                }
+            } else {
+                std::ptr::copy_nonoverlapping(base.add(self.pixel_offset(0, row)), to.as_mut_ptr(), row_stride);
+            }
+        }
+        Some((tight, bytes))
     }
 
     fn pixel_offset(&self, col: usize, row: usize) -> usize {

@@ -4,19 +4,19 @@ use super::super::dispatch::with_context;
 use super::super::types::*;
 use super::submit;
 use crate::context::command::Command;
-use crate::context::eval::ControlPoints;
+use crate::context::eval::{read_map, ControlPoints};
 
-/// Control points of a glMap call from a C array of `T`; null records GL_INVALID_VALUE.
+/// A glMap call with control points from a C array of `T`, copied now (null: GL_INVALID_VALUE).
 unsafe fn map<T: Copy + Into<f64>>(target: GLenum, domain: [f64; 4], stride: [GLint; 2], order: [GLint; 2], points: *const T) {
-    with_context(|c| {
-        if points.is_null() {
-            return c.record_error(super::super::enums::GL_INVALID_VALUE);
-        }
+    let command = if points.is_null() {
+        Command::Error { error: super::super::enums::GL_INVALID_VALUE }
+    } else {
         // SAFETY: the application promises `order` points `stride` values apart.
         let read = |i: usize| unsafe { points.add(i).read_unaligned() }.into() as f32;
         let domain = domain.map(|d| d as f32);
-        c.map(target, &ControlPoints { read: &read, stride, order, domain })
-    })
+        Command::Map { map: read_map(target, &ControlPoints { read: &read, stride, order, domain }) }
+    };
+    submit!(command)
 }
 
 /// Writes the values of glGetMap through `out`.

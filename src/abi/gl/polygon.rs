@@ -32,22 +32,22 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
 
 #[no_mangle]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    with_context(|c| c.polygon_mode(face, mode))
+    submit!(Command::PolygonMode { face, mode })
 }
 
 #[no_mangle]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
-    with_context(|c| c.polygon_offset(factor, units))
+    submit!(Command::PolygonOffset { factor, units })
 }
 
 #[no_mangle]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
-    with_context(|c| c.line_stipple_pattern(factor, pattern))
+    submit!(Command::LineStipple { factor, pattern })
 }
 
 #[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    with_context(|c| c.edge_flag(flag != 0))
+    submit!(Command::EdgeFlag { flag: flag != 0 })
 }
 
 /// # Safety
@@ -57,6 +57,5 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
     if flag.is_null() {
         return;
     }
-    let value = *flag != 0;
-    with_context(|c| c.edge_flag(value))
+    glEdgeFlag(*flag)
 }

@@ -1,12 +1,15 @@
 //! glRasterPos in every form, glBitmap, glDrawPixels, glCopyPixels, glPixelZoom and
-//! glPixelTransfer. Coordinates convert by value, missing ones default to z = 0, w = 1.
+//! glPixelTransfer, all recorded in display lists (glBitmap's and glDrawPixels' images are read
+//! when the call is made). Coordinates convert by value, missing ones default to z = 0, w = 1.
 
 use super::super::dispatch::with_context;
 use super::super::types::*;
+use super::submit;
+use crate::context::command::Command;
 use glam::Vec4;
 
 fn raster_pos(v: [f32; 4]) {
-    with_context(|c| c.set_raster_pos(Vec4::from_array(v)))
+    submit!(Command::RasterPos { position: Vec4::from_array(v) })
 }
 
 /// Reads `N` coordinates of a vector form; a null pointer makes the call do nothing.
@@ -49,30 +52,36 @@ unsafe fn raster_pos_v<T: Copy + Into<f64>, const N: usize>(v: *const T) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glBitmap(width: GLsizei, height: GLsizei, xorig: GLfloat, yorig: GLfloat, xmove: GLfloat, ymove: GLfloat, bitmap: *const GLubyte) {
-    with_context(|c| c.bitmap(width, height, [xorig, yorig], [xmove, ymove], bitmap))
+    with_context(|c| {
+        let image = c.read_bitmap(width, height, [xorig, yorig], [xmove, ymove], bitmap);
+        c.submit(Command::Bitmap { image })
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
-    with_context(|c| c.draw_pixels(width, height, format, type_, pixels))
+    with_context(|c| {
+        let image = c.read_pixel_image(width, height, format, type_, pixels);
+        c.submit(Command::DrawPixels { image })
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
-    with_context(|c| c.copy_pixels(x, y, width, height, type_))
+    submit!(Command::CopyPixels { x, y, width, height, ty: type_ })
 }
 
 #[no_mangle]
 pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
-    with_context(|c| c.pixel_zoom(xfactor, yfactor))
+    submit!(Command::PixelZoom { x: xfactor, y: yfactor })
 }
 
 #[no_mangle]
 pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
-    with_context(|c| c.set_pixel_transfer(pname, param))
+    submit!(Command::PixelTransfer { pname, value: param })
 }
 
 #[no_mangle]
 pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
-    with_context(|c| c.set_pixel_transfer(pname, param as GLfloat))
+    submit!(Command::PixelTransfer { pname, value: param as GLfloat })
 }
