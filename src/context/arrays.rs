@@ -6,6 +6,7 @@
 //! colour, normal and texture coordinates alone (GL calls them indeterminate afterwards), while
 //! glArrayElement behaves like the glColor/glNormal/glTexCoord/glVertex calls it stands for.
 
+use super::command::Command;
 use super::Context;
 use crate::abi::enums::*;
 use crate::abi::gl::immediate::{byte_to_float, int_to_float, short_to_float, ubyte_to_float, uint_to_float, ushort_to_float};
@@ -289,60 +290,83 @@ impl Context {
         } else {
             current.texcoord
         };
+        let edge_flag = if self.array_on(GL_EDGE_FLAG_ARRAY) {
+            a.edge_flag.fetch(index, Vec4::ZERO, Conversion::ByValue).x != 0.0
+        } else {
+            current.edge_flag
+        };
         let position = a.vertex.fetch(index, Vec4::W, Conversion::ByValue);
-        // Edge-flag arrays are not read yet: every vertex takes the current edge flag.
-        ObjectVertex { position, normal, color, texcoord, edge_flag: current.edge_flag }
+        ObjectVertex { position, normal, color, texcoord, edge_flag }
     }
 
     /// glArrayElement: the attribute calls for element `index`, then glVertex if the vertex array
-    /// is on. Like those calls, it updates the current values.
+    /// is on. Like those calls, it updates the current values, and a display list records it as
+    /// those calls with the values read now.
     ///
     /// # Safety
     /// Every enabled array must have element `index`.
     pub unsafe fn array_element(&mut self, index: i32) {
         if index < 0 {
-            return self.record_error(GL_INVALID_VALUE);
+            return self.submit(Command::Error { error: GL_INVALID_VALUE });
         }
-        let v = self.array_vertex(index as usize, Conversion::Immediate);
+        self.submit_element(index as usize);
+    }
+
+    /// Submits the calls element `index` of the enabled arrays stands for.
+    unsafe fn submit_element(&mut self, index: usize) {
+        let v = self.array_vertex(index, Conversion::Immediate);
         if self.array_on(GL_NORMAL_ARRAY) {
-            self.normal(v.normal);
+            self.submit(Command::Normal { normal: v.normal });
         }
         if self.array_on(GL_COLOR_ARRAY) {
-            self.color(v.color);
+            self.submit(Command::Color { rgba: v.color });
         }
         if self.array_on(GL_TEXTURE_COORD_ARRAY) {
-            self.texcoord(v.texcoord);
+            self.submit(Command::TexCoord { coords: v.texcoord });
+        }
+        if self.array_on(GL_EDGE_FLAG_ARRAY) {
+            self.submit(Command::EdgeFlag { flag: v.edge_flag });
         }
         if self.array_on(GL_VERTEX_ARRAY) {
-            self.vertex(v.position);
+            self.submit(Command::Vertex { position: v.position });
         }
     }
 
-    /// Validates a draw call's mode and count; None after recording the error.
+    /// Validates a draw call's mode and count; None after raising the error (recorded in the list
+    /// being compiled, as GL records a compiled call's errors).
     fn array_draw_mode(&mut self, mode: GLenum, count: i32) -> Option<Mode> {
-        let Some(mode) = Mode::from_gl(mode) else {
-            self.record_error(GL_INVALID_ENUM);
+        let Some(prim) = Mode::from_gl(mode) else {
+            self.submit(Command::Error { error: GL_INVALID_ENUM });
             return None;
         };
         if count < 0 {
-            self.record_error(GL_INVALID_VALUE);
+            self.submit(Command::Error { error: GL_INVALID_VALUE });
             return None;
         }
         if self.refuse_inside_begin_end() {
             return None;
         }
-        Some(mode)
+        Some(prim)
     }
 
-    /// Draws the elements `indices` yields as one batch of `mode`.
-    unsafe fn draw_array_elements(&mut self, mode: Mode, indices: impl Iterator<Item = usize>) {
+    /// Draws the elements `indices` yields as one batch of `mode` (`prim` is the same mode).
+    /// While a list is compiled the draw is recorded, as GL says, as glBegin, each element's
+    /// glArrayElement calls with the array data read now, and glEnd; so playing the list back
+    /// draws the compile-time data and leaves the current values where the last element put them
+    /// (as Mesa's playback does).
+    unsafe fn draw_array_elements(&mut self, mode: GLenum, prim: Mode, indices: impl Iterator<Item = usize>) {
         if !self.array_on(GL_VERTEX_ARRAY) {
             return;
+        }
+        if self.lists.is_compiling() {
+            self.submit(Command::Begin { mode });
+            indices.for_each(|i| self.submit_element(i));
+            return self.submit(Command::End {});
         }
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
         vertices.extend(indices.map(|i| self.array_vertex(i, Conversion::Normalized)));
-        self.draw_batch(mode, &vertices);
+        self.draw_batch(prim, &vertices);
         self.spare_vertices = vertices;
     }
 
@@ -351,12 +375,12 @@ impl Context {
     /// # Safety
     /// Every enabled array must have elements `first .. first + count`.
     pub unsafe fn draw_arrays(&mut self, mode: GLenum, first: i32, count: i32) {
-        let Some(mode) = self.array_draw_mode(mode, count) else { return };
+        let Some(prim) = self.array_draw_mode(mode, count) else { return };
         if first < 0 {
-            return self.record_error(GL_INVALID_VALUE);
+            return self.submit(Command::Error { error: GL_INVALID_VALUE });
         }
         let first = first as usize;
-        self.draw_array_elements(mode, first..first + count as usize);
+        self.draw_array_elements(mode, prim, first..first + count as usize);
     }
 
     /// glDrawElements with indices of type `ty`.
@@ -364,17 +388,17 @@ impl Context {
     /// # Safety
     /// `indices` must hold `count` indices, each naming an element every enabled array has.
     pub unsafe fn draw_elements(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: *const c_void) {
-        let Some(mode) = self.array_draw_mode(mode, count) else { return };
+        let Some(prim) = self.array_draw_mode(mode, count) else { return };
         let read: unsafe fn(*const c_void, usize) -> usize = match ty {
             GL_UNSIGNED_BYTE => |p, i| *(p as *const u8).add(i) as usize,
             GL_UNSIGNED_SHORT => |p, i| (p as *const u16).add(i).read_unaligned() as usize,
             GL_UNSIGNED_INT => |p, i| (p as *const u32).add(i).read_unaligned() as usize,
-            _ => return self.record_error(GL_INVALID_ENUM),
+            _ => return self.submit(Command::Error { error: GL_INVALID_ENUM }),
         };
         if indices.is_null() {
             return;
         }
-        self.draw_array_elements(mode, (0..count as usize).map(|i| read(indices, i)));
+        self.draw_array_elements(mode, prim, (0..count as usize).map(|i| read(indices, i)));
     }
 
     /// glGetPointerv for the array pointers; None for other names.

@@ -1,5 +1,7 @@
 //! Vertex arrays: the gl*Pointer calls, glArrayElement, glDrawArrays, glDrawElements,
-//! glInterleavedArrays and glGetPointerv.
+//! glInterleavedArrays and glGetPointerv. The pointer calls and glInterleavedArrays are client
+//! state, which display lists never record; the draws are recorded by the context as the
+//! per-vertex calls they stand for (see crate::context::arrays).
 
 use super::super::dispatch::with_context;
 use super::super::enums::*;
@@ -71,7 +73,7 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
 pub unsafe extern "C" fn glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
     with_context(|c| {
         if end < start {
-            return c.record_error(GL_INVALID_VALUE);
+            return c.submit(crate::context::command::Command::Error { error: GL_INVALID_VALUE });
         }
         c.draw_elements(mode, count, type_, indices)
     })
