@@ -22,7 +22,8 @@ pub const ACCUM_BITS: i32 = 16;
 
 #[derive(Debug, Default)]
 pub struct AccumBuffer {
-    clear_value: [f32; 4],
+    /// glClearAccum's value (saved by GL_ACCUM_BUFFER_BIT).
+    pub clear_value: [f32; 4],
     /// One RGBA value per pixel, row 0 at the bottom; sized to the framebuffer on first use.
     data: Vec<[i16; 4]>,
 }

@@ -6,7 +6,12 @@
 //! New state joins a group by adding its struct to [`ServerSnapshot`] (if it is not in one
 //! already) and a line to that group's restore function.
 
+use super::arrays::VertexArrays;
 use super::caps::Caps;
+use super::draw_pixels::PixelTransfer;
+use super::eval::Evaluators;
+use super::polygon::PolygonState;
+use super::raster_pos::RasterPos;
 use super::matrix::MatrixMode;
 use super::pixels::PixelStore;
 use super::state::ClientArrays;
@@ -36,6 +41,12 @@ struct ServerSnapshot {
     eye_clip_planes: [Vec4; MAX_USER_PLANES],
     matrix_mode: MatrixMode,
     list_base: GLuint,
+    polygon: PolygonState,
+    raster: RasterPos,
+    pixel_transfer: PixelTransfer,
+    accum_clear_value: [f32; 4],
+    /// The maps and grids, copied only when GL_EVAL_BIT is pushed (they are the largest part).
+    evaluators: Option<Evaluators>,
 }
 
 /// The client state glPushClientAttrib can save.
@@ -43,6 +54,7 @@ struct ServerSnapshot {
 struct ClientSnapshot {
     pixel_store: PixelStore,
     client_arrays: ClientArrays,
+    arrays: VertexArrays,
 }
 
 #[derive(Debug)]
@@ -82,14 +94,21 @@ const CLIP_PLANE_CAPS: &[GLenum] =
     &[GL_NORMALIZE, GL_RESCALE_NORMAL, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5];
 const POLYGON_CAPS: &[GLenum] =
     &[GL_CULL_FACE, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT];
+const EVAL_CAPS: &[GLenum] = &[
+    GL_AUTO_NORMAL,
+    GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2,
+    GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4,
+    GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2,
+    GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4,
+];
 const COLOR_BUFFER_CAPS: &[GLenum] = &[GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP];
 
 /// The groups of GL 1.3's table 6.x that glint keeps state for. GL_ENABLE_BIT restores every
 /// capability; the others restore their own fields and the capabilities listed with them.
 const SERVER_GROUPS: &[Group] = &[
-    Group { bit: GL_CURRENT_BIT, caps: &[], restore: |c, s| c.current = s.current },
+    Group { bit: GL_CURRENT_BIT, caps: &[], restore: restore_current },
     Group { bit: GL_POINT_BIT, caps: &[GL_POINT_SMOOTH], restore: |c, s| c.state.point_size = s.state.point_size },
-    Group { bit: GL_LINE_BIT, caps: &[GL_LINE_SMOOTH, GL_LINE_STIPPLE], restore: |c, s| c.state.line_width = s.state.line_width },
+    Group { bit: GL_LINE_BIT, caps: &[GL_LINE_SMOOTH, GL_LINE_STIPPLE], restore: restore_line },
     Group { bit: GL_POLYGON_BIT, caps: POLYGON_CAPS, restore: restore_polygon },
     Group { bit: GL_LIGHTING_BIT, caps: LIGHT_CAPS, restore: restore_lighting },
     Group { bit: GL_POLYGON_STIPPLE_BIT, caps: &[], restore: |c, s| c.polygon_stipple = s.polygon_stipple },
@@ -103,12 +122,38 @@ const SERVER_GROUPS: &[Group] = &[
     Group { bit: GL_HINT_BIT, caps: &[], restore: |c, s| c.state.hints = s.state.hints.clone() },
     Group { bit: GL_LIST_BIT, caps: &[], restore: |c, s| c.lists.base = s.list_base },
     Group { bit: GL_SCISSOR_BIT, caps: &[GL_SCISSOR_TEST], restore: |c, s| c.state.scissor = s.state.scissor },
+    Group { bit: GL_PIXEL_MODE_BIT, caps: &[], restore: |c, s| c.pixel_transfer = s.pixel_transfer },
+    Group { bit: GL_EVAL_BIT, caps: EVAL_CAPS, restore: restore_eval },
+    Group { bit: GL_ACCUM_BUFFER_BIT, caps: &[], restore: |c, s| c.accum.clear_value = s.accum_clear_value },
     Group { bit: GL_MULTISAMPLE_BIT, caps: &[GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE], restore: |_, _| {} },
 ];
+
+/// The current values, edge flag included, and the raster position with its colour and validity.
+fn restore_current(c: &mut Context, s: &ServerSnapshot) {
+    c.current = s.current;
+    c.raster = s.raster;
+}
+
+fn restore_line(c: &mut Context, s: &ServerSnapshot) {
+    c.state.line_width = s.state.line_width;
+    c.polygon.line_stipple_pattern = s.polygon.line_stipple_pattern;
+    c.polygon.line_stipple_repeat = s.polygon.line_stipple_repeat;
+}
 
 fn restore_polygon(c: &mut Context, s: &ServerSnapshot) {
     c.state.cull_face = s.state.cull_face;
     c.state.front_face = s.state.front_face;
+    let (to, from) = (&mut c.polygon, &s.polygon);
+    to.front_mode = from.front_mode;
+    to.back_mode = from.back_mode;
+    to.offset_factor = from.offset_factor;
+    to.offset_units = from.offset_units;
+}
+
+fn restore_eval(c: &mut Context, s: &ServerSnapshot) {
+    if let Some(evaluators) = &s.evaluators {
+        c.evaluators = evaluators.clone();
+    }
 }
 
 fn restore_lighting(c: &mut Context, s: &ServerSnapshot) {
@@ -176,6 +221,11 @@ impl Context {
             eye_clip_planes: self.eye_clip_planes,
             matrix_mode: self.matrices.mode,
             list_base: self.lists.base,
+            polygon: self.polygon.clone(),
+            raster: self.raster,
+            pixel_transfer: self.pixel_transfer,
+            accum_clear_value: self.accum.clear_value,
+            evaluators: (mask & GL_EVAL_BIT != 0).then(|| self.evaluators.clone()),
         };
         self.attrib_stacks.server.push(Frame { mask, saved });
     }
@@ -200,7 +250,7 @@ impl Context {
         if self.attrib_stacks.client.len() >= MAX_ATTRIB_STACK_DEPTH {
             return self.record_error(GL_STACK_OVERFLOW);
         }
-        let saved = ClientSnapshot { pixel_store: self.pixel_store, client_arrays: self.client_arrays };
+        let saved = ClientSnapshot { pixel_store: self.pixel_store, client_arrays: self.client_arrays, arrays: self.arrays };
         self.attrib_stacks.client.push(Frame { mask, saved });
     }
 
@@ -213,6 +263,7 @@ impl Context {
         }
         if mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
             self.client_arrays = saved.client_arrays;
+            self.arrays = saved.arrays;
         }
     }
 }
@@ -243,6 +294,34 @@ mod tests {
         assert_eq!(c.state.depth_func, GL_LESS);
         assert!(c.caps.is_on(GL_CULL_FACE), "not in GL_DEPTH_BUFFER_BIT");
         assert_eq!(c.take_error(), GL_NO_ERROR);
+    }
+
+    #[test]
+    fn newer_state_returns_with_its_group() {
+        let mut c = Context::new(8, 8);
+        c.push_attrib(GL_POLYGON_BIT | GL_LINE_BIT | GL_PIXEL_MODE_BIT | GL_ACCUM_BUFFER_BIT | GL_EVAL_BIT);
+        c.polygon_mode(GL_FRONT_AND_BACK, GL_LINE);
+        c.polygon_offset(2.0, 3.0);
+        c.line_stipple_pattern(4, 0x0F0F);
+        c.pixel_zoom(2.0, -1.0);
+        c.clear_accum([0.5; 4]);
+        c.map_grid(1, [7, 9], [0.0, 0.0], [2.0, 2.0]);
+        c.set_capability(GL_AUTO_NORMAL, true);
+        c.pop_attrib();
+        assert_eq!(c.polygon, super::super::polygon::PolygonState::default());
+        assert_eq!(c.pixel_transfer, PixelTransfer::default());
+        assert_eq!(c.accum.clear_value, [0.0; 4]);
+        assert_eq!(c.evaluators, Evaluators::default());
+        assert!(!c.caps.is_on(GL_AUTO_NORMAL));
+    }
+
+    #[test]
+    fn client_vertex_array_bit_restores_pointers() {
+        let mut c = Context::new(8, 8);
+        c.push_client_attrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+        c.array_pointer(super::super::arrays::ArrayKind::Vertex, 2, GL_SHORT, 8, 16 as *const std::ffi::c_void);
+        c.pop_client_attrib();
+        assert_eq!(c.arrays, VertexArrays::default());
     }
 
     #[test]
