@@ -9,7 +9,7 @@
 use super::arrays::VertexArrays;
 use super::caps::Caps;
 use super::draw_pixels::PixelTransfer;
-use super::eval::Evaluators;
+use super::eval::Grid;
 use super::polygon::PolygonState;
 use super::raster_pos::RasterPos;
 use super::matrix::MatrixMode;
@@ -45,8 +45,7 @@ struct ServerSnapshot {
     raster: RasterPos,
     pixel_transfer: PixelTransfer,
     accum_clear_value: [f32; 4],
-    /// The maps and grids, copied only when GL_EVAL_BIT is pushed (they are the largest part).
-    evaluators: Option<Evaluators>,
+    eval_grids: [Grid; 2],
 }
 
 /// The client state glPushClientAttrib can save.
@@ -150,10 +149,11 @@ fn restore_polygon(c: &mut Context, s: &ServerSnapshot) {
     to.offset_units = from.offset_units;
 }
 
+/// The grids and (as caps) the map enables and GL_AUTO_NORMAL. The maps' control points,
+/// orders and domains belong to no attribute group (GL 1.5 table 6.27 gives them "-"; Mesa,
+/// measured with c_tests/attrib_more.c, keeps the map defined inside the push).
 fn restore_eval(c: &mut Context, s: &ServerSnapshot) {
-    if let Some(evaluators) = &s.evaluators {
-        c.evaluators = evaluators.clone();
-    }
+    c.evaluators.grids = s.eval_grids;
 }
 
 fn restore_lighting(c: &mut Context, s: &ServerSnapshot) {
@@ -225,7 +225,7 @@ impl Context {
             raster: self.raster,
             pixel_transfer: self.pixel_transfer,
             accum_clear_value: self.accum.clear_value,
-            evaluators: (mask & GL_EVAL_BIT != 0).then(|| self.evaluators.clone()),
+            eval_grids: self.evaluators.grids,
         };
         self.attrib_stacks.server.push(Frame { mask, saved });
     }
@@ -306,12 +306,17 @@ mod tests {
         c.pixel_zoom(2.0, -1.0);
         c.clear_accum([0.5; 4]);
         c.map_grid(1, [7, 9], [0.0, 0.0], [2.0, 2.0]);
+        let read = |_: usize| 1.0f32;
+        let points = super::super::eval::ControlPoints { read: &read, stride: [3, 0], order: [2, 1], domain: [0.0, 1.0, 0.0, 1.0] };
+        c.map(super::super::eval::read_map(GL_MAP1_VERTEX_3, &points));
         c.set_capability(GL_AUTO_NORMAL, true);
         c.pop_attrib();
         assert_eq!(c.polygon, super::super::polygon::PolygonState::default());
         assert_eq!(c.pixel_transfer, PixelTransfer::default());
         assert_eq!(c.accum.clear_value, [0.0; 4]);
-        assert_eq!(c.evaluators, Evaluators::default());
+        let initial = super::super::eval::Evaluators::default();
+        assert_eq!(c.evaluators.grids, initial.grids, "the grids return");
+        assert_ne!(c.evaluators, initial, "the map stays");
         assert!(!c.caps.is_on(GL_AUTO_NORMAL));
     }
 

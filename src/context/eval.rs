@@ -76,7 +76,7 @@ impl Map {
 
 /// A glMapGrid: `n` steps from `from` to `to` in each direction.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Grid {
+pub struct Grid {
     n: [i32; 2],
     from: [f32; 2],
     to: [f32; 2],
@@ -97,7 +97,8 @@ impl Default for Grid {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Evaluators {
     maps: [Vec<Map>; 2],
-    grids: [Grid; 2],
+    /// glMapGrid1 and glMapGrid2 (GL_EVAL_BIT saves these, not the maps).
+    pub grids: [Grid; 2],
 }
 
 impl Default for Evaluators {
