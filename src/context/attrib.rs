@@ -121,7 +121,7 @@ const SERVER_GROUPS: &[Group] = &[
     Group { bit: GL_HINT_BIT, caps: &[], restore: |c, s| c.state.hints = s.state.hints.clone() },
     Group { bit: GL_LIST_BIT, caps: &[], restore: |c, s| c.lists.base = s.list_base },
     Group { bit: GL_SCISSOR_BIT, caps: &[GL_SCISSOR_TEST], restore: |c, s| c.state.scissor = s.state.scissor },
-    Group { bit: GL_PIXEL_MODE_BIT, caps: &[], restore: |c, s| c.pixel_transfer = s.pixel_transfer },
+    Group { bit: GL_PIXEL_MODE_BIT, caps: &[], restore: restore_pixel_mode },
     Group { bit: GL_EVAL_BIT, caps: EVAL_CAPS, restore: restore_eval },
     Group { bit: GL_ACCUM_BUFFER_BIT, caps: &[], restore: |c, s| c.accum.clear_value = s.accum_clear_value },
     Group { bit: GL_MULTISAMPLE_BIT, caps: &[GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE], restore: |_, _| {} },
@@ -152,6 +152,11 @@ fn restore_polygon(c: &mut Context, s: &ServerSnapshot) {
 /// The grids and (as caps) the map enables and GL_AUTO_NORMAL. The maps' control points,
 /// orders and domains belong to no attribute group (GL 1.5 table 6.27 gives them "-"; Mesa,
 /// measured with c_tests/attrib_more.c, keeps the map defined inside the push).
+fn restore_pixel_mode(c: &mut Context, s: &ServerSnapshot) {
+    c.pixel_transfer = s.pixel_transfer;
+    c.state.read_buffer = s.state.read_buffer;
+}
+
 fn restore_eval(c: &mut Context, s: &ServerSnapshot) {
     c.evaluators.grids = s.eval_grids;
 }
@@ -191,6 +196,7 @@ fn restore_viewport(c: &mut Context, s: &ServerSnapshot) {
 
 fn restore_color_buffer(c: &mut Context, s: &ServerSnapshot) {
     c.state.clear_color = s.state.clear_color;
+    c.state.draw_buffer = s.state.draw_buffer;
     c.state.color_mask = s.state.color_mask;
     let (to, from) = (&mut c.fragment, &s.fragment);
     to.blend_src = from.blend_src;

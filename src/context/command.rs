@@ -116,6 +116,8 @@ commands! {
     PointSize { size: f32 } => |c| c.point_size(size);
     Scissor { x: i32, y: i32, width: i32, height: i32 } => |c| c.scissor(x, y, width, height);
     Hint { target: GLenum, mode: GLenum } => |c| c.hint(target, mode);
+    /// glDrawBuffer (`for_drawing`) and glReadBuffer.
+    SelectBuffer { buffer: GLenum, for_drawing: bool } => |c| c.select_buffer_name(buffer, for_drawing);
 
     // Lighting
     Light { light: GLenum, pname: GLenum, params: Params } => |c| c.light(light, pname, params.as_slice());

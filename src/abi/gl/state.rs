@@ -133,10 +133,10 @@ pub extern "C" fn glDisableClientState(array: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
-    with_context(|c| c.select_buffer_name(mode, true))
+    submit!(Command::SelectBuffer { buffer: mode, for_drawing: true })
 }
 
 #[no_mangle]
 pub extern "C" fn glReadBuffer(mode: GLenum) {
-    with_context(|c| c.select_buffer_name(mode, false))
+    submit!(Command::SelectBuffer { buffer: mode, for_drawing: false })
 }
