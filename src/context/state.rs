@@ -307,9 +307,12 @@ impl Context {
         }
     }
 
-    /// glFlush and glFinish: glint draws synchronously, so only the begin/end check remains.
+    /// glFlush and glFinish: everything queued is drawn before they return, so a program that
+    /// times itself with glFinish measures the rasterization too.
     pub fn finish(&mut self) {
-        self.refuse_inside_begin_end();
+        if !self.refuse_inside_begin_end() {
+            self.framebuffer.finish();
+        }
     }
 }
 
