@@ -210,6 +210,19 @@ impl Context {
 
     /// After GL_COLOR_MATERIAL is enabled or its target changes: GL copies the current colour into
     /// the tracked material colours at once.
+    ///
+    /// Mesa 22.3.6 (softpipe) deviates from this when glMaterial set a now-tracked colour and no
+    /// vertex flush (a draw, glBegin/glEnd) came between that glMaterial and the glEnable: its
+    /// vbo keeps the glMaterial value as a pending attribute, glEnable only copies pending values
+    /// to current state (FLUSH_UPDATE_CURRENT) before applying the colour, and the next full
+    /// flush (the following glBegin, or any glGet) copies the stale glMaterial value over the
+    /// colour again; the colour only comes back once a glColor with a different value is
+    /// flushed. Measured with a small OSMesa program (ambient-only light, so a pixel shows the
+    /// ambient material): glMaterial(AMBIENT 0.2), glColorMaterial(FRONT, AMBIENT),
+    /// glColor(1, 0.2, 0.2), glEnable -> pixel 51,51,51 and glGetMaterial 0.2 both before and
+    /// after the draw; the same with glBegin(GL_POINTS); glEnd() after glMaterial or after
+    /// glColor -> 255,51,51, as here. Which one Mesa gives depends on an unrelated flush, so glint
+    /// keeps the spec's rule and differs from softpipe only in that unflushed order.
     pub fn color_material_changed(&mut self) {
         if self.caps.is_on(GL_COLOR_MATERIAL) {
             self.lighting.track_color(self.current.color);
