@@ -408,7 +408,7 @@ fn absurd_coordinates_do_not_panic() {
 #[test]
 fn inline_ceil_matches_the_library_bit_for_bit() {
     let mut bits = 0x1234_5678u32;
-    let mut check = |x: f32| assert_eq!(super::triangle::ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x:e})");
+    let check = |x: f32| assert_eq!(super::triangle::ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x:e})");
     for special in [0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 8_388_607.5, -8_388_607.5, 8_388_608.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, f32::MIN_POSITIVE, -f32::MIN_POSITIVE] {
         check(special);
     }
