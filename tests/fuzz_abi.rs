@@ -307,7 +307,7 @@ impl Fuzzer {
             76..=83 => self.lighting_call(),
             84..=91 => self.query_call(),
             92..=95 => self.glut_call(),
-            _ => self.unimplemented_call(),
+            _ => self.later_features_call(),
         }
     }
 
@@ -540,9 +540,10 @@ impl Fuzzer {
         }
     }
 
-    /// A few of the stubs of what glint does not implement yet: they must flag an error and
-    /// nothing else, with any arguments.
-    fn unimplemented_call(&mut self) {
+    /// Calls that were stubs when the fuzzer was written (blending, polygon mode, arrays, raster
+    /// position, edge flags, attributes): with any arguments they must not crash or hang.
+    /// glDrawArrays here may meet client arrays enabled with no pointer set.
+    fn later_features_call(&mut self) {
         let fz = self;
         match fz.rng.below(6) {
             0 => call!(fz, glBlendFunc(s = fz.gl_enum(), d = fz.gl_enum())),
@@ -803,6 +804,15 @@ fn calls_the_fuzzer_found() {
             glVertex3f(f32::NAN, 0.0, 0.0);
             glVertex3f(0.2, 0.2, 0.0);
             glEnd();
+        }),
+        // Client arrays enabled with no pointer given: drawing read through NULL.
+        ("arrays enabled without pointers", || unsafe {
+            glEnableClientState(GL_VERTEX_ARRAY);
+            glEnableClientState(GL_COLOR_ARRAY);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            glArrayElement(1);
+            glDisableClientState(GL_COLOR_ARRAY);
+            glDisableClientState(GL_VERTEX_ARRAY);
         }),
     ];
     for (name, case) in cases {

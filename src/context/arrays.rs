@@ -263,8 +263,26 @@ impl Context {
         self.array_pointer(ArrayKind::Vertex, layout.vertices, GL_FLOAT, stride, at(texcoord_bytes + color_bytes + normal_bytes));
     }
 
+    /// Whether `array` is read when drawing: enabled, and pointing somewhere. GL 1.x has no
+    /// buffer objects, so a NULL pointer can only be a mistake; GL leaves the draw undefined (Mesa
+    /// crashes), glint ignores the array and says so once.
     fn array_on(&self, array: GLenum) -> bool {
-        self.client_arrays.get(array).unwrap_or(false)
+        if !self.client_arrays.get(array).unwrap_or(false) {
+            return false;
+        }
+        let a = &self.arrays;
+        let pointer = match array {
+            GL_VERTEX_ARRAY => a.vertex.pointer,
+            GL_NORMAL_ARRAY => a.normal.pointer,
+            GL_COLOR_ARRAY => a.color.pointer,
+            GL_INDEX_ARRAY => a.index.pointer,
+            GL_TEXTURE_COORD_ARRAY => a.texcoord.pointer,
+            _ => a.edge_flag.pointer,
+        };
+        if pointer == 0 {
+            crate::abi::dispatch::report_once("an enabled client array has a NULL pointer: it is ignored");
+        }
+        pointer != 0
     }
 
     /// The vertex element `index` of the enabled arrays makes, with the current values standing
@@ -295,7 +313,12 @@ impl Context {
         } else {
             current.edge_flag
         };
-        let position = a.vertex.fetch(index, Vec4::W, Conversion::ByValue);
+        // Without a vertex array no vertex is emitted (glArrayElement sets attributes only).
+        let position = if self.array_on(GL_VERTEX_ARRAY) {
+            a.vertex.fetch(index, Vec4::W, Conversion::ByValue)
+        } else {
+            Vec4::W
+        };
         ObjectVertex { position, normal, color, texcoord, edge_flag }
     }
 
