@@ -9,10 +9,17 @@
 //! the same, bit for bit, whether the bands are drawn on one thread or on several, and the same
 //! as drawing each primitive at once. Drawing band by band also keeps each band's colour and
 //! depth in cache while all of the queue's primitives are drawn into it.
+//!
+//! A queue that fills up is drawn in the background (by a drawer thread and its helpers, and
+//! by the context's thread once it needs the pixels back) while the context queues the next
+//! one. Queues are drawn one after another, each wholly before the next starts, so this too
+//! keeps every pixel's primitives in submission order.
 
 use super::plane::PixelTarget;
 use super::primitives::{raster_clip, DrawInto};
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
+use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
 
 /// Framebuffer rows per band: small enough to balance two threads on small frames, large
@@ -143,28 +150,186 @@ fn default_threads() -> usize {
     })
 }
 
-/// The queue of a framebuffer.
-pub struct Deferred {
+/// The primitives of one queue: moved as a whole to the thread that draws them.
+#[derive(Default)]
+struct Batch {
     commands: Vec<Command>,
     /// The queued vertices (see [`Command`]).
     floats: Vec<f32>,
-    states: Vec<RasterState>,
     /// Per band, the indices of the commands that may touch it, in submission order.
     bins: Vec<Vec<u32>>,
+}
+
+impl Batch {
+    fn new(height: usize) -> Self {
+        Batch { bins: (0..height.div_ceil(BAND_ROWS)).map(|_| Vec::new()).collect(), ..Batch::default() }
+    }
+
+    fn clear(&mut self) {
+        self.commands.clear();
+        self.floats.clear();
+        for bin in &mut self.bins {
+            bin.clear();
+        }
+    }
+
+    /// Draws the batch into a framebuffer of `width` x `height` on `threads` threads (the
+    /// calling one included).
+    fn draw(&self, states: &[Arc<RasterState>], pixels: PixelsMut, width: usize, height: usize, threads: usize) {
+        if self.commands.is_empty() || width == 0 {
+            return;
+        }
+        let band_len = BAND_ROWS * width;
+        let threads = threads.min(self.bins.len()).max(1);
+        let mut work: Vec<Vec<Band>> = (0..threads).map(|_| Vec::new()).collect();
+        let PixelsMut { color, depth, stencil } = pixels;
+        let bands = color.chunks_mut(band_len).zip(depth.chunks_mut(band_len)).zip(stencil.chunks_mut(band_len));
+        for (i, ((color, depth), stencil)) in bands.enumerate() {
+            if !self.bins[i].is_empty() {
+                work[i % threads].push(Band { index: i, color, depth, stencil });
+            }
+        }
+        let queue = Queue { commands: &self.commands, floats: &self.floats, states, bins: &self.bins, width, height };
+        let mut work = work.into_iter();
+        let mine = work.next().unwrap_or_default();
+        std::thread::scope(|scope| {
+            for bands in work.filter(|b| !b.is_empty()) {
+                scope.spawn(move || queue.draw_bands(bands));
+            }
+            queue.draw_bands(mine);
+        });
+    }
+}
+
+/// A framebuffer's pixel arrays, borrowed for drawing.
+pub struct PixelsMut<'a> {
+    pub color: &'a mut [[u8; 4]],
+    pub depth: &'a mut [u32],
+    pub stencil: &'a mut [u8],
+}
+
+/// A framebuffer's pixel arrays, owned by the background drawer while it draws into them.
+pub struct Pixels {
+    pub color: Vec<[u8; 4]>,
+    pub depth: Vec<u32>,
+    pub stencil: Vec<u8>,
+}
+
+/// A full queue being drawn in the background. Its bands are claimed one at a time (an
+/// atomic counter hands each band to exactly one thread) by the drawer's threads and, once it
+/// wants the pixels back, by the context's thread too.
+struct Job {
+    batch: Batch,
+    states: Vec<Arc<RasterState>>,
+    /// The arrays the pointers below point into; not touched while the job is shared.
+    pixels: Pixels,
+    color: *mut [u8; 4],
+    depth: *mut u32,
+    stencil: *mut u8,
+    /// Pixels in each of the arrays.
+    len: usize,
+    width: usize,
+    height: usize,
+    /// The drawer's threads, its own included.
+    threads: usize,
+    next_band: AtomicUsize,
+}
+
+// SAFETY: the raw pointers point into `pixels`, which the job owns and nobody else uses while
+// it is shared; every band (a disjoint range of them) is written by the one thread that
+// claimed it (see `Job::draw_claimed_bands`).
+unsafe impl Send for Job {}
+unsafe impl Sync for Job {}
+
+impl Job {
+    fn new(batch: Batch, states: Vec<Arc<RasterState>>, mut pixels: Pixels, width: usize, height: usize, threads: usize) -> Self {
+        let (color, depth, stencil) = (pixels.color.as_mut_ptr(), pixels.depth.as_mut_ptr(), pixels.stencil.as_mut_ptr());
+        let len = (width * height).min(pixels.color.len()).min(pixels.depth.len()).min(pixels.stencil.len());
+        Job { batch, states, pixels, color, depth, stencil, len, width, height, threads, next_band: AtomicUsize::new(0) }
+    }
+
+    /// Claims bands not yet claimed and draws them, until none is left.
+    fn draw_claimed_bands(&self) {
+        let band_len = BAND_ROWS * self.width;
+        let queue = Queue { commands: &self.batch.commands, floats: &self.batch.floats, states: &self.states, bins: &self.batch.bins, width: self.width, height: self.height };
+        loop {
+            let index = self.next_band.fetch_add(1, Ordering::Relaxed);
+            if index >= self.batch.bins.len() {
+                break;
+            }
+            let start = index * band_len;
+            if self.batch.bins[index].is_empty() || start >= self.len {
+                continue;
+            }
+            let count = band_len.min(self.len - start);
+            // SAFETY: `index` is claimed by this thread alone, so the pixels [start, start +
+            // count) of each array (inside it: `start + count <= len`) are borrowed
+            // by no one else until the job is collected, after every thread is done.
+            let band = unsafe {
+                Band {
+                    index,
+                    color: std::slice::from_raw_parts_mut(self.color.add(start), count),
+                    depth: std::slice::from_raw_parts_mut(self.depth.add(start), count),
+                    stencil: std::slice::from_raw_parts_mut(self.stencil.add(start), count),
+                }
+            };
+            queue.draw_bands(vec![band]);
+        }
+    }
+
+    /// Draws on the drawer's threads (the calling one and `threads - 1` helpers).
+    fn draw_on_drawer(&self) {
+        std::thread::scope(|scope| {
+            for _ in 1..self.threads {
+                scope.spawn(|| self.draw_claimed_bands());
+            }
+            self.draw_claimed_bands();
+        });
+    }
+}
+
+/// A thread that draws full queues while the context goes on queueing the next one. It ends
+/// when its framebuffer drops it.
+struct BackgroundDrawer {
+    jobs: Sender<Arc<Job>>,
+    /// One message per job, once the drawer's threads are done with it (and have let it go).
+    done: Receiver<()>,
+}
+
+impl BackgroundDrawer {
+    fn start() -> Option<Self> {
+        let (jobs, job_inbox) = channel::<Arc<Job>>();
+        let (done_outbox, done) = channel::<()>();
+        let run = move || {
+            for job in job_inbox {
+                job.draw_on_drawer();
+                drop(job);
+                if done_outbox.send(()).is_err() {
+                    break;
+                }
+            }
+        };
+        std::thread::Builder::new().name("glint-raster".into()).spawn(run).ok()?;
+        Some(BackgroundDrawer { jobs, done })
+    }
+}
+
+/// The queue of a framebuffer.
+pub struct Deferred {
+    batch: Batch,
+    /// A drawn batch kept to be refilled (its vectors keep their capacity).
+    spare: Option<Batch>,
+    states: Vec<Arc<RasterState>>,
     generation: u64,
     threads: usize,
+    drawer: Option<BackgroundDrawer>,
+    /// The job being drawn in the background (it holds the framebuffer's pixels).
+    in_flight: Option<Arc<Job>>,
 }
 
 impl Deferred {
     pub fn new(height: usize) -> Self {
-        Deferred {
-            commands: Vec::new(),
-            floats: Vec::new(),
-            states: Vec::new(),
-            bins: (0..height.div_ceil(BAND_ROWS)).map(|_| Vec::new()).collect(),
-            generation: 0,
-            threads: default_threads(),
-        }
+        Deferred { batch: Batch::new(height), spare: None, states: Vec::new(), generation: 0, threads: default_threads(), drawer: None, in_flight: None }
     }
 
     pub fn set_threads(&mut self, threads: usize) {
@@ -186,16 +351,17 @@ impl Deferred {
     }
 
     pub fn register(&mut self, state: RasterState) -> StateId {
-        self.states.push(state);
+        self.states.push(Arc::new(state));
         StateId { index: self.states.len() as u32 - 1, generation: self.generation }
     }
 
     pub fn is_full(&self) -> bool {
-        self.commands.len() >= QUEUE_LIMIT
+        self.batch.commands.len() >= QUEUE_LIMIT
     }
 
     fn push(&mut self, kind: Kind, v: &[RasterVertex], size: f32, shading: Shading, state: StateId, height: usize) {
-        let bands = self.bins.len();
+        let batch = &mut self.batch;
+        let bands = batch.bins.len();
         let margin = if kind == Kind::Triangle { 0.0 } else { size.abs() * 0.5 };
         let (first, last) = match rows_touched(v, kind, margin) {
             // Wholly above or below the framebuffer: nothing to draw.
@@ -208,14 +374,14 @@ impl Deferred {
         };
         let Some(registered) = self.states.get(state.index as usize) else { return };
         let count = registered.varying_count.min(MAX_VARYINGS);
-        let index = self.commands.len() as u32;
-        for bin in &mut self.bins[first.min(bands)..(last + 1).min(bands)] {
+        let index = batch.commands.len() as u32;
+        for bin in &mut batch.bins[first.min(bands)..(last + 1).min(bands)] {
             bin.push(index);
         }
-        self.commands.push(Command { kind, shading, state: state.index, size, first_float: self.floats.len() as u32 });
+        batch.commands.push(Command { kind, shading, state: state.index, size, first_float: batch.floats.len() as u32 });
         for vertex in v {
-            self.floats.extend_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
-            self.floats.extend_from_slice(&vertex.varyings[..count]);
+            batch.floats.extend_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
+            batch.floats.extend_from_slice(&vertex.varyings[..count]);
         }
     }
 
@@ -231,38 +397,64 @@ impl Deferred {
         self.push(Kind::Point, std::slice::from_ref(v), size, shading, state, height);
     }
 
-    /// Draws every queued primitive into `color` and `depth` (a framebuffer of `width` x
-    /// `height`) and empties the queue. With `free_states`, the registered states go too.
-    pub fn draw(&mut self, color: &mut [[u8; 4]], depth: &mut [u32], stencil: &mut [u8], width: usize, height: usize, free_states: bool) {
-        if !self.commands.is_empty() && width > 0 {
-            let band_len = BAND_ROWS * width;
-            let threads = self.threads.min(self.bins.len()).max(1);
-            let mut work: Vec<Vec<Band>> = (0..threads).map(|_| Vec::new()).collect();
-            let bands = color.chunks_mut(band_len).zip(depth.chunks_mut(band_len)).zip(stencil.chunks_mut(band_len));
-            for (i, ((color, depth), stencil)) in bands.enumerate() {
-                if !self.bins[i].is_empty() {
-                    work[i % threads].push(Band { index: i, color, depth, stencil });
-                }
-            }
-            let queue = Queue { commands: &self.commands, floats: &self.floats, states: &self.states, bins: &self.bins, width, height };
-            let mut work = work.into_iter();
-            let mine = work.next().unwrap_or_default();
-            std::thread::scope(|scope| {
-                for bands in work.filter(|b| !b.is_empty()) {
-                    scope.spawn(move || queue.draw_bands(bands));
-                }
-                queue.draw_bands(mine);
-            });
-            self.commands.clear();
-            self.floats.clear();
-            for bin in &mut self.bins {
-                bin.clear();
-            }
-        }
+    /// Draws every queued primitive into `pixels` (a framebuffer of `width` x `height`) on the
+    /// calling thread and its helpers, and empties the queue. With `free_states`, the
+    /// registered states go too. Collect a background draw ([`Deferred::collect`]) first.
+    pub fn draw(&mut self, pixels: PixelsMut, width: usize, height: usize, free_states: bool) {
+        debug_assert!(self.in_flight.is_none(), "a background draw still holds the pixels");
+        self.batch.draw(&self.states, pixels, width, height, self.threads);
+        self.batch.clear();
         if free_states && !self.states.is_empty() {
             self.states.clear();
             self.generation += 1;
         }
+    }
+
+    /// Starts drawing the queue on the background drawer, which takes `pixels` until
+    /// [`Deferred::collect`] gives them back, and empties the queue (the states stay). Gives
+    /// `pixels` back at once, queue untouched, when there is no background drawer (one
+    /// thread, or no thread could be started), so that the caller draws it itself.
+    pub fn draw_in_background(&mut self, pixels: Pixels, width: usize, height: usize) -> Result<(), Pixels> {
+        debug_assert!(self.in_flight.is_none(), "one background draw at a time");
+        if self.threads < 2 || self.batch.commands.is_empty() {
+            return Err(pixels);
+        }
+        if self.drawer.is_none() {
+            self.drawer = BackgroundDrawer::start();
+        }
+        let Some(drawer) = &self.drawer else { return Err(pixels) };
+        let next = self.spare.take().unwrap_or_else(|| Batch::new(height));
+        let batch = std::mem::replace(&mut self.batch, next);
+        let job = Arc::new(Job::new(batch, self.states.clone(), pixels, width, height, self.threads - 1));
+        match drawer.jobs.send(job.clone()) {
+            Ok(()) => {
+                self.in_flight = Some(job);
+                Ok(())
+            }
+            Err(_) => {
+                // The drawer is gone: take the queue back (it is drawn by the caller).
+                self.drawer = None;
+                let job = Arc::try_unwrap(job).unwrap_or_else(|_| unreachable!("the job was never shared"));
+                self.spare = Some(std::mem::replace(&mut self.batch, job.batch));
+                Err(job.pixels)
+            }
+        }
+    }
+
+    /// Helps draw the queue being drawn in the background, waits for the drawer to be done
+    /// with it and gives back its pixels (`None` when none is under way).
+    pub fn collect(&mut self) -> Option<Pixels> {
+        let job = self.in_flight.take()?;
+        job.draw_claimed_bands();
+        let drawer_done = self.drawer.as_ref().is_some_and(|d| d.done.recv().is_ok());
+        if !drawer_done {
+            // The drawer died (its threads have let the job go while unwinding).
+            self.drawer = None;
+        }
+        let mut job = Arc::try_unwrap(job).unwrap_or_else(|_| unreachable!("the drawer let the job go before saying so"));
+        job.batch.clear();
+        self.spare = Some(job.batch);
+        Some(job.pixels)
     }
 }
 
@@ -279,7 +471,7 @@ struct Band<'a> {
 struct Queue<'q> {
     commands: &'q [Command],
     floats: &'q [f32],
-    states: &'q [RasterState],
+    states: &'q [Arc<RasterState>],
     bins: &'q [Vec<u32>],
     width: usize,
     height: usize,
@@ -300,3 +492,4 @@ impl Queue<'_> {
         }
     }
 }
+

@@ -1,6 +1,8 @@
 //! The pixels a context draws into: RGBA8 colour, 24-bit depth and 8-bit stencil.
 
-use super::deferred::{Deferred, RasterState, StateId};
+use super::deferred::{Deferred, Pixels, PixelsMut, RasterState, StateId};
+use std::mem::take;
+
 use super::{channel_to_u8, clear_depth_to_u24, PixelRect, RasterVertex, Shading};
 
 /// Row 0 is the bottom row, as in GL window coordinates.
@@ -26,7 +28,20 @@ impl Framebuffer {
 
     /// Draws everything queued and frees the registered states.
     pub fn finish(&mut self) {
-        self.queue.draw(&mut self.color, &mut self.depth, &mut self.stencil, self.width, self.height, true);
+        self.collect_background_draw();
+        self.draw_queue(true);
+    }
+
+    fn draw_queue(&mut self, free_states: bool) {
+        let pixels = PixelsMut { color: &mut self.color, depth: &mut self.depth, stencil: &mut self.stencil };
+        self.queue.draw(pixels, self.width, self.height, free_states);
+    }
+
+    /// Waits for the queue drawn in the background, if any, and takes its pixels back.
+    fn collect_background_draw(&mut self) {
+        if let Some(Pixels { color, depth, stencil }) = self.queue.collect() {
+            (self.color, self.depth, self.stencil) = (color, depth, stencil);
+        }
     }
 
     /// How many threads draw the queue (1 draws it on the calling thread). The default is
@@ -66,10 +81,19 @@ impl Framebuffer {
         self.queue.point(v, size, shading, state, self.height);
     }
 
-    /// Draws a full queue, keeping the states that queued primitives still refer to.
+    /// Draws a full queue, keeping the states that queued primitives still refer to. The queue
+    /// is drawn in the background while the next one fills, after the previous one is drawn
+    /// (so every pixel still sees the primitives in submission order); the pixels are the
+    /// drawer's until [`Framebuffer::finish`] takes them back.
     fn make_room(&mut self) {
-        if self.queue.is_full() {
-            self.queue.draw(&mut self.color, &mut self.depth, &mut self.stencil, self.width, self.height, false);
+        if !self.queue.is_full() {
+            return;
+        }
+        self.collect_background_draw();
+        let pixels = Pixels { color: take(&mut self.color), depth: take(&mut self.depth), stencil: take(&mut self.stencil) };
+        if let Err(Pixels { color, depth, stencil }) = self.queue.draw_in_background(pixels, self.width, self.height) {
+            (self.color, self.depth, self.stencil) = (color, depth, stencil);
+            self.draw_queue(false);
         }
     }
 
@@ -140,6 +164,6 @@ impl Framebuffer {
     /// The colour of pixel (x, y), or `None` outside the buffer. Call [`Framebuffer::finish`]
     /// first if primitives may be queued.
     pub fn pixel(&self, x: usize, y: usize) -> Option<[u8; 4]> {
-        (x < self.width && y < self.height).then(|| self.color[y * self.width + x])
+        if x < self.width && y < self.height { self.color.get(y * self.width + x).copied() } else { None }
     }
 }
