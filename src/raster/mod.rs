@@ -151,6 +151,11 @@ pub struct Primitive<'a> {
 /// Computes a fragment's RGBA colour from its interpolated varyings. Colours outside [0, 1] are
 /// clamped by the rasterizer before conversion to 8 bits.
 pub trait FragmentShader {
+    /// How many varyings the shader reads, when that is fixed (0: the primitive's count). The
+    /// fast span path then interpolates exactly these, in loops of constant length. A shader
+    /// that sets it is only given primitives that carry at least that many varyings.
+    const READS: usize = 0;
+
     fn shade(&self, varyings: &[f32; MAX_VARYINGS]) -> [f32; 4];
 
     /// Shades `L` fragments at once: `varyings[i][k]` is varying `i` of fragment `k`
@@ -176,6 +181,8 @@ pub trait FragmentShader {
 pub struct ColorShader;
 
 impl FragmentShader for ColorShader {
+    const READS: usize = 4;
+
     #[inline]
     fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
         [v[0], v[1], v[2], v[3]]

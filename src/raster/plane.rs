@@ -334,7 +334,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[inline(always)]
     fn span_lanes<const TEST: u8, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
         let quad_y = (row & !1) as f32;
-        let rows = RowTerms::new(interp, quad_y);
+        let rows = RowTerms::new(interp, quad_y, varyings_read::<S>(interp));
         let row_start = self.target.row_start(row);
         // Groups of lanes start at even x (see `quad_x_lanes`); pixels of a group outside
         // x0..x1 are masked off.
@@ -381,6 +381,15 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     }
 }
 
+/// The varyings the fast path interpolates: the shader's fixed count (a constant once the
+/// span loop is compiled for it) or the primitive's. Planes past the primitive's count are
+/// zero, so the values past it are what they were before interpolation (0, or 0 / w, which the
+/// colour conversion also turns into 0).
+#[inline(always)]
+fn varyings_read<S: FragmentShader>(interp: &Interpolants) -> usize {
+    if S::READS > 0 { S::READS.min(MAX_VARYINGS) } else { interp.count }
+}
+
 /// Depth tests, shades and writes the lanes from the even `x` whose `live` mask is set.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
@@ -413,7 +422,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
             }
         }
     }
-    let n = interp.count;
+    let n = varyings_read::<S>(interp);
     if interp.perspective {
         let w = interp.w.lanes::<BOTTOM, L>(&quad_x, rows.w);
         for i in 0..n {
@@ -449,9 +458,9 @@ struct RowTerms {
 
 impl RowTerms {
     #[inline(always)]
-    fn new(interp: &Interpolants, quad_y: f32) -> RowTerms {
+    fn new(interp: &Interpolants, quad_y: f32, count: usize) -> RowTerms {
         let mut varyings = [0.0; MAX_VARYINGS];
-        for (t, p) in varyings.iter_mut().zip(interp.varyings.iter()).take(interp.count) {
+        for (t, p) in varyings.iter_mut().zip(interp.varyings.iter()).take(count) {
             *t = p.row_term(quad_y);
         }
         RowTerms { z: interp.z.row_term(quad_y), w: interp.w.row_term(quad_y), varyings }

@@ -133,6 +133,8 @@ struct RegisteredStates {
 struct ColorSumShader;
 
 impl FragmentShader for ColorSumShader {
+    const READS: usize = 8;
+
     #[inline]
     fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
         // The secondary colour adds to RGB only; alpha comes from the primary colour.
