@@ -17,6 +17,7 @@
 
 use super::plane::PixelTarget;
 use super::primitives::{raster_clip, DrawInto};
+use super::triangle::RasterPoint;
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -123,20 +124,21 @@ impl BandJob<'_, '_> {
         let s = self.state;
         let clip = raster_clip(self.target.width, self.target.height, s.ops.scissor, Some(self.band));
         let count = s.varying_count.min(MAX_VARYINGS);
-        let mut v = [RasterVertex::default(); 3];
         let stride = 4 + count;
         let first = self.command.first_float as usize;
-        for (k, vertex) in v.iter_mut().enumerate().take(self.command.kind.vertices()) {
-            let f = &self.floats[first + k * stride..first + (k + 1) * stride];
-            *vertex = RasterVertex { x: f[0], y: f[1], z: f[2], inv_w: f[3], varyings: [0.0; MAX_VARYINGS] };
-            vertex.varyings[..count].copy_from_slice(&f[4..]);
-        }
+        let Some(floats) = self.floats.get(first..first + self.command.kind.vertices() * stride) else { return };
+        let height = self.target.height as f32;
+        // Straight from the queue into raster space (y down), as `to_raster` does.
+        let point = |k: usize| {
+            let f = &floats[k * stride..(k + 1) * stride];
+            RasterPoint { x: f[0], y: height - f[1], z: f[2], w: f[3], varyings: &f[4..] }
+        };
         let mut into = DrawInto { target: self.target, ops: &s.ops, shader, clip, varying_count: s.varying_count };
         let (shading, size) = (self.command.shading, self.command.size);
         match self.command.kind {
-            Kind::Triangle => into.triangle(&v, shading),
-            Kind::Line => into.line(&[v[0], v[1]], size, shading),
-            Kind::Point => into.point(&v[0], size, shading),
+            Kind::Triangle => into.raster_triangle(&[point(0), point(1), point(2)], shading),
+            Kind::Line => into.raster_line(&[point(0), point(1)], size, shading),
+            Kind::Point => into.raster_point(&point(0), size, shading),
         }
     }
 }

@@ -62,7 +62,7 @@ pub(crate) struct Interpolants {
 }
 
 impl Interpolants {
-    pub fn flat(z: Plane, w: Plane, values: &[f32; MAX_VARYINGS], count: usize) -> Interpolants {
+    pub fn flat(z: Plane, w: Plane, values: &[f32], count: usize) -> Interpolants {
         let mut varyings = [Plane::default(); MAX_VARYINGS];
         for (p, &v) in varyings.iter_mut().zip(values.iter()).take(count) {
             *p = Plane::constant(v);

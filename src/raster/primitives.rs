@@ -16,7 +16,7 @@ use super::{FragmentOps, FragmentShader, Framebuffer, PixelRect, Primitive, Rast
 pub struct Rasterizer {}
 
 /// Moves a vertex from GL window coordinates (y up) into raster space (y down).
-fn to_raster(v: &RasterVertex, height: f32) -> RasterPoint<'_> {
+pub(crate) fn to_raster(v: &RasterVertex, height: f32) -> RasterPoint<'_> {
     RasterPoint { x: v.x, y: height - v.y, z: v.z, w: v.inv_w, varyings: &v.varyings }
 }
 
@@ -53,11 +53,16 @@ impl<S: FragmentShader> DrawInto<'_, '_, S> {
     }
 
     pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading) {
+        let h = self.target.height as f32;
+        self.raster_triangle(&[to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)], shading);
+    }
+
+    /// [`DrawInto::triangle`] for vertices already in raster space.
+    #[inline]
+    pub fn raster_triangle(&mut self, points: &[RasterPoint; 3], shading: Shading) {
         if self.clip.is_empty() {
             return;
         }
-        let h = self.target.height as f32;
-        let points = [to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)];
         // A triangle whose rows all lie a pixel or more outside the clip rectangle's (as in a
         // band it was binned into for a neighbouring row) needs no setup. NaNs compare false
         // and go on to the setup, which rejects them.
@@ -66,37 +71,45 @@ impl<S: FragmentShader> DrawInto<'_, '_, S> {
         if bottom + 1.0 < self.clip.min_y as f32 || top - 1.0 > self.clip.max_y as f32 {
             return;
         }
-        if let Some(setup) = TriangleSetup::new(&points, shading, self.count()) {
+        if let Some(setup) = TriangleSetup::new(points, shading, self.count()) {
             setup.rasterize(&mut self.sink());
         }
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {
+        let h = self.target.height as f32;
+        self.raster_line(&[to_raster(&v[0], h), to_raster(&v[1], h)], width, shading);
+    }
+
+    /// [`DrawInto::line`] for end points already in raster space.
+    pub fn raster_line(&mut self, ends: &[RasterPoint; 2], width: f32, shading: Shading) {
         if self.clip.is_empty() {
             return;
         }
-        let h = self.target.height as f32;
-        let ends = [to_raster(&v[0], h), to_raster(&v[1], h)];
         let count = self.count();
         let mut sink = self.sink();
         if is_wide(width) {
-            for tri in wide_line_triangles(&ends, width) {
+            for tri in wide_line_triangles(ends, width) {
                 if let Some(setup) = TriangleSetup::new(&tri, shading, count) {
                     setup.rasterize(&mut sink);
                 }
             }
         } else {
-            draw_thin_line(&ends, shading, count, &mut sink);
+            draw_thin_line(ends, shading, count, &mut sink);
         }
     }
 
     pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading) {
+        self.raster_point(&to_raster(v, self.target.height as f32), size, shading);
+    }
+
+    /// [`DrawInto::point`] for a point already in raster space.
+    pub fn raster_point(&mut self, p: &RasterPoint, size: f32, shading: Shading) {
         if self.clip.is_empty() {
             return;
         }
-        let p = to_raster(v, self.target.height as f32);
         let count = self.count();
-        draw_square_point(&p, size, shading, count, &mut self.sink());
+        draw_square_point(p, size, shading, count, &mut self.sink());
     }
 }
 

@@ -19,7 +19,8 @@ pub(crate) struct RasterPoint<'a> {
     pub z: f32,
     /// 1 / clip w.
     pub w: f32,
-    pub varyings: &'a [f32; MAX_VARYINGS],
+    /// At least the primitive's varying count.
+    pub varyings: &'a [f32],
 }
 
 /// `f32::ceil` without its libm call (x86_64's baseline has no rounding instruction): the same
@@ -133,7 +134,9 @@ fn sort_by_y<'v, 'a>(v: &'v [RasterPoint<'a>; 3]) -> [&'v RasterPoint<'a>; 3] {
 }
 
 impl TriangleSetup {
-    /// Sets up a triangle; `None` when it covers nothing (zero or non-finite area).
+    /// Sets up a triangle; `None` when it covers nothing (zero or non-finite area). Inlined so
+    /// that the setup is built where it is used rather than copied there.
+    #[inline(always)]
     pub fn new(v: &[RasterPoint; 3], shading: Shading, varying_count: usize) -> Option<TriangleSetup> {
         let p = sort_by_y(v);
         let mut e = SortedEdges {
@@ -170,6 +173,7 @@ impl TriangleSetup {
         Some(TriangleSetup { interp, halves })
     }
 
+    #[inline(always)]
     fn interpolants(
         p: &[&RasterPoint; 3],
         e: &SortedEdges,
@@ -184,9 +188,10 @@ impl TriangleSetup {
             Shading::Flat => Interpolants::flat(z, w, v[0].varyings, count),
             Shading::Smooth => {
                 let mut varyings = [Plane::default(); MAX_VARYINGS];
-                for (i, plane) in varyings.iter_mut().enumerate().take(count) {
-                    let premultiplied = [0, 1, 2].map(|k| p[k].varyings[i] * p[k].w);
-                    *plane = plane_through(p, e, premultiplied);
+                let count = count.min(MAX_VARYINGS);
+                let [a, b, c] = [0, 1, 2].map(|k| &p[k].varyings[..count]);
+                for (i, plane) in varyings[..count].iter_mut().enumerate() {
+                    *plane = plane_through(p, e, [a[i] * p[0].w, b[i] * p[1].w, c[i] * p[2].w]);
                 }
                 Interpolants { z, w, varyings, count, perspective: true }
             }
