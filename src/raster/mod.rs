@@ -14,6 +14,7 @@ mod line_stipple;
 mod plane;
 mod point;
 mod primitives;
+mod simd;
 mod triangle;
 
 #[cfg(test)]

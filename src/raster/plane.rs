@@ -11,6 +11,7 @@
 //! adds `dadx` if it is in the right column, then `dady` if it is in the bottom row. The value of
 //! a pixel therefore depends only on its own coordinates, never on where a span or tile starts.
 
+use super::simd;
 use super::{DepthFunc, FragmentOps, FragmentShader, Framebuffer, DEPTH_MAX, MAX_VARYINGS};
 
 /// `a(x, y) = a0 + dadx * x + dady * y`, with `a0` the value at the centre of pixel (0, 0).
@@ -125,6 +126,25 @@ fn has_avx2() -> bool {
     }
 }
 
+/// All ones in the odd lanes (the right column of each quad), for bitwise selects.
+const ODD_LANES: [u32; WIDE_LANES] = [0, !0, 0, !0, 0, !0, 0, !0];
+
+/// `LANES_BELOW[n]` has all ones in lanes `0..n`: lanes `first..end` are live in
+/// `LANES_BELOW[end] & !LANES_BELOW[first]`.
+const LANES_BELOW: [[u32; WIDE_LANES]; WIDE_LANES + 1] = {
+    let mut table = [[0; WIDE_LANES]; WIDE_LANES + 1];
+    let mut n = 0;
+    while n <= WIDE_LANES {
+        let mut k = 0;
+        while k < n {
+            table[n][k] = !0;
+            k += 1;
+        }
+        n += 1;
+    }
+    table
+};
+
 /// Lanes start at an even x, so lane `k` is in the right column of its quad exactly when `k`
 /// is odd, and its quad's x is `x + (k & !1)`.
 #[inline(always)]
@@ -139,13 +159,22 @@ fn quad_x_lanes<const L: usize>(x: i32) -> Lanes<L> {
 impl Plane {
     /// The value at every lane of a row whose quad-row term is `row_term`: the quad's base
     /// value, plus `dadx` in the right column, plus `dady` in the bottom row (see the top).
+    /// [`Plane::lanes`] for the group starting at the even column `x` (whose quads start at
+    /// `quad_x`), in SIMD where there is a version for `L` lanes.
+    #[inline(always)]
+    fn lanes_at<const BOTTOM: bool, const L: usize>(&self, x: i32, quad_x: &Lanes<L>, row_term: f32) -> Lanes<L> {
+        simd::plane_lanes::<BOTTOM, L>(self, x, row_term).unwrap_or_else(|| self.lanes::<BOTTOM, L>(quad_x, row_term))
+    }
+
     #[inline(always)]
     fn lanes<const BOTTOM: bool, const L: usize>(&self, quad_x: &Lanes<L>, row_term: f32) -> Lanes<L> {
         let mut out = [0.0; L];
         for k in 0..L {
             let v = (self.a0 + self.dadx * quad_x[k]) + row_term;
-            // A select, not `v + (odd ? dadx : 0)`: adding zero would turn -0 into +0.
-            let v = if k & 1 == 1 { v + self.dadx } else { v };
+            // A select, not `v + (odd ? dadx : 0)`: adding zero would turn -0 into +0. As a
+            // bitwise select on every lane it compiles to SIMD without shuffles.
+            let odd = ODD_LANES[k];
+            let v = f32::from_bits(((v + self.dadx).to_bits() & odd) | (v.to_bits() & !odd));
             out[k] = if BOTTOM { v + self.dady } else { v };
         }
         out
@@ -230,6 +259,11 @@ fn depth_passes<const TEST: u8>(incoming: u32, stored: u32) -> bool {
 /// then a truncation that cannot overflow.
 #[inline(always)]
 fn depth_lanes<const L: usize>(z: &Lanes<L>) -> [u32; L] {
+    simd::depth_lanes(z).unwrap_or_else(|| scalar_depth_lanes(z))
+}
+
+#[inline(always)]
+fn scalar_depth_lanes<const L: usize>(z: &Lanes<L>) -> [u32; L] {
     let mut out = [0; L];
     for k in 0..L {
         let scaled = z[k] * DEPTH_MAX as f32;
@@ -244,6 +278,15 @@ fn depth_lanes<const L: usize>(z: &Lanes<L>) -> [u32; L] {
 }
 
 /// [`channel_to_u8`](super::channel_to_u8) on every lane, as a byte in a u32.
+/// The four channels converted by [`channel_lanes`] and packed as RGBA bytes in a u32.
+#[inline(always)]
+fn packed_colors<const L: usize>(rgba: &[Lanes<L>; 4]) -> [u32; L] {
+    simd::packed_colors(rgba).unwrap_or_else(|| {
+        let [r, g, b, a] = rgba.each_ref().map(channel_lanes);
+        std::array::from_fn(|k| r[k] | (g[k] << 8) | (b[k] << 16) | (a[k] << 24))
+    })
+}
+
 #[inline(always)]
 fn channel_lanes<const L: usize>(c: &Lanes<L>) -> [u32; L] {
     const ROUNDER: f32 = 8_388_608.0;
@@ -345,9 +388,10 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             let first = (x0 - x).max(0) as usize;
             let end = ((x1 - x) as usize).min(L);
             let idx = row_start + x as usize;
+            let (below_end, below_first) = (&LANES_BELOW[end], &LANES_BELOW[first]);
             let mut live = [0; L];
             for (k, l) in live.iter_mut().enumerate() {
-                *l = mask(k >= first && k < end);
+                *l = below_end[k] & !below_first[k];
             }
             if x as usize + L <= self.target.width {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
@@ -405,9 +449,10 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     color: &mut [[u8; 4]; L],
 ) {
     let quad_x = quad_x_lanes(x);
+    let at = |plane: &Plane, row_term: f32| plane.lanes_at::<BOTTOM, L>(x, &quad_x, row_term);
     let mut pass = live;
     if TEST != depth_code::NONE {
-        let z = depth_lanes(&interp.z.lanes::<BOTTOM, L>(&quad_x, rows.z));
+        let z = depth_lanes(&at(&interp.z, rows.z));
         let mut any = 0;
         for k in 0..L {
             pass[k] &= mask(depth_passes::<TEST>(z[k], depth[k]));
@@ -424,25 +469,25 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     }
     let n = varyings_read::<S>(interp);
     if interp.perspective {
-        let w = interp.w.lanes::<BOTTOM, L>(&quad_x, rows.w);
+        let w = at(&interp.w, rows.w);
         for i in 0..n {
-            let v = interp.varyings[i].lanes::<BOTTOM, L>(&quad_x, rows.varyings[i]);
+            let v = at(&interp.varyings[i], rows.varyings[i]);
             for k in 0..L {
                 values[i][k] = v[k] / w[k];
             }
         }
     } else {
         for i in 0..n {
-            values[i] = interp.varyings[i].lanes::<BOTTOM, L>(&quad_x, rows.varyings[i]);
+            values[i] = at(&interp.varyings[i], rows.varyings[i]);
         }
     }
     let mut rgba = [[0.0f32; L]; 4];
     shader.shade_lanes::<L>(values, n, &mut rgba);
-    let (r, g, b, a) = (channel_lanes(&rgba[0]), channel_lanes(&rgba[1]), channel_lanes(&rgba[2]), channel_lanes(&rgba[3]));
+    let packed = packed_colors(&rgba);
     let m = ops.color_mask;
     let write = u32::from_le_bytes([m[0], m[1], m[2], m[3]].map(|on| if on { 0xFF } else { 0 }));
     for k in 0..L {
-        let new = r[k] | (g[k] << 8) | (b[k] << 16) | (a[k] << 24);
+        let new = packed[k];
         let old = u32::from_le_bytes(color[k]);
         let keep = !(pass[k] & write);
         color[k] = ((new & !keep) | (old & keep)).to_le_bytes();

@@ -1,0 +1,166 @@
+//! The fast span path's per-lane arithmetic written with x86 SIMD instructions: SSE2 (which
+//! every x86_64 has) for groups of 4 lanes, AVX2 for groups of 8 (only ever reached from the
+//! span loop compiled for AVX2, see `plane.rs`). Left to itself the compiler turned these loops
+//! into scalar code and shuffles; written out they are a handful of instructions per group.
+//!
+//! Every function computes, lane by lane, exactly the IEEE operations of its scalar version in
+//! `plane.rs` (the same products and sums in the same order, no FMA; `max`/`min` pick the
+//! second operand on NaN, as the scalar `if a > b { a } else { b }` does), so the bits are
+//! the same whichever version runs. Other lane counts and other CPUs use the scalar versions.
+
+use super::plane::{Lanes, Plane};
+
+#[cfg(target_arch = "x86_64")]
+use std::arch::x86_64::*;
+
+/// The value of `plane` at the lanes of a group starting at the even column `x`, in a row whose
+/// quad-row term is `row_term`; `None` when there is no SIMD version for `L` lanes.
+#[inline(always)]
+pub(crate) fn plane_lanes<const BOTTOM: bool, const L: usize>(plane: &Plane, x: i32, row_term: f32) -> Option<Lanes<L>> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if L == 4 {
+            // SAFETY: SSE2 is part of x86_64.
+            let v = unsafe { sse2::plane::<BOTTOM>(plane, x, row_term) };
+            return Some(cast(v));
+        }
+        if L == 8 {
+            // SAFETY: 8-lane groups only run in the span loop compiled for AVX2, which is only
+            // called when the CPU has it.
+            let v = unsafe { avx2::plane::<BOTTOM>(plane, x, row_term) };
+            return Some(cast(v));
+        }
+    }
+    None
+}
+
+/// `fragment_depth_to_u24` on every lane; `None` without a SIMD version.
+#[inline(always)]
+pub(crate) fn depth_lanes<const L: usize>(z: &Lanes<L>) -> Option<[u32; L]> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if L == 4 {
+            // SAFETY: as in `plane_lanes`.
+            return Some(cast(unsafe { sse2::depth(cast(*z)) }));
+        }
+        if L == 8 {
+            // SAFETY: as in `plane_lanes`.
+            return Some(cast(unsafe { avx2::depth(cast(*z)) }));
+        }
+    }
+    let _ = z;
+    None
+}
+
+/// `channel_to_u8` on every lane of the four channels, packed as RGBA bytes; `None` without a
+/// SIMD version.
+#[inline(always)]
+pub(crate) fn packed_colors<const L: usize>(rgba: &[Lanes<L>; 4]) -> Option<[u32; L]> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if L == 4 {
+            // SAFETY: as in `plane_lanes`.
+            return Some(cast(unsafe { sse2::pack(rgba.map(|c| cast(c))) }));
+        }
+        if L == 8 {
+            // SAFETY: as in `plane_lanes`.
+            return Some(cast(unsafe { avx2::pack(rgba.map(|c| cast(c))) }));
+        }
+    }
+    let _ = rgba;
+    None
+}
+
+/// Reinterprets between equally sized plain arrays and vectors (the callers check the lane
+/// count first, which makes the sizes equal).
+#[inline(always)]
+fn cast<A: Copy, B: Copy>(a: A) -> B {
+    assert!(std::mem::size_of::<A>() == std::mem::size_of::<B>());
+    // SAFETY: same size (checked above, at compile time in effect); both are plain numbers
+    // with every bit pattern valid.
+    unsafe { std::mem::transmute_copy(&a) }
+}
+
+/// The rounding constant of `channel_to_u8`: adding and removing 2^23 rounds to an integer.
+const ROUNDER: f32 = 8_388_608.0;
+
+#[cfg(target_arch = "x86_64")]
+mod sse2 {
+    use super::*;
+    use crate::raster::DEPTH_MAX;
+
+    #[inline(always)]
+    pub unsafe fn plane<const BOTTOM: bool>(p: &Plane, x: i32, row_term: f32) -> __m128 {
+        // Lane k's quad starts at x + (k & !1).
+        let quad_x = _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 0, 2, 2)));
+        let dadx = _mm_set1_ps(p.dadx);
+        let v = _mm_add_ps(_mm_add_ps(_mm_set1_ps(p.a0), _mm_mul_ps(dadx, quad_x)), _mm_set1_ps(row_term));
+        let odd = _mm_castsi128_ps(_mm_setr_epi32(0, -1, 0, -1));
+        let v = _mm_or_ps(_mm_and_ps(odd, _mm_add_ps(v, dadx)), _mm_andnot_ps(odd, v));
+        if BOTTOM { _mm_add_ps(v, _mm_set1_ps(p.dady)) } else { v }
+    }
+
+    #[inline(always)]
+    pub unsafe fn depth(z: __m128) -> __m128i {
+        let scaled = _mm_mul_ps(z, _mm_set1_ps(DEPTH_MAX as f32));
+        let clamped = _mm_min_ps(_mm_max_ps(scaled, _mm_setzero_ps()), _mm_set1_ps(DEPTH_MAX as f32));
+        _mm_cvttps_epi32(clamped)
+    }
+
+    #[inline(always)]
+    unsafe fn channel(c: __m128) -> __m128i {
+        let v = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0));
+        let rounder = _mm_set1_ps(ROUNDER);
+        _mm_cvttps_epi32(_mm_sub_ps(_mm_add_ps(_mm_mul_ps(v, _mm_set1_ps(255.0)), rounder), rounder))
+    }
+
+    #[inline(always)]
+    pub unsafe fn pack(rgba: [__m128; 4]) -> __m128i {
+        let [r, g, b, a] = rgba.map(|c| channel(c));
+        let rg = _mm_or_si128(r, _mm_slli_epi32::<8>(g));
+        let ba = _mm_or_si128(_mm_slli_epi32::<16>(b), _mm_slli_epi32::<24>(a));
+        _mm_or_si128(rg, ba)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::*;
+    use crate::raster::DEPTH_MAX;
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn plane<const BOTTOM: bool>(p: &Plane, x: i32, row_term: f32) -> __m256 {
+        let quad_x = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x), _mm256_setr_epi32(0, 0, 2, 2, 4, 4, 6, 6)));
+        let dadx = _mm256_set1_ps(p.dadx);
+        let v = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(p.a0), _mm256_mul_ps(dadx, quad_x)), _mm256_set1_ps(row_term));
+        let odd = _mm256_castsi256_ps(_mm256_setr_epi32(0, -1, 0, -1, 0, -1, 0, -1));
+        let v = _mm256_blendv_ps(v, _mm256_add_ps(v, dadx), odd);
+        if BOTTOM { _mm256_add_ps(v, _mm256_set1_ps(p.dady)) } else { v }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn depth(z: __m256) -> __m256i {
+        let scaled = _mm256_mul_ps(z, _mm256_set1_ps(DEPTH_MAX as f32));
+        let clamped = _mm256_min_ps(_mm256_max_ps(scaled, _mm256_setzero_ps()), _mm256_set1_ps(DEPTH_MAX as f32));
+        _mm256_cvttps_epi32(clamped)
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn channel(c: __m256) -> __m256i {
+        let v = _mm256_min_ps(_mm256_max_ps(c, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
+        let rounder = _mm256_set1_ps(ROUNDER);
+        _mm256_cvttps_epi32(_mm256_sub_ps(_mm256_add_ps(_mm256_mul_ps(v, _mm256_set1_ps(255.0)), rounder), rounder))
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn pack(rgba: [__m256; 4]) -> __m256i {
+        let [r, g, b, a] = [channel(rgba[0]), channel(rgba[1]), channel(rgba[2]), channel(rgba[3])];
+        let rg = _mm256_or_si256(r, _mm256_slli_epi32::<8>(g));
+        let ba = _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a));
+        _mm256_or_si256(rg, ba)
+    }
+}
