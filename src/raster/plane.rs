@@ -377,7 +377,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[inline(always)]
     fn span_lanes<const TEST: u8, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
         let quad_y = (row & !1) as f32;
-        let rows = RowTerms::new(interp, quad_y, varyings_read::<S>(interp));
+        let rows = RowTerms::new(interp, self.ops, quad_y, varyings_read::<S>(interp));
         let row_start = self.target.row_start(row);
         // Groups of lanes start at even x (see `quad_x_lanes`); pixels of a group outside
         // x0..x1 are masked off.
@@ -398,7 +398,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 // unchanged (they are in the same row, so no other thread owns them).
                 let depth: &mut [u32; L] = (&mut self.target.depth[idx..idx + L]).try_into().unwrap();
                 let color: &mut [[u8; 4]; L] = (&mut self.target.color[idx..idx + L]).try_into().unwrap();
-                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, self.ops, interp, &rows, x, live, &mut values, depth, color);
+                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, interp, &rows, x, live, &mut values, depth, color);
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
@@ -406,7 +406,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     depth[k] = self.target.depth[idx + k];
                     color[k] = self.target.color[idx + k];
                 }
-                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, self.ops, interp, &rows, x, live, &mut values, &mut depth, &mut color);
+                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, interp, &rows, x, live, &mut values, &mut depth, &mut color);
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     self.target.color[idx + k] = color[k];
@@ -439,7 +439,6 @@ fn varyings_read<S: FragmentShader>(interp: &Interpolants) -> usize {
 #[allow(clippy::too_many_arguments)]
 fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: usize>(
     shader: &S,
-    ops: &FragmentOps,
     interp: &Interpolants,
     rows: &RowTerms,
     x: i32,
@@ -461,7 +460,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
         if any == 0 {
             return;
         }
-        if ops.depth_write {
+        if rows.depth_write {
             for k in 0..L {
                 depth[k] = (z[k] & pass[k]) | (depth[k] & !pass[k]);
             }
@@ -484,8 +483,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     let mut rgba = [[0.0f32; L]; 4];
     shader.shade_lanes::<L>(values, n, &mut rgba);
     let packed = packed_colors(&rgba);
-    let m = ops.color_mask;
-    let write = u32::from_le_bytes([m[0], m[1], m[2], m[3]].map(|on| if on { 0xFF } else { 0 }));
+    let write = rows.color_write;
     for k in 0..L {
         let new = packed[k];
         let old = u32::from_le_bytes(color[k]);
@@ -494,20 +492,25 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     }
 }
 
-/// The parts of the planes' values that are the same along a row.
+/// What is the same along a row: the planes' quad-row terms, and the writes the fragment
+/// operations allow (looked up once per span rather than per group).
 struct RowTerms {
     z: f32,
     w: f32,
     varyings: [f32; MAX_VARYINGS],
+    /// The bytes of an RGBA pixel glColorMask lets through.
+    color_write: u32,
+    depth_write: bool,
 }
 
 impl RowTerms {
     #[inline(always)]
-    fn new(interp: &Interpolants, quad_y: f32, count: usize) -> RowTerms {
+    fn new(interp: &Interpolants, ops: &FragmentOps, quad_y: f32, count: usize) -> RowTerms {
         let mut varyings = [0.0; MAX_VARYINGS];
         for (t, p) in varyings.iter_mut().zip(interp.varyings.iter()).take(count) {
             *t = p.row_term(quad_y);
         }
-        RowTerms { z: interp.z.row_term(quad_y), w: interp.w.row_term(quad_y), varyings }
+        let color_write = u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 }));
+        RowTerms { z: interp.z.row_term(quad_y), w: interp.w.row_term(quad_y), varyings, color_write, depth_write: ops.depth_write }
     }
 }
