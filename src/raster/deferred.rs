@@ -24,8 +24,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
 
 /// Framebuffer rows per band: small enough to balance two threads on small frames, large
-/// enough that a triangle rarely straddles two bands.
-pub const BAND_ROWS: usize = 16;
+/// enough that a triangle rarely straddles two bands (a straddling triangle is set up once per
+/// band). On the bench's spheres scene 16 rows gave 1.40 band jobs per triangle, 32 rows 1.20,
+/// and 6% fewer instructions in all.
+pub const BAND_ROWS: usize = 32;
 
 /// Primitives queued before the queue is drawn (bounded so that the queue stays in cache).
 const QUEUE_LIMIT: usize = 8192;

@@ -31,7 +31,8 @@ pub(crate) fn ceil(x: f32) -> f32 {
     if !(x.abs() < 8_388_608.0) {
         return x;
     }
-    let truncated = x as i32 as f32;
+    // SAFETY: |x| < 2^23, which an i32 holds (so no saturation is needed).
+    let truncated = unsafe { x.to_int_unchecked::<i32>() } as f32;
     let up = if truncated < x { truncated + 1.0 } else { truncated };
     // Values in (-1, 0] round up to -0 when negative.
     if up == 0.0 { 0.0f32.copysign(x) } else { up }
