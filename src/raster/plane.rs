@@ -377,7 +377,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[inline(always)]
     fn span_lanes<const TEST: u8, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
         let quad_y = (row & !1) as f32;
-        let rows = RowTerms::new(interp, self.ops, quad_y, varyings_read::<S>(interp));
+        let rows = RowTerms::new(self.ops, quad_y);
         let row_start = self.target.row_start(row);
         // Groups of lanes start at even x (see `quad_x_lanes`); pixels of a group outside
         // x0..x1 are masked off.
@@ -448,10 +448,10 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     color: &mut [[u8; 4]; L],
 ) {
     let quad_x = quad_x_lanes(x);
-    let at = |plane: &Plane, row_term: f32| plane.lanes_at::<BOTTOM, L>(x, &quad_x, row_term);
+    let at = |plane: &Plane| plane.lanes_at::<BOTTOM, L>(x, &quad_x, plane.row_term(rows.quad_y));
     let mut pass = live;
     if TEST != depth_code::NONE {
-        let z = depth_lanes(&at(&interp.z, rows.z));
+        let z = depth_lanes(&at(&interp.z));
         let mut any = 0;
         for k in 0..L {
             pass[k] &= mask(depth_passes::<TEST>(z[k], depth[k]));
@@ -468,16 +468,16 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     }
     let n = varyings_read::<S>(interp);
     if interp.perspective {
-        let w = at(&interp.w, rows.w);
+        let w = at(&interp.w);
         for i in 0..n {
-            let v = at(&interp.varyings[i], rows.varyings[i]);
+            let v = at(&interp.varyings[i]);
             for k in 0..L {
                 values[i][k] = v[k] / w[k];
             }
         }
     } else {
         for i in 0..n {
-            values[i] = at(&interp.varyings[i], rows.varyings[i]);
+            values[i] = at(&interp.varyings[i]);
         }
     }
     let mut rgba = [[0.0f32; L]; 4];
@@ -492,12 +492,12 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     }
 }
 
-/// What is the same along a row: the planes' quad-row terms, and the writes the fragment
-/// operations allow (looked up once per span rather than per group).
+/// What is the same along a row: its quad row, and the writes the fragment operations allow
+/// (looked up once per span rather than per group).
 struct RowTerms {
-    z: f32,
-    w: f32,
-    varyings: [f32; MAX_VARYINGS],
+    /// The y of the row's quads, whose product with a plane's `dady` is its quad-row term
+    /// (computed where it is used: the compiler keeps it out of the loop over long spans).
+    quad_y: f32,
     /// The bytes of an RGBA pixel glColorMask lets through.
     color_write: u32,
     depth_write: bool,
@@ -505,12 +505,8 @@ struct RowTerms {
 
 impl RowTerms {
     #[inline(always)]
-    fn new(interp: &Interpolants, ops: &FragmentOps, quad_y: f32, count: usize) -> RowTerms {
-        let mut varyings = [0.0; MAX_VARYINGS];
-        for (t, p) in varyings.iter_mut().zip(interp.varyings.iter()).take(count) {
-            *t = p.row_term(quad_y);
-        }
+    fn new(ops: &FragmentOps, quad_y: f32) -> RowTerms {
         let color_write = u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 }));
-        RowTerms { z: interp.z.row_term(quad_y), w: interp.w.row_term(quad_y), varyings, color_write, depth_write: ops.depth_write }
+        RowTerms { quad_y, color_write, depth_write: ops.depth_write }
     }
 }
