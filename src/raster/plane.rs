@@ -317,7 +317,52 @@ pub(crate) struct FragmentSink<'a, S: FragmentShader> {
     pub clip: RasterClip,
 }
 
+/// The spans of a primitive, handed one at a time to the span loop.
+pub(crate) trait Spans {
+    /// Calls `span(row, x0, x1)` for every span inside `clip` (clipped to it), top to bottom.
+    fn each_span(&self, clip: RasterClip, span: impl FnMut(i32, i32, i32));
+}
+
 impl<S: FragmentShader> FragmentSink<'_, S> {
+    /// Shades every span of `spans`. The span loop for the sink's fragment operations is chosen
+    /// once here and inlined into the walk over the spans, rather than chosen for every span
+    /// (a small triangle's spans are two or three pixels long).
+    pub fn spans(&mut self, interp: &Interpolants, spans: &impl Spans) {
+        use depth_code::*;
+        let clip = self.clip;
+        if self.ops.needs_full_path() {
+            return spans.each_span(clip, |row, x0, x1| super::fragment_ops::span_with_ops(self, interp, row, x0, x1));
+        }
+        match depth_code(self.ops.depth_test) {
+            NEVER => {}
+            NONE => self.spans_tested::<NONE>(interp, spans),
+            LESS => self.spans_tested::<LESS>(interp, spans),
+            LEQUAL => self.spans_tested::<LEQUAL>(interp, spans),
+            _ => spans.each_span(clip, |row, x0, x1| self.span(interp, row, x0, x1)),
+        }
+    }
+
+    #[inline(always)]
+    fn spans_tested<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
+        let wide = has_avx2();
+        spans.each_span(self.clip, |row, x0, x1| match (row & 1 != 0, wide && x1 - x0 >= WIDE_SPAN) {
+            (false, false) => self.span_lanes::<TEST, false, LANES>(interp, row, x0, x1),
+            (true, false) => self.span_lanes::<TEST, true, LANES>(interp, row, x0, x1),
+            // SAFETY: the CPU has AVX2.
+            (bottom, true) => unsafe { self.span_avx2_any_bottom::<TEST>(interp, row, x0, x1, bottom) },
+        });
+    }
+
+    /// A long span: its own function, so that the walk over short spans stays small.
+    #[inline(never)]
+    unsafe fn span_avx2_any_bottom<const TEST: u8>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32, bottom: bool) {
+        if bottom {
+            self.span_avx2::<TEST, true>(interp, row, x0, x1)
+        } else {
+            self.span_avx2::<TEST, false>(interp, row, x0, x1)
+        }
+    }
+
     /// Shades pixels `x0 <= x < x1` of raster row `row`; the caller has clipped them.
     #[inline]
     pub fn span(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {

@@ -8,7 +8,7 @@
 //! Both tests are done the way softpipe does them in f32, which makes shared edges watertight:
 //! the two triangles on either side of an edge compute the same edge crossing for each row.
 
-use super::plane::{FragmentSink, Interpolants, Plane};
+use super::plane::{FragmentSink, Interpolants, Plane, RasterClip, Spans};
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
 /// A vertex in raster space.
@@ -202,10 +202,15 @@ impl TriangleSetup {
     /// Shades the covered pixels inside `sink.clip`. Splitting the framebuffer into clip
     /// rectangles and drawing each gives the same pixels as drawing once.
     pub fn rasterize<S: FragmentShader>(&self, sink: &mut FragmentSink<S>) {
-        let clip = sink.clip;
-        if clip.is_empty() {
-            return;
+        if !sink.clip.is_empty() {
+            sink.spans(&self.interp, self);
         }
+    }
+}
+
+impl Spans for TriangleSetup {
+    #[inline(always)]
+    fn each_span(&self, clip: RasterClip, mut span: impl FnMut(i32, i32, i32)) {
         for (left, right, rows) in &self.halves {
             // In i64 so that absurd (unclipped) coordinates cannot overflow.
             let first_row = left.start_y as i32 as i64;
@@ -216,9 +221,10 @@ impl TriangleSetup {
                 let x0 = left.column(i as i32).max(clip.min_x);
                 let x1 = right.column(i as i32).min(clip.max_x);
                 if x0 < x1 {
-                    sink.span(&self.interp, (first_row + i) as i32, x0, x1);
+                    span((first_row + i) as i32, x0, x1);
                 }
             }
         }
     }
 }
+
