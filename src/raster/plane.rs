@@ -110,12 +110,28 @@ pub type Lanes<const L: usize = LANES> = [f32; L];
 #[cfg(test)]
 pub(crate) static NARROW_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
-/// Whether the CPU runs AVX2 (detected once).
+/// Whether the CPU runs AVX2 (detected once, kept where one relaxed load reads it).
+#[inline]
 fn has_avx2() -> bool {
+    use std::sync::atomic::{AtomicU8, Ordering};
+    /// 0: not yet detected, 1: no, 2: yes.
+    static DETECTED: AtomicU8 = AtomicU8::new(0);
     #[cfg(test)]
-    if NARROW_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
+    if NARROW_ONLY.load(Ordering::Relaxed) {
         return false;
     }
+    match DETECTED.load(Ordering::Relaxed) {
+        0 => {
+            let yes = detect_avx2();
+            DETECTED.store(1 + yes as u8, Ordering::Relaxed);
+            yes
+        }
+        state => state == 2,
+    }
+}
+
+#[cold]
+fn detect_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("avx2")
@@ -427,8 +443,6 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         // Groups of lanes start at even x (see `quad_x_lanes`); pixels of a group outside
         // x0..x1 are masked off.
         let mut x = x0 & !1;
-        // Varyings past the primitive's count stay zero, so this is cleared once per span.
-        let mut values = [[0.0f32; L]; MAX_VARYINGS];
         while x < x1 {
             let first = (x0 - x).max(0) as usize;
             let end = ((x1 - x) as usize).min(L);
@@ -443,7 +457,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 // unchanged (they are in the same row, so no other thread owns them).
                 let depth: &mut [u32; L] = (&mut self.target.depth[idx..idx + L]).try_into().unwrap();
                 let color: &mut [[u8; 4]; L] = (&mut self.target.color[idx..idx + L]).try_into().unwrap();
-                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, interp, &rows, x, live, &mut values, depth, color);
+                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, interp, &rows, x, live, depth, color);
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
@@ -451,7 +465,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     depth[k] = self.target.depth[idx + k];
                     color[k] = self.target.color[idx + k];
                 }
-                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, interp, &rows, x, live, &mut values, &mut depth, &mut color);
+                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, interp, &rows, x, live, &mut depth, &mut color);
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     self.target.color[idx + k] = color[k];
@@ -488,7 +502,6 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
     rows: &RowTerms,
     x: i32,
     live: [u32; L],
-    values: &mut [Lanes<L>; MAX_VARYINGS],
     depth: &mut [u32; L],
     color: &mut [[u8; 4]; L],
 ) {
@@ -512,6 +525,9 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
         }
     }
     let n = varyings_read::<S>(interp);
+    // Varyings past `n` stay zero. Declared here, per group, so that the compiler sees every
+    // use: with a shader's fixed count the array becomes registers and is never cleared.
+    let mut values = [[0.0f32; L]; MAX_VARYINGS];
     if interp.perspective {
         let w = at(&interp.w);
         for i in 0..n {
@@ -526,7 +542,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
         }
     }
     let mut rgba = [[0.0f32; L]; 4];
-    shader.shade_lanes::<L>(values, n, &mut rgba);
+    shader.shade_lanes::<L>(&values, n, &mut rgba);
     let packed = packed_colors(&rgba);
     let write = rows.color_write;
     for k in 0..L {
