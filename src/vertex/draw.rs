@@ -8,7 +8,7 @@ use super::offset::PolygonOffset;
 use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
 use super::user_clip::UserPlanes;
 use super::fog;
-use super::lighting::LightingPlan;
+use super::lighting::{LightingPlan, PixelLightingShader};
 use super::{layout, AttribLayout, ClipVertex};
 use crate::raster::{
     ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading,
@@ -149,18 +149,6 @@ impl FragmentShader for ColorSumShader {
             }
         }
         rgba[3] = v[3];
-    }
-}
-
-struct PixelLightingShader {
-    plan: Arc<LightingPlan>,
-    back_facing: bool,
-}
-
-impl FragmentShader for PixelLightingShader {
-    #[inline]
-    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
-        self.plan.shade_pixel(v, self.back_facing)
     }
 }
 

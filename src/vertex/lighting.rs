@@ -9,7 +9,7 @@ use glam::{Vec3, Vec4};
 
 #[path = "lighting_plan.rs"]
 mod plan;
-pub use plan::{LightEnables, LightingPlan};
+pub use plan::{LightEnables, LightingPlan, PixelLightingShader};
 
 /// GL_MAX_LIGHTS.
 pub const MAX_LIGHTS: usize = 8;

@@ -16,6 +16,10 @@
 use super::{LightingState, LitColors, Material, Tracked, BACK, FRONT, MAX_LIGHTS};
 use glam::{Vec3, Vec4};
 
+#[path = "pixel_shader.rs"]
+mod pixel_shader;
+pub use pixel_shader::PixelLightingShader;
+
 /// The enables lighting reads (GL_LIGHTi and GL_COLOR_MATERIAL).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LightEnables {
