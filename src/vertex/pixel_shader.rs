@@ -169,8 +169,11 @@ impl LightingPlan {
 #[inline(always)]
 fn lit_lanes<const L: usize>(n_dot_l: &Lanes<L>, n_dot_h: Option<&Lanes<L>>, shininess: f32) -> (Lanes<L>, Lanes<L>) {
     let diffuse = n_dot_l.map(|d| d.max(0.0).min(f32::MAX));
+    // A group wholly on the unlit side (common: half of every sphere) skips the power.
+    let any_lit = n_dot_l.iter().fold(false, |any, &d| any | (d > 0.0));
     let lit_side_factor = match n_dot_h {
-        Some(d) => pow_lanes(&d.map(|d| d.max(0.0)), shininess).map(|p| p.min(f32::MAX)),
+        Some(d) if any_lit => pow_lanes(&d.map(|d| d.max(0.0)), shininess).map(|p| p.min(f32::MAX)),
+        Some(_) => [0.0; L],
         None => [1.0; L],
     };
     let specular = from_fn(|k| if n_dot_l[k] > 0.0 { lit_side_factor[k] } else { 0.0 });
