@@ -15,6 +15,7 @@
 
 use super::{LightingState, LitColors, Material, Tracked, BACK, FRONT, MAX_LIGHTS};
 use glam::{Vec3, Vec4};
+use std::array::from_fn;
 
 #[path = "pixel_shader.rs"]
 mod pixel_shader;
@@ -366,11 +367,65 @@ fn lit(n_dot_l: f32, n_dot_h: Option<f32>, shininess: f32) -> (f32, f32) {
     (diffuse, specular)
 }
 
-/// x^y in f32, evaluated in f64 and rounded once, so that the result does not depend on which
-/// libm variant (FMA or not) the machine picks. 0^0 is 1, as in GL.
+/// x^y in f32: [`libm_pow`]'s result, mostly without calling libm (see [`pow_lanes`]).
 #[inline]
 fn pow(x: f32, y: f32) -> f32 {
+    pow_lanes(&[x], y)[0]
+}
+
+/// x^y in f32, evaluated in f64 and rounded once, so that the result does not depend on which
+/// libm variant (FMA or not) the machine picks. 0^0 is 1, as in GL.
+fn libm_pow(x: f32, y: f32) -> f32 {
     (x as f64).powf(y as f64) as f32
+}
+
+/// [`libm_pow`] for L values and one exponent, bit for bit.
+///
+/// An integer exponent n in 0..=128 (every shininess and spot exponent lecture code sets) is
+/// computed by repeated squaring in f64. Each product rounds once, so the result is within
+/// (n - 1) * 2^-53 < 2^-46 of the exact x^n, relatively (or underflows to where every candidate
+/// rounds to an f32 zero); libm's pow is within one f64 ulp (2^-52) of it. So when the whole
+/// interval fast * (1 -+ 2^-40) rounds to one f32, the exact value, libm's result and the fast
+/// one all round to that f32. Only when that interval straddles an f32 rounding boundary (about
+/// once in 2^16 values) does the lane call libm.
+#[inline(always)]
+fn pow_lanes<const L: usize>(x: &[f32; L], exponent: f32) -> [f32; L] {
+    const MARGIN: f64 = 1.0 / (1u64 << 40) as f64;
+    let n = exponent as u32;
+    if n as f32 != exponent || n > 128 {
+        return x.map(|x| libm_pow(x, exponent));
+    }
+    let mut base = x.map(|x| x as f64);
+    let mut power = [1.0f64; L];
+    let mut bits = n;
+    while bits != 0 {
+        if bits & 1 != 0 {
+            power = from_fn(|k| power[k] * base[k]);
+        }
+        bits >>= 1;
+        if bits != 0 {
+            base = base.map(|b| b * b);
+        }
+    }
+    let low = power.map(|p| (p * (1.0 - MARGIN)) as f32);
+    let high = power.map(|p| (p * (1.0 + MARGIN)) as f32);
+    let mut result = low;
+    let settled = from_fn::<bool, L, _>(|k| low[k] == high[k]);
+    if settled.contains(&false) {
+        pow_unsettled_lanes(x, exponent, &settled, &mut result);
+    }
+    result
+}
+
+/// The lanes whose fast power lies too near an f32 rounding boundary, through libm.
+#[cold]
+#[inline(never)]
+fn pow_unsettled_lanes<const L: usize>(x: &[f32; L], exponent: f32, settled: &[bool; L], result: &mut [f32; L]) {
+    for k in 0..L {
+        if !settled[k] {
+            result[k] = libm_pow(x[k], exponent);
+        }
+    }
 }
 
 /// The dot product summed left to right, as the vertex program's DP3 does.
@@ -502,5 +557,35 @@ mod tests {
         let plan = LightingPlan::new(&s, &light0());
         assert!(matches!(plan.lights[0].geometry, Geometry::Positional { attenuation: None, spot: None, .. }));
         assert!(!plan.two_sided() && s.color_material.face == GL_FRONT_AND_BACK);
+    }
+
+    #[test]
+    fn integer_powers_equal_libm_bit_for_bit() {
+        let mut seed = 0xD1B5_4A32_D192_ED03u64;
+        let mut range = |lo: f32, hi: f32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            lo + (hi - lo) * ((seed >> 40) as f32 / (1u64 << 24) as f32)
+        };
+        let edges = [0.0, -0.0, 1.0, 1.0 - f32::EPSILON / 2.0, 1.0 + f32::EPSILON, f32::MIN_POSITIVE, 1e-45, 0.5, 2.0];
+        for n in 0..=128 {
+            let exponent = n as f32;
+            for round in 0..2000 {
+                let x: [f32; 4] = if round == 0 {
+                    from_fn(|k| edges[k])
+                } else if round == 1 {
+                    from_fn(|k| edges[4 + k])
+                } else {
+                    // Near 1 matters most: that is where a highlight's power is far from 0.
+                    let lo = if round % 2 == 0 { 0.0 } else { 0.95 };
+                    from_fn(|_| range(lo, 1.0001))
+                };
+                let fast = pow_lanes(&x, exponent);
+                for k in 0..4 {
+                    assert_eq!(fast[k].to_bits(), libm_pow(x[k], exponent).to_bits(), "{}^{n}", x[k]);
+                }
+            }
+        }
     }
 }

@@ -7,10 +7,10 @@
 //! [`LightingPlan::shade_pixel`], so every lane's colour has exactly the bits the scalar path
 //! gives (every branch on the plan is taken once per group, outside the lane loops, and what
 //! differs per lane is a select). The one expensive call, x^shininess, goes through
-//! [`pow_lanes`], which is exact for integer exponents without calling libm.
+//! [`super::pow_lanes`], as the scalar path's does.
 //! Colour material (whose material colours vary per fragment) takes the scalar path per lane.
 
-use super::{dot3, pow, Geometry, LightingPlan, PlannedLight, BACK, FRONT};
+use super::{dot3, pow_lanes, Geometry, LightingPlan, PlannedLight, BACK, FRONT};
 use crate::raster::{FragmentShader, Lanes, MAX_VARYINGS};
 use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
 use glam::Vec3;
@@ -178,55 +178,6 @@ fn lit_lanes<const L: usize>(n_dot_l: &Lanes<L>, n_dot_h: Option<&Lanes<L>>, shi
     };
     let specular = from_fn(|k| if n_dot_l[k] > 0.0 { lit_side_factor[k] } else { 0.0 });
     (diffuse, specular)
-}
-
-/// [`super::pow`] for L values and one exponent, bit for bit.
-///
-/// An integer exponent n in 0..=128 (every shininess and spot exponent lecture code sets) is
-/// computed by repeated squaring in f64. Each product rounds once, so the result is within
-/// (n - 1) * 2^-53 < 2^-46 of the exact x^n, relatively (or underflows to where every candidate
-/// rounds to an f32 zero); libm's pow is within one f64 ulp (2^-52) of it. So when the whole
-/// interval fast * (1 -+ 2^-40) rounds to one f32, the exact value, libm's result and the fast
-/// one all round to that f32. Only when that interval straddles an f32 rounding boundary (about
-/// once in 2^16 values) does the lane call libm.
-#[inline(always)]
-pub(super) fn pow_lanes<const L: usize>(x: &Lanes<L>, exponent: f32) -> Lanes<L> {
-    const MARGIN: f64 = 1.0 / (1u64 << 40) as f64;
-    let n = exponent as u32;
-    if n as f32 != exponent || n > 128 {
-        return x.map(|x| pow(x, exponent));
-    }
-    let mut base = x.map(|x| x as f64);
-    let mut power = [1.0f64; L];
-    let mut bits = n;
-    while bits != 0 {
-        if bits & 1 != 0 {
-            power = from_fn(|k| power[k] * base[k]);
-        }
-        bits >>= 1;
-        if bits != 0 {
-            base = base.map(|b| b * b);
-        }
-    }
-    let low = power.map(|p| (p * (1.0 - MARGIN)) as f32);
-    let high = power.map(|p| (p * (1.0 + MARGIN)) as f32);
-    let mut result = low;
-    let settled = from_fn::<bool, L, _>(|k| low[k] == high[k]);
-    if settled.contains(&false) {
-        pow_unsettled_lanes(x, exponent, &settled, &mut result);
-    }
-    result
-}
-
-/// The lanes whose fast power lies too near an f32 rounding boundary, through libm.
-#[cold]
-#[inline(never)]
-fn pow_unsettled_lanes<const L: usize>(x: &Lanes<L>, exponent: f32, settled: &[bool; L], result: &mut Lanes<L>) {
-    for k in 0..L {
-        if !settled[k] {
-            result[k] = pow(x[k], exponent);
-        }
-    }
 }
 
 #[inline(always)]
@@ -442,29 +393,5 @@ mod tests {
         let plan = LightingPlan::new(&state, &enables);
         assert!(!plan.color_material && plan.needs_half && !plan.local_viewer);
         assert!(plan.lights.len() == 1 && plan.lights[0].specular);
-    }
-
-    #[test]
-    fn integer_powers_equal_libm_bit_for_bit() {
-        let mut r = Random(0xD1B5_4A32_D192_ED03);
-        let edges = [0.0, -0.0, 1.0, 1.0 - f32::EPSILON / 2.0, 1.0 + f32::EPSILON, f32::MIN_POSITIVE, 1e-45, 0.5, 2.0];
-        for n in 0..=128 {
-            let exponent = n as f32;
-            for round in 0..2000 {
-                let x: Lanes<4> = if round == 0 {
-                    from_fn(|k| edges[k])
-                } else if round == 1 {
-                    from_fn(|k| edges[4 + k])
-                } else {
-                    // Near 1 matters most: that is where a highlight's power is far from 0.
-                    let lo = if round % 2 == 0 { 0.0 } else { 0.95 };
-                    from_fn(|_| r.range(lo, 1.0001))
-                };
-                let fast = pow_lanes(&x, exponent);
-                for k in 0..4 {
-                    assert_eq!(fast[k].to_bits(), pow(x[k], exponent).to_bits(), "{}^{n}", x[k]);
-                }
-            }
-        }
     }
 }
