@@ -7,7 +7,7 @@
 use super::line::{draw_thin_line, is_wide, wide_line_triangles};
 use super::plane::{FragmentSink, PixelTarget, RasterClip};
 use super::point::draw_square_point;
-use super::triangle::{RasterPoint, TriangleSetup};
+use super::triangle::{draw_triangle, RasterPoint};
 use super::{FragmentOps, FragmentShader, Framebuffer, PixelRect, Primitive, RasterVertex, Shading, MAX_VARYINGS};
 
 /// Draws primitives at once, for callers that want no deferral (tests, tools). GL contexts
@@ -71,9 +71,8 @@ impl<S: FragmentShader> DrawInto<'_, '_, S> {
         if bottom + 1.0 < self.clip.min_y as f32 || top - 1.0 > self.clip.max_y as f32 {
             return;
         }
-        if let Some(setup) = TriangleSetup::new(points, shading, self.count()) {
-            setup.rasterize(&mut self.sink());
-        }
+        let count = self.count();
+        draw_triangle(points, shading, count, &mut self.sink());
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {
@@ -90,9 +89,7 @@ impl<S: FragmentShader> DrawInto<'_, '_, S> {
         let mut sink = self.sink();
         if is_wide(width) {
             for tri in wide_line_triangles(ends, width) {
-                if let Some(setup) = TriangleSetup::new(&tri, shading, count) {
-                    setup.rasterize(&mut sink);
-                }
+                draw_triangle(&tri, shading, count, &mut sink);
             }
         } else {
             draw_thin_line(ends, shading, count, &mut sink);

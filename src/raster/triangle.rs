@@ -83,10 +83,9 @@ impl Edge {
     }
 }
 
-/// Everything computed once per triangle.
-pub(crate) struct TriangleSetup {
-    interp: Interpolants,
-    /// Top half: (left, right, rows), then bottom half.
+/// Which pixels a triangle covers: its two halves (top, then bottom), each a left and a right
+/// edge and a number of rows.
+struct Coverage {
     halves: [(Edge, Edge, i32); 2],
 }
 
@@ -134,92 +133,121 @@ fn sort_by_y<'v, 'a>(v: &'v [RasterPoint<'a>; 3]) -> [&'v RasterPoint<'a>; 3] {
     [&v[a], &v[b], &v[c]]
 }
 
-impl TriangleSetup {
-    /// Sets up a triangle; `None` when it covers nothing (zero or non-finite area). Inlined so
-    /// that the setup is built where it is used rather than copied there.
-    #[inline(always)]
-    pub fn new(v: &[RasterPoint; 3], shading: Shading, varying_count: usize) -> Option<TriangleSetup> {
-        let p = sort_by_y(v);
-        let mut e = SortedEdges {
-            bot: Edge::between(p[0], p[1]),
-            maj: Edge::between(p[0], p[2]),
-            top: Edge::between(p[1], p[2]),
-            one_over_area: 0.0,
-        };
-        let area = e.maj.dx * e.bot.dy - e.bot.dx * e.maj.dy;
-        e.one_over_area = 1.0 / area;
-        if !e.one_over_area.is_finite() {
-            return None;
-        }
-        let interp = Self::interpolants(&p, &e, v, shading, varying_count);
-
-        let top_x = p[0].x + PIXEL_OFFSET;
-        let mid_x = p[1].x + PIXEL_OFFSET;
-        let top_y = p[0].y - PIXEL_OFFSET;
-        let mid_y = p[1].y - PIXEL_OFFSET;
-        let bottom_y = p[2].y - PIXEL_OFFSET;
-        e.maj.start(top_x, top_y, bottom_y);
-        e.top.start(mid_x, mid_y, bottom_y);
-        e.bot.start(top_x, top_y, mid_y);
-
-        let first_rows = e.bot.rows;
-        let mut maj_second = e.maj;
-        maj_second.advance(first_rows);
-        // A negative area puts the long edge on the left.
-        let halves = if e.one_over_area < 0.0 {
-            [(e.maj, e.bot, first_rows), (maj_second, e.top, e.top.rows)]
-        } else {
-            [(e.bot, e.maj, first_rows), (e.top, maj_second, e.top.rows)]
-        };
-        Some(TriangleSetup { interp, halves })
+/// Fills a triangle: the covered pixels inside `sink.clip`, shaded. Either winding is
+/// accepted. Splitting the framebuffer into clip rectangles and drawing each gives the same
+/// pixels as drawing once. Nothing is drawn for a zero or non-finite area.
+#[inline(always)]
+pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
+    let clip = sink.clip;
+    if clip.is_empty() {
+        return;
     }
+    let p = sort_by_y(v);
+    let Some((edges, coverage)) = edges_of(&p) else { return };
+    // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
+    // has no row in the other: neither needs its planes.
+    if coverage.any_span(clip) {
+        // Built here and only borrowed after, never moved (it is a few hundred bytes).
+        let interp = interpolants(&p, &edges, v, shading, varying_count);
+        sink.spans(&interp, &coverage);
+    }
+}
 
-    #[inline(always)]
-    fn interpolants(
-        p: &[&RasterPoint; 3],
-        e: &SortedEdges,
-        v: &[RasterPoint; 3],
-        shading: Shading,
-        count: usize,
-    ) -> Interpolants {
-        let z = plane_through(p, e, [p[0].z, p[1].z, p[2].z]);
-        let w = plane_through(p, e, [p[0].w, p[1].w, p[2].w]);
-        match shading {
-            // The GL layer puts the provoking vertex's values in vertex 0.
-            Shading::Flat => Interpolants::flat(z, w, v[0].varyings, count),
-            Shading::Smooth => {
-                let mut varyings = [Plane::default(); MAX_VARYINGS];
-                let count = count.min(MAX_VARYINGS);
-                let [a, b, c] = [0, 1, 2].map(|k| &p[k].varyings[..count]);
-                for (i, plane) in varyings[..count].iter_mut().enumerate() {
-                    *plane = plane_through(p, e, [a[i] * p[0].w, b[i] * p[1].w, c[i] * p[2].w]);
-                }
-                Interpolants { z, w, varyings, count, perspective: true }
+/// The edges of the triangle with sorted vertices `p`, walked from their upper ends, and the
+/// rows they bound; `None` for a zero or non-finite area.
+#[inline(always)]
+fn edges_of(p: &[&RasterPoint; 3]) -> Option<(SortedEdges, Coverage)> {
+    let mut e = SortedEdges {
+        bot: Edge::between(p[0], p[1]),
+        maj: Edge::between(p[0], p[2]),
+        top: Edge::between(p[1], p[2]),
+        one_over_area: 0.0,
+    };
+    let area = e.maj.dx * e.bot.dy - e.bot.dx * e.maj.dy;
+    e.one_over_area = 1.0 / area;
+    if !e.one_over_area.is_finite() {
+        return None;
+    }
+    let top_x = p[0].x + PIXEL_OFFSET;
+    let mid_x = p[1].x + PIXEL_OFFSET;
+    let top_y = p[0].y - PIXEL_OFFSET;
+    let mid_y = p[1].y - PIXEL_OFFSET;
+    let bottom_y = p[2].y - PIXEL_OFFSET;
+    e.maj.start(top_x, top_y, bottom_y);
+    e.top.start(mid_x, mid_y, bottom_y);
+    e.bot.start(top_x, top_y, mid_y);
+
+    let first_rows = e.bot.rows;
+    let mut maj_second = e.maj;
+    maj_second.advance(first_rows);
+    // A negative area puts the long edge on the left.
+    let halves = if e.one_over_area < 0.0 {
+        [(e.maj, e.bot, first_rows), (maj_second, e.top, e.top.rows)]
+    } else {
+        [(e.bot, e.maj, first_rows), (e.top, maj_second, e.top.rows)]
+    };
+    Some((e, Coverage { halves }))
+}
+
+/// The planes of everything the triangle interpolates (the edges' `dx`/`dy` and the area are
+/// those of the sorted vertices `p`).
+#[inline(always)]
+fn interpolants(p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], shading: Shading, count: usize) -> Interpolants {
+    let z = plane_through(p, e, [p[0].z, p[1].z, p[2].z]);
+    let w = plane_through(p, e, [p[0].w, p[1].w, p[2].w]);
+    match shading {
+        // The GL layer puts the provoking vertex's values in vertex 0.
+        Shading::Flat => Interpolants::flat(z, w, v[0].varyings, count),
+        Shading::Smooth => {
+            let mut varyings = [Plane::default(); MAX_VARYINGS];
+            let count = count.min(MAX_VARYINGS);
+            let [a, b, c] = [0, 1, 2].map(|k| &p[k].varyings[..count]);
+            for (i, plane) in varyings[..count].iter_mut().enumerate() {
+                *plane = plane_through(p, e, [a[i] * p[0].w, b[i] * p[1].w, c[i] * p[2].w]);
             }
-        }
-    }
-
-    /// Shades the covered pixels inside `sink.clip`. Splitting the framebuffer into clip
-    /// rectangles and drawing each gives the same pixels as drawing once.
-    pub fn rasterize<S: FragmentShader>(&self, sink: &mut FragmentSink<S>) {
-        if !sink.clip.is_empty() {
-            sink.spans(&self.interp, self);
+            Interpolants { z, w, varyings, count, perspective: true }
         }
     }
 }
 
-impl Spans for TriangleSetup {
+impl Coverage {
+    /// The rows `begin..end` of a half (counted from its first row) that lie inside `clip`,
+    /// and that first row. In i64 so that absurd (unclipped) coordinates cannot overflow.
+    #[inline(always)]
+    fn rows_in(left: &Edge, rows: i32, clip: &RasterClip) -> (i64, i64, i64) {
+        let first_row = left.start_y as i32 as i64;
+        let begin = (clip.min_y as i64).max(first_row) - first_row;
+        let end = (clip.max_y as i64).min(first_row + rows as i64) - first_row;
+        (first_row, begin, end)
+    }
+
+    /// The columns `x0..x1` of row `i` of a half, clipped; `i` lies inside the clip rectangle,
+    /// so it fits in i32.
+    #[inline(always)]
+    fn columns(left: &Edge, right: &Edge, i: i64, clip: &RasterClip) -> (i32, i32) {
+        (left.column(i as i32).max(clip.min_x), right.column(i as i32).min(clip.max_x))
+    }
+
+    /// Whether any span lies inside `clip`.
+    #[inline(always)]
+    fn any_span(&self, clip: RasterClip) -> bool {
+        self.halves.iter().any(|(left, right, rows)| {
+            let (_, begin, end) = Self::rows_in(left, *rows, &clip);
+            (begin..end).any(|i| {
+                let (x0, x1) = Self::columns(left, right, i, &clip);
+                x0 < x1
+            })
+        })
+    }
+}
+
+impl Spans for Coverage {
     #[inline(always)]
     fn each_span(&self, clip: RasterClip, mut span: impl FnMut(i32, i32, i32)) {
         for (left, right, rows) in &self.halves {
-            // In i64 so that absurd (unclipped) coordinates cannot overflow.
-            let first_row = left.start_y as i32 as i64;
-            let begin = (clip.min_y as i64).max(first_row) - first_row;
-            let end = (clip.max_y as i64).min(first_row + *rows as i64) - first_row;
+            let (first_row, begin, end) = Self::rows_in(left, *rows, &clip);
             for i in begin..end {
-                // Inside the clip rectangle, so `i` and the row fit in i32.
-                let x0 = left.column(i as i32).max(clip.min_x);
-                let x1 = right.column(i as i32).min(clip.max_x);
+                let (x0, x1) = Self::columns(left, right, i, &clip);
                 if x0 < x1 {
                     span((first_row + i) as i32, x0, x1);
                 }
@@ -227,4 +255,3 @@ impl Spans for TriangleSetup {
         }
     }
 }
-
