@@ -43,18 +43,18 @@ impl ViewportTransform {
     }
 
     /// Perspective division and viewport, multiplying by 1/w as gallium's draw module does.
+    /// Every attribute slot is copied, one fixed-size move: only the carried ones mean anything,
+    /// and the rasterizer reads no further than the rasterized ones.
     #[inline]
-    fn to_window(&self, v: &ClipVertex, n: usize) -> RasterVertex {
+    fn to_window(&self, v: &ClipVertex) -> RasterVertex {
         let inv_w = 1.0 / v.clip.w;
-        let mut out = RasterVertex {
+        RasterVertex {
             x: v.clip.x * inv_w * self.scale.x + self.translate.x,
             y: v.clip.y * inv_w * self.scale.y + self.translate.y,
             z: v.clip.z * inv_w * self.scale.z + self.translate.z,
             inv_w,
-            varyings: [0.0; MAX_VARYINGS],
-        };
-        out.varyings[..n].copy_from_slice(&v.attrs[..n]);
-        out
+            varyings: v.attrs,
+        }
     }
 }
 
@@ -185,16 +185,22 @@ impl PrimitiveStages {
         self.ids = self.register(state, target.fb);
         self.outcodes.clear();
         self.outcodes.extend(verts.iter().map(|v| outcode_with(v.clip, &state.user_clip)));
-        let n = state.layout.carried;
         self.window.clear();
         self.window.extend(verts.iter().zip(&self.outcodes).map(|(v, &code)| {
-            if code == 0 { state.viewport.to_window(v, n) } else { RasterVertex::default() }
+            if code == 0 { state.viewport.to_window(v) } else { RasterVertex::default() }
         }));
         let codes = std::mem::take(&mut self.outcodes);
+        // Which edges are boundary edges, and the draw module's vertex order, matter only to
+        // glPolygonMode(GL_LINE / GL_POINT) and to the rounding of the polygon offset.
+        let needs_edges = !state.polygon_modes.all_filled() || state.offset.is_some();
         let mut triangle_index = 0;
         assemble(mode, verts.len(), |prim| match prim {
             Assembled::Triangle { v, provoking } => {
-                let edges = unfilled::triangle_edges(mode, triangle_index, verts.len(), v, &self.edge_flags);
+                let edges = if needs_edges {
+                    unfilled::triangle_edges(mode, triangle_index, verts.len(), v, &self.edge_flags)
+                } else {
+                    TriangleEdges::FILLED
+                };
                 triangle_index += 1;
                 self.triangle(verts, &codes, v, provoking, edges, state, target)
             }
@@ -250,7 +256,8 @@ impl PrimitiveStages {
         if c[0] | c[1] | c[2] == 0 {
             // Wholly inside: clipping would hand back the same three vertices and edge flags.
             self.clipped.edges[..3].copy_from_slice(&edges.drawn);
-            let mut window = v.map(|i| self.window[i]);
+            // Gathered in place (`v.map` would build the array twice).
+            let mut window = [self.window[v[0]], self.window[v[1]], self.window[v[2]]];
             return self.polygon(&mut window, &verts[provoking], edges, state, target);
         }
         let n = state.layout.carried;
@@ -261,7 +268,7 @@ impl PrimitiveStages {
         }
         let mut window = [RasterVertex::default(); super::clip::MAX_CLIPPED];
         for (k, cv) in poly.as_slice().iter().enumerate() {
-            window[k] = state.viewport.to_window(cv, n);
+            window[k] = state.viewport.to_window(cv);
         }
         let len = poly.len;
         self.polygon(&mut window[..len], &verts[provoking], edges, state, target);
@@ -311,22 +318,21 @@ impl PrimitiveStages {
             return unfilled::decompose(window, &drawn[..window.len()], edges.order, edges.starts_primitive, fill_mode, state.offset.as_ref(), pieces);
         }
         self.stipple.reset();
-        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.polygon_ops };
+        let Some(id) = self.ids.polygon(!front) else { return };
         let offset = state.offset.filter(|o| o.fill);
-        let order = if window.len() > 3 { [1, 2, 0] } else { edges.order };
-        for k in 1..window.len() - 1 {
-            let mut tri = [window[0], window[k], window[k + 1]];
+        let mut fill = |tri: &mut [RasterVertex; 3], order: [usize; 3]| {
             if let Some(off) = &offset {
-                // Offset in the draw module's vertex order, then drawn in glint's.
-                let mut ordered = order.map(|i| tri[i]);
-                off.apply(&mut ordered);
-                for (i, o) in order.iter().zip(ordered.iter()) {
-                    tri[*i].z = o.z;
-                }
+                offset_in_order(off, tri, order);
             }
-            if let Some(id) = self.ids.polygon(!front) {
-                target.fb.queue_triangle(&tri, prim.shading, id);
-            }
+            target.fb.queue_triangle(tri, shading, id);
+        };
+        if let Ok(tri) = <&mut [RasterVertex; 3]>::try_from(&mut *window) {
+            // A triangle is drawn from the caller's copy, as it is.
+            return fill(tri, edges.order);
+        }
+        // What clipping made of a triangle, as the clipper's fan of (0, k, k+1).
+        for k in 1..window.len() - 1 {
+            fill(&mut [window[0], window[k], window[k + 1]], [1, 2, 0]);
         }
     }
 
@@ -361,7 +367,7 @@ impl PrimitiveStages {
         if starts_primitive {
             self.stipple.reset();
         }
-        let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
+        let mut w = seg.map(|cv| state.viewport.to_window(&cv));
         let fogged = state.ops.fog.is_some();
         if fogged {
             w.iter_mut().for_each(|x| fog::place_for_raster(&mut x.varyings, &state.layout));
@@ -408,13 +414,22 @@ fn flat_shading(fogged: bool) -> Shading {
     if fogged { Shading::Smooth } else { Shading::Flat }
 }
 
-/// Twice the signed area of a window-space polygon (positive when counter-clockwise).
+/// Offsets `tri` in the draw module's vertex `order` (which decides the rounding of the
+/// slopes), keeping glint's vertex order.
+fn offset_in_order(off: &PolygonOffset, tri: &mut [RasterVertex; 3], order: [usize; 3]) {
+    let mut ordered = order.map(|i| tri[i]);
+    off.apply(&mut ordered);
+    for (i, o) in order.iter().zip(ordered.iter()) {
+        tri[*i].z = o.z;
+    }
+}
+
+/// Twice the signed area of a window-space polygon (positive when counter-clockwise): the
+/// cross products of its edges summed in order, the closing edge last.
 fn signed_area(poly: &[RasterVertex]) -> f32 {
-    let n = poly.len();
-    (0..n).map(|i| {
-        let (a, b) = (&poly[i], &poly[(i + 1) % n]);
-        a.x * b.y - b.x * a.y
-    }).sum()
+    let cross = |a: &RasterVertex, b: &RasterVertex| a.x * b.y - b.x * a.y;
+    let (Some(first), Some(last)) = (poly.first(), poly.last()) else { return 0.0 };
+    poly.windows(2).fold(0.0, |sum, e| sum + cross(&e[0], &e[1])) + cross(last, first)
 }
 
 fn select_back_colors(attrs: &mut [f32; MAX_VARYINGS]) {

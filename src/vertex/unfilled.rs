@@ -47,6 +47,11 @@ pub struct TriangleEdges {
     pub starts_primitive: bool,
 }
 
+impl TriangleEdges {
+    /// What the edges of a filled triangle are taken to be when nothing reads them.
+    pub const FILLED: TriangleEdges = TriangleEdges { drawn: [true; 3], order: [0, 1, 2], starts_primitive: false };
+}
+
 /// The edges of triangle number `index` (counted from 0 in the batch) that [`super::assemble`]
 /// makes of `count` vertices of `mode`, with vertices `v`. `edge_flags` holds glEdgeFlag per
 /// vertex (empty: all on).
