@@ -165,7 +165,9 @@ fn record_frame_time(elapsed: std::time::Duration) {
 pub fn present() {
     let size = glut().main_window().map(|w| w.size);
     let Some((w, h)) = size else { return };
-    match read_frame(w.max(0) as usize, h.max(0) as usize) {
+    // The new frame replaces the previous one, in its storage.
+    let previous = glut().capture.last_presented.take();
+    match read_frame(w.max(0) as usize, h.max(0) as usize, previous) {
         Ok(frame) => glut().capture.last_presented = Some(frame),
         Err(e) => report_once(&format!("cannot capture the frame: {e}")),
     }
@@ -186,7 +188,7 @@ pub fn write_output_once() {
         Some(f) => f,
         None => {
             let size = glut().main_window().map(|w| w.size).unwrap_or((0, 0));
-            match read_frame(size.0.max(0) as usize, size.1.max(0) as usize) {
+            match read_frame(size.0.max(0) as usize, size.1.max(0) as usize, None) {
                 Ok(f) => f,
                 Err(e) => return eprintln!("glint: no frame to write: {e}"),
             }
