@@ -167,17 +167,27 @@ impl LightingPlan {
     }
 
     fn evaluate<M: MaterialSource>(&self, eye: Vec3, normal: Vec3, source: &M, out: &mut LitColors) {
+        // The face count as a constant, so that the per-light loop over faces unrolls.
+        if self.face_count == 2 {
+            self.evaluate_faces::<M, 2>(eye, normal, source, out)
+        } else {
+            self.evaluate_faces::<M, 1>(eye, normal, source, out)
+        }
+    }
+
+    #[inline(always)]
+    fn evaluate_faces<M: MaterialSource, const FACES: usize>(&self, eye: Vec3, normal: Vec3, source: &M, out: &mut LitColors) {
         let eye_dir = if self.local_viewer { unit(eye) } else { Vec3::ZERO };
         let mut primary = [Vec4::ZERO; 2];
         let mut secondary = [Vec4::ZERO; 2];
-        for face in 0..self.face_count {
+        for face in 0..FACES {
             primary[face] = source.scene(face);
         }
         for light in &self.lights {
             let ray = self.ray(light, eye, eye_dir);
             let n_dot_l = dot3(normal, ray.to_light);
             let n_dot_h = ray.half.map(|h| dot3(normal, h));
-            for face in 0..self.face_count {
+            for face in 0..FACES {
                 // The back face is lit with the negated normal.
                 let sign = if face == FRONT { 1.0 } else { -1.0 };
                 let shininess = self.faces[face].material.shininess;
@@ -204,13 +214,13 @@ impl LightingPlan {
         // The secondary colour has no alpha of its own (only its RGB is added).
         let secondary_rgb = |c: Vec4| clamp01(c.truncate().extend(0.0));
         out.front_secondary = secondary_rgb(secondary[FRONT]);
-        if self.face_count == 2 {
+        if FACES == 2 {
             out.back = finish(primary[BACK], BACK);
             out.back_secondary = secondary_rgb(secondary[BACK]);
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn ray(&self, light: &PlannedLight, eye: Vec3, eye_dir: Vec3) -> LightRay {
         let half_from = |to_light: Vec3| {
             if self.local_viewer { unit(to_light - eye_dir) } else { unit(to_light + Vec3::Z) }
@@ -366,7 +376,55 @@ fn lit(n_dot_l: f32, n_dot_h: Option<f32>, shininess: f32) -> (f32, f32) {
 /// libm variant (FMA or not) the machine picks. 0^0 is 1, as in GL.
 #[inline]
 fn pow(x: f32, y: f32) -> f32 {
+    whole_power(x, y).unwrap_or_else(|| libm_pow(x, y))
+}
+
+/// Out of line: LLVM takes its pow intrinsic for free to evaluate, and hoisted it out of the
+/// branches that need it (onto every light of every vertex).
+#[inline(never)]
+fn libm_pow(x: f32, y: f32) -> f32 {
     (x as f64).powf(y as f64) as f32
+}
+
+/// x^y for a whole exponent y in 1..=128 (the usual shininess and spot exponents) by repeated
+/// squaring in f64, when that provably rounds to the same f32 as the exact power, and so as
+/// libm's pow does (libm is within an f64 ulp of it): the n - 1 rounded products leave a
+/// relative error below n f64 ulps, so unless the product lies within 512 f64 ulps of a point
+/// halfway between two f32s, it rounds as the exact power does. A power of a base in [0, 1]
+/// below 2^-152 is exactly below 2^-150 too and rounds to 0 (an f64 underflow on the way means
+/// the power is smaller still, each product being a lower power of the base). None otherwise:
+/// near a halfway point (about one call in a million), and otherwise outside f32's normal
+/// range; libm answers those.
+#[inline]
+fn whole_power(x: f32, y: f32) -> Option<f32> {
+    if !((1.0..=128.0).contains(&y) && y.fract() == 0.0) {
+        return None;
+    }
+    let (mut n, mut base, mut power) = (y as u32, x as f64, 1.0f64);
+    loop {
+        if n & 1 == 1 {
+            power *= base;
+        }
+        n >>= 1;
+        if n == 0 {
+            break;
+        }
+        base *= base;
+    }
+    if power < f64::from_bits(0x3670_0000_0000_0000) && (0.0..=1.0).contains(&x) {
+        return Some(0.0); // below 2^-152
+    }
+    // 2^-125 ..= 2^127: no f32 subnormal or overflow rounding (also rejects NaN).
+    if !(power >= f64::from_bits(0x3820_0000_0000_0000) && power < f64::from_bits(0x47e0_0000_0000_0000)) {
+        return None;
+    }
+    // The 29 low bits of the significand are what rounding to f32 drops; 2^28 is halfway.
+    const DROPPED: u64 = (1 << 29) - 1;
+    let dropped = (power.to_bits() & DROPPED) as i64;
+    if (dropped - (1 << 28)).abs() < 512 {
+        return None;
+    }
+    Some(power as f32)
 }
 
 /// The dot product summed left to right, as the vertex program's DP3 does.
@@ -482,6 +540,28 @@ mod tests {
         assert_eq!(lit.front.truncate(), Vec3::new(0.5, 1.0, 0.5), "inside: ambient + diffuse");
         plan.light(Vec4::new(5.0, 0.0, -1.0, 1.0), Vec3::Z, Vec4::ONE, &mut lit);
         assert_eq!(lit.front.truncate(), Vec3::ZERO, "outside: nothing");
+    }
+
+    #[test]
+    fn whole_powers_round_as_libm_pow() {
+        // A deterministic spread of bases in [0, 2) and every whole exponent GL allows.
+        let mut bits = 0x1234_5678u32;
+        let mut fast = 0;
+        for _ in 0..200_000 {
+            bits = bits.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            // Squared, so that many powers fall below f32's normal range.
+            let x = ((bits >> 8) as f32 / (1u32 << 23) as f32).powi(2);
+            let y = (bits % 128 + 1) as f32;
+            let libm = (x as f64).powf(y as f64) as f32;
+            if let Some(p) = whole_power(x, y) {
+                assert_eq!(p.to_bits(), libm.to_bits(), "{x}^{y}");
+                fast += 1;
+            }
+        }
+        assert!(fast > 100_000, "the fast path should answer most calls, answered {fast}");
+        assert_eq!(whole_power(0.5, 40.5), None);
+        assert_eq!(whole_power(f32::NAN, 2.0), None);
+        assert_eq!(pow(0.0, 0.0), 1.0);
     }
 
     #[test]
