@@ -172,17 +172,27 @@ impl LightingPlan {
     }
 
     fn evaluate<M: MaterialSource>(&self, eye: Vec3, normal: Vec3, source: &M, out: &mut LitColors) {
+        // The face count as a constant, so that the per-light loop over faces unrolls.
+        if self.face_count == 2 {
+            self.evaluate_faces::<M, 2>(eye, normal, source, out)
+        } else {
+            self.evaluate_faces::<M, 1>(eye, normal, source, out)
+        }
+    }
+
+    #[inline(always)]
+    fn evaluate_faces<M: MaterialSource, const FACES: usize>(&self, eye: Vec3, normal: Vec3, source: &M, out: &mut LitColors) {
         let eye_dir = if self.local_viewer { unit(eye) } else { Vec3::ZERO };
         let mut primary = [Vec4::ZERO; 2];
         let mut secondary = [Vec4::ZERO; 2];
-        for face in 0..self.face_count {
+        for face in 0..FACES {
             primary[face] = source.scene(face);
         }
         for light in &self.lights {
             let ray = self.ray(light, eye, eye_dir);
             let n_dot_l = dot3(normal, ray.to_light);
             let n_dot_h = ray.half.map(|h| dot3(normal, h));
-            for face in 0..self.face_count {
+            for face in 0..FACES {
                 // The back face is lit with the negated normal.
                 let sign = if face == FRONT { 1.0 } else { -1.0 };
                 let shininess = self.faces[face].material.shininess;
@@ -209,13 +219,13 @@ impl LightingPlan {
         // The secondary colour has no alpha of its own (only its RGB is added).
         let secondary_rgb = |c: Vec4| clamp01(c.truncate().extend(0.0));
         out.front_secondary = secondary_rgb(secondary[FRONT]);
-        if self.face_count == 2 {
+        if FACES == 2 {
             out.back = finish(primary[BACK], BACK);
             out.back_secondary = secondary_rgb(secondary[BACK]);
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn ray(&self, light: &PlannedLight, eye: Vec3, eye_dir: Vec3) -> LightRay {
         let half_from = |to_light: Vec3| {
             if self.local_viewer { unit(to_light - eye_dir) } else { unit(to_light + Vec3::Z) }
@@ -374,7 +384,10 @@ fn pow(x: f32, y: f32) -> f32 {
 }
 
 /// x^y in f32, evaluated in f64 and rounded once, so that the result does not depend on which
-/// libm variant (FMA or not) the machine picks. 0^0 is 1, as in GL.
+/// libm variant (FMA or not) the machine picks. 0^0 is 1, as in GL. Out of line: LLVM takes its
+/// pow intrinsic for free to evaluate, and hoisted it out of the branches that need it (onto
+/// every light of every vertex).
+#[inline(never)]
 fn libm_pow(x: f32, y: f32) -> f32 {
     (x as f64).powf(y as f64) as f32
 }
