@@ -15,10 +15,11 @@
 //! one. Queues are drawn one after another, each wholly before the next starts, so this too
 //! keeps every pixel's primitives in submission order.
 
-use super::plane::PixelTarget;
+use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
 use super::triangle::RasterPoint;
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
+use std::ops::Range;
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
@@ -68,8 +69,8 @@ impl Kind {
     }
 }
 
-/// A queued primitive. Its vertices are in [`Deferred::floats`] from `first_float`, each as
-/// x, y, z, 1/w and the state's varyings (only those: the rasterizer reads no others).
+/// A queued primitive. Its vertices are in [`VertexFloats`] from `first_float`, each as x, y,
+/// z, 1/w and the state's varyings (only those: the rasterizer reads no others).
 #[derive(Clone, Copy, Debug)]
 struct Command {
     kind: Kind,
@@ -80,28 +81,100 @@ struct Command {
     first_float: u32,
 }
 
-/// The framebuffer rows a primitive with vertices `v` may touch, as a range of row numbers
-/// (fractions rounded down later); `None` when it may touch any row (coordinates that are not
-/// finite).
+/// The bands (of the `bands` of a framebuffer `height` rows high, `height` >= 1) that a primitive with
+/// vertices `v` may touch; an empty range when it lies wholly above or below the framebuffer,
+/// all bands when its coordinates are not finite.
 ///
 /// A triangle covers row j only if the row's centre j + 0.5 lies between its lowest and highest
 /// vertex; the slack (a quarter pixel, more for coordinates so large that the rasterizer's flip
 /// to raster space rounds) keeps rows whose centre rounds onto an edge. Lines and points reach
 /// further (widths, point sizes, softpipe's half-pixel shifts): `margin` plus two rows.
-fn rows_touched(v: &[RasterVertex], kind: Kind, margin: f32) -> Option<(f32, f32)> {
-    let lo = v.iter().map(|v| v.y).fold(f32::INFINITY, f32::min);
-    let hi = v.iter().map(|v| v.y).fold(f32::NEG_INFINITY, f32::max);
+///
+/// Called for every queued primitive on the context's thread, so it is plain comparisons over
+/// a fixed number of vertices (NaNs are caught by the finiteness test, not by the min/max).
+fn bands_touched<const N: usize>(v: &[RasterVertex; N], kind: Kind, margin: f32, height: f32, bands: usize) -> Range<usize> {
+    if !v.iter().all(|p| p.y.is_finite()) {
+        return 0..bands;
+    }
+    let (mut lo, mut hi) = (v[0].y, v[0].y);
+    for p in &v[1..] {
+        lo = if p.y < lo { p.y } else { lo };
+        hi = if p.y > hi { p.y } else { hi };
+    }
     let (lo, hi) = if kind == Kind::Triangle {
-        let slack = 0.25 + lo.abs().max(hi.abs()) * (1.0 / 1_048_576.0);
+        // The largest magnitude, max(|lo|, |hi|), as lo <= hi.
+        let reach = if hi > -lo { hi } else { -lo };
+        let slack = 0.25 + reach * (1.0 / 1_048_576.0);
         (lo - 0.5 - slack, hi - 0.5 + slack)
     } else {
         (lo - margin - 2.0, hi + margin + 2.0)
     };
-    (lo.is_finite() && hi.is_finite() && v.iter().all(|v| v.y.is_finite())).then_some((lo, hi))
+    if hi < 0.0 || lo > height {
+        return 0..0;
+    }
+    // Rows are counted up to the last one; in 0..height, so that the cast cannot saturate.
+    let last_row = height - 1.0;
+    let band = |y: f32| {
+        let row = if y < 0.0 { 0.0 } else if y > last_row { last_row } else { y };
+        row as i32 as usize / BAND_ROWS
+    };
+    band(lo).min(bands)..(band(hi) + 1).min(bands)
 }
 
-/// A fragment shader behind a trait object, called once per primitive and band (not per
-/// fragment), so the fragment loops stay specialised to the concrete shader.
+/// Floats in a whole vertex: x, y, z, 1/w and every varying.
+const VERTEX_FLOATS: usize = 4 + MAX_VARYINGS;
+
+/// Varyings of an RGBA colour.
+const COLOR_VARYINGS: usize = 4;
+
+/// The queued vertices (see [`Command`]), each as x, y, z, 1/w and its state's varyings.
+///
+/// Written for every queued primitive on the context's thread, so each vertex is copied whole
+/// (a fixed size: a few vector moves, where a copy of `count` floats is a loop) into room kept
+/// past the end, and the next vertex starts right after the floats that matter, over the
+/// unused tail. Only the first `used` floats are queued vertices.
+#[derive(Default)]
+struct VertexFloats {
+    floats: Vec<f32>,
+    used: usize,
+}
+
+impl VertexFloats {
+    /// Appends the vertices with their first `count` varyings; returns where they start.
+    fn push<const N: usize>(&mut self, v: &[RasterVertex; N], count: usize) -> usize {
+        let start = self.used;
+        let room = start + N * VERTEX_FLOATS;
+        if self.floats.len() < room {
+            self.floats.resize(room.max(2 * self.floats.len()), 0.0);
+        }
+        let count = count.min(MAX_VARYINGS);
+        let stride = 4 + count;
+        for (k, vertex) in v.iter().enumerate() {
+            let at = start + k * stride;
+            let whole = &mut self.floats[at..at + VERTEX_FLOATS];
+            whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
+            // Most states interpolate a colour and no more: copy only its 4 varyings for them.
+            if count <= COLOR_VARYINGS {
+                whole[4..4 + COLOR_VARYINGS].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
+            } else {
+                whole[4..].copy_from_slice(&vertex.varyings);
+            }
+        }
+        self.used = start + N * stride;
+        start
+    }
+
+    fn queued(&self) -> &[f32] {
+        &self.floats[..self.used]
+    }
+
+    fn clear(&mut self) {
+        self.used = 0;
+    }
+}
+
+/// A fragment shader behind a trait object, called once per run of primitives and band (not
+/// per fragment), so the fragment loops stay specialised to the concrete shader.
 pub trait ShaderProgram: Send + Sync {
     fn draw(&self, job: BandJob);
 }
@@ -112,35 +185,42 @@ impl<S: FragmentShader + Send + Sync> ShaderProgram for S {
     }
 }
 
-/// One queued primitive to draw into one band.
+/// Queued primitives that share a state, in submission order, to draw into one band. A band's
+/// bin is drawn in such runs so that what only depends on the band and the state (the dynamic
+/// call to the shader, the clip rectangle, the drawing set-up) is paid once per run, not once
+/// per primitive.
 pub struct BandJob<'a, 'b> {
-    command: &'b Command,
+    /// Indices into `commands`.
+    run: &'b [u32],
+    commands: &'b [Command],
     floats: &'b [f32],
     state: &'b RasterState,
     target: PixelTarget<'a>,
-    band: PixelRect,
+    /// The band cut by the state's scissor box, in raster space; not empty.
+    clip: RasterClip,
 }
 
 impl BandJob<'_, '_> {
     fn run<S: FragmentShader>(self, shader: &S) {
         let s = self.state;
-        let clip = raster_clip(self.target.width, self.target.height, s.ops.scissor, Some(self.band));
-        let count = s.varying_count.min(MAX_VARYINGS);
-        let stride = 4 + count;
-        let first = self.command.first_float as usize;
-        let Some(floats) = self.floats.get(first..first + self.command.kind.vertices() * stride) else { return };
+        let stride = 4 + s.varying_count.min(MAX_VARYINGS);
         let height = self.target.height as f32;
-        // Straight from the queue into raster space (y down), as `to_raster` does.
-        let point = |k: usize| {
-            let f = &floats[k * stride..(k + 1) * stride];
-            RasterPoint { x: f[0], y: height - f[1], z: f[2], w: f[3], varyings: &f[4..] }
-        };
-        let mut into = DrawInto { target: self.target, ops: &s.ops, shader, clip, varying_count: s.varying_count };
-        let (shading, size) = (self.command.shading, self.command.size);
-        match self.command.kind {
-            Kind::Triangle => into.raster_triangle(&[point(0), point(1), point(2)], shading),
-            Kind::Line => into.raster_line(&[point(0), point(1)], size, shading),
-            Kind::Point => into.raster_point(&point(0), size, shading),
+        let mut into = DrawInto { target: self.target, ops: &s.ops, shader, clip: self.clip, varying_count: s.varying_count };
+        for &c in self.run {
+            let command = &self.commands[c as usize];
+            let first = command.first_float as usize;
+            let Some(floats) = self.floats.get(first..first + command.kind.vertices() * stride) else { continue };
+            // Straight from the queue into raster space (y down), as `to_raster` does.
+            let point = |k: usize| {
+                let f = &floats[k * stride..(k + 1) * stride];
+                RasterPoint { x: f[0], y: height - f[1], z: f[2], w: f[3], varyings: &f[4..] }
+            };
+            let (shading, size) = (command.shading, command.size);
+            match command.kind {
+                Kind::Triangle => into.raster_triangle(&[point(0), point(1), point(2)], shading),
+                Kind::Line => into.raster_line(&[point(0), point(1)], size, shading),
+                Kind::Point => into.raster_point(&point(0), size, shading),
+            }
         }
     }
 }
@@ -158,8 +238,7 @@ fn default_threads() -> usize {
 #[derive(Default)]
 struct Batch {
     commands: Vec<Command>,
-    /// The queued vertices (see [`Command`]).
-    floats: Vec<f32>,
+    vertices: VertexFloats,
     /// Per band, the indices of the commands that may touch it, in submission order.
     bins: Vec<Vec<u32>>,
 }
@@ -171,7 +250,7 @@ impl Batch {
 
     fn clear(&mut self) {
         self.commands.clear();
-        self.floats.clear();
+        self.vertices.clear();
         for bin in &mut self.bins {
             bin.clear();
         }
@@ -193,14 +272,14 @@ impl Batch {
                 work[i % threads].push(Band { index: i, color, depth, stencil });
             }
         }
-        let queue = Queue { commands: &self.commands, floats: &self.floats, states, bins: &self.bins, width, height };
+        let queue = Queue { commands: &self.commands, floats: self.vertices.queued(), states, bins: &self.bins, width, height };
         let mut work = work.into_iter();
         let mine = work.next().unwrap_or_default();
         std::thread::scope(|scope| {
             for bands in work.filter(|b| !b.is_empty()) {
-                scope.spawn(move || queue.draw_bands(bands));
+                scope.spawn(move || bands.into_iter().for_each(|band| queue.draw_band(band)));
             }
-            queue.draw_bands(mine);
+            mine.into_iter().for_each(|band| queue.draw_band(band));
         });
     }
 }
@@ -255,7 +334,7 @@ impl Job {
     /// Claims bands not yet claimed and draws them, until none is left.
     fn draw_claimed_bands(&self) {
         let band_len = BAND_ROWS * self.width;
-        let queue = Queue { commands: &self.batch.commands, floats: &self.batch.floats, states: &self.states, bins: &self.batch.bins, width: self.width, height: self.height };
+        let queue = Queue { commands: &self.batch.commands, floats: self.batch.vertices.queued(), states: &self.states, bins: &self.batch.bins, width: self.width, height: self.height };
         loop {
             let index = self.next_band.fetch_add(1, Ordering::Relaxed);
             if index >= self.batch.bins.len() {
@@ -277,7 +356,7 @@ impl Job {
                     stencil: std::slice::from_raw_parts_mut(self.stencil.add(start), count),
                 }
             };
-            queue.draw_bands(vec![band]);
+            queue.draw_band(band);
         }
     }
 
@@ -325,6 +404,8 @@ pub struct Deferred {
     spare: Option<Batch>,
     states: Vec<Arc<RasterState>>,
     generation: u64,
+    /// The framebuffer's height, converted once for [`bands_touched`].
+    height: f32,
     threads: usize,
     drawer: Option<BackgroundDrawer>,
     /// The job being drawn in the background (it holds the framebuffer's pixels).
@@ -333,7 +414,8 @@ pub struct Deferred {
 
 impl Deferred {
     pub fn new(height: usize) -> Self {
-        Deferred { batch: Batch::new(height), spare: None, states: Vec::new(), generation: 0, threads: default_threads(), drawer: None, in_flight: None }
+        let batch = Batch::new(height);
+        Deferred { batch, spare: None, states: Vec::new(), generation: 0, height: height as f32, threads: default_threads(), drawer: None, in_flight: None }
     }
 
     pub fn set_threads(&mut self, threads: usize) {
@@ -363,42 +445,32 @@ impl Deferred {
         self.batch.commands.len() >= QUEUE_LIMIT
     }
 
-    fn push(&mut self, kind: Kind, v: &[RasterVertex], size: f32, shading: Shading, state: StateId, height: usize) {
+    fn push<const N: usize>(&mut self, kind: Kind, v: &[RasterVertex; N], size: f32, shading: Shading, state: StateId) {
         let batch = &mut self.batch;
-        let bands = batch.bins.len();
         let margin = if kind == Kind::Triangle { 0.0 } else { size.abs() * 0.5 };
-        let (first, last) = match rows_touched(v, kind, margin) {
-            // Wholly above or below the framebuffer: nothing to draw.
-            Some((lo, hi)) if hi < 0.0 || lo > height as f32 => return,
-            Some((lo, hi)) => {
-                let row = |y: f32| (y.max(0.0) as usize).min(height.saturating_sub(1));
-                (row(lo) / BAND_ROWS, row(hi) / BAND_ROWS)
-            }
-            None => (0, bands.saturating_sub(1)),
-        };
+        let bands = bands_touched(v, kind, margin, self.height, batch.bins.len());
+        if bands.is_empty() {
+            return;
+        }
         let Some(registered) = self.states.get(state.index as usize) else { return };
-        let count = registered.varying_count.min(MAX_VARYINGS);
         let index = batch.commands.len() as u32;
-        for bin in &mut batch.bins[first.min(bands)..(last + 1).min(bands)] {
+        for bin in &mut batch.bins[bands] {
             bin.push(index);
         }
-        batch.commands.push(Command { kind, shading, state: state.index, size, first_float: batch.floats.len() as u32 });
-        for vertex in v {
-            batch.floats.extend_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
-            batch.floats.extend_from_slice(&vertex.varyings[..count]);
-        }
+        let first_float = batch.vertices.push(v, registered.varying_count) as u32;
+        batch.commands.push(Command { kind, shading, state: state.index, size, first_float });
     }
 
-    pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading, state: StateId, height: usize) {
-        self.push(Kind::Triangle, v, 0.0, shading, state, height);
+    pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading, state: StateId) {
+        self.push(Kind::Triangle, v, 0.0, shading, state);
     }
 
-    pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId, height: usize) {
-        self.push(Kind::Line, v, width, shading, state, height);
+    pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId) {
+        self.push(Kind::Line, v, width, shading, state);
     }
 
-    pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading, state: StateId, height: usize) {
-        self.push(Kind::Point, std::slice::from_ref(v), size, shading, state, height);
+    pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading, state: StateId) {
+        self.push(Kind::Point, std::array::from_ref(v), size, shading, state);
     }
 
     /// Draws every queued primitive into `pixels` (a framebuffer of `width` x `height`) on the
@@ -482,18 +554,33 @@ struct Queue<'q> {
 }
 
 impl Queue<'_> {
-    fn draw_bands(&self, bands: Vec<Band>) {
-        for Band { index, color, depth, stencil } in bands {
-            let first_row = index * BAND_ROWS;
-            let rows = color.len() / self.width;
-            let rect = PixelRect { x0: 0, y0: first_row as i32, x1: self.width as i32, y1: (first_row + rows) as i32 };
-            for &c in &self.bins[index] {
-                let command = &self.commands[c as usize];
-                let Some(state) = self.states.get(command.state as usize) else { continue };
-                let target = PixelTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, height: self.height, first_row };
-                state.program.draw(BandJob { command, floats: self.floats, state, target, band: rect });
+    /// Draws the band's bin, one run of primitives sharing a state at a time.
+    fn draw_band(&self, band: Band) {
+        let Band { index, color, depth, stencil } = band;
+        let first_row = index * BAND_ROWS;
+        let rows = color.len() / self.width;
+        let rect = PixelRect { x0: 0, y0: first_row as i32, x1: self.width as i32, y1: (first_row + rows) as i32 };
+        let mut rest = self.bins[index].as_slice();
+        while !rest.is_empty() {
+            let (run, state_index) = self.same_state_run(rest);
+            rest = &rest[run.len()..];
+            let Some(state) = self.states.get(state_index) else { continue };
+            let clip = raster_clip(self.width, self.height, state.ops.scissor, Some(rect));
+            if clip.is_empty() {
+                // The scissor box leaves nothing of this band: the run draws no pixel here.
+                continue;
             }
+            let target = PixelTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, height: self.height, first_row };
+            state.program.draw(BandJob { run, commands: self.commands, floats: self.floats, state, target, clip });
         }
     }
-}
 
+    /// The leading commands of `bin` (not empty) that share the first one's state, and that
+    /// state's index.
+    fn same_state_run<'b>(&self, bin: &'b [u32]) -> (&'b [u32], usize) {
+        let state = |c: u32| self.commands[c as usize].state;
+        let first = state(bin[0]);
+        let len = bin.iter().position(|&c| state(c) != first).unwrap_or(bin.len());
+        (&bin[..len], first as usize)
+    }
+}

@@ -66,19 +66,19 @@ impl Framebuffer {
     /// Queues a triangle (GL window coordinates; either winding, culling is the caller's).
     pub fn queue_triangle(&mut self, v: &[RasterVertex; 3], shading: Shading, state: StateId) {
         self.make_room();
-        self.queue.triangle(v, shading, state, self.height);
+        self.queue.triangle(v, shading, state);
     }
 
     /// Queues a line segment of `width` pixels, drawn as [`super::Rasterizer::line`] does.
     pub fn queue_line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId) {
         self.make_room();
-        self.queue.line(v, width, shading, state, self.height);
+        self.queue.line(v, width, shading, state);
     }
 
     /// Queues a square point of `size` pixels.
     pub fn queue_point(&mut self, v: &RasterVertex, size: f32, shading: Shading, state: StateId) {
         self.make_room();
-        self.queue.point(v, size, shading, state, self.height);
+        self.queue.point(v, size, shading, state);
     }
 
     /// Draws a full queue, keeping the states that queued primitives still refer to. The queue
