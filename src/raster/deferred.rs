@@ -81,7 +81,7 @@ struct Command {
     first_float: u32,
 }
 
-/// The bands (of the `bands` of a framebuffer `height` rows high, `height` >= 1) that a primitive with
+/// The bands (of the `bands` of a framebuffer `height` rows high) that a primitive with
 /// vertices `v` may touch; an empty range when it lies wholly above or below the framebuffer,
 /// all bands when its coordinates are not finite.
 ///
@@ -112,7 +112,7 @@ fn bands_touched<const N: usize>(v: &[RasterVertex; N], kind: Kind, margin: f32,
     if hi < 0.0 || lo > height {
         return 0..0;
     }
-    // Rows are counted up to the last one; in 0..height, so that the cast cannot saturate.
+    // Clamped to the rows there are, so that the casts are exact (and truncation a floor).
     let last_row = height - 1.0;
     let band = |y: f32| {
         let row = if y < 0.0 { 0.0 } else if y > last_row { last_row } else { y };
