@@ -297,10 +297,13 @@ fn scalar_depth_lanes<const L: usize>(z: &Lanes<L>) -> [u32; L] {
 /// The four channels converted by [`channel_lanes`] and packed as RGBA bytes in a u32.
 #[inline(always)]
 fn packed_colors<const L: usize>(rgba: &[Lanes<L>; 4]) -> [u32; L] {
-    simd::packed_colors(rgba).unwrap_or_else(|| {
-        let [r, g, b, a] = rgba.each_ref().map(channel_lanes);
-        std::array::from_fn(|k| r[k] | (g[k] << 8) | (b[k] << 16) | (a[k] << 24))
-    })
+    simd::packed_colors(rgba).unwrap_or_else(|| scalar_packed_colors(rgba))
+}
+
+#[inline(always)]
+fn scalar_packed_colors<const L: usize>(rgba: &[Lanes<L>; 4]) -> [u32; L] {
+    let [r, g, b, a] = rgba.each_ref().map(channel_lanes);
+    std::array::from_fn(|k| r[k] | (g[k] << 8) | (b[k] << 16) | (a[k] << 24))
 }
 
 #[inline(always)]
@@ -569,5 +572,73 @@ impl RowTerms {
     fn new(ops: &FragmentOps, quad_y: f32) -> RowTerms {
         let color_write = u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 }));
         RowTerms { quad_y, color_write, depth_write: ops.depth_write }
+    }
+}
+
+#[cfg(test)]
+mod simd_tests {
+    //! The SIMD lanes against the scalar ones, bit for bit, on values that probe every rule:
+    //! signed zeros, NaN, infinities, huge and tiny numbers, channel and depth boundaries.
+    use super::*;
+
+    /// Small pseudo-random floats of every magnitude and sign, and the special values.
+    fn samples() -> Vec<f32> {
+        let mut out = vec![0.0, -0.0, 1.0, -1.0, 0.5, 1.0 / 255.0, 0.5 / 255.0, 254.5 / 255.0, f32::NAN, f32::INFINITY, -f32::INFINITY, f32::MAX, f32::MIN_POSITIVE, 1e-40, 16777215.0, 1.0 - f32::EPSILON];
+        let mut state = 0x2545_f491u32;
+        for _ in 0..4000 {
+            state ^= state << 13;
+            state ^= state >> 17;
+            state ^= state << 5;
+            let magnitude = ((state >> 8) % 40) as i32 - 20;
+            let unit = (state & 0xFF) as f32 / 255.0 - 0.5;
+            out.push(unit * 2f32.powi(magnitude));
+        }
+        out
+    }
+
+    fn lanes<const L: usize>(values: &[f32], at: usize) -> Lanes<L> {
+        std::array::from_fn(|k| values[(at + k * 7) % values.len()])
+    }
+
+    fn same_bits<const L: usize>(a: &Lanes<L>, b: &Lanes<L>) -> bool {
+        a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    }
+
+    fn check<const L: usize>() {
+        let values = samples();
+        for at in 0..values.len() {
+            let v = lanes::<L>(&values, at);
+            let w = lanes::<L>(&values, at + 3);
+            // Every fourth plane of signed zeros only: a sum of them keeps its sign only if
+            // nothing adds +0 to it (which is why the odd lanes select rather than add 0).
+            let zero = |k: usize| if (at >> k) & 1 == 1 { -0.0 } else { 0.0 };
+            let plane = if at % 4 == 0 { Plane { a0: zero(2), dadx: zero(3), dady: zero(4) } } else { Plane { a0: v[0], dadx: v[1 % L], dady: w[2 % L] } };
+            let x = if at % 4 == 0 { 0 } else { ((at as i32 * 37) % 4000 - 2000) & !1 };
+            let quad_x = quad_x_lanes::<L>(x);
+            let row_term = plane.row_term(if at % 4 == 0 { zero(5) } else { w[3 % L] });
+            let simd = simd::plane_lanes::<false, L>(&plane, x, row_term).expect("a SIMD version");
+            assert!(same_bits(&simd, &plane.lanes::<false, L>(&quad_x, row_term)), "plane {plane:?} at {x}");
+            let simd = simd::plane_lanes::<true, L>(&plane, x, row_term).expect("a SIMD version");
+            assert!(same_bits(&simd, &plane.lanes::<true, L>(&quad_x, row_term)), "bottom plane {plane:?} at {x}");
+            assert_eq!(simd::depth_lanes(&v), Some(scalar_depth_lanes(&v)), "depth of {v:?}");
+            let rgba = [v, w, lanes::<L>(&values, at + 5), lanes::<L>(&values, at + 11)];
+            assert_eq!(simd::packed_colors(&rgba), Some(scalar_packed_colors(&rgba)), "colours {rgba:?}");
+        }
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn sse2_lanes_equal_the_scalar_lanes() {
+        check::<4>();
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn avx2_lanes_equal_the_scalar_lanes() {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            check::<8>();
+        } else {
+            eprintln!("no AVX2 on this CPU: the 8-lane path is never taken here");
+        }
     }
 }
