@@ -26,10 +26,29 @@ impl Framebuffer {
         Framebuffer { width, height, color: vec![[0; 4]; n], depth: vec![0xFF_FFFF; n], stencil: vec![0; n], queue: Deferred::new(height) }
     }
 
-    /// Draws everything queued and frees the registered states.
+    /// Draws everything queued and frees the registered states. The last queue too goes to the
+    /// background drawer, which this thread then helps: its bands are claimed one at a time by
+    /// whichever thread is free, rather than dealt out in advance.
     pub fn finish(&mut self) {
         self.collect_background_draw();
+        self.start_background_draw();
+        self.collect_background_draw();
+        // Draws what is left (the whole queue when there is no background drawer), and frees
+        // the states.
         self.draw_queue(true);
+    }
+
+    /// Hands the queue and the pixels to the background drawer; false (pixels and queue
+    /// untouched) when there is none. Collect any earlier background draw first.
+    fn start_background_draw(&mut self) -> bool {
+        let pixels = Pixels { color: take(&mut self.color), depth: take(&mut self.depth), stencil: take(&mut self.stencil) };
+        match self.queue.draw_in_background(pixels, self.width, self.height) {
+            Ok(()) => true,
+            Err(Pixels { color, depth, stencil }) => {
+                (self.color, self.depth, self.stencil) = (color, depth, stencil);
+                false
+            }
+        }
     }
 
     fn draw_queue(&mut self, free_states: bool) {
@@ -90,9 +109,7 @@ impl Framebuffer {
             return;
         }
         self.collect_background_draw();
-        let pixels = Pixels { color: take(&mut self.color), depth: take(&mut self.depth), stencil: take(&mut self.stencil) };
-        if let Err(Pixels { color, depth, stencil }) = self.queue.draw_in_background(pixels, self.width, self.height) {
-            (self.color, self.depth, self.stencil) = (color, depth, stencil);
+        if !self.start_background_draw() {
             self.draw_queue(false);
         }
     }
