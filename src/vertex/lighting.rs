@@ -9,7 +9,7 @@ use glam::{Vec3, Vec4};
 
 #[path = "lighting_plan.rs"]
 mod plan;
-pub use plan::{LightEnables, LightingPlan, PixelLightingShader};
+pub use plan::{LightEnables, LightingPlan, PixelLightingShader, Vec3Lanes};
 
 /// GL_MAX_LIGHTS.
 pub const MAX_LIGHTS: usize = 8;

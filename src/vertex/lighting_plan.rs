@@ -17,8 +17,11 @@ use super::{LightingState, LitColors, Material, Tracked, BACK, FRONT, MAX_LIGHTS
 use glam::{Vec3, Vec4};
 use std::array::from_fn;
 
+#[path = "lighting_lanes.rs"]
+mod lanes;
 #[path = "pixel_shader.rs"]
 mod pixel_shader;
+pub use lanes::Vec3Lanes;
 pub use pixel_shader::PixelLightingShader;
 
 /// The enables lighting reads (GL_LIGHTi and GL_COLOR_MATERIAL).

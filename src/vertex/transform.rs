@@ -1,10 +1,14 @@
 //! The per-vertex stages run over a batch: position transform, and the colour stage the plan
 //! chose (pass-through, per-vertex lighting, or per-pixel lighting inputs).
 
-use super::lighting::{LightingPlan, LitColors};
+use super::lighting::{LightingPlan, LitColors, Vec3Lanes};
 use super::normals::NormalTransform;
 use super::{layout, AttribLayout, ClipVertex, ObjectVertex};
 use glam::{Mat4, Vec4};
+
+/// How many vertices are lit together: two SSE registers per value, which keeps both of the
+/// machine's multipliers busy.
+const LIT_LANES: usize = 8;
 
 /// What happens to colour, chosen once per state change.
 #[derive(Clone, Debug, PartialEq)]
@@ -62,6 +66,7 @@ impl VertexPlan {
         let first = out.len();
         match &self.color {
             ColorStage::PassThrough => out.extend(input.iter().map(|v| self.pass_through(v))),
+            ColorStage::PerVertex(plan) if plan.lights_in_lanes() => self.lit_in_lanes::<LIT_LANES>(plan, input, out),
             ColorStage::PerVertex(plan) => out.extend(input.iter().map(|v| self.lit(plan, v))),
             ColorStage::PerPixel(_) => out.extend(input.iter().map(|v| self.per_pixel_inputs(v))),
         }
@@ -77,13 +82,40 @@ impl VertexPlan {
         out
     }
 
+    /// Lights the vertices L at a time (a plan without colour material), the last few one by
+    /// one: the same colours as [`Self::lit`] gives each.
+    fn lit_in_lanes<const L: usize>(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+        let mut groups = input.chunks_exact(L);
+        for group in &mut groups {
+            let mut eye: Vec3Lanes<L> = [[0.0; L]; 3];
+            let mut normal: Vec3Lanes<L> = [[0.0; L]; 3];
+            for (k, v) in group.iter().enumerate() {
+                let e = (self.modelview * v.position).to_array();
+                let n = self.normals.apply(v.normal).to_array();
+                for axis in 0..3 {
+                    eye[axis][k] = e[axis];
+                    normal[axis][k] = n[axis];
+                }
+            }
+            let lit = plan.light_lanes(&eye, &normal);
+            out.extend(group.iter().zip(&lit).map(|(v, lit)| self.with_lit_colors(v, lit)));
+        }
+        out.extend(groups.remainder().iter().map(|v| self.lit(plan, v)));
+    }
+
     #[inline]
     fn lit(&self, plan: &LightingPlan, v: &ObjectVertex) -> ClipVertex {
-        let mut out = ClipVertex { clip: self.modelview_projection * v.position, ..Default::default() };
         let eye = self.modelview * v.position;
         let normal = self.normals.apply(v.normal);
         let mut lit = LitColors::default();
         plan.light(eye, normal, v.color, &mut lit);
+        self.with_lit_colors(v, &lit)
+    }
+
+    /// The clip-space vertex carrying lighting's colours.
+    #[inline]
+    fn with_lit_colors(&self, v: &ObjectVertex, lit: &LitColors) -> ClipVertex {
+        let mut out = ClipVertex { clip: self.modelview_projection * v.position, ..Default::default() };
         put(&mut out.attrs, layout::FRONT_PRIMARY, lit.front);
         put(&mut out.attrs, layout::FRONT_SECONDARY, lit.front_secondary);
         put(&mut out.attrs, layout::BACK_PRIMARY, lit.back);
