@@ -112,8 +112,12 @@ impl LightingPlan {
                 }
                 add_scaled(&mut sum.primary, products.diffuse.truncate(), &diffuse);
                 if light.specular {
-                    let target = if self.separate_specular { &mut sum.secondary } else { &mut sum.primary };
-                    add_scaled(target, products.specular.truncate(), &specular);
+                    // Not through a pointer chosen at run time, so that the sums can stay in registers.
+                    if self.separate_specular {
+                        add_scaled(&mut sum.secondary, products.specular.truncate(), &specular);
+                    } else {
+                        add_scaled(&mut sum.primary, products.specular.truncate(), &specular);
+                    }
                 }
             }
         }
