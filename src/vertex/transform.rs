@@ -66,7 +66,7 @@ impl VertexPlan {
         let first = out.len();
         match &self.color {
             ColorStage::PassThrough => out.extend(input.iter().map(|v| self.pass_through(v))),
-            ColorStage::PerVertex(plan) if plan.lights_in_lanes() => self.lit_in_lanes::<LIT_LANES>(plan, input, out),
+            ColorStage::PerVertex(plan) if plan.lights_in_lanes() => self.lit_in_groups(plan, input, out),
             ColorStage::PerVertex(plan) => out.extend(input.iter().map(|v| self.lit(plan, v))),
             ColorStage::PerPixel(_) => out.extend(input.iter().map(|v| self.per_pixel_inputs(v))),
         }
@@ -82,8 +82,26 @@ impl VertexPlan {
         out
     }
 
+    /// Lights the vertices [`LIT_LANES`] at a time, with AVX2 where the CPU has it (the same
+    /// operations on wider registers: no FMA, so the same bits).
+    fn lit_in_groups(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU runs AVX2.
+            return unsafe { self.lit_in_lanes_avx2(plan, input, out) };
+        }
+        self.lit_in_lanes::<LIT_LANES>(plan, input, out)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn lit_in_lanes_avx2(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+        self.lit_in_lanes::<LIT_LANES>(plan, input, out)
+    }
+
     /// Lights the vertices L at a time (a plan without colour material), the last few one by
     /// one: the same colours as [`Self::lit`] gives each.
+    #[inline(always)]
     fn lit_in_lanes<const L: usize>(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
         let mut groups = input.chunks_exact(L);
         for group in &mut groups {
