@@ -9,6 +9,8 @@ use glam::{Vec3, Vec4};
 
 #[path = "lighting_plan.rs"]
 mod plan;
+#[cfg(test)]
+pub(crate) use plan::fixtures;
 pub use plan::{LightEnables, LightingPlan, PixelLightingShader, Vec3Lanes};
 
 /// GL_MAX_LIGHTS.

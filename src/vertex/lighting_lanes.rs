@@ -235,7 +235,7 @@ pub(super) fn clamp_unit(c: f32) -> f32 {
 
 /// Random inputs and plans for the tests that compare the lanes with the one-point path.
 #[cfg(test)]
-pub(super) mod fixtures {
+pub(crate) mod fixtures {
     use crate::vertex::lighting::{LightEnables, LightingState, Material, BACK, FRONT};
     use glam::{Vec3, Vec4};
 

@@ -21,6 +21,8 @@ use std::array::from_fn;
 mod lanes;
 #[path = "pixel_shader.rs"]
 mod pixel_shader;
+#[cfg(test)]
+pub(crate) use lanes::fixtures;
 pub use lanes::Vec3Lanes;
 pub use pixel_shader::PixelLightingShader;
 

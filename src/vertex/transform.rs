@@ -164,3 +164,70 @@ pub fn clamp01(c: Vec4) -> Vec4 {
     // max/min with a NaN operand return the other operand, so NaN becomes 0 here.
     c.max(Vec4::ZERO).min(Vec4::ONE)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vertex::lighting::fixtures::*;
+    use glam::{Vec3, Vec4};
+
+    fn random_vertices(r: &mut Random, count: usize) -> Vec<ObjectVertex> {
+        let mut coordinate = || r.range(-2.0, 2.0);
+        let positions: Vec<Vec4> = (0..count).map(|_| Vec4::new(coordinate(), coordinate(), coordinate(), 1.0)).collect();
+        positions
+            .into_iter()
+            .map(|position| ObjectVertex {
+                position,
+                normal: Vec3::new(r.normal_component(), r.normal_component(), r.normal_component()),
+                color: Vec4::ONE,
+                texcoord: Vec4::ZERO,
+                edge_flag: true,
+            })
+            .collect()
+    }
+
+    /// A rotated, scaled object in front of the eye, its normals normalized or not.
+    fn stages(plan: LightingPlan, normalize: bool) -> VertexPlan {
+        let modelview = Mat4::from_translation(Vec3::new(0.3, -0.2, -6.0))
+            * Mat4::from_axis_angle(Vec3::new(0.3, 1.0, 0.2).normalize(), 0.7)
+            * Mat4::from_scale(Vec3::splat(1.5));
+        let projection = Mat4::perspective_rh_gl(0.8, 1.3, 1.0, 30.0);
+        VertexPlan {
+            modelview,
+            modelview_projection: projection * modelview,
+            normals: NormalTransform::new(&modelview, normalize, false),
+            color: ColorStage::PerVertex(plan),
+            fog: false,
+        }
+    }
+
+    fn bits(vertices: &[ClipVertex]) -> Vec<[u32; 4 + crate::raster::MAX_VARYINGS]> {
+        vertices.iter().map(|v| std::array::from_fn(|i| if i < 4 { v.clip[i] } else { v.attrs[i - 4] }.to_bits())).collect()
+    }
+
+    #[test]
+    fn vertices_lit_in_groups_equal_vertices_lit_one_by_one() {
+        let mut r = Random(0x6A09_E667_F3BC_C908);
+        let plans = [bench_like(), lights8(), several_lights(&mut r), two_sided_spots(&mut r)];
+        for (i, (state, enables)) in plans.into_iter().enumerate() {
+            for normalize in [false, true] {
+                let stages = stages(LightingPlan::new(&state, &enables), normalize);
+                let ColorStage::PerVertex(plan) = &stages.color else { unreachable!() };
+                // Groups of 8 and of 4 and a remainder.
+                let input = random_vertices(&mut r, 8 * 60 + 5);
+                let one_by_one: Vec<ClipVertex> = input.iter().map(|v| stages.lit(plan, v)).collect();
+                let mut out = Vec::new();
+                stages.run(&input, &mut out);
+                assert_eq!(bits(&out), bits(&one_by_one), "plan {i}, normalize {normalize}, as run");
+                for lanes in [4, 8] {
+                    out.clear();
+                    match lanes {
+                        4 => stages.lit_in_lanes::<4>(plan, &input, &mut out),
+                        _ => stages.lit_in_lanes::<8>(plan, &input, &mut out),
+                    }
+                    assert_eq!(bits(&out), bits(&one_by_one), "plan {i}, normalize {normalize}, {lanes} lanes");
+                }
+            }
+        }
+    }
+}
