@@ -6,8 +6,8 @@ use super::normals::NormalTransform;
 use super::{layout, AttribLayout, ClipVertex, ObjectVertex};
 use glam::{Mat4, Vec4};
 
-/// How many vertices are lit together: two SSE registers per value, which keeps both of the
-/// machine's multipliers busy.
+/// How many vertices are lit together: one AVX2 register per value, or two SSE ones (which
+/// measured fewer instructions per vertex than groups of 4: lights8 1.34G against 1.45G).
 const LIT_LANES: usize = 8;
 
 /// What happens to colour, chosen once per state change.
