@@ -9,7 +9,9 @@ use glam::{Vec3, Vec4};
 
 #[path = "lighting_plan.rs"]
 mod plan;
-pub use plan::{LightEnables, LightingPlan, PixelLightingShader};
+#[cfg(test)]
+pub(crate) use plan::fixtures;
+pub use plan::{LightEnables, LightingPlan, PixelLightingShader, Vec3Lanes};
 
 /// GL_MAX_LIGHTS.
 pub const MAX_LIGHTS: usize = 8;
