@@ -152,10 +152,31 @@ impl Framebuffer {
         }
     }
 
+    /// Sets every element of `r` to `value`, a row (or the whole buffer) at a time.
+    fn fill_in<T: Copy>(buf: &mut [T], width: usize, r: PixelRect, value: T) {
+        let (x0, x1) = (r.x0.max(0) as usize, r.x1.max(0) as usize);
+        if x0 == 0 && x1 == width {
+            let (y0, y1) = (r.y0.max(0) as usize * width, r.y1.max(0) as usize * width);
+            if y0 < y1 {
+                buf[y0..y1].fill(value);
+            }
+            return;
+        }
+        for y in r.y0.max(0)..r.y1 {
+            let row = y as usize * width;
+            if x0 < x1 {
+                buf[row + x0..row + x1].fill(value);
+            }
+        }
+    }
+
     pub fn clear_color(&mut self, rgba: [f32; 4], mask: [bool; 4], scissor: Option<PixelRect>) {
         self.finish();
         let value = rgba.map(channel_to_u8);
         let r = self.clear_rect(scissor);
+        if mask == [true; 4] {
+            return Self::fill_in(&mut self.color, self.width, r, value);
+        }
         Self::for_each_in(&mut self.color, self.width, r, |px| {
             for c in 0..4 {
                 if mask[c] {
@@ -169,7 +190,7 @@ impl Framebuffer {
         self.finish();
         let value = clear_depth_to_u24(depth);
         let r = self.clear_rect(scissor);
-        Self::for_each_in(&mut self.depth, self.width, r, |d| *d = value);
+        Self::fill_in(&mut self.depth, self.width, r, value);
     }
 
     pub fn clear_stencil(&mut self, value: u8, write_mask: u8, scissor: Option<PixelRect>) {
