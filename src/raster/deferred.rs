@@ -33,6 +33,11 @@ pub const BAND_ROWS: usize = 32;
 /// Primitives queued before the queue is drawn (bounded so that the queue stays in cache).
 const QUEUE_LIMIT: usize = 8192;
 
+/// The limit of the first queue after the framebuffer was finished (read, cleared, shown):
+/// small, so that the background drawer starts early in a frame instead of idling while a
+/// full queue fills; each queue after it may hold twice as many, up to [`QUEUE_LIMIT`].
+const FIRST_QUEUE_LIMIT: usize = 1024;
+
 /// States kept before the queue is drawn to free them.
 const STATE_LIMIT: usize = 256;
 
@@ -410,12 +415,14 @@ pub struct Deferred {
     drawer: Option<BackgroundDrawer>,
     /// The job being drawn in the background (it holds the framebuffer's pixels).
     in_flight: Option<Arc<Job>>,
+    /// When the queue counts as full (see [`FIRST_QUEUE_LIMIT`]).
+    limit: usize,
 }
 
 impl Deferred {
     pub fn new(height: usize) -> Self {
         let batch = Batch::new(height);
-        Deferred { batch, spare: None, states: Vec::new(), generation: 0, height: height as f32, threads: default_threads(), drawer: None, in_flight: None }
+        Deferred { batch, spare: None, states: Vec::new(), generation: 0, height: height as f32, threads: default_threads(), drawer: None, in_flight: None, limit: FIRST_QUEUE_LIMIT }
     }
 
     pub fn set_threads(&mut self, threads: usize) {
@@ -442,7 +449,7 @@ impl Deferred {
     }
 
     pub fn is_full(&self) -> bool {
-        self.batch.commands.len() >= QUEUE_LIMIT
+        self.batch.commands.len() >= self.limit
     }
 
     fn push<const N: usize>(&mut self, kind: Kind, v: &[RasterVertex; N], size: f32, shading: Shading, state: StateId) {
@@ -480,6 +487,7 @@ impl Deferred {
         debug_assert!(self.in_flight.is_none(), "a background draw still holds the pixels");
         self.batch.draw(&self.states, pixels, width, height, self.threads);
         self.batch.clear();
+        self.limit = FIRST_QUEUE_LIMIT;
         if free_states && !self.states.is_empty() {
             self.states.clear();
             self.generation += 1;
@@ -505,6 +513,7 @@ impl Deferred {
         match drawer.jobs.send(job.clone()) {
             Ok(()) => {
                 self.in_flight = Some(job);
+                self.limit = (self.limit * 2).min(QUEUE_LIMIT);
                 Ok(())
             }
             Err(_) => {
