@@ -99,8 +99,11 @@ impl RasterClip {
 pub const LANES: usize = 4;
 const WIDE_LANES: usize = 8;
 
-/// Spans at least this long use [`WIDE_LANES`] when the CPU allows.
-const WIDE_SPAN: i32 = 16;
+/// Spans at least this long use [`WIDE_LANES`] when the CPU allows: a group of 8 lanes costs
+/// about as many instructions as one of 4, so from 4 pixels on (which often straddle two
+/// groups of 4) the wide groups win. Measured with callgrind on the bench's spheres scene:
+/// 1081M instructions with 16, 1057M with 5, 1049M with 4 and 3, 1053M with 1.
+const WIDE_SPAN: i32 = 4;
 
 /// One value per lane.
 pub type Lanes<const L: usize = LANES> = [f32; L];
