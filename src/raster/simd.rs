@@ -9,6 +9,7 @@
 //! the same whichever version runs. Other lane counts and other CPUs use the scalar versions.
 
 use super::plane::{Lanes, Plane};
+use super::triangle::PlaneGeometry;
 
 #[cfg(target_arch = "x86_64")]
 use std::arch::x86_64::*;
@@ -71,6 +72,22 @@ pub(crate) fn packed_colors<const L: usize>(rgba: &[Lanes<L>; 4]) -> Option<[u32
     None
 }
 
+/// Four planes through the premultiplied values `values[k][i] * weights[k]` at the sorted
+/// vertices k, as [`PlaneGeometry::plane_through`] computes each; `None` without a SIMD
+/// version.
+#[inline(always)]
+pub(crate) fn planes_through(g: &PlaneGeometry, values: [&[f32]; 3], weights: [f32; 3]) -> Option<[Plane; 4]> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        // SAFETY: SSE2 is part of x86_64; each slice holds four values (checked).
+        if values.iter().all(|v| v.len() == 4) {
+            return Some(unsafe { sse2::planes_through(g, values, weights) });
+        }
+    }
+    let _ = (g, values, weights);
+    None
+}
+
 /// Reinterprets between equally sized plain arrays and vectors (the callers check the lane
 /// count first, which makes the sizes equal).
 #[inline(always)]
@@ -98,6 +115,21 @@ mod sse2 {
         let odd = _mm_castsi128_ps(_mm_setr_epi32(0, -1, 0, -1));
         let v = _mm_or_ps(_mm_and_ps(odd, _mm_add_ps(v, dadx)), _mm_andnot_ps(odd, v));
         if BOTTOM { _mm_add_ps(v, _mm_set1_ps(p.dady)) } else { v }
+    }
+
+    /// `values` are slices of four (the caller checks).
+    #[inline(always)]
+    pub unsafe fn planes_through(g: &PlaneGeometry, values: [&[f32]; 3], weights: [f32; 3]) -> [Plane; 4] {
+        let [v0, v1, v2] = [0, 1, 2].map(|k| _mm_mul_ps(_mm_loadu_ps(values[k].as_ptr()), _mm_set1_ps(weights[k])));
+        let bot_da = _mm_sub_ps(v1, v0);
+        let maj_da = _mm_sub_ps(v2, v0);
+        let a = _mm_sub_ps(_mm_mul_ps(_mm_set1_ps(g.bot_dy), maj_da), _mm_mul_ps(bot_da, _mm_set1_ps(g.maj_dy)));
+        let b = _mm_sub_ps(_mm_mul_ps(_mm_set1_ps(g.maj_dx), bot_da), _mm_mul_ps(maj_da, _mm_set1_ps(g.bot_dx)));
+        let dadx = _mm_mul_ps(a, _mm_set1_ps(g.one_over_area));
+        let dady = _mm_mul_ps(b, _mm_set1_ps(g.one_over_area));
+        let a0 = _mm_sub_ps(v0, _mm_add_ps(_mm_mul_ps(dadx, _mm_set1_ps(g.x0)), _mm_mul_ps(dady, _mm_set1_ps(g.y0))));
+        let [a0, dadx, dady]: [[f32; 4]; 3] = [cast(a0), cast(dadx), cast(dady)];
+        std::array::from_fn(|k| Plane { a0: a0[k], dadx: dadx[k], dady: dady[k] })
     }
 
     #[inline(always)]
@@ -162,5 +194,48 @@ mod avx2 {
         let rg = _mm256_or_si256(r, _mm256_slli_epi32::<8>(g));
         let ba = _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a));
         _mm256_or_si256(rg, ba)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Floats of many magnitudes and both signs, zeros, NaN and the infinities.
+    fn value(state: &mut u32) -> f32 {
+        *state ^= *state << 13;
+        *state ^= *state >> 17;
+        *state ^= *state << 5;
+        match *state % 16 {
+            0 => 0.0,
+            1 => -0.0,
+            2 => f32::NAN,
+            3 => f32::INFINITY,
+            _ => ((*state >> 8) & 0xFFFF) as f32 / 65536.0 - 0.5,
+        }
+    }
+
+    /// The bits, with every NaN as one: which NaN an operation returns depends on the order the
+    /// compiler puts a product's operands in, and no pixel tells NaNs apart (every colour or
+    /// depth conversion turns them into 0).
+    fn bits(p: &Plane) -> [u32; 3] {
+        [p.a0, p.dadx, p.dady].map(|v| if v.is_nan() { f32::NAN.to_bits() } else { v.to_bits() })
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn four_planes_at_once_equal_four_planes_one_at_a_time() {
+        let mut state = 0x9e37_79b9u32;
+        for _ in 0..20_000 {
+            let mut next = || value(&mut state) * 2f32.powi((state % 24) as i32 - 12);
+            let g = PlaneGeometry { bot_dx: next(), bot_dy: next(), maj_dx: next(), maj_dy: next(), one_over_area: next(), x0: next(), y0: next() };
+            let columns: [[f32; 4]; 3] = std::array::from_fn(|_| std::array::from_fn(|_| next()));
+            let weights = [next(), next(), next()];
+            let planes = planes_through(&g, columns.each_ref().map(|c| &c[..]), weights).expect("an SSE2 version");
+            for (i, plane) in planes.iter().enumerate() {
+                let one = g.plane_through([0, 1, 2].map(|k| columns[k][i] * weights[k]));
+                assert_eq!(bits(plane), bits(&one), "lane {i} of {g:?}");
+            }
+        }
     }
 }

@@ -9,6 +9,7 @@
 //! the two triangles on either side of an edge compute the same edge crossing for each row.
 
 use super::plane::{FragmentSink, Interpolants, Plane, RasterClip, Spans};
+use super::simd;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
 /// A vertex in raster space.
@@ -89,16 +90,44 @@ struct Coverage {
     halves: [(Edge, Edge, i32); 2],
 }
 
-/// The plane through three values at the sorted vertices `p` (top, middle, bottom).
-fn plane_through(p: &[&RasterPoint; 3], e: &SortedEdges, values: [f32; 3]) -> Plane {
-    let bot_da = values[1] - values[0];
-    let maj_da = values[2] - values[0];
-    let a = e.bot.dy * maj_da - bot_da * e.maj.dy;
-    let b = e.maj.dx * bot_da - maj_da * e.bot.dx;
-    let dadx = a * e.one_over_area;
-    let dady = b * e.one_over_area;
-    let a0 = values[0] - (dadx * (p[0].x - PIXEL_OFFSET) + dady * (p[0].y - PIXEL_OFFSET));
-    Plane { a0, dadx, dady }
+/// What a plane through three values at the sorted vertices needs of the triangle.
+#[derive(Debug)]
+pub(crate) struct PlaneGeometry {
+    pub bot_dx: f32,
+    pub bot_dy: f32,
+    pub maj_dx: f32,
+    pub maj_dy: f32,
+    pub one_over_area: f32,
+    /// The top vertex's position, less the pixel offset.
+    pub x0: f32,
+    pub y0: f32,
+}
+
+impl PlaneGeometry {
+    fn new(p: &[&RasterPoint; 3], e: &SortedEdges) -> PlaneGeometry {
+        PlaneGeometry {
+            bot_dx: e.bot.dx,
+            bot_dy: e.bot.dy,
+            maj_dx: e.maj.dx,
+            maj_dy: e.maj.dy,
+            one_over_area: e.one_over_area,
+            x0: p[0].x - PIXEL_OFFSET,
+            y0: p[0].y - PIXEL_OFFSET,
+        }
+    }
+
+    /// The plane through three values at the sorted vertices (top, middle, bottom).
+    /// `simd::planes_through` computes four at once, operation for operation the same.
+    pub(crate) fn plane_through(&self, values: [f32; 3]) -> Plane {
+        let bot_da = values[1] - values[0];
+        let maj_da = values[2] - values[0];
+        let a = self.bot_dy * maj_da - bot_da * self.maj_dy;
+        let b = self.maj_dx * bot_da - maj_da * self.bot_dx;
+        let dadx = a * self.one_over_area;
+        let dady = b * self.one_over_area;
+        let a0 = values[0] - (dadx * self.x0 + dady * self.y0);
+        Plane { a0, dadx, dady }
+    }
 }
 
 struct SortedEdges {
@@ -193,8 +222,9 @@ fn edges_of(p: &[&RasterPoint; 3]) -> Option<(SortedEdges, Coverage)> {
 /// those of the sorted vertices `p`).
 #[inline(always)]
 fn interpolants(p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], shading: Shading, count: usize) -> Interpolants {
-    let z = plane_through(p, e, [p[0].z, p[1].z, p[2].z]);
-    let w = plane_through(p, e, [p[0].w, p[1].w, p[2].w]);
+    let g = PlaneGeometry::new(p, e);
+    let z = g.plane_through([p[0].z, p[1].z, p[2].z]);
+    let w = g.plane_through([p[0].w, p[1].w, p[2].w]);
     match shading {
         // The GL layer puts the provoking vertex's values in vertex 0.
         Shading::Flat => Interpolants::flat(z, w, v[0].varyings, count),
@@ -202,8 +232,17 @@ fn interpolants(p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], sh
             let mut varyings = [Plane::default(); MAX_VARYINGS];
             let count = count.min(MAX_VARYINGS);
             let [a, b, c] = [0, 1, 2].map(|k| &p[k].varyings[..count]);
-            for (i, plane) in varyings[..count].iter_mut().enumerate() {
-                *plane = plane_through(p, e, [a[i] * p[0].w, b[i] * p[1].w, c[i] * p[2].w]);
+            let weights = [p[0].w, p[1].w, p[2].w];
+            let mut i = 0;
+            // Four at a time where there is a SIMD version (colours are four varyings).
+            while i + 4 <= count {
+                let values = [&a[i..i + 4], &b[i..i + 4], &c[i..i + 4]];
+                let Some(planes) = simd::planes_through(&g, values, weights) else { break };
+                varyings[i..i + 4].copy_from_slice(&planes);
+                i += 4;
+            }
+            for i in i..count {
+                varyings[i] = g.plane_through([a[i] * weights[0], b[i] * weights[1], c[i] * weights[2]]);
             }
             Interpolants { z, w, varyings, count, perspective: true }
         }
