@@ -71,10 +71,17 @@ impl Edge {
         self.start_x = top_x + (self.start_y - top_y) * self.dxdy;
     }
 
-    /// The first pixel column to the right of the edge crossing in row `i` of the edge.
+    /// The first pixel column to the right of the edge crossing in row `i` of the edge, for
+    /// clipping to columns in `0..2^31 - 128`. Truncated as softpipe's conversion does; values
+    /// outside i32 (and NaN) are first clamped to its ends (NaN to the low one): a cheaper
+    /// conversion than the saturating `as i32` (which turns NaN into 0) that clips to the same
+    /// span, because a left column at or below 0 and a right one at or below 0 clip alike.
     #[inline(always)]
     fn column(&self, i: i32) -> i32 {
-        (self.start_x + i as f32 * self.dxdy) as i32
+        let x = (self.start_x + i as f32 * self.dxdy).max(-2_147_483_648.0).min(2_147_483_520.0);
+        // SAFETY: clamped into i32 (2^31 - 128 is the largest f32 below 2^31); `max` returns
+        // the bound for NaN.
+        unsafe { x.to_int_unchecked::<i32>() }
     }
 
     /// Moves the start past `rows` rows, for the long edge when the second half begins.
