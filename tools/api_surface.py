@@ -28,9 +28,17 @@ def stubbed():
     return names
 
 
+def program_text(source):
+    """A c_test's source with the local headers it includes (shared scenes live in c_tests/*.h)."""
+    text = source.read_text()
+    for header in re.findall(r'#include "([^"]+)"', text):
+        text += (source.parent / header).read_text()
+    return text
+
+
 def c_tests_calling(name):
     pattern = re.compile(r"\b" + re.escape(name) + r"\s*\(")
-    return sorted(p.stem for p in (ROOT / "c_tests").glob("*.c") if pattern.search(p.read_text()))
+    return sorted(p.stem for p in (ROOT / "c_tests").glob("*.c") if pattern.search(program_text(p)))
 
 
 def status(name, stubs):
