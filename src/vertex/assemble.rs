@@ -23,6 +23,11 @@ impl Mode {
         const ALL: [Mode; 10] = [Points, Lines, LineLoop, LineStrip, Triangles, TriangleStrip, TriangleFan, Quads, QuadStrip, Polygon];
         ALL.get(mode as usize).copied()
     }
+
+    /// Whether [`assemble`] makes only triangles of this mode.
+    pub fn makes_triangles(self) -> bool {
+        !matches!(self, Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip)
+    }
 }
 
 /// One assembled primitive: vertex indices into the batch and the provoking vertex's index.

@@ -14,7 +14,7 @@ use crate::raster::{
     ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading,
     StateId, StippleCounter, MAX_VARYINGS,
 };
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 use std::sync::Arc;
 
 /// Which faces glCullFace discards.
@@ -47,15 +47,45 @@ impl ViewportTransform {
     /// and the rasterizer reads no further than the rasterized ones.
     #[inline]
     fn to_window(&self, v: &ClipVertex) -> RasterVertex {
-        let inv_w = 1.0 / v.clip.w;
-        RasterVertex {
-            x: v.clip.x * inv_w * self.scale.x + self.translate.x,
-            y: v.clip.y * inv_w * self.scale.y + self.translate.y,
-            z: v.clip.z * inv_w * self.scale.z + self.translate.z,
-            inv_w,
-            varyings: v.attrs,
-        }
+        let mut out = RasterVertex::default();
+        self.to_window_into(v, &mut out, false);
+        out
     }
+
+    /// [`Self::to_window`] into `out`, copying only the colour attributes when `color_only`
+    /// (see [`copy_window_vertex`]). x, y and z are computed side by side, each lane with the
+    /// same two products and sum as one at a time.
+    #[inline(always)]
+    fn to_window_into(&self, v: &ClipVertex, out: &mut RasterVertex, color_only: bool) {
+        let inv_w = 1.0 / v.clip.w;
+        let scale = Vec4::new(self.scale.x, self.scale.y, self.scale.z, 0.0);
+        let translate = Vec4::new(self.translate.x, self.translate.y, self.translate.z, 0.0);
+        let p = v.clip * inv_w * scale + translate;
+        (out.x, out.y, out.z, out.inv_w) = (p.x, p.y, p.z, inv_w);
+        copy_attributes(&mut out.varyings, &v.attrs, color_only);
+    }
+}
+
+/// How many attributes the colour-only layouts carry (one RGBA colour).
+const COLOR_ATTRIBS: usize = 4;
+
+/// Copies the attributes that mean something: the first [`COLOR_ATTRIBS`] when `color_only`
+/// (the state carries no more: the rest keep stale values, which neither the stages nor the
+/// rasterizer read), else all of them in one fixed-size move.
+#[inline(always)]
+fn copy_attributes(to: &mut [f32; MAX_VARYINGS], from: &[f32; MAX_VARYINGS], color_only: bool) {
+    if color_only {
+        to[..COLOR_ATTRIBS].copy_from_slice(&from[..COLOR_ATTRIBS]);
+    } else {
+        *to = *from;
+    }
+}
+
+/// Copies a window vertex's position and meaningful attributes (see [`copy_attributes`]).
+#[inline(always)]
+fn copy_window_vertex(to: &mut RasterVertex, from: &RasterVertex, color_only: bool) {
+    (to.x, to.y, to.z, to.inv_w) = (from.x, from.y, from.z, from.inv_w);
+    copy_attributes(&mut to.varyings, &from.varyings, color_only);
 }
 
 /// The state the primitive stages need, derived from GL state once per change.
@@ -95,6 +125,8 @@ pub struct PrimitiveStages {
     /// The window coordinates of the batch's vertices that are inside the view volume, each
     /// computed once however many primitives share it.
     window: Vec<RasterVertex>,
+    /// The triangle being drawn, as [`copy_window_vertex`] fills it.
+    triangle: [RasterVertex; 3],
     registered: Option<RegisteredStates>,
     /// The framebuffer states of the batch being drawn.
     ids: StateIds,
@@ -170,17 +202,20 @@ impl PrimitiveStages {
     /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`: they are
     /// queued on the framebuffer, which draws them before anything reads it.
     pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
-        self.ids = self.register(state, target.fb);
-        self.outcodes.clear();
-        self.outcodes.extend(verts.iter().map(|v| outcode_with(v.clip, &state.user_clip)));
-        self.window.clear();
-        self.window.extend(verts.iter().zip(&self.outcodes).map(|(v, &code)| {
-            if code == 0 { state.viewport.to_window(v) } else { RasterVertex::default() }
-        }));
+        self.prepare(verts, state, target);
         let codes = std::mem::take(&mut self.outcodes);
         // Which edges are boundary edges, and the draw module's vertex order, matter only to
         // glPolygonMode(GL_LINE / GL_POINT) and to the rounding of the polygon offset.
         let needs_edges = !state.polygon_modes.all_filled() || state.offset.is_some();
+        if !needs_edges && mode.makes_triangles() {
+            assemble(mode, verts.len(), |prim| {
+                if let Assembled::Triangle { v, provoking } = prim {
+                    self.filled_triangle(verts, &codes, v, provoking, state, target)
+                }
+            });
+            self.outcodes = codes;
+            return;
+        }
         let mut triangle_index = 0;
         assemble(mode, verts.len(), |prim| match prim {
             Assembled::Triangle { v, provoking } => {
@@ -199,6 +234,21 @@ impl PrimitiveStages {
             Assembled::Point(i) => self.point(i, codes[i], state, target),
         });
         self.outcodes = codes;
+    }
+
+    /// The batch's framebuffer states, outcodes and window coordinates.
+    fn prepare(&mut self, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
+        self.ids = self.register(state, target.fb);
+        self.outcodes.clear();
+        self.outcodes.extend(verts.iter().map(|v| outcode_with(v.clip, &state.user_clip)));
+        // Vertices outside the view volume are never read from here: they keep stale values.
+        self.window.resize(verts.len(), RasterVertex::default());
+        let color_only = state.layout.carried <= COLOR_ATTRIBS;
+        for ((w, v), &code) in self.window.iter_mut().zip(verts).zip(&self.outcodes) {
+            if code == 0 {
+                state.viewport.to_window_into(v, w, color_only);
+            }
+        }
     }
 
     /// The framebuffer states for `state`, registered again only when the state changed or the
@@ -235,7 +285,27 @@ impl PrimitiveStages {
         ids
     }
 
+    /// A triangle when every polygon is filled without offset (so no edge flags matter): one
+    /// wholly inside takes the straight path, any other the general one.
+    #[inline(always)]
+    fn filled_triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
+        if codes[v[0]] | codes[v[1]] | codes[v[2]] != 0 {
+            return self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, target);
+        }
+        let color_only = state.layout.carried <= COLOR_ATTRIBS;
+        let tri = &mut self.triangle;
+        for (to, &i) in tri.iter_mut().zip(&v) {
+            copy_window_vertex(to, &self.window[i], color_only);
+        }
+        let Some(front) = facing(signed_area(tri), state) else { return };
+        let shading = prepare_varyings(tri, &verts[provoking], front, state);
+        self.stipple.reset();
+        let Some(id) = self.ids.polygon(!front) else { return };
+        target.fb.queue_triangle(&self.triangle, shading, id);
+    }
+
     #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
     fn triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, edges: TriangleEdges, state: &DrawState, target: &mut Target) {
         let c = v.map(|i| codes[i]);
         if c[0] & c[1] & c[2] != 0 {
@@ -266,38 +336,8 @@ impl PrimitiveStages {
     /// convex polygon in window coordinates (a triangle, or what clipping made of one, whose
     /// edge flags are in `self.clipped`), then its fan of triangles.
     fn polygon(&mut self, window: &mut [RasterVertex], provoking: &ClipVertex, edges: TriangleEdges, state: &DrawState, target: &mut Target) {
-        let area = signed_area(window);
-        if !(area != 0.0) {
-            return; // degenerate (or NaN) in window space
-        }
-        let front = (area > 0.0) == state.front_face_ccw;
-        if let Some(cull) = state.cull {
-            if cull == CullFace::FrontAndBack || (cull == CullFace::Front) == front {
-                return;
-            }
-        }
-        let back_colors = state.layout.two_sided && !front;
-        if back_colors {
-            for w in window.iter_mut() {
-                select_back_colors(&mut w.varyings);
-            }
-        }
-        let fogged = state.ops.fog.is_some();
-        if fogged {
-            window.iter_mut().for_each(|w| fog::place_for_raster(&mut w.varyings, &state.layout));
-        }
-        let shading = if state.flat && !state.layout.per_pixel_lighting {
-            let mut flat = provoking.attrs;
-            if back_colors {
-                select_back_colors(&mut flat);
-            }
-            for w in window.iter_mut() {
-                set_flat(&mut w.varyings, &flat, fogged, &state.layout);
-            }
-            flat_shading(fogged)
-        } else {
-            Shading::Smooth
-        };
+        let Some(front) = facing(signed_area(window), state) else { return };
+        let shading = prepare_varyings(window, provoking, front, state);
         let fill_mode = state.polygon_modes.for_face(front);
         if fill_mode != FillMode::Fill {
             let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
@@ -387,6 +427,50 @@ impl PrimitiveStages {
     }
 }
 
+/// Whether a polygon of twice-signed window area `area` is front-facing; `None` when it is
+/// degenerate (or NaN) or culled.
+#[inline(always)]
+fn facing(area: f32, state: &DrawState) -> Option<bool> {
+    if !(area != 0.0) {
+        return None;
+    }
+    let front = (area > 0.0) == state.front_face_ccw;
+    if let Some(cull) = state.cull {
+        if cull == CullFace::FrontAndBack || (cull == CullFace::Front) == front {
+            return None;
+        }
+    }
+    Some(front)
+}
+
+/// Two-sided colours, fog and flat shading on a polygon's window vertices: the varyings the
+/// rasterizer reads, and how it should interpolate them.
+#[inline(always)]
+fn prepare_varyings(window: &mut [RasterVertex], provoking: &ClipVertex, front: bool, state: &DrawState) -> Shading {
+    let back_colors = state.layout.two_sided && !front;
+    if back_colors {
+        for w in window.iter_mut() {
+            select_back_colors(&mut w.varyings);
+        }
+    }
+    let fogged = state.ops.fog.is_some();
+    if fogged {
+        window.iter_mut().for_each(|w| fog::place_for_raster(&mut w.varyings, &state.layout));
+    }
+    if state.flat && !state.layout.per_pixel_lighting {
+        let mut flat = provoking.attrs;
+        if back_colors {
+            select_back_colors(&mut flat);
+        }
+        for w in window.iter_mut() {
+            set_flat(&mut w.varyings, &flat, fogged, &state.layout);
+        }
+        flat_shading(fogged)
+    } else {
+        Shading::Smooth
+    }
+}
+
 /// Gives a vertex the provoking vertex's attributes for GL_FLAT (only its colours with fog).
 fn set_flat(varyings: &mut [f32; MAX_VARYINGS], flat: &[f32; MAX_VARYINGS], fogged: bool, layout: &AttribLayout) {
     if fogged {
@@ -414,6 +498,7 @@ fn offset_in_order(off: &PolygonOffset, tri: &mut [RasterVertex; 3], order: [usi
 
 /// Twice the signed area of a window-space polygon (positive when counter-clockwise): the
 /// cross products of its edges summed in order, the closing edge last.
+#[inline(always)]
 fn signed_area(poly: &[RasterVertex]) -> f32 {
     let cross = |a: &RasterVertex, b: &RasterVertex| a.x * b.y - b.x * a.y;
     let (Some(first), Some(last)) = (poly.first(), poly.last()) else { return 0.0 };
@@ -422,4 +507,107 @@ fn signed_area(poly: &[RasterVertex]) -> f32 {
 
 fn select_back_colors(attrs: &mut [f32; MAX_VARYINGS]) {
     attrs.copy_within(layout::BACK_PRIMARY..layout::BACK_SECONDARY + 4, layout::FRONT_PRIMARY);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::DepthFunc;
+    use crate::vertex::lighting::fixtures::Random;
+    use crate::vertex::unfilled::FillMode;
+
+    const SIZE: (usize, usize) = (48, 40);
+
+    fn state(layout: AttribLayout, flat: bool, cull: Option<CullFace>) -> DrawState {
+        let ops = FragmentOps { depth_test: Some(DepthFunc::Less), ..FragmentOps::default() };
+        DrawState {
+            viewport: ViewportTransform::new(0, 0, SIZE.0 as i32, SIZE.1 as i32, 0.0, 1.0),
+            cull,
+            front_face_ccw: true,
+            flat,
+            layout,
+            ops,
+            polygon_ops: ops,
+            line_width: 1.0,
+            point_size: 1.0,
+            pixel_lighting: None,
+            user_clip: UserPlanes::default(),
+            polygon_modes: PolygonModes { front: FillMode::Fill, back: FillMode::Fill },
+            offset: None,
+            line_stipple: None,
+        }
+    }
+
+    /// A coordinate: mostly inside the view volume, sometimes outside it, huge, tiny, zero or
+    /// not finite.
+    fn coordinate(r: &mut Random) -> f32 {
+        match r.next() % 48 {
+            0 => f32::NAN,
+            1 => f32::INFINITY,
+            2 => f32::NEG_INFINITY,
+            3 => 1e30,
+            4 => -1e-30,
+            5 => 0.0,
+            6 => -0.0,
+            7..=12 => r.range(-3.0, 3.0),
+            _ => r.range(-1.0, 1.0),
+        }
+    }
+
+    fn random_vertices(r: &mut Random, count: usize) -> Vec<ClipVertex> {
+        (0..count)
+            .map(|_| {
+                let w = if r.next() % 16 == 0 { coordinate(r) } else { r.range(0.5, 2.0) };
+                let clip = Vec4::new(coordinate(r) * w, coordinate(r) * w, r.range(-1.0, 1.0) * w, w);
+                ClipVertex { clip, attrs: std::array::from_fn(|_| r.range(0.0, 1.0)) }
+            })
+            .collect()
+    }
+
+    fn pixels(fb: &mut Framebuffer) -> (Vec<[u8; 4]>, Vec<u32>) {
+        fb.finish();
+        (fb.color.clone(), fb.depth.clone())
+    }
+
+    /// Draws `verts` with [`PrimitiveStages::draw`] and again with every triangle on the
+    /// general path (clipping, polygon); both images.
+    fn drawn_both_ways(mode: Mode, verts: &[ClipVertex], state: &DrawState) -> [(Vec<[u8; 4]>, Vec<u32>); 2] {
+        let mut raster = Rasterizer::new();
+        let mut fast_fb = Framebuffer::new(SIZE.0, SIZE.1);
+        let mut stages = PrimitiveStages::default();
+        stages.draw(mode, verts, state, &mut Target { fb: &mut fast_fb, raster: &mut raster });
+        let mut general_fb = Framebuffer::new(SIZE.0, SIZE.1);
+        let mut stages = PrimitiveStages::default();
+        let target = &mut Target { fb: &mut general_fb, raster: &mut raster };
+        stages.prepare(verts, state, target);
+        let codes = std::mem::take(&mut stages.outcodes);
+        assemble(mode, verts.len(), |prim| {
+            if let Assembled::Triangle { v, provoking } = prim {
+                stages.triangle(verts, &codes, v, provoking, TriangleEdges::FILLED, state, target);
+            }
+        });
+        [pixels(&mut fast_fb), pixels(&mut general_fb)]
+    }
+
+    #[test]
+    fn filled_triangles_draw_as_on_the_general_path() {
+        let mut r = Random(0x3C6E_F372_FE94_F82B);
+        let mut drawn = 0;
+        let color = AttribLayout { carried: 4, rasterized: 4, two_sided: false, secondary: false, per_pixel_lighting: false };
+        let two_sided = AttribLayout { carried: 16, rasterized: 4, two_sided: true, ..color };
+        let secondary = AttribLayout { carried: 8, rasterized: 8, secondary: true, ..color };
+        for layout in [color, two_sided, secondary] {
+            for (flat, cull) in [(false, None), (true, None), (false, Some(CullFace::Back)), (true, Some(CullFace::Front))] {
+                let state = state(layout, flat, cull);
+                for mode in [Mode::Triangles, Mode::TriangleStrip, Mode::QuadStrip, Mode::Polygon] {
+                    let verts = random_vertices(&mut r, 200);
+                    let [fast, general] = drawn_both_ways(mode, &verts, &state);
+                    drawn += fast.0.iter().any(|&p| p != [0; 4]) as usize;
+                    assert!(fast == general, "{layout:?}, flat {flat}, cull {cull:?}, {mode:?}");
+                }
+            }
+        }
+        // A culled fan of random vertices may draw nothing; nearly every other case draws.
+        assert!(drawn >= 40, "only {drawn} of 48 cases drew anything");
+    }
 }
