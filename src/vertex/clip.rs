@@ -36,12 +36,33 @@ const VIEW_PLANES: [Vec4; 6] = [
     Vec4::new(0.0, 0.0, -1.0, 1.0),
 ];
 
-/// Bit i set when the vertex is outside plane i.
+/// [`VIEW_PLANES`] one plane per lane, as [px, py, pz, pw]: planes 0..4, then planes 4 and 5
+/// (the other two lanes are never read).
+const VIEW_PLANE_LANES: [[Vec4; 4]; 2] = [
+    [Vec4::new(1.0, -1.0, 0.0, 0.0), Vec4::new(0.0, 0.0, 1.0, -1.0), Vec4::ZERO, Vec4::ONE],
+    [Vec4::ZERO, Vec4::ZERO, Vec4::new(1.0, -1.0, 0.0, 0.0), Vec4::new(1.0, 1.0, 0.0, 0.0)],
+];
+
+/// Bit i set when the vertex is outside plane i. Four planes at a time, each lane computing
+/// `p . clip` exactly as `Vec4::dot` does, (x px + z pz) + (y py + w pw), so the codes are
+/// those of [`outcode_one_by_one`].
 #[inline]
 pub fn outcode(clip: Vec4) -> u8 {
+    let [x, y, z, w] = clip.to_array().map(Vec4::splat);
+    let outside = |[px, py, pz, pw]: [Vec4; 4]| {
+        let d = (x * px + z * pz) + (y * py + w * pw);
+        // `!(d >= 0)` also counts NaN distances as outside, so they are clipped away.
+        !d.cmpge(Vec4::ZERO).bitmask() as u8
+    };
+    let [first, last] = VIEW_PLANE_LANES;
+    (outside(first) & 0xF) | ((outside(last) & 0x3) << 4)
+}
+
+/// Bit i set when the vertex is outside plane i, one plane after the other.
+#[cfg(test)]
+fn outcode_one_by_one(clip: Vec4) -> u8 {
     let mut code = 0;
     for (i, p) in VIEW_PLANES.iter().enumerate() {
-        // `!(d >= 0)` also counts NaN coordinates as outside, so they are clipped away.
         if !(p.dot(clip) >= 0.0) {
             code |= 1 << i;
         }
@@ -179,6 +200,22 @@ pub fn clip_line(a: &ClipVertex, b: &ClipVertex, codes: [ClipCode; 2], n: usize,
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn outcodes_four_planes_at_a_time_equal_one_by_one() {
+        let special = [0.0, -0.0, 1.0, -1.0, 0.5, -2.0, 1e30, -1e30, 1e-30, -1e-45, f32::MAX, f32::INFINITY, f32::NEG_INFINITY, f32::NAN];
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        let mut pick = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            if seed % 4 == 0 { f32::from_bits((seed >> 32) as u32) } else { special[(seed >> 40) as usize % special.len()] }
+        };
+        for _ in 0..200_000 {
+            let clip = Vec4::new(pick(), pick(), pick(), pick());
+            assert_eq!(outcode(clip), outcode_one_by_one(clip), "{clip:?}");
+        }
+    }
 
     fn vertex(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
         ClipVertex { clip: Vec4::new(x, y, z, w), ..Default::default() }
