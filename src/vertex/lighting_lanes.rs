@@ -39,6 +39,12 @@ impl LightingPlan {
         !self.color_material
     }
 
+    /// Whether [`Self::light_lanes`] reads the eye positions: only a local viewer and
+    /// positional lights need them (directional lights and an infinite viewer do not).
+    pub fn reads_eye_position(&self) -> bool {
+        self.local_viewer || self.lights.iter().any(|l| matches!(l.geometry, Geometry::Positional { .. }))
+    }
+
     /// [`Self::light`] for L vertices at eye positions `eye` with eye normals `normal`, for plans
     /// that [`Self::lights_in_lanes`]. Without two-sided lighting the back colours are zero.
     #[inline(always)]

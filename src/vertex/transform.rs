@@ -103,17 +103,19 @@ impl VertexPlan {
     /// one: the same colours as [`Self::lit`] gives each.
     #[inline(always)]
     fn lit_in_lanes<const L: usize>(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+        // Eye positions stay zero for plans that do not read them.
+        let reads_eye = plan.reads_eye_position();
         let mut groups = input.chunks_exact(L);
         for group in &mut groups {
             let mut eye: Vec3Lanes<L> = [[0.0; L]; 3];
             let mut normal: Vec3Lanes<L> = [[0.0; L]; 3];
             for (k, v) in group.iter().enumerate() {
-                let e = (self.modelview * v.position).to_array();
-                let n = self.normals.apply(v.normal).to_array();
-                for axis in 0..3 {
-                    eye[axis][k] = e[axis];
-                    normal[axis][k] = n[axis];
+                if reads_eye {
+                    let e = (self.modelview * v.position).to_array();
+                    (0..3).for_each(|axis| eye[axis][k] = e[axis]);
                 }
+                let n = self.normals.apply(v.normal).to_array();
+                (0..3).for_each(|axis| normal[axis][k] = n[axis]);
             }
             let lit = plan.light_lanes(&eye, &normal);
             out.extend(group.iter().zip(&lit).map(|(v, lit)| self.with_lit_colors(v, lit)));
