@@ -33,15 +33,21 @@ impl Context {
     /// effect undefined; glint ignores it, as Mesa does.
     #[inline]
     pub fn vertex(&mut self, position: Vec4) {
-        if let Some(batch) = self.batch.as_mut() {
-            batch.vertices.push(ObjectVertex {
-                position,
-                normal: self.current.normal,
-                color: self.current.color,
-                texcoord: self.current.texcoord,
-                edge_flag: self.current.edge_flag,
-            });
+        let Some(batch) = self.batch.as_mut() else { return };
+        let vertices = &mut batch.vertices;
+        if vertices.len() == vertices.capacity() {
+            // Out of line, so that the current attributes are read after it, straight into
+            // the new vertex, rather than kept on the stack across a call.
+            grow(vertices);
         }
+        let current = &self.current;
+        vertices.push(ObjectVertex {
+            position,
+            normal: current.normal,
+            color: current.color,
+            texcoord: current.texcoord,
+            edge_flag: current.edge_flag,
+        });
     }
 
     #[inline]
@@ -75,4 +81,10 @@ impl Context {
         }
         self.end();
     }
+}
+
+#[cold]
+#[inline(never)]
+fn grow(vertices: &mut Vec<ObjectVertex>) {
+    vertices.reserve(vertices.len().max(64));
 }
