@@ -113,6 +113,19 @@ pub type Lanes<const L: usize = LANES> = [f32; L];
 #[cfg(test)]
 pub(crate) static NARROW_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
+/// Tests turn the quad-row groups off to compare them with rows shaded one at a time (which
+/// must give the same bits).
+#[cfg(test)]
+pub(crate) static ROWS_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+#[inline(always)]
+fn rows_only() -> bool {
+    #[cfg(test)]
+    return ROWS_ONLY.load(std::sync::atomic::Ordering::Relaxed);
+    #[cfg(not(test))]
+    false
+}
+
 /// Whether the CPU runs AVX2 (detected once, kept where one relaxed load reads it).
 #[inline]
 fn has_avx2() -> bool {
@@ -183,6 +196,19 @@ impl Plane {
     #[inline(always)]
     fn lanes_at<const BOTTOM: bool, const L: usize>(&self, x: i32, quad_x: &Lanes<L>, row_term: f32) -> Lanes<L> {
         simd::plane_lanes::<BOTTOM, L>(self, x, row_term).unwrap_or_else(|| self.lanes::<BOTTOM, L>(quad_x, row_term))
+    }
+
+    /// The values at a quad-row group (see [`FragmentSink::quad_row_lanes`]): the top row's `C`
+    /// lanes, then the bottom row's, in SIMD where there is a version for `L` lanes.
+    #[inline(always)]
+    fn quad_row_lanes_at<const C: usize, const L: usize>(&self, x: i32, quad_x: &Lanes<C>, row_term: f32) -> Lanes<L> {
+        simd::quad_row_plane_lanes::<L>(self, x, row_term).unwrap_or_else(|| self.quad_row_lanes::<C, L>(quad_x, row_term))
+    }
+
+    #[inline(always)]
+    fn quad_row_lanes<const C: usize, const L: usize>(&self, quad_x: &Lanes<C>, row_term: f32) -> Lanes<L> {
+        let top = self.lanes::<false, C>(quad_x, row_term);
+        std::array::from_fn(|k| if k < C { top[k] } else { top[k - C] + self.dady })
     }
 
     #[inline(always)]
@@ -331,6 +357,73 @@ fn mask(cond: bool) -> u32 {
     (cond as u32).wrapping_neg()
 }
 
+/// The pixels `x0..x1` of one row (none when `x0 >= x1`).
+#[derive(Clone, Copy, Debug)]
+struct RowSpan {
+    x0: i32,
+    x1: i32,
+}
+
+impl RowSpan {
+    /// Long enough to fill the groups of one row: such rows are shaded one at a time.
+    #[inline(always)]
+    fn is_long(&self) -> bool {
+        self.x1 - self.x0 >= LONG_SPAN
+    }
+}
+
+/// Two rows both at least this long are shaded one row at a time: their groups are full
+/// either way, and the row loop reads and writes the pixels in place where the quad-row loop
+/// copies two rows in and out. Measured with callgrind on the bench's fill scene (big quads):
+/// 1809M instructions when every pair of rows went through the quad-row loop, 1272M with 16.
+const LONG_SPAN: i32 = 16;
+
+/// The live lanes of the quad-row group at the even column `x` (see
+/// [`FragmentSink::quad_row_lanes`]): lane `k < C` is column `x + k` of the top row, lane
+/// `C + k` the same column of the bottom row.
+#[inline(always)]
+fn quad_row_live<const C: usize, const L: usize>(x: i32, top: RowSpan, bottom: RowSpan) -> [u32; L] {
+    let columns = |s: RowSpan| ((s.x0 - x).clamp(0, C as i32) as usize, (s.x1 - x).clamp(0, C as i32) as usize);
+    let mut live = [0; L];
+    for (half, span) in [top, bottom].into_iter().enumerate() {
+        let (first, end) = columns(span);
+        for k in 0..C {
+            live[half * C + k] = LANES_BELOW[end][k] & !LANES_BELOW[first][k];
+        }
+    }
+    live
+}
+
+/// The span loop of [`FragmentSink::spans`] for the common fragment operations. A span of an
+/// even row is held back until the next span shows whether the odd row below it (the other row
+/// of its quads) is covered too; both rows are then shaded together, a quad row at a time,
+/// which fills the lanes better than two short spans do and pays the per-span work once.
+/// `WIDE`: the CPU has AVX2.
+struct QuadRowWalk<'w, 'a, S: FragmentShader, const TEST: u8, const WIDE: bool> {
+    sink: &'w mut FragmentSink<'a, S>,
+    interp: &'w Interpolants,
+    /// An even row's span, waiting for the row below it.
+    held: Option<(i32, RowSpan)>,
+}
+
+impl<S: FragmentShader, const TEST: u8, const WIDE: bool> SpanVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE> {
+    #[inline(always)]
+    fn span(&mut self, row: i32, x0: i32, x1: i32) {
+        let span = RowSpan { x0, x1 };
+        if let Some((top_row, top)) = self.held.take() {
+            if row == top_row + 1 && !(top.is_long() && span.is_long()) && !rows_only() {
+                return self.sink.quad_row::<TEST, WIDE>(self.interp, top_row, top, span);
+            }
+            self.sink.one_row::<TEST, WIDE>(self.interp, top_row, top);
+        }
+        if row & 1 == 0 {
+            self.held = Some((row, span));
+        } else {
+            self.sink.one_row::<TEST, WIDE>(self.interp, row, span);
+        }
+    }
+}
+
 /// Where fragments go: the pixels, the per-fragment operations and the shader.
 pub(crate) struct FragmentSink<'a, S: FragmentShader> {
     pub target: PixelTarget<'a>,
@@ -341,8 +434,23 @@ pub(crate) struct FragmentSink<'a, S: FragmentShader> {
 
 /// The spans of a primitive, handed one at a time to the span loop.
 pub(crate) trait Spans {
-    /// Calls `span(row, x0, x1)` for every span inside `clip` (clipped to it), top to bottom.
-    fn each_span(&self, clip: RasterClip, span: impl FnMut(i32, i32, i32));
+    /// Calls `visitor.span(row, x0, x1)` for every span inside `clip` (clipped to it), top to
+    /// bottom.
+    fn each_span(&self, clip: RasterClip, visitor: &mut impl SpanVisitor);
+}
+
+/// What is done with each span of a primitive: a closure, or a type whose method is inlined
+/// into a walk compiled for AVX2 (a closure written in a function without AVX2 is compiled
+/// without it, and then calls the SIMD code instead of inlining it).
+pub(crate) trait SpanVisitor {
+    fn span(&mut self, row: i32, x0: i32, x1: i32);
+}
+
+impl<F: FnMut(i32, i32, i32)> SpanVisitor for F {
+    #[inline(always)]
+    fn span(&mut self, row: i32, x0: i32, x1: i32) {
+        self(row, x0, x1)
+    }
 }
 
 impl<S: FragmentShader> FragmentSink<'_, S> {
@@ -353,35 +461,112 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         use depth_code::*;
         let clip = self.clip;
         if self.ops.needs_full_path() {
-            return spans.each_span(clip, |row, x0, x1| super::fragment_ops::span_with_ops(self, interp, row, x0, x1));
+            return spans.each_span(clip, &mut |row, x0, x1| super::fragment_ops::span_with_ops(self, interp, row, x0, x1));
         }
         match depth_code(self.ops.depth_test) {
             NEVER => {}
             NONE => self.spans_tested::<NONE>(interp, spans),
             LESS => self.spans_tested::<LESS>(interp, spans),
             LEQUAL => self.spans_tested::<LEQUAL>(interp, spans),
-            _ => spans.each_span(clip, |row, x0, x1| self.span(interp, row, x0, x1)),
+            _ => spans.each_span(clip, &mut |row, x0, x1| self.span(interp, row, x0, x1)),
+        }
+    }
+
+    /// The spans of a primitive for the common fragment operations, in groups of 8 lanes where
+    /// the CPU has AVX2. The whole walk is compiled for AVX2 then, so that what the groups share
+    /// (the planes' coefficients in vector registers) is set up once per primitive.
+    #[inline(always)]
+    fn spans_tested<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
+        if has_avx2() {
+            // SAFETY: the CPU has AVX2.
+            unsafe { self.spans_avx2::<TEST>(interp, spans) }
+        } else {
+            self.walk::<TEST, false>(interp, spans)
+        }
+    }
+
+    #[inline(never)]
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn spans_avx2<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
+        self.walk::<TEST, true>(interp, spans)
+    }
+
+    #[inline(always)]
+    fn walk<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, spans: &impl Spans) {
+        let clip = self.clip;
+        let mut walk = QuadRowWalk::<S, TEST, WIDE> { sink: self, interp, held: None };
+        spans.each_span(clip, &mut walk);
+        if let Some((row, span)) = walk.held {
+            self.one_row::<TEST, WIDE>(interp, row, span);
         }
     }
 
     #[inline(always)]
-    fn spans_tested<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
-        let wide = has_avx2();
-        spans.each_span(self.clip, |row, x0, x1| match (row & 1 != 0, wide && x1 - x0 >= WIDE_SPAN) {
+    fn one_row<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, row: i32, span: RowSpan) {
+        let RowSpan { x0, x1 } = span;
+        match (row & 1 != 0, WIDE && x1 - x0 >= WIDE_SPAN) {
             (false, false) => self.span_lanes::<TEST, false, LANES>(interp, row, x0, x1),
             (true, false) => self.span_lanes::<TEST, true, LANES>(interp, row, x0, x1),
-            // SAFETY: the CPU has AVX2.
-            (bottom, true) => unsafe { self.span_avx2_any_bottom::<TEST>(interp, row, x0, x1, bottom) },
-        });
+            (false, true) => self.span_lanes::<TEST, false, WIDE_LANES>(interp, row, x0, x1),
+            (true, true) => self.span_lanes::<TEST, true, WIDE_LANES>(interp, row, x0, x1),
+        }
     }
 
-    /// A long span: its own function, so that the walk over short spans stays small.
-    #[inline(never)]
-    unsafe fn span_avx2_any_bottom<const TEST: u8>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32, bottom: bool) {
-        if bottom {
-            self.span_avx2::<TEST, true>(interp, row, x0, x1)
+    /// Both rows of the quad row whose top row is the even raster row `top_row`.
+    #[inline(always)]
+    fn quad_row<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, top_row: i32, top: RowSpan, bottom: RowSpan) {
+        if WIDE {
+            self.quad_row_lanes::<TEST, { WIDE_LANES / 2 }, WIDE_LANES>(interp, top_row, top, bottom)
         } else {
-            self.span_avx2::<TEST, false>(interp, row, x0, x1)
+            self.quad_row_lanes::<TEST, { LANES / 2 }, LANES>(interp, top_row, top, bottom)
+        }
+    }
+
+    /// Both rows of a quad row, `C` columns at a time from an even column: lanes `0..C` are the
+    /// top row's pixels, lanes `C..L` (`L = 2C`) the same columns of the bottom row. A bottom
+    /// pixel's value is its top neighbour's plus `dady`, exactly as [`Plane::at`] adds it.
+    #[inline(always)]
+    fn quad_row_lanes<const TEST: u8, const C: usize, const L: usize>(&mut self, interp: &Interpolants, top_row: i32, top: RowSpan, bottom: RowSpan) {
+        debug_assert!(L == 2 * C && top_row & 1 == 0);
+        let rows = RowTerms::new(self.ops, top_row as f32);
+        let starts = [self.target.row_start(top_row), self.target.row_start(top_row + 1)];
+        let mut x = top.x0.min(bottom.x0) & !1;
+        let end = top.x1.max(bottom.x1);
+        while x < end {
+            let live = quad_row_live::<C, L>(x, top, bottom);
+            let quad_x = quad_x_lanes::<C>(x);
+            let at = |plane: &Plane| plane.quad_row_lanes_at::<C, L>(x, &quad_x, plane.row_term(rows.quad_y));
+            let pixel = |k: usize| starts[k / C] + x as usize + k % C;
+            let mut depth = [0; L];
+            let mut color = [[0; 4]; L];
+            let whole = x as usize + C <= self.target.width;
+            if whole {
+                // Masked-off pixels are loaded and stored back unchanged (their rows are this
+                // band's, so no other thread owns them).
+                for (half, &start) in starts.iter().enumerate() {
+                    let at = start + x as usize;
+                    depth[half * C..(half + 1) * C].copy_from_slice(&self.target.depth[at..at + C]);
+                    color[half * C..(half + 1) * C].copy_from_slice(&self.target.color[at..at + C]);
+                }
+            } else {
+                for k in (0..L).filter(|&k| live[k] != 0) {
+                    (depth[k], color[k]) = (self.target.depth[pixel(k)], self.target.color[pixel(k)]);
+                }
+            }
+            if shade_lanes::<S, TEST, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color) {
+                if whole {
+                    for (half, &start) in starts.iter().enumerate() {
+                        let at = start + x as usize;
+                        self.target.depth[at..at + C].copy_from_slice(&depth[half * C..(half + 1) * C]);
+                        self.target.color[at..at + C].copy_from_slice(&color[half * C..(half + 1) * C]);
+                    }
+                } else {
+                    for k in (0..L).filter(|&k| live[k] != 0) {
+                        (self.target.depth[pixel(k)], self.target.color[pixel(k)]) = (depth[k], color[k]);
+                    }
+                }
+            }
+            x += C as i32;
         }
     }
 
@@ -458,12 +643,14 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             for (k, l) in live.iter_mut().enumerate() {
                 *l = below_end[k] & !below_first[k];
             }
+            let quad_x = quad_x_lanes(x);
+            let at = |plane: &Plane| plane.lanes_at::<BOTTOM, L>(x, &quad_x, plane.row_term(rows.quad_y));
             if x as usize + L <= self.target.width {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
                 // unchanged (they are in the same row, so no other thread owns them).
                 let depth: &mut [u32; L] = (&mut self.target.depth[idx..idx + L]).try_into().unwrap();
                 let color: &mut [[u8; 4]; L] = (&mut self.target.color[idx..idx + L]).try_into().unwrap();
-                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, interp, &rows, x, live, depth, color);
+                shade_lanes::<S, TEST, L>(self.shader, interp, at, &rows, live, depth, color);
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
@@ -471,7 +658,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     depth[k] = self.target.depth[idx + k];
                     color[k] = self.target.color[idx + k];
                 }
-                shade_lanes::<S, TEST, BOTTOM, L>(self.shader, interp, &rows, x, live, &mut depth, &mut color);
+                shade_lanes::<S, TEST, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color);
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     self.target.color[idx + k] = color[k];
@@ -499,20 +686,19 @@ fn varyings_read<S: FragmentShader>(interp: &Interpolants) -> usize {
     if S::READS > 0 { S::READS.min(MAX_VARYINGS) } else { interp.count }
 }
 
-/// Depth tests, shades and writes the lanes from the even `x` whose `live` mask is set.
+/// Depth tests, shades and writes the lanes whose `live` mask is set; `at` gives a plane's
+/// values at the lanes (whichever pixels they are).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: usize>(
+fn shade_lanes<S: FragmentShader, const TEST: u8, const L: usize>(
     shader: &S,
     interp: &Interpolants,
+    at: impl Fn(&Plane) -> Lanes<L>,
     rows: &RowTerms,
-    x: i32,
     live: [u32; L],
     depth: &mut [u32; L],
     color: &mut [[u8; 4]; L],
-) {
-    let quad_x = quad_x_lanes(x);
-    let at = |plane: &Plane| plane.lanes_at::<BOTTOM, L>(x, &quad_x, plane.row_term(rows.quad_y));
+) -> bool {
     let mut pass = live;
     if TEST != depth_code::NONE {
         let z = depth_lanes(&at(&interp.z));
@@ -522,7 +708,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
             any |= pass[k];
         }
         if any == 0 {
-            return;
+            return false;
         }
         if rows.depth_write {
             for k in 0..L {
@@ -557,6 +743,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const BOTTOM: bool, const L: u
         let keep = !(pass[k] & write);
         color[k] = ((new & !keep) | (old & keep)).to_le_bytes();
     }
+    true
 }
 
 /// What is the same along a row: its quad row, and the writes the fragment operations allow

@@ -35,6 +35,25 @@ pub(crate) fn plane_lanes<const BOTTOM: bool, const L: usize>(plane: &Plane, x: 
     None
 }
 
+/// The value of `plane` at both rows of a quad-row group starting at the even column `x`:
+/// lanes `0..L/2` are the top row's pixels (as [`plane_lanes`] gives them), the lanes after
+/// them the bottom row's, each its top neighbour plus `dady`. `None` without a SIMD version.
+#[inline(always)]
+pub(crate) fn quad_row_plane_lanes<const L: usize>(plane: &Plane, x: i32, row_term: f32) -> Option<Lanes<L>> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if L == 4 {
+            // SAFETY: SSE2 is part of x86_64.
+            return Some(cast(unsafe { sse2::quad_plane(plane, x, row_term) }));
+        }
+        if L == 8 {
+            // SAFETY: as in `plane_lanes`.
+            return Some(cast(unsafe { avx2::quad_row_plane(plane, x, row_term) }));
+        }
+    }
+    None
+}
+
 /// `fragment_depth_to_u24` on every lane; `None` without a SIMD version.
 #[inline(always)]
 pub(crate) fn depth_lanes<const L: usize>(z: &Lanes<L>) -> Option<[u32; L]> {
@@ -117,6 +136,16 @@ mod sse2 {
         if BOTTOM { _mm_add_ps(v, _mm_set1_ps(p.dady)) } else { v }
     }
 
+    /// One quad: top-left, top-right, bottom-left, bottom-right.
+    #[inline(always)]
+    pub unsafe fn quad_plane(p: &Plane, x: i32, row_term: f32) -> __m128 {
+        let base = _mm_add_ps(_mm_add_ps(_mm_set1_ps(p.a0), _mm_mul_ps(_mm_set1_ps(p.dadx), _mm_set1_ps(x as f32))), _mm_set1_ps(row_term));
+        let right = _mm_castsi128_ps(_mm_setr_epi32(0, -1, 0, -1));
+        let v = _mm_or_ps(_mm_and_ps(right, _mm_add_ps(base, _mm_set1_ps(p.dadx))), _mm_andnot_ps(right, base));
+        let bottom = _mm_castsi128_ps(_mm_setr_epi32(0, 0, -1, -1));
+        _mm_or_ps(_mm_and_ps(bottom, _mm_add_ps(v, _mm_set1_ps(p.dady))), _mm_andnot_ps(bottom, v))
+    }
+
     /// `values` are slices of four (the caller checks).
     #[inline(always)]
     pub unsafe fn planes_through(g: &PlaneGeometry, values: [&[f32]; 3], weights: [f32; 3]) -> [Plane; 4] {
@@ -169,6 +198,14 @@ mod avx2 {
         let odd = _mm256_castsi256_ps(_mm256_setr_epi32(0, -1, 0, -1, 0, -1, 0, -1));
         let v = _mm256_blendv_ps(v, _mm256_add_ps(v, dadx), odd);
         if BOTTOM { _mm256_add_ps(v, _mm256_set1_ps(p.dady)) } else { v }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn quad_row_plane(p: &Plane, x: i32, row_term: f32) -> __m256 {
+        let top = sse2::plane::<false>(p, x, row_term);
+        let bottom = _mm_add_ps(top, _mm_set1_ps(p.dady));
+        _mm256_set_m128(bottom, top)
     }
 
     #[inline]

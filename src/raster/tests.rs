@@ -509,3 +509,24 @@ fn small_queued_triangles_reach_every_band_they_touch() {
         assert!(queued.color == immediate.color && queued.depth == immediate.depth, "{threads} threads");
     }
 }
+
+#[test]
+fn quad_rows_and_single_rows_give_the_same_bytes() {
+    use std::sync::atomic::Ordering;
+    // Small triangles, whose rows are mostly shaded in pairs; odd sizes meet the right edge.
+    let (w, h) = (67, 45);
+    let sizes = [0.7, 1.5, 2.5, 4.0, 9.0, 30.0];
+    let draw = |rows_only: bool, narrow: bool| {
+        super::plane::ROWS_ONLY.store(rows_only, Ordering::Relaxed);
+        super::plane::NARROW_ONLY.store(narrow, Ordering::Relaxed);
+        let mut fb = Framebuffer::new(w, h);
+        queued_scene_of(&mut fb, &mut Framebuffer::new(w, h), 1, &sizes);
+        super::plane::ROWS_ONLY.store(false, Ordering::Relaxed);
+        super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
+        fb
+    };
+    for narrow in [false, true] {
+        let (quads, rows) = (draw(false, narrow), draw(true, narrow));
+        assert!(quads.color == rows.color && quads.depth == rows.depth, "narrow lanes: {narrow}");
+    }
+}

@@ -8,7 +8,7 @@
 //! Both tests are done the way softpipe does them in f32, which makes shared edges watertight:
 //! the two triangles on either side of an edge compute the same edge crossing for each row.
 
-use super::plane::{FragmentSink, Interpolants, Plane, RasterClip, Spans};
+use super::plane::{FragmentSink, Interpolants, Plane, RasterClip, SpanVisitor, Spans};
 use super::simd;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
@@ -289,13 +289,13 @@ impl Coverage {
 
 impl Spans for Coverage {
     #[inline(always)]
-    fn each_span(&self, clip: RasterClip, mut span: impl FnMut(i32, i32, i32)) {
+    fn each_span(&self, clip: RasterClip, visitor: &mut impl SpanVisitor) {
         for (left, right, rows) in &self.halves {
             let (first_row, begin, end) = Self::rows_in(left, *rows, &clip);
             for i in begin..end {
                 let (x0, x1) = Self::columns(left, right, i, &clip);
                 if x0 < x1 {
-                    span((first_row + i) as i32, x0, x1);
+                    visitor.span((first_row + i) as i32, x0, x1);
                 }
             }
         }
