@@ -17,7 +17,7 @@
 
 use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
-use super::triangle::RasterPoint;
+use super::triangle::{misses_every_pixel_centre, RasterPoint, WindowBounds};
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::ops::Range;
 use std::sync::mpsc::{channel, Receiver, Sender};
@@ -86,25 +86,19 @@ struct Command {
     first_float: u32,
 }
 
-/// The bands (of the `bands` of a framebuffer `height` rows high) that a primitive with
-/// vertices `v` may touch; an empty range when it lies wholly above or below the framebuffer,
-/// all bands when its coordinates are not finite.
+/// The bands (of the `bands` of a framebuffer `height` rows high) that a primitive whose
+/// vertices' y run from `lo` to `hi` may touch; an empty range when it lies wholly above or
+/// below the framebuffer, all bands when they are not finite.
 ///
 /// A triangle covers row j only if the row's centre j + 0.5 lies between its lowest and highest
 /// vertex; the slack (a quarter pixel, more for coordinates so large that the rasterizer's flip
 /// to raster space rounds) keeps rows whose centre rounds onto an edge. Lines and points reach
 /// further (widths, point sizes, softpipe's half-pixel shifts): `margin` plus two rows.
 ///
-/// Called for every queued primitive on the context's thread, so it is plain comparisons over
-/// a fixed number of vertices (NaNs are caught by the finiteness test, not by the min/max).
-fn bands_touched<const N: usize>(v: &[RasterVertex; N], kind: Kind, margin: f32, height: f32, bands: usize) -> Range<usize> {
-    if !v.iter().all(|p| p.y.is_finite()) {
+/// Called for every queued primitive on the context's thread, so it is plain comparisons.
+fn bands_touched(lo: f32, hi: f32, kind: Kind, margin: f32, height: f32, bands: usize) -> Range<usize> {
+    if !(lo.is_finite() && hi.is_finite()) {
         return 0..bands;
-    }
-    let (mut lo, mut hi) = (v[0].y, v[0].y);
-    for p in &v[1..] {
-        lo = if p.y < lo { p.y } else { lo };
-        hi = if p.y > hi { p.y } else { hi };
     }
     let (lo, hi) = if kind == Kind::Triangle {
         // The largest magnitude, max(|lo|, |hi|), as lo <= hi.
@@ -124,6 +118,19 @@ fn bands_touched<const N: usize>(v: &[RasterVertex; N], kind: Kind, margin: f32,
         row as i32 as usize / BAND_ROWS
     };
     band(lo).min(bands)..(band(hi) + 1).min(bands)
+}
+
+/// The lowest and highest y of `v`, or NaN for both when one is NaN.
+fn y_range<const N: usize>(v: &[RasterVertex; N]) -> (f32, f32) {
+    if v.iter().any(|p| p.y.is_nan()) {
+        return (f32::NAN, f32::NAN);
+    }
+    let (mut lo, mut hi) = (v[0].y, v[0].y);
+    for p in &v[1..] {
+        lo = if p.y < lo { p.y } else { lo };
+        hi = if p.y > hi { p.y } else { hi };
+    }
+    (lo, hi)
 }
 
 /// Floats in a whole vertex: x, y, z, 1/w and every varying.
@@ -452,13 +459,12 @@ impl Deferred {
         self.batch.commands.len() >= self.limit
     }
 
-    fn push<const N: usize>(&mut self, kind: Kind, v: &[RasterVertex; N], size: f32, shading: Shading, state: StateId) {
-        let batch = &mut self.batch;
-        let margin = if kind == Kind::Triangle { 0.0 } else { size.abs() * 0.5 };
-        let bands = bands_touched(v, kind, margin, self.height, batch.bins.len());
+    /// Queues a primitive that may touch `bands`.
+    fn push<const N: usize>(&mut self, kind: Kind, v: &[RasterVertex; N], size: f32, shading: Shading, state: StateId, bands: Range<usize>) {
         if bands.is_empty() {
             return;
         }
+        let batch = &mut self.batch;
         let Some(registered) = self.states.get(state.index as usize) else { return };
         let index = batch.commands.len() as u32;
         for bin in &mut batch.bins[bands] {
@@ -468,16 +474,32 @@ impl Deferred {
         batch.commands.push(Command { kind, shading, state: state.index, size, first_float });
     }
 
+    /// Queues a line or a point.
+    fn push_reaching<const N: usize>(&mut self, kind: Kind, v: &[RasterVertex; N], size: f32, shading: Shading, state: StateId) {
+        let (lo, hi) = y_range(v);
+        let bands = bands_touched(lo, hi, kind, size.abs() * 0.5, self.height, self.batch.bins.len());
+        self.push(kind, v, size, shading, state, bands);
+    }
+
+    /// Queues a triangle, unless it certainly covers no pixel centre (as many triangles
+    /// smaller than a pixel do: 15% of the bench's `fine` scene), so that it is dropped here
+    /// rather than queued and set up in a band job. (A NaN y that the box skipped bins the
+    /// triangle by its other vertices: it draws nothing anyway.)
     pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading, state: StateId) {
-        self.push(Kind::Triangle, v, 0.0, shading, state);
+        let b = WindowBounds::of(v);
+        if misses_every_pixel_centre(&b, self.height) {
+            return;
+        }
+        let bands = bands_touched(b.y_lo, b.y_hi, Kind::Triangle, 0.0, self.height, self.batch.bins.len());
+        self.push(Kind::Triangle, v, 0.0, shading, state, bands);
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId) {
-        self.push(Kind::Line, v, width, shading, state);
+        self.push_reaching(Kind::Line, v, width, shading, state);
     }
 
     pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading, state: StateId) {
-        self.push(Kind::Point, std::array::from_ref(v), size, shading, state);
+        self.push_reaching(Kind::Point, std::array::from_ref(v), size, shading, state);
     }
 
     /// Draws every queued primitive into `pixels` (a framebuffer of `width` x `height`) on the
