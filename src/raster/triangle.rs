@@ -24,19 +24,24 @@ pub(crate) struct RasterPoint<'a> {
     pub varyings: &'a [f32],
 }
 
-/// `f32::ceil` without its libm call (x86_64's baseline has no rounding instruction): the same
-/// result for every input, the sign of zero included.
+/// From 2^23 up every f32 is a whole number.
+const WHOLE_FROM: f32 = 8_388_608.0;
+
+/// `f32::ceil` without its libm call (x86_64's baseline has no rounding instruction) and
+/// without branches (the rasterizer's coordinates round either way at random): the same result
+/// for every input, the sign of zero included.
 #[inline(always)]
 pub(crate) fn ceil(x: f32) -> f32 {
-    // From 2^23 up every f32 is a whole number; NaN and the infinities stay as they are.
-    if !(x.abs() < 8_388_608.0) {
-        return x;
-    }
-    // SAFETY: |x| < 2^23, which an i32 holds (so no saturation is needed).
-    let truncated = unsafe { x.to_int_unchecked::<i32>() } as f32;
-    let up = if truncated < x { truncated + 1.0 } else { truncated };
-    // Values in (-1, 0] round up to -0 when negative.
-    if up == 0.0 { 0.0f32.copysign(x) } else { up }
+    // Clamped into [-2^23, 2^23] (NaN to the low end) so that the truncation is defined; the
+    // values that clamps change are whole, infinite or NaN, and are their own ceiling.
+    let inside = if x > -WHOLE_FROM { x } else { -WHOLE_FROM };
+    let inside = if inside < WHOLE_FROM { inside } else { WHOLE_FROM };
+    // SAFETY: |inside| <= 2^23, which an i32 holds.
+    let truncated = unsafe { inside.to_int_unchecked::<i32>() } as f32;
+    let up = truncated + if truncated < inside { 1.0 } else { 0.0 };
+    // A negative x has a ceiling <= 0, so its sign bit is right, and makes (-1, 0] round to -0.
+    let up = f32::from_bits(up.to_bits() | (x.to_bits() & 0x8000_0000));
+    if x.abs() < WHOLE_FROM { up } else { x }
 }
 
 /// Pixel centres are at half-integers (GL's convention).
@@ -399,6 +404,43 @@ mod tests {
             0 => nudge(x.floor() + 0.5),
             1 => nudge(x.round()),
             _ => x,
+        }
+    }
+
+    fn assert_ceil_matches(x: f32) {
+        assert_eq!(ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x:e}), bits {:#010x}", x.to_bits());
+    }
+
+    /// The branchless ceil against the library's on a dense sample of all f32 (every 331st
+    /// bit pattern: both signs, every exponent, NaNs and infinities) and on every f32 within
+    /// 5,000 ulps of the values where its steps change: zero, halves and whole numbers up to
+    /// 64, 2^22, 2^23, 2^24 and 2^31.
+    #[test]
+    fn branchless_ceil_matches_the_library_bit_for_bit() {
+        for bits in (0..=u32::MAX).step_by(331) {
+            assert_ceil_matches(f32::from_bits(bits));
+        }
+        let mut boundaries: Vec<f32> = (0..=128).map(|k| k as f32 * 0.5).collect();
+        boundaries.extend([4_194_304.0, WHOLE_FROM, 16_777_216.0, 2_147_483_648.0, f32::MAX, f32::INFINITY]);
+        for b in boundaries {
+            for sign in [1.0f32, -1.0] {
+                let centre = (b * sign).to_bits() as i64;
+                for bits in (centre - 5_000).max(0)..=(centre + 5_000).min(u32::MAX as i64) {
+                    assert_ceil_matches(f32::from_bits(bits as u32));
+                }
+            }
+        }
+    }
+
+    /// Every f32 (22 s in release): `cargo test --release --lib ceil -- --ignored`.
+    #[test]
+    #[ignore]
+    fn branchless_ceil_matches_the_library_for_every_f32() {
+        for bits in 0..=u32::MAX {
+            let x = f32::from_bits(bits);
+            if ceil(x).to_bits() != x.ceil().to_bits() {
+                assert_ceil_matches(x);
+            }
         }
     }
 
