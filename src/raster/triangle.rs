@@ -148,10 +148,12 @@ impl Edge {
         Edge { dx: b.x - a.x, dy: b.y - a.y, ..Edge::default() }
     }
 
-    /// Positions the edge at the first row centre at or below `top_y`, spanning the rows whose
-    /// centres lie above `bottom_y` (both already shifted by the pixel offset).
-    fn start(&mut self, top_x: f32, top_y: f32, bottom_y: f32) {
-        self.start_y = ceil(top_y);
+    /// Positions the edge at the first row centre at or below `top_y` (`start_y`, its ceiling:
+    /// shared by the two edges from the top vertex), spanning the rows whose centres lie above
+    /// `bottom_y` (both already shifted by the pixel offset).
+    #[inline(always)]
+    fn start(&mut self, top_x: f32, top_y: f32, start_y: f32, bottom_y: f32) {
+        self.start_y = start_y;
         self.rows = ceil(bottom_y - self.start_y) as i32;
         self.dxdy = if self.dy != 0.0 { self.dx / self.dy } else { 0.0 };
         self.start_x = top_x + (self.start_y - top_y) * self.dxdy;
@@ -269,8 +271,10 @@ pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Sh
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
     // has no row in the other: neither needs its planes.
     if coverage.any_span(clip) {
-        // Built here and only borrowed after, never moved (it is a few hundred bytes).
-        let interp = interpolants(&p, &edges, v, shading, varying_count);
+        // Built here and only borrowed after, never moved (it is a few hundred bytes): its
+        // planes are written in place.
+        let mut interp = Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false };
+        set_interpolants(&mut interp, &p, &edges, v, shading, varying_count);
         sink.spans(&interp, &coverage);
     }
 }
@@ -295,9 +299,10 @@ fn edges_of(p: &[&RasterPoint; 3]) -> Option<(SortedEdges, Coverage)> {
     let top_y = p[0].y - PIXEL_OFFSET;
     let mid_y = p[1].y - PIXEL_OFFSET;
     let bottom_y = p[2].y - PIXEL_OFFSET;
-    e.maj.start(top_x, top_y, bottom_y);
-    e.top.start(mid_x, mid_y, bottom_y);
-    e.bot.start(top_x, top_y, mid_y);
+    let (top_row, mid_row) = (ceil(top_y), ceil(mid_y));
+    e.maj.start(top_x, top_y, top_row, bottom_y);
+    e.top.start(mid_x, mid_y, mid_row, bottom_y);
+    e.bot.start(top_x, top_y, top_row, mid_y);
 
     let first_rows = e.bot.rows;
     let mut maj_second = e.maj;
@@ -311,19 +316,20 @@ fn edges_of(p: &[&RasterPoint; 3]) -> Option<(SortedEdges, Coverage)> {
     Some((e, Coverage { halves }))
 }
 
-/// The planes of everything the triangle interpolates (the edges' `dx`/`dy` and the area are
-/// those of the sorted vertices `p`).
+/// Sets `interp` to the planes of everything the triangle interpolates (the edges' `dx`/`dy`
+/// and the area are those of the sorted vertices `p`).
 #[inline(always)]
-fn interpolants(p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], shading: Shading, count: usize) -> Interpolants {
+fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], shading: Shading, count: usize) {
     let g = PlaneGeometry::new(p, e);
     let z = g.plane_through([p[0].z, p[1].z, p[2].z]);
     let w = g.plane_through([p[0].w, p[1].w, p[2].w]);
     match shading {
         // The GL layer puts the provoking vertex's values in vertex 0.
-        Shading::Flat => Interpolants::flat(z, w, v[0].varyings, count),
+        Shading::Flat => *interp = Interpolants::flat(z, w, v[0].varyings, count),
         Shading::Smooth => {
-            let mut varyings = [Plane::default(); MAX_VARYINGS];
             let count = count.min(MAX_VARYINGS);
+            (interp.z, interp.w, interp.count, interp.perspective) = (z, w, count, true);
+            let varyings = &mut interp.varyings;
             let [a, b, c] = [0, 1, 2].map(|k| &p[k].varyings[..count]);
             let weights = [p[0].w, p[1].w, p[2].w];
             let mut i = 0;
@@ -337,7 +343,6 @@ fn interpolants(p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], sh
             for i in i..count {
                 varyings[i] = g.plane_through([a[i] * weights[0], b[i] * weights[1], c[i] * weights[2]]);
             }
-            Interpolants { z, w, varyings, count, perspective: true }
         }
     }
 }
