@@ -217,7 +217,7 @@ impl BandJob<'_, '_> {
         let s = self.state;
         let stride = 4 + s.varying_count.min(MAX_VARYINGS);
         let height = self.target.height as f32;
-        let mut into = DrawInto { target: self.target, ops: &s.ops, shader, clip: self.clip, varying_count: s.varying_count };
+        let mut into = DrawInto::new(self.target, &s.ops, shader, self.clip, s.varying_count);
         for &c in self.run {
             let command = &self.commands[c as usize];
             let first = command.first_float as usize;

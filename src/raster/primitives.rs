@@ -34,33 +34,34 @@ pub(crate) fn raster_clip(width: usize, height: usize, scissor: Option<PixelRect
     RasterClip { min_x: r.x0, max_x: r.x1, min_y: h - r.y1, max_y: h - r.y0 }
 }
 
-/// What every primitive draw needs: where the pixels go and how fragments are treated.
-pub(crate) struct DrawInto<'a, 'b, S: FragmentShader> {
-    pub target: PixelTarget<'a>,
-    pub ops: &'b FragmentOps,
-    pub shader: &'b S,
-    pub clip: RasterClip,
+/// What every primitive draw needs: where the pixels go and how fragments are treated. Made
+/// once for a run of primitives (not once per primitive: the sink is a dozen words).
+pub(crate) struct DrawInto<'a, S: FragmentShader> {
+    pub sink: FragmentSink<'a, S>,
     pub varying_count: usize,
 }
 
-impl<S: FragmentShader> DrawInto<'_, '_, S> {
-    fn sink(&mut self) -> FragmentSink<'_, S> {
-        FragmentSink { target: self.target.reborrow(), ops: self.ops, shader: self.shader, clip: self.clip }
+impl<'a, S: FragmentShader> DrawInto<'a, S> {
+    pub fn new(target: PixelTarget<'a>, ops: &'a FragmentOps, shader: &'a S, clip: RasterClip, varying_count: usize) -> Self {
+        DrawInto { sink: FragmentSink { target, ops, shader, clip }, varying_count }
     }
+}
 
+impl<S: FragmentShader> DrawInto<'_, S> {
     fn count(&self) -> usize {
         self.varying_count.min(MAX_VARYINGS)
     }
 
     pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading) {
-        let h = self.target.height as f32;
+        let h = self.sink.target.height as f32;
         self.raster_triangle(&[to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)], shading);
     }
 
     /// [`DrawInto::triangle`] for vertices already in raster space.
     #[inline]
     pub fn raster_triangle(&mut self, points: &[RasterPoint; 3], shading: Shading) {
-        if self.clip.is_empty() {
+        let clip = self.sink.clip;
+        if clip.is_empty() {
             return;
         }
         // A triangle whose rows all lie a pixel or more outside the clip rectangle's (as in a
@@ -68,45 +69,44 @@ impl<S: FragmentShader> DrawInto<'_, '_, S> {
         // and go on to the setup, which rejects them.
         let top = points[0].y.min(points[1].y).min(points[2].y);
         let bottom = points[0].y.max(points[1].y).max(points[2].y);
-        if bottom + 1.0 < self.clip.min_y as f32 || top - 1.0 > self.clip.max_y as f32 {
+        if bottom + 1.0 < clip.min_y as f32 || top - 1.0 > clip.max_y as f32 {
             return;
         }
         let count = self.count();
-        draw_triangle(points, shading, count, &mut self.sink());
+        draw_triangle(points, shading, count, &mut self.sink);
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {
-        let h = self.target.height as f32;
+        let h = self.sink.target.height as f32;
         self.raster_line(&[to_raster(&v[0], h), to_raster(&v[1], h)], width, shading);
     }
 
     /// [`DrawInto::line`] for end points already in raster space.
     pub fn raster_line(&mut self, ends: &[RasterPoint; 2], width: f32, shading: Shading) {
-        if self.clip.is_empty() {
+        if self.sink.clip.is_empty() {
             return;
         }
         let count = self.count();
-        let mut sink = self.sink();
         if is_wide(width) {
             for tri in wide_line_triangles(ends, width) {
-                draw_triangle(&tri, shading, count, &mut sink);
+                draw_triangle(&tri, shading, count, &mut self.sink);
             }
         } else {
-            draw_thin_line(ends, shading, count, &mut sink);
+            draw_thin_line(ends, shading, count, &mut self.sink);
         }
     }
 
     pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading) {
-        self.raster_point(&to_raster(v, self.target.height as f32), size, shading);
+        self.raster_point(&to_raster(v, self.sink.target.height as f32), size, shading);
     }
 
     /// [`DrawInto::point`] for a point already in raster space.
     pub fn raster_point(&mut self, p: &RasterPoint, size: f32, shading: Shading) {
-        if self.clip.is_empty() {
+        if self.sink.clip.is_empty() {
             return;
         }
         let count = self.count();
-        draw_square_point(p, size, shading, count, &mut self.sink());
+        draw_square_point(p, size, shading, count, &mut self.sink);
     }
 }
 
@@ -115,11 +115,11 @@ impl Rasterizer {
         Rasterizer {}
     }
 
-    fn into<'a, 'b, S: FragmentShader>(fb: &'a mut Framebuffer, prim: &'b Primitive, shader: &'b S, rect: Option<PixelRect>) -> DrawInto<'a, 'b, S> {
+    fn into<'a, S: FragmentShader>(fb: &'a mut Framebuffer, prim: &'a Primitive, shader: &'a S, rect: Option<PixelRect>) -> DrawInto<'a, S> {
         // Anything queued earlier is drawn first, so that the order of primitives is kept.
         fb.finish();
         let clip = raster_clip(fb.width(), fb.height(), prim.ops.scissor, rect);
-        DrawInto { target: PixelTarget::whole(fb), ops: prim.ops, shader, clip, varying_count: prim.varying_count }
+        DrawInto::new(PixelTarget::whole(fb), prim.ops, shader, clip, prim.varying_count)
     }
 
     /// Fills a triangle. Either winding is accepted; culling is the caller's business.
