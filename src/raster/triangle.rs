@@ -24,23 +24,109 @@ pub(crate) struct RasterPoint<'a> {
     pub varyings: &'a [f32],
 }
 
-/// `f32::ceil` without its libm call (x86_64's baseline has no rounding instruction): the same
-/// result for every input, the sign of zero included.
+/// From 2^23 up every f32 is a whole number.
+const WHOLE_FROM: f32 = 8_388_608.0;
+
+/// `f32::ceil` without its libm call (x86_64's baseline has no rounding instruction) and
+/// without branches (the rasterizer's coordinates round either way at random): the same result
+/// for every input, the sign of zero included.
 #[inline(always)]
 pub(crate) fn ceil(x: f32) -> f32 {
-    // From 2^23 up every f32 is a whole number; NaN and the infinities stay as they are.
-    if !(x.abs() < 8_388_608.0) {
-        return x;
-    }
-    // SAFETY: |x| < 2^23, which an i32 holds (so no saturation is needed).
-    let truncated = unsafe { x.to_int_unchecked::<i32>() } as f32;
-    let up = if truncated < x { truncated + 1.0 } else { truncated };
-    // Values in (-1, 0] round up to -0 when negative.
-    if up == 0.0 { 0.0f32.copysign(x) } else { up }
+    // Clamped into [-2^23, 2^23] (NaN to the low end) so that the truncation is defined; the
+    // values that clamps change are whole, infinite or NaN, and are their own ceiling.
+    let inside = if x > -WHOLE_FROM { x } else { -WHOLE_FROM };
+    let inside = if inside < WHOLE_FROM { inside } else { WHOLE_FROM };
+    // SAFETY: |inside| <= 2^23, which an i32 holds.
+    let truncated = unsafe { inside.to_int_unchecked::<i32>() } as f32;
+    let up = truncated + if truncated < inside { 1.0 } else { 0.0 };
+    // A negative x has a ceiling <= 0, so its sign bit is right, and makes (-1, 0] round to -0.
+    let up = f32::from_bits(up.to_bits() | (x.to_bits() & 0x8000_0000));
+    if x.abs() < WHOLE_FROM { up } else { x }
 }
 
 /// Pixel centres are at half-integers (GL's convention).
 const PIXEL_OFFSET: f32 = 0.5;
+
+/// The bounding box of a triangle in GL window coordinates (y up).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct WindowBounds {
+    pub x_lo: f32,
+    pub x_hi: f32,
+    pub y_lo: f32,
+    pub y_hi: f32,
+}
+
+impl WindowBounds {
+    /// The box of three vertices by plain comparisons (a NaN is skipped unless it comes first).
+    #[inline(always)]
+    pub(crate) fn of(v: &[super::RasterVertex; 3]) -> WindowBounds {
+        let mut b = WindowBounds { x_lo: v[0].x, x_hi: v[0].x, y_lo: v[0].y, y_hi: v[0].y };
+        for p in &v[1..] {
+            b.x_lo = if p.x < b.x_lo { p.x } else { b.x_lo };
+            b.x_hi = if p.x > b.x_hi { p.x } else { b.x_hi };
+            b.y_lo = if p.y < b.y_lo { p.y } else { b.y_lo };
+            b.y_hi = if p.y > b.y_hi { p.y } else { b.y_hi };
+        }
+        b
+    }
+}
+
+/// The largest |x| and raster y for which [`misses_every_pixel_centre`] is worked out.
+const REJECT_REACH: f32 = 65_536.0;
+
+/// Whether [`draw_triangle`], given the triangle with bounding box `b` moved into raster space
+/// of a framebuffer `height` rows high (as `BandJob::run` and `to_raster` do), certainly draws
+/// no pixel in any clip rectangle: no row centre, or no column centre, in reach of its box.
+/// `false` says nothing. Cheap, for the queue to drop most triangles smaller than a pixel.
+///
+/// Why it is safe, for a box with raster y in [0.5, 2^16] and |x| < 2^16 (anything else is
+/// kept). Let t, m, b be the sorted vertices' `top_y`, `mid_y`, `bottom_y` (raster y - 1/2).
+/// - y: every raster y is at least 1/2 and below 2^23, so raster y - 1/2 is exact and, as
+///   `height - y` falls as y grows, t and b are exactly the `top` and `bottom` below. With
+///   s = ceil(t), both `m - s` and `b - ceil(m)` are exact too (multiples of the larger
+///   operand's ulp, or of 2^-24 below 1, no larger than it), so the first half covers rows
+///   s..ceil(m) and the second ceil(m)..ceil(b) (the long edge's advanced start is ceil(m)):
+///   every row i drawn has t <= i < b, and every edge's crossing is taken at a row within its
+///   own y extent. No integer in [t, b) means no row.
+/// - x: a pixel c drawn (c >= 0 after clipping) has `trunc(L) <= c < trunc(R)` for its row's
+///   left and right crossings L and R (x + 1/2 as the edges compute it), which gives
+///   L < c + 1 <= R. Exactly, a crossing within its edge's y extent lies between its ends'
+///   x + 1/2; the f32 steps (x + 1/2, dx, dy, dx/dy, start_y - top_y, two products, two or
+///   three sums) move it by at most 2^-24 * (4 |x|max + 2 + 20 |dx|). A box with no integer in
+///   (lo, hi], lo and hi being its ends + 1/2 widened by the slack (2^-16 + |x|max / 2^18, over
+///   four times that error, with |dx| < 1 as the box is then narrower than a pixel), and
+///   rounded (by less than 3 * 2^-24 * |x|max, which the slack also covers), has no such c.
+/// - A NaN coordinate gives a NaN area, for which nothing is drawn, so a box that skipped it
+///   is right too; infinities fail the range test.
+#[inline(always)]
+pub(crate) fn misses_every_pixel_centre(b: &WindowBounds, height: f32) -> bool {
+    // A box a pixel or more across both ways (the common case) is kept after the fewest
+    // operations (keeping needs no proof).
+    if b.y_hi - b.y_lo >= 1.0 && b.x_hi - b.x_lo >= 1.0 {
+        return false;
+    }
+    let top = (height - b.y_hi) - PIXEL_OFFSET;
+    let bottom = (height - b.y_lo) - PIXEL_OFFSET;
+    let (left, right) = (b.x_lo + PIXEL_OFFSET, b.x_hi + PIXEL_OFFSET);
+    if !(top >= 0.0 && bottom < REJECT_REACH && b.x_lo > -REJECT_REACH && b.x_hi < REJECT_REACH) {
+        return false;
+    }
+    // SAFETY (both): 0 <= top < 2^16 and |right| < 2^17, so the truncations fit in i32; they
+    // are exact, and for top a floor.
+    let top_floor = unsafe { top.to_int_unchecked::<i32>() } as f32;
+    // No row: top is not a whole number and the next one is not above bottom. (A whole top
+    // is the first row unless bottom == top, an empty triangle anyway.)
+    if top_floor < top && top_floor + 1.0 >= bottom {
+        return true;
+    }
+    let reach = if b.x_hi > -b.x_lo { b.x_hi } else { -b.x_lo };
+    let slack = 1.0 / 65_536.0 + reach * (1.0 / 262_144.0);
+    let (lo, hi) = (left - slack, right + slack);
+    let hi_whole = unsafe { hi.to_int_unchecked::<i32>() } as f32;
+    // No column: no whole number in (lo, hi], that is floor(hi) <= lo.
+    let hi_floor = if hi_whole > hi { hi_whole - 1.0 } else { hi_whole };
+    hi_floor <= lo
+}
 
 /// One edge of the triangle, walked from its upper end downwards one raster row at a time.
 #[derive(Clone, Copy, Debug, Default)]
@@ -62,10 +148,12 @@ impl Edge {
         Edge { dx: b.x - a.x, dy: b.y - a.y, ..Edge::default() }
     }
 
-    /// Positions the edge at the first row centre at or below `top_y`, spanning the rows whose
-    /// centres lie above `bottom_y` (both already shifted by the pixel offset).
-    fn start(&mut self, top_x: f32, top_y: f32, bottom_y: f32) {
-        self.start_y = ceil(top_y);
+    /// Positions the edge at the first row centre at or below `top_y` (`start_y`, its ceiling:
+    /// shared by the two edges from the top vertex), spanning the rows whose centres lie above
+    /// `bottom_y` (both already shifted by the pixel offset).
+    #[inline(always)]
+    fn start(&mut self, top_x: f32, top_y: f32, start_y: f32, bottom_y: f32) {
+        self.start_y = start_y;
         self.rows = ceil(bottom_y - self.start_y) as i32;
         self.dxdy = if self.dy != 0.0 { self.dx / self.dy } else { 0.0 };
         self.start_x = top_x + (self.start_y - top_y) * self.dxdy;
@@ -183,8 +271,10 @@ pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Sh
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
     // has no row in the other: neither needs its planes.
     if coverage.any_span(clip) {
-        // Built here and only borrowed after, never moved (it is a few hundred bytes).
-        let interp = interpolants(&p, &edges, v, shading, varying_count);
+        // Built here and only borrowed after, never moved (it is a few hundred bytes): its
+        // planes are written in place.
+        let mut interp = Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false };
+        set_interpolants(&mut interp, &p, &edges, v, shading, varying_count);
         sink.spans(&interp, &coverage);
     }
 }
@@ -209,9 +299,10 @@ fn edges_of(p: &[&RasterPoint; 3]) -> Option<(SortedEdges, Coverage)> {
     let top_y = p[0].y - PIXEL_OFFSET;
     let mid_y = p[1].y - PIXEL_OFFSET;
     let bottom_y = p[2].y - PIXEL_OFFSET;
-    e.maj.start(top_x, top_y, bottom_y);
-    e.top.start(mid_x, mid_y, bottom_y);
-    e.bot.start(top_x, top_y, mid_y);
+    let (top_row, mid_row) = (ceil(top_y), ceil(mid_y));
+    e.maj.start(top_x, top_y, top_row, bottom_y);
+    e.top.start(mid_x, mid_y, mid_row, bottom_y);
+    e.bot.start(top_x, top_y, top_row, mid_y);
 
     let first_rows = e.bot.rows;
     let mut maj_second = e.maj;
@@ -225,19 +316,20 @@ fn edges_of(p: &[&RasterPoint; 3]) -> Option<(SortedEdges, Coverage)> {
     Some((e, Coverage { halves }))
 }
 
-/// The planes of everything the triangle interpolates (the edges' `dx`/`dy` and the area are
-/// those of the sorted vertices `p`).
+/// Sets `interp` to the planes of everything the triangle interpolates (the edges' `dx`/`dy`
+/// and the area are those of the sorted vertices `p`).
 #[inline(always)]
-fn interpolants(p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], shading: Shading, count: usize) -> Interpolants {
+fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], shading: Shading, count: usize) {
     let g = PlaneGeometry::new(p, e);
     let z = g.plane_through([p[0].z, p[1].z, p[2].z]);
     let w = g.plane_through([p[0].w, p[1].w, p[2].w]);
     match shading {
         // The GL layer puts the provoking vertex's values in vertex 0.
-        Shading::Flat => Interpolants::flat(z, w, v[0].varyings, count),
+        Shading::Flat => *interp = Interpolants::flat(z, w, v[0].varyings, count),
         Shading::Smooth => {
-            let mut varyings = [Plane::default(); MAX_VARYINGS];
             let count = count.min(MAX_VARYINGS);
+            (interp.z, interp.w, interp.count, interp.perspective) = (z, w, count, true);
+            let varyings = &mut interp.varyings;
             let [a, b, c] = [0, 1, 2].map(|k| &p[k].varyings[..count]);
             let weights = [p[0].w, p[1].w, p[2].w];
             let mut i = 0;
@@ -251,7 +343,6 @@ fn interpolants(p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], sh
             for i in i..count {
                 varyings[i] = g.plane_through([a[i] * weights[0], b[i] * weights[1], c[i] * weights[2]]);
             }
-            Interpolants { z, w, varyings, count, perspective: true }
         }
     }
 }
@@ -299,5 +390,116 @@ impl Spans for Coverage {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::{ColorShader, FragmentOps, Framebuffer, Primitive, RasterVertex, Rasterizer};
+
+    /// A coordinate near `centre`: `reach` away at most, often just off a pixel centre or a
+    /// pixel boundary (a few ulps either side), where a wrong rejection would show.
+    fn coordinate(rnd: &mut impl FnMut() -> f32, centre: f32, reach: f32) -> f32 {
+        let x = centre + (rnd() - 0.5) * reach;
+        let ulps = (rnd() * 4.0) as u32;
+        let up = rnd() < 0.5;
+        let nudge = |x: f32| f32::from_bits(if up { x.to_bits() + ulps } else { x.to_bits().saturating_sub(ulps) });
+        match (rnd() * 4.0) as u32 {
+            0 => nudge(x.floor() + 0.5),
+            1 => nudge(x.round()),
+            _ => x,
+        }
+    }
+
+    fn assert_ceil_matches(x: f32) {
+        assert_eq!(ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x:e}), bits {:#010x}", x.to_bits());
+    }
+
+    /// The branchless ceil against the library's on a dense sample of all f32 (every 331st
+    /// bit pattern: both signs, every exponent, NaNs and infinities) and on every f32 within
+    /// 5,000 ulps of the values where its steps change: zero, halves and whole numbers up to
+    /// 64, 2^22, 2^23, 2^24 and 2^31.
+    #[test]
+    fn branchless_ceil_matches_the_library_bit_for_bit() {
+        for bits in (0..=u32::MAX).step_by(331) {
+            assert_ceil_matches(f32::from_bits(bits));
+        }
+        let mut boundaries: Vec<f32> = (0..=128).map(|k| k as f32 * 0.5).collect();
+        boundaries.extend([4_194_304.0, WHOLE_FROM, 16_777_216.0, 2_147_483_648.0, f32::MAX, f32::INFINITY]);
+        for b in boundaries {
+            for sign in [1.0f32, -1.0] {
+                let centre = (b * sign).to_bits() as i64;
+                for bits in (centre - 5_000).max(0)..=(centre + 5_000).min(u32::MAX as i64) {
+                    assert_ceil_matches(f32::from_bits(bits as u32));
+                }
+            }
+        }
+    }
+
+    /// Every f32 (22 s in release): `cargo test --release --lib ceil -- --ignored`.
+    #[test]
+    #[ignore]
+    fn branchless_ceil_matches_the_library_for_every_f32() {
+        for bits in 0..=u32::MAX {
+            let x = f32::from_bits(bits);
+            if ceil(x).to_bits() != x.ceil().to_bits() {
+                assert_ceil_matches(x);
+            }
+        }
+    }
+
+    /// Every triangle that [`misses_every_pixel_centre`] drops draws nothing: random triangles
+    /// smaller than a pixel and slivers, all over the coordinates it accepts, drawn into an
+    /// empty framebuffer, which must stay empty.
+    #[test]
+    fn triangles_said_to_miss_every_centre_draw_nothing() {
+        let mut seed = 7u32;
+        let mut rnd = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        let ops = FragmentOps::default();
+        let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
+        let mut r = Rasterizer::new();
+        // Small, wide (x up to the limit) and tall (raster y up to the limit, and at the top).
+        for (w, h) in [(40, 40), (65_536, 3), (3, 65_536)] {
+            let mut fb = Framebuffer::new(w, h);
+            let (mut dropped, mut tried) = (0, 0);
+            for i in 0..200_000 {
+                let (cx, cy) = (1.0 + rnd() * (w as f32 - 2.0), 1.0 + rnd() * (h as f32 - 2.0));
+                // Tiny triangles, slivers thin in x or in y, and some a pixel or two across.
+                let (reach_x, reach_y) = [(1.0, 1.0), (0.01, 0.01), (30.0, 0.5), (0.5, 30.0), (2.0, 2.0), (1e-5, 1e-5)][i % 6];
+                let mut vertex = || {
+                    let (x, y) = (coordinate(&mut rnd, cx, reach_x), coordinate(&mut rnd, cy, reach_y));
+                    RasterVertex { x, y, z: 0.5, inv_w: 1.0, varyings: [1.0; crate::raster::MAX_VARYINGS] }
+                };
+                let v = [vertex(), vertex(), vertex()];
+                tried += 1;
+                if misses_every_pixel_centre(&WindowBounds::of(&v), h as f32) {
+                    dropped += 1;
+                    r.triangle(&mut fb, &v, &prim, &ColorShader);
+                }
+            }
+            fb.finish();
+            let drawn = fb.color.iter().filter(|&&c| c != [0; 4]).count();
+            assert_eq!(drawn, 0, "{w}x{h}: pixels drawn by triangles said to miss every centre");
+            assert!(dropped * 4 > tried, "{w}x{h}: only {dropped} of {tried} dropped");
+        }
+    }
+
+    #[test]
+    fn triangles_over_a_centre_or_out_of_reach_are_kept() {
+        let v = |p: [(f32, f32); 3]| p.map(|(x, y)| RasterVertex { x, y, ..Default::default() });
+        let keeps = |p, height: f32| !misses_every_pixel_centre(&WindowBounds::of(&v(p)), height);
+        // Around the centre of pixel (3, 4) of a framebuffer 10 rows high.
+        assert!(keeps([(3.4, 4.4), (3.6, 4.4), (3.5, 4.6)], 10.0));
+        assert!(!keeps([(3.6, 4.4), (3.9, 4.4), (3.7, 4.6)], 10.0));
+        assert!(!keeps([(3.4, 4.6), (3.6, 4.6), (3.5, 4.9)], 10.0));
+        // Raster y above 1/2 (the top row's centre is close), far coordinates, NaN first.
+        assert!(keeps([(3.6, 9.6), (3.9, 9.6), (3.7, 9.9)], 10.0));
+        assert!(keeps([(70_000.6, 4.4), (70_000.9, 4.4), (70_000.7, 4.6)], 10.0));
+        assert!(keeps([(f32::NAN, 4.4), (3.9, 4.4), (3.7, 4.6)], 10.0));
+        assert!(keeps([(f32::INFINITY, 4.4), (3.9, 4.4), (3.7, 4.6)], 10.0));
     }
 }
