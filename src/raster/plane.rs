@@ -402,6 +402,7 @@ fn quad_row_live<const C: usize, const L: usize>(x: i32, top: RowSpan, bottom: R
 struct QuadRowWalk<'w, 'a, S: FragmentShader, const TEST: u8, const WIDE: bool> {
     sink: &'w mut FragmentSink<'a, S>,
     interp: &'w Interpolants,
+    writes: Writes,
     /// An even row's span, waiting for the row below it.
     held: Option<(i32, RowSpan)>,
 }
@@ -412,14 +413,14 @@ impl<S: FragmentShader, const TEST: u8, const WIDE: bool> SpanVisitor for QuadRo
         let span = RowSpan { x0, x1 };
         if let Some((top_row, top)) = self.held.take() {
             if row == top_row + 1 && !(top.is_long() && span.is_long()) && !rows_only() {
-                return self.sink.quad_row::<TEST, WIDE>(self.interp, top_row, top, span);
+                return self.sink.quad_row::<TEST, WIDE>(self.interp, self.writes, top_row, top, span);
             }
-            self.sink.one_row::<TEST, WIDE>(self.interp, top_row, top);
+            self.sink.one_row::<TEST, WIDE>(self.interp, self.writes, top_row, top);
         }
         if row & 1 == 0 {
             self.held = Some((row, span));
         } else {
-            self.sink.one_row::<TEST, WIDE>(self.interp, row, span);
+            self.sink.one_row::<TEST, WIDE>(self.interp, self.writes, row, span);
         }
     }
 }
@@ -494,31 +495,32 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[inline(always)]
     fn walk<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, spans: &impl Spans) {
         let clip = self.clip;
-        let mut walk = QuadRowWalk::<S, TEST, WIDE> { sink: self, interp, held: None };
+        let writes = Writes::of(self.ops);
+        let mut walk = QuadRowWalk::<S, TEST, WIDE> { sink: self, interp, writes, held: None };
         spans.each_span(clip, &mut walk);
         if let Some((row, span)) = walk.held {
-            self.one_row::<TEST, WIDE>(interp, row, span);
+            self.one_row::<TEST, WIDE>(interp, writes, row, span);
         }
     }
 
     #[inline(always)]
-    fn one_row<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, row: i32, span: RowSpan) {
+    fn one_row<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, writes: Writes, row: i32, span: RowSpan) {
         let RowSpan { x0, x1 } = span;
         match (row & 1 != 0, WIDE && x1 - x0 >= WIDE_SPAN) {
-            (false, false) => self.span_lanes::<TEST, false, LANES>(interp, row, x0, x1),
-            (true, false) => self.span_lanes::<TEST, true, LANES>(interp, row, x0, x1),
-            (false, true) => self.span_lanes::<TEST, false, WIDE_LANES>(interp, row, x0, x1),
-            (true, true) => self.span_lanes::<TEST, true, WIDE_LANES>(interp, row, x0, x1),
+            (false, false) => self.span_lanes::<TEST, false, LANES>(interp, writes, row, x0, x1),
+            (true, false) => self.span_lanes::<TEST, true, LANES>(interp, writes, row, x0, x1),
+            (false, true) => self.span_lanes::<TEST, false, WIDE_LANES>(interp, writes, row, x0, x1),
+            (true, true) => self.span_lanes::<TEST, true, WIDE_LANES>(interp, writes, row, x0, x1),
         }
     }
 
     /// Both rows of the quad row whose top row is the even raster row `top_row`.
     #[inline(always)]
-    fn quad_row<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, top_row: i32, top: RowSpan, bottom: RowSpan) {
+    fn quad_row<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, writes: Writes, top_row: i32, top: RowSpan, bottom: RowSpan) {
         if WIDE {
-            self.quad_row_lanes::<TEST, { WIDE_LANES / 2 }, WIDE_LANES>(interp, top_row, top, bottom)
+            self.quad_row_lanes::<TEST, { WIDE_LANES / 2 }, WIDE_LANES>(interp, writes, top_row, top, bottom)
         } else {
-            self.quad_row_lanes::<TEST, { LANES / 2 }, LANES>(interp, top_row, top, bottom)
+            self.quad_row_lanes::<TEST, { LANES / 2 }, LANES>(interp, writes, top_row, top, bottom)
         }
     }
 
@@ -526,9 +528,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// top row's pixels, lanes `C..L` (`L = 2C`) the same columns of the bottom row. A bottom
     /// pixel's value is its top neighbour's plus `dady`, exactly as [`Plane::at`] adds it.
     #[inline(always)]
-    fn quad_row_lanes<const TEST: u8, const C: usize, const L: usize>(&mut self, interp: &Interpolants, top_row: i32, top: RowSpan, bottom: RowSpan) {
+    fn quad_row_lanes<const TEST: u8, const C: usize, const L: usize>(&mut self, interp: &Interpolants, writes: Writes, top_row: i32, top: RowSpan, bottom: RowSpan) {
         debug_assert!(L == 2 * C && top_row & 1 == 0);
-        let rows = RowTerms::new(self.ops, top_row as f32);
+        let rows = RowTerms { quad_y: top_row as f32, writes };
         let starts = [self.target.row_start(top_row), self.target.row_start(top_row + 1)];
         let mut x = top.x0.min(bottom.x0) & !1;
         let end = top.x1.max(bottom.x1);
@@ -607,29 +609,30 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// A span in groups of [`LANES`], or of [`WIDE_LANES`] when it is long and AVX2 is there.
     #[inline(always)]
     fn span_tested<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
+        let writes = Writes::of(self.ops);
         if x1 - x0 >= WIDE_SPAN && has_avx2() {
             // SAFETY: the CPU has AVX2.
-            unsafe { self.span_avx2::<TEST, BOTTOM>(interp, row, x0, x1) }
+            unsafe { self.span_avx2::<TEST, BOTTOM>(interp, writes, row, x0, x1) }
         } else {
-            self.span_lanes::<TEST, BOTTOM, LANES>(interp, row, x0, x1)
+            self.span_lanes::<TEST, BOTTOM, LANES>(interp, writes, row, x0, x1)
         }
     }
 
     #[target_feature(enable = "avx2")]
     #[cfg(target_arch = "x86_64")]
-    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
-        self.span_lanes::<TEST, BOTTOM, WIDE_LANES>(interp, row, x0, x1)
+    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, writes: Writes, row: i32, x0: i32, x1: i32) {
+        self.span_lanes::<TEST, BOTTOM, WIDE_LANES>(interp, writes, row, x0, x1)
     }
 
     #[cfg(not(target_arch = "x86_64"))]
-    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
-        self.span_lanes::<TEST, BOTTOM, WIDE_LANES>(interp, row, x0, x1)
+    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, writes: Writes, row: i32, x0: i32, x1: i32) {
+        self.span_lanes::<TEST, BOTTOM, WIDE_LANES>(interp, writes, row, x0, x1)
     }
 
     #[inline(always)]
-    fn span_lanes<const TEST: u8, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
+    fn span_lanes<const TEST: u8, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, writes: Writes, row: i32, x0: i32, x1: i32) {
         let quad_y = (row & !1) as f32;
-        let rows = RowTerms::new(self.ops, quad_y);
+        let rows = RowTerms { quad_y, writes };
         let row_start = self.target.row_start(row);
         // Groups of lanes start at even x (see `quad_x_lanes`); pixels of a group outside
         // x0..x1 are masked off.
@@ -710,7 +713,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const L: usize>(
         if any == 0 {
             return false;
         }
-        if rows.depth_write {
+        if rows.writes.depth {
             for k in 0..L {
                 depth[k] = (z[k] & pass[k]) | (depth[k] & !pass[k]);
             }
@@ -736,7 +739,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const L: usize>(
     let mut rgba = [[0.0f32; L]; 4];
     shader.shade_lanes::<L>(&values, n, &mut rgba);
     let packed = packed_colors(&rgba);
-    let write = rows.color_write;
+    let write = rows.writes.color;
     for k in 0..L {
         let new = packed[k];
         let old = u32::from_le_bytes(color[k]);
@@ -746,23 +749,28 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const L: usize>(
     true
 }
 
-/// What is the same along a row: its quad row, and the writes the fragment operations allow
-/// (looked up once per span rather than per group).
+/// The writes the fragment operations allow, looked up once per primitive rather than per
+/// span or group.
+#[derive(Clone, Copy)]
+struct Writes {
+    /// The bytes of an RGBA pixel glColorMask lets through.
+    color: u32,
+    depth: bool,
+}
+
+impl Writes {
+    #[inline(always)]
+    fn of(ops: &FragmentOps) -> Writes {
+        Writes { color: u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 })), depth: ops.depth_write }
+    }
+}
+
+/// What is the same along a row: its quad row and the writes allowed.
 struct RowTerms {
     /// The y of the row's quads, whose product with a plane's `dady` is its quad-row term
     /// (computed where it is used: the compiler keeps it out of the loop over long spans).
     quad_y: f32,
-    /// The bytes of an RGBA pixel glColorMask lets through.
-    color_write: u32,
-    depth_write: bool,
-}
-
-impl RowTerms {
-    #[inline(always)]
-    fn new(ops: &FragmentOps, quad_y: f32) -> RowTerms {
-        let color_write = u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 }));
-        RowTerms { quad_y, color_write, depth_write: ops.depth_write }
-    }
+    writes: Writes,
 }
 
 #[cfg(test)]
