@@ -244,11 +244,6 @@ impl<'a> PixelTarget<'a> {
         PixelTarget { color: &mut fb.color, depth: &mut fb.depth, stencil: &mut fb.stencil, width, height, first_row: 0 }
     }
 
-    /// The same pixels, borrowed again for a shorter time.
-    pub fn reborrow(&mut self) -> PixelTarget<'_> {
-        PixelTarget { color: self.color, depth: self.depth, stencil: self.stencil, width: self.width, height: self.height, first_row: self.first_row }
-    }
-
     /// The index of the first pixel of raster row `row`, which the caller has clipped to the
     /// target's rows.
     #[inline(always)]
