@@ -433,7 +433,14 @@ pub(crate) trait Spans {
     /// Calls `visitor.span(row, x0, x1)` for every span inside `clip` (clipped to it), top to
     /// bottom.
     fn each_span(&self, clip: RasterClip, visitor: &mut impl SpanVisitor);
+
+    /// Whether the primitive is so tall that its spans are likely long: a hint for choosing
+    /// the span loop (any answer gives the same pixels).
+    fn is_tall(&self) -> bool;
 }
+
+/// Primitives of at least this many rows are [`Spans::is_tall`].
+pub(crate) const TALL_ROWS: i32 = 64;
 
 /// What is done with each span of a primitive: a closure, or a type whose method is inlined
 /// into a walk compiled for AVX2 (a closure written in a function without AVX2 is compiled
@@ -473,11 +480,34 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// (the planes' coefficients in vector registers) is set up once per primitive.
     #[inline(always)]
     fn spans_tested<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
-        if has_avx2() {
-            // SAFETY: the CPU has AVX2.
-            unsafe { self.spans_avx2::<TEST>(interp, spans) }
+        if !has_avx2() {
+            return self.walk::<TEST, false>(interp, spans);
+        }
+        // SAFETY (both): the CPU has AVX2.
+        if spans.is_tall() {
+            unsafe { self.tall_spans_avx2::<TEST>(interp, spans) }
         } else {
-            self.walk::<TEST, false>(interp, spans)
+            unsafe { self.spans_avx2::<TEST>(interp, spans) }
+        }
+    }
+
+    /// The spans of a tall primitive, mostly long: each in a call of its own, whose loop keeps
+    /// the planes in registers (which the walk over short spans, with the quad-row loop beside
+    /// the row loop, has too few for).
+    #[inline(never)]
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn tall_spans_avx2<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
+        let writes = Writes::of(self.ops);
+        spans.each_span(self.clip, &mut |row, x0, x1| self.long_span_avx2::<TEST>(interp, writes, row, x0, x1));
+    }
+
+    #[inline(never)]
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn long_span_avx2<const TEST: u8>(&mut self, interp: &Interpolants, writes: Writes, row: i32, x0: i32, x1: i32) {
+        if row & 1 != 0 {
+            self.span_lanes::<TEST, true, WIDE_LANES>(interp, writes, row, x0, x1)
+        } else {
+            self.span_lanes::<TEST, false, WIDE_LANES>(interp, writes, row, x0, x1)
         }
     }
 

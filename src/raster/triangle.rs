@@ -8,7 +8,7 @@
 //! Both tests are done the way softpipe does them in f32, which makes shared edges watertight:
 //! the two triangles on either side of an edge compute the same edge crossing for each row.
 
-use super::plane::{FragmentSink, Interpolants, Plane, RasterClip, SpanVisitor, Spans};
+use super::plane::{FragmentSink, Interpolants, Plane, RasterClip, SpanVisitor, Spans, TALL_ROWS};
 use super::simd;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
@@ -379,6 +379,11 @@ impl Coverage {
 }
 
 impl Spans for Coverage {
+    #[inline(always)]
+    fn is_tall(&self) -> bool {
+        self.halves[0].2.saturating_add(self.halves[1].2) >= TALL_ROWS
+    }
+
     #[inline(always)]
     fn each_span(&self, clip: RasterClip, visitor: &mut impl SpanVisitor) {
         for (left, right, rows) in &self.halves {
