@@ -244,6 +244,24 @@ impl<'a> PixelTarget<'a> {
         PixelTarget { color: &mut fb.color, depth: &mut fb.depth, stencil: &mut fb.stencil, width, height, first_row: 0 }
     }
 
+    /// The depth and colour of the `N` pixels from `index`, where `row_start(row) <= index`
+    /// and `index + N <= row_start(row) + width` for a row that [`Self::holds_row`] said is
+    /// the target's.
+    #[inline(always)]
+    pub(crate) fn group<const N: usize>(&mut self, index: usize) -> (&mut [u32; N], &mut [[u8; 4]; N]) {
+        debug_assert!(index + N <= self.depth.len() && index + N <= self.color.len());
+        // SAFETY: the pixels index..index + N lie in a row of the target (see above), and both
+        // arrays hold all of the target's rows.
+        unsafe { (&mut *(self.depth.as_mut_ptr().add(index) as *mut [u32; N]), &mut *(self.color.as_mut_ptr().add(index) as *mut [[u8; 4]; N])) }
+    }
+
+    /// Whether the pixels of a row starting at `row_start` are in both arrays (always true of
+    /// a clipped row: checked once per row rather than per group of pixels).
+    #[inline(always)]
+    pub(crate) fn holds_row(&self, row_start: usize) -> bool {
+        row_start.checked_add(self.width).is_some_and(|end| end <= self.depth.len() && end <= self.color.len())
+    }
+
     /// The index of the first pixel of raster row `row`, which the caller has clipped to the
     /// target's rows.
     #[inline(always)]
@@ -378,15 +396,10 @@ const LONG_SPAN: i32 = 16;
 /// `C + k` the same column of the bottom row.
 #[inline(always)]
 fn quad_row_live<const C: usize, const L: usize>(x: i32, top: RowSpan, bottom: RowSpan) -> [u32; L] {
-    let columns = |s: RowSpan| ((s.x0 - x).clamp(0, C as i32) as usize, (s.x1 - x).clamp(0, C as i32) as usize);
-    let mut live = [0; L];
-    for (half, span) in [top, bottom].into_iter().enumerate() {
-        let (first, end) = columns(span);
-        for k in 0..C {
-            live[half * C + k] = LANES_BELOW[end][k] & !LANES_BELOW[first][k];
-        }
-    }
-    live
+    std::array::from_fn(|k| {
+        let (span, column) = if k < C { (top, x + k as i32) } else { (bottom, x + (k - C) as i32) };
+        mask(column >= span.x0 && column < span.x1)
+    })
 }
 
 /// The span loop of [`FragmentSink::spans`] for the common fragment operations. A span of an
@@ -557,6 +570,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         debug_assert!(L == 2 * C && top_row & 1 == 0);
         let rows = RowTerms { quad_y: top_row as f32, writes };
         let starts = [self.target.row_start(top_row), self.target.row_start(top_row + 1)];
+        if !starts.iter().all(|&start| self.target.holds_row(start)) {
+            return;
+        }
         let mut x = top.x0.min(bottom.x0) & !1;
         let end = top.x1.max(bottom.x1);
         while x < end {
@@ -571,9 +587,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 // Masked-off pixels are loaded and stored back unchanged (their rows are this
                 // band's, so no other thread owns them).
                 for (half, &start) in starts.iter().enumerate() {
-                    let at = start + x as usize;
-                    depth[half * C..(half + 1) * C].copy_from_slice(&self.target.depth[at..at + C]);
-                    color[half * C..(half + 1) * C].copy_from_slice(&self.target.color[at..at + C]);
+                    let (d, c) = self.target.group::<C>(start + x as usize);
+                    depth[half * C..(half + 1) * C].copy_from_slice(d);
+                    color[half * C..(half + 1) * C].copy_from_slice(c);
                 }
             } else {
                 for k in (0..L).filter(|&k| live[k] != 0) {
@@ -583,9 +599,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             if shade_lanes::<S, TEST, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color) {
                 if whole {
                     for (half, &start) in starts.iter().enumerate() {
-                        let at = start + x as usize;
-                        self.target.depth[at..at + C].copy_from_slice(&depth[half * C..(half + 1) * C]);
-                        self.target.color[at..at + C].copy_from_slice(&color[half * C..(half + 1) * C]);
+                        let (d, c) = self.target.group::<C>(start + x as usize);
+                        d.copy_from_slice(&depth[half * C..(half + 1) * C]);
+                        c.copy_from_slice(&color[half * C..(half + 1) * C]);
                     }
                 } else {
                     for k in (0..L).filter(|&k| live[k] != 0) {
@@ -659,6 +675,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         let quad_y = (row & !1) as f32;
         let rows = RowTerms { quad_y, writes };
         let row_start = self.target.row_start(row);
+        if !self.target.holds_row(row_start) {
+            return;
+        }
         // Groups of lanes start at even x (see `quad_x_lanes`); pixels of a group outside
         // x0..x1 are masked off.
         let mut x = x0 & !1;
@@ -676,8 +695,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             if x as usize + L <= self.target.width {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
                 // unchanged (they are in the same row, so no other thread owns them).
-                let depth: &mut [u32; L] = (&mut self.target.depth[idx..idx + L]).try_into().unwrap();
-                let color: &mut [[u8; 4]; L] = (&mut self.target.color[idx..idx + L]).try_into().unwrap();
+                let (depth, color) = self.target.group::<L>(idx);
                 shade_lanes::<S, TEST, L>(self.shader, interp, at, &rows, live, depth, color);
             } else {
                 let mut depth = [0; L];
