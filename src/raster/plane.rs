@@ -118,6 +118,11 @@ pub(crate) static NARROW_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic
 #[cfg(test)]
 pub(crate) static ROWS_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
+/// Tests turn the precomputed colour of flat primitives off, to compare it with shading every
+/// fragment (which must give the same bits).
+#[cfg(test)]
+pub(crate) static SHADE_FLAT: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 #[inline(always)]
 fn rows_only() -> bool {
     #[cfg(test)]
@@ -407,28 +412,28 @@ fn quad_row_live<const C: usize, const L: usize>(x: i32, top: RowSpan, bottom: R
 /// of its quads) is covered too; both rows are then shaded together, a quad row at a time,
 /// which fills the lanes better than two short spans do and pays the per-span work once.
 /// `WIDE`: the CPU has AVX2.
-struct QuadRowWalk<'w, 'a, S: FragmentShader, const TEST: u8, const WIDE: bool> {
+struct QuadRowWalk<'w, 'a, S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> {
     sink: &'w mut FragmentSink<'a, S>,
     interp: &'w Interpolants,
-    writes: Writes,
+    prim: PrimitiveTerms,
     /// An even row's span, waiting for the row below it.
     held: Option<(i32, RowSpan)>,
 }
 
-impl<S: FragmentShader, const TEST: u8, const WIDE: bool> SpanVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE> {
+impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> SpanVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT> {
     #[inline(always)]
     fn span(&mut self, row: i32, x0: i32, x1: i32) {
         let span = RowSpan { x0, x1 };
         if let Some((top_row, top)) = self.held.take() {
             if row == top_row + 1 && !(top.is_long() && span.is_long()) && !rows_only() {
-                return self.sink.quad_row::<TEST, WIDE>(self.interp, self.writes, top_row, top, span);
+                return self.sink.quad_row::<TEST, WIDE, FLAT>(self.interp, self.prim, top_row, top, span);
             }
-            self.sink.one_row::<TEST, WIDE>(self.interp, self.writes, top_row, top);
+            self.sink.one_row::<TEST, WIDE, FLAT>(self.interp, self.prim, top_row, top);
         }
         if row & 1 == 0 {
             self.held = Some((row, span));
         } else {
-            self.sink.one_row::<TEST, WIDE>(self.interp, self.writes, row, span);
+            self.sink.one_row::<TEST, WIDE, FLAT>(self.interp, self.prim, row, span);
         }
     }
 }
@@ -493,14 +498,18 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// (the planes' coefficients in vector registers) is set up once per primitive.
     #[inline(always)]
     fn spans_tested<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
+        let prim = PrimitiveTerms::of(self.ops, self.shader, interp);
+        let flat = prim.flat_color.is_some();
         if !has_avx2() {
-            return self.walk::<TEST, false>(interp, spans);
+            return if flat { self.walk::<TEST, false, true>(interp, prim, spans) } else { self.walk::<TEST, false, false>(interp, prim, spans) };
         }
-        // SAFETY (both): the CPU has AVX2.
+        // SAFETY (all): the CPU has AVX2.
         if spans.is_tall() {
-            unsafe { self.tall_spans_avx2::<TEST>(interp, spans) }
+            unsafe { self.tall_spans_avx2::<TEST>(interp, prim, spans) }
+        } else if flat {
+            unsafe { self.spans_avx2::<TEST, true>(interp, prim, spans) }
         } else {
-            unsafe { self.spans_avx2::<TEST>(interp, spans) }
+            unsafe { self.spans_avx2::<TEST, false>(interp, prim, spans) }
         }
     }
 
@@ -509,56 +518,54 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// the row loop, has too few for).
     #[inline(never)]
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
-    unsafe fn tall_spans_avx2<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
-        let writes = Writes::of(self.ops);
-        spans.each_span(self.clip, &mut |row, x0, x1| self.long_span_avx2::<TEST>(interp, writes, row, x0, x1));
+    unsafe fn tall_spans_avx2<const TEST: u8>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
+        spans.each_span(self.clip, &mut |row, x0, x1| self.long_span_avx2::<TEST>(interp, prim, row, x0, x1));
     }
 
     #[inline(never)]
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
-    unsafe fn long_span_avx2<const TEST: u8>(&mut self, interp: &Interpolants, writes: Writes, row: i32, x0: i32, x1: i32) {
+    unsafe fn long_span_avx2<const TEST: u8>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
         if row & 1 != 0 {
-            self.span_lanes::<TEST, true, WIDE_LANES>(interp, writes, row, x0, x1)
+            self.span_lanes::<TEST, false, true, WIDE_LANES>(interp, prim, row, x0, x1)
         } else {
-            self.span_lanes::<TEST, false, WIDE_LANES>(interp, writes, row, x0, x1)
+            self.span_lanes::<TEST, false, false, WIDE_LANES>(interp, prim, row, x0, x1)
         }
     }
 
     #[inline(never)]
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
-    unsafe fn spans_avx2<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
-        self.walk::<TEST, true>(interp, spans)
+    unsafe fn spans_avx2<const TEST: u8, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
+        self.walk::<TEST, true, FLAT>(interp, prim, spans)
     }
 
     #[inline(always)]
-    fn walk<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, spans: &impl Spans) {
+    fn walk<const TEST: u8, const WIDE: bool, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
         let clip = self.clip;
-        let writes = Writes::of(self.ops);
-        let mut walk = QuadRowWalk::<S, TEST, WIDE> { sink: self, interp, writes, held: None };
+        let mut walk = QuadRowWalk::<S, TEST, WIDE, FLAT> { sink: self, interp, prim, held: None };
         spans.each_span(clip, &mut walk);
         if let Some((row, span)) = walk.held {
-            self.one_row::<TEST, WIDE>(interp, writes, row, span);
+            self.one_row::<TEST, WIDE, FLAT>(interp, prim, row, span);
         }
     }
 
     #[inline(always)]
-    fn one_row<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, writes: Writes, row: i32, span: RowSpan) {
+    fn one_row<const TEST: u8, const WIDE: bool, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, span: RowSpan) {
         let RowSpan { x0, x1 } = span;
         match (row & 1 != 0, WIDE && x1 - x0 >= WIDE_SPAN) {
-            (false, false) => self.span_lanes::<TEST, false, LANES>(interp, writes, row, x0, x1),
-            (true, false) => self.span_lanes::<TEST, true, LANES>(interp, writes, row, x0, x1),
-            (false, true) => self.span_lanes::<TEST, false, WIDE_LANES>(interp, writes, row, x0, x1),
-            (true, true) => self.span_lanes::<TEST, true, WIDE_LANES>(interp, writes, row, x0, x1),
+            (false, false) => self.span_lanes::<TEST, FLAT, false, LANES>(interp, prim, row, x0, x1),
+            (true, false) => self.span_lanes::<TEST, FLAT, true, LANES>(interp, prim, row, x0, x1),
+            (false, true) => self.span_lanes::<TEST, false, false, WIDE_LANES>(interp, prim, row, x0, x1),
+            (true, true) => self.span_lanes::<TEST, false, true, WIDE_LANES>(interp, prim, row, x0, x1),
         }
     }
 
     /// Both rows of the quad row whose top row is the even raster row `top_row`.
     #[inline(always)]
-    fn quad_row<const TEST: u8, const WIDE: bool>(&mut self, interp: &Interpolants, writes: Writes, top_row: i32, top: RowSpan, bottom: RowSpan) {
+    fn quad_row<const TEST: u8, const WIDE: bool, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, top_row: i32, top: RowSpan, bottom: RowSpan) {
         if WIDE {
-            self.quad_row_lanes::<TEST, { WIDE_LANES / 2 }, WIDE_LANES>(interp, writes, top_row, top, bottom)
+            self.quad_row_lanes::<TEST, FLAT, { WIDE_LANES / 2 }, WIDE_LANES>(interp, prim, top_row, top, bottom)
         } else {
-            self.quad_row_lanes::<TEST, { LANES / 2 }, LANES>(interp, writes, top_row, top, bottom)
+            self.quad_row_lanes::<TEST, FLAT, { LANES / 2 }, LANES>(interp, prim, top_row, top, bottom)
         }
     }
 
@@ -566,9 +573,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// top row's pixels, lanes `C..L` (`L = 2C`) the same columns of the bottom row. A bottom
     /// pixel's value is its top neighbour's plus `dady`, exactly as [`Plane::at`] adds it.
     #[inline(always)]
-    fn quad_row_lanes<const TEST: u8, const C: usize, const L: usize>(&mut self, interp: &Interpolants, writes: Writes, top_row: i32, top: RowSpan, bottom: RowSpan) {
+    fn quad_row_lanes<const TEST: u8, const FLAT: bool, const C: usize, const L: usize>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, top_row: i32, top: RowSpan, bottom: RowSpan) {
         debug_assert!(L == 2 * C && top_row & 1 == 0);
-        let rows = RowTerms { quad_y: top_row as f32, writes };
+        let rows = RowTerms { quad_y: top_row as f32, prim };
         let starts = [self.target.row_start(top_row), self.target.row_start(top_row + 1)];
         if !starts.iter().all(|&start| self.target.holds_row(start)) {
             return;
@@ -596,7 +603,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     (depth[k], color[k]) = (self.target.depth[pixel(k)], self.target.color[pixel(k)]);
                 }
             }
-            if shade_lanes::<S, TEST, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color) {
+            if shade_lanes::<S, TEST, FLAT, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color) {
                 if whole {
                     for (half, &start) in starts.iter().enumerate() {
                         let (d, c) = self.target.group::<C>(start + x as usize);
@@ -650,30 +657,30 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// A span in groups of [`LANES`], or of [`WIDE_LANES`] when it is long and AVX2 is there.
     #[inline(always)]
     fn span_tested<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32) {
-        let writes = Writes::of(self.ops);
+        let prim = PrimitiveTerms::writes_of(self.ops);
         if x1 - x0 >= WIDE_SPAN && has_avx2() {
             // SAFETY: the CPU has AVX2.
-            unsafe { self.span_avx2::<TEST, BOTTOM>(interp, writes, row, x0, x1) }
+            unsafe { self.span_avx2::<TEST, BOTTOM>(interp, prim, row, x0, x1) }
         } else {
-            self.span_lanes::<TEST, BOTTOM, LANES>(interp, writes, row, x0, x1)
+            self.span_lanes::<TEST, false, BOTTOM, LANES>(interp, prim, row, x0, x1)
         }
     }
 
     #[target_feature(enable = "avx2")]
     #[cfg(target_arch = "x86_64")]
-    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, writes: Writes, row: i32, x0: i32, x1: i32) {
-        self.span_lanes::<TEST, BOTTOM, WIDE_LANES>(interp, writes, row, x0, x1)
+    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
+        self.span_lanes::<TEST, false, BOTTOM, WIDE_LANES>(interp, prim, row, x0, x1)
     }
 
     #[cfg(not(target_arch = "x86_64"))]
-    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, writes: Writes, row: i32, x0: i32, x1: i32) {
-        self.span_lanes::<TEST, BOTTOM, WIDE_LANES>(interp, writes, row, x0, x1)
+    unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
+        self.span_lanes::<TEST, false, BOTTOM, WIDE_LANES>(interp, prim, row, x0, x1)
     }
 
     #[inline(always)]
-    fn span_lanes<const TEST: u8, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, writes: Writes, row: i32, x0: i32, x1: i32) {
+    fn span_lanes<const TEST: u8, const FLAT: bool, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
         let quad_y = (row & !1) as f32;
-        let rows = RowTerms { quad_y, writes };
+        let rows = RowTerms { quad_y, prim };
         let row_start = self.target.row_start(row);
         if !self.target.holds_row(row_start) {
             return;
@@ -696,7 +703,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
                 // unchanged (they are in the same row, so no other thread owns them).
                 let (depth, color) = self.target.group::<L>(idx);
-                shade_lanes::<S, TEST, L>(self.shader, interp, at, &rows, live, depth, color);
+                shade_lanes::<S, TEST, FLAT, L>(self.shader, interp, at, &rows, live, depth, color);
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
@@ -704,7 +711,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     depth[k] = self.target.depth[idx + k];
                     color[k] = self.target.color[idx + k];
                 }
-                shade_lanes::<S, TEST, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color);
+                shade_lanes::<S, TEST, FLAT, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color);
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     self.target.color[idx + k] = color[k];
@@ -736,7 +743,7 @@ fn varyings_read<S: FragmentShader>(interp: &Interpolants) -> usize {
 /// values at the lanes (whichever pixels they are).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn shade_lanes<S: FragmentShader, const TEST: u8, const L: usize>(
+fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usize>(
     shader: &S,
     interp: &Interpolants,
     at: impl Fn(&Plane) -> Lanes<L>,
@@ -756,12 +763,26 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const L: usize>(
         if any == 0 {
             return false;
         }
-        if rows.writes.depth {
+        if rows.prim.depth_write {
             for k in 0..L {
                 depth[k] = (z[k] & pass[k]) | (depth[k] & !pass[k]);
             }
         }
     }
+    let packed = if FLAT { [rows.prim.flat_color.unwrap_or(0); L] } else { shaded_colors::<S, L>(shader, interp, &at) };
+    let write = rows.prim.color_write;
+    for k in 0..L {
+        let new = packed[k];
+        let old = u32::from_le_bytes(color[k]);
+        let keep = !(pass[k] & write);
+        color[k] = ((new & !keep) | (old & keep)).to_le_bytes();
+    }
+    true
+}
+
+/// The packed colours the shader gives the lanes (whose plane values `at` gives).
+#[inline(always)]
+fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>) -> [u32; L] {
     let n = varyings_read::<S>(interp);
     // Varyings past `n` stay zero. Declared here, per group, so that the compiler sees every
     // use: with a shader's fixed count the array becomes registers and is never cleared.
@@ -781,31 +802,58 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const L: usize>(
     }
     let mut rgba = [[0.0f32; L]; 4];
     shader.shade_lanes::<L>(&values, n, &mut rgba);
-    let packed = packed_colors(&rgba);
-    let write = rows.writes.color;
-    for k in 0..L {
-        let new = packed[k];
-        let old = u32::from_le_bytes(color[k]);
-        let keep = !(pass[k] & write);
-        color[k] = ((new & !keep) | (old & keep)).to_le_bytes();
-    }
-    true
+    packed_colors(&rgba)
 }
 
-/// The writes the fragment operations allow, looked up once per primitive rather than per
-/// span or group.
+/// What is the same for a whole primitive, looked up once rather than per span or group: the
+/// writes the fragment operations allow, and the colour of every fragment when it is constant.
 #[derive(Clone, Copy)]
-struct Writes {
+struct PrimitiveTerms {
     /// The bytes of an RGBA pixel glColorMask lets through.
-    color: u32,
-    depth: bool,
+    color_write: u32,
+    depth_write: bool,
+    /// The packed colour of every fragment, for constant varyings (flat shading; see
+    /// [`flat_color`]): the span loops for `FLAT` use it instead of shading.
+    flat_color: Option<u32>,
 }
 
-impl Writes {
+impl PrimitiveTerms {
     #[inline(always)]
-    fn of(ops: &FragmentOps) -> Writes {
-        Writes { color: u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 })), depth: ops.depth_write }
+    fn of<S: FragmentShader>(ops: &FragmentOps, shader: &S, interp: &Interpolants) -> PrimitiveTerms {
+        PrimitiveTerms { flat_color: flat_color(shader, interp), ..Self::writes_of(ops) }
     }
+
+    /// The writes only, for span loops that shade every fragment.
+    #[inline(always)]
+    fn writes_of(ops: &FragmentOps) -> PrimitiveTerms {
+        let color_write = u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 }));
+        PrimitiveTerms { color_write, depth_write: ops.depth_write, flat_color: None }
+    }
+}
+
+/// The packed colour of every fragment when the varyings the shader reads are constant: not
+/// divided by w, and planes whose slopes are +0 exactly. Every lane's value is then
+/// `(a0 + 0) + 0` (its column and quad row are at least 0, so `dadx * quad_x` and the row term
+/// are +0, and adding `dadx` or `dady` again changes nothing), so one group shaded here gives
+/// the colour each group would compute, bit for bit.
+#[inline(always)]
+fn flat_color<S: FragmentShader>(shader: &S, interp: &Interpolants) -> Option<u32> {
+    let n = varyings_read::<S>(interp);
+    let constant = |p: &Plane| p.dadx.to_bits() == 0 && p.dady.to_bits() == 0;
+    if interp.perspective || !interp.varyings[..n].iter().all(constant) {
+        return None;
+    }
+    #[cfg(test)]
+    if SHADE_FLAT.load(std::sync::atomic::Ordering::Relaxed) {
+        return None;
+    }
+    let mut values = [[0.0f32; LANES]; MAX_VARYINGS];
+    for (lanes, plane) in values.iter_mut().zip(&interp.varyings[..n]) {
+        *lanes = [(plane.a0 + 0.0) + 0.0; LANES];
+    }
+    let mut rgba = [[0.0f32; LANES]; 4];
+    shader.shade_lanes::<LANES>(&values, n, &mut rgba);
+    Some(packed_colors(&rgba)[0])
 }
 
 /// What is the same along a row: its quad row and the writes allowed.
@@ -813,7 +861,7 @@ struct RowTerms {
     /// The y of the row's quads, whose product with a plane's `dady` is its quad-row term
     /// (computed where it is used: the compiler keeps it out of the loop over long spans).
     quad_y: f32,
-    writes: Writes,
+    prim: PrimitiveTerms,
 }
 
 #[cfg(test)]

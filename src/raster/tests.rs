@@ -530,3 +530,41 @@ fn quad_rows_and_single_rows_give_the_same_bytes() {
         assert!(quads.color == rows.color && quads.depth == rows.depth, "narrow lanes: {narrow}");
     }
 }
+
+#[test]
+fn flat_colour_computed_once_equals_every_fragment_shaded() {
+    use std::sync::atomic::Ordering;
+    // Flat triangles from slivers to 30 pixels, their colours probing the conversion's edges
+    // (signed zeros, NaN, infinities, out of range, rounding boundaries).
+    let specials = [0.0, -0.0, 1.0, 0.5 / 255.0, 254.5 / 255.0, f32::NAN, f32::INFINITY, -1.0, 2.0, 0.3];
+    let mut seed = 7u32;
+    let mut rnd = move || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as f32 / (1u32 << 24) as f32
+    };
+    let mut tris = Vec::new();
+    for i in 0..400 {
+        let size = [0.8, 2.0, 5.0, 12.0, 30.0][i % 5];
+        let (cx, cy) = (rnd() * 44.0 - 2.0, rnd() * 34.0 - 2.0);
+        let rgba = std::array::from_fn(|c| specials[(i * 3 + c * 7) % specials.len()]);
+        let mut v = || vertex(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 1.0 + rnd(), rgba);
+        tris.push([v(), v(), v()]);
+    }
+    let draw = |shade_flat: bool, narrow: bool, ops: &FragmentOps| {
+        super::plane::SHADE_FLAT.store(shade_flat, Ordering::Relaxed);
+        super::plane::NARROW_ONLY.store(narrow, Ordering::Relaxed);
+        let mut fb = Framebuffer::new(41, 31);
+        draw_triangles(&mut fb, &tris, Shading::Flat, ops);
+        super::plane::SHADE_FLAT.store(false, Ordering::Relaxed);
+        super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
+        fb
+    };
+    let tested = FragmentOps { depth_test: Some(DepthFunc::LessEqual), ..Default::default() };
+    for ops in [FragmentOps::default(), tested] {
+        for narrow in [false, true] {
+            let (once, every) = (draw(false, narrow, &ops), draw(true, narrow, &ops));
+            assert!(once.color.iter().filter(|&&c| c != [0; 4]).count() > 200, "the triangles cover the frame");
+            assert!(once.color == every.color && once.depth == every.depth, "narrow lanes: {narrow}, {ops:?}");
+        }
+    }
+}
