@@ -120,8 +120,15 @@ fn bands_touched(lo: f32, hi: f32, kind: Kind, margin: f32, height: f32, bands: 
     band(lo).min(bands)..(band(hi) + 1).min(bands)
 }
 
+/// The box of a triangle: [`WindowBounds::of`] on copies of its positions alone (which is
+/// all it reads, so that only they are loaded).
+#[inline(always)]
+fn window_bounds(v: [&RasterVertex; 3]) -> WindowBounds {
+    WindowBounds::of(&v.map(|p| RasterVertex { x: p.x, y: p.y, ..RasterVertex::default() }))
+}
+
 /// The lowest and highest y of `v`, or NaN for both when one is NaN.
-fn y_range<const N: usize>(v: &[RasterVertex; N]) -> (f32, f32) {
+fn y_range<const N: usize>(v: [&RasterVertex; N]) -> (f32, f32) {
     if v.iter().any(|p| p.y.is_nan()) {
         return (f32::NAN, f32::NAN);
     }
@@ -153,27 +160,46 @@ struct VertexFloats {
 
 impl VertexFloats {
     /// Appends the vertices with their first `count` varyings; returns where they start.
-    fn push<const N: usize>(&mut self, v: &[RasterVertex; N], count: usize) -> usize {
+    #[inline(always)]
+    fn push<const N: usize>(&mut self, v: [&RasterVertex; N], count: usize) -> usize {
         let start = self.used;
         let room = start + N * VERTEX_FLOATS;
         if self.floats.len() < room {
-            self.floats.resize(room.max(2 * self.floats.len()), 0.0);
+            self.grow(room);
         }
         let count = count.min(MAX_VARYINGS);
         let stride = 4 + count;
-        for (k, vertex) in v.iter().enumerate() {
-            let at = start + k * stride;
-            let whole = &mut self.floats[at..at + VERTEX_FLOATS];
-            whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
-            // Most states interpolate a colour and no more: copy only its 4 varyings for them.
-            if count <= COLOR_VARYINGS {
-                whole[4..4 + COLOR_VARYINGS].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
-            } else {
-                whole[4..].copy_from_slice(&vertex.varyings);
+        // One bounds check for the room of all N whole vertices.
+        let Some(dest) = self.floats.get_mut(start..room) else { return start };
+        if count == COLOR_VARYINGS {
+            // Most states interpolate a colour and no more: a fixed stride, so that every
+            // vertex's place is a constant offset into `dest`.
+            for (k, vertex) in v.iter().enumerate() {
+                let at = k * (4 + COLOR_VARYINGS);
+                dest[at..at + 4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
+                dest[at + 4..at + 4 + COLOR_VARYINGS].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
+            }
+        } else {
+            for (k, vertex) in v.iter().enumerate() {
+                let at = k * stride;
+                let whole = &mut dest[at..at + VERTEX_FLOATS];
+                whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
+                if count <= COLOR_VARYINGS {
+                    whole[4..4 + COLOR_VARYINGS].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
+                } else {
+                    whole[4..].copy_from_slice(&vertex.varyings);
+                }
             }
         }
         self.used = start + N * stride;
         start
+    }
+
+    /// Makes room for at least `room` floats (doubling, so that it is rare).
+    #[cold]
+    #[inline(never)]
+    fn grow(&mut self, room: usize) {
+        self.floats.resize(room.max(2 * self.floats.len()), 0.0);
     }
 
     fn queued(&self) -> &[f32] {
@@ -460,7 +486,8 @@ impl Deferred {
     }
 
     /// Queues a primitive that may touch `bands`.
-    fn push<const N: usize>(&mut self, kind: Kind, v: &[RasterVertex; N], size: f32, shading: Shading, state: StateId, bands: Range<usize>) {
+    #[inline(always)]
+    fn push<const N: usize>(&mut self, kind: Kind, v: [&RasterVertex; N], size: f32, shading: Shading, state: StateId, bands: Range<usize>) {
         if bands.is_empty() {
             return;
         }
@@ -475,7 +502,7 @@ impl Deferred {
     }
 
     /// Queues a line or a point.
-    fn push_reaching<const N: usize>(&mut self, kind: Kind, v: &[RasterVertex; N], size: f32, shading: Shading, state: StateId) {
+    fn push_reaching<const N: usize>(&mut self, kind: Kind, v: [&RasterVertex; N], size: f32, shading: Shading, state: StateId) {
         let (lo, hi) = y_range(v);
         let bands = bands_touched(lo, hi, kind, size.abs() * 0.5, self.height, self.batch.bins.len());
         self.push(kind, v, size, shading, state, bands);
@@ -485,8 +512,8 @@ impl Deferred {
     /// smaller than a pixel do: 15% of the bench's `fine` scene), so that it is dropped here
     /// rather than queued and set up in a band job. (A NaN y that the box skipped bins the
     /// triangle by its other vertices: it draws nothing anyway.)
-    pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading, state: StateId) {
-        let b = WindowBounds::of(v);
+    pub fn triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
+        let b = window_bounds(v);
         if misses_every_pixel_centre(&b, self.height) {
             return;
         }
@@ -495,11 +522,11 @@ impl Deferred {
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId) {
-        self.push_reaching(Kind::Line, v, width, shading, state);
+        self.push_reaching(Kind::Line, v.each_ref(), width, shading, state);
     }
 
     pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading, state: StateId) {
-        self.push_reaching(Kind::Point, std::array::from_ref(v), size, shading, state);
+        self.push_reaching(Kind::Point, [v], size, shading, state);
     }
 
     /// Draws every queued primitive into `pixels` (a framebuffer of `width` x `height`) on the

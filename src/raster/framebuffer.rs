@@ -82,8 +82,10 @@ impl Framebuffer {
         self.queue.is_valid(id)
     }
 
-    /// Queues a triangle (GL window coordinates; either winding, culling is the caller's).
-    pub fn queue_triangle(&mut self, v: &[RasterVertex; 3], shading: Shading, state: StateId) {
+    /// Queues a triangle (GL window coordinates; either winding, culling is the caller's). By
+    /// reference, so that vertices shared by several triangles need not be gathered into a
+    /// copy of each; the queue copies the floats the state rasterizes.
+    pub fn queue_triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
         self.make_room();
         self.queue.triangle(v, shading, state);
     }

@@ -460,7 +460,7 @@ fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: u
                 r.point(immediate, &tri[2], (i % 4) as f32 + 1.0, &prim, &ColorShader);
             }
             _ => {
-                fb.queue_triangle(&tri, shading, *id);
+                fb.queue_triangle(tri.each_ref(), shading, *id);
                 r.triangle(immediate, &tri, &prim, &ColorShader);
             }
         }

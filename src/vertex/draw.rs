@@ -286,22 +286,38 @@ impl PrimitiveStages {
     }
 
     /// A triangle when every polygon is filled without offset (so no edge flags matter): one
-    /// wholly inside takes the straight path, any other the general one.
+    /// wholly inside takes the straight path, any other the general one. On the straight path
+    /// the window vertices are queued as they are when nothing changes their varyings; under
+    /// GL_FLAT only vertex 0's are read (see [`Shading::Flat`]), so only it is copied.
     #[inline(always)]
     fn filled_triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
         if codes[v[0]] | codes[v[1]] | codes[v[2]] != 0 {
             return self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, target);
         }
-        let color_only = state.layout.carried <= COLOR_ATTRIBS;
-        let tri = &mut self.triangle;
-        for (to, &i) in tri.iter_mut().zip(&v) {
-            copy_window_vertex(to, &self.window[i], color_only);
-        }
-        let Some(front) = facing(signed_area(tri), state) else { return };
-        let shading = prepare_varyings(tri, &verts[provoking], front, state);
+        let window = &self.window;
+        let tri = [&window[v[0]], &window[v[1]], &window[v[2]]];
+        let Some(front) = facing(signed_area(&tri), state) else { return };
         self.stipple.reset();
         let Some(id) = self.ids.polygon(!front) else { return };
-        target.fb.queue_triangle(&self.triangle, shading, id);
+        let back_colors = state.layout.two_sided && !front;
+        let color_only = state.layout.carried <= COLOR_ATTRIBS;
+        match (state.ops.fog.is_some(), state.flat && !state.layout.per_pixel_lighting) {
+            (false, false) if !back_colors => target.fb.queue_triangle(tri, Shading::Smooth, id),
+            (false, true) => {
+                let first = &mut self.triangle[0];
+                (first.x, first.y, first.z, first.inv_w) = (tri[0].x, tri[0].y, tri[0].z, tri[0].inv_w);
+                copy_attributes(&mut first.varyings, &flat_attributes(&verts[provoking], back_colors), color_only);
+                target.fb.queue_triangle([&self.triangle[0], tri[1], tri[2]], Shading::Flat, id);
+            }
+            _ => {
+                let copies = &mut self.triangle;
+                for (to, from) in copies.iter_mut().zip(tri) {
+                    copy_window_vertex(to, from, color_only);
+                }
+                let shading = prepare_varyings(copies, &verts[provoking], front, state);
+                target.fb.queue_triangle(self.triangle.each_ref(), shading, id);
+            }
+        }
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -352,7 +368,7 @@ impl PrimitiveStages {
             if let Some(off) = &offset {
                 offset_in_order(off, tri, order);
             }
-            target.fb.queue_triangle(tri, shading, id);
+            target.fb.queue_triangle(tri.each_ref(), shading, id);
         };
         if let Ok(tri) = <&mut [RasterVertex; 3]>::try_from(&mut *window) {
             // A triangle is drawn from the caller's copy, as it is.
@@ -458,10 +474,7 @@ fn prepare_varyings(window: &mut [RasterVertex], provoking: &ClipVertex, front: 
         window.iter_mut().for_each(|w| fog::place_for_raster(&mut w.varyings, &state.layout));
     }
     if state.flat && !state.layout.per_pixel_lighting {
-        let mut flat = provoking.attrs;
-        if back_colors {
-            select_back_colors(&mut flat);
-        }
+        let flat = flat_attributes(provoking, back_colors);
         for w in window.iter_mut() {
             set_flat(&mut w.varyings, &flat, fogged, &state.layout);
         }
@@ -469,6 +482,17 @@ fn prepare_varyings(window: &mut [RasterVertex], provoking: &ClipVertex, front: 
     } else {
         Shading::Smooth
     }
+}
+
+/// The attributes GL_FLAT gives every vertex of a primitive: the provoking vertex's, its back
+/// colours in the front slots when `back_colors`.
+#[inline(always)]
+fn flat_attributes(provoking: &ClipVertex, back_colors: bool) -> [f32; MAX_VARYINGS] {
+    let mut flat = provoking.attrs;
+    if back_colors {
+        select_back_colors(&mut flat);
+    }
+    flat
 }
 
 /// Gives a vertex the provoking vertex's attributes for GL_FLAT (only its colours with fog).
@@ -499,8 +523,11 @@ fn offset_in_order(off: &PolygonOffset, tri: &mut [RasterVertex; 3], order: [usi
 /// Twice the signed area of a window-space polygon (positive when counter-clockwise): the
 /// cross products of its edges summed in order, the closing edge last.
 #[inline(always)]
-fn signed_area(poly: &[RasterVertex]) -> f32 {
-    let cross = |a: &RasterVertex, b: &RasterVertex| a.x * b.y - b.x * a.y;
+fn signed_area<V: std::borrow::Borrow<RasterVertex>>(poly: &[V]) -> f32 {
+    let cross = |a: &V, b: &V| {
+        let (a, b) = (a.borrow(), b.borrow());
+        a.x * b.y - b.x * a.y
+    };
     let (Some(first), Some(last)) = (poly.first(), poly.last()) else { return 0.0 };
     poly.windows(2).fold(0.0, |sum, e| sum + cross(&e[0], &e[1])) + cross(last, first)
 }
