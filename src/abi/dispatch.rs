@@ -58,6 +58,24 @@ pub fn with_context<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
     result
 }
 
+/// The fast path of the per-vertex calls: runs `f` on the current context, unless there is
+/// none or a call is in flight, and says whether it did and `f` handled the call (when not,
+/// the caller goes through [`with_context`]). Without the panic guard and the re-entry flag,
+/// which cost more than the call itself: `f` must be a few plain moves that cannot panic and
+/// call nothing (the guard exists for everything else).
+#[inline(always)]
+pub fn try_with_context(f: impl FnOnce(&mut Context) -> bool) -> bool {
+    if IN_CALL.load(Ordering::Relaxed) {
+        return false;
+    }
+    // SAFETY: no call is in flight, so no other borrow of the context is live, and `f` calls
+    // nothing that could start one.
+    match unsafe { (*CURRENT.0.get()).as_deref_mut() } {
+        Some(ctx) => f(ctx),
+        None => false,
+    }
+}
+
 /// Whether a context is current.
 pub fn has_context() -> bool {
     // SAFETY: a read of the Option's discriminant while no call is in flight.

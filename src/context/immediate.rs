@@ -40,14 +40,34 @@ impl Context {
             // the new vertex, rather than kept on the stack across a call.
             grow(vertices);
         }
-        let current = &self.current;
-        vertices.push(ObjectVertex {
-            position,
-            normal: current.normal,
-            color: current.color,
-            texcoord: current.texcoord,
-            edge_flag: current.edge_flag,
-        });
+        vertices.push(self.current.vertex_at(position));
+    }
+
+    /// glVertex's fast path (see `abi::dispatch::try_with_context`): emits the vertex when it
+    /// is executed, not recorded, and its batch has room; false, having done nothing, when not.
+    /// Panics and calls nothing.
+    #[inline(always)]
+    pub fn try_vertex(&mut self, position: Vec4) -> bool {
+        if self.lists.is_compiling() {
+            return false;
+        }
+        let Some(batch) = self.batch.as_mut() else { return false };
+        let vertices = &mut batch.vertices;
+        let Some(slot) = vertices.spare_capacity_mut().first_mut() else { return false };
+        slot.write(self.current.vertex_at(position));
+        // SAFETY: the element past the end (within the capacity) was just written.
+        unsafe { vertices.set_len(vertices.len() + 1) };
+        true
+    }
+
+    /// glNormal's fast path (see [`Self::try_vertex`]).
+    #[inline(always)]
+    pub fn try_normal(&mut self, normal: Vec3) -> bool {
+        if self.lists.is_compiling() {
+            return false;
+        }
+        self.normal(normal);
+        true
     }
 
     #[inline]

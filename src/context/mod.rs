@@ -45,6 +45,14 @@ pub struct CurrentAttribs {
     pub edge_flag: bool,
 }
 
+impl CurrentAttribs {
+    /// The vertex glVertex(position) emits.
+    #[inline(always)]
+    pub fn vertex_at(&self, position: Vec4) -> ObjectVertex {
+        ObjectVertex { position, normal: self.normal, color: self.color, texcoord: self.texcoord, edge_flag: self.edge_flag }
+    }
+}
+
 impl Default for CurrentAttribs {
     fn default() -> Self {
         CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::W, edge_flag: true }

@@ -8,6 +8,7 @@
 
 use super::super::types::*;
 use super::submit;
+use crate::abi::dispatch::try_with_context;
 use crate::context::command::Command;
 use glam::{Vec3, Vec4};
 
@@ -49,9 +50,21 @@ fn padded<T: ByValue, const N: usize>(a: [T; N], default: Vec4) -> Vec4 {
     Vec4::from_array(v)
 }
 
-#[inline]
+/// The way of a per-vertex call that its fast path does not take (a list being compiled, a
+/// full batch, no batch, no context, a call in flight): out of line, so that the fast path
+/// saves no registers for it.
+#[cold]
+#[inline(never)]
+fn submit_slowly(command: Command) {
+    submit!(command)
+}
+
+#[inline(always)]
 fn vertex<T: ByValue, const N: usize>(a: [T; N]) {
-    submit!(Command::Vertex { position: padded(a, Vec4::new(0.0, 0.0, 0.0, 1.0)) })
+    let position = padded(a, Vec4::new(0.0, 0.0, 0.0, 1.0));
+    if !try_with_context(|c| c.try_vertex(position)) {
+        submit_slowly(Command::Vertex { position })
+    }
 }
 #[inline]
 unsafe fn vertex_v<T: ByValue, const N: usize>(v: *const T) {
@@ -77,9 +90,12 @@ fn color<T: Normalized, const N: usize>(a: [T; N]) {
 unsafe fn color_v<T: Normalized, const N: usize>(v: *const T) {
     if let Some(a) = read::<T, N>(v) { color(a) }
 }
-#[inline]
+#[inline(always)]
 fn normal<T: Normalized>(a: [T; 3]) {
-    submit!(Command::Normal { normal: Vec3::new(a[0].normalized(), a[1].normalized(), a[2].normalized()) })
+    let normal = Vec3::new(a[0].normalized(), a[1].normalized(), a[2].normalized());
+    if !try_with_context(|c| c.try_normal(normal)) {
+        submit_slowly(Command::Normal { normal })
+    }
 }
 #[inline]
 unsafe fn normal_v<T: Normalized>(v: *const T) {
@@ -210,3 +226,94 @@ pub extern "C" fn glEnd() {
 #[no_mangle] pub unsafe extern "C" fn glRectfv(v1: *const GLfloat, v2: *const GLfloat) { rect_v(v1, v2) }
 #[no_mangle] pub extern "C" fn glRectd(x1: GLdouble, y1: GLdouble, x2: GLdouble, y2: GLdouble) { rect([x1, y1, x2, y2]) }
 #[no_mangle] pub unsafe extern "C" fn glRectdv(v1: *const GLdouble, v2: *const GLdouble) { rect_v(v1, v2) }
+
+#[cfg(test)]
+mod tests {
+    use super::super::*;
+    use crate::abi::types::*;
+    use crate::context::command::Command;
+    use glam::{Vec3, Vec4};
+    use crate::abi::dispatch::{make_current, with_context};
+    use crate::abi::enums::*;
+    use crate::context::Context;
+
+    const SIZE: usize = 24;
+
+    /// How a test feeds the vertices: through the entry points (their fast path), or as
+    /// commands submitted to the context (the path the fast one stands in for).
+    #[derive(Clone, Copy, Debug)]
+    enum Calls {
+        EntryPoints,
+        Submitted,
+    }
+
+    fn normal(calls: Calls, n: [f32; 3]) {
+        match calls {
+            Calls::EntryPoints => glNormal3f(n[0], n[1], n[2]),
+            Calls::Submitted => with_context(|c| c.submit(Command::Normal { normal: Vec3::from_array(n) })),
+        }
+    }
+
+    fn vertex(calls: Calls, p: [f32; 3]) {
+        match calls {
+            Calls::EntryPoints => glVertex3f(p[0], p[1], p[2]),
+            Calls::Submitted => with_context(|c| c.submit(Command::Vertex { position: Vec4::new(p[0], p[1], p[2], 1.0) })),
+        }
+    }
+
+    /// A lit strip of 150 vertices (more than a batch first holds), a vertex outside
+    /// glBegin/glEnd (ignored) and a normal set there (it lights the next batch).
+    fn lit_strip(calls: Calls) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for i in 0..150 {
+            let t = i as f32 / 149.0;
+            normal(calls, [t - 0.5, 0.3, 1.0 - t]);
+            vertex(calls, [2.0 * t - 1.0, if i % 2 == 0 { -0.6 } else { 0.1 }, 0.0]);
+        }
+        glEnd();
+        vertex(calls, [0.0, 0.0, 0.0]);
+        normal(calls, [0.0, -1.0, 0.3]);
+        glBegin(GL_TRIANGLES);
+        for p in [[-0.9, 0.3, 0.0], [0.9, 0.3, 0.0], [0.0, 0.95, 0.0]] {
+            vertex(calls, p);
+        }
+        glEnd();
+    }
+
+    /// The frame `draw` makes on a fresh lit context, and the GL error after it.
+    fn frame(draw: impl Fn()) -> (Vec<u8>, GLenum) {
+        make_current(Some(Context::new(SIZE, SIZE)));
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        draw();
+        let error = glGetError();
+        let mut rgba = vec![0u8; SIZE * SIZE * 4];
+        // SAFETY: room for SIZE x SIZE RGBA bytes.
+        unsafe { glReadPixels(0, 0, SIZE as GLsizei, SIZE as GLsizei, GL_RGBA, GL_UNSIGNED_BYTE, rgba.as_mut_ptr().cast()) };
+        make_current(None);
+        (rgba, error)
+    }
+
+    #[test]
+    fn fast_per_vertex_calls_draw_and_record_as_submitted_commands() {
+        let submitted = frame(|| lit_strip(Calls::Submitted));
+        assert_eq!(submitted.1, GL_NO_ERROR);
+        let lit = submitted.0.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count();
+        assert!(lit > SIZE * SIZE / 4, "only {lit} pixels drawn");
+        assert!(frame(|| lit_strip(Calls::EntryPoints)) == submitted, "immediate");
+        let listed = |mode: GLenum, call: bool| {
+            frame(|| {
+                glNewList(1, mode);
+                lit_strip(Calls::EntryPoints);
+                glEndList();
+                if call {
+                    glCallList(1);
+                }
+            })
+        };
+        let blank = (vec![0u8; SIZE * SIZE * 4], GL_NO_ERROR);
+        assert!(listed(GL_COMPILE, false) == blank, "compiled, not drawn");
+        assert!(listed(GL_COMPILE, true) == submitted, "compiled, then called");
+        assert!(listed(GL_COMPILE_AND_EXECUTE, false) == submitted, "compiled and executed");
+    }
+}
