@@ -7,7 +7,7 @@
 use super::line::{draw_thin_line, is_wide, wide_line_triangles};
 use super::plane::{FragmentSink, PixelTarget, RasterClip};
 use super::point::draw_square_point;
-use super::triangle::{draw_triangle, RasterPoint};
+use super::triangle::{draw_binned_triangle, draw_triangle, RasterPoint};
 use super::{FragmentOps, FragmentShader, Framebuffer, PixelRect, Primitive, RasterVertex, Shading, MAX_VARYINGS};
 
 /// Draws primitives at once, for callers that want no deferral (tests, tools). GL contexts
@@ -60,20 +60,8 @@ impl<S: FragmentShader> DrawInto<'_, S> {
     /// [`DrawInto::triangle`] for vertices already in raster space.
     #[inline]
     pub fn raster_triangle(&mut self, points: &[RasterPoint; 3], shading: Shading) {
-        let clip = self.sink.clip;
-        if clip.is_empty() {
-            return;
-        }
-        // A triangle whose rows all lie a pixel or more outside the clip rectangle's (as in a
-        // band it was binned into for a neighbouring row) needs no setup. NaNs compare false
-        // and go on to the setup, which rejects them.
-        let top = points[0].y.min(points[1].y).min(points[2].y);
-        let bottom = points[0].y.max(points[1].y).max(points[2].y);
-        if bottom + 1.0 < clip.min_y as f32 || top - 1.0 > clip.max_y as f32 {
-            return;
-        }
         let count = self.count();
-        draw_triangle(points, shading, count, &mut self.sink);
+        draw_binned_triangle(points, shading, count, &mut self.sink);
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {

@@ -262,19 +262,41 @@ fn sort_by_y<'v, 'a>(v: &'v [RasterPoint<'a>; 3]) -> [&'v RasterPoint<'a>; 3] {
 /// pixels as drawing once. Nothing is drawn for a zero or non-finite area.
 #[inline(always)]
 pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
+    if sink.clip.is_empty() {
+        return;
+    }
+    draw_sorted(&sort_by_y(v), v, shading, varying_count, sink);
+}
+
+/// [`draw_triangle`] for a triangle binned by its rows, that may lie wholly outside the clip
+/// rectangle's (as in a band it was binned into for a neighbouring row): one whose rows all
+/// lie a pixel or more outside is skipped once its vertices are sorted, before any setup.
+#[inline(always)]
+pub(crate) fn draw_binned_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
     let clip = sink.clip;
     if clip.is_empty() {
         return;
     }
     let p = sort_by_y(v);
-    let Some((edges, coverage)) = edges_of(&p) else { return };
+    // NaNs compare false and go on to the setup, which rejects them.
+    if p[2].y + 1.0 < clip.min_y as f32 || p[0].y - 1.0 > clip.max_y as f32 {
+        return;
+    }
+    draw_sorted(&p, v, shading, varying_count, sink);
+}
+
+/// Draws the triangle `v` with its vertices `p` sorted by [`sort_by_y`].
+#[inline(always)]
+fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
+    let clip = sink.clip;
+    let Some((edges, coverage)) = edges_of(p) else { return };
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
     // has no row in the other: neither needs its planes.
     if coverage.any_span(clip) {
         // Built here and only borrowed after, never moved (it is a few hundred bytes): its
         // planes are written in place.
         let mut interp = Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false };
-        set_interpolants(&mut interp, &p, &edges, v, shading, varying_count);
+        set_interpolants(&mut interp, p, &edges, v, shading, varying_count);
         sink.spans(&interp, &coverage);
     }
 }
@@ -330,7 +352,8 @@ fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], e: &Sorted
             let count = count.min(MAX_VARYINGS);
             (interp.z, interp.w, interp.count, interp.perspective) = (z, w, count, true);
             let varyings = &mut interp.varyings;
-            let [a, b, c] = [0, 1, 2].map(|k| &p[k].varyings[..count]);
+            // Not `[0, 1, 2].map(..)`, which is a call.
+            let (a, b, c) = (&p[0].varyings[..count], &p[1].varyings[..count], &p[2].varyings[..count]);
             let weights = [p[0].w, p[1].w, p[2].w];
             let mut i = 0;
             // Four at a time where there is a SIMD version (colours are four varyings).
