@@ -12,8 +12,9 @@ use super::plane::{FragmentSink, Interpolants, Plane, RasterClip, SpanVisitor, S
 use super::simd;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
-/// A vertex in raster space.
+/// A vertex in raster space. `repr(C)` so that x and y can be loaded as a pair.
 #[derive(Clone, Copy, Debug)]
+#[repr(C)]
 pub(crate) struct RasterPoint<'a> {
     pub x: f32,
     pub y: f32,
@@ -159,6 +160,30 @@ impl Edge {
         self.start_x = top_x + (self.start_y - top_y) * self.dxdy;
     }
 
+    /// The edge as a half's spans walk it from its first row.
+    fn walk(&self) -> Walk {
+        Walk { start_x: self.start_x, dxdy: self.dxdy, first_row: self.start_y as i32 }
+    }
+
+    /// Moves the start past `rows` rows, for the long edge when the second half begins.
+    fn advance(&mut self, rows: i32) {
+        self.start_x += rows as f32 * self.dxdy;
+        self.start_y += rows as f32;
+    }
+}
+
+/// An edge as a half's spans walk it, from its first row down.
+#[derive(Clone, Copy, Debug)]
+struct Walk {
+    /// x + PIXEL_OFFSET where the edge crosses the centre line of its first row.
+    start_x: f32,
+    /// x step per row.
+    dxdy: f32,
+    /// That first row (its float value converted as `as i32` does).
+    first_row: i32,
+}
+
+impl Walk {
     /// The first pixel column to the right of the edge crossing in row `i` of the edge, for
     /// clipping to columns in `0..2^31 - 128`. Truncated as softpipe's conversion does; values
     /// outside i32 (and NaN) are first clamped to its ends (NaN to the low one): a cheaper
@@ -171,18 +196,13 @@ impl Edge {
         // the bound for NaN.
         unsafe { x.to_int_unchecked::<i32>() }
     }
-
-    /// Moves the start past `rows` rows, for the long edge when the second half begins.
-    fn advance(&mut self, rows: i32) {
-        self.start_x += rows as f32 * self.dxdy;
-        self.start_y += rows as f32;
-    }
 }
 
 /// Which pixels a triangle covers: its two halves (top, then bottom), each a left and a right
 /// edge and a number of rows.
+#[derive(Clone, Copy, Debug)]
 struct Coverage {
-    halves: [(Edge, Edge, i32); 2],
+    halves: [(Walk, Walk, i32); 2],
 }
 
 /// What a plane through three values at the sorted vertices needs of the triangle.
@@ -199,18 +219,6 @@ pub(crate) struct PlaneGeometry {
 }
 
 impl PlaneGeometry {
-    fn new(p: &[&RasterPoint; 3], e: &SortedEdges) -> PlaneGeometry {
-        PlaneGeometry {
-            bot_dx: e.bot.dx,
-            bot_dy: e.bot.dy,
-            maj_dx: e.maj.dx,
-            maj_dy: e.maj.dy,
-            one_over_area: e.one_over_area,
-            x0: p[0].x - PIXEL_OFFSET,
-            y0: p[0].y - PIXEL_OFFSET,
-        }
-    }
-
     /// The plane through three values at the sorted vertices (top, middle, bottom).
     /// `simd::planes_through` computes four at once, operation for operation the same.
     pub(crate) fn plane_through(&self, values: [f32; 3]) -> Plane {
@@ -289,22 +297,42 @@ pub(crate) fn draw_binned_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shad
 #[inline(always)]
 fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
     let clip = sink.clip;
-    let Some((edges, coverage)) = edges_of(p) else { return };
+    let Some((geometry, coverage)) = setup(p) else { return };
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
     // has no row in the other: neither needs its planes.
     if coverage.any_span(clip) {
         // Built here and only borrowed after, never moved (it is a few hundred bytes): its
         // planes are written in place.
         let mut interp = Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false };
-        set_interpolants(&mut interp, p, &edges, v, shading, varying_count);
+        set_interpolants(&mut interp, p, &geometry, v, shading, varying_count);
         sink.spans(&interp, &coverage);
     }
 }
 
-/// The edges of the triangle with sorted vertices `p`, walked from their upper ends, and the
-/// rows they bound; `None` for a zero or non-finite area.
+/// Below this |raster y| the SSE2 setup computes the same as [`scalar_setup`]: every row
+/// number and row count it converts to an integer then lies well inside i32 (so that no
+/// conversion saturates), and no y is NaN.
+const SIMD_SETUP_REACH: f32 = 16_777_216.0;
+
+/// The planes' geometry and the coverage of the triangle with sorted vertices `p`; `None` for
+/// a zero or non-finite area. Four edges set up at once where there is SSE2 (every x86_64).
 #[inline(always)]
-fn edges_of(p: &[&RasterPoint; 3]) -> Option<(SortedEdges, Coverage)> {
+fn setup(p: &[&RasterPoint; 3]) -> Option<(PlaneGeometry, Coverage)> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        // Sorted, so the middle y lies between (or is NaN, which makes the area NaN).
+        if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
+            // SAFETY: SSE2 is part of x86_64.
+            return unsafe { sse2::setup(p) };
+        }
+    }
+    scalar_setup(p)
+}
+
+/// The edges of the triangle with sorted vertices `p`, walked from their upper ends, and the
+/// rows they bound, edge by edge; `None` for a zero or non-finite area.
+#[inline(always)]
+fn scalar_setup(p: &[&RasterPoint; 3]) -> Option<(PlaneGeometry, Coverage)> {
     let mut e = SortedEdges {
         bot: Edge::between(p[0], p[1]),
         maj: Edge::between(p[0], p[2]),
@@ -329,20 +357,127 @@ fn edges_of(p: &[&RasterPoint; 3]) -> Option<(SortedEdges, Coverage)> {
     let first_rows = e.bot.rows;
     let mut maj_second = e.maj;
     maj_second.advance(first_rows);
+    let (bot, maj, top, maj_second) = (e.bot.walk(), e.maj.walk(), e.top.walk(), maj_second.walk());
     // A negative area puts the long edge on the left.
     let halves = if e.one_over_area < 0.0 {
-        [(e.maj, e.bot, first_rows), (maj_second, e.top, e.top.rows)]
+        [(maj, bot, e.bot.rows), (maj_second, top, e.top.rows)]
     } else {
-        [(e.bot, e.maj, first_rows), (e.top, maj_second, e.top.rows)]
+        [(bot, maj, e.bot.rows), (top, maj_second, e.top.rows)]
     };
-    Some((e, Coverage { halves }))
+    let geometry = PlaneGeometry {
+        bot_dx: e.bot.dx,
+        bot_dy: e.bot.dy,
+        maj_dx: e.maj.dx,
+        maj_dy: e.maj.dy,
+        one_over_area: e.one_over_area,
+        x0: p[0].x - PIXEL_OFFSET,
+        y0: top_y,
+    };
+    Some((geometry, Coverage { halves }))
+}
+
+/// [`scalar_setup`] with the edges in the lanes of SSE2 vectors, each lane doing exactly the
+/// scalar version's IEEE operations in the same order (so the same bits); only the
+/// conversions to integers differ, and agree for y inside [`SIMD_SETUP_REACH`].
+#[cfg(target_arch = "x86_64")]
+mod sse2 {
+    use super::{Coverage, PlaneGeometry, RasterPoint, Walk, PIXEL_OFFSET, WHOLE_FROM};
+    use std::arch::x86_64::*;
+
+    /// The shuffle that takes lanes `a0`, `a1` of its first operand, then `b2`, `b3` of its
+    /// second.
+    const fn lanes(a0: i32, a1: i32, b2: i32, b3: i32) -> i32 {
+        a0 | (a1 << 2) | (b2 << 4) | (b3 << 6)
+    }
+
+    /// `mask ? a : b`, lane by lane.
+    #[inline(always)]
+    unsafe fn select(mask: __m128, a: __m128, b: __m128) -> __m128 {
+        _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b))
+    }
+
+    /// [`super::ceil`] on every lane, step for step (`max`/`min` pick their second operand
+    /// on NaN, as the scalar comparisons do).
+    #[inline(always)]
+    unsafe fn ceil(x: __m128) -> __m128 {
+        let whole = _mm_set1_ps(WHOLE_FROM);
+        let inside = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-WHOLE_FROM)), whole);
+        let truncated = _mm_cvtepi32_ps(_mm_cvttps_epi32(inside));
+        let up = _mm_add_ps(truncated, _mm_and_ps(_mm_cmplt_ps(truncated, inside), _mm_set1_ps(1.0)));
+        let sign = _mm_set1_ps(-0.0);
+        let up = _mm_or_ps(up, _mm_and_ps(x, sign));
+        select(_mm_cmplt_ps(_mm_andnot_ps(sign, x), whole), up, x)
+    }
+
+    /// `v` with its last lane replaced by `last`'s.
+    #[inline(always)]
+    unsafe fn with_last(v: __m128, last: __m128) -> __m128 {
+        _mm_shuffle_ps::<{ lanes(0, 1, 0, 2) }>(v, _mm_shuffle_ps::<{ lanes(2, 2, 3, 3) }>(v, last))
+    }
+
+    /// The lanes as floats.
+    #[inline(always)]
+    unsafe fn floats(v: __m128) -> [f32; 4] {
+        std::mem::transmute(v)
+    }
+
+    /// # Safety
+    /// Needs SSE2; y must lie inside `SIMD_SETUP_REACH` (NaN in the middle vertex only).
+    #[inline(always)]
+    pub(super) unsafe fn setup(p: &[&RasterPoint; 3]) -> Option<(PlaneGeometry, Coverage)> {
+        // x and y of each vertex (adjacent: `RasterPoint` is `repr(C)`), twice.
+        let load = |v: &RasterPoint| _mm_castpd_ps(_mm_load1_pd(&v.x as *const f32 as *const f64));
+        let (v0, v1, v2) = (load(p[0]), load(p[1]), load(p[2]));
+        let ends = _mm_movelh_ps(v1, v2);
+        // The edges' dx and dy: the short edges from the top (bot) and middle (top) vertex,
+        // the long one (maj) from the top. Lanes: bot, maj, top, top.
+        let bot_maj = _mm_sub_ps(ends, v0);
+        let top = _mm_sub_ps(v2, v1);
+        let dx = _mm_shuffle_ps::<{ lanes(0, 2, 0, 0) }>(bot_maj, top);
+        let dy = _mm_shuffle_ps::<{ lanes(1, 3, 1, 1) }>(bot_maj, top);
+        // bot.dx * maj.dy, maj.dx * bot.dy; their difference is the area.
+        let products = _mm_mul_ps(dx, _mm_shuffle_ps::<{ lanes(1, 0, 0, 0) }>(dy, dy));
+        let area = _mm_sub_ss(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(products, products), products);
+        let one_over_area = _mm_cvtss_f32(_mm_div_ss(_mm_set_ss(1.0), area));
+        if !one_over_area.is_finite() {
+            return None;
+        }
+        // Edge::start for the three edges.
+        let offset = _mm_set1_ps(PIXEL_OFFSET);
+        let tops = _mm_sub_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(v0, v1), offset);
+        let bottoms = _mm_sub_ps(_mm_shuffle_ps::<{ lanes(1, 3, 1, 1) }>(ends, v2), offset);
+        let start_y = ceil(tops);
+        let rows = _mm_cvttps_epi32(ceil(_mm_sub_ps(bottoms, start_y)));
+        let dxdy = _mm_and_ps(_mm_div_ps(dx, dy), _mm_cmpneq_ps(dy, _mm_setzero_ps()));
+        let top_x = _mm_add_ps(_mm_shuffle_ps::<{ lanes(0, 0, 0, 0) }>(v0, v1), offset);
+        let start_x = _mm_add_ps(top_x, _mm_mul_ps(_mm_sub_ps(start_y, tops), dxdy));
+        // The long edge advanced past the first half's rows, in the last lane: bot, maj, top,
+        // maj advanced.
+        let first_rows = _mm_cvtepi32_ps(rows);
+        let first_rows = _mm_shuffle_ps::<{ lanes(0, 0, 0, 0) }>(first_rows, first_rows);
+        let maj_dxdy = _mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(dxdy, dxdy);
+        let second_x = _mm_add_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(start_x, start_x), _mm_mul_ps(first_rows, maj_dxdy));
+        let second_y = _mm_add_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(start_y, start_y), first_rows);
+        let (walk_x, walk_y) = (with_last(start_x, second_x), with_last(start_y, second_y));
+        let walk_dxdy = _mm_shuffle_ps::<{ lanes(0, 1, 2, 1) }>(dxdy, dxdy);
+        // A negative area puts the long edge on the left: lanes left, right of each half.
+        let long_left = _mm_cmplt_ps(_mm_set1_ps(one_over_area), _mm_setzero_ps());
+        let halves = |v: __m128| select(long_left, _mm_shuffle_ps::<{ lanes(1, 0, 3, 2) }>(v, v), v);
+        let (x, d) = (floats(halves(walk_x)), floats(halves(walk_dxdy)));
+        let first: [i32; 4] = std::mem::transmute(_mm_cvttps_epi32(halves(walk_y)));
+        let rows: [i32; 4] = std::mem::transmute(rows);
+        let walk = |k: usize| Walk { start_x: x[k], dxdy: d[k], first_row: first[k] };
+        let coverage = Coverage { halves: [(walk(0), walk(1), rows[0]), (walk(2), walk(3), rows[2])] };
+        let [bot_dx, bot_dy, maj_dx, maj_dy] = floats(bot_maj);
+        let geometry = PlaneGeometry { bot_dx, bot_dy, maj_dx, maj_dy, one_over_area, x0: p[0].x - PIXEL_OFFSET, y0: floats(tops)[0] };
+        Some((geometry, coverage))
+    }
 }
 
 /// Sets `interp` to the planes of everything the triangle interpolates (the edges' `dx`/`dy`
 /// and the area are those of the sorted vertices `p`).
 #[inline(always)]
-fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], e: &SortedEdges, v: &[RasterPoint; 3], shading: Shading, count: usize) {
-    let g = PlaneGeometry::new(p, e);
+fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneGeometry, v: &[RasterPoint; 3], shading: Shading, count: usize) {
     let z = g.plane_through([p[0].z, p[1].z, p[2].z]);
     let w = g.plane_through([p[0].w, p[1].w, p[2].w]);
     match shading {
@@ -359,7 +494,7 @@ fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], e: &Sorted
             // Four at a time where there is a SIMD version (colours are four varyings).
             while i + 4 <= count {
                 let values = [&a[i..i + 4], &b[i..i + 4], &c[i..i + 4]];
-                let Some(planes) = simd::planes_through(&g, values, weights) else { break };
+                let Some(planes) = simd::planes_through(g, values, weights) else { break };
                 varyings[i..i + 4].copy_from_slice(&planes);
                 i += 4;
             }
@@ -374,8 +509,8 @@ impl Coverage {
     /// The rows `begin..end` of a half (counted from its first row) that lie inside `clip`,
     /// and that first row. In i64 so that absurd (unclipped) coordinates cannot overflow.
     #[inline(always)]
-    fn rows_in(left: &Edge, rows: i32, clip: &RasterClip) -> (i64, i64, i64) {
-        let first_row = left.start_y as i32 as i64;
+    fn rows_in(left: &Walk, rows: i32, clip: &RasterClip) -> (i64, i64, i64) {
+        let first_row = left.first_row as i64;
         let begin = (clip.min_y as i64).max(first_row) - first_row;
         let end = (clip.max_y as i64).min(first_row + rows as i64) - first_row;
         (first_row, begin, end)
@@ -384,7 +519,7 @@ impl Coverage {
     /// The columns `x0..x1` of row `i` of a half, clipped; `i` lies inside the clip rectangle,
     /// so it fits in i32.
     #[inline(always)]
-    fn columns(left: &Edge, right: &Edge, i: i64, clip: &RasterClip) -> (i32, i32) {
+    fn columns(left: &Walk, right: &Walk, i: i64, clip: &RasterClip) -> (i32, i32) {
         (left.column(i as i32).max(clip.min_x), right.column(i as i32).min(clip.max_x))
     }
 
@@ -470,6 +605,81 @@ mod tests {
                 assert_ceil_matches(x);
             }
         }
+    }
+
+    /// The bits of everything a setup gives.
+    fn setup_bits(s: Option<(PlaneGeometry, Coverage)>) -> Option<Vec<u32>> {
+        let (g, c) = s?;
+        let mut bits = vec![g.bot_dx, g.bot_dy, g.maj_dx, g.maj_dy, g.one_over_area, g.x0, g.y0].iter().map(|f| f.to_bits()).collect::<Vec<_>>();
+        for (left, right, rows) in c.halves {
+            for w in [left, right] {
+                bits.extend([w.start_x.to_bits(), w.dxdy.to_bits(), w.first_row as u32]);
+            }
+            bits.push(rows as u32);
+        }
+        Some(bits)
+    }
+
+    /// A coordinate that is often an edge case: zeros of either sign, whole and half numbers,
+    /// a few ulps off them, tiny and subnormal, huge (up to and past the SIMD setup's reach),
+    /// infinite or NaN; else anywhere in a small window.
+    fn edge_case_coordinate(rnd: &mut impl FnMut() -> f32, centre: f32) -> f32 {
+        let ulps = |x: f32, n: u32| f32::from_bits(x.to_bits().wrapping_add(n));
+        let pick = (rnd() * 16.0) as u32;
+        let sign = if rnd() < 0.5 { -1.0 } else { 1.0 };
+        match pick {
+            0 => 0.0 * sign,
+            1 => sign * f32::INFINITY,
+            2 => f32::NAN,
+            3 => sign * 1e-42 * rnd(),
+            4 => sign * rnd() * 1e-6,
+            5 => sign * SIMD_SETUP_REACH * (0.999 + rnd() * 0.002),
+            6 => sign * f32::MAX * rnd(),
+            7 => sign * (rnd() * 4e9),
+            8 => ulps(SIMD_SETUP_REACH * sign, (rnd() * 5.0) as u32) ,
+            9 | 10 => ulps((centre + (rnd() - 0.5) * 8.0).round() * 0.5, (rnd() * 3.0) as u32),
+            _ => coordinate(rnd, centre, 6.0),
+        }
+    }
+
+    /// The SSE2 setup against the scalar one, bit for bit, on triangles that are mostly edge
+    /// cases (zero areas from repeated or collinear vertices, infinities, NaN, huge and tiny
+    /// coordinates) and on ordinary small ones; and `setup` (which picks one) likewise.
+    #[test]
+    fn simd_setup_matches_the_scalar_one_bit_for_bit() {
+        let mut seed = 11u32;
+        let mut rnd = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        let (mut compared, mut some) = (0, 0);
+        for i in 0..400_000 {
+            let centre = 20.0 + rnd() * 100.0;
+            let mut xy = [0.0f32; 6];
+            for c in &mut xy {
+                *c = if i % 3 == 0 { coordinate(&mut rnd, centre, 3.0) } else { edge_case_coordinate(&mut rnd, centre) };
+            }
+            // Zero areas: a repeated vertex, or a collinear one.
+            match i % 11 {
+                0 => (xy[4], xy[5]) = (xy[0], xy[1]),
+                1 => (xy[4], xy[5]) = (xy[0] + (xy[2] - xy[0]) * 2.0, xy[1] + (xy[3] - xy[1]) * 2.0),
+                2 => xy[3] = xy[1],
+                _ => {}
+            }
+            let varyings = [0.0; 4];
+            let v: [RasterPoint; 3] = std::array::from_fn(|k| RasterPoint { x: xy[2 * k], y: xy[2 * k + 1], z: 0.0, w: 1.0, varyings: &varyings });
+            let p = sort_by_y(&v);
+            let scalar = setup_bits(scalar_setup(&p));
+            assert_eq!(setup_bits(setup(&p)), scalar, "setup of {xy:?}");
+            if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
+                // SAFETY: SSE2 is part of x86_64; y is inside the reach.
+                #[cfg(target_arch = "x86_64")]
+                assert_eq!(setup_bits(unsafe { sse2::setup(&p) }), scalar, "SSE2 setup of {xy:?}");
+                compared += 1;
+                some += scalar.is_some() as u32;
+            }
+        }
+        assert!(compared > 100_000 && some > 50_000, "{compared} compared, {some} with an area");
     }
 
     /// Every triangle that [`misses_every_pixel_centre`] drops draws nothing: random triangles
