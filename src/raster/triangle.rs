@@ -297,16 +297,37 @@ pub(crate) fn draw_binned_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shad
 #[inline(always)]
 fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
     let clip = sink.clip;
-    let Some((geometry, coverage)) = setup(p) else { return };
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
-    // has no row in the other: neither needs its planes.
-    if coverage.any_span(clip) {
-        // Built here and only borrowed after, never moved (it is a few hundred bytes): its
-        // planes are written in place.
-        let mut interp = Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false };
-        set_interpolants(&mut interp, p, &geometry, v, shading, varying_count);
-        sink.spans(&interp, &coverage);
+    // has no row in the other: neither needs its planes (nor its coverage stored).
+    #[cfg(target_arch = "x86_64")]
+    {
+        // Sorted, so the middle y lies between (or is NaN, which makes the area NaN).
+        if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
+            // SAFETY: SSE2 is part of x86_64, and y is inside the reach.
+            unsafe {
+                let Some(setup) = sse2::Setup::new(p) else { return };
+                if setup.any_span(clip) {
+                    let (geometry, coverage) = setup.finish(p);
+                    draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink);
+                }
+            }
+            return;
+        }
     }
+    let Some((geometry, coverage)) = scalar_setup(p) else { return };
+    if coverage.any_span(clip) {
+        draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink);
+    }
+}
+
+/// Interpolates over the triangle's spans.
+#[inline(always)]
+fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &Coverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
+    // Built here and only borrowed after, never moved (it is a few hundred bytes): its
+    // planes are written in place.
+    let mut interp = Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false };
+    set_interpolants(&mut interp, p, geometry, v, shading, varying_count);
+    sink.spans(&interp, coverage);
 }
 
 /// Below this |raster y| the SSE2 setup computes the same as [`scalar_setup`]: every row
@@ -315,15 +336,14 @@ fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], s
 const SIMD_SETUP_REACH: f32 = 16_777_216.0;
 
 /// The planes' geometry and the coverage of the triangle with sorted vertices `p`; `None` for
-/// a zero or non-finite area. Four edges set up at once where there is SSE2 (every x86_64).
-#[inline(always)]
+/// a zero or non-finite area; set up as `draw_sorted` does.
+#[cfg(test)]
 fn setup(p: &[&RasterPoint; 3]) -> Option<(PlaneGeometry, Coverage)> {
     #[cfg(target_arch = "x86_64")]
     {
-        // Sorted, so the middle y lies between (or is NaN, which makes the area NaN).
         if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
-            // SAFETY: SSE2 is part of x86_64.
-            return unsafe { sse2::setup(p) };
+            // SAFETY: SSE2 is part of x86_64, and y is inside the reach.
+            return unsafe { sse2::Setup::new(p).map(|s| s.finish(p)) };
         }
     }
     scalar_setup(p)
@@ -381,7 +401,7 @@ fn scalar_setup(p: &[&RasterPoint; 3]) -> Option<(PlaneGeometry, Coverage)> {
 /// conversions to integers differ, and agree for y inside [`SIMD_SETUP_REACH`].
 #[cfg(target_arch = "x86_64")]
 mod sse2 {
-    use super::{Coverage, PlaneGeometry, RasterPoint, Walk, PIXEL_OFFSET, WHOLE_FROM};
+    use super::{Coverage, PlaneGeometry, RasterClip, RasterPoint, Walk, PIXEL_OFFSET, WHOLE_FROM};
     use std::arch::x86_64::*;
 
     /// The shuffle that takes lanes `a0`, `a1` of its first operand, then `b2`, `b3` of its
@@ -409,6 +429,12 @@ mod sse2 {
         select(_mm_cmplt_ps(_mm_andnot_ps(sign, x), whole), up, x)
     }
 
+    /// `mask ? a : b`, lane by lane, for integers.
+    #[inline(always)]
+    unsafe fn select_int(mask: __m128i, a: __m128i, b: __m128i) -> __m128i {
+        _mm_or_si128(_mm_and_si128(mask, a), _mm_andnot_si128(mask, b))
+    }
+
     /// `v` with its last lane replaced by `last`'s.
     #[inline(always)]
     unsafe fn with_last(v: __m128, last: __m128) -> __m128 {
@@ -421,56 +447,121 @@ mod sse2 {
         std::mem::transmute(v)
     }
 
-    /// # Safety
-    /// Needs SSE2; y must lie inside `SIMD_SETUP_REACH` (NaN in the middle vertex only).
-    #[inline(always)]
-    pub(super) unsafe fn setup(p: &[&RasterPoint; 3]) -> Option<(PlaneGeometry, Coverage)> {
-        // x and y of each vertex (adjacent: `RasterPoint` is `repr(C)`), twice.
-        let load = |v: &RasterPoint| _mm_castpd_ps(_mm_load1_pd(&v.x as *const f32 as *const f64));
-        let (v0, v1, v2) = (load(p[0]), load(p[1]), load(p[2]));
-        let ends = _mm_movelh_ps(v1, v2);
-        // The edges' dx and dy: the short edges from the top (bot) and middle (top) vertex,
-        // the long one (maj) from the top. Lanes: bot, maj, top, top.
-        let bot_maj = _mm_sub_ps(ends, v0);
-        let top = _mm_sub_ps(v2, v1);
-        let dx = _mm_shuffle_ps::<{ lanes(0, 2, 0, 0) }>(bot_maj, top);
-        let dy = _mm_shuffle_ps::<{ lanes(1, 3, 1, 1) }>(bot_maj, top);
-        // bot.dx * maj.dy, maj.dx * bot.dy; their difference is the area.
-        let products = _mm_mul_ps(dx, _mm_shuffle_ps::<{ lanes(1, 0, 0, 0) }>(dy, dy));
-        let area = _mm_sub_ss(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(products, products), products);
-        let one_over_area = _mm_cvtss_f32(_mm_div_ss(_mm_set_ss(1.0), area));
-        if !one_over_area.is_finite() {
-            return None;
+    /// The setup's results, kept in registers until a span is known to be drawn. Lanes
+    /// left, right edge of the top half, then of the bottom half.
+    pub(super) struct Setup {
+        start_x: __m128,
+        dxdy: __m128,
+        first_row: __m128i,
+        /// Each half's rows, in both its lanes.
+        rows: __m128i,
+        /// The edges' dx, dy: bot, then maj.
+        bot_maj: __m128,
+        one_over_area: f32,
+        top_y: f32,
+    }
+
+    impl Setup {
+        /// # Safety
+        /// Needs SSE2; y must lie inside `SIMD_SETUP_REACH` (a NaN only in the middle vertex).
+        #[inline(always)]
+        pub(super) unsafe fn new(p: &[&RasterPoint; 3]) -> Option<Setup> {
+            // x and y of each vertex (adjacent: `RasterPoint` is `repr(C)`), twice.
+            let load = |v: &RasterPoint| _mm_castpd_ps(_mm_load1_pd(&v.x as *const f32 as *const f64));
+            let (v0, v1, v2) = (load(p[0]), load(p[1]), load(p[2]));
+            let ends = _mm_movelh_ps(v1, v2);
+            // The edges' dx and dy: the short edges from the top (bot) and middle (top)
+            // vertex, the long one (maj) from the top. Lanes: bot, maj, top, top.
+            let bot_maj = _mm_sub_ps(ends, v0);
+            let top = _mm_sub_ps(v2, v1);
+            let dx = _mm_shuffle_ps::<{ lanes(0, 2, 0, 0) }>(bot_maj, top);
+            let dy = _mm_shuffle_ps::<{ lanes(1, 3, 1, 1) }>(bot_maj, top);
+            // bot.dx * maj.dy, maj.dx * bot.dy; their difference is the area.
+            let products = _mm_mul_ps(dx, _mm_shuffle_ps::<{ lanes(1, 0, 0, 0) }>(dy, dy));
+            let area = _mm_sub_ss(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(products, products), products);
+            let one_over_area = _mm_cvtss_f32(_mm_div_ss(_mm_set_ss(1.0), area));
+            if !one_over_area.is_finite() {
+                return None;
+            }
+            // Edge::start for the three edges.
+            let offset = _mm_set1_ps(PIXEL_OFFSET);
+            let tops = _mm_sub_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(v0, v1), offset);
+            let bottoms = _mm_sub_ps(_mm_shuffle_ps::<{ lanes(1, 3, 1, 1) }>(ends, v2), offset);
+            let start_y = ceil(tops);
+            let rows = _mm_cvttps_epi32(ceil(_mm_sub_ps(bottoms, start_y)));
+            let dxdy = _mm_and_ps(_mm_div_ps(dx, dy), _mm_cmpneq_ps(dy, _mm_setzero_ps()));
+            let top_x = _mm_add_ps(_mm_shuffle_ps::<{ lanes(0, 0, 0, 0) }>(v0, v1), offset);
+            let start_x = _mm_add_ps(top_x, _mm_mul_ps(_mm_sub_ps(start_y, tops), dxdy));
+            // The long edge advanced past the first half's rows, in the last lane: bot, maj,
+            // top, maj advanced.
+            let first_rows = _mm_cvtepi32_ps(rows);
+            let first_rows = _mm_shuffle_ps::<{ lanes(0, 0, 0, 0) }>(first_rows, first_rows);
+            let maj_dxdy = _mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(dxdy, dxdy);
+            let second_x = _mm_add_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(start_x, start_x), _mm_mul_ps(first_rows, maj_dxdy));
+            let second_y = _mm_add_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(start_y, start_y), first_rows);
+            let (walk_x, walk_y) = (with_last(start_x, second_x), with_last(start_y, second_y));
+            let walk_dxdy = _mm_shuffle_ps::<{ lanes(0, 1, 2, 1) }>(dxdy, dxdy);
+            // A negative area puts the long edge on the left.
+            let long_left = _mm_cmplt_ps(_mm_set1_ps(one_over_area), _mm_setzero_ps());
+            let halves = |v: __m128| select(long_left, _mm_shuffle_ps::<{ lanes(1, 0, 3, 2) }>(v, v), v);
+            Some(Setup {
+                start_x: halves(walk_x),
+                dxdy: halves(walk_dxdy),
+                first_row: _mm_cvttps_epi32(halves(walk_y)),
+                // bot's rows, then top's.
+                rows: _mm_shuffle_epi32::<{ lanes(0, 0, 2, 2) }>(rows),
+                bot_maj,
+                one_over_area,
+                top_y: _mm_cvtss_f32(tops),
+            })
         }
-        // Edge::start for the three edges.
-        let offset = _mm_set1_ps(PIXEL_OFFSET);
-        let tops = _mm_sub_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(v0, v1), offset);
-        let bottoms = _mm_sub_ps(_mm_shuffle_ps::<{ lanes(1, 3, 1, 1) }>(ends, v2), offset);
-        let start_y = ceil(tops);
-        let rows = _mm_cvttps_epi32(ceil(_mm_sub_ps(bottoms, start_y)));
-        let dxdy = _mm_and_ps(_mm_div_ps(dx, dy), _mm_cmpneq_ps(dy, _mm_setzero_ps()));
-        let top_x = _mm_add_ps(_mm_shuffle_ps::<{ lanes(0, 0, 0, 0) }>(v0, v1), offset);
-        let start_x = _mm_add_ps(top_x, _mm_mul_ps(_mm_sub_ps(start_y, tops), dxdy));
-        // The long edge advanced past the first half's rows, in the last lane: bot, maj, top,
-        // maj advanced.
-        let first_rows = _mm_cvtepi32_ps(rows);
-        let first_rows = _mm_shuffle_ps::<{ lanes(0, 0, 0, 0) }>(first_rows, first_rows);
-        let maj_dxdy = _mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(dxdy, dxdy);
-        let second_x = _mm_add_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(start_x, start_x), _mm_mul_ps(first_rows, maj_dxdy));
-        let second_y = _mm_add_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(start_y, start_y), first_rows);
-        let (walk_x, walk_y) = (with_last(start_x, second_x), with_last(start_y, second_y));
-        let walk_dxdy = _mm_shuffle_ps::<{ lanes(0, 1, 2, 1) }>(dxdy, dxdy);
-        // A negative area puts the long edge on the left: lanes left, right of each half.
-        let long_left = _mm_cmplt_ps(_mm_set1_ps(one_over_area), _mm_setzero_ps());
-        let halves = |v: __m128| select(long_left, _mm_shuffle_ps::<{ lanes(1, 0, 3, 2) }>(v, v), v);
-        let (x, d) = (floats(halves(walk_x)), floats(halves(walk_dxdy)));
-        let first: [i32; 4] = std::mem::transmute(_mm_cvttps_epi32(halves(walk_y)));
-        let rows: [i32; 4] = std::mem::transmute(rows);
-        let walk = |k: usize| Walk { start_x: x[k], dxdy: d[k], first_row: first[k] };
-        let coverage = Coverage { halves: [(walk(0), walk(1), rows[0]), (walk(2), walk(3), rows[2])] };
-        let [bot_dx, bot_dy, maj_dx, maj_dy] = floats(bot_maj);
-        let geometry = PlaneGeometry { bot_dx, bot_dy, maj_dx, maj_dy, one_over_area, x0: p[0].x - PIXEL_OFFSET, y0: floats(tops)[0] };
-        Some((geometry, coverage))
+
+        /// `Coverage::any_span` for both halves at once, a row of each per step: the same
+        /// rows (the clip's rows from each half's first row) and the same columns.
+        #[inline(always)]
+        pub(super) unsafe fn any_span(&self, clip: RasterClip) -> bool {
+            // Every value here is far inside i32 (see `SIMD_SETUP_REACH`).
+            let max = |a: __m128i, b: __m128i| select_int(_mm_cmpgt_epi32(a, b), a, b);
+            let min = |a: __m128i, b: __m128i| select_int(_mm_cmplt_epi32(a, b), a, b);
+            let first = _mm_shuffle_epi32::<{ lanes(0, 0, 2, 2) }>(self.first_row);
+            let lo = max(_mm_set1_epi32(clip.min_y), first);
+            let hi = min(_mm_set1_epi32(clip.max_y), _mm_add_epi32(first, self.rows));
+            let mut row = _mm_sub_epi32(lo, first);
+            let mut left = _mm_sub_epi32(hi, lo);
+            let (min_x, max_x) = (_mm_set1_epi32(clip.min_x), _mm_set1_epi32(clip.max_x));
+            let (low, high) = (_mm_set1_ps(-2_147_483_648.0), _mm_set1_ps(2_147_483_520.0));
+            loop {
+                let active = _mm_cmpgt_epi32(left, _mm_setzero_si128());
+                if _mm_movemask_ps(_mm_castsi128_ps(active)) == 0 {
+                    return false;
+                }
+                // Walk::column on every lane.
+                let x = _mm_add_ps(self.start_x, _mm_mul_ps(_mm_cvtepi32_ps(row), self.dxdy));
+                let column = _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(x, low), high));
+                let x0 = _mm_shuffle_epi32::<{ lanes(0, 0, 2, 2) }>(column);
+                let x1 = _mm_shuffle_epi32::<{ lanes(1, 1, 3, 3) }>(column);
+                // max(x0, min_x) < min(x1, max_x), the clip not being empty.
+                let inside = _mm_and_si128(_mm_cmplt_epi32(x0, x1), _mm_and_si128(_mm_cmplt_epi32(x0, max_x), _mm_cmplt_epi32(min_x, x1)));
+                if _mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(inside, active))) != 0 {
+                    return true;
+                }
+                let one = _mm_set1_epi32(1);
+                (row, left) = (_mm_add_epi32(row, one), _mm_sub_epi32(left, one));
+            }
+        }
+
+        /// The planes' geometry and the coverage.
+        #[inline(always)]
+        pub(super) unsafe fn finish(&self, p: &[&RasterPoint; 3]) -> (PlaneGeometry, Coverage) {
+            let (x, d) = (floats(self.start_x), floats(self.dxdy));
+            let first: [i32; 4] = std::mem::transmute(self.first_row);
+            let rows: [i32; 4] = std::mem::transmute(self.rows);
+            let walk = |k: usize| Walk { start_x: x[k], dxdy: d[k], first_row: first[k] };
+            let coverage = Coverage { halves: [(walk(0), walk(1), rows[0]), (walk(2), walk(3), rows[2])] };
+            let [bot_dx, bot_dy, maj_dx, maj_dy] = floats(self.bot_maj);
+            let geometry = PlaneGeometry { bot_dx, bot_dy, maj_dx, maj_dy, one_over_area: self.one_over_area, x0: p[0].x - PIXEL_OFFSET, y0: self.top_y };
+            (geometry, coverage)
+        }
     }
 }
 
@@ -674,12 +765,62 @@ mod tests {
             if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
                 // SAFETY: SSE2 is part of x86_64; y is inside the reach.
                 #[cfg(target_arch = "x86_64")]
-                assert_eq!(setup_bits(unsafe { sse2::setup(&p) }), scalar, "SSE2 setup of {xy:?}");
+                assert_eq!(setup_bits(unsafe { sse2::Setup::new(&p).map(|s| s.finish(&p)) }), scalar, "SSE2 setup of {xy:?}");
                 compared += 1;
                 some += scalar.is_some() as u32;
             }
         }
         assert!(compared > 100_000 && some > 50_000, "{compared} compared, {some} with an area");
+    }
+
+    /// The SSE2 setup's `any_span` against the coverage's, on small triangles (many of them
+    /// covering no pixel centre), slivers, larger ones and edge cases, each in random clip
+    /// rectangles (some a single row or column, some missing the triangle).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn simd_any_span_matches_the_coverage_s() {
+        let mut seed = 5u32;
+        let mut rnd = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        let (mut compared, mut spans) = (0, 0);
+        for i in 0..300_000 {
+            let centre = 4.0 + rnd() * 40.0;
+            let reach = [0.5, 1.0, 2.0, 8.0, 40.0][i % 5];
+            let mut xy = [0.0f32; 6];
+            for c in &mut xy {
+                *c = if i % 7 == 0 { edge_case_coordinate(&mut rnd, centre) } else { coordinate(&mut rnd, centre, reach) };
+            }
+            if i % 3 == 0 {
+                // A sliver: the third vertex close to the line through the other two.
+                let t = rnd() * 2.0 - 0.5;
+                xy[4] = xy[0] + (xy[2] - xy[0]) * t + (rnd() - 0.5) * 0.01;
+                xy[5] = xy[1] + (xy[3] - xy[1]) * t;
+            }
+            let varyings = [0.0; 4];
+            let v: [RasterPoint; 3] = std::array::from_fn(|k| RasterPoint { x: xy[2 * k], y: xy[2 * k + 1], z: 0.0, w: 1.0, varyings: &varyings });
+            let p = sort_by_y(&v);
+            if !(p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH) {
+                continue;
+            }
+            // SAFETY: SSE2 is part of x86_64; y is inside the reach.
+            let Some(packed) = (unsafe { sse2::Setup::new(&p) }) else { continue };
+            let (_, coverage) = scalar_setup(&p).expect("the same area");
+            for _ in 0..4 {
+                // Near the centre, in the framebuffer (coordinates from 0).
+                let near = |rnd: &mut dyn FnMut() -> f32| (centre - 1.0 - reach * 0.5 + rnd() * (reach + 1.0)).max(0.0) as i32;
+                let (x0, y0) = (near(&mut rnd), near(&mut rnd));
+                let (w, h) = (1 + (rnd() * rnd() * 2.0 * reach) as i32, 1 + (rnd() * rnd() * 2.0 * reach) as i32);
+                let clip = RasterClip { min_x: x0, max_x: x0 + w, min_y: y0, max_y: y0 + h };
+                let expected = coverage.any_span(clip);
+                // SAFETY: as above.
+                assert_eq!(unsafe { packed.any_span(clip) }, expected, "{xy:?} in {clip:?}");
+                compared += 1;
+                spans += expected as u32;
+            }
+        }
+        assert!(spans > 20_000 && compared - spans > 20_000, "{spans} of {compared} with a span");
     }
 
     /// Every triangle that [`misses_every_pixel_centre`] drops draws nothing: random triangles
