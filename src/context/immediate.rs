@@ -45,7 +45,7 @@ impl Context {
 
     /// glVertex's fast path (see `abi::dispatch::try_with_context`): emits the vertex when it
     /// is executed, not recorded, and its batch has room; false, having done nothing, when not.
-    /// Panics and calls nothing.
+    /// Never panics and calls nothing.
     #[inline(always)]
     pub fn try_vertex(&mut self, position: Vec4) -> bool {
         if self.lists.is_compiling() {
