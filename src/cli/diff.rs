@@ -491,9 +491,13 @@ cp "FAKE/$backend.png" "$out"
             glint.save(&dir.join("glint.png")).unwrap();
             osmesa.save(&dir.join("osmesa.png")).unwrap();
             let exe = dir.join("glint");
-            std::fs::write(&exe, FAKE_GLINT.replace("FAKE", &dir.to_string_lossy())).unwrap();
-            use std::os::unix::fs::PermissionsExt;
-            std::fs::set_permissions(&exe, std::fs::Permissions::from_mode(0o755)).unwrap();
+            // The executable is made by another process: a file this process opened for
+            // writing can be held open by a child that another test thread is forking at that
+            // moment, and executing it then fails with ETXTBSY ("Text file busy").
+            let source = dir.join("glint.sh");
+            std::fs::write(&source, FAKE_GLINT.replace("FAKE", &dir.to_string_lossy())).unwrap();
+            let installed = std::process::Command::new("install").arg("-m").arg("755").arg(&source).arg(&exe).status().unwrap();
+            assert!(installed.success(), "install could not make the fake glint");
             FakeGlint { dir, exe }
         }
 
