@@ -21,7 +21,8 @@ use super::triangle::{misses_every_pixel_centre, RasterPoint, WindowBounds};
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::ops::Range;
 use std::sync::mpsc::{channel, Receiver, Sender};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::collections::VecDeque;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
 
 /// Framebuffer rows per band: small enough to balance two threads on small frames, large
@@ -329,26 +330,103 @@ pub struct PixelsMut<'a> {
     pub stencil: &'a mut [u8],
 }
 
-/// A framebuffer's pixel arrays, owned by the background drawer while it draws into them.
+/// A framebuffer's pixel arrays, lent to the background drawer while queues are drawn into them.
 pub struct Pixels {
     pub color: Vec<[u8; 4]>,
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
 }
 
-/// A full queue being drawn in the background. Its bands are claimed one at a time (an
-/// atomic counter hands each band to exactly one thread) by the drawer's threads and, once it
-/// wants the pixels back, by the context's thread too.
-struct Job {
-    batch: Batch,
-    states: Vec<Arc<RasterState>>,
-    /// The arrays the pointers below point into; not touched while the job is shared.
+/// Lent pixels, shared by the jobs that draw into them. The arrays are not touched through
+/// `pixels` while they are shared: jobs write through the pointers, each band by the one
+/// thread that claimed it (see [`Job::draw_claimed_bands`]).
+struct LentPixels {
     pixels: Pixels,
     color: *mut [u8; 4],
     depth: *mut u32,
     stencil: *mut u8,
     /// Pixels in each of the arrays.
     len: usize,
+}
+
+// SAFETY: see the comment on the struct; the pointers point into `pixels`, which moves with it
+// (a Vec's buffer does not move when the Vec does).
+unsafe impl Send for LentPixels {}
+unsafe impl Sync for LentPixels {}
+
+impl LentPixels {
+    fn new(mut pixels: Pixels, width: usize, height: usize) -> Self {
+        let (color, depth, stencil) = (pixels.color.as_mut_ptr(), pixels.depth.as_mut_ptr(), pixels.stencil.as_mut_ptr());
+        let len = (width * height).min(pixels.color.len()).min(pixels.depth.len()).min(pixels.stencil.len());
+        LentPixels { pixels, color, depth, stencil, len }
+    }
+
+    /// The arrays back, once no job shares them (a copy if one still does, which only a
+    /// drawer that died with jobs unread can leave behind).
+    fn give_back(lent: Arc<LentPixels>) -> Pixels {
+        match Arc::try_unwrap(lent) {
+            Ok(lent) => lent.pixels,
+            Err(shared) => {
+                let p = &shared.pixels;
+                Pixels { color: p.color.clone(), depth: p.depth.clone(), stencil: p.stencil.clone() }
+            }
+        }
+    }
+}
+
+/// How far each band has been drawn: the number of the last job that finished it (jobs are
+/// numbered 1, 2, ... as they are handed out). Job n draws a band only once job n - 1 has
+/// finished it, so every band still sees the queues in submission order, while the drawer can
+/// start on the next job's bands before the context's thread has finished its last band of
+/// the one before (and the context need not wait for the drawer's last band to queue on).
+struct BandProgress {
+    drawn: Vec<AtomicU64>,
+}
+
+impl BandProgress {
+    fn new(bands: usize) -> Self {
+        BandProgress { drawn: (0..bands).map(|_| AtomicU64::new(0)).collect() }
+    }
+
+    /// Waits until job `job` has finished band `band` (a band or so of drawing at most: the
+    /// job claimed it before, on a thread that is drawing it).
+    fn wait_for(&self, band: usize, job: u64) {
+        let mut spins = 0u32;
+        while self.drawn[band].load(Ordering::Acquire) < job {
+            if spins < 100 {
+                spins += 1;
+                std::hint::spin_loop();
+            } else {
+                std::thread::yield_now();
+            }
+        }
+    }
+}
+
+/// Marks a band finished by a job when dropped: also when drawing it unwinds, so that the next
+/// job's wait for the band ends.
+struct BandFinished<'a> {
+    progress: &'a BandProgress,
+    band: usize,
+    job: u64,
+}
+
+impl Drop for BandFinished<'_> {
+    fn drop(&mut self) {
+        self.progress.drawn[self.band].store(self.job, Ordering::Release);
+    }
+}
+
+/// A full queue drawn in the background. Its bands are claimed one at a time (an atomic
+/// counter hands each band to exactly one thread) by the drawer's threads and, when the drawer
+/// falls behind or the pixels are wanted back, by the context's thread too.
+struct Job {
+    batch: Batch,
+    states: Vec<Arc<RasterState>>,
+    pixels: Arc<LentPixels>,
+    progress: Arc<BandProgress>,
+    /// This job's number (see [`BandProgress`]).
+    number: u64,
     width: usize,
     height: usize,
     /// The drawer's threads, its own included.
@@ -356,46 +434,44 @@ struct Job {
     next_band: AtomicUsize,
 }
 
-// SAFETY: the raw pointers point into `pixels`, which the job owns and nobody else uses while
-// it is shared; every band (a disjoint range of them) is written by the one thread that
-// claimed it (see `Job::draw_claimed_bands`).
-unsafe impl Send for Job {}
-unsafe impl Sync for Job {}
-
 impl Job {
-    fn new(batch: Batch, states: Vec<Arc<RasterState>>, mut pixels: Pixels, width: usize, height: usize, threads: usize) -> Self {
-        let (color, depth, stencil) = (pixels.color.as_mut_ptr(), pixels.depth.as_mut_ptr(), pixels.stencil.as_mut_ptr());
-        let len = (width * height).min(pixels.color.len()).min(pixels.depth.len()).min(pixels.stencil.len());
-        Job { batch, states, pixels, color, depth, stencil, len, width, height, threads, next_band: AtomicUsize::new(0) }
-    }
-
-    /// Claims bands not yet claimed and draws them, until none is left.
+    /// Claims bands not yet claimed and draws each once the job before has finished it, until
+    /// none is left. Every band is marked finished, those with nothing to draw too.
     fn draw_claimed_bands(&self) {
         let band_len = BAND_ROWS * self.width;
+        let lent = &*self.pixels;
         let queue = Queue { commands: &self.batch.commands, floats: self.batch.vertices.queued(), states: &self.states, bins: &self.batch.bins, width: self.width, height: self.height };
         loop {
             let index = self.next_band.fetch_add(1, Ordering::Relaxed);
             if index >= self.batch.bins.len() {
                 break;
             }
+            // Before an empty band is marked too: the next job must not start on it while the
+            // one before still draws it.
+            self.progress.wait_for(index, self.number - 1);
+            let _finished = BandFinished { progress: &self.progress, band: index, job: self.number };
             let start = index * band_len;
-            if self.batch.bins[index].is_empty() || start >= self.len {
+            if self.batch.bins[index].is_empty() || start >= lent.len {
                 continue;
             }
-            let count = band_len.min(self.len - start);
-            // SAFETY: `index` is claimed by this thread alone, so the pixels [start, start +
-            // count) of each array (inside it: `start + count <= len`) are borrowed
-            // by no one else until the job is collected, after every thread is done.
+            let count = band_len.min(lent.len - start);
+            // SAFETY: `index` is claimed by this thread alone, and the jobs before have
+            // finished it, so the pixels [start, start + count) of each array (inside it:
+            // `start + count <= len`) are borrowed by no one else until the band is marked.
             let band = unsafe {
                 Band {
                     index,
-                    color: std::slice::from_raw_parts_mut(self.color.add(start), count),
-                    depth: std::slice::from_raw_parts_mut(self.depth.add(start), count),
-                    stencil: std::slice::from_raw_parts_mut(self.stencil.add(start), count),
+                    color: std::slice::from_raw_parts_mut(lent.color.add(start), count),
+                    depth: std::slice::from_raw_parts_mut(lent.depth.add(start), count),
+                    stencil: std::slice::from_raw_parts_mut(lent.stencil.add(start), count),
                 }
             };
             queue.draw_band(band);
         }
+    }
+
+    fn all_claimed(&self) -> bool {
+        self.next_band.load(Ordering::Relaxed) >= self.batch.bins.len()
     }
 
     /// Draws on the drawer's threads (the calling one and `threads - 1` helpers).
@@ -409,7 +485,7 @@ impl Job {
     }
 }
 
-/// A thread that draws full queues while the context goes on queueing the next one. It ends
+/// A thread that draws full queues, in order, while the context goes on queueing. It ends
 /// when its framebuffer drops it.
 struct BackgroundDrawer {
     jobs: Sender<Arc<Job>>,
@@ -435,19 +511,31 @@ impl BackgroundDrawer {
     }
 }
 
+/// Jobs in flight at most (each holds a full queue).
+const MAX_IN_FLIGHT: usize = 3;
+
+/// Jobs in flight from which the context's thread helps draw before it queues on: with one
+/// the drawer is busy, with two it has a full queue waiting and has fallen behind.
+const HELP_DEPTH: usize = 2;
+
 /// The queue of a framebuffer.
 pub struct Deferred {
     batch: Batch,
-    /// A drawn batch kept to be refilled (its vectors keep their capacity).
-    spare: Option<Batch>,
+    /// Drawn batches kept to be refilled (their vectors keep their capacity).
+    spares: Vec<Batch>,
     states: Vec<Arc<RasterState>>,
     generation: u64,
     /// The framebuffer's height, converted once for [`bands_touched`].
     height: f32,
     threads: usize,
     drawer: Option<BackgroundDrawer>,
-    /// The job being drawn in the background (it holds the framebuffer's pixels).
-    in_flight: Option<Arc<Job>>,
+    /// The jobs handed to the drawer and not yet collected, oldest first.
+    in_flight: VecDeque<Arc<Job>>,
+    /// The framebuffer's pixels, while jobs draw into them.
+    lent: Option<Arc<LentPixels>>,
+    progress: Arc<BandProgress>,
+    /// The number of the last job handed out.
+    jobs: u64,
     /// When the queue counts as full (see [`FIRST_QUEUE_LIMIT`]).
     limit: usize,
 }
@@ -455,7 +543,21 @@ pub struct Deferred {
 impl Deferred {
     pub fn new(height: usize) -> Self {
         let batch = Batch::new(height);
-        Deferred { batch, spare: None, states: Vec::new(), generation: 0, height: height as f32, threads: default_threads(), drawer: None, in_flight: None, limit: FIRST_QUEUE_LIMIT }
+        let progress = Arc::new(BandProgress::new(batch.bins.len()));
+        Deferred {
+            batch,
+            spares: Vec::new(),
+            states: Vec::new(),
+            generation: 0,
+            height: height as f32,
+            threads: default_threads(),
+            drawer: None,
+            in_flight: VecDeque::new(),
+            lent: None,
+            progress,
+            jobs: 0,
+            limit: FIRST_QUEUE_LIMIT,
+        }
     }
 
     pub fn set_threads(&mut self, threads: usize) {
@@ -533,7 +635,7 @@ impl Deferred {
     /// calling thread and its helpers, and empties the queue. With `free_states`, the
     /// registered states go too. Collect a background draw ([`Deferred::collect`]) first.
     pub fn draw(&mut self, pixels: PixelsMut, width: usize, height: usize, free_states: bool) {
-        debug_assert!(self.in_flight.is_none(), "a background draw still holds the pixels");
+        debug_assert!(self.lent.is_none(), "the background drawer still holds the pixels");
         self.batch.draw(&self.states, pixels, width, height, self.threads);
         self.batch.clear();
         self.limit = FIRST_QUEUE_LIMIT;
@@ -543,52 +645,94 @@ impl Deferred {
         }
     }
 
-    /// Starts drawing the queue on the background drawer, which takes `pixels` until
-    /// [`Deferred::collect`] gives them back, and empties the queue (the states stay). Gives
-    /// `pixels` back at once, queue untouched, when there is no background drawer (one
-    /// thread, or no thread could be started), so that the caller draws it itself.
-    pub fn draw_in_background(&mut self, pixels: Pixels, width: usize, height: usize) -> Result<(), Pixels> {
-        debug_assert!(self.in_flight.is_none(), "one background draw at a time");
+    /// Hands the queue to the background drawer and empties it (the states stay). The first
+    /// job in flight takes the framebuffer's pixels (`take_pixels`) until
+    /// [`Deferred::collect`] gives them back. False, queue untouched, when there is no
+    /// background drawer (one thread, or no thread could be started): the caller then
+    /// collects and draws the queue itself.
+    pub fn draw_in_background(&mut self, take_pixels: impl FnOnce() -> Pixels, width: usize, height: usize) -> bool {
         if self.threads < 2 || self.batch.commands.is_empty() {
-            return Err(pixels);
+            return false;
         }
-        if self.drawer.is_none() {
+        if self.drawer.is_none() && self.in_flight.is_empty() {
             self.drawer = BackgroundDrawer::start();
         }
-        let Some(drawer) = &self.drawer else { return Err(pixels) };
-        let next = self.spare.take().unwrap_or_else(|| Batch::new(height));
+        self.make_room_in_flight();
+        let Some(drawer) = &self.drawer else { return false };
+        let pixels = self.lent.get_or_insert_with(|| Arc::new(LentPixels::new(take_pixels(), width, height))).clone();
+        let next = self.spares.pop().unwrap_or_else(|| Batch::new(height));
         let batch = std::mem::replace(&mut self.batch, next);
-        let job = Arc::new(Job::new(batch, self.states.clone(), pixels, width, height, self.threads - 1));
-        match drawer.jobs.send(job.clone()) {
-            Ok(()) => {
-                self.in_flight = Some(job);
-                self.limit = (self.limit * 2).min(QUEUE_LIMIT);
-                Ok(())
+        let number = self.jobs + 1;
+        let job = Job { batch, states: self.states.clone(), pixels, progress: self.progress.clone(), number, width, height, threads: self.threads - 1, next_band: AtomicUsize::new(0) };
+        let job = Arc::new(job);
+        if drawer.jobs.send(job.clone()).is_err() {
+            // The drawer is gone: take the queue back (the caller draws it).
+            self.drawer = None;
+            if let Ok(job) = Arc::try_unwrap(job) {
+                let next = std::mem::replace(&mut self.batch, job.batch);
+                self.spares.push(next);
             }
-            Err(_) => {
-                // The drawer is gone: take the queue back (it is drawn by the caller).
-                self.drawer = None;
-                let job = Arc::try_unwrap(job).unwrap_or_else(|_| unreachable!("the job was never shared"));
-                self.spare = Some(std::mem::replace(&mut self.batch, job.batch));
-                Err(job.pixels)
+            return false;
+        }
+        self.jobs = number;
+        self.in_flight.push_back(job);
+        self.limit = (self.limit * 2).min(QUEUE_LIMIT);
+        true
+    }
+
+    /// Before another job is handed out: collects the jobs the drawer is done with, helps
+    /// draw while it has more than the one it is drawing, and waits for the oldest only when
+    /// every job in flight is claimed and there is no room for another.
+    fn make_room_in_flight(&mut self) {
+        loop {
+            self.collect_finished();
+            if self.in_flight.len() < HELP_DEPTH {
+                return;
+            }
+            match self.in_flight.iter().find(|job| !job.all_claimed()) {
+                Some(job) => job.clone().draw_claimed_bands(),
+                None if self.in_flight.len() >= MAX_IN_FLIGHT => self.collect_oldest(),
+                None => return,
             }
         }
     }
 
-    /// Helps draw the queue being drawn in the background, waits for the drawer to be done
-    /// with it and gives back its pixels (`None` when none is under way).
-    pub fn collect(&mut self) -> Option<Pixels> {
-        let job = self.in_flight.take()?;
+    /// Collects, without waiting, the jobs the drawer has said it is done with.
+    fn collect_finished(&mut self) {
+        while !self.in_flight.is_empty() && self.drawer.as_ref().is_some_and(|d| d.done.try_recv().is_ok()) {
+            self.collect_front();
+        }
+    }
+
+    /// Helps draw the oldest job, waits for the drawer to be done with it and collects it.
+    fn collect_oldest(&mut self) {
+        let Some(job) = self.in_flight.front() else { return };
         job.draw_claimed_bands();
         let drawer_done = self.drawer.as_ref().is_some_and(|d| d.done.recv().is_ok());
         if !drawer_done {
-            // The drawer died (its threads have let the job go while unwinding).
+            // The drawer died (its threads have marked the bands they had claimed while
+            // unwinding); this thread draws what is left from now on.
             self.drawer = None;
         }
-        let mut job = Arc::try_unwrap(job).unwrap_or_else(|_| unreachable!("the drawer let the job go before saying so"));
-        job.batch.clear();
-        self.spare = Some(job.batch);
-        Some(job.pixels)
+        self.collect_front();
+    }
+
+    /// Takes the oldest job out of flight, every band of it drawn, and keeps its batch.
+    fn collect_front(&mut self) {
+        let Some(job) = self.in_flight.pop_front() else { return };
+        if let Ok(mut job) = Arc::try_unwrap(job) {
+            job.batch.clear();
+            self.spares.push(job.batch);
+        }
+    }
+
+    /// Draws every job in flight to the end (helping the drawer) and gives back the pixels
+    /// (`None` when none were lent).
+    pub fn collect(&mut self) -> Option<Pixels> {
+        while !self.in_flight.is_empty() {
+            self.collect_oldest();
+        }
+        self.lent.take().map(LentPixels::give_back)
     }
 }
 
@@ -640,5 +784,50 @@ impl Queue<'_> {
         let first = state(bin[0]);
         let len = bin.iter().position(|&c| state(c) != first).unwrap_or(bin.len());
         (&bin[..len], first as usize)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::ColorShader;
+
+    /// A queue of `count` triangles covering the whole `width` x `height` frame in `rgba`.
+    fn covering_batch(width: usize, height: usize, rgba: [f32; 4], count: usize) -> (Batch, Vec<Arc<RasterState>>) {
+        let mut queue = Deferred::new(height);
+        let id = queue.register(RasterState { ops: FragmentOps::default(), varying_count: 4, program: Arc::new(ColorShader) });
+        let corner = |x: f32, y: f32| {
+            let mut v = RasterVertex { x, y, z: 0.5, inv_w: 1.0, ..RasterVertex::default() };
+            v.varyings[..4].copy_from_slice(&rgba);
+            v
+        };
+        let (w, h) = (width as f32, height as f32);
+        let tri = [corner(-1.0, -1.0), corner(2.0 * w + 2.0, -1.0), corner(-1.0, 2.0 * h + 2.0)];
+        for _ in 0..count {
+            queue.triangle(tri.each_ref(), Shading::Smooth, id);
+        }
+        (std::mem::replace(&mut queue.batch, Batch::new(height)), queue.states)
+    }
+
+    #[test]
+    fn a_job_draws_a_band_only_once_the_job_before_has_finished_it() {
+        // One band; the second job is started at once on this thread while the first, much
+        // longer, has only just been handed to another: its band must wait, and end on top.
+        let (width, height) = (64, BAND_ROWS);
+        let pixels = Pixels { color: vec![[0; 4]; width * height], depth: vec![0; width * height], stencil: vec![0; width * height] };
+        let lent = Arc::new(LentPixels::new(pixels, width, height));
+        let progress = Arc::new(BandProgress::new(1));
+        let job = |number: u64, rgba: [f32; 4], count: usize| {
+            let (batch, states) = covering_batch(width, height, rgba, count);
+            Arc::new(Job { batch, states, pixels: lent.clone(), progress: progress.clone(), number, width, height, threads: 1, next_band: AtomicUsize::new(0) })
+        };
+        let (first, second) = (job(1, [1.0, 0.0, 0.0, 1.0], 400), job(2, [0.0, 1.0, 0.0, 1.0], 1));
+        let drawer = std::thread::spawn(move || first.draw_claimed_bands());
+        second.draw_claimed_bands();
+        drawer.join().unwrap();
+        drop(second);
+        let pixels = LentPixels::give_back(lent);
+        assert!(pixels.color.iter().all(|&c| c == [0, 255, 0, 255]), "the second job's colour is on top");
+        assert_eq!(progress.drawn[0].load(Ordering::Relaxed), 2);
     }
 }

@@ -27,10 +27,9 @@ impl Framebuffer {
     }
 
     /// Draws everything queued and frees the registered states. The last queue too goes to the
-    /// background drawer, which this thread then helps: its bands are claimed one at a time by
+    /// background drawer, which this thread then helps: bands are claimed one at a time by
     /// whichever thread is free, rather than dealt out in advance.
     pub fn finish(&mut self) {
-        self.collect_background_draw();
         self.start_background_draw();
         self.collect_background_draw();
         // Draws what is left (the whole queue when there is no background drawer), and frees
@@ -38,17 +37,12 @@ impl Framebuffer {
         self.draw_queue(true);
     }
 
-    /// Hands the queue and the pixels to the background drawer; false (pixels and queue
-    /// untouched) when there is none. Collect any earlier background draw first.
+    /// Hands the queue to the background drawer, lending it the pixels unless it holds them
+    /// already; false (queue untouched) when there is none.
     fn start_background_draw(&mut self) -> bool {
-        let pixels = Pixels { color: take(&mut self.color), depth: take(&mut self.depth), stencil: take(&mut self.stencil) };
-        match self.queue.draw_in_background(pixels, self.width, self.height) {
-            Ok(()) => true,
-            Err(Pixels { color, depth, stencil }) => {
-                (self.color, self.depth, self.stencil) = (color, depth, stencil);
-                false
-            }
-        }
+        let (color, depth, stencil) = (&mut self.color, &mut self.depth, &mut self.stencil);
+        let take_pixels = || Pixels { color: take(color), depth: take(depth), stencil: take(stencil) };
+        self.queue.draw_in_background(take_pixels, self.width, self.height)
     }
 
     fn draw_queue(&mut self, free_states: bool) {
@@ -56,7 +50,7 @@ impl Framebuffer {
         self.queue.draw(pixels, self.width, self.height, free_states);
     }
 
-    /// Waits for the queue drawn in the background, if any, and takes its pixels back.
+    /// Draws the queues in the background to the end, if any, and takes the pixels back.
     fn collect_background_draw(&mut self) {
         if let Some(Pixels { color, depth, stencil }) = self.queue.collect() {
             (self.color, self.depth, self.stencil) = (color, depth, stencil);
@@ -110,8 +104,8 @@ impl Framebuffer {
         if !self.queue.is_full() {
             return;
         }
-        self.collect_background_draw();
         if !self.start_background_draw() {
+            self.collect_background_draw();
             self.draw_queue(false);
         }
     }

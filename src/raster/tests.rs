@@ -424,11 +424,11 @@ fn inline_ceil_matches_the_library_bit_for_bit() {
 /// points, queued on `fb` drawn with `threads` threads; also drawn at once with
 /// [`Rasterizer`] into `immediate`.
 fn queued_scene(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize) {
-    queued_scene_of(fb, immediate, threads, &[2.0, 10.0, 60.0, 400.0, 0.7, 3.0]);
+    queued_scene_of(fb, immediate, threads, &[2.0, 10.0, 60.0, 400.0, 0.7, 3.0], 10_000);
 }
 
 /// [`queued_scene`] with triangles of the given sizes.
-fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize, sizes: &[f32]) {
+fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize, sizes: &[f32], count: usize) {
     use std::sync::Arc;
     fb.set_threads(threads);
     let mut seed = 99u32;
@@ -442,7 +442,7 @@ fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: u
     let mut r = Rasterizer::new();
     let states = [ops, scissored].map(|ops| (ops, fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(ColorShader) })));
     // More than the queue holds, so that it is also drawn while full.
-    for i in 0..10_000 {
+    for i in 0..count {
         let size = sizes[i % sizes.len()];
         let (cx, cy) = (rnd() * (w + 40.0) - 20.0, rnd() * (h + 40.0) - 20.0);
         let mut v = || vertex(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 1.0 + rnd(), [rnd(), rnd(), rnd(), 1.0]);
@@ -486,6 +486,24 @@ fn queued_primitives_give_the_same_bytes_on_any_number_of_threads() {
 }
 
 #[test]
+fn queues_drawn_while_earlier_ones_still_draw_keep_every_band_in_order() {
+    // Tall and narrow: many bands. Enough primitives for several full queues, so that up to
+    // three are in flight at once and a band of one is drawn while another band of the one
+    // before still is; large triangles overlap small ones, so an out-of-order band shows.
+    let (w, h) = (53, 611);
+    let sizes = [1.5, 4.0, 30.0, 700.0];
+    let mut reference = Framebuffer::new(w, h);
+    let mut immediate = Framebuffer::new(w, h);
+    queued_scene_of(&mut reference, &mut immediate, 1, &sizes, 60_000);
+    assert!(reference.color == immediate.color && reference.depth == immediate.depth, "queued differs from immediate");
+    for threads in [2, 3] {
+        let mut fb = Framebuffer::new(w, h);
+        queued_scene_of(&mut fb, &mut Framebuffer::new(w, h), threads, &sizes, 60_000);
+        assert!(fb.color == reference.color && fb.depth == reference.depth, "{threads} threads");
+    }
+}
+
+#[test]
 fn wide_and_narrow_lane_groups_give_the_same_bytes() {
     use std::sync::atomic::Ordering;
     let (w, h) = (203, 64);
@@ -505,7 +523,7 @@ fn small_queued_triangles_reach_every_band_they_touch() {
     for threads in [1, 2] {
         let mut queued = Framebuffer::new(w, h);
         let mut immediate = Framebuffer::new(w, h);
-        queued_scene_of(&mut queued, &mut immediate, threads, &[0.7, 1.5, 2.5, 4.0]);
+        queued_scene_of(&mut queued, &mut immediate, threads, &[0.7, 1.5, 2.5, 4.0], 10_000);
         assert!(queued.color == immediate.color && queued.depth == immediate.depth, "{threads} threads");
     }
 }
@@ -520,7 +538,7 @@ fn quad_rows_and_single_rows_give_the_same_bytes() {
         super::plane::ROWS_ONLY.store(rows_only, Ordering::Relaxed);
         super::plane::NARROW_ONLY.store(narrow, Ordering::Relaxed);
         let mut fb = Framebuffer::new(w, h);
-        queued_scene_of(&mut fb, &mut Framebuffer::new(w, h), 1, &sizes);
+        queued_scene_of(&mut fb, &mut Framebuffer::new(w, h), 1, &sizes, 10_000);
         super::plane::ROWS_ONLY.store(false, Ordering::Relaxed);
         super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
         fb
