@@ -613,7 +613,10 @@ impl Deferred {
     /// Queues a triangle, unless it certainly covers no pixel centre (as many triangles
     /// smaller than a pixel do: 15% of the bench's `fine` scene), so that it is dropped here
     /// rather than queued and set up in a band job. (A NaN y that the box skipped bins the
-    /// triangle by its other vertices: it draws nothing anyway.)
+    /// triangle by its other vertices: it draws nothing anyway.) Always inlined into
+    /// [`super::Framebuffer::queue_triangle`]: left to itself, the compiler inlines it or not
+    /// as unrelated code changes, and the call costs 17 instructions a triangle.
+    #[inline(always)]
     pub fn triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
         let b = window_bounds(v);
         if misses_every_pixel_centre(&b, self.height) {

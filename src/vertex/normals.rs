@@ -44,18 +44,85 @@ impl NormalTransform {
 
     #[inline]
     pub fn apply(&self, n: Vec3) -> Vec3 {
-        let e = self.inverse_transpose * n;
+        self.fix(self.inverse_transpose * n)
+    }
+
+    /// [`Self::apply`] for L normals (`n[axis][lane]`), each lane with the same operations in
+    /// the same order (the matrix product as glam's: x, plus y, plus z), so the same bits.
+    #[inline(always)]
+    pub fn apply_lanes<const L: usize>(&self, n: &[[f32; L]; 3]) -> [[f32; L]; 3] {
+        let m = &self.inverse_transpose;
+        let (x, y, z) = (m.x_axis.to_array(), m.y_axis.to_array(), m.z_axis.to_array());
+        // Plain loops: array maps are not inlined into an AVX2 caller.
+        let mut e = [[0.0; L]; 3];
+        for c in 0..3 {
+            for k in 0..L {
+                e[c][k] = x[c] * n[0][k] + y[c] * n[1][k] + z[c] * n[2][k];
+            }
+        }
+        match self.fixup {
+            NormalFixup::None => {}
+            NormalFixup::Rescale(f) => {
+                for axis in e.iter_mut() {
+                    for v in axis.iter_mut() {
+                        *v *= f;
+                    }
+                }
+            }
+            NormalFixup::Normalize => {
+                let mut inv = [0.0; L];
+                let mut ordinary = true;
+                for k in 0..L {
+                    let len2 = e[0][k] * e[0][k] + e[1][k] * e[1][k] + e[2][k] * e[2][k];
+                    ordinary &= is_ordinary_length2(len2);
+                    inv[k] = 1.0 / len2.sqrt();
+                }
+                if !ordinary {
+                    return self.fix_each_lane(&e);
+                }
+                for axis in e.iter_mut() {
+                    for k in 0..L {
+                        axis[k] *= inv[k];
+                    }
+                }
+            }
+        }
+        e
+    }
+
+    /// [`Self::fix`] lane by lane (a group with a zero, huge or tiny normal).
+    #[cold]
+    #[inline(never)]
+    fn fix_each_lane<const L: usize>(&self, e: &[[f32; L]; 3]) -> [[f32; L]; 3] {
+        let mut out = *e;
+        for k in 0..L {
+            let fixed = self.fix(Vec3::new(e[0][k], e[1][k], e[2][k])).to_array();
+            (0..3).for_each(|axis| out[axis][k] = fixed[axis]);
+        }
+        out
+    }
+
+    /// GL_NORMALIZE or GL_RESCALE_NORMAL on an eye normal.
+    #[inline]
+    fn fix(&self, e: Vec3) -> Vec3 {
         match self.fixup {
             NormalFixup::None => e,
             NormalFixup::Normalize => {
                 // As Mesa's vertex program: times 1/sqrt of the squared length, whenever the
                 // squared length is an ordinary float (the same bits as softpipe).
                 let len2 = e.x * e.x + e.y * e.y + e.z * e.z;
-                if len2 >= f32::MIN_POSITIVE && len2.is_finite() { e * (1.0 / len2.sqrt()) } else { normalize_extreme(e) }
+                if is_ordinary_length2(len2) { e * (1.0 / len2.sqrt()) } else { normalize_extreme(e) }
             }
             NormalFixup::Rescale(f) => e * f,
         }
     }
+}
+
+/// Whether a squared length is normalized by the vertex program's formula (see
+/// [`normalize_extreme`] for the others).
+#[inline(always)]
+fn is_ordinary_length2(len2: f32) -> bool {
+    len2 >= f32::MIN_POSITIVE && len2.is_finite()
 }
 
 /// Normalizes a vector whose squared length overflows or underflows f32 (components beyond
@@ -77,6 +144,7 @@ fn normalize_extreme(e: Vec3) -> Vec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::array::from_fn;
 
     fn normalized(n: Vec3, modelview: Mat4) -> Vec3 {
         NormalTransform::new(&modelview, true, false).apply(n)
@@ -109,6 +177,24 @@ mod tests {
     fn zero_and_non_finite_normals_have_no_direction() {
         assert_eq!(normalized(Vec3::ZERO, Mat4::IDENTITY), Vec3::ZERO);
         assert!(normalized(Vec3::new(f32::INFINITY, 0.0, 0.0), Mat4::IDENTITY).x.is_infinite());
+    }
+
+    #[test]
+    fn normals_in_lanes_equal_normals_one_by_one() {
+        let modelview = Mat4::from_axis_angle(Vec3::new(0.3, 1.0, 0.2).normalize(), 0.7) * Mat4::from_scale(Vec3::new(1.5, 0.5, 2.0));
+        let normals = [Vec3::new(0.3, -1.7, 2.2), Vec3::ZERO, Vec3::new(1e30, 0.0, 1.0), Vec3::new(1e-30, 2e-30, 0.0), Vec3::new(0.6, 0.0, 0.8), Vec3::new(f32::NAN, 1.0, 0.0), Vec3::new(-2.0, 0.5, 0.25), Vec3::new(0.0, 0.0, -1.0)];
+        for (normalize, rescale) in [(false, false), (true, false), (false, true)] {
+            let t = NormalTransform::new(&modelview, normalize, rescale);
+            // With the extreme normals (every lane by itself) and without (all lanes at once).
+            for group in [normals, [normals[0], normals[4], normals[6], normals[7], normals[0], normals[4], normals[6], normals[7]]] {
+                let lanes: [[f32; 8]; 3] = from_fn(|axis| from_fn(|k| group[k].to_array()[axis]));
+                let got = t.apply_lanes(&lanes);
+                for (k, n) in group.iter().enumerate() {
+                    let expected = t.apply(*n).to_array().map(f32::to_bits);
+                    assert_eq!([0, 1, 2].map(|axis| got[axis][k].to_bits()), expected, "{n}, normalize {normalize}, rescale {rescale}");
+                }
+            }
+        }
     }
 
     #[test]

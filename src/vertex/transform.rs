@@ -108,16 +108,16 @@ impl VertexPlan {
         let mut groups = input.chunks_exact(L);
         for group in &mut groups {
             let mut eye: Vec3Lanes<L> = [[0.0; L]; 3];
-            let mut normal: Vec3Lanes<L> = [[0.0; L]; 3];
+            let mut object_normal: Vec3Lanes<L> = [[0.0; L]; 3];
             for (k, v) in group.iter().enumerate() {
                 if reads_eye {
                     let e = (self.modelview * v.position).to_array();
                     (0..3).for_each(|axis| eye[axis][k] = e[axis]);
                 }
-                let n = self.normals.apply(v.normal).to_array();
-                (0..3).for_each(|axis| normal[axis][k] = n[axis]);
+                let n = v.normal.to_array();
+                (0..3).for_each(|axis| object_normal[axis][k] = n[axis]);
             }
-            let lit = plan.light_lanes(&eye, &normal);
+            let lit = plan.light_lanes(&eye, &self.normals.apply_lanes(&object_normal));
             out.extend(group.iter().zip(&lit).map(|(v, lit)| self.with_lit_colors(v, lit)));
         }
         out.extend(groups.remainder().iter().map(|v| self.lit(plan, v)));
