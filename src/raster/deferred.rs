@@ -15,6 +15,7 @@
 //! one. Queues are drawn one after another, each wholly before the next starts, so this too
 //! keeps every pixel's primitives in submission order.
 
+use super::clear::{Clear, ClearTarget};
 use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
 use super::triangle::{misses_every_pixel_centre, RasterPoint, WindowBounds};
@@ -63,6 +64,8 @@ enum Kind {
     Triangle,
     Line,
     Point,
+    /// A clear of a rectangle (see `clear.rs`), done band by band in its turn.
+    Clear,
 }
 
 impl Kind {
@@ -71,12 +74,14 @@ impl Kind {
             Kind::Triangle => 3,
             Kind::Line => 2,
             Kind::Point => 1,
+            Kind::Clear => 0,
         }
     }
 }
 
 /// A queued primitive. Its vertices are in [`VertexFloats`] from `first_float`, each as x, y,
-/// z, 1/w and the state's varyings (only those: the rasterizer reads no others).
+/// z, 1/w and the state's varyings (only those: the rasterizer reads no others). A clear has
+/// no state ([`NO_STATE`]) and `first_float` is its index in [`Batch::clears`].
 #[derive(Clone, Copy, Debug)]
 struct Command {
     kind: Kind,
@@ -86,6 +91,9 @@ struct Command {
     size: f32,
     first_float: u32,
 }
+
+/// The state of commands that have none (clears).
+const NO_STATE: u32 = u32::MAX;
 
 /// The bands (of the `bands` of a framebuffer `height` rows high) that a primitive whose
 /// vertices' y run from `lo` to `hi` may touch; an empty range when it lies wholly above or
@@ -259,6 +267,7 @@ impl BandJob<'_, '_> {
                 Kind::Triangle => into.raster_triangle(&[point(0), point(1), point(2)], shading),
                 Kind::Line => into.raster_line(&[point(0), point(1)], size, shading),
                 Kind::Point => into.raster_point(&point(0), size, shading),
+                Kind::Clear => {} // never in a run: see Queue::draw_band
             }
         }
     }
@@ -280,6 +289,8 @@ struct Batch {
     vertices: VertexFloats,
     /// Per band, the indices of the commands that may touch it, in submission order.
     bins: Vec<Vec<u32>>,
+    /// The queued clears and their rectangles (framebuffer rows and columns).
+    clears: Vec<(Clear, PixelRect)>,
 }
 
 impl Batch {
@@ -290,6 +301,7 @@ impl Batch {
     fn clear(&mut self) {
         self.commands.clear();
         self.vertices.clear();
+        self.clears.clear();
         for bin in &mut self.bins {
             bin.clear();
         }
@@ -311,7 +323,7 @@ impl Batch {
                 work[i % threads].push(Band { index: i, color, depth, stencil });
             }
         }
-        let queue = Queue { commands: &self.commands, floats: self.vertices.queued(), states, bins: &self.bins, width, height };
+        let queue = Queue { commands: &self.commands, floats: self.vertices.queued(), clears: &self.clears, states, bins: &self.bins, width, height };
         let mut work = work.into_iter();
         let mine = work.next().unwrap_or_default();
         std::thread::scope(|scope| {
@@ -440,7 +452,8 @@ impl Job {
     fn draw_claimed_bands(&self) {
         let band_len = BAND_ROWS * self.width;
         let lent = &*self.pixels;
-        let queue = Queue { commands: &self.batch.commands, floats: self.batch.vertices.queued(), states: &self.states, bins: &self.batch.bins, width: self.width, height: self.height };
+        let batch = &self.batch;
+        let queue = Queue { commands: &batch.commands, floats: batch.vertices.queued(), clears: &batch.clears, states: &self.states, bins: &batch.bins, width: self.width, height: self.height };
         loop {
             let index = self.next_band.fetch_add(1, Ordering::Relaxed);
             if index >= self.batch.bins.len() {
@@ -626,6 +639,20 @@ impl Deferred {
         self.push(Kind::Triangle, v, 0.0, shading, state, bands);
     }
 
+    /// Queues a clear of `rect` (framebuffer rows and columns, inside the framebuffer; not
+    /// empty).
+    pub fn clear(&mut self, clear: Clear, rect: PixelRect) {
+        let batch = &mut self.batch;
+        let index = batch.commands.len() as u32;
+        let bands = rect.y0.max(0) as usize / BAND_ROWS..(rect.y1.max(1) as usize - 1) / BAND_ROWS + 1;
+        for bin in batch.bins.get_mut(bands).into_iter().flatten() {
+            bin.push(index);
+        }
+        let first_float = batch.clears.len() as u32;
+        batch.clears.push((clear, rect));
+        batch.commands.push(Command { kind: Kind::Clear, shading: Shading::Flat, state: NO_STATE, size: 0.0, first_float });
+    }
+
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId) {
         self.push_reaching(Kind::Line, v.each_ref(), width, shading, state);
     }
@@ -752,6 +779,7 @@ struct Band<'a> {
 struct Queue<'q> {
     commands: &'q [Command],
     floats: &'q [f32],
+    clears: &'q [(Clear, PixelRect)],
     states: &'q [Arc<RasterState>],
     bins: &'q [Vec<u32>],
     width: usize,
@@ -766,7 +794,16 @@ impl Queue<'_> {
         let rows = color.len() / self.width;
         let rect = PixelRect { x0: 0, y0: first_row as i32, x1: self.width as i32, y1: (first_row + rows) as i32 };
         let mut rest = self.bins[index].as_slice();
-        while !rest.is_empty() {
+        while let Some(&first) = rest.first() {
+            let command = &self.commands[first as usize];
+            if command.kind == Kind::Clear {
+                if let Some(&(clear, rect)) = self.clears.get(command.first_float as usize) {
+                    let target = ClearTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, first_row };
+                    clear.apply(target, rect);
+                }
+                rest = &rest[1..];
+                continue;
+            }
             let (run, state_index) = self.same_state_run(rest);
             rest = &rest[run.len()..];
             let Some(state) = self.states.get(state_index) else { continue };

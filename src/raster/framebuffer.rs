@@ -1,5 +1,6 @@
 //! The pixels a context draws into: RGBA8 colour, 24-bit depth and 8-bit stencil.
 
+use super::clear::Clear;
 use super::deferred::{Deferred, Pixels, PixelsMut, RasterState, StateId};
 use std::mem::take;
 
@@ -8,9 +9,8 @@ use super::{channel_to_u8, clear_depth_to_u24, PixelRect, RasterVertex, Shading}
 /// Row 0 is the bottom row, as in GL window coordinates.
 ///
 /// Primitives can be queued on the framebuffer ([`Framebuffer::queue_triangle`] and friends)
-/// and are drawn later, on several threads (see `deferred.rs`). Its own methods draw the queue
-/// before they touch pixels; whoever reads `color`, `depth` or `stencil` directly must call
-/// [`Framebuffer::finish`] first.
+/// and are drawn later, on several threads (see `deferred.rs`); so are clears. Whoever reads
+/// or writes `color`, `depth` or `stencil` directly must call [`Framebuffer::finish`] first.
 pub struct Framebuffer {
     width: usize,
     height: usize,
@@ -139,60 +139,27 @@ impl Framebuffer {
         }
     }
 
-    fn for_each_in<T: Copy>(buf: &mut [T], width: usize, r: PixelRect, mut f: impl FnMut(&mut T)) {
-        for y in r.y0.max(0)..r.y1 {
-            let row = y as usize * width;
-            for x in r.x0.max(0)..r.x1 {
-                f(&mut buf[row + x as usize]);
-            }
-        }
-    }
-
-    /// Sets every element of `r` to `value`, a row (or the whole buffer) at a time.
-    fn fill_in<T: Copy>(buf: &mut [T], width: usize, r: PixelRect, value: T) {
-        let (x0, x1) = (r.x0.max(0) as usize, r.x1.max(0) as usize);
-        if x0 == 0 && x1 == width {
-            let (y0, y1) = (r.y0.max(0) as usize * width, r.y1.max(0) as usize * width);
-            if y0 < y1 {
-                buf[y0..y1].fill(value);
-            }
-            return;
-        }
-        for y in r.y0.max(0)..r.y1 {
-            let row = y as usize * width;
-            if x0 < x1 {
-                buf[row + x0..row + x1].fill(value);
-            }
-        }
-    }
-
+    /// glClear on the colour array: the channels whose `mask` is set.
     pub fn clear_color(&mut self, rgba: [f32; 4], mask: [bool; 4], scissor: Option<PixelRect>) {
-        self.finish();
-        let value = rgba.map(channel_to_u8);
-        let r = self.clear_rect(scissor);
-        if mask == [true; 4] {
-            return Self::fill_in(&mut self.color, self.width, r, value);
-        }
-        Self::for_each_in(&mut self.color, self.width, r, |px| {
-            for c in 0..4 {
-                if mask[c] {
-                    px[c] = value[c];
-                }
-            }
-        });
+        self.queue_clear(Clear::Color { value: rgba.map(channel_to_u8), mask }, scissor);
     }
 
     pub fn clear_depth(&mut self, depth: f64, scissor: Option<PixelRect>) {
-        self.finish();
-        let value = clear_depth_to_u24(depth);
-        let r = self.clear_rect(scissor);
-        Self::fill_in(&mut self.depth, self.width, r, value);
+        self.queue_clear(Clear::Depth(clear_depth_to_u24(depth)), scissor);
     }
 
+    /// glClear on the stencil array: the bits whose `write_mask` is set.
     pub fn clear_stencil(&mut self, value: u8, write_mask: u8, scissor: Option<PixelRect>) {
-        self.finish();
+        self.queue_clear(Clear::Stencil { value, mask: write_mask }, scissor);
+    }
+
+    /// Queues a clear like a primitive (see `clear.rs`).
+    fn queue_clear(&mut self, clear: Clear, scissor: Option<PixelRect>) {
         let r = self.clear_rect(scissor);
-        Self::for_each_in(&mut self.stencil, self.width, r, |s| *s = (*s & !write_mask) | (value & write_mask));
+        if r.x0 < r.x1 && r.y0 < r.y1 {
+            self.make_room();
+            self.queue.clear(clear, r);
+        }
     }
 
     /// The colour of pixel (x, y), or `None` outside the buffer. Call [`Framebuffer::finish`]

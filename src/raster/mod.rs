@@ -5,6 +5,7 @@
 //! [`FragmentShader`] for each fragment's colour, and applies the per-fragment operations of
 //! [`FragmentOps`] to the [`Framebuffer`]. The GL layer translates its state into these types.
 
+mod clear;
 mod deferred;
 mod fragment_ops;
 mod framebuffer;

@@ -246,9 +246,12 @@ fn depth_conversions() {
     assert_eq!(fb.depth[2 * 8 + 2], 0x7F_FFFF);
     draw_triangles(&mut fb, &[flat_z(0.3)], Shading::Smooth, &less);
     assert_eq!(fb.depth[2 * 8 + 2], 0x4C_CCCC);
+    // Clears are queued too: the pixels are read once the queue is drawn.
     fb.clear_depth(0.5, None);
+    fb.finish();
     assert_eq!(fb.depth[0], 0x80_0000);
     fb.clear_depth(0.3, None);
+    fb.finish();
     assert_eq!(fb.depth[0], 5_033_164);
 }
 
@@ -450,6 +453,16 @@ fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: u
         let (ops, id) = &states[i % 7 / 6];
         let shading = if i % 5 == 0 { Shading::Flat } else { Shading::Smooth };
         let prim = Primitive { varying_count: 4, shading, ops };
+        if i % 997 == 500 {
+            // Clears in between, queued like the primitives (a box, or all but a margin).
+            let (x0, y0) = ((i % 13) as i32, (i % 17) as i32 * 3);
+            let rect = PixelRect { x0, y0, x1: x0 + 40, y1: y0 + 50 };
+            let red = rnd();
+            for fb in [&mut *fb, &mut *immediate] {
+                fb.clear_depth(0.25 + (i % 3) as f64 * 0.25, Some(rect));
+                fb.clear_color([red, 0.5, 0.25, 1.0], [true, i % 2 == 0, true, false], (i % 3 != 0).then_some(rect));
+            }
+        }
         match i % 11 {
             0 => {
                 fb.queue_line(&[tri[0], tri[1]], 1.0 + (i % 3) as f32, shading, *id);
