@@ -2,18 +2,19 @@
 //!
 //! A GL context does not draw its primitives when they are submitted: it queues them on the
 //! framebuffer, sorted into bins of [`BAND_ROWS`] framebuffer rows by the rows they may touch.
-//! When the queue is drawn (it is full, or something is about to read, clear or resize the
-//! framebuffer), every band is drawn on its own, its primitives in submission order, each
-//! clipped to the band. A pixel's value does not depend on where a clip rectangle starts (see
+//! When the queue is drawn (it is full, or something is about to read or resize the
+//! framebuffer), every band is drawn on its own, its primitives (and clears) in submission
+//! order, each clipped to the band. A pixel's value does not depend on where a clip rectangle starts (see
 //! `plane.rs`), and every pixel sees the same primitives in the same order, so the result is
 //! the same, bit for bit, whether the bands are drawn on one thread or on several, and the same
 //! as drawing each primitive at once. Drawing band by band also keeps each band's colour and
 //! depth in cache while all of the queue's primitives are drawn into it.
 //!
 //! A queue that fills up is drawn in the background (by a drawer thread and its helpers, and
-//! by the context's thread once it needs the pixels back) while the context queues the next
-//! one. Queues are drawn one after another, each wholly before the next starts, so this too
-//! keeps every pixel's primitives in submission order.
+//! by the context's thread when the drawer falls behind or the pixels are wanted back) while
+//! the context queues the next one. A queue draws a band only once the queue before has
+//! finished that band ([`BandProgress`]), so this too keeps every pixel's primitives in
+//! submission order, while different bands of consecutive queues are drawn at the same time.
 
 use super::clear::{Clear, ClearTarget};
 use super::plane::{PixelTarget, RasterClip};

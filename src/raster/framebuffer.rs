@@ -97,9 +97,9 @@ impl Framebuffer {
     }
 
     /// Draws a full queue, keeping the states that queued primitives still refer to. The queue
-    /// is drawn in the background while the next one fills, after the previous one is drawn
-    /// (so every pixel still sees the primitives in submission order); the pixels are the
-    /// drawer's until [`Framebuffer::finish`] takes them back.
+    /// is drawn in the background while the next one fills, each band after the queue before
+    /// has drawn it (so every pixel still sees the primitives in submission order); the pixels
+    /// are the drawer's until [`Framebuffer::finish`] takes them back.
     fn make_room(&mut self) {
         if !self.queue.is_full() {
             return;
