@@ -6,8 +6,17 @@ use crate::abi::enums::*;
 use crate::image::RgbaImage;
 use std::path::PathBuf;
 
-/// A captured frame, rows top first (as image files store them).
-pub type Frame = RgbaImage;
+/// A captured frame as GL reads it, rows bottom first. It is turned the way image files store
+/// it (top row first) only when it is written: every glutSwapBuffers captures a frame, and
+/// most are never written.
+pub struct Frame(RgbaImage);
+
+impl Frame {
+    /// The frame, rows top first.
+    pub fn to_image(&self) -> RgbaImage {
+        self.0.flipped_vertically()
+    }
+}
 
 pub struct Capture {
     /// Frames to present before writing and exiting (GLINT_FRAMES, default 1).
@@ -35,7 +44,7 @@ pub fn frames_from_env() -> u32 {
 pub fn read_frame(width: usize, height: usize, reuse: Option<Frame>) -> Result<Frame, String> {
     let gl = gl()?;
     let row = width * 4;
-    let mut rgba = reuse.map(Frame::into_bytes).unwrap_or_default();
+    let mut rgba = reuse.map(|frame| frame.0.into_bytes()).unwrap_or_default();
     // glReadPixels writes every byte (the pack alignment of 4 divides any RGBA8 row).
     rgba.resize(row * height, 0);
     let pack = [GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST];
@@ -53,39 +62,7 @@ pub fn read_frame(width: usize, height: usize, reuse: Option<Frame>) -> Result<F
             (gl.pixel_storei)(*name, value);
         }
     }
-    flip_rows(&mut rgba, row);
-    RgbaImage::from_rgba(width as u32, height as u32, rgba)
-}
-
-/// Reverses the order of the `row`-byte rows of `pixels` in place: GL reads the bottom row
-/// first, image files store the top row first.
-fn flip_rows(pixels: &mut [u8], row: usize) {
-    if row == 0 {
-        return;
-    }
-    let rows = pixels.len() / row;
-    let (top, rest) = pixels.split_at_mut(rows / 2 * row);
-    // With an odd number of rows the middle one stays where it is.
-    let bottom = &mut rest[rows % 2 * row..];
-    for (a, b) in top.chunks_exact_mut(row).zip(bottom.chunks_exact_mut(row).rev()) {
-        a.swap_with_slice(b);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn flipping_reverses_whole_rows_and_keeps_a_middle_one() {
-        let mut odd = [1, 1, 2, 2, 3, 3];
-        flip_rows(&mut odd, 2);
-        assert_eq!(odd, [3, 3, 2, 2, 1, 1]);
-        let mut even = [1, 2, 3, 4];
-        flip_rows(&mut even, 1);
-        assert_eq!(even, [4, 3, 2, 1]);
-        flip_rows(&mut [], 0);
-    }
+    RgbaImage::from_rgba(width as u32, height as u32, rgba).map(Frame)
 }
 
 /// Where the frame goes: GLINT_OUT, or PROGRAM.png in the working directory (and then one line
@@ -99,5 +76,5 @@ pub fn output_path(program_name: &str) -> (PathBuf, bool) {
 
 /// Writes `frame` as PPM when the name ends in .ppm, PNG otherwise.
 pub fn write_frame(frame: &Frame, path: &std::path::Path) -> Result<(), String> {
-    frame.save(path)
+    frame.to_image().save(path)
 }

@@ -174,6 +174,9 @@ mod tests {
         let image = RgbaImage::from_bottom_up_rgba(2, 2, &bottom_up).unwrap();
         assert_eq!(image.pixel(0, 0), [2; 4]);
         assert_eq!(image.pixel(1, 1), [1; 4]);
+        // With an odd number of rows the middle one stays where it is.
+        let odd = RgbaImage::from_bottom_up_rgba(1, 3, &[[1u8; 4], [2; 4], [3; 4]].concat()).unwrap();
+        assert_eq!([0, 1, 2].map(|y| odd.pixel(0, y)), [[3; 4], [2; 4], [1; 4]]);
     }
 
     #[test]
