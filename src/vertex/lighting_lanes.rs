@@ -93,7 +93,7 @@ impl LightingPlan {
         debug_assert!(self.lights_in_lanes());
         let eye_dir = if self.local_viewer { unit_lanes(eye) } else { [[0.0; L]; 3] };
         let mut sums =
-            faces.map(|face| FaceSums { primary: splat3(self.faces[face].scene.truncate()), secondary: [[0.0; L]; 3] });
+            from_fn(|i| FaceSums { primary: splat3(self.faces[faces[i]].scene.truncate()), secondary: [[0.0; L]; 3] });
         for light in &self.lights {
             let ray = self.ray_lanes(light, eye, &eye_dir);
             let n_dot_l = dot3_lanes(normal, &ray.to_light);
@@ -103,8 +103,8 @@ impl LightingPlan {
                 let (sum, face) = (&mut sums[i], faces[i]);
                 // The back face is lit with the negated normal.
                 let sign = if face == FRONT { 1.0 } else { -1.0 };
-                let n_dot_l = n_dot_l.map(|d| sign * d);
-                let n_dot_h = n_dot_h.map(|h| h.map(|d| sign * d));
+                let n_dot_l: Lanes<L> = from_fn(|k| sign * n_dot_l[k]);
+                let n_dot_h = n_dot_h.map(|h| from_fn(|k| sign * h[k]));
                 let (mut diffuse, mut specular) = lit_lanes(&n_dot_l, n_dot_h.as_ref(), self.faces[face].material.shininess);
                 let products = &light.products[face];
                 match ray.attenuation {
@@ -144,16 +144,18 @@ impl LightingPlan {
             Geometry::Positional { position, attenuation, spot } => {
                 let position = position.to_array();
                 let v: Vec3Lanes<L> = from_fn(|c| from_fn(|k| position[c] - eye[c][k]));
-                let inv_dist = dot3_lanes(&v, &v).map(|d| 1.0 / d.sqrt());
+                let dist2 = dot3_lanes(&v, &v);
+                let inv_dist: Lanes<L> = from_fn(|k| 1.0 / dist2[k].sqrt());
                 let to_light = from_fn(|c| from_fn(|k| v[c][k] * inv_dist[k]));
                 let spot_factor = spot.map(|s| {
-                    let from_light = to_light.map(|axis| axis.map(|t| -t));
+                    let from_light: Vec3Lanes<L> = from_fn(|c| from_fn(|k| -to_light[c][k]));
                     let c = dot3_lanes(&from_light, &splat3(s.direction));
                     let power = pow_lanes(&c, s.exponent);
                     from_fn(|k| if s.cos_cutoff < c[k] { power[k] } else { 0.0 })
                 });
                 let distance_factor = attenuation.map(|a| {
-                    inv_dist.map(|inv_dist| {
+                    from_fn(|k| {
+                        let inv_dist = inv_dist[k];
                         let d = 1.0 / inv_dist;
                         1.0 / (a.x * (inv_dist * d) + a.y * d + a.z * (d * d))
                     })
@@ -176,7 +178,7 @@ impl LightingPlan {
         } else {
             // to_light + (0, 0, 1), adding the zeros too (they turn -0 into +0).
             let z = Vec3::Z.to_array();
-            unit_lanes(&from_fn(|c| to_light[c].map(|t| t + z[c])))
+            unit_lanes(&from_fn(|c| from_fn(|k| to_light[c][k] + z[c])))
         }
     }
 }
@@ -184,11 +186,14 @@ impl LightingPlan {
 /// [`super::lit`] for L points.
 #[inline(always)]
 fn lit_lanes<const L: usize>(n_dot_l: &Lanes<L>, n_dot_h: Option<&Lanes<L>>, shininess: f32) -> (Lanes<L>, Lanes<L>) {
-    let diffuse = n_dot_l.map(|d| d.max(0.0).min(f32::MAX));
+    let diffuse = from_fn(|k| n_dot_l[k].max(0.0).min(f32::MAX));
     // A group wholly on the unlit side (common: half of every sphere) skips the power.
     let any_lit = n_dot_l.iter().fold(false, |any, &d| any | (d > 0.0));
     let lit_side_factor = match n_dot_h {
-        Some(d) if any_lit => pow_lanes(&d.map(|d| d.max(0.0)), shininess).map(|p| p.min(f32::MAX)),
+        Some(d) if any_lit => {
+            let power = pow_lanes::<L>(&from_fn(|k| d[k].max(0.0)), shininess);
+            from_fn(|k| power[k].min(f32::MAX))
+        }
         Some(_) => [0.0; L],
         None => [1.0; L],
     };
@@ -210,16 +215,26 @@ fn dot3_lanes<const L: usize>(a: &Vec3Lanes<L>, b: &Vec3Lanes<L>) -> Lanes<L> {
 /// [`super::unit`] per lane.
 #[inline(always)]
 fn unit_lanes<const L: usize>(v: &Vec3Lanes<L>) -> Vec3Lanes<L> {
-    let inv_len = dot3_lanes(v, v).map(|d| 1.0 / d.sqrt());
-    v.map(|axis| from_fn(|k| axis[k] * inv_len[k]))
+    let len2 = dot3_lanes(v, v);
+    let inv_len: Lanes<L> = from_fn(|k| 1.0 / len2[k].sqrt());
+    from_fn(|c| from_fn(|k| v[c][k] * inv_len[k]))
 }
 
 /// [`super::unit_or_zero`] per lane.
 #[inline(always)]
 pub(super) fn unit_or_zero_lanes<const L: usize>(v: &Vec3Lanes<L>) -> Vec3Lanes<L> {
     let len2 = dot3_lanes(v, v);
-    let inv_len = len2.map(|d| 1.0 / d.sqrt());
-    v.map(|axis| from_fn(|k| if len2[k] > 0.0 { axis[k] * inv_len[k] } else { axis[k] }))
+    let inv_len: Lanes<L> = from_fn(|k| 1.0 / len2[k].sqrt());
+    // Plain loops: nested from_fn is sometimes compiled out of line here (a call per axis).
+    let mut unit = *v;
+    for axis in &mut unit {
+        for k in 0..L {
+            if len2[k] > 0.0 {
+                axis[k] *= inv_len[k];
+            }
+        }
+    }
+    unit
 }
 
 /// sum += colour * weight per lane (glam's `Vec4 * f32 + Vec4`, RGB only).

@@ -411,9 +411,9 @@ fn pow_lanes<const L: usize>(x: &[f32; L], exponent: f32) -> [f32; L] {
     const MARGIN: f64 = 1.0 / (1u64 << 40) as f64;
     let n = exponent as u32;
     if n as f32 != exponent || n > 128 {
-        return x.map(|x| libm_pow(x, exponent));
+        return from_fn(|k| libm_pow(x[k], exponent));
     }
-    let mut base = x.map(|x| x as f64);
+    let mut base: [f64; L] = from_fn(|k| x[k] as f64);
     let mut power = [1.0f64; L];
     let mut bits = n;
     while bits != 0 {
@@ -422,11 +422,11 @@ fn pow_lanes<const L: usize>(x: &[f32; L], exponent: f32) -> [f32; L] {
         }
         bits >>= 1;
         if bits != 0 {
-            base = base.map(|b| b * b);
+            base = from_fn(|k| base[k] * base[k]);
         }
     }
-    let low = power.map(|p| (p * (1.0 - MARGIN)) as f32);
-    let high = power.map(|p| (p * (1.0 + MARGIN)) as f32);
+    let low: [f32; L] = from_fn(|k| (power[k] * (1.0 - MARGIN)) as f32);
+    let high: [f32; L] = from_fn(|k| (power[k] * (1.0 + MARGIN)) as f32);
     let mut result = low;
     let settled = from_fn::<bool, L, _>(|k| low[k] == high[k]);
     if settled.contains(&false) {
