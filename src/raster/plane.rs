@@ -526,9 +526,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
     unsafe fn long_span_avx2<const TEST: u8>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
         if row & 1 != 0 {
-            self.span_lanes::<TEST, false, true, WIDE_LANES>(interp, prim, row, x0, x1)
+            self.span_lanes::<TEST, false, true, WIDE_LANES, false>(interp, prim, row, x0, x1)
         } else {
-            self.span_lanes::<TEST, false, false, WIDE_LANES>(interp, prim, row, x0, x1)
+            self.span_lanes::<TEST, false, false, WIDE_LANES, false>(interp, prim, row, x0, x1)
         }
     }
 
@@ -552,10 +552,10 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     fn one_row<const TEST: u8, const WIDE: bool, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, span: RowSpan) {
         let RowSpan { x0, x1 } = span;
         match (row & 1 != 0, WIDE && x1 - x0 >= WIDE_SPAN) {
-            (false, false) => self.span_lanes::<TEST, FLAT, false, LANES>(interp, prim, row, x0, x1),
-            (true, false) => self.span_lanes::<TEST, FLAT, true, LANES>(interp, prim, row, x0, x1),
-            (false, true) => self.span_lanes::<TEST, false, false, WIDE_LANES>(interp, prim, row, x0, x1),
-            (true, true) => self.span_lanes::<TEST, false, true, WIDE_LANES>(interp, prim, row, x0, x1),
+            (false, false) => self.span_lanes::<TEST, FLAT, false, LANES, true>(interp, prim, row, x0, x1),
+            (true, false) => self.span_lanes::<TEST, FLAT, true, LANES, true>(interp, prim, row, x0, x1),
+            (false, true) => self.span_lanes::<TEST, false, false, WIDE_LANES, true>(interp, prim, row, x0, x1),
+            (true, true) => self.span_lanes::<TEST, false, true, WIDE_LANES, true>(interp, prim, row, x0, x1),
         }
     }
 
@@ -603,7 +603,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     (depth[k], color[k]) = (self.target.depth[pixel(k)], self.target.color[pixel(k)]);
                 }
             }
-            if shade_lanes::<S, TEST, FLAT, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color) {
+            if shade_lanes::<S, TEST, FLAT, L, true>(self.shader, interp, at, &rows, live, &mut depth, &mut color) {
                 if whole {
                     for (half, &start) in starts.iter().enumerate() {
                         let (d, c) = self.target.group::<C>(start + x as usize);
@@ -662,23 +662,23 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             // SAFETY: the CPU has AVX2.
             unsafe { self.span_avx2::<TEST, BOTTOM>(interp, prim, row, x0, x1) }
         } else {
-            self.span_lanes::<TEST, false, BOTTOM, LANES>(interp, prim, row, x0, x1)
+            self.span_lanes::<TEST, false, BOTTOM, LANES, false>(interp, prim, row, x0, x1)
         }
     }
 
     #[target_feature(enable = "avx2")]
     #[cfg(target_arch = "x86_64")]
     unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
-        self.span_lanes::<TEST, false, BOTTOM, WIDE_LANES>(interp, prim, row, x0, x1)
+        self.span_lanes::<TEST, false, BOTTOM, WIDE_LANES, false>(interp, prim, row, x0, x1)
     }
 
     #[cfg(not(target_arch = "x86_64"))]
     unsafe fn span_avx2<const TEST: u8, const BOTTOM: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
-        self.span_lanes::<TEST, false, BOTTOM, WIDE_LANES>(interp, prim, row, x0, x1)
+        self.span_lanes::<TEST, false, BOTTOM, WIDE_LANES, false>(interp, prim, row, x0, x1)
     }
 
     #[inline(always)]
-    fn span_lanes<const TEST: u8, const FLAT: bool, const BOTTOM: bool, const L: usize>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
+    fn span_lanes<const TEST: u8, const FLAT: bool, const BOTTOM: bool, const L: usize, const FRESH: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
         let quad_y = (row & !1) as f32;
         let rows = RowTerms { quad_y, prim };
         let row_start = self.target.row_start(row);
@@ -703,7 +703,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
                 // unchanged (they are in the same row, so no other thread owns them).
                 let (depth, color) = self.target.group::<L>(idx);
-                shade_lanes::<S, TEST, FLAT, L>(self.shader, interp, at, &rows, live, depth, color);
+                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, depth, color);
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
@@ -711,7 +711,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     depth[k] = self.target.depth[idx + k];
                     color[k] = self.target.color[idx + k];
                 }
-                shade_lanes::<S, TEST, FLAT, L>(self.shader, interp, at, &rows, live, &mut depth, &mut color);
+                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, &mut depth, &mut color);
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     self.target.color[idx + k] = color[k];
@@ -743,7 +743,7 @@ fn varyings_read<S: FragmentShader>(interp: &Interpolants) -> usize {
 /// values at the lanes (whichever pixels they are).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usize>(
+fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usize, const FRESH: bool>(
     shader: &S,
     interp: &Interpolants,
     at: impl Fn(&Plane) -> Lanes<L>,
@@ -752,6 +752,14 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usi
     depth: &mut [u32; L],
     color: &mut [[u8; 4]; L],
 ) -> bool {
+    // `FRESH` (the walk over a small primitive's spans): read the primitive's planes and the
+    // shader's state afresh for every group. Left to itself the compiler computes what every
+    // group of the primitive shares (each plane's coefficients spread over the lanes, the
+    // shader's constants) once, before the first span, and keeps it on the stack, which costs
+    // a small triangle more than its one or two groups would pay to compute it (per-pixel
+    // lighting: 7.8% of the bench's phong instructions). A long span's loop keeps it, and so
+    // does a flat colour (which is all that a flat group reads).
+    let (shader, interp) = if FRESH && !FLAT { (reread(shader), reread(interp)) } else { (shader, interp) };
     let mut pass = live;
     if TEST != depth_code::NONE {
         let z = depth_lanes(&at(&interp.z));
@@ -778,6 +786,24 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usi
         color[k] = ((new & !keep) | (old & keep)).to_le_bytes();
     }
     true
+}
+
+/// `r`, as a pointer the compiler cannot see through: what is read through it is read where
+/// the reading is written, never moved ahead of the loop it is in.
+#[inline(always)]
+#[cfg_attr(not(target_arch = "x86_64"), allow(unused_mut))]
+// The block reads nothing through the pointer: it only hides where the pointer comes from.
+#[allow(clippy::pointers_in_nomem_asm_block)]
+fn reread<T>(r: &T) -> &T {
+    let mut p = r as *const T;
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: an empty instruction sequence that hands the pointer back unchanged (not `pure`,
+    // so that it is not hoisted out of the loop either).
+    unsafe {
+        std::arch::asm!("/* {0} */", inout(reg) p, options(nomem, nostack, preserves_flags));
+    }
+    // SAFETY: `p` is `r`.
+    unsafe { &*p }
 }
 
 /// The packed colours the shader gives the lanes (whose plane values `at` gives).
