@@ -73,11 +73,20 @@ impl LightingPlan {
         colours: impl Fn(&mut LitColors) -> (&mut Vec4, &mut Vec4),
     ) {
         let alpha = clamp_unit(self.faces[face].material.diffuse.w);
+        // Clamped in lanes first (plain loops, which become vector code), then gathered per
+        // point.
+        let (mut primary, mut secondary) = (sums.primary, sums.secondary);
+        for c in 0..3 {
+            for k in 0..L {
+                primary[c][k] = clamp_unit(primary[c][k]);
+                secondary[c][k] = clamp_unit(secondary[c][k]);
+            }
+        }
         for (k, lit) in out.iter_mut().enumerate() {
-            let (primary, secondary) = colours(lit);
-            *primary = Vec4::from_array(from_fn(|c| if c < 3 { clamp_unit(sums.primary[c][k]) } else { alpha }));
+            let (lit_primary, lit_secondary) = colours(lit);
+            *lit_primary = Vec4::new(primary[0][k], primary[1][k], primary[2][k], alpha);
             // The secondary colour has no alpha of its own (only its RGB is added).
-            *secondary = Vec4::from_array(from_fn(|c| if c < 3 { clamp_unit(sums.secondary[c][k]) } else { 0.0 }));
+            *lit_secondary = Vec4::new(secondary[0][k], secondary[1][k], secondary[2][k], 0.0);
         }
     }
 
@@ -151,7 +160,13 @@ impl LightingPlan {
                     let from_light: Vec3Lanes<L> = from_fn(|c| from_fn(|k| -to_light[c][k]));
                     let c = dot3_lanes(&from_light, &splat3(s.direction));
                     let power = pow_lanes(&c, s.exponent);
-                    from_fn(|k| if s.cos_cutoff < c[k] { power[k] } else { 0.0 })
+                    let mut factor = [0.0; L];
+                    for k in 0..L {
+                        if s.cos_cutoff < c[k] {
+                            factor[k] = power[k];
+                        }
+                    }
+                    factor
                 });
                 let distance_factor = attenuation.map(|a| {
                     from_fn(|k| {
@@ -186,18 +201,35 @@ impl LightingPlan {
 /// [`super::lit`] for L points.
 #[inline(always)]
 fn lit_lanes<const L: usize>(n_dot_l: &Lanes<L>, n_dot_h: Option<&Lanes<L>>, shininess: f32) -> (Lanes<L>, Lanes<L>) {
-    let diffuse = from_fn(|k| n_dot_l[k].max(0.0).min(f32::MAX));
+    // Comparisons and selects in plain loops, here and below: through from_fn they were
+    // made lane by lane and gathered back.
+    let mut diffuse = [0.0; L];
+    for k in 0..L {
+        diffuse[k] = n_dot_l[k].max(0.0).min(f32::MAX);
+    }
     // A group wholly on the unlit side (common: half of every sphere) skips the power.
     let any_lit = n_dot_l.iter().fold(false, |any, &d| any | (d > 0.0));
     let lit_side_factor = match n_dot_h {
         Some(d) if any_lit => {
-            let power = pow_lanes::<L>(&from_fn(|k| d[k].max(0.0)), shininess);
-            from_fn(|k| power[k].min(f32::MAX))
+            let mut base = [0.0; L];
+            for k in 0..L {
+                base[k] = d[k].max(0.0);
+            }
+            let mut power = pow_lanes::<L>(&base, shininess);
+            for p in &mut power {
+                *p = p.min(f32::MAX);
+            }
+            power
         }
         Some(_) => [0.0; L],
         None => [1.0; L],
     };
-    let specular = from_fn(|k| if n_dot_l[k] > 0.0 { lit_side_factor[k] } else { 0.0 });
+    let mut specular = [0.0; L];
+    for k in 0..L {
+        if n_dot_l[k] > 0.0 {
+            specular[k] = lit_side_factor[k];
+        }
+    }
     (diffuse, specular)
 }
 

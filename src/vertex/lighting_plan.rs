@@ -425,11 +425,19 @@ fn pow_lanes<const L: usize>(x: &[f32; L], exponent: f32) -> [f32; L] {
             base = from_fn(|k| base[k] * base[k]);
         }
     }
-    let low: [f32; L] = from_fn(|k| (power[k] * (1.0 - MARGIN)) as f32);
-    let high: [f32; L] = from_fn(|k| (power[k] * (1.0 + MARGIN)) as f32);
+    // Plain loops: through from_fn the conversions and comparisons were made lane by lane.
+    let (mut low, mut high, mut settled) = ([0.0f32; L], [0.0f32; L], [false; L]);
+    for k in 0..L {
+        low[k] = (power[k] * (1.0 - MARGIN)) as f32;
+        high[k] = (power[k] * (1.0 + MARGIN)) as f32;
+    }
+    let mut all_settled = true;
+    for k in 0..L {
+        settled[k] = low[k] == high[k];
+        all_settled &= settled[k];
+    }
     let mut result = low;
-    let settled = from_fn::<bool, L, _>(|k| low[k] == high[k]);
-    if settled.contains(&false) {
+    if !all_settled {
         pow_unsettled_lanes(x, exponent, &settled, &mut result);
     }
     result

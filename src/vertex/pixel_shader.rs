@@ -10,7 +10,6 @@ use super::lanes::{clamp_unit, unit_or_zero_lanes};
 use super::{LightingPlan, BACK, FRONT};
 use crate::raster::{FragmentShader, Lanes, MAX_VARYINGS};
 use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
-use std::array::from_fn;
 use std::sync::Arc;
 
 /// Per-pixel lighting of the front or the back faces of primitives (which only two-sided
@@ -67,8 +66,11 @@ impl LightingPlan {
         let normal = unit_or_zero_lanes(&[v[EYE_NORMAL], v[EYE_NORMAL + 1], v[EYE_NORMAL + 2]]);
         let [sums] = self.sum_lanes(&eye, &normal, [face]);
         for c in 0..3 {
-            // The secondary colour adds to RGB only.
-            rgba[c] = from_fn(|k| clamp_unit(sums.primary[c][k]) + clamp_unit(sums.secondary[c][k]));
+            // The secondary colour adds to RGB only. A plain loop: through from_fn the lanes
+            // were clamped one at a time and gathered back.
+            for k in 0..L {
+                rgba[c][k] = clamp_unit(sums.primary[c][k]) + clamp_unit(sums.secondary[c][k]);
+            }
         }
         rgba[3] = [clamp_unit(self.faces[face].material.diffuse.w); L];
     }
@@ -78,6 +80,7 @@ impl LightingPlan {
 mod tests {
     use super::super::lanes::fixtures::*;
     use super::*;
+    use std::array::from_fn;
 
     fn random_varyings<const L: usize>(r: &mut Random) -> [Lanes<L>; MAX_VARYINGS] {
         let mut v = [[0.0; L]; MAX_VARYINGS];
