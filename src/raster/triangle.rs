@@ -461,6 +461,32 @@ mod sse2 {
         top_y: f32,
     }
 
+    /// `Coverage::columns` of a half's left and right edge, both in one vector: the same
+    /// operations on each lane as `Walk::column` (`max`/`min` pick the bound on NaN, as
+    /// the scalar `max`/`min` do).
+    #[derive(Clone, Copy)]
+    pub(super) struct EdgePair {
+        start_x: __m128,
+        dxdy: __m128,
+    }
+
+    impl EdgePair {
+        #[inline(always)]
+        pub(super) fn new(left: &Walk, right: &Walk) -> EdgePair {
+            // SAFETY: SSE2 is part of x86_64.
+            unsafe { EdgePair { start_x: _mm_setr_ps(left.start_x, right.start_x, 0.0, 0.0), dxdy: _mm_setr_ps(left.dxdy, right.dxdy, 0.0, 0.0) } }
+        }
+
+        #[inline(always)]
+        pub(super) unsafe fn columns(&self, i: i32, clip: &RasterClip) -> (i32, i32) {
+            let x = _mm_add_ps(self.start_x, _mm_mul_ps(_mm_set1_ps(i as f32), self.dxdy));
+            let x = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-2_147_483_648.0)), _mm_set1_ps(2_147_483_520.0));
+            let column = _mm_cvttps_epi32(x);
+            let (left, right) = (_mm_cvtsi128_si32(column), _mm_cvtsi128_si32(_mm_shuffle_epi32::<1>(column)));
+            (left.max(clip.min_x), right.min(clip.max_x))
+        }
+    }
+
     impl Setup {
         /// # Safety
         /// Needs SSE2; y must lie inside `SIMD_SETUP_REACH` (a NaN only in the middle vertex).
@@ -637,7 +663,13 @@ impl Spans for Coverage {
     fn each_span(&self, clip: RasterClip, visitor: &mut impl SpanVisitor) {
         for (left, right, rows) in &self.halves {
             let (first_row, begin, end) = Self::rows_in(left, *rows, &clip);
+            #[cfg(target_arch = "x86_64")]
+            let edges = sse2::EdgePair::new(left, right);
             for i in begin..end {
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: SSE2 is part of x86_64.
+                let (x0, x1) = unsafe { edges.columns(i as i32, &clip) };
+                #[cfg(not(target_arch = "x86_64"))]
                 let (x0, x1) = Self::columns(left, right, i, &clip);
                 if x0 < x1 {
                     visitor.span((first_row + i) as i32, x0, x1);
@@ -778,9 +810,32 @@ mod tests {
         assert!(compared > 100_000 && some > 50_000, "{compared} compared, {some} with an area");
     }
 
-    /// The SSE2 setup's `any_span` against the coverage's, on small triangles (many of them
-    /// covering no pixel centre), slivers, larger ones and edge cases, each in random clip
-    /// rectangles (some a single row or column, some missing the triangle).
+    /// The spans `each_span` visits (the edges walked two at a time in SSE2 lanes).
+    fn spans_of(coverage: &Coverage, clip: RasterClip) -> Vec<(i32, i32, i32)> {
+        let mut spans = Vec::new();
+        coverage.each_span(clip, &mut |row, x0, x1| spans.push((row, x0, x1)));
+        spans
+    }
+
+    /// The spans walked one edge at a time with `Walk::column`.
+    fn scalar_spans_of(coverage: &Coverage, clip: RasterClip) -> Vec<(i32, i32, i32)> {
+        let mut spans = Vec::new();
+        for (left, right, rows) in &coverage.halves {
+            let (first_row, begin, end) = Coverage::rows_in(left, *rows, &clip);
+            for i in begin..end {
+                let (x0, x1) = Coverage::columns(left, right, i, &clip);
+                if x0 < x1 {
+                    spans.push(((first_row + i) as i32, x0, x1));
+                }
+            }
+        }
+        spans
+    }
+
+    /// The SSE2 setup's `any_span` against the coverage's, and the spans `each_span` visits
+    /// against those walked one edge at a time, on small triangles (many of them covering no
+    /// pixel centre), slivers, larger ones and edge cases, each in random clip rectangles
+    /// (some a single row or column, some missing the triangle).
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn simd_any_span_matches_the_coverage_s() {
@@ -821,6 +876,7 @@ mod tests {
                 let expected = coverage.any_span(clip);
                 // SAFETY: as above.
                 assert_eq!(unsafe { packed.any_span(clip) }, expected, "{xy:?} in {clip:?}");
+                assert_eq!(spans_of(&coverage, clip), scalar_spans_of(&coverage, clip), "spans of {xy:?} in {clip:?}");
                 compared += 1;
                 spans += expected as u32;
             }
