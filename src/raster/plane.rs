@@ -554,8 +554,8 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         match (row & 1 != 0, WIDE && x1 - x0 >= WIDE_SPAN) {
             (false, false) => self.span_lanes::<TEST, FLAT, false, LANES, true>(interp, prim, row, x0, x1),
             (true, false) => self.span_lanes::<TEST, FLAT, true, LANES, true>(interp, prim, row, x0, x1),
-            (false, true) => self.span_lanes::<TEST, false, false, WIDE_LANES, true>(interp, prim, row, x0, x1),
-            (true, true) => self.span_lanes::<TEST, false, true, WIDE_LANES, true>(interp, prim, row, x0, x1),
+            (false, true) => self.span_lanes::<TEST, FLAT, false, WIDE_LANES, true>(interp, prim, row, x0, x1),
+            (true, true) => self.span_lanes::<TEST, FLAT, true, WIDE_LANES, true>(interp, prim, row, x0, x1),
         }
     }
 
