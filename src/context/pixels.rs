@@ -89,6 +89,32 @@ impl Context {
         }
     }
 
+    /// Presents the frame as a window system does (glutSwapBuffers): a copy of the colour
+    /// buffer is queued behind what is queued already, not read back now. False, nothing
+    /// queued, where glReadPixels would not give the stored bytes (inside glBegin/glEnd, or
+    /// with pixel transfer set): the caller reads the frame back then, as the reference GL's
+    /// frames are read.
+    pub fn present(&mut self) -> bool {
+        if self.in_begin_end() || self.pixel_transfer != super::draw_pixels::PixelTransfer::default() {
+            return false;
+        }
+        self.framebuffer.present();
+        true
+    }
+
+    /// The colour buffer's width and height.
+    pub fn framebuffer_size(&self) -> (usize, usize) {
+        (self.framebuffer.width(), self.framebuffer.height())
+    }
+
+    /// The frame last presented, as RGBA bytes with rows bottom first (as glReadPixels gives
+    /// them), and its width and height; once everything queued is drawn.
+    pub fn presented_frame(&mut self) -> Option<(usize, usize, Vec<u8>)> {
+        let (width, height) = (self.framebuffer.width(), self.framebuffer.height());
+        let color = self.framebuffer.presented()?;
+        Some((width, height, color.as_flattened().to_vec()))
+    }
+
     /// glReadPixels in every format and type of GL 1.3, through the pack modes and the pixel
     /// transfer scale and bias. Pixels outside the framebuffer leave their destination untouched.
     ///

@@ -1,5 +1,7 @@
 //! Where a GLUT window's pixels live: glint's own context, or a reference GL (OSMesa).
 
+use super::capture::Frame;
+
 /// A GL that GLUT can create a window-sized context for. After `create_context` the GL is
 /// current on the calling thread and every gl* symbol in the process's global scope draws into
 /// it; GLUT reads frames back with glReadPixels through [`super::gl_api`].
@@ -10,6 +12,15 @@ pub trait Backend: Send {
     fn resize(&mut self, width: u32, height: u32) -> Result<(), String>;
     /// A short name for messages ("glint", "osmesa softpipe").
     fn name(&self) -> String;
+    /// Presents the `width` x `height` frame without reading it back (glint queues a copy,
+    /// see `raster/presented.rs`); false when it cannot, and GLUT reads the frame back then.
+    fn present(&mut self, _width: usize, _height: usize) -> bool {
+        false
+    }
+    /// The frame last presented by [`Backend::present`], once drawn.
+    fn presented_frame(&mut self) -> Option<Frame> {
+        None
+    }
 }
 
 /// glint's own rasterizer.
@@ -28,5 +39,14 @@ impl Backend for GlintBackend {
 
     fn name(&self) -> String {
         "glint".into()
+    }
+
+    fn present(&mut self, width: usize, height: usize) -> bool {
+        crate::abi::dispatch::with_context(|c| c.framebuffer_size() == (width, height) && c.present())
+    }
+
+    fn presented_frame(&mut self) -> Option<Frame> {
+        let (width, height, rgba) = crate::abi::dispatch::with_context(|c| c.presented_frame())?;
+        Frame::from_rgba(width, height, rgba).ok()
     }
 }

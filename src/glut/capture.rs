@@ -1,5 +1,6 @@
-//! Frame capture: reading the presented frame back through the GL in use and writing it to the
-//! output file (GLINT_OUT, or PROGRAM.png in the working directory).
+//! Frame capture: the presented frame, queued by glint's backend (see `raster/presented.rs`) or
+//! read back through the GL in use (a reference GL), written to the output file (GLINT_OUT, or
+//! PROGRAM.png in the working directory).
 
 use super::gl_api::gl;
 use crate::abi::enums::*;
@@ -12,6 +13,11 @@ use std::path::PathBuf;
 pub struct Frame(RgbaImage);
 
 impl Frame {
+    /// A frame of RGBA bytes, rows bottom first.
+    pub fn from_rgba(width: usize, height: usize, rgba: Vec<u8>) -> Result<Frame, String> {
+        RgbaImage::from_rgba(width as u32, height as u32, rgba).map(Frame)
+    }
+
     /// The frame, rows top first.
     pub fn to_image(&self) -> RgbaImage {
         self.0.flipped_vertically()
@@ -22,13 +28,16 @@ pub struct Capture {
     /// Frames to present before writing and exiting (GLINT_FRAMES, default 1).
     pub frames_wanted: u32,
     pub frames_done: u32,
+    /// The frame last presented, when it was read back (a reference GL's).
     pub last_presented: Option<Frame>,
+    /// Whether the backend holds the frame last presented (glint's, queued).
+    pub presented_by_backend: bool,
     pub written: bool,
 }
 
 impl Capture {
     pub const fn new() -> Self {
-        Capture { frames_wanted: 1, frames_done: 0, last_presented: None, written: false }
+        Capture { frames_wanted: 1, frames_done: 0, last_presented: None, presented_by_backend: false, written: false }
     }
 }
 

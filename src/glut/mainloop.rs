@@ -137,6 +137,13 @@ fn display(callbacks: &Callbacks) {
     if !glut().double_buffered() {
         present();
     }
+    if done {
+        // The last frame's time includes drawing what glint still has queued, so that a run's
+        // frame times add up to all of its drawing.
+        if let Ok(gl) = super::gl_api::gl() {
+            unsafe { (gl.finish)() };
+        }
+    }
     record_frame_time(started.elapsed());
     if done {
         finish_and_exit(0);
@@ -144,8 +151,10 @@ fn display(callbacks: &Callbacks) {
 }
 
 /// With GLINT_TIMING=FILE (set by `glint bench`), appends each frame's time in milliseconds
-/// (the display callback with its glutSwapBuffers, or the capture of a single-buffered frame:
-/// both end in glReadPixels, so the GL has finished the frame) to FILE, one line per frame.
+/// (the display callback with its glutSwapBuffers, or the capture of a single-buffered frame)
+/// to FILE, one line per frame. A reference GL has finished the frame by then (it is read
+/// back); glint has queued it and draws it while the next is queued, at most a few queues
+/// behind, so over a run the time per frame is the rate at which frames are drawn.
 fn record_frame_time(elapsed: std::time::Duration) {
     use std::io::Write;
     use std::sync::{Mutex, OnceLock};
@@ -165,9 +174,19 @@ fn record_frame_time(elapsed: std::time::Duration) {
 pub fn present() {
     let size = glut().main_window().map(|w| w.size);
     let Some((w, h)) = size else { return };
+    let (w, h) = (w.max(0) as usize, h.max(0) as usize);
+    {
+        let mut g = glut();
+        let queued = g.backend.as_mut().is_some_and(|b| b.present(w, h));
+        g.capture.presented_by_backend = queued;
+        if queued {
+            g.capture.last_presented = None;
+            return;
+        }
+    }
     // The new frame replaces the previous one, in its storage.
     let previous = glut().capture.last_presented.take();
-    match read_frame(w.max(0) as usize, h.max(0) as usize, previous) {
+    match read_frame(w, h, previous) {
         Ok(frame) => glut().capture.last_presented = Some(frame),
         Err(e) => report_once(&format!("cannot capture the frame: {e}")),
     }
@@ -182,7 +201,12 @@ pub fn write_output_once() {
             return;
         }
         g.capture.written = true;
-        (g.capture.last_presented.take(), g.program_name.clone())
+        let presented = match g.capture.last_presented.take() {
+            Some(frame) => Some(frame),
+            None if g.capture.presented_by_backend => g.backend.as_mut().and_then(|b| b.presented_frame()),
+            None => None,
+        };
+        (presented, g.program_name.clone())
     };
     let frame = match frame {
         Some(f) => f,

@@ -19,6 +19,7 @@
 use super::clear::{Clear, ClearTarget};
 use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
+use super::presented::PresentedFrame;
 use super::triangle::{misses_every_pixel_centre, RasterPoint, WindowBounds};
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::ops::Range;
@@ -67,6 +68,9 @@ enum Kind {
     Point,
     /// A clear of a rectangle (see `clear.rs`), done band by band in its turn.
     Clear,
+    /// A copy of the colour buffer into a presented frame (see `presented.rs`), band by band in
+    /// its turn.
+    Present,
 }
 
 impl Kind {
@@ -75,7 +79,7 @@ impl Kind {
             Kind::Triangle => 3,
             Kind::Line => 2,
             Kind::Point => 1,
-            Kind::Clear => 0,
+            Kind::Clear | Kind::Present => 0,
         }
     }
 }
@@ -268,7 +272,7 @@ impl BandJob<'_, '_> {
                 Kind::Triangle => into.raster_triangle(&[point(0), point(1), point(2)], shading),
                 Kind::Line => into.raster_line(&[point(0), point(1)], size, shading),
                 Kind::Point => into.raster_point(&point(0), size, shading),
-                Kind::Clear => {} // never in a run: see Queue::draw_band
+                Kind::Clear | Kind::Present => {} // never in a run: see Queue::draw_band
             }
         }
     }
@@ -292,6 +296,8 @@ struct Batch {
     bins: Vec<Vec<u32>>,
     /// The queued clears and their rectangles (framebuffer rows and columns).
     clears: Vec<(Clear, PixelRect)>,
+    /// The frames the queued presents copy into.
+    presents: Vec<Arc<PresentedFrame>>,
 }
 
 impl Batch {
@@ -303,6 +309,7 @@ impl Batch {
         self.commands.clear();
         self.vertices.clear();
         self.clears.clear();
+        self.presents.clear();
         for bin in &mut self.bins {
             bin.clear();
         }
@@ -324,7 +331,7 @@ impl Batch {
                 work[i % threads].push(Band { index: i, color, depth, stencil });
             }
         }
-        let queue = Queue { commands: &self.commands, floats: self.vertices.queued(), clears: &self.clears, states, bins: &self.bins, width, height };
+        let queue = Queue { commands: &self.commands, floats: self.vertices.queued(), clears: &self.clears, presents: &self.presents, states, bins: &self.bins, width, height };
         let mut work = work.into_iter();
         let mine = work.next().unwrap_or_default();
         std::thread::scope(|scope| {
@@ -454,7 +461,7 @@ impl Job {
         let band_len = BAND_ROWS * self.width;
         let lent = &*self.pixels;
         let batch = &self.batch;
-        let queue = Queue { commands: &batch.commands, floats: batch.vertices.queued(), clears: &batch.clears, states: &self.states, bins: &batch.bins, width: self.width, height: self.height };
+        let queue = Queue { commands: &batch.commands, floats: batch.vertices.queued(), clears: &batch.clears, presents: &batch.presents, states: &self.states, bins: &batch.bins, width: self.width, height: self.height };
         loop {
             let index = self.next_band.fetch_add(1, Ordering::Relaxed);
             if index >= self.batch.bins.len() {
@@ -654,6 +661,19 @@ impl Deferred {
         batch.commands.push(Command { kind: Kind::Clear, shading: Shading::Flat, state: NO_STATE, size: 0.0, first_float });
     }
 
+    /// Queues a copy of the whole colour buffer into `frame` (of the framebuffer's size), into
+    /// every band.
+    pub fn present(&mut self, frame: Arc<PresentedFrame>) {
+        let batch = &mut self.batch;
+        let index = batch.commands.len() as u32;
+        for bin in &mut batch.bins {
+            bin.push(index);
+        }
+        let first_float = batch.presents.len() as u32;
+        batch.presents.push(frame);
+        batch.commands.push(Command { kind: Kind::Present, shading: Shading::Flat, state: NO_STATE, size: 0.0, first_float });
+    }
+
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId) {
         self.push_reaching(Kind::Line, v.each_ref(), width, shading, state);
     }
@@ -781,6 +801,7 @@ struct Queue<'q> {
     commands: &'q [Command],
     floats: &'q [f32],
     clears: &'q [(Clear, PixelRect)],
+    presents: &'q [Arc<PresentedFrame>],
     states: &'q [Arc<RasterState>],
     bins: &'q [Vec<u32>],
     width: usize,
@@ -797,13 +818,24 @@ impl Queue<'_> {
         let mut rest = self.bins[index].as_slice();
         while let Some(&first) = rest.first() {
             let command = &self.commands[first as usize];
-            if command.kind == Kind::Clear {
-                if let Some(&(clear, rect)) = self.clears.get(command.first_float as usize) {
-                    let target = ClearTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, first_row };
-                    clear.apply(target, rect);
+            match command.kind {
+                Kind::Clear => {
+                    if let Some(&(clear, rect)) = self.clears.get(command.first_float as usize) {
+                        let target = ClearTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, first_row };
+                        clear.apply(target, rect);
+                    }
+                    rest = &rest[1..];
+                    continue;
                 }
-                rest = &rest[1..];
-                continue;
+                Kind::Present => {
+                    if let Some(frame) = self.presents.get(command.first_float as usize) {
+                        // SAFETY: these rows are this band's, drawn by this thread alone.
+                        unsafe { frame.copy_rows(first_row, color) };
+                    }
+                    rest = &rest[1..];
+                    continue;
+                }
+                Kind::Triangle | Kind::Line | Kind::Point => {}
             }
             let (run, state_index) = self.same_state_run(rest);
             rest = &rest[run.len()..];

@@ -2,7 +2,9 @@
 
 use super::clear::Clear;
 use super::deferred::{Deferred, Pixels, PixelsMut, RasterState, StateId};
+use super::presented::PresentedFrame;
 use std::mem::take;
+use std::sync::Arc;
 
 use super::{channel_to_u8, clear_depth_to_u24, PixelRect, RasterVertex, Shading};
 
@@ -18,12 +20,14 @@ pub struct Framebuffer {
     pub depth: Vec<u32>,
     pub stencil: Vec<u8>,
     queue: Deferred,
+    /// The frame last presented (see `presented.rs`), kept to be filled again by the next.
+    presented: Option<Arc<PresentedFrame>>,
 }
 
 impl Framebuffer {
     pub fn new(width: usize, height: usize) -> Self {
         let n = width * height;
-        Framebuffer { width, height, color: vec![[0; 4]; n], depth: vec![0xFF_FFFF; n], stencil: vec![0; n], queue: Deferred::new(height) }
+        Framebuffer { width, height, color: vec![[0; 4]; n], depth: vec![0xFF_FFFF; n], stencil: vec![0; n], queue: Deferred::new(height), presented: None }
     }
 
     /// Draws everything queued and frees the registered states. The last queue too goes to the
@@ -82,6 +86,22 @@ impl Framebuffer {
     pub fn queue_triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
         self.make_room();
         self.queue.triangle(v, shading, state);
+    }
+
+    /// Presents the frame: queues a copy of the colour buffer, as it is once everything queued
+    /// so far is drawn, into the presented frame, without waiting for any of it to be drawn.
+    pub fn present(&mut self) {
+        let (width, height) = (self.width, self.height);
+        let frame = self.presented.get_or_insert_with(|| Arc::new(PresentedFrame::new(width, height))).clone();
+        self.make_room();
+        self.queue.present(frame);
+    }
+
+    /// The pixels of the frame last presented, rows bottom first, once everything queued is
+    /// drawn; `None` when no frame was presented (or a drawer that died still holds it).
+    pub fn presented(&mut self) -> Option<&[[u8; 4]]> {
+        self.finish();
+        Arc::get_mut(self.presented.as_mut()?).map(|frame| frame.color())
     }
 
     /// Queues a line segment of `width` pixels, drawn as [`super::Rasterizer::line`] does.

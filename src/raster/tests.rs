@@ -432,6 +432,12 @@ fn queued_scene(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usiz
 
 /// [`queued_scene`] with triangles of the given sizes.
 fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize, sizes: &[f32], count: usize) {
+    queue_scene_of(fb, immediate, threads, sizes, count);
+    fb.finish();
+}
+
+/// [`queued_scene_of`], left queued (drawn in `immediate` at once).
+fn queue_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize, sizes: &[f32], count: usize) {
     use std::sync::Arc;
     fb.set_threads(threads);
     let mut seed = 99u32;
@@ -478,7 +484,6 @@ fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: u
             }
         }
     }
-    fb.finish();
 }
 
 #[test]
@@ -513,6 +518,35 @@ fn queues_drawn_while_earlier_ones_still_draw_keep_every_band_in_order() {
         let mut fb = Framebuffer::new(w, h);
         queued_scene_of(&mut fb, &mut Framebuffer::new(w, h), threads, &sizes, 60_000);
         assert!(fb.color == reference.color && fb.depth == reference.depth, "{threads} threads");
+    }
+}
+
+#[test]
+fn a_presented_frame_is_the_colour_buffer_where_it_was_presented() {
+    // Many bands, several full queues before and after the frame is presented, drawn while
+    // the next ones are queued: the presented frame must hold the first scene only, the
+    // framebuffer both, and a second present the second.
+    let (w, h) = (53, 611);
+    let (first, second) = ([1.5, 4.0, 30.0, 700.0], [3.0, 200.0, 12.0]);
+    let scene = |fb: &mut Framebuffer, sizes: &[f32], threads| queue_scene_of(fb, &mut Framebuffer::new(w, h), threads, sizes, 30_000);
+    let mut after_first = Framebuffer::new(w, h);
+    scene(&mut after_first, &first, 1);
+    after_first.finish();
+    let mut after_both = Framebuffer::new(w, h);
+    scene(&mut after_both, &first, 1);
+    scene(&mut after_both, &second, 1);
+    after_both.finish();
+    assert!(after_first.color != after_both.color, "the second scene changes the frame");
+    for threads in [1, 2, 3] {
+        let mut fb = Framebuffer::new(w, h);
+        assert!(fb.presented().is_none(), "nothing presented yet");
+        scene(&mut fb, &first, threads);
+        fb.present();
+        scene(&mut fb, &second, threads);
+        assert!(fb.presented() == Some(&after_first.color[..]), "presented frame, {threads} threads");
+        assert!(fb.color == after_both.color, "framebuffer, {threads} threads");
+        fb.present();
+        assert!(fb.presented() == Some(&after_both.color[..]), "second presented frame, {threads} threads");
     }
 }
 
