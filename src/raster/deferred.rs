@@ -557,6 +557,8 @@ pub struct Deferred {
     progress: Arc<BandProgress>,
     /// The number of the last job handed out.
     jobs: u64,
+    /// The number of the job that holds the last frame presented (see [`Deferred::end_frame`]).
+    frame_end: u64,
     /// When the queue counts as full (see [`FIRST_QUEUE_LIMIT`]).
     limit: usize,
 }
@@ -577,6 +579,7 @@ impl Deferred {
             lent: None,
             progress,
             jobs: 0,
+            frame_end: 0,
             limit: FIRST_QUEUE_LIMIT,
         }
     }
@@ -729,6 +732,16 @@ impl Deferred {
         self.in_flight.push_back(job);
         self.limit = (self.limit * 2).min(QUEUE_LIMIT);
         true
+    }
+
+    /// After the job holding a presented frame has been handed out: waits, helping to draw,
+    /// until the frame presented before it is drawn. So the context queues at most one frame
+    /// ahead of the drawer, and over a run a frame takes as long as drawing one does.
+    pub fn end_frame(&mut self) {
+        let previous = std::mem::replace(&mut self.frame_end, self.jobs);
+        while self.in_flight.front().is_some_and(|job| job.number <= previous) {
+            self.collect_oldest();
+        }
     }
 
     /// Before another job is handed out: collects the jobs the drawer is done with, helps

@@ -89,12 +89,20 @@ impl Framebuffer {
     }
 
     /// Presents the frame: queues a copy of the colour buffer, as it is once everything queued
-    /// so far is drawn, into the presented frame, without waiting for any of it to be drawn.
+    /// so far is drawn, into the presented frame, and hands the queue to the background drawer.
+    /// It waits only for the frame presented before this one (see [`Deferred::end_frame`]);
+    /// with one thread the frame is drawn now.
     pub fn present(&mut self) {
         let (width, height) = (self.width, self.height);
         let frame = self.presented.get_or_insert_with(|| Arc::new(PresentedFrame::new(width, height))).clone();
         self.make_room();
         self.queue.present(frame);
+        if self.start_background_draw() {
+            self.queue.end_frame();
+        } else {
+            self.collect_background_draw();
+            self.draw_queue(false);
+        }
     }
 
     /// The pixels of the frame last presented, rows bottom first, once everything queued is
