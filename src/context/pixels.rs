@@ -110,8 +110,7 @@ impl Context {
     /// The frame last presented, as RGBA bytes with rows bottom first (as glReadPixels gives
     /// them), and its width and height; once everything queued is drawn.
     pub fn presented_frame(&mut self) -> Option<(usize, usize, Vec<u8>)> {
-        let (width, height) = (self.framebuffer.width(), self.framebuffer.height());
-        let color = self.framebuffer.presented()?;
+        let (width, height, color) = self.framebuffer.presented()?;
         Some((width, height, color.as_flattened().to_vec()))
     }
 

@@ -94,7 +94,10 @@ impl Framebuffer {
     /// with one thread the frame is drawn now.
     pub fn present(&mut self) {
         let (width, height) = (self.width, self.height);
-        let frame = self.presented.get_or_insert_with(|| Arc::new(PresentedFrame::new(width, height))).clone();
+        if self.presented.as_ref().is_none_or(|frame| frame.size() != (width, height)) {
+            self.presented = Some(Arc::new(PresentedFrame::new(width, height)));
+        }
+        let Some(frame) = self.presented.clone() else { return };
         self.make_room();
         self.queue.present(frame);
         if self.start_background_draw() {
@@ -105,11 +108,14 @@ impl Framebuffer {
         }
     }
 
-    /// The pixels of the frame last presented, rows bottom first, once everything queued is
-    /// drawn; `None` when no frame was presented (or a drawer that died still holds it).
-    pub fn presented(&mut self) -> Option<&[[u8; 4]]> {
+    /// The frame last presented: its width, height and pixels (rows bottom first), once
+    /// everything queued is drawn; `None` when no frame was presented (or a drawer that died
+    /// still holds it).
+    pub fn presented(&mut self) -> Option<(usize, usize, &[[u8; 4]])> {
         self.finish();
-        Arc::get_mut(self.presented.as_mut()?).map(|frame| frame.color())
+        let frame = Arc::get_mut(self.presented.as_mut()?)?;
+        let (width, height) = frame.size();
+        Some((width, height, frame.color()))
     }
 
     /// Queues a line segment of `width` pixels, drawn as [`super::Rasterizer::line`] does.
@@ -149,8 +155,12 @@ impl Framebuffer {
     /// Changes the size; the contents become undefined (here: cleared), as with a resized window.
     pub fn resize(&mut self, width: usize, height: usize) {
         let threads = self.queue.threads();
+        // The frame presented last stays what it was (drawn to the end first).
+        self.finish();
+        let presented = self.presented.take();
         *self = Framebuffer::new(width, height);
         self.set_threads(threads);
+        self.presented = presented;
     }
 
     /// The rectangle a clear touches: the whole buffer, cut by the scissor box when it is on.

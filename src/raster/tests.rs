@@ -543,10 +543,15 @@ fn a_presented_frame_is_the_colour_buffer_where_it_was_presented() {
         scene(&mut fb, &first, threads);
         fb.present();
         scene(&mut fb, &second, threads);
-        assert!(fb.presented() == Some(&after_first.color[..]), "presented frame, {threads} threads");
+        assert!(fb.presented() == Some((w, h, &after_first.color[..])), "presented frame, {threads} threads");
         assert!(fb.color == after_both.color, "framebuffer, {threads} threads");
         fb.present();
-        assert!(fb.presented() == Some(&after_both.color[..]), "second presented frame, {threads} threads");
+        assert!(fb.presented() == Some((w, h, &after_both.color[..])), "second presented frame, {threads} threads");
+        // A resized window keeps showing the frame presented last until it presents another.
+        fb.resize(20, 30);
+        assert!(fb.presented() == Some((w, h, &after_both.color[..])), "after a resize, {threads} threads");
+        fb.present();
+        assert!(fb.presented().is_some_and(|(pw, ph, _)| (pw, ph) == (20, 30)), "presented at the new size");
     }
 }
 
