@@ -4,7 +4,8 @@ use super::capture::Frame;
 
 /// A GL that GLUT can create a window-sized context for. After `create_context` the GL is
 /// current on the calling thread and every gl* symbol in the process's global scope draws into
-/// it; GLUT reads frames back with glReadPixels through [`super::gl_api`].
+/// it; GLUT reads frames back with glReadPixels through [`super::gl_api`], unless the backend
+/// presents them itself ([`Backend::present`]).
 pub trait Backend: Send {
     /// Creates an RGBA8 context with a 24-bit depth and 8-bit stencil buffer, and makes it current.
     fn create_context(&mut self, width: u32, height: u32) -> Result<(), String>;
