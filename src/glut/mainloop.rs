@@ -153,8 +153,9 @@ fn display(callbacks: &Callbacks) {
 /// With GLINT_TIMING=FILE (set by `glint bench`), appends each frame's time in milliseconds
 /// (the display callback with its glutSwapBuffers, or the capture of a single-buffered frame)
 /// to FILE, one line per frame. A reference GL has finished the frame by then (it is read
-/// back); glint has queued it and draws it while the next is queued, at most a few queues
-/// behind, so over a run the time per frame is the rate at which frames are drawn.
+/// back); glint has queued it and draws it while the next one is queued, at most one frame
+/// behind (see `Framebuffer::present`), so over a run the time per frame is the rate at which
+/// frames are drawn.
 fn record_frame_time(elapsed: std::time::Duration) {
     use std::io::Write;
     use std::sync::{Mutex, OnceLock};
