@@ -653,28 +653,29 @@ impl Deferred {
     /// Queues a clear of `rect` (framebuffer rows and columns, inside the framebuffer; not
     /// empty).
     pub fn clear(&mut self, clear: Clear, rect: PixelRect) {
-        let batch = &mut self.batch;
-        let index = batch.commands.len() as u32;
         let bands = rect.y0.max(0) as usize / BAND_ROWS..(rect.y1.max(1) as usize - 1) / BAND_ROWS + 1;
-        for bin in batch.bins.get_mut(bands).into_iter().flatten() {
-            bin.push(index);
-        }
-        let first_float = batch.clears.len() as u32;
-        batch.clears.push((clear, rect));
-        batch.commands.push(Command { kind: Kind::Clear, shading: Shading::Flat, state: NO_STATE, size: 0.0, first_float });
+        let first_float = self.batch.clears.len() as u32;
+        self.batch.clears.push((clear, rect));
+        self.push_band_operation(Kind::Clear, bands, first_float);
     }
 
     /// Queues a copy of the whole colour buffer into `frame` (of the framebuffer's size), into
     /// every band.
     pub fn present(&mut self, frame: Arc<PresentedFrame>) {
+        let first_float = self.batch.presents.len() as u32;
+        self.batch.presents.push(frame);
+        self.push_band_operation(Kind::Present, 0..self.batch.bins.len(), first_float);
+    }
+
+    /// Queues an operation on whole bands (a clear or a present: no state, no vertices) into
+    /// the bins of `bands`; `at` indexes its own list.
+    fn push_band_operation(&mut self, kind: Kind, bands: Range<usize>, at: u32) {
         let batch = &mut self.batch;
         let index = batch.commands.len() as u32;
-        for bin in &mut batch.bins {
+        for bin in batch.bins.get_mut(bands).into_iter().flatten() {
             bin.push(index);
         }
-        let first_float = batch.presents.len() as u32;
-        batch.presents.push(frame);
-        batch.commands.push(Command { kind: Kind::Present, shading: Shading::Flat, state: NO_STATE, size: 0.0, first_float });
+        batch.commands.push(Command { kind, shading: Shading::Flat, state: NO_STATE, size: 0.0, first_float: at });
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading, state: StateId) {

@@ -94,10 +94,9 @@ impl Framebuffer {
     /// with one thread the frame is drawn now.
     pub fn present(&mut self) {
         let (width, height) = (self.width, self.height);
-        if self.presented.as_ref().is_none_or(|frame| frame.size() != (width, height)) {
-            self.presented = Some(Arc::new(PresentedFrame::new(width, height)));
-        }
-        let Some(frame) = self.presented.clone() else { return };
+        // A frame kept from before a resize is replaced by one of the new size.
+        self.presented = self.presented.take().filter(|frame| frame.size() == (width, height));
+        let frame = self.presented.get_or_insert_with(|| Arc::new(PresentedFrame::new(width, height))).clone();
         self.make_room();
         self.queue.present(frame);
         if self.start_background_draw() {
