@@ -254,6 +254,27 @@ pub struct BandJob<'a, 'b> {
 
 impl BandJob<'_, '_> {
     fn run<S: FragmentShader>(self, shader: &S) {
+        if super::plane::has_avx2() {
+            // SAFETY: the CPU has AVX2.
+            unsafe { self.run_avx2(shader) }
+        } else {
+            self.run_primitives(shader)
+        }
+    }
+
+    /// [`BandJob::run_primitives`] compiled for AVX2: the set-up's SSE2 code in three-operand
+    /// form, without the register copies that two-operand SSE needs (2.5-4% of the bench's
+    /// instructions). The span loops stay calls of their own (inlined here, the walk over a
+    /// small triangle's spans compiles to far worse code). Same operations, same bits: AVX2
+    /// brings no fused multiply-add, and Rust never contracts a multiply and an add.
+    #[inline(never)]
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn run_avx2<S: FragmentShader>(self, shader: &S) {
+        self.run_primitives(shader)
+    }
+
+    #[inline(always)]
+    fn run_primitives<S: FragmentShader>(self, shader: &S) {
         let s = self.state;
         let stride = 4 + s.varying_count.min(MAX_VARYINGS);
         let height = self.target.height as f32;

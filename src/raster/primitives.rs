@@ -57,8 +57,9 @@ impl<S: FragmentShader> DrawInto<'_, S> {
         self.raster_triangle(&[to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)], shading);
     }
 
-    /// [`DrawInto::triangle`] for vertices already in raster space.
-    #[inline]
+    /// [`DrawInto::triangle`] for vertices already in raster space. Always inlined, so that a
+    /// band job compiled for AVX2 sets its triangles up in AVX2 too.
+    #[inline(always)]
     pub fn raster_triangle(&mut self, points: &[RasterPoint; 3], shading: Shading) {
         let count = self.count();
         draw_binned_triangle(points, shading, count, &mut self.sink);
