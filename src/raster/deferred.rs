@@ -109,7 +109,9 @@ const NO_STATE: u32 = u32::MAX;
 /// to raster space rounds) keeps rows whose centre rounds onto an edge. Lines and points reach
 /// further (widths, point sizes, softpipe's half-pixel shifts): `margin` plus two rows.
 ///
-/// Called for every queued primitive on the context's thread, so it is plain comparisons.
+/// Called for every queued primitive on the context's thread, so it is plain comparisons,
+/// always inlined.
+#[inline(always)]
 fn bands_touched(lo: f32, hi: f32, kind: Kind, margin: f32, height: f32, bands: usize) -> Range<usize> {
     if !(lo.is_finite() && hi.is_finite()) {
         return 0..bands;

@@ -83,6 +83,7 @@ impl Framebuffer {
     /// Queues a triangle (GL window coordinates; either winding, culling is the caller's). By
     /// reference, so that vertices shared by several triangles need not be gathered into a
     /// copy of each; the queue copies the floats the state rasterizes.
+    #[inline(always)]
     pub fn queue_triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
         self.make_room();
         self.queue.triangle(v, shading, state);
@@ -133,10 +134,16 @@ impl Framebuffer {
     /// is drawn in the background while the next one fills, each band after the queue before
     /// has drawn it (so every pixel still sees the primitives in submission order); the pixels
     /// are the drawer's until [`Framebuffer::finish`] takes them back.
+    #[inline(always)]
     fn make_room(&mut self) {
-        if !self.queue.is_full() {
-            return;
+        if self.queue.is_full() {
+            self.hand_over_full_queue();
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn hand_over_full_queue(&mut self) {
         if !self.start_background_draw() {
             self.collect_background_draw();
             self.draw_queue(false);

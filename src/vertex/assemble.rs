@@ -42,7 +42,6 @@ pub enum Assembled {
 /// Incomplete trailing primitives are dropped, as GL says.
 pub fn assemble(mode: Mode, count: usize, mut emit: impl FnMut(Assembled)) {
     use Assembled::*;
-    let tri = |v: [usize; 3], provoking: usize| Triangle { v, provoking };
     match mode {
         Mode::Points => (0..count).for_each(|i| emit(Point(i))),
         Mode::Lines => (0..count / 2).for_each(|i| emit(Line { v: [2 * i, 2 * i + 1], provoking: 2 * i + 1 })),
@@ -54,34 +53,63 @@ pub fn assemble(mode: Mode, count: usize, mut emit: impl FnMut(Assembled)) {
                 emit(Line { v: [count - 1, 0], provoking: 0 });
             }
         }
-        Mode::Triangles => (0..count / 3).for_each(|i| emit(tri([3 * i, 3 * i + 1, 3 * i + 2], 3 * i + 2))),
-        Mode::TriangleStrip => {
-            for i in 0..count.saturating_sub(2) {
-                // Odd triangles swap their first two vertices to keep the strip's winding.
-                let v = if i % 2 == 0 { [i, i + 1, i + 2] } else { [i + 1, i, i + 2] };
-                emit(tri(v, i + 2));
-            }
-        }
-        Mode::TriangleFan => (1..count.saturating_sub(1)).for_each(|i| emit(tri([0, i, i + 1], i + 1))),
-        Mode::Polygon => (1..count.saturating_sub(1)).for_each(|i| emit(tri([0, i, i + 1], 0))),
-        Mode::Quads => (0..count / 4).for_each(|q| split_quad([4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 3], &mut emit)),
-        Mode::QuadStrip => {
-            // Quad q of a strip has vertices 2q, 2q+1 on one side and 2q+2, 2q+3 on the other;
-            // softpipe splits it as the quad (2q+2, 2q, 2q+1, 2q+3), so 2q+3 (the provoking
-            // vertex GL names) comes last in both halves (measured on OSMesa 22.3.6).
-            for q in 0..(count / 2).saturating_sub(1) {
-                let b = 2 * q;
-                split_quad([b + 2, b, b + 1, b + 3], &mut emit);
+        _ => {
+            for (v, provoking) in triangles(mode, count) {
+                emit(Triangle { v, provoking });
             }
         }
     }
 }
 
-/// Splits quad v0 v1 v2 v3 along the v1-v3 diagonal into (v0, v1, v3) and (v1, v2, v3), the
-/// split softpipe makes (measured on OSMesa 22.3.6); the last vertex provokes both halves.
-fn split_quad(q: [usize; 4], emit: &mut impl FnMut(Assembled)) {
-    emit(Assembled::Triangle { v: [q[0], q[1], q[3]], provoking: q[3] });
-    emit(Assembled::Triangle { v: [q[1], q[2], q[3]], provoking: q[3] });
+/// The triangles (vertex indices and the provoking vertex) that `count` vertices of `mode`
+/// make, in drawing order; none for a mode of points or lines. An iterator rather than a
+/// callback, so that the loop over a batch's triangles is compiled (and inlined) with its body.
+#[inline(always)]
+pub fn triangles(mode: Mode, count: usize) -> impl Iterator<Item = ([usize; 3], usize)> {
+    let made = match mode {
+        Mode::Triangles => count / 3,
+        Mode::TriangleStrip | Mode::TriangleFan | Mode::Polygon => count.saturating_sub(2),
+        Mode::Quads => count / 4 * 2,
+        Mode::QuadStrip => (count / 2).saturating_sub(1) * 2,
+        Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip => 0,
+    };
+    (0..made).map(move |t| triangle(mode, t))
+}
+
+/// Triangle `t` of a batch of a triangle-making `mode`.
+#[inline(always)]
+fn triangle(mode: Mode, t: usize) -> ([usize; 3], usize) {
+    match mode {
+        Mode::TriangleStrip => {
+            // Odd triangles swap their first two vertices to keep the strip's winding.
+            let v = if t % 2 == 0 { [t, t + 1, t + 2] } else { [t + 1, t, t + 2] };
+            (v, t + 2)
+        }
+        Mode::TriangleFan => ([0, t + 1, t + 2], t + 2),
+        Mode::Polygon => ([0, t + 1, t + 2], 0),
+        Mode::Quads => {
+            let b = 4 * (t / 2);
+            half_of_quad([b, b + 1, b + 2, b + 3], t % 2)
+        }
+        Mode::QuadStrip => {
+            // Quad q of a strip has vertices 2q, 2q+1 on one side and 2q+2, 2q+3 on the other;
+            // softpipe splits it as the quad (2q+2, 2q, 2q+1, 2q+3), so 2q+3 (the provoking
+            // vertex GL names) comes last in both halves (measured on OSMesa 22.3.6).
+            let b = 2 * (t / 2);
+            half_of_quad([b + 2, b, b + 1, b + 3], t % 2)
+        }
+        // GL_TRIANGLES (the other modes make no triangles).
+        _ => ([3 * t, 3 * t + 1, 3 * t + 2], 3 * t + 2),
+    }
+}
+
+/// Half `half` of quad v0 v1 v2 v3 split along the v1-v3 diagonal into (v0, v1, v3) and
+/// (v1, v2, v3), the split softpipe makes (measured on OSMesa 22.3.6); the last vertex provokes
+/// both halves.
+#[inline(always)]
+fn half_of_quad(q: [usize; 4], half: usize) -> ([usize; 3], usize) {
+    let v = if half == 0 { [q[0], q[1], q[3]] } else { [q[1], q[2], q[3]] };
+    (v, q[3])
 }
 
 #[cfg(test)]

@@ -21,7 +21,7 @@ fn plane_for_bit(i: usize, user: &UserPlanes) -> Vec4 {
 const PLANE_COUNT: usize = FIRST_USER_BIT + MAX_USER_PLANES;
 
 /// The outcode of a vertex against the view volume and the enabled user planes.
-#[inline]
+#[inline(always)]
 pub fn outcode_with(clip: Vec4, user: &UserPlanes) -> ClipCode {
     outcode(clip) as ClipCode | user.outcode(clip)
 }
@@ -46,7 +46,7 @@ const VIEW_PLANE_LANES: [[Vec4; 4]; 2] = [
 /// Bit i set when the vertex is outside plane i. Four planes at a time, each lane computing
 /// `p . clip` exactly as `Vec4::dot` does, (x px + z pz) + (y py + w pw), so the codes are
 /// those of [`outcode_one_by_one`].
-#[inline]
+#[inline(always)]
 pub fn outcode(clip: Vec4) -> u8 {
     let [x, y, z, w] = clip.to_array().map(Vec4::splat);
     let outside = |[px, py, pz, pw]: [Vec4; 4]| {

@@ -2,7 +2,7 @@
 //! viewport transform, then the rasterizer. Everything here is chosen per batch from a
 //! [`DrawState`] the GL layer builds once per state change.
 
-use super::assemble::{assemble, Assembled, Mode};
+use super::assemble::{assemble, triangles, Assembled, Mode};
 use super::clip::{clip_line, clip_triangle_with_edges, outcode_with, ClipCode, ClipPolygon};
 use super::offset::PolygonOffset;
 use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
@@ -202,17 +202,33 @@ impl PrimitiveStages {
     /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`: they are
     /// queued on the framebuffer, which draws them before anything reads it.
     pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { self.draw_avx2(mode, verts, state, target) };
+        }
+        self.draw_primitives(mode, verts, state, target)
+    }
+
+    /// [`Self::draw_primitives`] compiled for AVX2: the window transform, outcodes, assembly
+    /// and queueing in three-operand form. Same operations, same bits (no fused multiply-add).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn draw_avx2(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
+        self.draw_primitives(mode, verts, state, target)
+    }
+
+    #[inline(always)]
+    fn draw_primitives(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
         self.prepare(verts, state, target);
         let codes = std::mem::take(&mut self.outcodes);
         // Which edges are boundary edges, and the draw module's vertex order, matter only to
         // glPolygonMode(GL_LINE / GL_POINT) and to the rounding of the polygon offset.
         let needs_edges = !state.polygon_modes.all_filled() || state.offset.is_some();
         if !needs_edges && mode.makes_triangles() {
-            assemble(mode, verts.len(), |prim| {
-                if let Assembled::Triangle { v, provoking } = prim {
-                    self.filled_triangle(verts, &codes, v, provoking, state, target)
-                }
-            });
+            for (v, provoking) in triangles(mode, verts.len()) {
+                self.filled_triangle(verts, &codes, v, provoking, state, target);
+            }
             self.outcodes = codes;
             return;
         }
@@ -236,11 +252,17 @@ impl PrimitiveStages {
         self.outcodes = codes;
     }
 
-    /// The batch's framebuffer states, outcodes and window coordinates.
+    /// The batch's framebuffer states, outcodes and window coordinates. Inlined (with the
+    /// loops written out rather than through an iterator adapter, which stays a call) so that
+    /// they are compiled for AVX2 with [`Self::draw_avx2`].
+    #[inline(always)]
     fn prepare(&mut self, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
         self.ids = self.register(state, target.fb);
         self.outcodes.clear();
-        self.outcodes.extend(verts.iter().map(|v| outcode_with(v.clip, &state.user_clip)));
+        self.outcodes.reserve(verts.len());
+        for v in verts {
+            self.outcodes.push(outcode_with(v.clip, &state.user_clip));
+        }
         // Vertices outside the view volume are never read from here: they keep stale values.
         self.window.resize(verts.len(), RasterVertex::default());
         let color_only = state.layout.carried <= COLOR_ATTRIBS;

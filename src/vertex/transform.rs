@@ -118,9 +118,15 @@ impl VertexPlan {
                 (0..3).for_each(|axis| object_normal[axis][k] = n[axis]);
             }
             let lit = plan.light_lanes(&eye, &self.normals.apply_lanes(&object_normal));
-            out.extend(group.iter().zip(&lit).map(|(v, lit)| self.with_lit_colors(v, lit)));
+            // Pushed in a plain loop: `extend` over an iterator adapter stays a call of its
+            // own, compiled without AVX2. `run_appending` reserved the room.
+            for (v, lit) in group.iter().zip(&lit) {
+                out.push(self.with_lit_colors(v, lit));
+            }
         }
-        out.extend(groups.remainder().iter().map(|v| self.lit(plan, v)));
+        for v in groups.remainder() {
+            out.push(self.lit(plan, v));
+        }
     }
 
     #[inline]
