@@ -515,6 +515,35 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         }
     }
 
+    /// [`FragmentSink::spans`] for each of `items` in turn, the span loop chosen once for all.
+    pub fn spans_batch<T: Spans>(&mut self, items: &[(Interpolants, T)]) {
+        use depth_code::*;
+        let fast = !self.ops.needs_full_path() && has_avx2();
+        match depth_code(self.ops.depth_test) {
+            // SAFETY (all): the CPU has AVX2.
+            NONE if fast => unsafe { self.spans_batch_avx2::<NONE, T>(items) },
+            LESS if fast => unsafe { self.spans_batch_avx2::<LESS, T>(items) },
+            LEQUAL if fast => unsafe { self.spans_batch_avx2::<LEQUAL, T>(items) },
+            _ => items.iter().for_each(|(interp, spans)| self.spans(interp, spans)),
+        }
+    }
+
+    /// [`FragmentSink::spans_tested`] for each of `items`, in one call compiled for AVX2.
+    #[inline(never)]
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn spans_batch_avx2<const TEST: u8, T: Spans>(&mut self, items: &[(Interpolants, T)]) {
+        for (interp, spans) in items {
+            let prim = PrimitiveTerms::of(self.ops, self.shader, interp);
+            if spans.is_tall() {
+                self.tall_spans_avx2::<TEST>(interp, prim, spans)
+            } else if prim.flat_color.is_some() {
+                self.walk::<TEST, true, true>(interp, prim, spans)
+            } else {
+                self.walk::<TEST, true, false>(interp, prim, spans)
+            }
+        }
+    }
+
     /// The walk in groups of 4 lanes, for CPUs without AVX2: a call of its own, so that the
     /// band job that inlines [`FragmentSink::spans`] holds one walk only.
     #[inline(never)]

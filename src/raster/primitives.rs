@@ -7,7 +7,7 @@
 use super::line::{draw_thin_line, is_wide, wide_line_triangles};
 use super::plane::{FragmentSink, PixelTarget, RasterClip};
 use super::point::draw_square_point;
-use super::triangle::{draw_binned_triangle, draw_triangle, RasterPoint};
+use super::triangle::{draw_binned_triangle, draw_triangle, RasterPoint, TriangleBatch};
 use super::{FragmentOps, FragmentShader, Framebuffer, PixelRect, Primitive, RasterVertex, Shading, MAX_VARYINGS};
 
 /// Draws primitives at once, for callers that want no deferral (tests, tools). GL contexts
@@ -39,11 +39,20 @@ pub(crate) fn raster_clip(width: usize, height: usize, scissor: Option<PixelRect
 pub(crate) struct DrawInto<'a, S: FragmentShader> {
     pub sink: FragmentSink<'a, S>,
     pub varying_count: usize,
+    /// Binned triangles set up and waiting to be walked: walked before any other primitive
+    /// draws, and when this is dropped.
+    batch: TriangleBatch,
 }
 
 impl<'a, S: FragmentShader> DrawInto<'a, S> {
     pub fn new(target: PixelTarget<'a>, ops: &'a FragmentOps, shader: &'a S, clip: RasterClip, varying_count: usize) -> Self {
-        DrawInto { sink: FragmentSink { target, ops, shader, clip }, varying_count }
+        DrawInto { sink: FragmentSink { target, ops, shader, clip }, varying_count, batch: TriangleBatch::new() }
+    }
+}
+
+impl<S: FragmentShader> Drop for DrawInto<'_, S> {
+    fn drop(&mut self) {
+        self.batch.flush(&mut self.sink);
     }
 }
 
@@ -62,7 +71,7 @@ impl<S: FragmentShader> DrawInto<'_, S> {
     #[inline(always)]
     pub fn raster_triangle(&mut self, points: &[RasterPoint; 3], shading: Shading) {
         let count = self.count();
-        draw_binned_triangle(points, shading, count, &mut self.sink);
+        draw_binned_triangle(points, shading, count, &mut self.sink, &mut self.batch);
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {
@@ -72,6 +81,7 @@ impl<S: FragmentShader> DrawInto<'_, S> {
 
     /// [`DrawInto::line`] for end points already in raster space.
     pub fn raster_line(&mut self, ends: &[RasterPoint; 2], width: f32, shading: Shading) {
+        self.batch.flush(&mut self.sink);
         if self.sink.clip.is_empty() {
             return;
         }
@@ -91,6 +101,7 @@ impl<S: FragmentShader> DrawInto<'_, S> {
 
     /// [`DrawInto::point`] for a point already in raster space.
     pub fn raster_point(&mut self, p: &RasterPoint, size: f32, shading: Shading) {
+        self.batch.flush(&mut self.sink);
         if self.sink.clip.is_empty() {
             return;
         }

@@ -486,6 +486,45 @@ fn queue_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: us
     }
 }
 
+/// Without a depth test the last primitive drawn over a pixel colours it, so lines and points
+/// queued among small triangles (which a band job sets up and walks in batches) must still be
+/// drawn in their place: the queued frame equals the one drawn primitive by primitive.
+#[test]
+fn lines_and_points_keep_their_place_among_batched_triangles() {
+    use std::sync::Arc;
+    let (w, h) = (48, 40);
+    let ops = FragmentOps::default();
+    let prim = |shading| Primitive { varying_count: 4, shading, ops: &ops };
+    for threads in [1, 2] {
+        let (mut fb, mut immediate) = (Framebuffer::new(w, h), Framebuffer::new(w, h));
+        fb.set_threads(threads);
+        let id = fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(ColorShader) });
+        let mut r = Rasterizer::new();
+        for i in 0..400 {
+            // Four primitives at a place (two triangles, then a line and a point over them).
+            let (x, y) = ((i / 4 * 7 % 40) as f32 + 2.0, (i / 4 * 11 % 32) as f32 + 2.0);
+            let rgba = [(i % 3) as f32 / 2.0, (i % 5) as f32 / 4.0, (i % 7) as f32 / 6.0, 1.0];
+            let tri = [vertex(x + (i % 2) as f32, y, 0.5, 1.0, rgba), vertex(x + 3.0, y + 0.5, 0.5, 1.0, rgba), vertex(x + 1.0, y + 3.0, 0.5, 1.0, rgba)];
+            match i % 4 {
+                2 => {
+                    fb.queue_line(&[tri[0], tri[2]], 1.0, Shading::Smooth, id);
+                    r.line(&mut immediate, &[tri[0], tri[2]], 1.0, &prim(Shading::Smooth), &ColorShader);
+                }
+                3 => {
+                    fb.queue_point(&tri[1], 2.0, Shading::Flat, id);
+                    r.point(&mut immediate, &tri[1], 2.0, &prim(Shading::Flat), &ColorShader);
+                }
+                _ => {
+                    fb.queue_triangle(tri.each_ref(), Shading::Smooth, id);
+                    r.triangle(&mut immediate, &tri, &prim(Shading::Smooth), &ColorShader);
+                }
+            }
+        }
+        fb.finish();
+        assert!(fb.color == immediate.color, "{threads} threads: the queued frame differs");
+    }
+}
+
 #[test]
 fn queued_primitives_give_the_same_bytes_on_any_number_of_threads() {
     // Odd sizes, so that the last band is partial and groups of lanes meet the right edge.

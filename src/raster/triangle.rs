@@ -201,7 +201,7 @@ impl Walk {
 /// Which pixels a triangle covers: its two halves (top, then bottom), each a left and a right
 /// edge and a number of rows.
 #[derive(Clone, Copy, Debug)]
-struct Coverage {
+pub(crate) struct Coverage {
     halves: [(Walk, Walk, i32); 2],
 }
 
@@ -273,14 +273,14 @@ pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Sh
     if sink.clip.is_empty() {
         return;
     }
-    draw_sorted(&sort_by_y(v), v, shading, varying_count, sink);
+    draw_sorted(&sort_by_y(v), v, shading, varying_count, sink, None);
 }
 
 /// [`draw_triangle`] for a triangle binned by its rows, that may lie wholly outside the clip
 /// rectangle's (as in a band it was binned into for a neighbouring row): one whose rows all
 /// lie a pixel or more outside is skipped once its vertices are sorted, before any setup.
 #[inline(always)]
-pub(crate) fn draw_binned_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
+pub(crate) fn draw_binned_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
     let clip = sink.clip;
     if clip.is_empty() {
         return;
@@ -290,12 +290,60 @@ pub(crate) fn draw_binned_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shad
     if p[2].y + 1.0 < clip.min_y as f32 || p[0].y - 1.0 > clip.max_y as f32 {
         return;
     }
-    draw_sorted(&p, v, shading, varying_count, sink);
+    draw_sorted(&p, v, shading, varying_count, sink, Some(batch));
+}
+
+/// How many set-up triangles a [`TriangleBatch`] holds.
+const BATCH: usize = 8;
+
+/// Triangles set up but not yet walked, walked together by one call (whose set-up, saving
+/// registers and loading what the sink's loops keep, is then paid once for them all rather
+/// than once for each small triangle). Their order is kept, and [`TriangleBatch::flush`] must
+/// walk them before anything else draws into the same pixels.
+pub(crate) struct TriangleBatch {
+    items: [std::mem::MaybeUninit<(Interpolants, Coverage)>; BATCH],
+    /// Items `..len` are written.
+    len: usize,
+}
+
+impl TriangleBatch {
+    pub(crate) fn new() -> Self {
+        TriangleBatch { items: [const { std::mem::MaybeUninit::uninit() }; BATCH], len: 0 }
+    }
+
+    /// Walks the triangles held, in order, and empties the batch.
+    #[inline]
+    pub(crate) fn flush<S: FragmentShader>(&mut self, sink: &mut FragmentSink<S>) {
+        if self.len == 0 {
+            return;
+        }
+        // SAFETY: items `..len` are written (by `next`, before `commit` counted them).
+        let items = unsafe { std::slice::from_raw_parts(self.items.as_ptr() as *const (Interpolants, Coverage), self.len) };
+        sink.spans_batch(items);
+        self.len = 0;
+    }
+
+    /// The next item, holding `coverage` and planes to set up in place; `commit` keeps it.
+    #[inline(always)]
+    fn next(&mut self, coverage: &Coverage) -> Option<&mut Interpolants> {
+        let slot = self.items.get_mut(self.len)?;
+        let item = slot.write((Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false }, *coverage));
+        Some(&mut item.0)
+    }
+
+    /// Keeps the item [`TriangleBatch::next`] gave; walks the batch once it is full.
+    #[inline(always)]
+    fn commit<S: FragmentShader>(&mut self, sink: &mut FragmentSink<S>) {
+        self.len += 1;
+        if self.len == BATCH {
+            self.flush(sink);
+        }
+    }
 }
 
 /// Draws the triangle `v` with its vertices `p` sorted by [`sort_by_y`].
 #[inline(always)]
-fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
+fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
     let clip = sink.clip;
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
     // has no row in the other: neither needs its planes (nor its coverage stored).
@@ -308,7 +356,7 @@ fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], s
                 let Some(setup) = sse2::Setup::new(p) else { return };
                 if setup.any_span(clip) {
                     let (geometry, coverage) = setup.finish(p);
-                    draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink);
+                    draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink, batch);
                 }
             }
             return;
@@ -316,13 +364,21 @@ fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], s
     }
     let Some((geometry, coverage)) = scalar_setup(p) else { return };
     if coverage.any_span(clip) {
-        draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink);
+        draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink, batch);
     }
 }
 
 /// Interpolates over the triangle's spans.
 #[inline(always)]
-fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &Coverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
+#[allow(clippy::too_many_arguments)]
+fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &Coverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
+    if let Some(batch) = batch {
+        if let Some(interp) = batch.next(coverage) {
+            set_interpolants(interp, p, geometry, v, shading, varying_count);
+            batch.commit(sink);
+        }
+        return;
+    }
     // Built here and only borrowed after, never moved (it is a few hundred bytes): its
     // planes are written in place.
     let mut interp = Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false };
