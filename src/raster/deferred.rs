@@ -130,8 +130,10 @@ fn bands_touched(lo: f32, hi: f32, kind: Kind, margin: f32, height: f32, bands: 
     // Clamped to the rows there are, so that the casts are exact (and truncation a floor).
     let last_row = height - 1.0;
     let band = |y: f32| {
-        let row = if y < 0.0 { 0.0 } else if y > last_row { last_row } else { y };
-        row as i32 as usize / BAND_ROWS
+        let row = y.max(0.0).min(last_row);
+        // SAFETY: `max` and `min` make `row` a number from -1 (no rows) to `height` (a NaN
+        // becomes 0), inside i32.
+        unsafe { row.to_int_unchecked::<i32>() as usize / BAND_ROWS }
     };
     band(lo).min(bands)..(band(hi) + 1).min(bands)
 }
