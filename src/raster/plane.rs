@@ -477,9 +477,7 @@ impl<F: FnMut(i32, i32, i32)> SpanVisitor for F {
 impl<S: FragmentShader> FragmentSink<'_, S> {
     /// Shades every span of `spans`. The span loop for the sink's fragment operations is chosen
     /// once here and inlined into the walk over the spans, rather than chosen for every span
-    /// (a small triangle's spans are two or three pixels long). Always inlined, into the
-    /// band job that sets the primitive up (one call fewer per primitive).
-    #[inline(always)]
+    /// (a small triangle's spans are two or three pixels long).
     pub fn spans(&mut self, interp: &Interpolants, spans: &impl Spans) {
         use depth_code::*;
         let clip = self.clip;
@@ -503,7 +501,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         let prim = PrimitiveTerms::of(self.ops, self.shader, interp);
         let flat = prim.flat_color.is_some();
         if !has_avx2() {
-            return self.spans_narrow::<TEST>(interp, prim, spans);
+            return if flat { self.walk::<TEST, false, true>(interp, prim, spans) } else { self.walk::<TEST, false, false>(interp, prim, spans) };
         }
         // SAFETY (all): the CPU has AVX2.
         if spans.is_tall() {
@@ -541,17 +539,6 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             } else {
                 self.walk::<TEST, true, false>(interp, prim, spans)
             }
-        }
-    }
-
-    /// The walk in groups of 4 lanes, for CPUs without AVX2: a call of its own, so that the
-    /// band job that inlines [`FragmentSink::spans`] holds one walk only.
-    #[inline(never)]
-    fn spans_narrow<const TEST: u8>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
-        if prim.flat_color.is_some() {
-            self.walk::<TEST, false, true>(interp, prim, spans)
-        } else {
-            self.walk::<TEST, false, false>(interp, prim, spans)
         }
     }
 
