@@ -63,6 +63,12 @@ pub(crate) struct Interpolants {
 }
 
 impl Interpolants {
+    /// No planes yet: every one zero, for the set-up to write in place.
+    #[inline(always)]
+    pub fn empty() -> Interpolants {
+        Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false }
+    }
+
     pub fn flat(z: Plane, w: Plane, values: &[f32], count: usize) -> Interpolants {
         let mut varyings = [Plane::default(); MAX_VARYINGS];
         for (p, &v) in varyings.iter_mut().zip(values.iter()).take(count) {

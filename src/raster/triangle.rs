@@ -327,7 +327,7 @@ impl TriangleBatch {
     #[inline(always)]
     fn next(&mut self, coverage: &Coverage) -> Option<&mut Interpolants> {
         let slot = self.items.get_mut(self.len)?;
-        let item = slot.write((Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false }, *coverage));
+        let item = slot.write((Interpolants::empty(), *coverage));
         Some(&mut item.0)
     }
 
@@ -381,7 +381,7 @@ fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], ge
     }
     // Built here and only borrowed after, never moved (it is a few hundred bytes): its
     // planes are written in place.
-    let mut interp = Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false };
+    let mut interp = Interpolants::empty();
     set_interpolants(&mut interp, p, geometry, v, shading, varying_count);
     sink.spans(&interp, coverage);
 }
