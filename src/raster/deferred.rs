@@ -262,7 +262,7 @@ impl BandJob<'_, '_> {
             // SAFETY: the CPU has AVX2.
             unsafe { self.run_avx2(shader) }
         } else {
-            self.run_primitives(shader)
+            self.run_primitives::<S, false>(shader)
         }
     }
 
@@ -274,11 +274,13 @@ impl BandJob<'_, '_> {
     #[inline(never)]
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
     unsafe fn run_avx2<S: FragmentShader>(self, shader: &S) {
-        self.run_primitives(shader)
+        self.run_primitives::<S, true>(shader)
     }
 
+    /// The run's primitives drawn in turn; `SSE41` (set only where the CPU has AVX2, which
+    /// implies SSE4.1) lets the triangle set-up round with SSE4.1's instruction.
     #[inline(always)]
-    fn run_primitives<S: FragmentShader>(self, shader: &S) {
+    fn run_primitives<S: FragmentShader, const SSE41: bool>(self, shader: &S) {
         let s = self.state;
         let stride = 4 + s.varying_count.min(MAX_VARYINGS);
         let height = self.target.height as f32;
@@ -294,7 +296,7 @@ impl BandJob<'_, '_> {
             };
             let (shading, size) = (command.shading, command.size);
             match command.kind {
-                Kind::Triangle => into.raster_triangle(&[point(0), point(1), point(2)], shading),
+                Kind::Triangle => into.raster_triangle::<SSE41>(&[point(0), point(1), point(2)], shading),
                 Kind::Line => into.raster_line(&[point(0), point(1)], size, shading),
                 Kind::Point => into.raster_point(&point(0), size, shading),
                 Kind::Clear | Kind::Present => {} // never in a run: see Queue::draw_band

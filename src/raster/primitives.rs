@@ -63,15 +63,16 @@ impl<S: FragmentShader> DrawInto<'_, S> {
 
     pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading) {
         let h = self.sink.target.height as f32;
-        self.raster_triangle(&[to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)], shading);
+        self.raster_triangle::<false>(&[to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)], shading);
     }
 
     /// [`DrawInto::triangle`] for vertices already in raster space. Always inlined, so that a
-    /// band job compiled for AVX2 sets its triangles up in AVX2 too.
+    /// band job compiled for AVX2 sets its triangles up in AVX2 too, with SSE4.1's rounding
+    /// when `SSE41` (which only a caller compiled for SSE4.1 may ask for).
     #[inline(always)]
-    pub fn raster_triangle(&mut self, points: &[RasterPoint; 3], shading: Shading) {
+    pub fn raster_triangle<const SSE41: bool>(&mut self, points: &[RasterPoint; 3], shading: Shading) {
         let count = self.count();
-        draw_binned_triangle(points, shading, count, &mut self.sink, &mut self.batch);
+        draw_binned_triangle::<S, SSE41>(points, shading, count, &mut self.sink, &mut self.batch);
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {

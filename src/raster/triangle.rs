@@ -273,14 +273,15 @@ pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Sh
     if sink.clip.is_empty() {
         return;
     }
-    draw_sorted(&sort_by_y(v), v, shading, varying_count, sink, None);
+    draw_sorted::<S, false>(&sort_by_y(v), v, shading, varying_count, sink, None);
 }
 
 /// [`draw_triangle`] for a triangle binned by its rows, that may lie wholly outside the clip
 /// rectangle's (as in a band it was binned into for a neighbouring row): one whose rows all
 /// lie a pixel or more outside is skipped once its vertices are sorted, before any setup.
+/// `SSE41`: the caller is compiled for a CPU with SSE4.1 (see [`sse2::Setup::new`]).
 #[inline(always)]
-pub(crate) fn draw_binned_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
+pub(crate) fn draw_binned_triangle<S: FragmentShader, const SSE41: bool>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
     let clip = sink.clip;
     if clip.is_empty() {
         return;
@@ -290,7 +291,7 @@ pub(crate) fn draw_binned_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shad
     if p[2].y + 1.0 < clip.min_y as f32 || p[0].y - 1.0 > clip.max_y as f32 {
         return;
     }
-    draw_sorted(&p, v, shading, varying_count, sink, Some(batch));
+    draw_sorted::<S, SSE41>(&p, v, shading, varying_count, sink, Some(batch));
 }
 
 /// How many set-up triangles a [`TriangleBatch`] holds.
@@ -343,7 +344,7 @@ impl TriangleBatch {
 
 /// Draws the triangle `v` with its vertices `p` sorted by [`sort_by_y`].
 #[inline(always)]
-fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
+fn draw_sorted<S: FragmentShader, const SSE41: bool>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
     let clip = sink.clip;
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
     // has no row in the other: neither needs its planes (nor its coverage stored).
@@ -353,7 +354,7 @@ fn draw_sorted<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], s
         if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
             // SAFETY: SSE2 is part of x86_64, and y is inside the reach.
             unsafe {
-                let Some(setup) = sse2::Setup::new(p) else { return };
+                let Some(setup) = sse2::Setup::new::<SSE41>(p) else { return };
                 if setup.any_span(clip) {
                     let (geometry, coverage) = setup.finish(p);
                     draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink, batch);
@@ -399,7 +400,7 @@ fn setup(p: &[&RasterPoint; 3]) -> Option<(PlaneGeometry, Coverage)> {
     {
         if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
             // SAFETY: SSE2 is part of x86_64, and y is inside the reach.
-            return unsafe { sse2::Setup::new(p).map(|s| s.finish(p)) };
+            return unsafe { sse2::Setup::new::<false>(p).map(|s| s.finish(p)) };
         }
     }
     scalar_setup(p)
@@ -472,10 +473,14 @@ mod sse2 {
         _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b))
     }
 
-    /// [`super::ceil`] on every lane, step for step (`max`/`min` pick their second operand
-    /// on NaN, as the scalar comparisons do).
+    /// [`super::ceil`] on every lane: SSE4.1's rounding instruction when `SSE41` (IEEE
+    /// ceil, the same bits for every input), else the same steps as the scalar version
+    /// (`max`/`min` pick their second operand on NaN, as the scalar comparisons do).
     #[inline(always)]
-    unsafe fn ceil(x: __m128) -> __m128 {
+    unsafe fn ceil<const SSE41: bool>(x: __m128) -> __m128 {
+        if SSE41 {
+            return ceil_sse41(x);
+        }
         let whole = _mm_set1_ps(WHOLE_FROM);
         let inside = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-WHOLE_FROM)), whole);
         let truncated = _mm_cvtepi32_ps(_mm_cvttps_epi32(inside));
@@ -483,6 +488,14 @@ mod sse2 {
         let sign = _mm_set1_ps(-0.0);
         let up = _mm_or_ps(up, _mm_and_ps(x, sign));
         select(_mm_cmplt_ps(_mm_andnot_ps(sign, x), whole), up, x)
+    }
+
+    /// `_mm_ceil_ps`, inlined into callers compiled for SSE4.1 (not `inline(always)`, which
+    /// `target_feature` forbids; it is one instruction, and is inlined).
+    #[inline]
+    #[target_feature(enable = "sse4.1")]
+    unsafe fn ceil_sse41(x: __m128) -> __m128 {
+        _mm_ceil_ps(x)
     }
 
     /// `mask ? a : b`, lane by lane, for integers.
@@ -545,9 +558,10 @@ mod sse2 {
 
     impl Setup {
         /// # Safety
-        /// Needs SSE2; y must lie inside `SIMD_SETUP_REACH` (a NaN only in the middle vertex).
+        /// Needs SSE2, and SSE4.1 when `SSE41`; y must lie inside `SIMD_SETUP_REACH` (a NaN
+        /// only in the middle vertex).
         #[inline(always)]
-        pub(super) unsafe fn new(p: &[&RasterPoint; 3]) -> Option<Setup> {
+        pub(super) unsafe fn new<const SSE41: bool>(p: &[&RasterPoint; 3]) -> Option<Setup> {
             // x and y of each vertex (adjacent: `RasterPoint` is `repr(C)`), twice.
             let load = |v: &RasterPoint| _mm_castpd_ps(_mm_load1_pd(&v.x as *const f32 as *const f64));
             let (v0, v1, v2) = (load(p[0]), load(p[1]), load(p[2]));
@@ -569,8 +583,8 @@ mod sse2 {
             let offset = _mm_set1_ps(PIXEL_OFFSET);
             let tops = _mm_sub_ps(_mm_shuffle_ps::<{ lanes(1, 1, 1, 1) }>(v0, v1), offset);
             let bottoms = _mm_sub_ps(_mm_shuffle_ps::<{ lanes(1, 3, 1, 1) }>(ends, v2), offset);
-            let start_y = ceil(tops);
-            let rows = _mm_cvttps_epi32(ceil(_mm_sub_ps(bottoms, start_y)));
+            let start_y = ceil::<SSE41>(tops);
+            let rows = _mm_cvttps_epi32(ceil::<SSE41>(_mm_sub_ps(bottoms, start_y)));
             let dxdy = _mm_and_ps(_mm_div_ps(dx, dy), _mm_cmpneq_ps(dy, _mm_setzero_ps()));
             let top_x = _mm_add_ps(_mm_shuffle_ps::<{ lanes(0, 0, 0, 0) }>(v0, v1), offset);
             let start_x = _mm_add_ps(top_x, _mm_mul_ps(_mm_sub_ps(start_y, tops), dxdy));
@@ -828,7 +842,8 @@ mod tests {
 
     /// The SSE2 setup against the scalar one, bit for bit, on triangles that are mostly edge
     /// cases (zero areas from repeated or collinear vertices, infinities, NaN, huge and tiny
-    /// coordinates) and on ordinary small ones; and `setup` (which picks one) likewise.
+    /// coordinates) and on ordinary small ones, with SSE2's rounding and SSE4.1's; and `setup`
+    /// (which picks one) likewise.
     #[test]
     fn simd_setup_matches_the_scalar_one_bit_for_bit() {
         let mut seed = 11u32;
@@ -858,7 +873,12 @@ mod tests {
             if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
                 // SAFETY: SSE2 is part of x86_64; y is inside the reach.
                 #[cfg(target_arch = "x86_64")]
-                assert_eq!(setup_bits(unsafe { sse2::Setup::new(&p).map(|s| s.finish(&p)) }), scalar, "SSE2 setup of {xy:?}");
+                assert_eq!(setup_bits(unsafe { sse2::Setup::new::<false>(&p).map(|s| s.finish(&p)) }), scalar, "SSE2 setup of {xy:?}");
+                // SAFETY: only where the CPU has SSE4.1.
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("sse4.1") {
+                    assert_eq!(setup_bits(unsafe { sse2::Setup::new::<true>(&p).map(|s| s.finish(&p)) }), scalar, "SSE4.1 setup of {xy:?}");
+                }
                 compared += 1;
                 some += scalar.is_some() as u32;
             }
@@ -921,7 +941,7 @@ mod tests {
                 continue;
             }
             // SAFETY: SSE2 is part of x86_64; y is inside the reach.
-            let Some(packed) = (unsafe { sse2::Setup::new(&p) }) else { continue };
+            let Some(packed) = (unsafe { sse2::Setup::new::<false>(&p) }) else { continue };
             let (_, coverage) = scalar_setup(&p).expect("the same area");
             for _ in 0..4 {
                 // Near the centre, in the framebuffer (coordinates from 0).
