@@ -37,8 +37,10 @@ pub use primitives::Rasterizer;
 /// for per-pixel lighting, texture coordinates, and the fog coordinate after them).
 pub const MAX_VARYINGS: usize = 17;
 
-/// A vertex ready for rasterization.
+/// A vertex ready for rasterization. `repr(C)`: x, y, z and inv_w are adjacent, so that the
+/// window transform stores them as one vector (see `vertex/window.rs`).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct RasterVertex {
     /// Window x in pixels, origin at the lower left; pixel (i, j) has its centre at (i+0.5, j+0.5).
     pub x: f32,

@@ -27,7 +27,7 @@ pub fn outcode_with(clip: Vec4, user: &UserPlanes) -> ClipCode {
 }
 
 /// The six view-volume planes as vectors p with p . clip >= 0 inside.
-const VIEW_PLANES: [Vec4; 6] = [
+pub(crate) const VIEW_PLANES: [Vec4; 6] = [
     Vec4::new(1.0, 0.0, 0.0, 1.0),
     Vec4::new(-1.0, 0.0, 0.0, 1.0),
     Vec4::new(0.0, 1.0, 0.0, 1.0),

@@ -3,10 +3,11 @@
 //! [`DrawState`] the GL layer builds once per state change.
 
 use super::assemble::{assemble, triangles, Assembled, Mode};
-use super::clip::{clip_line, clip_triangle_with_edges, outcode_with, ClipCode, ClipPolygon};
+use super::clip::{clip_line, clip_triangle_with_edges, ClipCode, ClipPolygon};
 use super::offset::PolygonOffset;
 use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
 use super::user_clip::UserPlanes;
+use super::window::outcodes_and_window;
 use super::fog;
 use super::lighting::{LightingPlan, PixelLightingShader};
 use super::{layout, AttribLayout, ClipVertex};
@@ -56,7 +57,7 @@ impl ViewportTransform {
     /// (see [`copy_window_vertex`]). x, y and z are computed side by side, each lane with the
     /// same two products and sum as one at a time.
     #[inline(always)]
-    fn to_window_into(&self, v: &ClipVertex, out: &mut RasterVertex, color_only: bool) {
+    pub(super) fn to_window_into(&self, v: &ClipVertex, out: &mut RasterVertex, color_only: bool) {
         let inv_w = 1.0 / v.clip.w;
         let scale = Vec4::new(self.scale.x, self.scale.y, self.scale.z, 0.0);
         let translate = Vec4::new(self.translate.x, self.translate.y, self.translate.z, 0.0);
@@ -73,7 +74,7 @@ const COLOR_ATTRIBS: usize = 4;
 /// (the state carries no more: the rest keep stale values, which neither the stages nor the
 /// rasterizer read), else all of them in one fixed-size move.
 #[inline(always)]
-fn copy_attributes(to: &mut [f32; MAX_VARYINGS], from: &[f32; MAX_VARYINGS], color_only: bool) {
+pub(super) fn copy_attributes(to: &mut [f32; MAX_VARYINGS], from: &[f32; MAX_VARYINGS], color_only: bool) {
     if color_only {
         to[..COLOR_ATTRIBS].copy_from_slice(&from[..COLOR_ATTRIBS]);
     } else {
@@ -252,25 +253,13 @@ impl PrimitiveStages {
         self.outcodes = codes;
     }
 
-    /// The batch's framebuffer states, outcodes and window coordinates. Inlined (with the
-    /// loops written out rather than through an iterator adapter, which stays a call) so that
-    /// they are compiled for AVX2 with [`Self::draw_avx2`].
+    /// The batch's framebuffer states, outcodes and window coordinates. Inlined so that they
+    /// are compiled for AVX2 with [`Self::draw_avx2`].
     #[inline(always)]
     fn prepare(&mut self, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
         self.ids = self.register(state, target.fb);
-        self.outcodes.clear();
-        self.outcodes.reserve(verts.len());
-        for v in verts {
-            self.outcodes.push(outcode_with(v.clip, &state.user_clip));
-        }
-        // Vertices outside the view volume are never read from here: they keep stale values.
-        self.window.resize(verts.len(), RasterVertex::default());
         let color_only = state.layout.carried <= COLOR_ATTRIBS;
-        for ((w, v), &code) in self.window.iter_mut().zip(verts).zip(&self.outcodes) {
-            if code == 0 {
-                state.viewport.to_window_into(v, w, color_only);
-            }
-        }
+        outcodes_and_window(verts, &state.user_clip, &state.viewport, color_only, &mut self.outcodes, &mut self.window);
     }
 
     /// The framebuffer states for `state`, registered again only when the state changed or the

@@ -14,6 +14,7 @@ pub mod offset;
 pub mod transform;
 pub mod unfilled;
 pub mod user_clip;
+pub mod window;
 
 use crate::raster::MAX_VARYINGS;
 use glam::{Vec3, Vec4};

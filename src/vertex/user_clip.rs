@@ -22,6 +22,12 @@ impl UserPlanes {
         UserPlanes { planes, enabled }
     }
 
+    /// Whether any plane is enabled (else every outcode is 0).
+    #[inline]
+    pub fn any_enabled(&self) -> bool {
+        self.enabled != 0
+    }
+
     /// Outcode bits `FIRST_USER_BIT + i` for the enabled planes the point is outside of.
     #[inline]
     pub fn outcode(&self, clip: Vec4) -> u16 {
