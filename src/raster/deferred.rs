@@ -73,17 +73,6 @@ enum Kind {
     Present,
 }
 
-impl Kind {
-    fn vertices(self) -> usize {
-        match self {
-            Kind::Triangle => 3,
-            Kind::Line => 2,
-            Kind::Point => 1,
-            Kind::Clear | Kind::Present => 0,
-        }
-    }
-}
-
 /// A queued primitive. Its vertices are in [`VertexFloats`] from `first_float`, each as x, y,
 /// z, 1/w and the state's varyings (only those: the rasterizer reads no others). A clear has
 /// no state ([`NO_STATE`]) and `first_float` is its index in [`Batch::clears`].
@@ -288,21 +277,36 @@ impl BandJob<'_, '_> {
         for &c in self.run {
             let command = &self.commands[c as usize];
             let first = command.first_float as usize;
-            let Some(floats) = self.floats.get(first..first + command.kind.vertices() * stride) else { continue };
-            // Straight from the queue into raster space (y down), as `to_raster` does.
-            let point = |k: usize| {
-                let f = &floats[k * stride..(k + 1) * stride];
-                RasterPoint { x: f[0], y: height - f[1], z: f[2], w: f[3], varyings: &f[4..] }
-            };
+            // The command's `n` vertices, or none when the queue does not hold them.
+            let vertices = |n: usize| self.floats.get(first..first + n * stride);
+            let point = |f, k| queued_point(f, k, stride, height);
             let (shading, size) = (command.shading, command.size);
+            // One dispatch on the kind, which also says how many vertices to read.
             match command.kind {
-                Kind::Triangle => into.raster_triangle::<SSE41>(&[point(0), point(1), point(2)], shading),
-                Kind::Line => into.raster_line(&[point(0), point(1)], size, shading),
-                Kind::Point => into.raster_point(&point(0), size, shading),
+                Kind::Triangle => {
+                    let Some(f) = vertices(3) else { continue };
+                    into.raster_triangle::<SSE41>(&[point(f, 0), point(f, 1), point(f, 2)], shading);
+                }
+                Kind::Line => {
+                    let Some(f) = vertices(2) else { continue };
+                    into.raster_line(&[point(f, 0), point(f, 1)], size, shading);
+                }
+                Kind::Point => {
+                    let Some(f) = vertices(1) else { continue };
+                    into.raster_point(&point(f, 0), size, shading);
+                }
                 Kind::Clear | Kind::Present => {} // never in a run: see Queue::draw_band
             }
         }
     }
+}
+
+/// Vertex `k` of the queued vertices `f` (each `stride` floats), straight from the queue into
+/// raster space (y down, `height` rows), as `to_raster` does.
+#[inline(always)]
+fn queued_point(f: &[f32], k: usize, stride: usize, height: f32) -> RasterPoint<'_> {
+    let f = &f[k * stride..(k + 1) * stride];
+    RasterPoint { x: f[0], y: height - f[1], z: f[2], w: f[3], varyings: &f[4..] }
 }
 
 /// The threads that draw a queue: GLINT_THREADS, or as many as the machine has cores.
