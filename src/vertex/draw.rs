@@ -227,8 +227,14 @@ impl PrimitiveStages {
         // glPolygonMode(GL_LINE / GL_POINT) and to the rounding of the polygon offset.
         let needs_edges = !state.polygon_modes.all_filled() || state.offset.is_some();
         if !needs_edges && mode.makes_triangles() {
-            for (v, provoking) in triangles(mode, verts.len()) {
-                self.filled_triangle(verts, &codes, v, provoking, state, target);
+            // A loop per mode, so that each works out its vertex indices without matching
+            // the mode per triangle.
+            match mode {
+                Mode::QuadStrip => self.filled_triangles(Mode::QuadStrip, verts, &codes, state, target),
+                Mode::TriangleStrip => self.filled_triangles(Mode::TriangleStrip, verts, &codes, state, target),
+                Mode::Triangles => self.filled_triangles(Mode::Triangles, verts, &codes, state, target),
+                Mode::Quads => self.filled_triangles(Mode::Quads, verts, &codes, state, target),
+                _ => self.filled_triangles(mode, verts, &codes, state, target),
             }
             self.outcodes = codes;
             return;
@@ -294,6 +300,16 @@ impl PrimitiveStages {
         }
         self.registered = Some(RegisteredStates { draw: state.clone(), ids });
         ids
+    }
+
+    /// The triangles `mode` makes of `verts`, every polygon filled without offset (see
+    /// [`Self::filled_triangle`]). Always inlined: called with a constant mode, each copy's
+    /// loop computes that mode's indices alone.
+    #[inline(always)]
+    fn filled_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, target: &mut Target) {
+        for (v, provoking) in triangles(mode, verts.len()) {
+            self.filled_triangle(verts, codes, v, provoking, state, target);
+        }
     }
 
     /// A triangle when every polygon is filled without offset (so no edge flags matter): one
