@@ -273,6 +273,9 @@ impl BandJob<'_, '_> {
         let s = self.state;
         let stride = 4 + s.varying_count.min(MAX_VARYINGS);
         let height = self.target.height as f32;
+        if self.clip.is_empty() {
+            return; // never, as built; `raster_triangle` relies on it
+        }
         let mut into = DrawInto::new(self.target, &s.ops, shader, self.clip, s.varying_count);
         for &c in self.run {
             let command = &self.commands[c as usize];

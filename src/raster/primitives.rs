@@ -46,7 +46,8 @@ pub(crate) struct DrawInto<'a, S: FragmentShader> {
 
 impl<'a, S: FragmentShader> DrawInto<'a, S> {
     pub fn new(target: PixelTarget<'a>, ops: &'a FragmentOps, shader: &'a S, clip: RasterClip, varying_count: usize) -> Self {
-        DrawInto { sink: FragmentSink { target, ops, shader, clip }, varying_count, batch: TriangleBatch::new() }
+        // Clamped once here, not per primitive.
+        DrawInto { sink: FragmentSink { target, ops, shader, clip }, varying_count: varying_count.min(MAX_VARYINGS), batch: TriangleBatch::new() }
     }
 }
 
@@ -58,17 +59,22 @@ impl<S: FragmentShader> Drop for DrawInto<'_, S> {
 
 impl<S: FragmentShader> DrawInto<'_, S> {
     fn count(&self) -> usize {
-        self.varying_count.min(MAX_VARYINGS)
+        self.varying_count
     }
 
     pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading) {
+        if self.sink.clip.is_empty() {
+            return;
+        }
         let h = self.sink.target.height as f32;
         self.raster_triangle::<false>(&[to_raster(&v[0], h), to_raster(&v[1], h), to_raster(&v[2], h)], shading);
     }
 
     /// [`DrawInto::triangle`] for vertices already in raster space. Always inlined, so that a
     /// band job compiled for AVX2 sets its triangles up in AVX2 too, with SSE4.1's rounding
-    /// when `SSE41` (which only a caller compiled for SSE4.1 may ask for).
+    /// when `SSE41` (which only a caller compiled for SSE4.1 may ask for). The clip rectangle
+    /// is not tested for being empty here, once per triangle: a band job's never is, and
+    /// [`DrawInto::triangle`] tests it.
     #[inline(always)]
     pub fn raster_triangle<const SSE41: bool>(&mut self, points: &[RasterPoint; 3], shading: Shading) {
         let count = self.count();

@@ -279,13 +279,11 @@ pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Sh
 /// [`draw_triangle`] for a triangle binned by its rows, that may lie wholly outside the clip
 /// rectangle's (as in a band it was binned into for a neighbouring row): one whose rows all
 /// lie a pixel or more outside is skipped once its vertices are sorted, before any setup.
-/// `SSE41`: the caller is compiled for a CPU with SSE4.1 (see [`sse2::Setup::new`]).
+/// `SSE41`: the caller is compiled for a CPU with SSE4.1 (see [`sse2::Setup::new`]). The
+/// caller makes sure `sink.clip` is not empty (an empty one draws nothing, after the set-up).
 #[inline(always)]
 pub(crate) fn draw_binned_triangle<S: FragmentShader, const SSE41: bool>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
     let clip = sink.clip;
-    if clip.is_empty() {
-        return;
-    }
     let p = sort_by_y(v);
     // NaNs compare false and go on to the setup, which rejects them.
     if p[2].y + 1.0 < clip.min_y as f32 || p[0].y - 1.0 > clip.max_y as f32 {
