@@ -116,6 +116,24 @@ fn half_of_quad(q: [usize; 4], half: usize) -> ([usize; 3], usize) {
 mod tests {
     use super::*;
 
+    /// `triangles` names only vertices below its count (the primitive stages read the
+    /// batch's vertices unchecked on that promise), and as many triangles as `assemble`.
+    #[test]
+    fn triangles_index_only_the_vertices_given() {
+        let modes = [Mode::Points, Mode::Lines, Mode::LineLoop, Mode::LineStrip, Mode::Triangles, Mode::TriangleStrip, Mode::TriangleFan, Mode::Quads, Mode::QuadStrip, Mode::Polygon];
+        for mode in modes {
+            for count in 0..40 {
+                let mut made = 0;
+                for (v, provoking) in triangles(mode, count) {
+                    assert!(v.iter().all(|&i| i < count) && provoking < count, "{mode:?} of {count}: {v:?}, {provoking}");
+                    made += 1;
+                }
+                let assembled = collect(mode, count).iter().filter(|a| matches!(a, Assembled::Triangle { .. })).count();
+                assert_eq!(made, if mode.makes_triangles() { assembled } else { 0 }, "{mode:?} of {count}");
+            }
+        }
+    }
+
     fn collect(mode: Mode, n: usize) -> Vec<Assembled> {
         let mut out = Vec::new();
         assemble(mode, n, |a| out.push(a));

@@ -307,8 +307,14 @@ impl PrimitiveStages {
     /// loop computes that mode's indices alone.
     #[inline(always)]
     fn filled_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, target: &mut Target) {
+        // `prepare` made one code and one window vertex per vertex.
+        if codes.len() != verts.len() || self.window.len() != verts.len() {
+            return;
+        }
         for (v, provoking) in triangles(mode, verts.len()) {
-            self.filled_triangle(verts, codes, v, provoking, state, target);
+            // SAFETY: `triangles` gives indices below the count it is given (tested in
+            // `assemble.rs`), here the length of `verts`, `codes` and `self.window`.
+            unsafe { self.filled_triangle(verts, codes, v, provoking, state, target) };
         }
     }
 
@@ -316,13 +322,17 @@ impl PrimitiveStages {
     /// wholly inside takes the straight path, any other the general one. On the straight path
     /// the window vertices are queued as they are when nothing changes their varyings; under
     /// GL_FLAT only vertex 0's are read (see [`Shading::Flat`]), so only it is copied.
+    ///
+    /// # Safety
+    /// `v` indexes `codes` and `self.window` (read unchecked: this runs for every triangle).
     #[inline(always)]
-    fn filled_triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
-        if codes[v[0]] | codes[v[1]] | codes[v[2]] != 0 {
+    unsafe fn filled_triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
+        let code = |k: usize| *codes.get_unchecked(v[k]);
+        if code(0) | code(1) | code(2) != 0 {
             return self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, target);
         }
         let window = &self.window;
-        let tri = [&window[v[0]], &window[v[1]], &window[v[2]]];
+        let tri = [window.get_unchecked(v[0]), window.get_unchecked(v[1]), window.get_unchecked(v[2])];
         let Some(front) = facing(signed_area(&tri), state) else { return };
         self.stipple.reset();
         let Some(id) = self.ids.polygon(!front) else { return };
