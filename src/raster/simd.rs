@@ -107,6 +107,23 @@ pub(crate) fn planes_through(g: &PlaneGeometry, values: [&[f32]; 3], weights: [f
     None
 }
 
+/// The planes through two values at the sorted vertices, `values[k] = [a, b]` at vertex k:
+/// [`PlaneGeometry::plane_through`] for both at once, in two lanes.
+#[inline(always)]
+pub(crate) fn two_planes_through(g: &PlaneGeometry, values: [[f32; 2]; 3]) -> [Plane; 2] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        // SAFETY: SSE2 is part of x86_64.
+        unsafe {
+            let [v0, v1, v2] = values.map(|[a, b]| _mm_setr_ps(a, b, 0.0, 0.0));
+            let [first, second, ..] = sse2::planes_of(g, v0, v1, v2);
+            return [first, second];
+        }
+    }
+    #[allow(unreachable_code)]
+    [0, 1].map(|i| g.plane_through([values[0][i], values[1][i], values[2][i]]))
+}
+
 /// Reinterprets between equally sized plain arrays and vectors (the callers check the lane
 /// count first, which makes the sizes equal).
 #[inline(always)]
@@ -150,6 +167,13 @@ mod sse2 {
     #[inline(always)]
     pub unsafe fn planes_through(g: &PlaneGeometry, values: [&[f32]; 3], weights: [f32; 3]) -> [Plane; 4] {
         let [v0, v1, v2] = [0, 1, 2].map(|k| _mm_mul_ps(_mm_loadu_ps(values[k].as_ptr()), _mm_set1_ps(weights[k])));
+        planes_of(g, v0, v1, v2)
+    }
+
+    /// The planes through the lanes of `v0`, `v1`, `v2` (the values at the sorted vertices),
+    /// each lane as [`PlaneGeometry::plane_through`] computes it.
+    #[inline(always)]
+    pub unsafe fn planes_of(g: &PlaneGeometry, v0: __m128, v1: __m128, v2: __m128) -> [Plane; 4] {
         let bot_da = _mm_sub_ps(v1, v0);
         let maj_da = _mm_sub_ps(v2, v0);
         let a = _mm_sub_ps(_mm_mul_ps(_mm_set1_ps(g.bot_dy), maj_da), _mm_mul_ps(bot_da, _mm_set1_ps(g.maj_dy)));
@@ -272,6 +296,21 @@ mod tests {
             for (i, plane) in planes.iter().enumerate() {
                 let one = g.plane_through([0, 1, 2].map(|k| columns[k][i] * weights[k]));
                 assert_eq!(bits(plane), bits(&one), "lane {i} of {g:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn two_planes_at_once_equal_two_planes_one_at_a_time() {
+        let mut state = 0x7f4a_7c15u32;
+        for _ in 0..20_000 {
+            let mut next = || value(&mut state) * 2f32.powi((state % 24) as i32 - 12);
+            let g = PlaneGeometry { bot_dx: next(), bot_dy: next(), maj_dx: next(), maj_dy: next(), one_over_area: next(), x0: next(), y0: next() };
+            let values: [[f32; 2]; 3] = std::array::from_fn(|_| [next(), next()]);
+            let planes = two_planes_through(&g, values);
+            for (i, plane) in planes.iter().enumerate() {
+                let one = g.plane_through([0, 1, 2].map(|k| values[k][i]));
+                assert_eq!(bits(plane), bits(&one), "plane {i} of {g:?}");
             }
         }
     }

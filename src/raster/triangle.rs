@@ -663,8 +663,7 @@ mod sse2 {
 /// and the area are those of the sorted vertices `p`).
 #[inline(always)]
 fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneGeometry, v: &[RasterPoint; 3], shading: Shading, count: usize) {
-    let z = g.plane_through([p[0].z, p[1].z, p[2].z]);
-    let w = g.plane_through([p[0].w, p[1].w, p[2].w]);
+    let [z, w] = simd::two_planes_through(g, [[p[0].z, p[0].w], [p[1].z, p[1].w], [p[2].z, p[2].w]]);
     match shading {
         // The GL layer puts the provoking vertex's values in vertex 0.
         Shading::Flat => *interp = Interpolants::flat(z, w, v[0].varyings, count),
