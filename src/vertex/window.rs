@@ -9,7 +9,7 @@
 //! Each lane does the IEEE operations of [`outcode`] and [`ViewportTransform::to_window_into`],
 //! in the same order, so the codes and the bits are those of one vertex at a time.
 
-use super::clip::{outcode, ClipCode, VIEW_PLANES};
+use super::clip::{outcode_with, ClipCode, VIEW_PLANES};
 use super::draw::ViewportTransform;
 use super::user_clip::UserPlanes;
 use super::ClipVertex;
@@ -24,27 +24,39 @@ pub fn outcodes_and_window(verts: &[ClipVertex], user: &UserPlanes, viewport: &V
     codes.clear();
     codes.resize(verts.len(), 0);
     window.resize(verts.len(), RasterVertex::default());
-    let mut done = 0;
-    #[cfg(target_arch = "x86_64")]
-    {
-        let groups = verts.chunks_exact(4).zip(codes.chunks_exact_mut(4)).zip(window.chunks_exact_mut(4));
-        for ((group, codes), window) in groups {
-            // SAFETY: SSE2 is part of x86_64; each chunk has four elements.
-            unsafe { sse2::four(group, viewport, color_only, codes, window) };
-            done += 4;
-        }
-        if user.any_enabled() {
-            for (code, v) in codes[..done].iter_mut().zip(verts) {
-                *code |= user.outcode(v.clip);
-            }
-        }
-    }
+    let done = four_at_a_time(verts, user, viewport, color_only, codes, window);
     for ((code, w), v) in codes[done..].iter_mut().zip(&mut window[done..]).zip(&verts[done..]) {
-        *code = outcode(v.clip) as ClipCode | user.outcode(v.clip);
+        *code = outcode_with(v.clip, user);
         if *code == 0 {
             viewport.to_window_into(v, w, color_only);
         }
     }
+}
+
+/// The leading groups of four vertices of [`outcodes_and_window`]; returns how many vertices
+/// they hold (the rest are done one by one).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn four_at_a_time(verts: &[ClipVertex], user: &UserPlanes, viewport: &ViewportTransform, color_only: bool, codes: &mut [ClipCode], window: &mut [RasterVertex]) -> usize {
+    let groups = verts.chunks_exact(4).zip(codes.chunks_exact_mut(4)).zip(window.chunks_exact_mut(4));
+    for ((group, codes), window) in groups {
+        // SAFETY: SSE2 is part of x86_64; each chunk has four elements.
+        unsafe { sse2::four(group, viewport, color_only, codes, window) };
+    }
+    let done = verts.len() / 4 * 4;
+    if user.any_enabled() {
+        for (code, v) in codes[..done].iter_mut().zip(verts) {
+            *code |= user.outcode(v.clip);
+        }
+    }
+    done
+}
+
+/// Without SSE2 every vertex is done one by one.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn four_at_a_time(_: &[ClipVertex], _: &UserPlanes, _: &ViewportTransform, _: bool, _: &mut [ClipCode], _: &mut [RasterVertex]) -> usize {
+    0
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -96,6 +108,7 @@ mod sse2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::vertex::clip::outcode;
     use glam::Vec4;
 
     /// Four at a time against one by one, bit for bit, on batches of every length up to 13
