@@ -25,10 +25,11 @@ pub(super) struct FaceSums<const L: usize> {
     pub secondary: Vec3Lanes<L>,
 }
 
-/// [`super::LightRay`] for L points.
+/// What the lighting sum reads of [`super::LightRay`] for L points: the normal's dot products
+/// with the direction to the light and with the half vector.
 struct RayLanes<const L: usize> {
-    to_light: Vec3Lanes<L>,
-    half: Option<Vec3Lanes<L>>,
+    n_dot_l: Lanes<L>,
+    n_dot_h: Option<Lanes<L>>,
     attenuation: Option<Lanes<L>>,
 }
 
@@ -104,9 +105,7 @@ impl LightingPlan {
         let mut sums =
             from_fn(|i| FaceSums { primary: splat3(self.faces[faces[i]].scene.truncate()), secondary: [[0.0; L]; 3] });
         for light in &self.lights {
-            let ray = self.ray_lanes(light, eye, &eye_dir);
-            let n_dot_l = dot3_lanes(normal, &ray.to_light);
-            let n_dot_h = ray.half.map(|h| dot3_lanes(normal, &h));
+            let RayLanes { n_dot_l, n_dot_h, attenuation } = self.ray_lanes(light, eye, &eye_dir, normal);
             // By index over the constant face count, so that the loop unrolls.
             for i in 0..FACES {
                 let (sum, face) = (&mut sums[i], faces[i]);
@@ -116,7 +115,7 @@ impl LightingPlan {
                 let n_dot_h = n_dot_h.map(|h| from_fn(|k| sign * h[k]));
                 let (mut diffuse, mut specular) = lit_lanes(&n_dot_l, n_dot_h.as_ref(), self.faces[face].material.shininess);
                 let products = &light.products[face];
-                match ray.attenuation {
+                match attenuation {
                     Some(att) => {
                         add_scaled(&mut sum.primary, products.ambient.truncate(), &att);
                         diffuse = from_fn(|k| diffuse[k] * att[k]);
@@ -139,16 +138,22 @@ impl LightingPlan {
         sums
     }
 
-    /// [`Self::ray`] for L points at eye positions `eye`.
+    /// [`Self::ray`] for L points at eye positions `eye`, dotted with their normals `normal`.
     #[inline(always)]
-    fn ray_lanes<const L: usize>(&self, light: &PlannedLight, eye: &Vec3Lanes<L>, eye_dir: &Vec3Lanes<L>) -> RayLanes<L> {
+    fn ray_lanes<const L: usize>(&self, light: &PlannedLight, eye: &Vec3Lanes<L>, eye_dir: &Vec3Lanes<L>, normal: &Vec3Lanes<L>) -> RayLanes<L> {
         let wants_half = self.needs_half && light.specular;
         match light.geometry {
+            // The direction (and, for an infinite viewer, the half vector) is the same for
+            // every lane: dotted as a vector, not spread over lanes first, which the compiler
+            // did one lane at a time.
             Geometry::Directional { to_light, infinite_half } => {
-                let to_light = splat3(to_light);
-                let half = wants_half
-                    .then(|| if self.local_viewer { self.half_lanes(&to_light, eye_dir) } else { splat3(infinite_half) });
-                RayLanes { to_light, half, attenuation: None }
+                let n_dot_l = dot3_with(normal, to_light);
+                let n_dot_h = match (wants_half, self.local_viewer) {
+                    (false, _) => None,
+                    (true, true) => Some(dot3_lanes(normal, &self.half_lanes(&splat3(to_light), eye_dir))),
+                    (true, false) => Some(dot3_with(normal, infinite_half)),
+                };
+                RayLanes { n_dot_l, n_dot_h, attenuation: None }
             }
             Geometry::Positional { position, attenuation, spot } => {
                 let position = position.to_array();
@@ -179,8 +184,9 @@ impl LightingPlan {
                     (Some(d), Some(s)) => Some(from_fn(|k| d[k] * s[k])),
                     (d, s) => d.or(s),
                 };
-                let half = wants_half.then(|| self.half_lanes(&to_light, eye_dir));
-                RayLanes { to_light, half, attenuation }
+                let n_dot_l = dot3_lanes(normal, &to_light);
+                let n_dot_h = if wants_half { Some(dot3_lanes(normal, &self.half_lanes(&to_light, eye_dir))) } else { None };
+                RayLanes { n_dot_l, n_dot_h, attenuation }
             }
         }
     }
@@ -242,6 +248,16 @@ fn splat3<const L: usize>(v: Vec3) -> Vec3Lanes<L> {
 #[inline(always)]
 fn dot3_lanes<const L: usize>(a: &Vec3Lanes<L>, b: &Vec3Lanes<L>) -> Lanes<L> {
     from_fn(|k| dot3(Vec3::new(a[0][k], a[1][k], a[2][k]), Vec3::new(b[0][k], b[1][k], b[2][k])))
+}
+
+/// [`dot3`] of each lane of `a` with the one vector `b`.
+#[inline(always)]
+fn dot3_with<const L: usize>(a: &Vec3Lanes<L>, b: Vec3) -> Lanes<L> {
+    let mut out = [0.0; L];
+    for (k, d) in out.iter_mut().enumerate() {
+        *d = dot3(Vec3::new(a[0][k], a[1][k], a[2][k]), b);
+    }
+    out
 }
 
 /// [`super::unit`] per lane.
