@@ -162,6 +162,10 @@ pub trait FragmentShader {
     /// that sets it is only given primitives that carry at least that many varyings.
     const READS: usize = 0;
 
+    /// Which of those varyings [`FragmentShader::shade_lanes`] reads, bit `i` for varying `i`:
+    /// the fast span path interpolates only these and leaves the others zero.
+    const READ_MASK: u32 = !0;
+
     fn shade(&self, varyings: &[f32; MAX_VARYINGS]) -> [f32; 4];
 
     /// Shades `L` fragments at once: `varyings[i][k]` is varying `i` of fragment `k`

@@ -845,20 +845,31 @@ fn reread<T>(r: &T) -> &T {
 #[inline(always)]
 fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>) -> [u32; L] {
     let n = varyings_read::<S>(interp);
-    // Varyings past `n` stay zero. Declared here, per group, so that the compiler sees every
-    // use: with a shader's fixed count the array becomes registers and is never cleared.
+    // From the first varying the shader reads to its last (within `n`): constant bounds once
+    // the loop is compiled for a shader, so that it unrolls (a test per varying kept it a
+    // loop, with the values in memory).
+    let first = S::READ_MASK.trailing_zeros() as usize;
+    let end = n.min(32 - S::READ_MASK.leading_zeros() as usize);
+    let read = |i: usize| S::READ_MASK & (1 << i) != 0;
+    // Varyings past `n`, and those the shader does not read, stay zero. Declared here, per
+    // group, so that the compiler sees every use: with a shader's fixed count the array
+    // becomes registers and is never cleared.
     let mut values = [[0.0f32; L]; MAX_VARYINGS];
     if interp.perspective {
         let w = at(&interp.w);
-        for i in 0..n {
-            let v = at(&interp.varyings[i]);
-            for k in 0..L {
-                values[i][k] = v[k] / w[k];
+        for i in first..end {
+            if read(i) {
+                let v = at(&interp.varyings[i]);
+                for k in 0..L {
+                    values[i][k] = v[k] / w[k];
+                }
             }
         }
     } else {
-        for i in 0..n {
-            values[i] = at(&interp.varyings[i]);
+        for i in first..end {
+            if read(i) {
+                values[i] = at(&interp.varyings[i]);
+            }
         }
     }
     let mut rgba = [[0.0f32; L]; 4];

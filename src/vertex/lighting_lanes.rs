@@ -247,7 +247,11 @@ fn splat3<const L: usize>(v: Vec3) -> Vec3Lanes<L> {
 /// [`dot3`] per lane: summed left to right.
 #[inline(always)]
 fn dot3_lanes<const L: usize>(a: &Vec3Lanes<L>, b: &Vec3Lanes<L>) -> Lanes<L> {
-    from_fn(|k| dot3(Vec3::new(a[0][k], a[1][k], a[2][k]), Vec3::new(b[0][k], b[1][k], b[2][k])))
+    let mut out = [0.0; L];
+    for (k, d) in out.iter_mut().enumerate() {
+        *d = dot3(Vec3::new(a[0][k], a[1][k], a[2][k]), Vec3::new(b[0][k], b[1][k], b[2][k]));
+    }
+    out
 }
 
 /// [`dot3`] of each lane of `a` with the one vector `b`.
@@ -289,8 +293,11 @@ pub(super) fn unit_or_zero_lanes<const L: usize>(v: &Vec3Lanes<L>) -> Vec3Lanes<
 #[inline(always)]
 fn add_scaled<const L: usize>(sum: &mut Vec3Lanes<L>, colour: Vec3, weight: &Lanes<L>) {
     let colour = colour.to_array();
+    // Plain loops (see lit_lanes).
     for c in 0..3 {
-        sum[c] = from_fn(|k| colour[c] * weight[k] + sum[c][k]);
+        for k in 0..L {
+            sum[c][k] = colour[c] * weight[k] + sum[c][k];
+        }
     }
 }
 

@@ -8,21 +8,59 @@
 
 use super::lanes::{clamp_unit, unit_or_zero_lanes};
 use super::{LightingPlan, BACK, FRONT};
-use crate::raster::{FragmentShader, Lanes, MAX_VARYINGS};
+use crate::raster::{FragmentShader, Lanes, ShaderProgram, MAX_VARYINGS};
 use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
 use std::sync::Arc;
 
 /// Per-pixel lighting of the front or the back faces of primitives (which only two-sided
-/// lighting tells apart).
-pub struct PixelLightingShader {
+/// lighting tells apart). `READ` is [`FragmentShader::READ_MASK`], one of the `READS_*` sets:
+/// a type of its own for each, so that the span loop compiled for it interpolates only those.
+pub struct PixelLightingShader<const READ: u32> {
     pub plan: Arc<LightingPlan>,
     pub back_facing: bool,
 }
 
-impl FragmentShader for PixelLightingShader {
+const fn varying_bits(first: usize, count: usize) -> u32 {
+    ((1 << count) - 1) << first
+}
+
+/// The lanes of a plan with directional lights and an infinite viewer read the normal alone.
+pub const READS_NORMAL: u32 = varying_bits(EYE_NORMAL, 3);
+/// A local viewer or a positional light reads the eye position too.
+pub const READS_NORMAL_AND_EYE: u32 = READS_NORMAL | varying_bits(EYE_POSITION, 3);
+/// Colour material (lit by the scalar path) reads the vertex colour as well.
+pub const READS_ALL: u32 = !0;
+
+/// What `plan`'s per-pixel lighting reads. Interpolating the rest would cost a bench-like plan
+/// seven of its ten varyings' planes and divisions per fragment.
+pub fn varyings_read(plan: &LightingPlan) -> u32 {
+    match (plan.lights_in_lanes(), plan.reads_eye_position()) {
+        (false, _) => READS_ALL,
+        (true, true) => READS_NORMAL_AND_EYE,
+        (true, false) => READS_NORMAL,
+    }
+}
+
+/// The front- and back-face programs of per-pixel lighting for `plan`, of the shader type that
+/// reads what the plan needs.
+pub fn pixel_lighting_programs(plan: LightingPlan) -> [Arc<dyn ShaderProgram>; 2] {
+    fn both<const READ: u32>(plan: Arc<LightingPlan>) -> [Arc<dyn ShaderProgram>; 2] {
+        let face = |back_facing| Arc::new(PixelLightingShader::<READ> { plan: plan.clone(), back_facing });
+        [face(false), face(true)]
+    }
+    let plan = Arc::new(plan);
+    match varyings_read(&plan) {
+        READS_NORMAL => both::<READS_NORMAL>(plan),
+        READS_NORMAL_AND_EYE => both::<READS_NORMAL_AND_EYE>(plan),
+        _ => both::<READS_ALL>(plan),
+    }
+}
+
+impl<const READ: u32> FragmentShader for PixelLightingShader<READ> {
     /// Eye position, eye normal and vertex colour (the fog coordinate after them is read by the
     /// rasterizer's fog stage, not here).
     const READS: usize = VERTEX_COLOR + 4;
+    const READ_MASK: u32 = READ;
 
     #[inline]
     fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
@@ -39,7 +77,7 @@ impl FragmentShader for PixelLightingShader {
     }
 }
 
-impl PixelLightingShader {
+impl<const READ: u32> PixelLightingShader<READ> {
     /// The scalar path, one lane at a time.
     fn shade_each_lane<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], count: usize, rgba: &mut [Lanes<L>; 4]) {
         for k in 0..L {
@@ -67,9 +105,12 @@ impl LightingPlan {
         let [sums] = self.sum_lanes(&eye, &normal, [face]);
         for c in 0..3 {
             // The secondary colour adds to RGB only. A plain loop: through from_fn the lanes
-            // were clamped one at a time and gathered back.
+            // were clamped one at a time and gathered back. Without a separate specular colour
+            // the secondary sum is zero, and a clamped primary (+0 to 1, never -0) plus +0 is
+            // itself: the addition is left out.
             for k in 0..L {
-                rgba[c][k] = clamp_unit(sums.primary[c][k]) + clamp_unit(sums.secondary[c][k]);
+                let primary = clamp_unit(sums.primary[c][k]);
+                rgba[c][k] = if self.separate_specular() { primary + clamp_unit(sums.secondary[c][k]) } else { primary };
             }
         }
         rgba[3] = [clamp_unit(self.faces[face].material.diffuse.w); L];
@@ -98,17 +139,30 @@ mod tests {
         v
     }
 
-    fn check_lanes<const L: usize>(shader: &PixelLightingShader, r: &mut Random, name: &str) {
+    fn check_lanes<const READ: u32, const L: usize>(shader: &PixelLightingShader<READ>, r: &mut Random, name: &str) {
         for _ in 0..2000 {
             let v = random_varyings::<L>(r);
-            let mut lanes = [[0.0; L]; 4];
-            shader.shade_lanes::<L>(&v, PixelLightingShader::READS, &mut lanes);
-            for k in 0..L {
-                let one: [f32; MAX_VARYINGS] = from_fn(|i| v[i][k]);
-                let scalar = shader.shade(&one);
-                let got: [f32; 4] = from_fn(|c| lanes[c][k]);
-                assert_eq!(got.map(f32::to_bits), scalar.map(f32::to_bits), "{name}, L = {L}, inputs {one:?}: {got:?} != {scalar:?}");
+            // The span loop interpolates only what the shader says it reads, leaving the
+            // rest zero: that must not change a bit either.
+            let only_read: [Lanes<L>; MAX_VARYINGS] = from_fn(|i| if READ & (1 << i) != 0 { v[i] } else { [0.0; L] });
+            for inputs in [&v, &only_read] {
+                let mut lanes = [[0.0; L]; 4];
+                shader.shade_lanes::<L>(inputs, PixelLightingShader::<READ>::READS, &mut lanes);
+                for k in 0..L {
+                    let one: [f32; MAX_VARYINGS] = from_fn(|i| v[i][k]);
+                    let scalar = shader.shade(&one);
+                    let got: [f32; 4] = from_fn(|c| lanes[c][k]);
+                    assert_eq!(got.map(f32::to_bits), scalar.map(f32::to_bits), "{name}, L = {L}, reads {READ:#b}, inputs {one:?}: {got:?} != {scalar:?}");
+                }
             }
+        }
+    }
+
+    fn check_plan<const READ: u32>(plan: &Arc<LightingPlan>, r: &mut Random, name: &str) {
+        for back_facing in [false, true] {
+            let shader = PixelLightingShader::<READ> { plan: plan.clone(), back_facing };
+            check_lanes::<READ, 4>(&shader, r, name);
+            check_lanes::<READ, 8>(&shader, r, name);
         }
     }
 
@@ -122,13 +176,20 @@ mod tests {
             ("colour material", colour_material()),
             ("matte, local viewer", matte_local_viewer()),
         ];
+        let mut sets = Vec::new();
         for (name, (state, enables)) in plans {
             let plan = Arc::new(LightingPlan::new(&state, &enables));
-            for back_facing in [false, true] {
-                let shader = PixelLightingShader { plan: plan.clone(), back_facing };
-                check_lanes::<4>(&shader, &mut r, name);
-                check_lanes::<8>(&shader, &mut r, name);
+            // Each plan with the shader type the programs give it.
+            let read = varyings_read(&plan);
+            match read {
+                READS_NORMAL => check_plan::<READS_NORMAL>(&plan, &mut r, name),
+                READS_NORMAL_AND_EYE => check_plan::<READS_NORMAL_AND_EYE>(&plan, &mut r, name),
+                _ => check_plan::<READS_ALL>(&plan, &mut r, name),
             }
+            sets.push(read);
+        }
+        for set in [READS_NORMAL, READS_NORMAL_AND_EYE, READS_ALL] {
+            assert!(sets.contains(&set), "no plan reads {set:#b}");
         }
     }
 
@@ -138,5 +199,7 @@ mod tests {
         let plan = LightingPlan::new(&state, &enables);
         assert!(!plan.color_material && plan.needs_half && !plan.local_viewer);
         assert!(plan.lights.len() == 1 && plan.lights[0].specular);
+        // A directional light and an infinite viewer: the normal is all the lanes read.
+        assert_eq!(varyings_read(&plan), 0b111 << EYE_NORMAL);
     }
 }
