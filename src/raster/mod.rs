@@ -162,11 +162,19 @@ pub trait FragmentShader {
     /// that sets it is only given primitives that carry at least that many varyings.
     const READS: usize = 0;
 
-    /// Which of those varyings [`FragmentShader::shade_lanes`] reads, bit `i` for varying `i`:
-    /// the fast span path interpolates only these and leaves the others zero.
-    const READ_MASK: u32 = !0;
+    /// A smaller set of varyings (bit `i` for varying `i`) that [`FragmentShader::shade_lanes`]
+    /// of some of the shader's instances reads, those for which
+    /// [`FragmentShader::reads_fewer`] says so: for them the fast span path interpolates only
+    /// these and leaves the others zero.
+    const FEWER_READS: u32 = !0;
 
     fn shade(&self, varyings: &[f32; MAX_VARYINGS]) -> [f32; 4];
+
+    /// Whether this shader reads only [`FragmentShader::FEWER_READS`].
+    #[inline(always)]
+    fn reads_fewer(&self) -> bool {
+        false
+    }
 
     /// Shades `L` fragments at once: `varyings[i][k]` is varying `i` of fragment `k`
     /// (only the first `count` varyings are set) and `rgba[c][k]` receives its channel `c`.

@@ -845,20 +845,35 @@ fn reread<T>(r: &T) -> &T {
 #[inline(always)]
 fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>) -> [u32; L] {
     let n = varyings_read::<S>(interp);
-    // From the first varying the shader reads to its last (within `n`): constant bounds once
-    // the loop is compiled for a shader, so that it unrolls (a test per varying kept it a
-    // loop, with the values in memory).
-    let first = S::READ_MASK.trailing_zeros() as usize;
-    let end = n.min(32 - S::READ_MASK.leading_zeros() as usize);
-    let read = |i: usize| S::READ_MASK & (1 << i) != 0;
     // Varyings past `n`, and those the shader does not read, stay zero. Declared here, per
     // group, so that the compiler sees every use: with a shader's fixed count the array
     // becomes registers and is never cleared.
     let mut values = [[0.0f32; L]; MAX_VARYINGS];
+    // Each branch with its set as a constant (chosen into a variable, the set made the loop
+    // a loop, with the values in memory).
+    if S::FEWER_READS != !0 && shader.reads_fewer() {
+        interpolate_varyings(&mut values, interp, at, n, S::FEWER_READS)
+    } else {
+        interpolate_varyings(&mut values, interp, at, n, !0)
+    }
+    let mut rgba = [[0.0f32; L]; 4];
+    shader.shade_lanes::<L>(&values, n, &mut rgba);
+    packed_colors(&rgba)
+}
+
+/// Sets `values[i]` to varying `i`'s value at the lanes (divided by the interpolated 1/w for
+/// perspective-correct primitives) for the varyings `i < n` in the set `read`, which must be a
+/// constant where this is inlined: the loop runs from its first varying to its last, so that
+/// it unrolls.
+#[inline(always)]
+fn interpolate_varyings<const L: usize>(values: &mut [Lanes<L>; MAX_VARYINGS], interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>, n: usize, read: u32) {
+    let first = read.trailing_zeros() as usize;
+    let end = n.min(32 - read.leading_zeros() as usize);
+    let reads = |i: usize| read & (1 << i) != 0;
     if interp.perspective {
         let w = at(&interp.w);
         for i in first..end {
-            if read(i) {
+            if reads(i) {
                 let v = at(&interp.varyings[i]);
                 for k in 0..L {
                     values[i][k] = v[k] / w[k];
@@ -867,14 +882,11 @@ fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpo
         }
     } else {
         for i in first..end {
-            if read(i) {
+            if reads(i) {
                 values[i] = at(&interp.varyings[i]);
             }
         }
     }
-    let mut rgba = [[0.0f32; L]; 4];
-    shader.shade_lanes::<L>(&values, n, &mut rgba);
-    packed_colors(&rgba)
 }
 
 /// What is the same for a whole primitive, looked up once rather than per span or group: the

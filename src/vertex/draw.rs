@@ -9,7 +9,7 @@ use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
 use super::user_clip::UserPlanes;
 use super::window::outcodes_and_window;
 use super::fog;
-use super::lighting::{pixel_lighting_programs, LightingPlan};
+use super::lighting::{LightingPlan, PixelLightingShader};
 use super::{layout, AttribLayout, ClipVertex};
 use crate::raster::{
     ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading,
@@ -277,7 +277,10 @@ impl PrimitiveStages {
             }
         }
         let programs: [Arc<dyn ShaderProgram>; 2] = match (&state.pixel_lighting, state.layout.secondary) {
-            (Some(plan), _) => pixel_lighting_programs(plan.clone()),
+            (Some(plan), _) => {
+                let plan = Arc::new(plan.clone());
+                [Arc::new(PixelLightingShader::new(plan.clone(), false)), Arc::new(PixelLightingShader::new(plan, true))]
+            }
             (None, true) => {
                 let program: Arc<dyn ShaderProgram> = Arc::new(ColorSumShader);
                 [program.clone(), program]

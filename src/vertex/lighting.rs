@@ -11,7 +11,7 @@ use glam::{Vec3, Vec4};
 mod plan;
 #[cfg(test)]
 pub(crate) use plan::fixtures;
-pub use plan::{pixel_lighting_programs, LightEnables, LightingPlan, Vec3Lanes};
+pub use plan::{LightEnables, LightingPlan, PixelLightingShader, Vec3Lanes};
 
 /// GL_MAX_LIGHTS.
 pub const MAX_LIGHTS: usize = 8;

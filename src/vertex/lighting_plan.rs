@@ -24,7 +24,7 @@ mod pixel_shader;
 #[cfg(test)]
 pub(crate) use lanes::fixtures;
 pub use lanes::Vec3Lanes;
-pub use pixel_shader::pixel_lighting_programs;
+pub use pixel_shader::PixelLightingShader;
 
 /// The enables lighting reads (GL_LIGHTi and GL_COLOR_MATERIAL).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

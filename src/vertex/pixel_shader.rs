@@ -8,59 +8,48 @@
 
 use super::lanes::{clamp_unit, unit_or_zero_lanes};
 use super::{LightingPlan, BACK, FRONT};
-use crate::raster::{FragmentShader, Lanes, ShaderProgram, MAX_VARYINGS};
+use crate::raster::{FragmentShader, Lanes, MAX_VARYINGS};
 use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
 use std::sync::Arc;
 
 /// Per-pixel lighting of the front or the back faces of primitives (which only two-sided
-/// lighting tells apart). `READ` is [`FragmentShader::READ_MASK`], one of the `READS_*` sets:
-/// a type of its own for each, so that the span loop compiled for it interpolates only those.
-pub struct PixelLightingShader<const READ: u32> {
+/// lighting tells apart).
+pub struct PixelLightingShader {
     pub plan: Arc<LightingPlan>,
     pub back_facing: bool,
+    /// The plan's lanes read the normal alone ([`READS_NORMAL`]).
+    normal_only: bool,
 }
 
 const fn varying_bits(first: usize, count: usize) -> u32 {
     ((1 << count) - 1) << first
 }
 
-/// The lanes of a plan with directional lights and an infinite viewer read the normal alone.
+/// What the lanes of a plan with directional lights and an infinite viewer (GL's defaults)
+/// read: the normal alone. Any other plan reads more (a local viewer or a positional light the
+/// eye position, colour material, lit by the scalar path, the vertex colour too), and gets all
+/// of them: each smaller set is another copy of the interpolation in every span loop.
 pub const READS_NORMAL: u32 = varying_bits(EYE_NORMAL, 3);
-/// A local viewer or a positional light reads the eye position too.
-pub const READS_NORMAL_AND_EYE: u32 = READS_NORMAL | varying_bits(EYE_POSITION, 3);
-/// Colour material (lit by the scalar path) reads the vertex colour as well.
-pub const READS_ALL: u32 = !0;
 
-/// What `plan`'s per-pixel lighting reads. Interpolating the rest would cost a bench-like plan
-/// seven of its ten varyings' planes and divisions per fragment.
-pub fn varyings_read(plan: &LightingPlan) -> u32 {
-    match (plan.lights_in_lanes(), plan.reads_eye_position()) {
-        (false, _) => READS_ALL,
-        (true, true) => READS_NORMAL_AND_EYE,
-        (true, false) => READS_NORMAL,
+impl PixelLightingShader {
+    pub fn new(plan: Arc<LightingPlan>, back_facing: bool) -> Self {
+        let normal_only = plan.lights_in_lanes() && !plan.reads_eye_position();
+        PixelLightingShader { plan, back_facing, normal_only }
     }
 }
 
-/// The front- and back-face programs of per-pixel lighting for `plan`, of the shader type that
-/// reads what the plan needs.
-pub fn pixel_lighting_programs(plan: LightingPlan) -> [Arc<dyn ShaderProgram>; 2] {
-    fn both<const READ: u32>(plan: Arc<LightingPlan>) -> [Arc<dyn ShaderProgram>; 2] {
-        let face = |back_facing| Arc::new(PixelLightingShader::<READ> { plan: plan.clone(), back_facing });
-        [face(false), face(true)]
-    }
-    let plan = Arc::new(plan);
-    match varyings_read(&plan) {
-        READS_NORMAL => both::<READS_NORMAL>(plan),
-        READS_NORMAL_AND_EYE => both::<READS_NORMAL_AND_EYE>(plan),
-        _ => both::<READS_ALL>(plan),
-    }
-}
-
-impl<const READ: u32> FragmentShader for PixelLightingShader<READ> {
+impl FragmentShader for PixelLightingShader {
     /// Eye position, eye normal and vertex colour (the fog coordinate after them is read by the
     /// rasterizer's fog stage, not here).
     const READS: usize = VERTEX_COLOR + 4;
-    const READ_MASK: u32 = READ;
+    /// Interpolating the rest would cost a bench-like plan seven of its ten varyings' planes
+    /// and divisions per fragment.
+    const FEWER_READS: u32 = READS_NORMAL;
+
+    #[inline(always)]
+    fn reads_fewer(&self) -> bool {
+        self.normal_only
+    }
 
     #[inline]
     fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
@@ -77,7 +66,7 @@ impl<const READ: u32> FragmentShader for PixelLightingShader<READ> {
     }
 }
 
-impl<const READ: u32> PixelLightingShader<READ> {
+impl PixelLightingShader {
     /// The scalar path, one lane at a time.
     fn shade_each_lane<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], count: usize, rgba: &mut [Lanes<L>; 4]) {
         for k in 0..L {
@@ -139,30 +128,23 @@ mod tests {
         v
     }
 
-    fn check_lanes<const READ: u32, const L: usize>(shader: &PixelLightingShader<READ>, r: &mut Random, name: &str) {
+    fn check_lanes<const L: usize>(shader: &PixelLightingShader, r: &mut Random, name: &str) {
+        let read = if shader.reads_fewer() { PixelLightingShader::FEWER_READS } else { !0 };
         for _ in 0..2000 {
             let v = random_varyings::<L>(r);
             // The span loop interpolates only what the shader says it reads, leaving the
             // rest zero: that must not change a bit either.
-            let only_read: [Lanes<L>; MAX_VARYINGS] = from_fn(|i| if READ & (1 << i) != 0 { v[i] } else { [0.0; L] });
+            let only_read: [Lanes<L>; MAX_VARYINGS] = from_fn(|i| if read & (1 << i) != 0 { v[i] } else { [0.0; L] });
             for inputs in [&v, &only_read] {
                 let mut lanes = [[0.0; L]; 4];
-                shader.shade_lanes::<L>(inputs, PixelLightingShader::<READ>::READS, &mut lanes);
+                shader.shade_lanes::<L>(inputs, PixelLightingShader::READS, &mut lanes);
                 for k in 0..L {
                     let one: [f32; MAX_VARYINGS] = from_fn(|i| v[i][k]);
                     let scalar = shader.shade(&one);
                     let got: [f32; 4] = from_fn(|c| lanes[c][k]);
-                    assert_eq!(got.map(f32::to_bits), scalar.map(f32::to_bits), "{name}, L = {L}, reads {READ:#b}, inputs {one:?}: {got:?} != {scalar:?}");
+                    assert_eq!(got.map(f32::to_bits), scalar.map(f32::to_bits), "{name}, L = {L}, reads {read:#b}, inputs {one:?}: {got:?} != {scalar:?}");
                 }
             }
-        }
-    }
-
-    fn check_plan<const READ: u32>(plan: &Arc<LightingPlan>, r: &mut Random, name: &str) {
-        for back_facing in [false, true] {
-            let shader = PixelLightingShader::<READ> { plan: plan.clone(), back_facing };
-            check_lanes::<READ, 4>(&shader, r, name);
-            check_lanes::<READ, 8>(&shader, r, name);
         }
     }
 
@@ -176,21 +158,17 @@ mod tests {
             ("colour material", colour_material()),
             ("matte, local viewer", matte_local_viewer()),
         ];
-        let mut sets = Vec::new();
+        let mut fewer = Vec::new();
         for (name, (state, enables)) in plans {
             let plan = Arc::new(LightingPlan::new(&state, &enables));
-            // Each plan with the shader type the programs give it.
-            let read = varyings_read(&plan);
-            match read {
-                READS_NORMAL => check_plan::<READS_NORMAL>(&plan, &mut r, name),
-                READS_NORMAL_AND_EYE => check_plan::<READS_NORMAL_AND_EYE>(&plan, &mut r, name),
-                _ => check_plan::<READS_ALL>(&plan, &mut r, name),
+            for back_facing in [false, true] {
+                let shader = PixelLightingShader::new(plan.clone(), back_facing);
+                fewer.push(shader.reads_fewer());
+                check_lanes::<4>(&shader, &mut r, name);
+                check_lanes::<8>(&shader, &mut r, name);
             }
-            sets.push(read);
         }
-        for set in [READS_NORMAL, READS_NORMAL_AND_EYE, READS_ALL] {
-            assert!(sets.contains(&set), "no plan reads {set:#b}");
-        }
+        assert!(fewer.contains(&true) && fewer.contains(&false), "both sets of varyings are tested");
     }
 
     #[test]
@@ -200,6 +178,7 @@ mod tests {
         assert!(!plan.color_material && plan.needs_half && !plan.local_viewer);
         assert!(plan.lights.len() == 1 && plan.lights[0].specular);
         // A directional light and an infinite viewer: the normal is all the lanes read.
-        assert_eq!(varyings_read(&plan), 0b111 << EYE_NORMAL);
+        assert!(PixelLightingShader::new(Arc::new(plan), false).reads_fewer());
+        assert_eq!(PixelLightingShader::FEWER_READS, 0b111 << EYE_NORMAL);
     }
 }
