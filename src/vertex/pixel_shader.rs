@@ -21,15 +21,11 @@ pub struct PixelLightingShader {
     normal_only: bool,
 }
 
-const fn varying_bits(first: usize, count: usize) -> u32 {
-    ((1 << count) - 1) << first
-}
-
 /// What the lanes of a plan with directional lights and an infinite viewer (GL's defaults)
 /// read: the normal alone. Any other plan reads more (a local viewer or a positional light the
 /// eye position, colour material, lit by the scalar path, the vertex colour too), and gets all
 /// of them: each smaller set is another copy of the interpolation in every span loop.
-pub const READS_NORMAL: u32 = varying_bits(EYE_NORMAL, 3);
+const READS_NORMAL: u32 = 0b111 << EYE_NORMAL;
 
 impl PixelLightingShader {
     pub fn new(plan: Arc<LightingPlan>, back_facing: bool) -> Self {
