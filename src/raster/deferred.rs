@@ -17,6 +17,7 @@
 //! submission order, while different bands of consecutive queues are drawn at the same time.
 
 use super::clear::{Clear, ClearTarget};
+use super::fragment_queue::FragmentQueue;
 use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
 use super::presented::PresentedFrame;
@@ -243,6 +244,8 @@ pub struct BandJob<'a, 'b> {
     target: PixelTarget<'a>,
     /// The band cut by the state's scissor box, in raster space; not empty.
     clip: RasterClip,
+    /// The band's queue of fragments to shade (see `fragment_queue.rs`), empty between runs.
+    fragments: &'b mut FragmentQueue,
 }
 
 impl BandJob<'_, '_> {
@@ -276,7 +279,7 @@ impl BandJob<'_, '_> {
         if self.clip.is_empty() {
             return; // never, as built; `raster_triangle` relies on it
         }
-        let mut into = DrawInto::new(self.target, &s.ops, shader, self.clip, s.varying_count);
+        let mut into = DrawInto::new(self.target, &s.ops, shader, self.clip, s.varying_count, self.fragments);
         for &c in self.run {
             let command = &self.commands[c as usize];
             let first = command.first_float as usize;
@@ -864,6 +867,7 @@ impl Queue<'_> {
         let rows = color.len() / self.width;
         let rect = PixelRect { x0: 0, y0: first_row as i32, x1: self.width as i32, y1: (first_row + rows) as i32 };
         let mut rest = self.bins[index].as_slice();
+        let mut fragments = FragmentQueue::new();
         while let Some(&first) = rest.first() {
             let command = &self.commands[first as usize];
             match command.kind {
@@ -894,7 +898,7 @@ impl Queue<'_> {
                 continue;
             }
             let target = PixelTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, height: self.height, first_row };
-            state.program.draw(BandJob { run, commands: self.commands, floats: self.floats, state, target, clip });
+            state.program.draw(BandJob { run, commands: self.commands, floats: self.floats, state, target, clip, fragments: &mut fragments });
         }
     }
 

@@ -8,6 +8,7 @@
 mod clear;
 mod deferred;
 mod fragment_ops;
+mod fragment_queue;
 mod framebuffer;
 mod line;
 mod pixels;
@@ -168,6 +169,12 @@ pub trait FragmentShader {
     /// these and leaves the others zero.
     const FEWER_READS: u32 = !0;
 
+    /// Whether the shader is costly enough per fragment (per-pixel lighting) that the span
+    /// loops should queue the fragments that pass the depth test and shade them a full group
+    /// of lanes at a time, across primitives (see `fragment_queue.rs`), rather than shade
+    /// every group a primitive touches. Such a shader must set [`FragmentShader::READS`].
+    const QUEUED: bool = false;
+
     fn shade(&self, varyings: &[f32; MAX_VARYINGS]) -> [f32; 4];
 
     /// Whether this shader reads only [`FragmentShader::FEWER_READS`].
@@ -196,6 +203,7 @@ pub trait FragmentShader {
 }
 
 /// The shader of unlit and vertex-lit primitives: varyings 0..4 are the colour.
+#[derive(Clone, Copy, Default)]
 pub struct ColorShader;
 
 impl FragmentShader for ColorShader {

@@ -12,6 +12,7 @@
 //! a pixel therefore depends only on its own coordinates, never on where a span or tile starts.
 
 use super::simd;
+use super::fragment_queue::{BlockShader, FragmentQueue, BLOCK};
 use super::{DepthFunc, FragmentOps, FragmentShader, Framebuffer, DEPTH_MAX, MAX_VARYINGS};
 
 /// `a(x, y) = a0 + dadx * x + dady * y`, with `a0` the value at the centre of pixel (0, 0).
@@ -450,6 +451,9 @@ pub(crate) struct FragmentSink<'a, S: FragmentShader> {
     pub ops: &'a FragmentOps,
     pub shader: &'a S,
     pub clip: RasterClip,
+    /// The fragments of a [`FragmentShader::QUEUED`] shader that passed the depth test and
+    /// wait to be shaded (see `fragment_queue.rs`); emptied by [`FragmentSink::finish`].
+    pub queue: &'a mut FragmentQueue,
 }
 
 /// The spans of a primitive, handed one at a time to the span loop.
@@ -504,7 +508,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// (the planes' coefficients in vector registers) is set up once per primitive.
     #[inline(always)]
     fn spans_tested<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
-        let prim = PrimitiveTerms::of(self.ops, self.shader, interp);
+        let prim = self.primitive_terms(interp);
         let flat = prim.flat_color.is_some();
         if !has_avx2() {
             return if flat { self.walk::<TEST, false, true>(interp, prim, spans) } else { self.walk::<TEST, false, false>(interp, prim, spans) };
@@ -537,7 +541,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
     unsafe fn spans_batch_avx2<const TEST: u8, T: Spans>(&mut self, items: &[(Interpolants, T)]) {
         for (interp, spans) in items {
-            let prim = PrimitiveTerms::of(self.ops, self.shader, interp);
+            let prim = self.primitive_terms(interp);
             if spans.is_tall() {
                 self.tall_spans_avx2::<TEST>(interp, prim, spans)
             } else if prim.flat_color.is_some() {
@@ -631,24 +635,37 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 for (half, &start) in starts.iter().enumerate() {
                     let (d, c) = self.target.group::<C>(start + x as usize);
                     depth[half * C..(half + 1) * C].copy_from_slice(d);
-                    color[half * C..(half + 1) * C].copy_from_slice(c);
+                    if !queued::<S, FLAT>() {
+                        color[half * C..(half + 1) * C].copy_from_slice(c);
+                    }
                 }
             } else {
                 for k in (0..L).filter(|&k| live[k] != 0) {
-                    (depth[k], color[k]) = (self.target.depth[pixel(k)], self.target.color[pixel(k)]);
+                    depth[k] = self.target.depth[pixel(k)];
+                    if !queued::<S, FLAT>() {
+                        color[k] = self.target.color[pixel(k)];
+                    }
                 }
             }
-            if shade_lanes::<S, TEST, FLAT, L, true>(self.shader, interp, at, &rows, live, &mut depth, &mut color) {
+            if shade_lanes::<S, TEST, FLAT, L, true>(self.shader, interp, at, &rows, live, &mut depth, &mut color, (&mut self.queue, pixel)) {
                 if whole {
                     for (half, &start) in starts.iter().enumerate() {
                         let (d, c) = self.target.group::<C>(start + x as usize);
                         d.copy_from_slice(&depth[half * C..(half + 1) * C]);
-                        c.copy_from_slice(&color[half * C..(half + 1) * C]);
+                        if !queued::<S, FLAT>() {
+                            c.copy_from_slice(&color[half * C..(half + 1) * C]);
+                        }
                     }
                 } else {
                     for k in (0..L).filter(|&k| live[k] != 0) {
-                        (self.target.depth[pixel(k)], self.target.color[pixel(k)]) = (depth[k], color[k]);
+                        self.target.depth[pixel(k)] = depth[k];
+                        if !queued::<S, FLAT>() {
+                            self.target.color[pixel(k)] = color[k];
+                        }
                     }
+                }
+                if queued::<S, FLAT>() {
+                    self.shade_queued(false);
                 }
             }
             x += C as i32;
@@ -738,19 +755,26 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
                 // unchanged (they are in the same row, so no other thread owns them).
                 let (depth, color) = self.target.group::<L>(idx);
-                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, depth, color);
+                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, depth, color, (&mut self.queue, |k| idx + k));
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
                 for k in first..end {
                     depth[k] = self.target.depth[idx + k];
-                    color[k] = self.target.color[idx + k];
+                    if !queued::<S, FLAT>() {
+                        color[k] = self.target.color[idx + k];
+                    }
                 }
-                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, &mut depth, &mut color);
+                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, &mut depth, &mut color, (&mut self.queue, |k| idx + k));
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
-                    self.target.color[idx + k] = color[k];
+                    if !queued::<S, FLAT>() {
+                        self.target.color[idx + k] = color[k];
+                    }
                 }
+            }
+            if queued::<S, FLAT>() {
+                self.shade_queued(false);
             }
             x += L as i32;
         }
@@ -761,6 +785,106 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     pub fn pixel(&mut self, interp: &Interpolants, x: i32, row: i32) {
         if self.clip.contains(x, row) {
             self.span(interp, row, x, x + 1);
+        }
+    }
+
+    /// The primitive's [`PrimitiveTerms`]. A flat colour is written at once, so the fragments
+    /// queued before it are written first.
+    #[inline(always)]
+    fn primitive_terms(&mut self, interp: &Interpolants) -> PrimitiveTerms {
+        let prim = PrimitiveTerms::of(self.ops, self.shader, interp);
+        if S::QUEUED && prim.flat_color.is_some() {
+            self.finish();
+        }
+        prim
+    }
+
+    /// Shades and writes every fragment still queued: before the target's colours are used
+    /// any other way.
+    pub fn finish(&mut self) {
+        if S::QUEUED {
+            self.shade_queued(true);
+        }
+    }
+
+    /// Shades the queue's full blocks and writes their colours when another group might not
+    /// fit, or, when `partial`, every queued fragment. The shading is a call of its own,
+    /// compiled once (not inlined into every span loop).
+    #[inline(always)]
+    fn shade_queued(&mut self, partial: bool) {
+        if !(partial || self.queue.is_nearly_full()) {
+            return;
+        }
+        if has_avx2() {
+            // SAFETY: the CPU has AVX2.
+            unsafe { self.shade_queued_avx2(partial) }
+        } else {
+            self.shade_queued_plain(partial)
+        }
+    }
+
+    #[inline(never)]
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn shade_queued_avx2(&mut self, partial: bool) {
+        self.shade_blocks::<BLOCK>(partial)
+    }
+
+    /// Without AVX2, each block in groups of 4 lanes (8-lane groups use AVX2 instructions).
+    #[inline(never)]
+    fn shade_queued_plain(&mut self, partial: bool) {
+        self.shade_blocks::<LANES>(partial)
+    }
+
+    /// The queue's blocks shaded in groups of `L` lanes, each branch with the set of varyings
+    /// read as a constant (as in [`shaded_colors`]).
+    #[inline(always)]
+    fn shade_blocks<const L: usize>(&mut self, partial: bool) {
+        if S::FEWER_READS != !0 && self.shader.reads_fewer() {
+            self.shade_blocks_reading::<L>(partial, S::FEWER_READS)
+        } else {
+            self.shade_blocks_reading::<L>(partial, !0)
+        }
+    }
+
+    #[inline(always)]
+    fn shade_blocks_reading<const L: usize>(&mut self, partial: bool, read: u32) {
+        let write = PrimitiveTerms::writes_of(self.ops).color_write;
+        let n = S::READS.min(MAX_VARYINGS);
+        let mut blocks = ShadeBlocks::<S, L> { shader: self.shader, color: &mut *self.target.color, write, varyings_read: n };
+        self.queue.shade(partial, n, read, &mut blocks);
+    }
+}
+
+/// Shades the queue's blocks in groups of `L` lanes and writes their colours (as the span
+/// loops do, through the colour mask `write`).
+struct ShadeBlocks<'s, S: FragmentShader, const L: usize> {
+    shader: &'s S,
+    color: &'s mut [[u8; 4]],
+    write: u32,
+    varyings_read: usize,
+}
+
+impl<S: FragmentShader, const L: usize> BlockShader for ShadeBlocks<'_, S, L> {
+    #[inline(always)]
+    fn shade(&mut self, varyings: &[Lanes<BLOCK>; MAX_VARYINGS], pixels: &[u32; BLOCK], count: usize) {
+        for part in 0..BLOCK / L {
+            let mut rgba = [[0.0f32; L]; 4];
+            if L == BLOCK {
+                self.shader.shade_lanes::<L>(same_lanes(varyings), self.varyings_read, &mut rgba);
+            } else {
+                let varyings = varyings.map(|v| std::array::from_fn(|k| v[part * L + k]));
+                self.shader.shade_lanes::<L>(&varyings, self.varyings_read, &mut rgba);
+            }
+            let packed = packed_colors(&rgba);
+            let pixels = &pixels[part * L..];
+            // All L lanes but in a run's last block: a loop of constant length.
+            let lanes = if part * L + L <= count { L } else { count.saturating_sub(part * L) };
+            for k in 0..lanes {
+                if let Some(pixel) = self.color.get_mut(pixels[k] as usize) {
+                    let old = u32::from_le_bytes(*pixel);
+                    *pixel = ((packed[k] & self.write) | (old & !self.write)).to_le_bytes();
+                }
+            }
         }
     }
 }
@@ -786,6 +910,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usi
     live: [u32; L],
     depth: &mut [u32; L],
     color: &mut [[u8; 4]; L],
+    (queue, pixel): (&mut FragmentQueue, impl Fn(usize) -> usize),
 ) -> bool {
     // `FRESH` (the walk over a small primitive's spans): read the primitive's planes and the
     // shader's state afresh for every group. Left to itself the compiler computes what every
@@ -811,6 +936,11 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usi
                 depth[k] = (z[k] & pass[k]) | (depth[k] & !pass[k]);
             }
         }
+    }
+    if queued::<S, FLAT>() {
+        // Shaded later, a block at a time (see `fragment_queue.rs`): `color` is left alone.
+        queue_fragments(shader, interp, &at, &pass, queue, pixel);
+        return true;
     }
     let packed = if FLAT { [rows.prim.flat_color.unwrap_or(0); L] } else { shaded_colors::<S, L>(shader, interp, &at) };
     let write = rows.prim.color_write;
@@ -859,6 +989,45 @@ fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpo
     let mut rgba = [[0.0f32; L]; 4];
     shader.shade_lanes::<L>(&values, n, &mut rgba);
     packed_colors(&rgba)
+}
+
+/// A block's varyings as `L` lanes, which they are: called only where `L` is [`BLOCK`].
+#[inline(always)]
+fn same_lanes<const L: usize>(v: &[Lanes<BLOCK>; MAX_VARYINGS]) -> &[Lanes<L>; MAX_VARYINGS] {
+    assert!(L == BLOCK);
+    // SAFETY: the same type, as `L == BLOCK`.
+    unsafe { &*(v as *const [Lanes<BLOCK>; MAX_VARYINGS]).cast::<[Lanes<L>; MAX_VARYINGS]>() }
+}
+
+/// Whether the span loops queue fragments for [`FragmentSink::shade_queued`] rather than shade
+/// them: for a [`FragmentShader::QUEUED`] shader, except in the loops for a flat colour (which
+/// shade nothing).
+#[inline(always)]
+const fn queued<S: FragmentShader, const FLAT: bool>() -> bool {
+    S::QUEUED && !FLAT
+}
+
+/// Queues the lanes that `pass` (see [`shade_lanes`]), with the varyings the shader reads,
+/// interpolated as [`shaded_colors`] does.
+#[inline(always)]
+fn queue_fragments<S: FragmentShader, const L: usize>(
+    shader: &S,
+    interp: &Interpolants,
+    at: &impl Fn(&Plane) -> Lanes<L>,
+    pass: &[u32; L],
+    queue: &mut FragmentQueue,
+    pixel: impl Fn(usize) -> usize,
+) {
+    const { assert!(!S::QUEUED || S::READS > 0, "a queued shader reads a fixed count of varyings") };
+    let n = varyings_read::<S>(interp);
+    let mut values = [[0.0f32; L]; MAX_VARYINGS];
+    if S::FEWER_READS != !0 && shader.reads_fewer() {
+        interpolate_varyings(&mut values, interp, at, n, S::FEWER_READS);
+        queue.push(&values, n, S::FEWER_READS, pass, pixel);
+    } else {
+        interpolate_varyings(&mut values, interp, at, n, !0);
+        queue.push(&values, n, !0, pass, pixel);
+    }
 }
 
 /// Sets `values[i]` to varying `i`'s value at the lanes (divided by the interpolated 1/w for

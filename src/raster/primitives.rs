@@ -5,6 +5,7 @@
 //! scissor box and, for tiled callers, a pixel rectangle).
 
 use super::line::{draw_thin_line, is_wide, wide_line_triangles};
+use super::fragment_queue::FragmentQueue;
 use super::plane::{FragmentSink, PixelTarget, RasterClip};
 use super::point::draw_square_point;
 use super::triangle::{draw_binned_triangle, draw_triangle, RasterPoint, TriangleBatch};
@@ -13,7 +14,9 @@ use super::{FragmentOps, FragmentShader, Framebuffer, PixelRect, Primitive, Rast
 /// Draws primitives at once, for callers that want no deferral (tests, tools). GL contexts
 /// queue theirs on the framebuffer instead (see [`Framebuffer::queue_triangle`]).
 #[derive(Default)]
-pub struct Rasterizer {}
+pub struct Rasterizer {
+    queue: FragmentQueue,
+}
 
 /// Moves a vertex from GL window coordinates (y up) into raster space (y down).
 pub(crate) fn to_raster(v: &RasterVertex, height: f32) -> RasterPoint<'_> {
@@ -45,15 +48,21 @@ pub(crate) struct DrawInto<'a, S: FragmentShader> {
 }
 
 impl<'a, S: FragmentShader> DrawInto<'a, S> {
-    pub fn new(target: PixelTarget<'a>, ops: &'a FragmentOps, shader: &'a S, clip: RasterClip, varying_count: usize) -> Self {
+    /// `queue` is empty; it is lent for the run (and empty again after it), so that a queue is
+    /// made once per band drawn rather than once per run.
+    pub fn new(target: PixelTarget<'a>, ops: &'a FragmentOps, shader: &'a S, clip: RasterClip, varying_count: usize, queue: &'a mut FragmentQueue) -> Self {
+        if S::QUEUED {
+            queue.begin_run();
+        }
         // Clamped once here, not per primitive.
-        DrawInto { sink: FragmentSink { target, ops, shader, clip }, varying_count: varying_count.min(MAX_VARYINGS), batch: TriangleBatch::new() }
+        DrawInto { sink: FragmentSink { target, ops, shader, clip, queue }, varying_count: varying_count.min(MAX_VARYINGS), batch: TriangleBatch::new() }
     }
 }
 
 impl<S: FragmentShader> Drop for DrawInto<'_, S> {
     fn drop(&mut self) {
         self.batch.flush(&mut self.sink);
+        self.sink.finish();
     }
 }
 
@@ -119,14 +128,14 @@ impl<S: FragmentShader> DrawInto<'_, S> {
 
 impl Rasterizer {
     pub fn new() -> Self {
-        Rasterizer {}
+        Rasterizer::default()
     }
 
-    fn into<'a, S: FragmentShader>(fb: &'a mut Framebuffer, prim: &'a Primitive, shader: &'a S, rect: Option<PixelRect>) -> DrawInto<'a, S> {
+    fn into<'a, S: FragmentShader>(&'a mut self, fb: &'a mut Framebuffer, prim: &'a Primitive, shader: &'a S, rect: Option<PixelRect>) -> DrawInto<'a, S> {
         // Anything queued earlier is drawn first, so that the order of primitives is kept.
         fb.finish();
         let clip = raster_clip(fb.width(), fb.height(), prim.ops.scissor, rect);
-        DrawInto::new(PixelTarget::whole(fb), prim.ops, shader, clip, prim.varying_count)
+        DrawInto::new(PixelTarget::whole(fb), prim.ops, shader, clip, prim.varying_count, &mut self.queue)
     }
 
     /// Fills a triangle. Either winding is accepted; culling is the caller's business.
@@ -138,7 +147,7 @@ impl Rasterizer {
     /// `None`. A pixel gets the same value whichever rectangle it is drawn in, so a frame can
     /// be split into tiles drawn separately.
     pub fn triangle_in_rect<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &[RasterVertex; 3], prim: &Primitive, shader: &S, rect: Option<PixelRect>) {
-        Self::into(fb, prim, shader, rect).triangle(v, prim.shading);
+        self.into(fb, prim, shader, rect).triangle(v, prim.shading);
     }
 
     /// Draws a line segment of the given width. As in softpipe, widths below 1.5 give a thin
@@ -150,7 +159,7 @@ impl Rasterizer {
 
     /// [`Rasterizer::line`] restricted to `rect`, like [`Rasterizer::triangle_in_rect`].
     pub fn line_in_rect<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &[RasterVertex; 2], width: f32, prim: &Primitive, shader: &S, rect: Option<PixelRect>) {
-        Self::into(fb, prim, shader, rect).line(v, width, prim.shading);
+        self.into(fb, prim, shader, rect).line(v, width, prim.shading);
     }
 
     /// Draws a square (non-smooth) point of `size` pixels.
@@ -160,6 +169,6 @@ impl Rasterizer {
 
     /// [`Rasterizer::point`] restricted to `rect`, like [`Rasterizer::triangle_in_rect`].
     pub fn point_in_rect<S: FragmentShader>(&mut self, fb: &mut Framebuffer, v: &RasterVertex, size: f32, prim: &Primitive, shader: &S, rect: Option<PixelRect>) {
-        Self::into(fb, prim, shader, rect).point(v, size, prim.shading);
+        self.into(fb, prim, shader, rect).point(v, size, prim.shading);
     }
 }

@@ -124,6 +124,39 @@ pub(crate) fn two_planes_through(g: &PlaneGeometry, values: [[f32; 2]; 3]) -> [P
     [0, 1].map(|i| g.plane_through([values[0][i], values[1][i], values[2][i]]))
 }
 
+/// The lanes of `v` reordered: lane `j` of the result is lane `order[j]` of `v` (every
+/// `order[j] < L`). One permute with AVX2 for 8 lanes (which only the span loop compiled for
+/// AVX2 reaches, as in `plane_lanes`); element by element otherwise.
+#[inline(always)]
+pub(crate) fn permuted_lanes<const L: usize>(v: &[u32; L], order: &[u32; 8]) -> [u32; L] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if L == 8 {
+            // SAFETY: as in `plane_lanes`.
+            return cast(unsafe { _mm256_permutevar8x32_epi32(cast(*v), cast(*order)) });
+        }
+    }
+    std::array::from_fn(|j| v[order[j] as usize % L])
+}
+
+/// Bit `k` set for each lane `k` of `mask` that is all ones (the others are zero): one
+/// instruction for 4 lanes (SSE2) and for 8 (AVX2, as in `plane_lanes`).
+#[inline(always)]
+pub(crate) fn lane_bits<const L: usize>(mask: &[u32; L]) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if L == 4 {
+            // SAFETY: SSE2 is part of x86_64.
+            return unsafe { _mm_movemask_ps(cast(*mask)) } as u32;
+        }
+        if L == 8 {
+            // SAFETY: as in `plane_lanes`.
+            return unsafe { _mm256_movemask_ps(cast(*mask)) } as u32;
+        }
+    }
+    mask.iter().enumerate().fold(0, |bits, (k, &m)| bits | (m & 1) << k)
+}
+
 /// Reinterprets between equally sized plain arrays and vectors (the callers check the lane
 /// count first, which makes the sizes equal).
 #[inline(always)]

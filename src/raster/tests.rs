@@ -438,6 +438,13 @@ fn queued_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: u
 
 /// [`queued_scene_of`], left queued (drawn in `immediate` at once).
 fn queue_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize, sizes: &[f32], count: usize) {
+    let ops = FragmentOps { depth_test: Some(DepthFunc::LessEqual), ..Default::default() };
+    queue_scene_with::<ColorShader>(fb, immediate, threads, sizes, count, ops);
+}
+
+/// [`queue_scene_of`] with the shader `S` and the fragment operations `ops` (and a scissored
+/// copy of them).
+fn queue_scene_with<S: FragmentShader + Default + Send + Sync + 'static>(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: usize, sizes: &[f32], count: usize, ops: FragmentOps) {
     use std::sync::Arc;
     fb.set_threads(threads);
     let mut seed = 99u32;
@@ -446,10 +453,10 @@ fn queue_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: us
         (seed >> 8) as f32 / (1u32 << 24) as f32
     };
     let (w, h) = (fb.width() as f32, fb.height() as f32);
-    let ops = FragmentOps { depth_test: Some(DepthFunc::LessEqual), ..Default::default() };
     let scissored = FragmentOps { scissor: Some(PixelRect { x0: 7, y0: 5, x1: 90, y1: 61 }), ..ops };
     let mut r = Rasterizer::new();
-    let states = [ops, scissored].map(|ops| (ops, fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(ColorShader) })));
+    let shader = S::default();
+    let states = [ops, scissored].map(|ops| (ops, fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(S::default()) })));
     // More than the queue holds, so that it is also drawn while full.
     for i in 0..count {
         let size = sizes[i % sizes.len()];
@@ -472,18 +479,91 @@ fn queue_scene_of(fb: &mut Framebuffer, immediate: &mut Framebuffer, threads: us
         match i % 11 {
             0 => {
                 fb.queue_line(&[tri[0], tri[1]], 1.0 + (i % 3) as f32, shading, *id);
-                r.line(immediate, &[tri[0], tri[1]], 1.0 + (i % 3) as f32, &prim, &ColorShader);
+                r.line(immediate, &[tri[0], tri[1]], 1.0 + (i % 3) as f32, &prim, &shader);
             }
             1 => {
                 fb.queue_point(&tri[2], (i % 4) as f32 + 1.0, shading, *id);
-                r.point(immediate, &tri[2], (i % 4) as f32 + 1.0, &prim, &ColorShader);
+                r.point(immediate, &tri[2], (i % 4) as f32 + 1.0, &prim, &shader);
             }
             _ => {
                 fb.queue_triangle(tri.each_ref(), shading, *id);
-                r.triangle(immediate, &tri, &prim, &ColorShader);
+                r.triangle(immediate, &tri, &prim, &shader);
             }
         }
     }
+}
+
+/// A shader whose colour mixes its varyings nonlinearly (so that a fragment shaded with
+/// another's varyings, or written out of turn, shows), queued or shaded in place.
+#[derive(Default)]
+struct Mixing<const QUEUED: bool>;
+
+impl<const Q: bool> FragmentShader for Mixing<Q> {
+    const READS: usize = 4;
+    const QUEUED: bool = Q;
+
+    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
+        [v[0] * v[1] + v[2], (v[1] - v[3]).abs().sqrt(), 1.0 / (1.0 + v[2] * v[0]), v[3]]
+    }
+}
+
+/// The fragments of a queued shader, shaded a block at a time across primitives, give the
+/// bytes of the same shader shaded where its fragments are: under a colour mask, with each
+/// depth test, for triangles of all sizes, flat ones (whose colour is written at once) among
+/// them, lines, points and clears; on one thread and two, in groups of 8 lanes and of 4.
+#[test]
+fn queued_fragments_give_the_bytes_of_fragments_shaded_in_place() {
+    use std::sync::atomic::Ordering;
+    let (w, h) = (101, 70);
+    let sizes = [0.7, 2.0, 5.0, 12.0, 40.0, 300.0];
+    let tested = |f| FragmentOps { depth_test: Some(f), ..Default::default() };
+    let masked = FragmentOps { color_mask: [true, false, true, true], ..tested(DepthFunc::Less) };
+    let all_ops = [tested(DepthFunc::LessEqual), tested(DepthFunc::Less), tested(DepthFunc::Greater), FragmentOps::default(), masked];
+    for (n, ops) in all_ops.into_iter().enumerate() {
+        for (threads, narrow) in [(1, false), (2, false), (1, true)] {
+            super::plane::NARROW_ONLY.store(narrow, Ordering::Relaxed);
+            let [mut queued, mut in_place, mut queued_now, mut in_place_now] = [(); 4].map(|_| Framebuffer::new(w, h));
+            queue_scene_with::<Mixing<true>>(&mut queued, &mut queued_now, threads, &sizes, 3_000, ops);
+            queue_scene_with::<Mixing<false>>(&mut in_place, &mut in_place_now, threads, &sizes, 3_000, ops);
+            queued.finish();
+            in_place.finish();
+            super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
+            let what = format!("ops {n}, {threads} threads, narrow lanes {narrow}");
+            assert!(in_place.color.iter().filter(|&&c| c != [0; 4]).count() > w * h / 2, "{what}: the scene covers the frame");
+            assert!(queued.color == in_place.color && queued.depth == in_place.depth, "{what}: queued differs");
+            assert!(queued_now.color == in_place_now.color, "{what}: queued differs drawn at once");
+            assert!(queued.color == queued_now.color, "{what}: queued differs from drawn at once");
+        }
+    }
+}
+
+/// A flat triangle (whose one colour is written at once, not queued) drawn over the smooth
+/// one before it, nearer: the smooth one's queued fragments must be written first.
+#[test]
+fn a_flat_colour_is_written_after_the_fragments_queued_before_it() {
+    use std::sync::Arc;
+    let (w, h) = (40, 30);
+    let ops = FragmentOps { depth_test: Some(DepthFunc::Less), ..Default::default() };
+    let draw = |fb: &mut Framebuffer, program: Arc<dyn super::ShaderProgram>| {
+        let id = fb.register_state(RasterState { ops, varying_count: 4, program });
+        for i in 0..60 {
+            let (x, y) = ((i * 7 % 34) as f32, (i * 5 % 24) as f32);
+            let at = |dx: f32, dy: f32, z: f32, rgba| vertex(x + dx, y + dy, z, 1.0, rgba);
+            let smooth = [at(0.0, 0.0, 0.5, [1.0, 0.0, 0.0, 1.0]), at(6.0, 0.5, 0.5, [0.0, 1.0, 0.0, 1.0]), at(1.0, 6.0, 0.5, [0.0, 0.0, 1.0, 1.0])];
+            let flat = smooth.map(|v| RasterVertex { z: 0.25, varyings: smooth[0].varyings, ..v });
+            fb.queue_triangle(smooth.each_ref(), Shading::Smooth, id);
+            fb.queue_triangle(flat.each_ref(), Shading::Flat, id);
+        }
+        fb.finish();
+    };
+    let (mut queued, mut in_place) = (Framebuffer::new(w, h), Framebuffer::new(w, h));
+    draw(&mut queued, Arc::new(Mixing::<true>));
+    draw(&mut in_place, Arc::new(Mixing::<false>));
+    // Red through the shader: (0, 1, 1, 1).
+    let flat_colour = [0, 255, 255, 255];
+    let flat = in_place.color.iter().filter(|&&c| c == flat_colour).count();
+    assert!(flat > w * h / 4, "the flat triangles cover the frame ({flat} pixels)");
+    assert!(queued.color == in_place.color);
 }
 
 /// Without a depth test the last primitive drawn over a pixel colours it, so lines and points

@@ -41,6 +41,9 @@ impl FragmentShader for PixelLightingShader {
     /// Interpolating the rest would cost a bench-like plan seven of its ten varyings' planes
     /// and divisions per fragment.
     const FEWER_READS: u32 = READS_NORMAL;
+    /// Most lanes of a small triangle's groups are outside it or hidden: lighting only full
+    /// groups of the fragments that pass the depth test costs less than half as many groups.
+    const QUEUED: bool = true;
 
     #[inline(always)]
     fn reads_fewer(&self) -> bool {
