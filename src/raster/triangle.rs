@@ -371,9 +371,11 @@ fn draw_sorted<S: FragmentShader, const SSE41: bool>(p: &[&RasterPoint; 3], v: &
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &Coverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
+    // The varyings the shader reads: the others' planes are not needed.
+    let read = if S::FEWER_READS != !0 && sink.shader.reads_fewer() { S::FEWER_READS } else { !0 };
     if let Some(batch) = batch {
         if let Some(interp) = batch.next(coverage) {
-            set_interpolants(interp, p, geometry, v, shading, varying_count);
+            set_interpolants(interp, p, geometry, v, shading, varying_count, read);
             batch.commit(sink);
         }
         return;
@@ -381,7 +383,7 @@ fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], ge
     // Built here and only borrowed after, never moved (it is a few hundred bytes): its
     // planes are written in place.
     let mut interp = Interpolants::empty();
-    set_interpolants(&mut interp, p, geometry, v, shading, varying_count);
+    set_interpolants(&mut interp, p, geometry, v, shading, varying_count, read);
     sink.spans(&interp, coverage);
 }
 
@@ -660,9 +662,12 @@ mod sse2 {
 }
 
 /// Sets `interp` to the planes of everything the triangle interpolates (the edges' `dx`/`dy`
-/// and the area are those of the sorted vertices `p`).
+/// and the area are those of the sorted vertices `p`). Of a smooth triangle's varyings only
+/// those from the first to the last in the set `read` get planes (per-pixel lighting of the
+/// normal alone: 3 of 10, in one SIMD call rather than 3); the others keep what they held
+/// (zeros: both callers start from [`Interpolants::empty`]), which the span loops do not read.
 #[inline(always)]
-fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneGeometry, v: &[RasterPoint; 3], shading: Shading, count: usize) {
+fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneGeometry, v: &[RasterPoint; 3], shading: Shading, count: usize, read: u32) {
     let [z, w] = simd::two_planes_through(g, [[p[0].z, p[0].w], [p[1].z, p[1].w], [p[2].z, p[2].w]]);
     match shading {
         // The GL layer puts the provoking vertex's values in vertex 0.
@@ -674,15 +679,17 @@ fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneG
             // Not `[0, 1, 2].map(..)`, which is a call.
             let (a, b, c) = (&p[0].varyings[..count], &p[1].varyings[..count], &p[2].varyings[..count]);
             let weights = [p[0].w, p[1].w, p[2].w];
-            let mut i = 0;
-            // Four at a time where there is a SIMD version (colours are four varyings).
-            while i + 4 <= count {
+            let mut i = read.trailing_zeros() as usize;
+            let end = count.min(32 - read.leading_zeros() as usize);
+            // Four at a time where there is a SIMD version (colours are four varyings), past
+            // `end` where the varyings are there.
+            while i < end && i + 4 <= count {
                 let values = [&a[i..i + 4], &b[i..i + 4], &c[i..i + 4]];
                 let Some(planes) = simd::planes_through(g, values, weights) else { break };
                 varyings[i..i + 4].copy_from_slice(&planes);
                 i += 4;
             }
-            for i in i..count {
+            for i in i..end {
                 varyings[i] = g.plane_through([a[i] * weights[0], b[i] * weights[1], c[i] * weights[2]]);
             }
         }
