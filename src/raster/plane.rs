@@ -879,10 +879,12 @@ impl<S: FragmentShader, const L: usize> BlockShader for ShadeBlocks<'_, S, L> {
             let pixels = &pixels[part * L..];
             // All L lanes but in a run's last block: a loop of constant length.
             let lanes = if part * L + L <= count { L } else { count.saturating_sub(part * L) };
+            // Without a colour mask (as good as always) the old colours are not read.
+            let unmasked = self.write == !0;
             for k in 0..lanes {
                 if let Some(pixel) = self.color.get_mut(pixels[k] as usize) {
-                    let old = u32::from_le_bytes(*pixel);
-                    *pixel = ((packed[k] & self.write) | (old & !self.write)).to_le_bytes();
+                    let new = if unmasked { packed[k] } else { (packed[k] & self.write) | (u32::from_le_bytes(*pixel) & !self.write) };
+                    *pixel = new.to_le_bytes();
                 }
             }
         }
