@@ -195,7 +195,10 @@ impl VertexFloats {
                 if count <= COLOR_VARYINGS {
                     whole[4..4 + COLOR_VARYINGS].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
                 } else {
-                    whole[4..].copy_from_slice(&vertex.varyings);
+                    // As an array assignment, a fixed-size copy made inline (a slice copy of
+                    // this length called memcpy for every vertex: 2.4% of the bench's phong).
+                    let varyings: &mut [f32; MAX_VARYINGS] = (&mut whole[4..]).try_into().expect("a whole vertex");
+                    *varyings = vertex.varyings;
                 }
             }
         }
