@@ -277,9 +277,14 @@ impl PrimitiveStages {
             }
         }
         let programs: [Arc<dyn ShaderProgram>; 2] = match (&state.pixel_lighting, state.layout.secondary) {
-            (Some(plan), _) => {
+            // Only two-sided lighting lights back faces differently.
+            (Some(plan), _) if plan.two_sided() => {
                 let plan = Arc::new(plan.clone());
                 [Arc::new(PixelLightingShader::new(plan.clone(), false)), Arc::new(PixelLightingShader::new(plan, true))]
+            }
+            (Some(plan), _) => {
+                let program: Arc<dyn ShaderProgram> = Arc::new(PixelLightingShader::new(Arc::new(plan.clone()), false));
+                [program.clone(), program]
             }
             (None, true) => {
                 let program: Arc<dyn ShaderProgram> = Arc::new(ColorSumShader);
@@ -295,6 +300,13 @@ impl PrimitiveStages {
         };
         let mut ids = StateIds::default();
         for (back, program) in programs.iter().enumerate() {
+            if back == 1 && Arc::ptr_eq(program, &programs[0]) {
+                // Both faces drawn alike share their states, so that a band draws one run of
+                // primitives across changes of facing (the bench's spheres: 1,092 runs in 12
+                // frames, not 15,969).
+                (ids.polygon[1], ids.other[1]) = (ids.polygon[0], ids.other[0]);
+                break;
+            }
             ids.polygon[back] = register(state.polygon_ops, program);
             ids.other[back] = register(state.ops, program);
         }
