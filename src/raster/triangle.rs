@@ -292,8 +292,10 @@ pub(crate) fn draw_binned_triangle<S: FragmentShader, const SSE41: bool>(v: &[Ra
     draw_sorted::<S, SSE41>(&p, v, shading, varying_count, sink, Some(batch));
 }
 
-/// How many set-up triangles a [`TriangleBatch`] holds.
-const BATCH: usize = 8;
+/// How many set-up triangles a [`TriangleBatch`] holds. 16 since a band's runs of one state no
+/// longer end at every change of facing (callgrind against 8: spheres 597.8M -> 595.7M, fine
+/// 1,550.3M -> 1,544.5M, flat 544.2M -> 542.1M, phong 722.4M -> 720.3M).
+const BATCH: usize = 16;
 
 /// Triangles set up but not yet walked, walked together by one call (whose set-up, saving
 /// registers and loading what the sink's loops keep, is then paid once for them all rather
