@@ -19,6 +19,7 @@
 //!
 //! [`FragmentShader::QUEUED`]: super::FragmentShader::QUEUED
 
+use super::plane::read_range;
 use super::simd::{lane_bits, permuted_lanes};
 use super::{Lanes, MAX_VARYINGS};
 use std::mem::MaybeUninit;
@@ -77,9 +78,7 @@ pub(crate) trait BlockShader {
 /// The varyings `i < count` in the set `read` (a constant where inlined: the loop unrolls).
 #[inline(always)]
 fn each_read(count: usize, read: u32, mut f: impl FnMut(usize)) {
-    let first = read.trailing_zeros() as usize;
-    let end = count.min(32 - read.leading_zeros() as usize);
-    for i in first..end {
+    for i in read_range(read, count) {
         if read & (1 << i) != 0 {
             f(i)
         }

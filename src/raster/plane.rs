@@ -839,7 +839,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// read as a constant (as in [`shaded_colors`]).
     #[inline(always)]
     fn shade_blocks<const L: usize>(&mut self, partial: bool) {
-        if S::FEWER_READS != !0 && self.shader.reads_fewer() {
+        if reads_fewer(self.shader) {
             self.shade_blocks_reading::<L>(partial, S::FEWER_READS)
         } else {
             self.shade_blocks_reading::<L>(partial, !0)
@@ -898,6 +898,19 @@ impl<S: FragmentShader, const L: usize> BlockShader for ShadeBlocks<'_, S, L> {
 #[inline(always)]
 fn varyings_read<S: FragmentShader>(interp: &Interpolants) -> usize {
     if S::READS > 0 { S::READS.min(MAX_VARYINGS) } else { interp.count }
+}
+
+/// Whether `shader` reads only [`FragmentShader::FEWER_READS`] (false, and folded away, for
+/// shaders without a smaller set).
+#[inline(always)]
+pub(crate) fn reads_fewer<S: FragmentShader>(shader: &S) -> bool {
+    S::FEWER_READS != !0 && shader.reads_fewer()
+}
+
+/// The varyings from the first to the last of the set `read` that lie below `count`.
+#[inline(always)]
+pub(crate) fn read_range(read: u32, count: usize) -> std::ops::Range<usize> {
+    read.trailing_zeros() as usize..count.min(32 - read.leading_zeros() as usize)
 }
 
 /// Depth tests, shades and writes the lanes whose `live` mask is set; `at` gives a plane's
@@ -983,7 +996,7 @@ fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpo
     let mut values = [[0.0f32; L]; MAX_VARYINGS];
     // Each branch with its set as a constant (chosen into a variable, the set made the loop
     // a loop, with the values in memory).
-    if S::FEWER_READS != !0 && shader.reads_fewer() {
+    if reads_fewer(shader) {
         interpolate_varyings(&mut values, interp, at, n, S::FEWER_READS)
     } else {
         interpolate_varyings(&mut values, interp, at, n, !0)
@@ -1023,7 +1036,7 @@ fn queue_fragments<S: FragmentShader, const L: usize>(
     const { assert!(!S::QUEUED || S::READS > 0, "a queued shader reads a fixed count of varyings") };
     let n = varyings_read::<S>(interp);
     let mut values = [[0.0f32; L]; MAX_VARYINGS];
-    if S::FEWER_READS != !0 && shader.reads_fewer() {
+    if reads_fewer(shader) {
         interpolate_varyings(&mut values, interp, at, n, S::FEWER_READS);
         queue.push(&values, n, S::FEWER_READS, pass, pixel);
     } else {
@@ -1038,12 +1051,10 @@ fn queue_fragments<S: FragmentShader, const L: usize>(
 /// it unrolls.
 #[inline(always)]
 fn interpolate_varyings<const L: usize>(values: &mut [Lanes<L>; MAX_VARYINGS], interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>, n: usize, read: u32) {
-    let first = read.trailing_zeros() as usize;
-    let end = n.min(32 - read.leading_zeros() as usize);
     let reads = |i: usize| read & (1 << i) != 0;
     if interp.perspective {
         let w = at(&interp.w);
-        for i in first..end {
+        for i in read_range(read, n) {
             if reads(i) {
                 let v = at(&interp.varyings[i]);
                 for k in 0..L {
@@ -1052,7 +1063,7 @@ fn interpolate_varyings<const L: usize>(values: &mut [Lanes<L>; MAX_VARYINGS], i
             }
         }
     } else {
-        for i in first..end {
+        for i in read_range(read, n) {
             if reads(i) {
                 values[i] = at(&interp.varyings[i]);
             }

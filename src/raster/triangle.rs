@@ -8,7 +8,7 @@
 //! Both tests are done the way softpipe does them in f32, which makes shared edges watertight:
 //! the two triangles on either side of an edge compute the same edge crossing for each row.
 
-use super::plane::{FragmentSink, Interpolants, Plane, RasterClip, SpanVisitor, Spans, TALL_ROWS};
+use super::plane::{read_range, reads_fewer, FragmentSink, Interpolants, Plane, RasterClip, SpanVisitor, Spans, TALL_ROWS};
 use super::simd;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
@@ -374,7 +374,7 @@ fn draw_sorted<S: FragmentShader, const SSE41: bool>(p: &[&RasterPoint; 3], v: &
 #[allow(clippy::too_many_arguments)]
 fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &Coverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
     // The varyings the shader reads: the others' planes are not needed.
-    let read = if S::FEWER_READS != !0 && sink.shader.reads_fewer() { S::FEWER_READS } else { !0 };
+    let read = if reads_fewer(sink.shader) { S::FEWER_READS } else { !0 };
     if let Some(batch) = batch {
         if let Some(interp) = batch.next(coverage) {
             set_interpolants(interp, p, geometry, v, shading, varying_count, read);
@@ -681,8 +681,7 @@ fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneG
             // Not `[0, 1, 2].map(..)`, which is a call.
             let (a, b, c) = (&p[0].varyings[..count], &p[1].varyings[..count], &p[2].varyings[..count]);
             let weights = [p[0].w, p[1].w, p[2].w];
-            let mut i = read.trailing_zeros() as usize;
-            let end = count.min(32 - read.leading_zeros() as usize);
+            let std::ops::Range { start: mut i, end } = read_range(read, count);
             // Four at a time where there is a SIMD version (colours are four varyings), past
             // `end` where the varyings are there.
             while i < end && i + 4 <= count {
