@@ -881,6 +881,16 @@ impl<S: FragmentShader, const L: usize> BlockShader for ShadeBlocks<'_, S, L> {
             let lanes = if part * L + L <= count { L } else { count.saturating_sub(part * L) };
             // Without a colour mask (as good as always) the old colours are not read.
             let unmasked = self.write == !0;
+            let last = pixels[..L].iter().fold(0, |last, &p| last.max(p)) as usize;
+            if unmasked && lanes == L && last < self.color.len() {
+                // One bounds check for the block rather than one a lane; in lane order, as
+                // below (two fragments of a block may be at one pixel: the later one wins).
+                for (&pixel, &new) in pixels[..L].iter().zip(&packed) {
+                    // SAFETY: every index is at most `last`, inside `color`.
+                    unsafe { *self.color.get_unchecked_mut(pixel as usize) = new.to_le_bytes() };
+                }
+                continue;
+            }
             for k in 0..lanes {
                 if let Some(pixel) = self.color.get_mut(pixels[k] as usize) {
                     let new = if unmasked { packed[k] } else { (packed[k] & self.write) | (u32::from_le_bytes(*pixel) & !self.write) };
