@@ -615,10 +615,13 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     fn quad_row_lanes<const TEST: u8, const FLAT: bool, const C: usize, const L: usize>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, top_row: i32, top: RowSpan, bottom: RowSpan) {
         debug_assert!(L == 2 * C && top_row & 1 == 0);
         let rows = RowTerms { quad_y: top_row as f32, prim };
-        let starts = [self.target.row_start(top_row), self.target.row_start(top_row + 1)];
-        if !starts.iter().all(|&start| self.target.holds_row(start)) {
+        // Framebuffer rows run up, raster rows down: the bottom row starts a row's width before
+        // the top one, and is the target's when the top one is and is not its first.
+        let top_start = self.target.row_start(top_row);
+        if !(self.target.holds_row(top_start) && top_start >= self.target.width) {
             return;
         }
+        let starts = [top_start, top_start - self.target.width];
         let mut x = top.x0.min(bottom.x0) & !1;
         let end = top.x1.max(bottom.x1);
         while x < end {
