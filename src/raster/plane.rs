@@ -540,8 +540,10 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[inline(never)]
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
     unsafe fn spans_batch_avx2<const TEST: u8, T: Spans>(&mut self, items: &[(Interpolants, T)]) {
+        // The same fragment operations for every item.
+        let writes = PrimitiveTerms::writes_of(self.ops);
         for (interp, spans) in items {
-            let prim = self.primitive_terms(interp);
+            let prim = self.primitive_terms_with(writes, interp);
             if spans.is_tall() {
                 self.tall_spans_avx2::<TEST>(interp, prim, spans)
             } else if prim.flat_color.is_some() {
@@ -795,7 +797,13 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     /// queued before it are written first.
     #[inline(always)]
     fn primitive_terms(&mut self, interp: &Interpolants) -> PrimitiveTerms {
-        let prim = PrimitiveTerms::of(self.ops, self.shader, interp);
+        self.primitive_terms_with(PrimitiveTerms::writes_of(self.ops), interp)
+    }
+
+    /// [`FragmentSink::primitive_terms`] with the writes of the sink's fragment operations.
+    #[inline(always)]
+    fn primitive_terms_with(&mut self, writes: PrimitiveTerms, interp: &Interpolants) -> PrimitiveTerms {
+        let prim = PrimitiveTerms { flat_color: flat_color(self.shader, interp), ..writes };
         if S::QUEUED && prim.flat_color.is_some() {
             self.finish();
         }
@@ -1097,12 +1105,7 @@ struct PrimitiveTerms {
 }
 
 impl PrimitiveTerms {
-    #[inline(always)]
-    fn of<S: FragmentShader>(ops: &FragmentOps, shader: &S, interp: &Interpolants) -> PrimitiveTerms {
-        PrimitiveTerms { flat_color: flat_color(shader, interp), ..Self::writes_of(ops) }
-    }
-
-    /// The writes only, for span loops that shade every fragment.
+    /// The writes only (no flat colour), for span loops that shade every fragment.
     #[inline(always)]
     fn writes_of(ops: &FragmentOps) -> PrimitiveTerms {
         let color_write = u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 }));
