@@ -617,8 +617,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     fn quad_row_lanes<const TEST: u8, const FLAT: bool, const C: usize, const L: usize>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, top_row: i32, top: RowSpan, bottom: RowSpan) {
         debug_assert!(L == 2 * C && top_row & 1 == 0);
         let rows = RowTerms { quad_y: top_row as f32, prim };
-        // Framebuffer rows run up, raster rows down: the bottom row starts a row's width before
-        // the top one, and is the target's when the top one is and is not its first.
+        // Framebuffer rows run up and raster rows down, so the bottom row starts a row's width
+        // before the top one in memory: it is in the target when the top one is and does not
+        // start at index 0.
         let top_start = self.target.row_start(top_row);
         if !(self.target.holds_row(top_start) && top_start >= self.target.width) {
             return;
