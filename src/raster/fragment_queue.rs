@@ -52,6 +52,18 @@ const PACK_ORDER: [[u8; BLOCK]; 1 << BLOCK] = {
     table
 };
 
+/// `PASSING[bits]`: the lanes whose bit is set in `bits` (a table: without the CPU feature that
+/// counts bits in one instruction, which Rust does not assume, counting takes five).
+const PASSING: [u8; 1 << BLOCK] = {
+    let mut table = [0; 1 << BLOCK];
+    let mut bits = 0;
+    while bits < 1 << BLOCK {
+        table[bits] = (bits as u32).count_ones() as u8;
+        bits += 1;
+    }
+    table
+};
+
 /// Queued fragments in slot order, the oldest in slot 0. A group is appended (whole, its
 /// passing lanes moved to its front) only while it fits ([`FragmentQueue::is_nearly_full`]
 /// says when not).
@@ -128,15 +140,15 @@ impl FragmentQueue {
     /// where this is inlined) and their pixel `pixel(k)`. The whole group is stored, passing
     /// lanes first, and the queue grows by the passing lanes: no branch per lane.
     #[inline(always)]
-    pub fn push<const L: usize>(&mut self, values: &[Lanes<L>; MAX_VARYINGS], count: usize, read: u32, pass: &[u32; L], pixel: impl Fn(usize) -> usize) {
+    pub fn push<const L: usize>(&mut self, values: &[Lanes<L>; MAX_VARYINGS], count: usize, read: u32, pass: &[u32; L], pixel: impl Fn(usize) -> u32) {
         debug_assert!(L <= BLOCK && !self.is_nearly_full());
         let bits = lane_bits(pass) as usize;
         let order: [u32; BLOCK] = PACK_ORDER[bits % (1 << BLOCK)].map(u32::from);
         let at = self.len;
         each_read(count, read, |i| store(&mut self.values[i], at, permuted_lanes(&values[i].map(f32::to_bits), &order)));
-        let pixels: [u32; L] = std::array::from_fn(|k| pixel(k) as u32);
+        let pixels: [u32; L] = std::array::from_fn(pixel);
         store(&mut self.pixels, at, permuted_lanes(&pixels, &order));
-        self.len = at + bits.count_ones() as usize;
+        self.len = at + PASSING[bits % (1 << BLOCK)] as usize;
     }
 
     /// Hands each full block to `shade` in turn, oldest first, with its pixels and the count of
@@ -241,7 +253,7 @@ mod tests {
             let base = group as f32 * 10.0;
             // Lanes 1 and 3 pass in even groups, all four in odd ones.
             let pass = if group % 2 == 0 { [0, !0, 0, !0] } else { [!0; 4] };
-            q.push(&lanes(&[base, base + 1.0, base + 2.0, base + 3.0]), 3, all, &pass, |k| group as usize * 4 + k);
+            q.push(&lanes(&[base, base + 1.0, base + 2.0, base + 3.0]), 3, all, &pass, |k| group * 4 + k as u32);
             if q.is_nearly_full() {
                 taken.extend(drain(&mut q, false, all));
                 assert!(q.len < BLOCK);
@@ -261,7 +273,7 @@ mod tests {
     #[test]
     fn unread_varyings_stay_zero() {
         let mut q = FragmentQueue::new();
-        q.push(&lanes(&[1.0, 2.0, 3.0, 4.0]), 3, 0b010, &[!0; 4], |k| k);
+        q.push(&lanes(&[1.0, 2.0, 3.0, 4.0]), 3, 0b010, &[!0; 4], |k| k as u32);
         struct Check(usize);
         impl BlockShader for Check {
             fn shade(&mut self, v: &[Lanes<BLOCK>; MAX_VARYINGS], _: &[u32; BLOCK], count: usize) {

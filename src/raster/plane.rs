@@ -632,6 +632,10 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             let quad_x = quad_x_lanes::<C>(x);
             let at = |plane: &Plane| plane.quad_row_lanes_at::<C, L>(x, &quad_x, plane.row_term(rows.quad_y));
             let pixel = |k: usize| starts[k / C] + x as usize + k % C;
+            // The same indices as u32 lanes for the fragment queue, in a form that compiles to
+            // two broadcasts and an add rather than an index per lane.
+            let bases = starts.map(|start| (start + x as usize) as u32);
+            let queued_pixel = |k: usize| bases[k / C] + (k % C) as u32;
             let mut depth = [0; L];
             let mut color = [[0; 4]; L];
             let whole = x as usize + C <= self.target.width;
@@ -653,7 +657,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     }
                 }
             }
-            if shade_lanes::<S, TEST, FLAT, L, true>(self.shader, interp, at, &rows, live, &mut depth, &mut color, (&mut self.queue, pixel)) {
+            if shade_lanes::<S, TEST, FLAT, L, true>(self.shader, interp, at, &rows, live, &mut depth, &mut color, (&mut self.queue, queued_pixel)) {
                 if whole {
                     for (half, &start) in starts.iter().enumerate() {
                         let (d, c) = self.target.group::<C>(start + x as usize);
@@ -750,6 +754,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             let first = (x0 - x).max(0) as usize;
             let end = ((x1 - x) as usize).min(L);
             let idx = row_start + x as usize;
+            let queued_pixel = |k: usize| idx as u32 + k as u32;
             let (below_end, below_first) = (&LANES_BELOW[end], &LANES_BELOW[first]);
             let mut live = [0; L];
             for (k, l) in live.iter_mut().enumerate() {
@@ -761,7 +766,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
                 // unchanged (they are in the same row, so no other thread owns them).
                 let (depth, color) = self.target.group::<L>(idx);
-                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, depth, color, (&mut self.queue, |k| idx + k));
+                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, depth, color, (&mut self.queue, queued_pixel));
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
@@ -771,7 +776,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                         color[k] = self.target.color[idx + k];
                     }
                 }
-                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, &mut depth, &mut color, (&mut self.queue, |k| idx + k));
+                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, &mut depth, &mut color, (&mut self.queue, queued_pixel));
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     if !queued::<S, FLAT>() {
@@ -947,7 +952,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usi
     live: [u32; L],
     depth: &mut [u32; L],
     color: &mut [[u8; 4]; L],
-    (queue, pixel): (&mut FragmentQueue, impl Fn(usize) -> usize),
+    (queue, pixel): (&mut FragmentQueue, impl Fn(usize) -> u32),
 ) -> bool {
     // `FRESH` (the walk over a small primitive's spans): read the primitive's planes and the
     // shader's state afresh for every group. Left to itself the compiler computes what every
@@ -1053,7 +1058,7 @@ fn queue_fragments<S: FragmentShader, const L: usize>(
     at: &impl Fn(&Plane) -> Lanes<L>,
     pass: &[u32; L],
     queue: &mut FragmentQueue,
-    pixel: impl Fn(usize) -> usize,
+    pixel: impl Fn(usize) -> u32,
 ) {
     const { assert!(!S::QUEUED || S::READS > 0, "a queued shader reads a fixed count of varyings") };
     let n = varyings_read::<S>(interp);
