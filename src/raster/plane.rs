@@ -898,7 +898,8 @@ impl<S: FragmentShader, const L: usize> BlockShader for ShadeBlocks<'_, S, L> {
             let lanes = if part * L + L <= count { L } else { count.saturating_sub(part * L) };
             // Without a colour mask (as good as always) the old colours are not read.
             let unmasked = self.write == !0;
-            let last = pixels[..L].iter().fold(0, |last, &p| last.max(p)) as usize;
+            let block: &[u32; L] = pixels[..L].try_into().expect("L pixels");
+            let last = simd::largest_lane(block) as usize;
             if unmasked && lanes == L && last < self.color.len() {
                 // One bounds check for the block rather than one a lane; in lane order, as
                 // below (two fragments of a block may be at one pixel: the later one wins).

@@ -157,6 +157,19 @@ pub(crate) fn lane_bits<const L: usize>(mask: &[u32; L]) -> u32 {
     mask.iter().enumerate().fold(0, |bits, (k, &m)| bits | (m & 1) << k)
 }
 
+/// The largest of the lanes `v`: in AVX2 for 8 lanes (as in `plane_lanes`), else one by one.
+#[inline(always)]
+pub(crate) fn largest_lane<const L: usize>(v: &[u32; L]) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if L == 8 {
+            // SAFETY: as in `plane_lanes`.
+            return unsafe { avx2::largest(cast(*v)) };
+        }
+    }
+    v.iter().fold(0, |largest, &x| largest.max(x))
+}
+
 /// Reinterprets between equally sized plain arrays and vectors (the callers check the lane
 /// count first, which makes the sizes equal).
 #[inline(always)]
@@ -245,6 +258,15 @@ mod sse2 {
 mod avx2 {
     use super::*;
     use crate::raster::DEPTH_MAX;
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn largest(v: __m256i) -> u32 {
+        let four = _mm_max_epu32(_mm256_castsi256_si128(v), _mm256_extracti128_si256::<1>(v));
+        let two = _mm_max_epu32(four, _mm_shuffle_epi32::<0b1110>(four));
+        let one = _mm_max_epu32(two, _mm_shuffle_epi32::<0b0001>(two));
+        _mm_cvtsi128_si32(one) as u32
+    }
 
     #[inline]
     #[target_feature(enable = "avx2")]
