@@ -369,4 +369,31 @@ mod tests {
             }
         }
     }
+
+    /// `largest_lane` bounds the block writes of queued shading (which then store unchecked):
+    /// its AVX2 version must give the scalar maximum, high bit set or not, wherever it lies.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_largest_lane_in_avx2_is_the_scalar_maximum() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return eprintln!("no AVX2 on this CPU: the 8-lane path is never taken here");
+        }
+        let mut state = 0x2545_f491u32;
+        for round in 0..20_000 {
+            let mut v = [0u32; 8];
+            for x in &mut v {
+                state ^= state << 13;
+                state ^= state >> 17;
+                state ^= state << 5;
+                // Small indices, and now and then ones past 2^31 (compared unsigned).
+                *x = if state % 7 == 0 { state } else { state >> 12 };
+            }
+            v[round % 8] = v[round % 8].max(u32::MAX - round as u32 % 3 * 0x8000_0000);
+            let expected = v.iter().copied().max().unwrap_or(0);
+            // SAFETY: the CPU has AVX2.
+            assert_eq!(unsafe { avx2::largest(cast(v)) }, expected, "{v:?}");
+            let small = v.map(|x| x >> 8);
+            assert_eq!(unsafe { avx2::largest(cast(small)) }, small.iter().copied().max().unwrap_or(0), "{small:?}");
+        }
+    }
 }
