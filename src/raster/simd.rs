@@ -388,7 +388,8 @@ mod tests {
                 // Small indices, and now and then ones past 2^31 (compared unsigned).
                 *x = if state % 7 == 0 { state } else { state >> 12 };
             }
-            v[round % 8] = v[round % 8].max(u32::MAX - round as u32 % 3 * 0x8000_0000);
+            // A large value in every lane in turn: at, just past and just below 2^31, and the top.
+            v[round % 8] = v[round % 8].max([u32::MAX, 0x8000_0000, 0x7FFF_FFFF][round % 3]);
             let expected = v.iter().copied().max().unwrap_or(0);
             // SAFETY: the CPU has AVX2.
             assert_eq!(unsafe { avx2::largest(cast(v)) }, expected, "{v:?}");
