@@ -32,6 +32,7 @@ pub use presented::PresentedFrame;
 pub use line_stipple::{LineStipple, StippleCounter};
 pub use pixels::{write_pixel_fragment, write_pixel_stencil, PixelFragment};
 pub use plane::{Lanes, LANES};
+pub(crate) use plane::has_avx2;
 pub use primitives::Rasterizer;
 
 /// How many varyings a vertex carries at most (colour, secondary colour, eye position and normal

@@ -440,6 +440,32 @@ pub(crate) mod fixtures {
         (s, e)
     }
 
+    /// Three directional lights (the last without a specular colour), an infinite viewer,
+    /// separate specular, an emissive material of the largest shininess and a global ambient:
+    /// the block shader's general case.
+    pub fn directional_lights(r: &mut Random) -> (LightingState, LightEnables) {
+        let (mut s, mut e) = bench_like();
+        s.model.ambient = material_colour(r) * 0.3;
+        s.model.separate_specular = true;
+        s.materials[FRONT] = Material {
+            ambient: material_colour(r),
+            diffuse: material_colour(r),
+            specular: material_colour(r),
+            emission: material_colour(r) * 0.2,
+            shininess: 128.0,
+            ..s.materials[FRONT]
+        };
+        for i in 1..3 {
+            e.lights[i] = true;
+            let light = &mut s.lights[i];
+            light.ambient = material_colour(r) * 0.3;
+            light.diffuse = material_colour(r);
+            light.specular = if i == 2 { Vec4::new(0.0, 0.0, 0.0, 1.0) } else { material_colour(r) };
+            light.position = Vec4::new(r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(-1.0, 2.0), 0.0);
+        }
+        (s, e)
+    }
+
     pub fn colour_material() -> (LightingState, LightEnables) {
         let (s, mut e) = bench_like();
         e.color_material = true;

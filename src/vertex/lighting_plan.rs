@@ -17,6 +17,8 @@ use super::{LightingState, LitColors, Material, Tracked, BACK, FRONT, MAX_LIGHTS
 use glam::{Vec3, Vec4};
 use std::array::from_fn;
 
+#[path = "lighting_directional.rs"]
+mod directional;
 #[path = "lighting_lanes.rs"]
 mod lanes;
 #[path = "pixel_shader.rs"]

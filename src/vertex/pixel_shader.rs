@@ -7,6 +7,7 @@
 //! vary per fragment) takes the scalar path per lane.
 
 use super::lanes::{clamp_unit, unit_or_zero_lanes};
+use super::directional::DirectionalFront;
 use super::{LightingPlan, BACK, FRONT};
 use crate::raster::{FragmentShader, Lanes, MAX_VARYINGS};
 use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
@@ -19,6 +20,9 @@ pub struct PixelLightingShader {
     pub back_facing: bool,
     /// The plan's lanes read the normal alone ([`READS_NORMAL`]).
     normal_only: bool,
+    /// The plan reduced for the AVX2 block shader, where it reduces and this shader lights
+    /// the front face.
+    directional: Option<DirectionalFront>,
 }
 
 /// What the lanes of a plan with directional lights and an infinite viewer (GL's defaults)
@@ -30,7 +34,9 @@ const READS_NORMAL: u32 = 0b111 << EYE_NORMAL;
 impl PixelLightingShader {
     pub fn new(plan: Arc<LightingPlan>, back_facing: bool) -> Self {
         let normal_only = plan.lights_in_lanes() && !plan.reads_eye_position();
-        PixelLightingShader { plan, back_facing, normal_only }
+        let front = !(back_facing && plan.two_sided());
+        let directional = if front { plan.directional_front() } else { None };
+        PixelLightingShader { plan, back_facing, normal_only, directional }
     }
 }
 
@@ -57,6 +63,14 @@ impl FragmentShader for PixelLightingShader {
 
     #[inline(always)]
     fn shade_lanes<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], count: usize, rgba: &mut [Lanes<L>; 4]) {
+        #[cfg(target_arch = "x86_64")]
+        if let (8, Some(directional), true) = (L, &self.directional, crate::raster::has_avx2()) {
+            // SAFETY: L is 8, so these are the same types; the CPU runs AVX2.
+            unsafe {
+                let normal = &*(v[EYE_NORMAL..EYE_NORMAL + 3].as_ptr() as *const [Lanes<8>; 3]);
+                return directional.shade_avx2(normal, &mut *(rgba as *mut [Lanes<L>; 4] as *mut [Lanes<8>; 4]));
+            }
+        }
         if self.plan.lights_in_lanes() {
             self.plan.shade_pixel_lanes(v, self.back_facing, rgba)
         } else {
@@ -108,6 +122,7 @@ impl LightingPlan {
 #[cfg(test)]
 mod tests {
     use super::super::lanes::fixtures::*;
+    use crate::vertex::lighting::{LightEnables, LightingState};
     use super::*;
     use std::array::from_fn;
 
@@ -152,6 +167,7 @@ mod tests {
         let mut r = Random(0x9E37_79B9_7F4A_7C15);
         let plans = [
             ("bench-like", bench_like()),
+            ("directional lights", directional_lights(&mut r)),
             ("several lights", several_lights(&mut r)),
             ("two-sided", two_sided(&mut r)),
             ("colour material", colour_material()),
@@ -168,6 +184,24 @@ mod tests {
             }
         }
         assert!(fewer.contains(&true) && fewer.contains(&false), "both sets of varyings are tested");
+    }
+
+    #[test]
+    fn directional_lights_seen_from_afar_take_the_block_shader() {
+        let mut r = Random(0x3C6E_F372_FE94_F82B);
+        let takes = |(state, enables): (LightingState, LightEnables), back_facing: bool| {
+            PixelLightingShader::new(Arc::new(LightingPlan::new(&state, &enables)), back_facing).directional.is_some()
+        };
+        assert!(takes(bench_like(), false) && takes(bench_like(), true), "one-sided: both facings light the front");
+        assert!(takes(directional_lights(&mut r), false));
+        // Two-sided: the front only (shininess 0 there, an integer).
+        assert!(takes(two_sided(&mut r), false) && !takes(two_sided(&mut r), true));
+        assert!(!takes(several_lights(&mut r), false), "positional lights");
+        assert!(!takes(matte_local_viewer(), false), "a local viewer");
+        assert!(!takes(colour_material(), false), "colour material");
+        let (mut state, enables) = bench_like();
+        state.materials[FRONT].shininess = 12.5;
+        assert!(!takes((state, enables), false), "a fractional shininess");
     }
 
     #[test]
