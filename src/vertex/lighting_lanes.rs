@@ -353,6 +353,20 @@ pub(crate) mod fixtures {
         Vec4::new(r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0))
     }
 
+    /// Random colours for a material (a little emission) of `shininess`; the rest of `base`.
+    fn random_material(r: &mut Random, shininess: f32, base: Material) -> Material {
+        let (ambient, diffuse, specular) = (material_colour(r), material_colour(r), material_colour(r));
+        Material { ambient, diffuse, specular, emission: material_colour(r) * 0.2, shininess, ..base }
+    }
+
+    /// Random colours (a dim ambient) for `light`, at `position`.
+    fn random_light(r: &mut Random, light: &mut crate::vertex::lighting::Light, position: Vec4) {
+        light.ambient = material_colour(r) * 0.3;
+        light.diffuse = material_colour(r);
+        light.specular = material_colour(r);
+        light.position = position;
+    }
+
     /// One white directional light with a white specular material of shininess 40: the `phong`
     /// bench scene's plan.
     pub fn bench_like() -> (LightingState, LightEnables) {
@@ -391,21 +405,11 @@ pub(crate) mod fixtures {
     /// fractional exponent, one attenuated); local viewer and separate specular.
     pub fn several_lights(r: &mut Random) -> (LightingState, LightEnables) {
         let (mut s, mut e) = bench_like();
-        s.materials[FRONT] = Material {
-            ambient: material_colour(r),
-            diffuse: material_colour(r),
-            specular: material_colour(r),
-            emission: material_colour(r) * 0.2,
-            shininess: 17.0,
-            ..s.materials[FRONT]
-        };
+        s.materials[FRONT] = random_material(r, 17.0, s.materials[FRONT]);
         for i in 1..4 {
             e.lights[i] = true;
-            let light = &mut s.lights[i];
-            light.ambient = material_colour(r) * 0.3;
-            light.diffuse = material_colour(r);
-            light.specular = material_colour(r);
-            light.position = Vec4::new(r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(-4.0, 2.0), 1.0);
+            let position = Vec4::new(r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(-4.0, 2.0), 1.0);
+            random_light(r, &mut s.lights[i], position);
         }
         s.lights[1].attenuation = Vec3::new(0.5, 0.2, 0.05);
         s.lights[2].spot_cutoff = 60.0;
@@ -447,22 +451,13 @@ pub(crate) mod fixtures {
         let (mut s, mut e) = bench_like();
         s.model.ambient = material_colour(r) * 0.3;
         s.model.separate_specular = true;
-        s.materials[FRONT] = Material {
-            ambient: material_colour(r),
-            diffuse: material_colour(r),
-            specular: material_colour(r),
-            emission: material_colour(r) * 0.2,
-            shininess: 128.0,
-            ..s.materials[FRONT]
-        };
+        s.materials[FRONT] = random_material(r, 128.0, s.materials[FRONT]);
         for i in 1..3 {
             e.lights[i] = true;
-            let light = &mut s.lights[i];
-            light.ambient = material_colour(r) * 0.3;
-            light.diffuse = material_colour(r);
-            light.specular = if i == 2 { Vec4::new(0.0, 0.0, 0.0, 1.0) } else { material_colour(r) };
-            light.position = Vec4::new(r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(-1.0, 2.0), 0.0);
+            let position = Vec4::new(r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(-1.0, 2.0), 0.0);
+            random_light(r, &mut s.lights[i], position);
         }
+        s.lights[2].specular = Vec4::new(0.0, 0.0, 0.0, 1.0);
         (s, e)
     }
 
