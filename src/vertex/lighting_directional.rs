@@ -3,8 +3,8 @@
 //!
 //! The lanes code (`lighting_lanes.rs`) expresses the equation for any plan as loops over
 //! lanes that the compiler turns into vector code; for a block of queued fragments that came to
-//! some 280 instructions, with the plan's general case (positional lights, attenuation, faces)
-//! walked for every block and half of the vector registers spilled. Here the plan is reduced
+//! some 230 instructions (here about 170), with the plan's general case (positional lights,
+//! attenuation, faces) walked for every block and half of the vector registers spilled. Here the plan is reduced
 //! once per state to splatted constants, and the same f32 (and, for the power, f64) operations
 //! are issued in the same order, so every lane has the bits the lanes code gives it (a test
 //! compares them).
