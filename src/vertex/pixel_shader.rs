@@ -3,8 +3,10 @@
 //!
 //! The rasterizer hands it L fragments at once. For plans without colour material the equation
 //! is evaluated for all L lanes together (`lighting_lanes.rs`), with exactly the bits
-//! [`LightingPlan::shade_pixel`] gives each fragment. Colour material (whose material colours
-//! vary per fragment) takes the scalar path per lane.
+//! [`LightingPlan::shade_pixel`] gives each fragment; a block of 8 under GL's default lighting
+//! model (directional lights, an infinite viewer) on the front face goes through the same
+//! operations written out in AVX2 (`lighting_directional.rs`). Colour material (whose material
+//! colours vary per fragment) takes the scalar path per lane.
 
 use super::lanes::{clamp_unit, unit_or_zero_lanes};
 use super::directional::DirectionalFront;
