@@ -9,7 +9,7 @@
 //! are issued in the same order, so every lane has the bits the lanes code gives it (a test
 //! compares them).
 
-use super::{libm_pow, Geometry, LightingPlan, FRONT};
+use super::{pow_unsettled_lanes, Geometry, LightingPlan, FRONT, POW_MARGIN};
 use crate::raster::Lanes;
 
 /// 8 copies of a value, for a vector operand read from memory.
@@ -142,7 +142,6 @@ impl DirectionalFront {
     #[inline]
     unsafe fn power_avx2(&self, x: std::arch::x86_64::__m256) -> std::arch::x86_64::__m256 {
         use std::arch::x86_64::*;
-        const MARGIN: f64 = 1.0 / (1u64 << 40) as f64;
         let mut base = [_mm256_cvtps_pd(_mm256_castps256_ps128(x)), _mm256_cvtps_pd(_mm256_extractf128_ps::<1>(x))];
         let mut power = [_mm256_set1_pd(1.0); 2];
         let mut bits = self.power;
@@ -160,7 +159,7 @@ impl DirectionalFront {
             let halves = power.map(|p| _mm256_cvtpd_ps(_mm256_mul_pd(p, factor)));
             _mm256_set_m128(halves[1], halves[0])
         };
-        let (low, high) = (rounded(1.0 - MARGIN), rounded(1.0 + MARGIN));
+        let (low, high) = (rounded(1.0 - POW_MARGIN), rounded(1.0 + POW_MARGIN));
         let settled = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_EQ_OQ>(low, high));
         if settled == 0xff {
             return low;
@@ -168,18 +167,16 @@ impl DirectionalFront {
         self.unsettled_powers(x, low, settled)
     }
 
-    /// The lanes of [`Self::power_avx2`] too near an f32 rounding boundary, through libm.
+    /// The lanes of [`Self::power_avx2`] too near an f32 rounding boundary, through libm (as
+    /// pow_lanes takes them).
     #[cfg(target_arch = "x86_64")]
     #[cold]
     #[inline(never)]
     fn unsettled_powers(&self, x: std::arch::x86_64::__m256, low: std::arch::x86_64::__m256, settled: i32) -> std::arch::x86_64::__m256 {
         // SAFETY: plain reinterpretations of 8 f32 lanes.
         let (x, mut result): (Lanes<8>, Lanes<8>) = unsafe { (std::mem::transmute(x), std::mem::transmute(low)) };
-        for k in 0..8 {
-            if settled & (1 << k) == 0 {
-                result[k] = libm_pow(x[k], self.power as f32);
-            }
-        }
+        let settled: [bool; 8] = std::array::from_fn(|k| settled & (1 << k) != 0);
+        pow_unsettled_lanes(&x, self.power as f32, &settled, &mut result);
         // SAFETY: as above.
         unsafe { std::mem::transmute(result) }
     }
@@ -202,8 +199,7 @@ mod tests {
                 base *= base;
             }
         }
-        let margin = 1.0 / (1u64 << 40) as f64;
-        (product * (1.0 - margin)) as f32 == (product * (1.0 + margin)) as f32
+        (product * (1.0 - POW_MARGIN)) as f32 == (product * (1.0 + POW_MARGIN)) as f32
     }
 
     /// The block shader's power, against libm for every integer shininess on values where a
@@ -224,7 +220,7 @@ mod tests {
                 // SAFETY (both): the CPU runs AVX2; plain reinterpretations of 8 f32 lanes.
                 let fast: Lanes<8> = unsafe { std::mem::transmute(face.power_avx2(std::mem::transmute(x))) };
                 for k in 0..8 {
-                    let exact = libm_pow(x[k], power as f32);
+                    let exact = super::super::libm_pow(x[k], power as f32);
                     assert_eq!(fast[k].to_bits(), exact.to_bits(), "{}^{power}", x[k]);
                     through_libm += !settles(x[k], power) as u32;
                 }

@@ -399,6 +399,10 @@ fn libm_pow(x: f32, y: f32) -> f32 {
     (x as f64).powf(y as f64) as f32
 }
 
+/// The relative margin around a power by repeated squaring (within 2^-46 of the exact value)
+/// inside which it must round to one f32 to be taken instead of libm's (see [`pow_lanes`]).
+const POW_MARGIN: f64 = 1.0 / (1u64 << 40) as f64;
+
 /// [`libm_pow`] for L values and one exponent, bit for bit.
 ///
 /// An integer exponent n in 0..=128 (every shininess and spot exponent lecture code sets) is
@@ -410,7 +414,6 @@ fn libm_pow(x: f32, y: f32) -> f32 {
 /// once in 2^16 values) does the lane call libm.
 #[inline(always)]
 fn pow_lanes<const L: usize>(x: &[f32; L], exponent: f32) -> [f32; L] {
-    const MARGIN: f64 = 1.0 / (1u64 << 40) as f64;
     let n = exponent as u32;
     if n as f32 != exponent || n > 128 {
         return from_fn(|k| libm_pow(x[k], exponent));
@@ -430,8 +433,8 @@ fn pow_lanes<const L: usize>(x: &[f32; L], exponent: f32) -> [f32; L] {
     // Plain loops: through from_fn the conversions and comparisons were made lane by lane.
     let (mut low, mut high, mut settled) = ([0.0f32; L], [0.0f32; L], [false; L]);
     for k in 0..L {
-        low[k] = (power[k] * (1.0 - MARGIN)) as f32;
-        high[k] = (power[k] * (1.0 + MARGIN)) as f32;
+        low[k] = (power[k] * (1.0 - POW_MARGIN)) as f32;
+        high[k] = (power[k] * (1.0 + POW_MARGIN)) as f32;
     }
     let mut all_settled = true;
     for k in 0..L {
