@@ -384,12 +384,22 @@ fn mask(cond: bool) -> u32 {
 
 /// The pixels `x0..x1` of one row (none when `x0 >= x1`).
 #[derive(Clone, Copy, Debug)]
-struct RowSpan {
-    x0: i32,
-    x1: i32,
+pub(crate) struct RowSpan {
+    pub x0: i32,
+    pub x1: i32,
 }
 
 impl RowSpan {
+    /// No pixel, and out of the way of the other row's span when a quad row's two spans are
+    /// joined (the least `x0`, the largest `x1`); far enough from i32's ends that a width
+    /// computed from it does not overflow.
+    pub(crate) const EMPTY: RowSpan = RowSpan { x0: 1 << 30, x1: -(1 << 30) };
+
+    #[inline(always)]
+    fn is_empty(&self) -> bool {
+        self.x0 >= self.x1
+    }
+
     /// Long enough to fill the groups of one row: such rows are shaded one at a time.
     #[inline(always)]
     fn is_long(&self) -> bool {
@@ -414,17 +424,35 @@ fn quad_row_live<const C: usize, const L: usize>(x: i32, top: RowSpan, bottom: R
     })
 }
 
-/// The span loop of [`FragmentSink::spans`] for the common fragment operations. A span of an
-/// even row is held back until the next span shows whether the odd row below it (the other row
-/// of its quads) is covered too; both rows are then shaded together, a quad row at a time,
-/// which fills the lanes better than two short spans do and pays the per-span work once.
-/// `WIDE`: the CPU has AVX2.
+/// The span loop of [`FragmentSink::spans`] for the common fragment operations. Where both
+/// rows of a quad row are covered, they are shaded together, a quad row at a time, which fills
+/// the lanes better than two short spans do and pays the per-span work once. With AVX2 the
+/// primitive hands its spans over a quad row at a time ([`Spans::each_quad_row`], without a
+/// branch per row); otherwise a span of an even row is held back until the next span shows
+/// whether the odd row below it is covered too. `WIDE`: the CPU has AVX2.
 struct QuadRowWalk<'w, 'a, S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> {
     sink: &'w mut FragmentSink<'a, S>,
     interp: &'w Interpolants,
     prim: PrimitiveTerms,
     /// An even row's span, waiting for the row below it.
     held: Option<(i32, RowSpan)>,
+}
+
+impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> QuadRowVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT> {
+    /// The same choice as [`SpanVisitor::span`] makes, for spans handed over in pairs.
+    #[inline(always)]
+    fn quad_row(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
+        let both = !top.is_empty() && !bottom.is_empty();
+        if both && !(top.is_long() && bottom.is_long()) {
+            return self.sink.quad_row::<TEST, WIDE, FLAT>(self.interp, self.prim, top_row, top, bottom);
+        }
+        if !top.is_empty() {
+            self.sink.one_row::<TEST, WIDE, FLAT>(self.interp, self.prim, top_row, top);
+        }
+        if !bottom.is_empty() {
+            self.sink.one_row::<TEST, WIDE, FLAT>(self.interp, self.prim, top_row + 1, bottom);
+        }
+    }
 }
 
 impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> SpanVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT> {
@@ -465,6 +493,21 @@ pub(crate) trait Spans {
     /// Whether the primitive is so tall that its spans are likely long: a hint for choosing
     /// the span loop (any answer gives the same pixels).
     fn is_tall(&self) -> bool;
+
+    /// Calls `visitor.quad_row(top_row, top, bottom)`, top to bottom, for every quad row (an
+    /// even raster row and the one below it) where either row has a span inside `clip`, with
+    /// the same spans as [`Spans::each_span`] gives (clipped; a row without one gets
+    /// [`RowSpan::EMPTY`]), and returns true; or, where the primitive's spans are not laid
+    /// out for it, does nothing and returns false.
+    ///
+    /// # Safety
+    /// The CPU has AVX2.
+    unsafe fn each_quad_row(&self, clip: RasterClip, visitor: &mut impl QuadRowVisitor) -> bool;
+}
+
+/// What is done with each quad row of a primitive (see [`Spans::each_quad_row`]).
+pub(crate) trait QuadRowVisitor {
+    fn quad_row(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan);
 }
 
 /// Primitives of at least this many rows are [`Spans::is_tall`].
@@ -583,6 +626,10 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     fn walk<const TEST: u8, const WIDE: bool, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
         let clip = self.clip;
         let mut walk = QuadRowWalk::<S, TEST, WIDE, FLAT> { sink: self, interp, prim, held: None };
+        // SAFETY: WIDE: the CPU has AVX2.
+        if WIDE && !rows_only() && unsafe { spans.each_quad_row(clip, &mut walk) } {
+            return;
+        }
         spans.each_span(clip, &mut walk);
         if let Some((row, span)) = walk.held {
             self.one_row::<TEST, WIDE, FLAT>(interp, prim, row, span);

@@ -8,7 +8,7 @@
 //! Both tests are done the way softpipe does them in f32, which makes shared edges watertight:
 //! the two triangles on either side of an edge compute the same edge crossing for each row.
 
-use super::plane::{read_range, reads_fewer, FragmentSink, Interpolants, Plane, RasterClip, SpanVisitor, Spans, TALL_ROWS};
+use super::plane::{read_range, reads_fewer, FragmentSink, Interpolants, Plane, QuadRowVisitor, RasterClip, RowSpan, SpanVisitor, Spans, TALL_ROWS};
 use super::simd;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
@@ -752,6 +752,103 @@ impl Spans for Coverage {
             }
         }
     }
+
+    #[inline(always)]
+    unsafe fn each_quad_row(&self, clip: RasterClip, visitor: &mut impl QuadRowVisitor) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            let Some(rows) = self.contiguous_rows(&clip) else { return false };
+            avx2::each_quad_row(self, rows, clip, visitor);
+            true
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = (clip, visitor);
+            false
+        }
+    }
+}
+
+/// The rows of a [`Coverage`] whose halves follow each other (the second starting where the
+/// first ends, as they always do inside `SIMD_SETUP_REACH`), clipped: `begin..end`, and the
+/// second half's first row. Every row number here lies inside the clip rectangle's range.
+#[derive(Clone, Copy, Debug)]
+struct ContiguousRows {
+    begin: i32,
+    end: i32,
+    /// The second half's first row (the first half's rows lie before it).
+    split: i32,
+}
+
+impl Coverage {
+    /// The coverage's rows as [`ContiguousRows`], or `None` where the halves do not follow
+    /// each other (only for coordinates far outside the set-up's reach).
+    #[inline(always)]
+    fn contiguous_rows(&self, clip: &RasterClip) -> Option<ContiguousRows> {
+        let [(first, _, first_rows), (second, _, second_rows)] = &self.halves;
+        let (first_row, split) = (first.first_row as i64, second.first_row as i64);
+        if *first_rows < 0 || *second_rows < 0 || split != first_row + *first_rows as i64 {
+            return None;
+        }
+        let begin = (clip.min_y as i64).max(first_row);
+        let end = (clip.max_y as i64).min(split + *second_rows as i64).max(begin);
+        // begin..end lies inside the clip's rows; the split is kept in them too.
+        let split = split.clamp(begin, end);
+        Some(ContiguousRows { begin: begin as i32, end: end as i32, split: split as i32 })
+    }
+}
+
+/// [`Spans::each_quad_row`] for a [`Coverage`]: the columns of 8 rows at a time, each lane
+/// doing exactly what [`sse2::EdgePair::columns`] does for its row (the same operations, so
+/// the same bits), without a branch per row.
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::{ContiguousRows, Coverage, QuadRowVisitor, RasterClip, RowSpan};
+    use std::arch::x86_64::*;
+
+    /// # Safety
+    /// The CPU has AVX2.
+    #[inline(always)]
+    pub(super) unsafe fn each_quad_row(coverage: &Coverage, rows: ContiguousRows, clip: RasterClip, visitor: &mut impl QuadRowVisitor) {
+        let [(left0, right0, _), (left1, right1, _)] = &coverage.halves;
+        // A half's rows count from its left edge's first row, for both its edges.
+        let split = _mm256_set1_epi32(rows.split);
+        let pick = |in_second: __m256, a: f32, b: f32| _mm256_blendv_ps(_mm256_set1_ps(a), _mm256_set1_ps(b), in_second);
+        let (low, high) = (_mm256_set1_ps(-2_147_483_648.0), _mm256_set1_ps(2_147_483_520.0));
+        let column = |x: __m256| _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(x, low), high));
+        let (begin, end) = (_mm256_set1_epi32(rows.begin), _mm256_set1_epi32(rows.end));
+        let (min_x, max_x) = (_mm256_set1_epi32(clip.min_x), _mm256_set1_epi32(clip.max_x));
+        let (empty_x0, empty_x1) = (_mm256_set1_epi32(RowSpan::EMPTY.x0), _mm256_set1_epi32(RowSpan::EMPTY.x1));
+        let mut y = rows.begin & !1;
+        while y < rows.end {
+            let row = _mm256_add_epi32(_mm256_set1_epi32(y), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+            let second = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_add_epi32(row, _mm256_set1_epi32(1)), split));
+            let first_row = _mm256_castps_si256(_mm256_blendv_ps(
+                _mm256_castsi256_ps(_mm256_set1_epi32(left0.first_row)),
+                _mm256_castsi256_ps(_mm256_set1_epi32(left1.first_row)),
+                second,
+            ));
+            let i = _mm256_cvtepi32_ps(_mm256_sub_epi32(row, first_row));
+            let left = column(_mm256_add_ps(pick(second, left0.start_x, left1.start_x), _mm256_mul_ps(i, pick(second, left0.dxdy, left1.dxdy))));
+            let right = column(_mm256_add_ps(pick(second, right0.start_x, right1.start_x), _mm256_mul_ps(i, pick(second, right0.dxdy, right1.dxdy))));
+            let (x0, x1) = (_mm256_max_epi32(left, min_x), _mm256_min_epi32(right, max_x));
+            let in_rows = _mm256_andnot_si256(_mm256_cmpgt_epi32(begin, row), _mm256_cmpgt_epi32(end, row));
+            let live = _mm256_and_si256(in_rows, _mm256_cmpgt_epi32(x1, x0));
+            let mut x0s = [0i32; 8];
+            let mut x1s = [0i32; 8];
+            _mm256_storeu_si256(x0s.as_mut_ptr() as *mut __m256i, _mm256_blendv_epi8(empty_x0, x0, live));
+            _mm256_storeu_si256(x1s.as_mut_ptr() as *mut __m256i, _mm256_blendv_epi8(empty_x1, x1, live));
+            let rows_live = _mm256_movemask_ps(_mm256_castsi256_ps(live)) as u32;
+            // One bit per quad row (its top row's) where either row has a span.
+            let mut quads = (rows_live | rows_live >> 1) & 0x55;
+            while quads != 0 {
+                let k = quads.trailing_zeros() as usize;
+                visitor.quad_row(y + k as i32, RowSpan { x0: x0s[k], x1: x1s[k] }, RowSpan { x0: x0s[k + 1], x1: x1s[k + 1] });
+                quads &= quads - 1;
+            }
+            y += 8;
+        }
+    }
 }
 
 #[cfg(test)]
@@ -898,6 +995,33 @@ mod tests {
         spans
     }
 
+    /// The spans `each_quad_row` hands over, in the order given (`None` where it declines, or
+    /// without AVX2), checking that each call is one quad row below the last with a span in it.
+    fn quad_row_spans_of(coverage: &Coverage, clip: RasterClip) -> Option<Vec<(i32, i32, i32)>> {
+        struct Collect(Vec<(i32, i32, i32)>, Option<i32>);
+        impl QuadRowVisitor for Collect {
+            fn quad_row(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
+                assert_eq!(top_row & 1, 0, "{top_row} is a quad row's top");
+                assert!(self.1.is_none_or(|last| top_row > last), "quad rows in order");
+                assert!(top.x0 < top.x1 || bottom.x0 < bottom.x1, "a quad row with a span");
+                self.1 = Some(top_row);
+                for (row, span) in [(top_row, top), (top_row + 1, bottom)] {
+                    if span.x0 < span.x1 {
+                        self.0.push((row, span.x0, span.x1));
+                    } else {
+                        assert_eq!((span.x0, span.x1), (RowSpan::EMPTY.x0, RowSpan::EMPTY.x1));
+                    }
+                }
+            }
+        }
+        if !crate::raster::has_avx2() {
+            return None;
+        }
+        let mut collect = Collect(Vec::new(), None);
+        // SAFETY: the CPU has AVX2.
+        unsafe { coverage.each_quad_row(clip, &mut collect) }.then_some(collect.0)
+    }
+
     /// The spans walked one edge at a time with `Walk::column`.
     fn scalar_spans_of(coverage: &Coverage, clip: RasterClip) -> Vec<(i32, i32, i32)> {
         let mut spans = Vec::new();
@@ -925,7 +1049,7 @@ mod tests {
             seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
             (seed >> 8) as f32 / (1u32 << 24) as f32
         };
-        let (mut compared, mut spans) = (0, 0);
+        let (mut compared, mut spans, mut by_quad_row) = (0, 0, 0);
         for i in 0..300_000 {
             let centre = 4.0 + rnd() * 40.0;
             let reach = [0.5, 1.0, 2.0, 8.0, 40.0][i % 5];
@@ -957,12 +1081,24 @@ mod tests {
                 let expected = coverage.any_span(clip);
                 // SAFETY: as above.
                 assert_eq!(unsafe { packed.any_span(clip) }, expected, "{xy:?} in {clip:?}");
-                assert_eq!(spans_of(&coverage, clip), scalar_spans_of(&coverage, clip), "spans of {xy:?} in {clip:?}");
+                let each = spans_of(&coverage, clip);
+                assert_eq!(each, scalar_spans_of(&coverage, clip), "spans of {xy:?} in {clip:?}");
+                let [(first, _, first_rows), (second, _, _)] = coverage.halves;
+                let halves_follow = second.first_row == first.first_row + first_rows;
+                match quad_row_spans_of(&coverage, clip) {
+                    Some(by_quad_rows) => {
+                        assert_eq!(by_quad_rows, each, "quad rows of {xy:?} in {clip:?}");
+                        by_quad_row += 1;
+                    }
+                    None => assert!(!halves_follow || !crate::raster::has_avx2(), "declined {xy:?}"),
+                }
                 compared += 1;
                 spans += expected as u32;
             }
         }
         assert!(spans > 20_000 && compared - spans > 20_000, "{spans} of {compared} with a span");
+        // The halves fail to follow each other only where a row count rounds (edge cases).
+        assert!(by_quad_row * 1000 > compared * 999 || !crate::raster::has_avx2(), "{by_quad_row} of {compared} by quad rows");
     }
 
     /// Every triangle that [`misses_every_pixel_centre`] drops draws nothing: random triangles
