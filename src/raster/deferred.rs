@@ -272,10 +272,11 @@ impl BandJob<'_, '_> {
         self.run_primitives::<S, true>(shader)
     }
 
-    /// The run's primitives drawn in turn; `SSE41` (set only where the CPU has AVX2, which
-    /// implies SSE4.1) lets the triangle set-up round with SSE4.1's instruction.
+    /// The run's primitives drawn in turn; `AVX2` (set where the CPU has it) lets the
+    /// triangle set-up round with SSE4.1's instruction and work out a small triangle's spans
+    /// in AVX2.
     #[inline(always)]
-    fn run_primitives<S: FragmentShader, const SSE41: bool>(self, shader: &S) {
+    fn run_primitives<S: FragmentShader, const AVX2: bool>(self, shader: &S) {
         let s = self.state;
         let stride = 4 + s.varying_count.min(MAX_VARYINGS);
         let height = self.target.height as f32;
@@ -294,7 +295,7 @@ impl BandJob<'_, '_> {
             match command.kind {
                 Kind::Triangle => {
                     let Some(f) = vertices(3) else { continue };
-                    into.raster_triangle::<SSE41>(&[point(f, 0), point(f, 1), point(f, 2)], shading);
+                    into.raster_triangle::<AVX2>(&[point(f, 0), point(f, 1), point(f, 2)], shading);
                 }
                 Kind::Line => {
                     let Some(f) = vertices(2) else { continue };

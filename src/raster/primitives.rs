@@ -80,14 +80,14 @@ impl<S: FragmentShader> DrawInto<'_, S> {
     }
 
     /// [`DrawInto::triangle`] for vertices already in raster space. Always inlined, so that a
-    /// band job compiled for AVX2 sets its triangles up in AVX2 too, with SSE4.1's rounding
-    /// when `SSE41` (which only a caller compiled for SSE4.1 may ask for). The clip rectangle
+    /// band job compiled for AVX2 sets its triangles up in AVX2 too, with the AVX2 set-up
+    /// when `AVX2` (which only a caller compiled for AVX2 may ask for). The clip rectangle
     /// is not tested for being empty here, once per triangle: a band job's never is, and
     /// [`DrawInto::triangle`] tests it.
     #[inline(always)]
-    pub fn raster_triangle<const SSE41: bool>(&mut self, points: &[RasterPoint; 3], shading: Shading) {
+    pub fn raster_triangle<const AVX2: bool>(&mut self, points: &[RasterPoint; 3], shading: Shading) {
         let count = self.count();
-        draw_binned_triangle::<S, SSE41>(points, shading, count, &mut self.sink, &mut self.batch);
+        draw_binned_triangle::<S, AVX2>(points, shading, count, &mut self.sink, &mut self.batch);
     }
 
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {

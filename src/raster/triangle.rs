@@ -279,17 +279,17 @@ pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Sh
 /// [`draw_triangle`] for a triangle binned by its rows, that may lie wholly outside the clip
 /// rectangle's (as in a band it was binned into for a neighbouring row): one whose rows all
 /// lie a pixel or more outside is skipped once its vertices are sorted, before any setup.
-/// `SSE41`: the caller is compiled for a CPU with SSE4.1 (see [`sse2::Setup::new`]). The
+/// `AVX2`: the caller is compiled for a CPU with AVX2 (and so SSE4.1: see [`sse2::Setup::new`]). The
 /// caller makes sure `sink.clip` is not empty (an empty one draws nothing, after the set-up).
 #[inline(always)]
-pub(crate) fn draw_binned_triangle<S: FragmentShader, const SSE41: bool>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
+pub(crate) fn draw_binned_triangle<S: FragmentShader, const AVX2: bool>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
     let clip = sink.clip;
     let p = sort_by_y(v);
     // NaNs compare false and go on to the setup, which rejects them.
     if p[2].y + 1.0 < clip.min_y as f32 || p[0].y - 1.0 > clip.max_y as f32 {
         return;
     }
-    draw_sorted::<S, SSE41>(&p, v, shading, varying_count, sink, Some(batch));
+    draw_sorted::<S, AVX2>(&p, v, shading, varying_count, sink, Some(batch));
 }
 
 /// How many set-up triangles a [`TriangleBatch`] holds. 16 since a band's runs of one state no
@@ -302,7 +302,7 @@ const BATCH: usize = 16;
 /// than once for each small triangle). Their order is kept, and [`TriangleBatch::flush`] must
 /// walk them before anything else draws into the same pixels.
 pub(crate) struct TriangleBatch {
-    items: [std::mem::MaybeUninit<(Interpolants, Coverage)>; BATCH],
+    items: [std::mem::MaybeUninit<(Interpolants, SetUpCoverage)>; BATCH],
     /// Items `..len` are written.
     len: usize,
 }
@@ -319,14 +319,14 @@ impl TriangleBatch {
             return;
         }
         // SAFETY: items `..len` are written (by `next`, before `commit` counted them).
-        let items = unsafe { std::slice::from_raw_parts(self.items.as_ptr() as *const (Interpolants, Coverage), self.len) };
+        let items = unsafe { std::slice::from_raw_parts(self.items.as_ptr() as *const (Interpolants, SetUpCoverage), self.len) };
         sink.spans_batch(items);
         self.len = 0;
     }
 
     /// The next item, holding `coverage` and planes to set up in place; `commit` keeps it.
     #[inline(always)]
-    fn next(&mut self, coverage: &Coverage) -> Option<&mut Interpolants> {
+    fn next(&mut self, coverage: &SetUpCoverage) -> Option<&mut Interpolants> {
         let slot = self.items.get_mut(self.len)?;
         let item = slot.write((Interpolants::empty(), *coverage));
         Some(&mut item.0)
@@ -344,7 +344,7 @@ impl TriangleBatch {
 
 /// Draws the triangle `v` with its vertices `p` sorted by [`sort_by_y`].
 #[inline(always)]
-fn draw_sorted<S: FragmentShader, const SSE41: bool>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
+fn draw_sorted<S: FragmentShader, const AVX2: bool>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
     let clip = sink.clip;
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
     // has no row in the other: neither needs its planes (nor its coverage stored).
@@ -354,9 +354,8 @@ fn draw_sorted<S: FragmentShader, const SSE41: bool>(p: &[&RasterPoint; 3], v: &
         if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
             // SAFETY: SSE2 is part of x86_64, and y is inside the reach.
             unsafe {
-                let Some(setup) = sse2::Setup::new::<SSE41>(p) else { return };
-                if setup.any_span(clip) {
-                    let (geometry, coverage) = setup.finish(p);
+                let Some(setup) = sse2::Setup::new::<AVX2>(p) else { return };
+                if let Some((geometry, coverage)) = finish_with_a_span::<AVX2>(&setup, p, clip) {
                     draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink, batch);
                 }
             }
@@ -365,14 +364,40 @@ fn draw_sorted<S: FragmentShader, const SSE41: bool>(p: &[&RasterPoint; 3], v: &
     }
     let Some((geometry, coverage)) = scalar_setup(p) else { return };
     if coverage.any_span(clip) {
-        draw_spans(p, v, &geometry, &coverage, shading, varying_count, sink, batch);
+        draw_spans(p, v, &geometry, &SetUpCoverage { coverage, first: None }, shading, varying_count, sink, batch);
     }
+}
+
+/// The planes' geometry and the coverage of a set-up triangle with a span inside `clip`, or
+/// `None` when it has none there. With `AVX2` the first rows' spans are worked out here, for
+/// the span walk, and tell whether there are any (the rows after them are looked at only when
+/// they have none).
+///
+/// # Safety
+/// The CPU has AVX2 when `AVX2`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn finish_with_a_span<const AVX2: bool>(setup: &sse2::Setup, p: &[&RasterPoint; 3], clip: RasterClip) -> Option<(PlaneGeometry, SetUpCoverage)> {
+    let rows = if AVX2 { setup.contiguous_rows(&clip) } else { None };
+    let first = match rows {
+        Some(rows) => {
+            let block = avx2::row_block(&setup.half_edges(), rows.begin & !1, rows, clip);
+            if block.quads == 0 && !(block.top + 8 < rows.end && setup.any_span(clip)) {
+                return None;
+            }
+            Some((rows, block))
+        }
+        None if setup.any_span(clip) => None,
+        None => return None,
+    };
+    let (geometry, coverage) = setup.finish(p);
+    Some((geometry, SetUpCoverage { coverage, first }))
 }
 
 /// Interpolates over the triangle's spans.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &Coverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
+fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &SetUpCoverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
     // The varyings the shader reads: the others' planes are not needed.
     let read = if reads_fewer(sink.shader) { S::FEWER_READS } else { !0 };
     if let Some(batch) = batch {
@@ -460,7 +485,8 @@ fn scalar_setup(p: &[&RasterPoint; 3]) -> Option<(PlaneGeometry, Coverage)> {
 /// conversions to integers differ, and agree for y inside [`SIMD_SETUP_REACH`].
 #[cfg(target_arch = "x86_64")]
 mod sse2 {
-    use super::{Coverage, PlaneGeometry, RasterClip, RasterPoint, Walk, PIXEL_OFFSET, WHOLE_FROM};
+    use super::avx2::HalfEdges;
+    use super::{ContiguousRows, Coverage, PlaneGeometry, RasterClip, RasterPoint, Walk, PIXEL_OFFSET, WHOLE_FROM};
     use std::arch::x86_64::*;
 
     /// The shuffle that takes lanes `a0`, `a1` of its first operand, then `b2`, `b3` of its
@@ -648,6 +674,22 @@ mod sse2 {
             }
         }
 
+        /// The rows as [`ContiguousRows`] (see there).
+        #[inline(always)]
+        pub(super) unsafe fn contiguous_rows(&self, clip: &RasterClip) -> Option<ContiguousRows> {
+            let first: [i32; 4] = std::mem::transmute(self.first_row);
+            let rows: [i32; 4] = std::mem::transmute(self.rows);
+            ContiguousRows::of([(first[0], rows[0]), (first[2], rows[2])], clip)
+        }
+
+        /// The edges as the AVX2 span walk takes them: each half's rows counted from its left
+        /// edge's first row, as `finish`'s coverage counts them.
+        #[cfg(target_arch = "x86_64")]
+        #[inline(always)]
+        pub(super) unsafe fn half_edges(&self) -> HalfEdges {
+            HalfEdges { start_x: self.start_x, dxdy: self.dxdy, first_row: _mm_shuffle_epi32::<{ lanes(0, 0, 2, 2) }>(self.first_row) }
+        }
+
         /// The planes' geometry and the coverage.
         #[inline(always)]
         pub(super) unsafe fn finish(&self, p: &[&RasterPoint; 3]) -> (PlaneGeometry, Coverage) {
@@ -758,7 +800,8 @@ impl Spans for Coverage {
         #[cfg(target_arch = "x86_64")]
         {
             let Some(rows) = self.contiguous_rows(&clip) else { return false };
-            avx2::each_quad_row(self, rows, clip, visitor);
+            let edges = avx2::HalfEdges::of(self);
+            avx2::each_quad_row_from(&edges, rows.begin & !1, rows, clip, visitor);
             true
         }
         #[cfg(not(target_arch = "x86_64"))]
@@ -770,31 +813,92 @@ impl Spans for Coverage {
 }
 
 /// The rows of a [`Coverage`] whose halves follow each other (the second starting where the
-/// first ends, as they always do inside `SIMD_SETUP_REACH`), clipped: `begin..end`, and the
-/// second half's first row. Every row number here lies inside the clip rectangle's range.
+/// first ends, as they always do inside `SIMD_SETUP_REACH` but for rare rounding), clipped:
+/// `begin..end`, and the second half's first row, kept inside those.
 #[derive(Clone, Copy, Debug)]
-struct ContiguousRows {
+pub(crate) struct ContiguousRows {
     begin: i32,
     end: i32,
-    /// The second half's first row (the first half's rows lie before it).
+    /// The rows from here on are the second half's (the first half's lie before it).
     split: i32,
 }
 
 impl Coverage {
     /// The coverage's rows as [`ContiguousRows`], or `None` where the halves do not follow
-    /// each other (only for coordinates far outside the set-up's reach).
+    /// each other.
     #[inline(always)]
     fn contiguous_rows(&self, clip: &RasterClip) -> Option<ContiguousRows> {
         let [(first, _, first_rows), (second, _, second_rows)] = &self.halves;
-        let (first_row, split) = (first.first_row as i64, second.first_row as i64);
-        if *first_rows < 0 || *second_rows < 0 || split != first_row + *first_rows as i64 {
+        ContiguousRows::of([(first.first_row, *first_rows), (second.first_row, *second_rows)], clip)
+    }
+}
+
+impl ContiguousRows {
+    /// From each half's first row and row count.
+    #[inline(always)]
+    fn of(halves: [(i32, i32); 2], clip: &RasterClip) -> Option<ContiguousRows> {
+        let [(first_row, first_rows), (split, second_rows)] = halves;
+        let (first_row, split) = (first_row as i64, split as i64);
+        if first_rows < 0 || second_rows < 0 || split != first_row + first_rows as i64 {
             return None;
         }
         let begin = (clip.min_y as i64).max(first_row);
-        let end = (clip.max_y as i64).min(split + *second_rows as i64).max(begin);
+        let end = (clip.max_y as i64).min(split + second_rows as i64).max(begin);
         // begin..end lies inside the clip's rows; the split is kept in them too.
         let split = split.clamp(begin, end);
         Some(ContiguousRows { begin: begin as i32, end: end as i32, split: split as i32 })
+    }
+}
+
+/// The spans of the 8 rows from the even row `top` (clipped; [`RowSpan::EMPTY`] in a row
+/// without one), and a bit for each quad row of them where either row has a span.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RowBlock {
+    x0: [i32; 8],
+    x1: [i32; 8],
+    top: i32,
+    /// Bit `2k`: rows `top + 2k` or `top + 2k + 1` have a span.
+    quads: u32,
+}
+
+/// A triangle's coverage as the set-up leaves it for the span walk: with its first rows' spans
+/// already worked out, where its halves follow each other (see [`ContiguousRows`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SetUpCoverage {
+    coverage: Coverage,
+    first: Option<(ContiguousRows, RowBlock)>,
+}
+
+impl Spans for SetUpCoverage {
+    #[inline(always)]
+    fn is_tall(&self) -> bool {
+        self.coverage.is_tall()
+    }
+
+    #[inline(always)]
+    fn each_span(&self, clip: RasterClip, visitor: &mut impl SpanVisitor) {
+        self.coverage.each_span(clip, visitor)
+    }
+
+    /// From the block the set-up worked out, which was for the same clip rectangle (the
+    /// sink's); the rows after it as [`Coverage`] walks them.
+    #[inline(always)]
+    unsafe fn each_quad_row(&self, clip: RasterClip, visitor: &mut impl QuadRowVisitor) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            let Some((rows, block)) = &self.first else { return self.coverage.each_quad_row(clip, visitor) };
+            avx2::visit(block, visitor);
+            let next = block.top + 8;
+            if next < rows.end {
+                avx2::each_quad_row_from(&avx2::HalfEdges::of(&self.coverage), next, *rows, clip, visitor);
+            }
+            true
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = (clip, visitor);
+            false
+        }
     }
 }
 
@@ -803,50 +907,85 @@ impl Coverage {
 /// the same bits), without a branch per row.
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{ContiguousRows, Coverage, QuadRowVisitor, RasterClip, RowSpan};
+    use super::{ContiguousRows, Coverage, QuadRowVisitor, RasterClip, RowBlock, RowSpan};
     use std::arch::x86_64::*;
 
+    /// Both halves' edges in the lanes of SSE vectors: the left and right edge of the first
+    /// half, then of the second (the set-up's layout). Each half's rows count from its left
+    /// edge's first row, for both its edges.
+    pub(super) struct HalfEdges {
+        pub(super) start_x: __m128,
+        pub(super) dxdy: __m128,
+        pub(super) first_row: __m128i,
+    }
+
+    impl HalfEdges {
+        #[inline(always)]
+        pub(super) fn of(coverage: &Coverage) -> HalfEdges {
+            let [(l0, r0, _), (l1, r1, _)] = &coverage.halves;
+            // SAFETY: SSE2 is part of x86_64.
+            unsafe {
+                HalfEdges {
+                    start_x: _mm_setr_ps(l0.start_x, r0.start_x, l1.start_x, r1.start_x),
+                    dxdy: _mm_setr_ps(l0.dxdy, r0.dxdy, l1.dxdy, r1.dxdy),
+                    first_row: _mm_setr_epi32(l0.first_row, l0.first_row, l1.first_row, l1.first_row),
+                }
+            }
+        }
+    }
+
+    /// The [`RowBlock`] from the even row `top`.
+    ///
     /// # Safety
     /// The CPU has AVX2.
     #[inline(always)]
-    pub(super) unsafe fn each_quad_row(coverage: &Coverage, rows: ContiguousRows, clip: RasterClip, visitor: &mut impl QuadRowVisitor) {
-        let [(left0, right0, _), (left1, right1, _)] = &coverage.halves;
-        // A half's rows count from its left edge's first row, for both its edges.
-        let split = _mm256_set1_epi32(rows.split);
-        let pick = |in_second: __m256, a: f32, b: f32| _mm256_blendv_ps(_mm256_set1_ps(a), _mm256_set1_ps(b), in_second);
+    pub(super) unsafe fn row_block(edges: &HalfEdges, top: i32, rows: ContiguousRows, clip: RasterClip) -> RowBlock {
+        let row = _mm256_add_epi32(_mm256_set1_epi32(top), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+        // Each lane's half picks its edges' lanes: 0 and 1, or 2 and 3.
+        let second = _mm256_cmpgt_epi32(_mm256_add_epi32(row, _mm256_set1_epi32(1)), _mm256_set1_epi32(rows.split));
+        let left_lane = _mm256_and_si256(second, _mm256_set1_epi32(2));
+        let right_lane = _mm256_add_epi32(left_lane, _mm256_set1_epi32(1));
+        let lanes = |v: __m128, at: __m256i| _mm256_permutevar8x32_ps(_mm256_castps128_ps256(v), at);
+        let first_row = _mm256_permutevar8x32_epi32(_mm256_castsi128_si256(edges.first_row), left_lane);
+        let i = _mm256_cvtepi32_ps(_mm256_sub_epi32(row, first_row));
         let (low, high) = (_mm256_set1_ps(-2_147_483_648.0), _mm256_set1_ps(2_147_483_520.0));
-        let column = |x: __m256| _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(x, low), high));
-        let (begin, end) = (_mm256_set1_epi32(rows.begin), _mm256_set1_epi32(rows.end));
-        let (min_x, max_x) = (_mm256_set1_epi32(clip.min_x), _mm256_set1_epi32(clip.max_x));
-        let (empty_x0, empty_x1) = (_mm256_set1_epi32(RowSpan::EMPTY.x0), _mm256_set1_epi32(RowSpan::EMPTY.x1));
-        let mut y = rows.begin & !1;
-        while y < rows.end {
-            let row = _mm256_add_epi32(_mm256_set1_epi32(y), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-            let second = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_add_epi32(row, _mm256_set1_epi32(1)), split));
-            let first_row = _mm256_castps_si256(_mm256_blendv_ps(
-                _mm256_castsi256_ps(_mm256_set1_epi32(left0.first_row)),
-                _mm256_castsi256_ps(_mm256_set1_epi32(left1.first_row)),
-                second,
-            ));
-            let i = _mm256_cvtepi32_ps(_mm256_sub_epi32(row, first_row));
-            let left = column(_mm256_add_ps(pick(second, left0.start_x, left1.start_x), _mm256_mul_ps(i, pick(second, left0.dxdy, left1.dxdy))));
-            let right = column(_mm256_add_ps(pick(second, right0.start_x, right1.start_x), _mm256_mul_ps(i, pick(second, right0.dxdy, right1.dxdy))));
-            let (x0, x1) = (_mm256_max_epi32(left, min_x), _mm256_min_epi32(right, max_x));
-            let in_rows = _mm256_andnot_si256(_mm256_cmpgt_epi32(begin, row), _mm256_cmpgt_epi32(end, row));
-            let live = _mm256_and_si256(in_rows, _mm256_cmpgt_epi32(x1, x0));
-            let mut x0s = [0i32; 8];
-            let mut x1s = [0i32; 8];
-            _mm256_storeu_si256(x0s.as_mut_ptr() as *mut __m256i, _mm256_blendv_epi8(empty_x0, x0, live));
-            _mm256_storeu_si256(x1s.as_mut_ptr() as *mut __m256i, _mm256_blendv_epi8(empty_x1, x1, live));
-            let rows_live = _mm256_movemask_ps(_mm256_castsi256_ps(live)) as u32;
-            // One bit per quad row (its top row's) where either row has a span.
-            let mut quads = (rows_live | rows_live >> 1) & 0x55;
-            while quads != 0 {
-                let k = quads.trailing_zeros() as usize;
-                visitor.quad_row(y + k as i32, RowSpan { x0: x0s[k], x1: x1s[k] }, RowSpan { x0: x0s[k + 1], x1: x1s[k + 1] });
-                quads &= quads - 1;
-            }
-            y += 8;
+        let column = |at: __m256i| {
+            let x = _mm256_add_ps(lanes(edges.start_x, at), _mm256_mul_ps(i, lanes(edges.dxdy, at)));
+            _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(x, low), high))
+        };
+        let x0 = _mm256_max_epi32(column(left_lane), _mm256_set1_epi32(clip.min_x));
+        let x1 = _mm256_min_epi32(column(right_lane), _mm256_set1_epi32(clip.max_x));
+        let in_rows = _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(rows.begin), row), _mm256_cmpgt_epi32(_mm256_set1_epi32(rows.end), row));
+        let live = _mm256_and_si256(in_rows, _mm256_cmpgt_epi32(x1, x0));
+        let mut block = RowBlock { x0: [0; 8], x1: [0; 8], top, quads: 0 };
+        let empty = |x: i32| _mm256_set1_epi32(x);
+        _mm256_storeu_si256(block.x0.as_mut_ptr() as *mut __m256i, _mm256_blendv_epi8(empty(RowSpan::EMPTY.x0), x0, live));
+        _mm256_storeu_si256(block.x1.as_mut_ptr() as *mut __m256i, _mm256_blendv_epi8(empty(RowSpan::EMPTY.x1), x1, live));
+        let rows_live = _mm256_movemask_ps(_mm256_castsi256_ps(live)) as u32;
+        block.quads = (rows_live | rows_live >> 1) & 0x55;
+        block
+    }
+
+    /// Hands the block's quad rows with a span to `visitor`, top to bottom.
+    #[inline(always)]
+    pub(super) fn visit(block: &RowBlock, visitor: &mut impl QuadRowVisitor) {
+        let mut quads = block.quads;
+        while quads != 0 {
+            let k = quads.trailing_zeros() as usize;
+            visitor.quad_row(block.top + k as i32, RowSpan { x0: block.x0[k], x1: block.x1[k] }, RowSpan { x0: block.x0[k + 1], x1: block.x1[k + 1] });
+            quads &= quads - 1;
+        }
+    }
+
+    /// The quad rows from the even row `top` to the end of `rows`.
+    ///
+    /// # Safety
+    /// The CPU has AVX2.
+    #[inline(always)]
+    pub(super) unsafe fn each_quad_row_from(edges: &HalfEdges, mut top: i32, rows: ContiguousRows, clip: RasterClip, visitor: &mut impl QuadRowVisitor) {
+        while top < rows.end {
+            visit(&row_block(edges, top, rows, clip), visitor);
+            top += 8;
         }
     }
 }
@@ -997,7 +1136,7 @@ mod tests {
 
     /// The spans `each_quad_row` hands over, in the order given (`None` where it declines, or
     /// without AVX2), checking that each call is one quad row below the last with a span in it.
-    fn quad_row_spans_of(coverage: &Coverage, clip: RasterClip) -> Option<Vec<(i32, i32, i32)>> {
+    fn quad_row_spans_of(coverage: &impl Spans, clip: RasterClip) -> Option<Vec<(i32, i32, i32)>> {
         struct Collect(Vec<(i32, i32, i32)>, Option<i32>);
         impl QuadRowVisitor for Collect {
             fn quad_row(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
@@ -1083,6 +1222,19 @@ mod tests {
                 assert_eq!(unsafe { packed.any_span(clip) }, expected, "{xy:?} in {clip:?}");
                 let each = spans_of(&coverage, clip);
                 assert_eq!(each, scalar_spans_of(&coverage, clip), "spans of {xy:?} in {clip:?}");
+                if crate::raster::has_avx2() {
+                    // The first rows worked out by the set-up, the rest by the walk.
+                    // SAFETY: the CPU has AVX2.
+                    let set_up = unsafe { finish_with_a_span::<true>(&packed, &p, clip) };
+                    assert_eq!(set_up.is_some(), expected, "a span of {xy:?} in {clip:?}");
+                    if let Some((_, set_up)) = set_up {
+                        match quad_row_spans_of(&set_up, clip) {
+                            Some(walked) => assert_eq!(walked, each, "the set-up's quad rows of {xy:?} in {clip:?}"),
+                            // Walked a span at a time.
+                            None => assert!(set_up.first.is_none() && coverage.contiguous_rows(&clip).is_none(), "declined {xy:?}"),
+                        }
+                    }
+                }
                 let [(first, _, first_rows), (second, _, _)] = coverage.halves;
                 let halves_follow = second.first_row == first.first_row + first_rows;
                 match quad_row_spans_of(&coverage, clip) {
