@@ -352,7 +352,8 @@ fn draw_sorted<S: FragmentShader, const AVX2: bool>(p: &[&RasterPoint; 3], v: &[
     {
         // Sorted, so the middle y lies between (or is NaN, which makes the area NaN).
         if p[0].y > -SIMD_SETUP_REACH && p[2].y < SIMD_SETUP_REACH {
-            // SAFETY: SSE2 is part of x86_64, and y is inside the reach.
+            // SAFETY: SSE2 is part of x86_64, y is inside the reach, and the caller asks for
+            // `AVX2` only where the CPU has it.
             unsafe {
                 let Some(setup) = sse2::Setup::new::<AVX2>(p) else { return };
                 if let Some((geometry, coverage)) = finish_with_a_span::<AVX2>(&setup, p, clip) {
