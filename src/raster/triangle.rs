@@ -801,8 +801,8 @@ impl Spans for Coverage {
         #[cfg(target_arch = "x86_64")]
         {
             let Some(rows) = self.contiguous_rows(&clip) else { return false };
-            let first = avx2::row_block(&avx2::HalfEdges::of(self), rows.begin & !1, rows, clip);
-            avx2::each_quad_row_from(first, self, rows, clip, visitor);
+            let edges = avx2::HalfEdges::of(self);
+            avx2::each_quad_row_from(&edges, rows.begin & !1, rows, clip, visitor);
             true
         }
         #[cfg(not(target_arch = "x86_64"))]
@@ -887,14 +887,12 @@ impl Spans for SetUpCoverage {
     unsafe fn each_quad_row(&self, clip: RasterClip, visitor: &mut impl QuadRowVisitor) -> bool {
         #[cfg(target_arch = "x86_64")]
         {
-            let (rows, first) = match self.first {
-                Some(first) => first,
-                None => {
-                    let Some(rows) = self.coverage.contiguous_rows(&clip) else { return false };
-                    (rows, avx2::row_block(&avx2::HalfEdges::of(&self.coverage), rows.begin & !1, rows, clip))
-                }
-            };
-            avx2::each_quad_row_from(first, &self.coverage, rows, clip, visitor);
+            let Some((rows, block)) = &self.first else { return self.coverage.each_quad_row(clip, visitor) };
+            avx2::visit(block, visitor);
+            let next = block.top + 8;
+            if next < rows.end {
+                avx2::each_quad_row_from(&avx2::HalfEdges::of(&self.coverage), next, *rows, clip, visitor);
+            }
             true
         }
         #[cfg(not(target_arch = "x86_64"))]
@@ -969,27 +967,26 @@ mod avx2 {
         block
     }
 
-    /// Hands the quad rows with a span to `visitor`, top to bottom: `first`'s, then those of
-    /// the blocks after it to the end of `rows`. (The one call of the visitor in the walk:
-    /// it is the span loops, inlined.)
+    /// Hands the block's quad rows with a span to `visitor`, top to bottom.
+    #[inline(always)]
+    pub(super) fn visit(block: &RowBlock, visitor: &mut impl QuadRowVisitor) {
+        let mut quads = block.quads;
+        while quads != 0 {
+            let k = quads.trailing_zeros() as usize;
+            visitor.quad_row(block.top + k as i32, RowSpan { x0: block.x0[k], x1: block.x1[k] }, RowSpan { x0: block.x0[k + 1], x1: block.x1[k + 1] });
+            quads &= quads - 1;
+        }
+    }
+
+    /// The quad rows from the even row `top` to the end of `rows`.
     ///
     /// # Safety
     /// The CPU has AVX2.
     #[inline(always)]
-    pub(super) unsafe fn each_quad_row_from(first: RowBlock, coverage: &Coverage, rows: ContiguousRows, clip: RasterClip, visitor: &mut impl QuadRowVisitor) {
-        let mut block = first;
-        loop {
-            let mut quads = block.quads;
-            while quads != 0 {
-                let k = quads.trailing_zeros() as usize;
-                visitor.quad_row(block.top + k as i32, RowSpan { x0: block.x0[k], x1: block.x1[k] }, RowSpan { x0: block.x0[k + 1], x1: block.x1[k + 1] });
-                quads &= quads - 1;
-            }
-            let next = block.top + 8;
-            if next >= rows.end {
-                return;
-            }
-            block = row_block(&HalfEdges::of(coverage), next, rows, clip);
+    pub(super) unsafe fn each_quad_row_from(edges: &HalfEdges, mut top: i32, rows: ContiguousRows, clip: RasterClip, visitor: &mut impl QuadRowVisitor) {
+        while top < rows.end {
+            visit(&row_block(edges, top, rows, clip), visitor);
+            top += 8;
         }
     }
 }
