@@ -424,26 +424,26 @@ fn quad_row_live<const C: usize, const L: usize>(x: i32, top: RowSpan, bottom: R
     })
 }
 
-/// The span loop of [`FragmentSink::spans`] for the common fragment operations. Where both
+/// The span loop of [`FragmentSink::spans_batch`] for the common fragment operations. Where both
 /// rows of a quad row are covered, they are shaded together, a quad row at a time, which fills
 /// the lanes better than two short spans do and pays the per-span work once. With AVX2 the
 /// primitive hands its spans over a quad row at a time ([`Spans::each_quad_row`], without a
-/// branch per row); otherwise a span of an even row is held back until the next span shows
-/// whether the odd row below it is covered too. `WIDE`: the CPU has AVX2.
+/// branch per row); otherwise [`QuadRowsOfSpans`] pairs its spans up. `WIDE`: the CPU has
+/// AVX2.
 struct QuadRowWalk<'w, 'a, S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> {
     sink: &'w mut FragmentSink<'a, S>,
     interp: &'w Interpolants,
     prim: PrimitiveTerms,
-    /// An even row's span, waiting for the row below it.
-    held: Option<(i32, RowSpan)>,
 }
 
 impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> QuadRowVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT> {
-    /// The same choice as [`SpanVisitor::span`] makes, for spans handed over in pairs.
+    /// Both rows together where both have a span and not both are long; else each row with a
+    /// span on its own. Inlined, this is the bulk of a walk's code (a copy of the shading for
+    /// each span loop), so the lone rows share one call site, in a loop over one or two rows.
     #[inline(always)]
     fn quad_row(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
         let both = !top.is_empty() && !bottom.is_empty();
-        if both && !(top.is_long() && bottom.is_long()) {
+        if both && !(top.is_long() && bottom.is_long()) && !rows_only() {
             return self.sink.quad_row::<TEST, WIDE, FLAT>(self.interp, self.prim, top_row, top, bottom);
         }
         if !top.is_empty() {
@@ -455,20 +455,72 @@ impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> Quad
     }
 }
 
-impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> SpanVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT> {
+impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT> {
+    /// [`QuadRowVisitor::quad_row`] in a call of its own, for the walks that visit quad rows
+    /// from several places (see [`QuadRowsOfSpans`]): one copy of the span loops serves them.
+    /// Without AVX2.
+    #[inline(never)]
+    fn quad_row_apart(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
+        self.quad_row(top_row, top, bottom)
+    }
+
+    /// [`QuadRowWalk::quad_row_apart`] compiled for AVX2, as the wide groups need.
+    ///
+    /// # Safety
+    /// The CPU has AVX2.
+    #[inline(never)]
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn quad_row_apart_avx2(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
+        self.quad_row(top_row, top, bottom)
+    }
+}
+
+/// A [`QuadRowWalk`] that visits each quad row with a call ([`QuadRowWalk::quad_row_apart`]).
+struct Apart<'v, W>(&'v mut W);
+
+impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> QuadRowVisitor for Apart<'_, QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT>> {
+    #[inline(always)]
+    fn quad_row(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
+        if WIDE {
+            // SAFETY: WIDE: the CPU has AVX2.
+            unsafe { self.0.quad_row_apart_avx2(top_row, top, bottom) }
+        } else {
+            self.0.quad_row_apart(top_row, top, bottom)
+        }
+    }
+}
+
+/// Pairs a primitive's spans, handed over top to bottom, into quad rows for a
+/// [`QuadRowVisitor`]: a span of an even row is held back until the next span shows whether
+/// the odd row below it has one too. [`QuadRowsOfSpans::finish`] hands over the last.
+struct QuadRowsOfSpans<V: QuadRowVisitor> {
+    visitor: V,
+    /// An even row's span, waiting for the row below it.
+    held: Option<(i32, RowSpan)>,
+}
+
+impl<V: QuadRowVisitor> SpanVisitor for QuadRowsOfSpans<V> {
     #[inline(always)]
     fn span(&mut self, row: i32, x0: i32, x1: i32) {
         let span = RowSpan { x0, x1 };
         if let Some((top_row, top)) = self.held.take() {
-            if row == top_row + 1 && !(top.is_long() && span.is_long()) && !rows_only() {
-                return self.sink.quad_row::<TEST, WIDE, FLAT>(self.interp, self.prim, top_row, top, span);
+            if row == top_row + 1 {
+                return self.visitor.quad_row(top_row, top, span);
             }
-            self.sink.one_row::<TEST, WIDE, FLAT>(self.interp, self.prim, top_row, top);
+            self.visitor.quad_row(top_row, top, RowSpan::EMPTY);
         }
         if row & 1 == 0 {
             self.held = Some((row, span));
         } else {
-            self.sink.one_row::<TEST, WIDE, FLAT>(self.interp, self.prim, row, span);
+            self.visitor.quad_row(row - 1, RowSpan::EMPTY, span);
+        }
+    }
+}
+
+impl<V: QuadRowVisitor> QuadRowsOfSpans<V> {
+    fn finish(mut self) {
+        if let Some((top_row, top)) = self.held.take() {
+            self.visitor.quad_row(top_row, top, RowSpan::EMPTY);
         }
     }
 }
@@ -528,58 +580,40 @@ impl<F: FnMut(i32, i32, i32)> SpanVisitor for F {
 }
 
 impl<S: FragmentShader> FragmentSink<'_, S> {
-    /// Shades every span of `spans`. The span loop for the sink's fragment operations is chosen
-    /// once here and inlined into the walk over the spans, rather than chosen for every span
-    /// (a small triangle's spans are two or three pixels long).
-    pub fn spans(&mut self, interp: &Interpolants, spans: &impl Spans) {
+    /// Shades every span of each of `items` in turn. The span loop for the sink's fragment
+    /// operations is chosen once here, for all of them, and inlined into the walk over their
+    /// spans, rather than chosen for every span (a small triangle's spans are two or three
+    /// pixels long).
+    pub fn spans_batch<T: Spans>(&mut self, items: &[(Interpolants, T)]) {
         use depth_code::*;
         let clip = self.clip;
         if self.ops.needs_full_path() {
-            return spans.each_span(clip, &mut |row, x0, x1| super::fragment_ops::span_with_ops(self, interp, row, x0, x1));
+            for (interp, spans) in items {
+                spans.each_span(clip, &mut |row, x0, x1| super::fragment_ops::span_with_ops(self, interp, row, x0, x1));
+            }
+            return;
         }
+        let wide = has_avx2();
         match depth_code(self.ops.depth_test) {
             NEVER => {}
-            NONE => self.spans_tested::<NONE>(interp, spans),
-            LESS => self.spans_tested::<LESS>(interp, spans),
-            LEQUAL => self.spans_tested::<LEQUAL>(interp, spans),
-            _ => spans.each_span(clip, &mut |row, x0, x1| self.span(interp, row, x0, x1)),
-        }
-    }
-
-    /// The spans of a primitive for the common fragment operations, in groups of 8 lanes where
-    /// the CPU has AVX2. The whole walk is compiled for AVX2 then, so that what the groups share
-    /// (the planes' coefficients in vector registers) is set up once per primitive.
-    #[inline(always)]
-    fn spans_tested<const TEST: u8>(&mut self, interp: &Interpolants, spans: &impl Spans) {
-        let prim = self.primitive_terms(interp);
-        let flat = prim.flat_color.is_some();
-        if !has_avx2() {
-            return if flat { self.walk::<TEST, false, true>(interp, prim, spans) } else { self.walk::<TEST, false, false>(interp, prim, spans) };
-        }
-        // SAFETY (all): the CPU has AVX2.
-        if spans.is_tall() {
-            unsafe { self.tall_spans_avx2::<TEST>(interp, prim, spans) }
-        } else if flat {
-            unsafe { self.spans_avx2::<TEST, true>(interp, prim, spans) }
-        } else {
-            unsafe { self.spans_avx2::<TEST, false>(interp, prim, spans) }
-        }
-    }
-
-    /// [`FragmentSink::spans`] for each of `items` in turn, the span loop chosen once for all.
-    pub fn spans_batch<T: Spans>(&mut self, items: &[(Interpolants, T)]) {
-        use depth_code::*;
-        let fast = !self.ops.needs_full_path() && has_avx2();
-        match depth_code(self.ops.depth_test) {
             // SAFETY (all): the CPU has AVX2.
-            NONE if fast => unsafe { self.spans_batch_avx2::<NONE, T>(items) },
-            LESS if fast => unsafe { self.spans_batch_avx2::<LESS, T>(items) },
-            LEQUAL if fast => unsafe { self.spans_batch_avx2::<LEQUAL, T>(items) },
-            _ => items.iter().for_each(|(interp, spans)| self.spans(interp, spans)),
+            NONE if wide => unsafe { self.spans_batch_avx2::<NONE, T>(items) },
+            LESS if wide => unsafe { self.spans_batch_avx2::<LESS, T>(items) },
+            LEQUAL if wide => unsafe { self.spans_batch_avx2::<LEQUAL, T>(items) },
+            NONE => self.spans_batch_narrow::<NONE, T>(items),
+            LESS => self.spans_batch_narrow::<LESS, T>(items),
+            LEQUAL => self.spans_batch_narrow::<LEQUAL, T>(items),
+            _ => {
+                for (interp, spans) in items {
+                    spans.each_span(clip, &mut |row, x0, x1| self.span(interp, row, x0, x1));
+                }
+            }
         }
     }
 
-    /// [`FragmentSink::spans_tested`] for each of `items`, in one call compiled for AVX2.
+    /// The spans of `items` for the common fragment operations, in groups of 8 lanes, in one
+    /// call compiled for AVX2, so that what the groups share (the planes' coefficients in
+    /// vector registers) is set up once per primitive.
     #[inline(never)]
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
     unsafe fn spans_batch_avx2<const TEST: u8, T: Spans>(&mut self, items: &[(Interpolants, T)]) {
@@ -593,6 +627,19 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                 self.walk::<TEST, true, true>(interp, prim, spans)
             } else {
                 self.walk::<TEST, true, false>(interp, prim, spans)
+            }
+        }
+    }
+
+    /// [`FragmentSink::spans_batch_avx2`] in groups of 4 lanes, for a CPU without AVX2.
+    #[inline(never)]
+    fn spans_batch_narrow<const TEST: u8, T: Spans>(&mut self, items: &[(Interpolants, T)]) {
+        for (interp, spans) in items {
+            let prim = self.primitive_terms(interp);
+            if prim.flat_color.is_some() {
+                self.walk::<TEST, false, true>(interp, prim, spans)
+            } else {
+                self.walk::<TEST, false, false>(interp, prim, spans)
             }
         }
     }
@@ -616,24 +663,26 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         }
     }
 
-    #[inline(never)]
-    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
-    unsafe fn spans_avx2<const TEST: u8, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
-        self.walk::<TEST, true, FLAT>(interp, prim, spans)
-    }
-
     #[inline(always)]
     fn walk<const TEST: u8, const WIDE: bool, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
         let clip = self.clip;
-        let mut walk = QuadRowWalk::<S, TEST, WIDE, FLAT> { sink: self, interp, prim, held: None };
         // SAFETY: WIDE: the CPU has AVX2.
-        if WIDE && !rows_only() && unsafe { spans.each_quad_row(clip, &mut walk) } {
+        if WIDE && unsafe { spans.each_quad_row(clip, &mut QuadRowWalk::<S, TEST, WIDE, FLAT> { sink: self, interp, prim }) } {
             return;
         }
-        spans.each_span(clip, &mut walk);
-        if let Some((row, span)) = walk.held {
-            self.one_row::<TEST, WIDE, FLAT>(interp, prim, row, span);
-        }
+        self.walk_pairs::<TEST, WIDE, FLAT>(interp, prim, spans)
+    }
+
+    /// The walk over spans that come one row at a time, paired up into quad rows: without
+    /// AVX2, or for the rare coverage without quad rows laid out (see [`Spans::each_quad_row`]).
+    /// In a call of its own, so that the walk above keeps its state in registers.
+    #[inline(never)]
+    fn walk_pairs<const TEST: u8, const WIDE: bool, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
+        let clip = self.clip;
+        let mut walk = QuadRowWalk::<S, TEST, WIDE, FLAT> { sink: self, interp, prim };
+        let mut pairs = QuadRowsOfSpans { visitor: Apart(&mut walk), held: None };
+        spans.each_span(clip, &mut pairs);
+        pairs.finish();
     }
 
     #[inline(always)]

@@ -104,8 +104,9 @@ impl<S: FragmentShader> DrawInto<'_, S> {
         let count = self.count();
         if is_wide(width) {
             for tri in wide_line_triangles(ends, width) {
-                draw_triangle(&tri, shading, count, &mut self.sink);
+                draw_triangle(&tri, shading, count, &mut self.sink, &mut self.batch);
             }
+            self.batch.flush(&mut self.sink);
         } else {
             draw_thin_line(ends, shading, count, &mut self.sink);
         }

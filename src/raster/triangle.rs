@@ -267,13 +267,14 @@ fn sort_by_y<'v, 'a>(v: &'v [RasterPoint<'a>; 3]) -> [&'v RasterPoint<'a>; 3] {
 
 /// Fills a triangle: the covered pixels inside `sink.clip`, shaded. Either winding is
 /// accepted. Splitting the framebuffer into clip rectangles and drawing each gives the same
-/// pixels as drawing once. Nothing is drawn for a zero or non-finite area.
+/// pixels as drawing once. Nothing is drawn for a zero or non-finite area. The triangle is set
+/// up into `batch` and drawn when that is flushed (or fills).
 #[inline(always)]
-pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>) {
+pub(crate) fn draw_triangle<S: FragmentShader>(v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
     if sink.clip.is_empty() {
         return;
     }
-    draw_sorted::<S, false>(&sort_by_y(v), v, shading, varying_count, sink, None);
+    draw_sorted::<S, false>(&sort_by_y(v), v, shading, varying_count, sink, batch);
 }
 
 /// [`draw_triangle`] for a triangle binned by its rows, that may lie wholly outside the clip
@@ -289,7 +290,7 @@ pub(crate) fn draw_binned_triangle<S: FragmentShader, const AVX2: bool>(v: &[Ras
     if p[2].y + 1.0 < clip.min_y as f32 || p[0].y - 1.0 > clip.max_y as f32 {
         return;
     }
-    draw_sorted::<S, AVX2>(&p, v, shading, varying_count, sink, Some(batch));
+    draw_sorted::<S, AVX2>(&p, v, shading, varying_count, sink, batch);
 }
 
 /// How many set-up triangles a [`TriangleBatch`] holds. 16 since a band's runs of one state no
@@ -344,7 +345,7 @@ impl TriangleBatch {
 
 /// Draws the triangle `v` with its vertices `p` sorted by [`sort_by_y`].
 #[inline(always)]
-fn draw_sorted<S: FragmentShader, const AVX2: bool>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
+fn draw_sorted<S: FragmentShader, const AVX2: bool>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
     let clip = sink.clip;
     // Tiny triangles often cover no pixel centre, and a triangle binned into two bands often
     // has no row in the other: neither needs its planes (nor its coverage stored).
@@ -398,21 +399,13 @@ unsafe fn finish_with_a_span<const AVX2: bool>(setup: &sse2::Setup, p: &[&Raster
 /// Interpolates over the triangle's spans.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &SetUpCoverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: Option<&mut TriangleBatch>) {
+fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &SetUpCoverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
     // The varyings the shader reads: the others' planes are not needed.
     let read = if reads_fewer(sink.shader) { S::FEWER_READS } else { !0 };
-    if let Some(batch) = batch {
-        if let Some(interp) = batch.next(coverage) {
-            set_interpolants(interp, p, geometry, v, shading, varying_count, read);
-            batch.commit(sink);
-        }
-        return;
+    if let Some(interp) = batch.next(coverage) {
+        set_interpolants(interp, p, geometry, v, shading, varying_count, read);
+        batch.commit(sink);
     }
-    // Built here and only borrowed after, never moved (it is a few hundred bytes): its
-    // planes are written in place.
-    let mut interp = Interpolants::empty();
-    set_interpolants(&mut interp, p, geometry, v, shading, varying_count, read);
-    sink.spans(&interp, coverage);
 }
 
 /// Below this |raster y| the SSE2 setup computes the same as [`scalar_setup`]: every row
@@ -887,7 +880,9 @@ impl Spans for SetUpCoverage {
     unsafe fn each_quad_row(&self, clip: RasterClip, visitor: &mut impl QuadRowVisitor) -> bool {
         #[cfg(target_arch = "x86_64")]
         {
-            let Some((rows, block)) = &self.first else { return self.coverage.each_quad_row(clip, visitor) };
+            // Without the set-up's block (rare), the spans are walked row by row: a copy of the
+            // visitor inlined here for them would lengthen the build for nothing.
+            let Some((rows, block)) = &self.first else { return false };
             avx2::visit(block, visitor);
             let next = block.top + 8;
             if next < rows.end {
