@@ -439,7 +439,10 @@ struct QuadRowWalk<'w, 'a, S: FragmentShader, const TEST: u8, const WIDE: bool, 
 impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> QuadRowVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT> {
     /// Both rows together where both have a span and not both are long; else each row with a
     /// span on its own. Inlined, this is the bulk of a walk's code (a copy of the shading for
-    /// each span loop), so the lone rows share one call site, in a loop over one or two rows.
+    /// each span loop), so a walk inlines it in as few places as it can. (The lone rows in
+    /// one loop, for one call site rather than two, cost 7.7M more instructions in 12 frames
+    /// of the bench's spheres: 571.9M against 564.2M, both with the rows after the set-up's
+    /// block walked out of line.)
     #[inline(always)]
     fn quad_row(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
         let both = !top.is_empty() && !bottom.is_empty();
