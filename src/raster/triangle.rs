@@ -703,7 +703,7 @@ mod sse2 {
 /// and the area are those of the sorted vertices `p`). Of a smooth triangle's varyings only
 /// those from the first to the last in the set `read` get planes (per-pixel lighting of the
 /// normal alone: 3 of 10, in one SIMD call rather than 3); the others keep what they held
-/// (zeros: both callers start from [`Interpolants::empty`]), which the span loops do not read.
+/// (zeros: the batch starts each item from [`Interpolants::empty`]), which the span loops do not read.
 #[inline(always)]
 fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneGeometry, v: &[RasterPoint; 3], shading: Shading, count: usize, read: u32) {
     let [z, w] = simd::two_planes_through(g, [[p[0].z, p[0].w], [p[1].z, p[1].w], [p[2].z, p[2].w]]);
