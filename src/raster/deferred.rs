@@ -21,6 +21,7 @@ use super::fragment_queue::FragmentQueue;
 use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
 use super::presented::PresentedFrame;
+use super::small_triangles::misses_every_centre_near;
 use super::triangle::{misses_every_pixel_centre, RasterPoint, WindowBounds};
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::ops::Range;
@@ -684,7 +685,7 @@ impl Deferred {
     #[inline(always)]
     pub fn triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
         let b = window_bounds(v);
-        if misses_every_pixel_centre(&b, self.height) {
+        if misses_every_pixel_centre(&b, self.height) || misses_every_centre_near(v, &b, self.height) {
             return;
         }
         let bands = bands_touched(b.y_lo, b.y_hi, Kind::Triangle, 0.0, self.height, self.batch.bins.len());

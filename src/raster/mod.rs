@@ -18,6 +18,7 @@ mod point;
 mod presented;
 mod primitives;
 mod simd;
+mod small_triangles;
 mod triangle;
 
 #[cfg(test)]

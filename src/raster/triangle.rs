@@ -73,7 +73,7 @@ impl WindowBounds {
 }
 
 /// The largest |x| and raster y for which [`misses_every_pixel_centre`] is worked out.
-const REJECT_REACH: f32 = 65_536.0;
+pub(crate) const REJECT_REACH: f32 = 65_536.0;
 
 /// Whether [`draw_triangle`], given the triangle with bounding box `b` moved into raster space
 /// of a framebuffer `height` rows high (as `BandJob::run` and `to_raster` do), certainly draws
