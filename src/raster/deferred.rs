@@ -21,8 +21,8 @@ use super::fragment_queue::FragmentQueue;
 use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
 use super::presented::PresentedFrame;
-use super::small_triangles::misses_every_centre_near;
-use super::triangle::{misses_every_pixel_centre, RasterPoint, WindowBounds};
+use super::small_triangles::{certainly_draws_nothing, WindowBounds};
+use super::triangle::RasterPoint;
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::ops::Range;
 use std::sync::mpsc::{channel, Receiver, Sender};
@@ -676,8 +676,8 @@ impl Deferred {
         self.push(kind, v, size, shading, state, bands);
     }
 
-    /// Queues a triangle, unless it certainly covers no pixel centre (as many triangles
-    /// smaller than a pixel do: 15% of the bench's `fine` scene), so that it is dropped here
+    /// Queues a triangle, unless it certainly draws nothing (as many triangles smaller than a
+    /// pixel do: 36% of those the bench's `fine` scene hands here), so that it is dropped here
     /// rather than queued and set up in a band job. (A NaN y that the box skipped bins the
     /// triangle by its other vertices: it draws nothing anyway.) Always inlined into
     /// [`super::Framebuffer::queue_triangle`]: left to itself, the compiler inlines it or not
@@ -685,7 +685,7 @@ impl Deferred {
     #[inline(always)]
     pub fn triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
         let b = window_bounds(v);
-        if misses_every_pixel_centre(&b, self.height) || misses_every_centre_near(v, &b, self.height) {
+        if certainly_draws_nothing(v, &b, self.height) {
             return;
         }
         let bands = bands_touched(b.y_lo, b.y_hi, Kind::Triangle, 0.0, self.height, self.batch.bins.len());

@@ -48,87 +48,6 @@ pub(crate) fn ceil(x: f32) -> f32 {
 /// Pixel centres are at half-integers (GL's convention).
 const PIXEL_OFFSET: f32 = 0.5;
 
-/// The bounding box of a triangle in GL window coordinates (y up).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct WindowBounds {
-    pub x_lo: f32,
-    pub x_hi: f32,
-    pub y_lo: f32,
-    pub y_hi: f32,
-}
-
-impl WindowBounds {
-    /// The box of three vertices by plain comparisons (a NaN is skipped unless it comes first).
-    #[inline(always)]
-    pub(crate) fn of(v: &[super::RasterVertex; 3]) -> WindowBounds {
-        let mut b = WindowBounds { x_lo: v[0].x, x_hi: v[0].x, y_lo: v[0].y, y_hi: v[0].y };
-        for p in &v[1..] {
-            b.x_lo = if p.x < b.x_lo { p.x } else { b.x_lo };
-            b.x_hi = if p.x > b.x_hi { p.x } else { b.x_hi };
-            b.y_lo = if p.y < b.y_lo { p.y } else { b.y_lo };
-            b.y_hi = if p.y > b.y_hi { p.y } else { b.y_hi };
-        }
-        b
-    }
-}
-
-/// The largest |x| and raster y for which [`misses_every_pixel_centre`] is worked out.
-pub(crate) const REJECT_REACH: f32 = 65_536.0;
-
-/// Whether [`draw_triangle`], given the triangle with bounding box `b` moved into raster space
-/// of a framebuffer `height` rows high (as `BandJob::run` and `to_raster` do), certainly draws
-/// no pixel in any clip rectangle: no row centre, or no column centre, in reach of its box.
-/// `false` says nothing. Cheap, for the queue to drop most triangles smaller than a pixel.
-///
-/// Why it is safe, for a box with raster y in [0.5, 2^16] and |x| < 2^16 (anything else is
-/// kept). Let t, m, b be the sorted vertices' `top_y`, `mid_y`, `bottom_y` (raster y - 1/2).
-/// - y: every raster y is at least 1/2 and below 2^23, so raster y - 1/2 is exact and, as
-///   `height - y` falls as y grows, t and b are exactly the `top` and `bottom` below. With
-///   s = ceil(t), both `m - s` and `b - ceil(m)` are exact too (multiples of the larger
-///   operand's ulp, or of 2^-24 below 1, no larger than it), so the first half covers rows
-///   s..ceil(m) and the second ceil(m)..ceil(b) (the long edge's advanced start is ceil(m)):
-///   every row i drawn has t <= i < b, and every edge's crossing is taken at a row within its
-///   own y extent. No integer in [t, b) means no row.
-/// - x: a pixel c drawn (c >= 0 after clipping) has `trunc(L) <= c < trunc(R)` for its row's
-///   left and right crossings L and R (x + 1/2 as the edges compute it), which gives
-///   L < c + 1 <= R. Exactly, a crossing within its edge's y extent lies between its ends'
-///   x + 1/2; the f32 steps (x + 1/2, dx, dy, dx/dy, start_y - top_y, two products, two or
-///   three sums) move it by at most 2^-24 * (4 |x|max + 2 + 20 |dx|). A box with no integer in
-///   (lo, hi], lo and hi being its ends + 1/2 widened by the slack (2^-16 + |x|max / 2^18, over
-///   four times that error, with |dx| < 1 as the box is then narrower than a pixel), and
-///   rounded (by less than 3 * 2^-24 * |x|max, which the slack also covers), has no such c.
-/// - A NaN coordinate gives a NaN area, for which nothing is drawn, so a box that skipped it
-///   is right too; infinities fail the range test.
-#[inline(always)]
-pub(crate) fn misses_every_pixel_centre(b: &WindowBounds, height: f32) -> bool {
-    // A box a pixel or more across both ways (the common case) is kept after the fewest
-    // operations (keeping needs no proof).
-    if b.y_hi - b.y_lo >= 1.0 && b.x_hi - b.x_lo >= 1.0 {
-        return false;
-    }
-    let top = (height - b.y_hi) - PIXEL_OFFSET;
-    let bottom = (height - b.y_lo) - PIXEL_OFFSET;
-    let (left, right) = (b.x_lo + PIXEL_OFFSET, b.x_hi + PIXEL_OFFSET);
-    if !(top >= 0.0 && bottom < REJECT_REACH && b.x_lo > -REJECT_REACH && b.x_hi < REJECT_REACH) {
-        return false;
-    }
-    // SAFETY (both): 0 <= top < 2^16 and |right| < 2^17, so the truncations fit in i32; they
-    // are exact, and for top a floor.
-    let top_floor = unsafe { top.to_int_unchecked::<i32>() } as f32;
-    // No row: top is not a whole number and the next one is not above bottom. (A whole top
-    // is the first row unless bottom == top, an empty triangle anyway.)
-    if top_floor < top && top_floor + 1.0 >= bottom {
-        return true;
-    }
-    let reach = if b.x_hi > -b.x_lo { b.x_hi } else { -b.x_lo };
-    let slack = 1.0 / 65_536.0 + reach * (1.0 / 262_144.0);
-    let (lo, hi) = (left - slack, right + slack);
-    let hi_whole = unsafe { hi.to_int_unchecked::<i32>() } as f32;
-    // No column: no whole number in (lo, hi], that is floor(hi) <= lo.
-    let hi_floor = if hi_whole > hi { hi_whole - 1.0 } else { hi_whole };
-    hi_floor <= lo
-}
-
 /// One edge of the triangle, walked from its upper end downwards one raster row at a time.
 #[derive(Clone, Copy, Debug, Default)]
 struct Edge {
@@ -989,7 +908,6 @@ mod avx2 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::raster::{ColorShader, FragmentOps, Framebuffer, Primitive, RasterVertex, Rasterizer};
 
     /// A coordinate near `centre`: `reach` away at most, often just off a pixel centre or a
     /// pixel boundary (a few ulps either side), where a wrong rejection would show.
@@ -1247,59 +1165,5 @@ mod tests {
         assert!(spans > 20_000 && compared - spans > 20_000, "{spans} of {compared} with a span");
         // The halves fail to follow each other only where a row count rounds (edge cases).
         assert!(by_quad_row * 1000 > compared * 999 || !crate::raster::has_avx2(), "{by_quad_row} of {compared} by quad rows");
-    }
-
-    /// Every triangle that [`misses_every_pixel_centre`] drops draws nothing: random triangles
-    /// smaller than a pixel and slivers, all over the coordinates it accepts, drawn into an
-    /// empty framebuffer, which must stay empty.
-    #[test]
-    fn triangles_said_to_miss_every_centre_draw_nothing() {
-        let mut seed = 7u32;
-        let mut rnd = move || {
-            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            (seed >> 8) as f32 / (1u32 << 24) as f32
-        };
-        let ops = FragmentOps::default();
-        let prim = Primitive { varying_count: 4, shading: Shading::Smooth, ops: &ops };
-        let mut r = Rasterizer::new();
-        // Small, wide (x up to the limit) and tall (raster y up to the limit, and at the top).
-        for (w, h) in [(40, 40), (65_536, 3), (3, 65_536)] {
-            let mut fb = Framebuffer::new(w, h);
-            let (mut dropped, mut tried) = (0, 0);
-            for i in 0..200_000 {
-                let (cx, cy) = (1.0 + rnd() * (w as f32 - 2.0), 1.0 + rnd() * (h as f32 - 2.0));
-                // Tiny triangles, slivers thin in x or in y, and some a pixel or two across.
-                let (reach_x, reach_y) = [(1.0, 1.0), (0.01, 0.01), (30.0, 0.5), (0.5, 30.0), (2.0, 2.0), (1e-5, 1e-5)][i % 6];
-                let mut vertex = || {
-                    let (x, y) = (coordinate(&mut rnd, cx, reach_x), coordinate(&mut rnd, cy, reach_y));
-                    RasterVertex { x, y, z: 0.5, inv_w: 1.0, varyings: [1.0; crate::raster::MAX_VARYINGS] }
-                };
-                let v = [vertex(), vertex(), vertex()];
-                tried += 1;
-                if misses_every_pixel_centre(&WindowBounds::of(&v), h as f32) {
-                    dropped += 1;
-                    r.triangle(&mut fb, &v, &prim, &ColorShader);
-                }
-            }
-            fb.finish();
-            let drawn = fb.color.iter().filter(|&&c| c != [0; 4]).count();
-            assert_eq!(drawn, 0, "{w}x{h}: pixels drawn by triangles said to miss every centre");
-            assert!(dropped * 4 > tried, "{w}x{h}: only {dropped} of {tried} dropped");
-        }
-    }
-
-    #[test]
-    fn triangles_over_a_centre_or_out_of_reach_are_kept() {
-        let v = |p: [(f32, f32); 3]| p.map(|(x, y)| RasterVertex { x, y, ..Default::default() });
-        let keeps = |p, height: f32| !misses_every_pixel_centre(&WindowBounds::of(&v(p)), height);
-        // Around the centre of pixel (3, 4) of a framebuffer 10 rows high.
-        assert!(keeps([(3.4, 4.4), (3.6, 4.4), (3.5, 4.6)], 10.0));
-        assert!(!keeps([(3.6, 4.4), (3.9, 4.4), (3.7, 4.6)], 10.0));
-        assert!(!keeps([(3.4, 4.6), (3.6, 4.6), (3.5, 4.9)], 10.0));
-        // Raster y above 1/2 (the top row's centre is close), far coordinates, NaN first.
-        assert!(keeps([(3.6, 9.6), (3.9, 9.6), (3.7, 9.9)], 10.0));
-        assert!(keeps([(70_000.6, 4.4), (70_000.9, 4.4), (70_000.7, 4.6)], 10.0));
-        assert!(keeps([(f32::NAN, 4.4), (3.9, 4.4), (3.7, 4.6)], 10.0));
-        assert!(keeps([(f32::INFINITY, 4.4), (3.9, 4.4), (3.7, 4.6)], 10.0));
     }
 }
