@@ -323,10 +323,14 @@ impl PrimitiveStages {
         if codes.len() != verts.len() || self.window.len() != verts.len() {
             return;
         }
+        // Facing decides nothing when no face is culled, both faces are drawn alike (one
+        // state) and lit alike: then the area is left to the rasterizer's set-up, which drops a
+        // triangle with none as softpipe's does (from its sorted vertices).
+        let facing_matters = state.cull.is_some() || state.layout.two_sided || self.ids.polygon[0] != self.ids.polygon[1];
         for (v, provoking) in triangles(mode, verts.len()) {
             // SAFETY: `triangles` gives indices below the count it is given (tested in
             // `assemble.rs`), here the length of `verts`, `codes` and `self.window`.
-            unsafe { self.filled_triangle(verts, codes, v, provoking, state, target) };
+            unsafe { self.filled_triangle(verts, codes, v, provoking, facing_matters, state, target) };
         }
     }
 
@@ -338,14 +342,21 @@ impl PrimitiveStages {
     /// # Safety
     /// `v` indexes `codes` and `self.window` (read unchecked: this runs for every triangle).
     #[inline(always)]
-    unsafe fn filled_triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, state: &DrawState, target: &mut Target) {
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn filled_triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, facing_matters: bool, state: &DrawState, target: &mut Target) {
         let code = |k: usize| *codes.get_unchecked(v[k]);
         if code(0) | code(1) | code(2) != 0 {
             return self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, target);
         }
         let window = &self.window;
         let tri = [window.get_unchecked(v[0]), window.get_unchecked(v[1]), window.get_unchecked(v[2])];
-        let Some(front) = facing(signed_area(&tri), state) else { return };
+        let front = match facing_matters {
+            true => match facing(signed_area(&tri), state) {
+                Some(front) => front,
+                None => return,
+            },
+            false => true,
+        };
         self.stipple.reset();
         let Some(id) = self.ids.polygon(!front) else { return };
         let back_colors = state.layout.two_sided && !front;
