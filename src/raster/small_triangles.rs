@@ -209,6 +209,7 @@ fn far_outside_an_edge(_: [&RasterVertex; 3], _: f32, _: [(f32, f32); 2], _: f32
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::triangle::tests::coordinate;
     use crate::raster::{ColorShader, FragmentOps, Framebuffer, Primitive, Rasterizer, Shading};
 
     fn random(mut seed: u32) -> impl FnMut() -> f32 {
@@ -220,21 +221,6 @@ mod tests {
 
     fn vertex(x: f32, y: f32) -> RasterVertex {
         RasterVertex { x, y, z: 0.5, inv_w: 1.0, varyings: [1.0; crate::raster::MAX_VARYINGS] }
-    }
-
-    /// A coordinate near `at`, `reach` across at most: often a few ulps off a pixel centre, a
-    /// boundary or a point between them, where a wrong drop would show.
-    fn near(rnd: &mut impl FnMut() -> f32, at: f32, reach: f32) -> f32 {
-        let x = at + (rnd() - 0.5) * reach;
-        let ulps = (rnd() * 4.0) as u32;
-        let up = rnd() < 0.5;
-        let nudge = |x: f32| f32::from_bits(if up { x.to_bits() + ulps } else { x.to_bits().saturating_sub(ulps) });
-        match (rnd() * 5.0) as u32 {
-            0 => nudge(x.floor() + 0.5),
-            1 => nudge(x.round()),
-            2 => nudge(x.floor() + 0.25),
-            _ => x,
-        }
     }
 
     /// Random small triangles and slivers, many with an edge through or next to a pixel
@@ -253,7 +239,7 @@ mod tests {
                 let (cx, cy) = (1.0 + rnd() * (w as f32 - 2.0), 1.0 + rnd() * (h as f32 - 2.0));
                 // Tiny, small, under two pixels, slivers thin in x or in y, and points.
                 let (reach_x, reach_y) = [(1.0, 1.0), (1.9, 1.9), (0.6, 0.6), (0.05, 0.05), (30.0, 0.5), (0.5, 30.0), (1e-5, 1e-5)][i % 7];
-                let mut v = [0; 3].map(|_| vertex(near(&mut rnd, cx, reach_x), near(&mut rnd, cy, reach_y)));
+                let mut v = [0; 3].map(|_| vertex(coordinate(&mut rnd, cx, reach_x), coordinate(&mut rnd, cy, reach_y)));
                 if i % 3 == 0 {
                     // Two vertices either side of a pixel centre, on a line through it.
                     let (px, py) = (cx.floor() + 0.5, cy.floor() + 0.5);

@@ -906,12 +906,12 @@ mod avx2 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     /// A coordinate near `centre`: `reach` away at most, often just off a pixel centre or a
     /// pixel boundary (a few ulps either side), where a wrong rejection would show.
-    fn coordinate(rnd: &mut impl FnMut() -> f32, centre: f32, reach: f32) -> f32 {
+    pub(in crate::raster) fn coordinate(rnd: &mut impl FnMut() -> f32, centre: f32, reach: f32) -> f32 {
         let x = centre + (rnd() - 0.5) * reach;
         let ulps = (rnd() * 4.0) as u32;
         let up = rnd() < 0.5;

@@ -339,6 +339,9 @@ impl PrimitiveStages {
     /// the window vertices are queued as they are when nothing changes their varyings; under
     /// GL_FLAT only vertex 0's are read (see [`Shading::Flat`]), so only it is copied.
     ///
+    /// Without `facing_matters` every triangle counts as front-facing and its area is left
+    /// to the set-up.
+    ///
     /// # Safety
     /// `v` indexes `codes` and `self.window` (read unchecked: this runs for every triangle).
     #[inline(always)]
@@ -350,12 +353,11 @@ impl PrimitiveStages {
         }
         let window = &self.window;
         let tri = [window.get_unchecked(v[0]), window.get_unchecked(v[1]), window.get_unchecked(v[2])];
-        let front = match facing_matters {
-            true => match facing(signed_area(&tri), state) {
-                Some(front) => front,
-                None => return,
-            },
-            false => true,
+        let front = if facing_matters {
+            let Some(front) = facing(signed_area(&tri), state) else { return };
+            front
+        } else {
+            true
         };
         self.stipple.reset();
         let Some(id) = self.ids.polygon(!front) else { return };
