@@ -21,7 +21,7 @@ use super::fragment_queue::FragmentQueue;
 use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
 use super::presented::PresentedFrame;
-use super::small_triangles::{certainly_draws_nothing, WindowBounds};
+use super::small_triangles::{certainly_draws_nothing, WindowBounds, WindowXY};
 use super::triangle::RasterPoint;
 use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::ops::Range;
@@ -66,6 +66,8 @@ pub struct StateId {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Kind {
     Triangle,
+    /// Triangles over shared vertices (see [`QueuedMesh`]), drawn in the order given.
+    TriangleMesh,
     Line,
     Point,
     /// A clear of a rectangle (see `clear.rs`), done band by band in its turn.
@@ -76,8 +78,9 @@ enum Kind {
 }
 
 /// A queued primitive. Its vertices are in [`VertexFloats`] from `first_float`, each as x, y,
-/// z, 1/w and the state's varyings (only those: the rasterizer reads no others). A clear has
-/// no state ([`NO_STATE`]) and `first_float` is its index in [`Batch::clears`].
+/// z, 1/w and the state's varyings (only those: the rasterizer reads no others). For a run of
+/// triangles `first_float` is its index in [`Batch::meshes`]. A clear has no state
+/// ([`NO_STATE`]) and `first_float` is its index in [`Batch::clears`].
 #[derive(Clone, Copy, Debug)]
 struct Command {
     kind: Kind,
@@ -90,6 +93,46 @@ struct Command {
 
 /// The state of commands that have none (clears).
 const NO_STATE: u32 = u32::MAX;
+
+/// One triangle of a mesh: its vertices (indices into the mesh's) and the bands it may touch
+/// (see [`Deferred::triangle_bands`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct MeshTriangle {
+    pub vertices: [u8; 3],
+    first_band: u16,
+    end_band: u16,
+}
+
+impl MeshTriangle {
+    /// The triangle over `vertices` touching `bands` (not empty; from
+    /// [`Deferred::triangle_bands`], so below 2^16).
+    #[inline(always)]
+    pub fn new(vertices: [u8; 3], bands: &Range<usize>) -> Self {
+        MeshTriangle { vertices, first_band: bands.start as u16, end_band: bands.end as u16 }
+    }
+
+    pub fn bands(&self) -> Range<usize> {
+        self.first_band as usize..self.end_band as usize
+    }
+}
+
+/// The most vertices a mesh may have (its indices are bytes).
+pub const MESH_VERTICES: usize = 256;
+
+/// A queued mesh: triangles (of a strip or a list) whose vertices are queued once, however
+/// many triangles share them, binned as one into the bands any of them touches. Each band
+/// job draws those of its triangles that touch its band. So a triangle costs the context's
+/// thread (the busier one in finely tessellated scenes) four bytes and its bands, where
+/// alone it costs three whole vertices, a command and an entry in each of its bins.
+#[derive(Clone, Copy, Debug)]
+struct QueuedMesh {
+    /// Where its vertices start in [`VertexFloats`].
+    first_float: u32,
+    vertices: u32,
+    /// Its triangles in [`Batch::mesh_triangles`].
+    first_triangle: u32,
+    triangles: u32,
+}
 
 /// The bands (of the `bands` of a framebuffer `height` rows high) that a primitive whose
 /// vertices' y run from `lo` to `hi` may touch; an empty range when it lies wholly above or
@@ -129,11 +172,11 @@ fn bands_touched(lo: f32, hi: f32, kind: Kind, margin: f32, height: f32, bands: 
     band(lo).min(bands)..(band(hi) + 1).min(bands)
 }
 
-/// The box of a triangle: [`WindowBounds::of`] on copies of its positions alone (which is
-/// all it reads, so that only they are loaded).
+/// The window positions of a triangle's vertices, all that the tests of
+/// [`certainly_draws_nothing`] read.
 #[inline(always)]
-fn window_bounds(v: [&RasterVertex; 3]) -> WindowBounds {
-    WindowBounds::of(&v.map(|p| RasterVertex { x: p.x, y: p.y, ..RasterVertex::default() }))
+fn positions(v: [&RasterVertex; 3]) -> [WindowXY; 3] {
+    v.map(|p| [p.x, p.y])
 }
 
 /// The lowest and highest y of `v`, or NaN for both when one is NaN.
@@ -207,6 +250,35 @@ impl VertexFloats {
         start
     }
 
+    /// Appends `vertices` with their first `count` varyings; returns where they start.
+    #[inline(always)]
+    fn push_all(&mut self, vertices: &[RasterVertex], count: usize) -> usize {
+        let start = self.used;
+        let room = start + vertices.len() * VERTEX_FLOATS;
+        if self.floats.len() < room {
+            self.grow(room);
+        }
+        let count = count.min(MAX_VARYINGS);
+        let stride = 4 + count;
+        let Some(dest) = self.floats.get_mut(start..room) else { return start };
+        if count == COLOR_VARYINGS {
+            // As in `push`: a fixed stride for the commonest state.
+            for (whole, vertex) in dest.chunks_exact_mut(4 + COLOR_VARYINGS).zip(vertices) {
+                whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
+                whole[4..].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
+            }
+        } else {
+            for (k, vertex) in vertices.iter().enumerate() {
+                let whole = &mut dest[k * stride..k * stride + VERTEX_FLOATS];
+                whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
+                let varyings: &mut [f32; MAX_VARYINGS] = (&mut whole[4..]).try_into().expect("a whole vertex");
+                *varyings = vertex.varyings;
+            }
+        }
+        self.used = start + vertices.len() * stride;
+        start
+    }
+
     /// Makes room for at least `room` floats (doubling, so that it is rare).
     #[cold]
     #[inline(never)]
@@ -240,16 +312,26 @@ impl<S: FragmentShader + Send + Sync> ShaderProgram for S {
 /// call to the shader, the clip rectangle, the drawing set-up) is paid once per run, not once
 /// per primitive.
 pub struct BandJob<'a, 'b> {
-    /// Indices into `commands`.
+    /// Indices into `queued.commands`.
     run: &'b [u32],
-    commands: &'b [Command],
-    floats: &'b [f32],
+    queued: QueuedPrimitives<'b>,
     state: &'b RasterState,
     target: PixelTarget<'a>,
     /// The band cut by the state's scissor box, in raster space; not empty.
     clip: RasterClip,
+    /// The band's index.
+    band: usize,
     /// The band's queue of fragments to shade (see `fragment_queue.rs`), empty between runs.
     fragments: &'b mut FragmentQueue,
+}
+
+/// The queue's primitives, as a band job reads them.
+#[derive(Clone, Copy)]
+struct QueuedPrimitives<'q> {
+    commands: &'q [Command],
+    floats: &'q [f32],
+    meshes: &'q [QueuedMesh],
+    mesh_triangles: &'q [MeshTriangle],
 }
 
 impl BandJob<'_, '_> {
@@ -285,11 +367,12 @@ impl BandJob<'_, '_> {
             return; // never, as built; `raster_triangle` relies on it
         }
         let mut into = DrawInto::new(self.target, &s.ops, shader, self.clip, s.varying_count, self.fragments);
+        let queued = self.queued;
         for &c in self.run {
-            let command = &self.commands[c as usize];
+            let command = &queued.commands[c as usize];
             let first = command.first_float as usize;
             // The command's `n` vertices, or none when the queue does not hold them.
-            let vertices = |n: usize| self.floats.get(first..first + n * stride);
+            let vertices = |n: usize| queued.floats.get(first..first + n * stride);
             let point = |f, k| queued_point(f, k, stride, height);
             let (shading, size) = (command.shading, command.size);
             // One dispatch on the kind, which also says how many vertices to read.
@@ -297,6 +380,13 @@ impl BandJob<'_, '_> {
                 Kind::Triangle => {
                     let Some(f) = vertices(3) else { continue };
                     into.raster_triangle::<AVX2>(&[point(f, 0), point(f, 1), point(f, 2)], shading);
+                }
+                Kind::TriangleMesh => {
+                    let Some(mesh) = queued.mesh(first, stride) else { continue };
+                    for t in mesh.triangles {
+                        let Some(v) = mesh.touching(t, self.band) else { continue };
+                        into.raster_triangle::<AVX2>(&v.map(|k| mesh.point(k, height)), shading);
+                    }
                 }
                 Kind::Line => {
                     let Some(f) = vertices(2) else { continue };
@@ -311,6 +401,54 @@ impl BandJob<'_, '_> {
         }
     }
 }
+
+impl<'q> QueuedPrimitives<'q> {
+    /// Mesh `index`, its vertices `stride` floats each; `None` when the queue does not hold it.
+    #[inline(always)]
+    fn mesh(&self, index: usize, stride: usize) -> Option<MeshInQueue<'q>> {
+        let mesh = self.meshes.get(index)?;
+        let first_float = mesh.first_float as usize;
+        let floats = self.floats.get(first_float..first_float + mesh.vertices as usize * stride)?;
+        let first_triangle = mesh.first_triangle as usize;
+        let triangles = self.mesh_triangles.get(first_triangle..first_triangle + mesh.triangles as usize)?;
+        Some(MeshInQueue { floats, vertices: mesh.vertices as usize, stride, triangles })
+    }
+}
+
+/// A queued mesh, as a band job reads it.
+struct MeshInQueue<'q> {
+    /// Its `vertices` vertices, `stride` floats each (4 or more).
+    floats: &'q [f32],
+    vertices: usize,
+    stride: usize,
+    triangles: &'q [MeshTriangle],
+}
+
+impl MeshInQueue<'_> {
+    /// The vertices of triangle `t` when it may touch `band` (and names only vertices the
+    /// mesh has), checked once here so that they are read unchecked.
+    #[inline(always)]
+    fn touching(&self, t: &MeshTriangle, band: usize) -> Option<[MeshVertex; 3]> {
+        let v = t.vertices.map(usize::from);
+        let touches = (t.first_band as usize) <= band && band < t.end_band as usize;
+        (touches && v[0].max(v[1]).max(v[2]) < self.vertices).then_some(v.map(MeshVertex))
+    }
+
+    /// Vertex `k` in raster space, as [`queued_point`] makes it (a `MeshVertex` comes from
+    /// `touching`).
+    #[inline(always)]
+    fn point(&self, k: MeshVertex, height: f32) -> RasterPoint<'_> {
+        let at = k.0 * self.stride;
+        // SAFETY: a `MeshVertex` is below `vertices` (see `touching`), so its floats are in
+        // `floats`.
+        let f = unsafe { self.floats.get_unchecked(at..at + self.stride) };
+        RasterPoint { x: f[0], y: height - f[1], z: f[2], w: f[3], varyings: &f[4..] }
+    }
+}
+
+/// A vertex of a [`MeshInQueue`], checked to be one of its vertices.
+#[derive(Clone, Copy)]
+struct MeshVertex(usize);
 
 /// Vertex `k` of the queued vertices `f` (each `stride` floats), straight from the queue into
 /// raster space (y down, `height` rows), as `to_raster` does.
@@ -336,6 +474,9 @@ struct Batch {
     vertices: VertexFloats,
     /// Per band, the indices of the commands that may touch it, in submission order.
     bins: Vec<Vec<u32>>,
+    meshes: Vec<QueuedMesh>,
+    /// The triangles of every mesh, mesh after mesh.
+    mesh_triangles: Vec<MeshTriangle>,
     /// The queued clears and their rectangles (framebuffer rows and columns).
     clears: Vec<(Clear, PixelRect)>,
     /// The frames the queued presents copy into.
@@ -350,11 +491,19 @@ impl Batch {
     fn clear(&mut self) {
         self.commands.clear();
         self.vertices.clear();
+        self.meshes.clear();
+        self.mesh_triangles.clear();
         self.clears.clear();
         self.presents.clear();
         for bin in &mut self.bins {
             bin.clear();
         }
+    }
+
+    /// What the threads drawing the batch read.
+    fn queue<'q>(&'q self, states: &'q [Arc<RasterState>], width: usize, height: usize) -> Queue<'q> {
+        let queued = QueuedPrimitives { commands: &self.commands, floats: self.vertices.queued(), meshes: &self.meshes, mesh_triangles: &self.mesh_triangles };
+        Queue { queued, clears: &self.clears, presents: &self.presents, states, bins: &self.bins, width, height }
     }
 
     /// Draws the batch into a framebuffer of `width` x `height` on `threads` threads (the
@@ -373,7 +522,7 @@ impl Batch {
                 work[i % threads].push(Band { index: i, color, depth, stencil });
             }
         }
-        let queue = Queue { commands: &self.commands, floats: self.vertices.queued(), clears: &self.clears, presents: &self.presents, states, bins: &self.bins, width, height };
+        let queue = self.queue(states, width, height);
         let mut work = work.into_iter();
         let mine = work.next().unwrap_or_default();
         std::thread::scope(|scope| {
@@ -503,7 +652,7 @@ impl Job {
         let band_len = BAND_ROWS * self.width;
         let lent = &*self.pixels;
         let batch = &self.batch;
-        let queue = Queue { commands: &batch.commands, floats: batch.vertices.queued(), clears: &batch.clears, presents: &batch.presents, states: &self.states, bins: &batch.bins, width: self.width, height: self.height };
+        let queue = batch.queue(&self.states, self.width, self.height);
         loop {
             let index = self.next_band.fetch_add(1, Ordering::Relaxed);
             if index >= self.batch.bins.len() {
@@ -649,8 +798,10 @@ impl Deferred {
         StateId { index: self.states.len() as u32 - 1, generation: self.generation }
     }
 
+    /// Whether the queue holds [`QUEUE_LIMIT`] (or the current limit) primitives, a mesh's
+    /// triangles counting one each.
     pub fn is_full(&self) -> bool {
-        self.batch.commands.len() >= self.limit
+        self.batch.commands.len() + self.batch.mesh_triangles.len() >= self.limit
     }
 
     /// Queues a primitive that may touch `bands`.
@@ -684,12 +835,43 @@ impl Deferred {
     /// as unrelated code changes, and the call costs 17 instructions a triangle.
     #[inline(always)]
     pub fn triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
-        let b = window_bounds(v);
-        if certainly_draws_nothing(v, &b, self.height) {
+        let bands = self.triangle_bands(v);
+        self.push(Kind::Triangle, v, 0.0, shading, state, bands);
+    }
+
+    /// The bands the triangle `v` (window coordinates) may touch: none when it certainly
+    /// draws nothing. Always inlined, as [`Deferred::triangle`] is.
+    #[inline(always)]
+    pub fn triangle_bands(&self, v: [&RasterVertex; 3]) -> Range<usize> {
+        let p = positions(v);
+        let b = WindowBounds::of(&p);
+        if certainly_draws_nothing(&p, &b, self.height) {
+            return 0..0;
+        }
+        bands_touched(b.y_lo, b.y_hi, Kind::Triangle, 0.0, self.height, self.batch.bins.len())
+    }
+
+    /// Queues a mesh: the `triangles` over `vertices` (at most [`MESH_VERTICES`]), each
+    /// with the bands [`Deferred::triangle_bands`] gave it (not empty), `bands` all of them;
+    /// drawn in order as [`Deferred::triangle`] draws each. Triangles naming a vertex past
+    /// the end are skipped.
+    pub fn triangle_mesh(&mut self, vertices: &[RasterVertex], triangles: &[MeshTriangle], bands: Range<usize>, shading: Shading, state: StateId) {
+        if vertices.len() > MESH_VERTICES || triangles.is_empty() {
             return;
         }
-        let bands = bands_touched(b.y_lo, b.y_hi, Kind::Triangle, 0.0, self.height, self.batch.bins.len());
-        self.push(Kind::Triangle, v, 0.0, shading, state, bands);
+        let Some(registered) = self.states.get(state.index as usize) else { return };
+        let batch = &mut self.batch;
+        let Some(bins) = batch.bins.get_mut(bands) else { return };
+        let index = batch.commands.len() as u32;
+        for bin in bins {
+            bin.push(index);
+        }
+        let first_float = batch.vertices.push_all(vertices, registered.varying_count) as u32;
+        let first_triangle = batch.mesh_triangles.len() as u32;
+        batch.mesh_triangles.extend_from_slice(triangles);
+        let mesh = QueuedMesh { first_float, vertices: vertices.len() as u32, first_triangle, triangles: triangles.len() as u32 };
+        batch.commands.push(Command { kind: Kind::TriangleMesh, shading, state: state.index, size: 0.0, first_float: batch.meshes.len() as u32 });
+        batch.meshes.push(mesh);
     }
 
     /// Queues a clear of `rect` (framebuffer rows and columns, inside the framebuffer; not
@@ -854,8 +1036,7 @@ struct Band<'a> {
 /// What all threads read while drawing a queue.
 #[derive(Clone, Copy)]
 struct Queue<'q> {
-    commands: &'q [Command],
-    floats: &'q [f32],
+    queued: QueuedPrimitives<'q>,
     clears: &'q [(Clear, PixelRect)],
     presents: &'q [Arc<PresentedFrame>],
     states: &'q [Arc<RasterState>],
@@ -874,7 +1055,7 @@ impl Queue<'_> {
         let mut rest = self.bins[index].as_slice();
         let mut fragments = FragmentQueue::new();
         while let Some(&first) = rest.first() {
-            let command = &self.commands[first as usize];
+            let command = &self.queued.commands[first as usize];
             match command.kind {
                 Kind::Clear => {
                     if let Some(&(clear, rect)) = self.clears.get(command.first_float as usize) {
@@ -892,7 +1073,7 @@ impl Queue<'_> {
                     rest = &rest[1..];
                     continue;
                 }
-                Kind::Triangle | Kind::Line | Kind::Point => {}
+                Kind::Triangle | Kind::TriangleMesh | Kind::Line | Kind::Point => {}
             }
             let (run, state_index) = self.same_state_run(rest);
             rest = &rest[run.len()..];
@@ -903,14 +1084,14 @@ impl Queue<'_> {
                 continue;
             }
             let target = PixelTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, height: self.height, first_row };
-            state.program.draw(BandJob { run, commands: self.commands, floats: self.floats, state, target, clip, fragments: &mut fragments });
+            state.program.draw(BandJob { run, queued: self.queued, state, target, clip, band: index, fragments: &mut fragments });
         }
     }
 
     /// The leading commands of `bin` (not empty) that share the first one's state, and that
     /// state's index.
     fn same_state_run<'b>(&self, bin: &'b [u32]) -> (&'b [u32], usize) {
-        let state = |c: u32| self.commands[c as usize].state;
+        let state = |c: u32| self.queued.commands[c as usize].state;
         let first = state(bin[0]);
         let len = bin.iter().position(|&c| state(c) != first).unwrap_or(bin.len());
         (&bin[..len], first as usize)

@@ -1,9 +1,10 @@
 //! The pixels a context draws into: RGBA8 colour, 24-bit depth and 8-bit stencil.
 
 use super::clear::Clear;
-use super::deferred::{Deferred, Pixels, PixelsMut, RasterState, StateId};
+use super::deferred::{Deferred, MeshTriangle, Pixels, PixelsMut, RasterState, StateId};
 use super::presented::PresentedFrame;
 use std::mem::take;
+use std::ops::Range;
 use std::sync::Arc;
 
 use super::{channel_to_u8, clear_depth_to_u24, PixelRect, RasterVertex, Shading};
@@ -87,6 +88,22 @@ impl Framebuffer {
     pub fn queue_triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
         self.make_room();
         self.queue.triangle(v, shading, state);
+    }
+
+    /// The bands of the queue that the triangle `v` (GL window coordinates) may touch, for
+    /// a [`MeshTriangle`]; none when it certainly draws nothing (then it need not be queued).
+    #[inline(always)]
+    pub fn triangle_bands(&self, v: [&RasterVertex; 3]) -> Range<usize> {
+        self.queue.triangle_bands(v)
+    }
+
+    /// Queues `triangles` over `vertices` (GL window coordinates, at most
+    /// [`super::MESH_VERTICES`]), each with its bands from [`Framebuffer::triangle_bands`]
+    /// (not empty) and `bands` all of them: drawn as [`Framebuffer::queue_triangle`] would
+    /// draw them in turn, but each vertex copied once however many triangles share it.
+    pub fn queue_triangle_mesh(&mut self, vertices: &[RasterVertex], triangles: &[MeshTriangle], bands: Range<usize>, shading: Shading, state: StateId) {
+        self.make_room();
+        self.queue.triangle_mesh(vertices, triangles, bands, shading, state);
     }
 
     /// Presents the frame: queues a copy of the colour buffer, as it is once everything queued

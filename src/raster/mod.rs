@@ -26,7 +26,7 @@ mod bench;
 #[cfg(test)]
 mod tests;
 
-pub use deferred::{BandJob, RasterState, ShaderProgram, StateId, BAND_ROWS};
+pub use deferred::{BandJob, MeshTriangle, RasterState, ShaderProgram, StateId, BAND_ROWS, MESH_VERTICES};
 pub use fragment_ops::{BlendEquation, BlendFactor, BlendState, FogMode, FogState, LogicOp, StencilOp, StencilState, StipplePattern};
 pub use framebuffer::Framebuffer;
 pub use presented::PresentedFrame;

@@ -7,7 +7,8 @@
 //! testing the few pixel centres near the box against the edges, with margins that cover how
 //! far the rasterizer's f32 edge walk may stray. It drops only triangles that draw nothing.
 
-use super::RasterVertex;
+/// A vertex's position in GL window coordinates (x, y up): all these tests read.
+pub(crate) type WindowXY = [f32; 2];
 
 /// The bounding box of a triangle in GL window coordinates (y up).
 #[derive(Clone, Copy, Debug)]
@@ -21,13 +22,13 @@ pub(crate) struct WindowBounds {
 impl WindowBounds {
     /// The box of three vertices by plain comparisons (a NaN is skipped unless it comes first).
     #[inline(always)]
-    pub(crate) fn of(v: &[RasterVertex; 3]) -> WindowBounds {
-        let mut b = WindowBounds { x_lo: v[0].x, x_hi: v[0].x, y_lo: v[0].y, y_hi: v[0].y };
-        for p in &v[1..] {
-            b.x_lo = if p.x < b.x_lo { p.x } else { b.x_lo };
-            b.x_hi = if p.x > b.x_hi { p.x } else { b.x_hi };
-            b.y_lo = if p.y < b.y_lo { p.y } else { b.y_lo };
-            b.y_hi = if p.y > b.y_hi { p.y } else { b.y_hi };
+    pub(crate) fn of(v: &[WindowXY; 3]) -> WindowBounds {
+        let mut b = WindowBounds { x_lo: v[0][0], x_hi: v[0][0], y_lo: v[0][1], y_hi: v[0][1] };
+        for &[x, y] in &v[1..] {
+            b.x_lo = if x < b.x_lo { x } else { b.x_lo };
+            b.x_hi = if x > b.x_hi { x } else { b.x_hi };
+            b.y_lo = if y < b.y_lo { y } else { b.y_lo };
+            b.y_hi = if y > b.y_hi { y } else { b.y_hi };
         }
         b
     }
@@ -82,7 +83,7 @@ const F32_SLACK: f32 = 1.0 / 1_048_576.0;
 /// - A NaN coordinate gives a NaN area, for which nothing is drawn, so a box that skipped it
 ///   is right too; infinities fail the range test.
 #[inline(always)]
-pub(crate) fn certainly_draws_nothing(v: [&RasterVertex; 3], b: &WindowBounds, height: f32) -> bool {
+pub(crate) fn certainly_draws_nothing(v: &[WindowXY; 3], b: &WindowBounds, height: f32) -> bool {
     let (wide, tall) = (b.x_hi - b.x_lo, b.y_hi - b.y_lo);
     // A box a pixel or more across both ways and two or more one way (the common case outside
     // fine tessellations) is kept after the fewest operations (keeping needs no proof).
@@ -131,13 +132,13 @@ pub(crate) fn certainly_draws_nothing(v: [&RasterVertex; 3], b: &WindowBounds, h
 /// SIMD lanes (the fourth a null edge, never far from anything).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn far_outside_an_edge(v: [&RasterVertex; 3], height: f32, first: (f32, f32), more: (f32, f32), margin: f32) -> bool {
+fn far_outside_an_edge(v: &[WindowXY; 3], height: f32, first: (f32, f32), more: (f32, f32), margin: f32) -> bool {
     use std::arch::x86_64::*;
     // SAFETY: SSE2 is part of x86_64.
     unsafe {
         // Edge k runs from vertex k (x, y) by (dx, dy) to vertex k + 1.
-        let x = _mm_setr_ps(v[0].x, v[1].x, v[2].x, 0.0);
-        let y = _mm_setr_ps(height - v[0].y, height - v[1].y, height - v[2].y, 0.0);
+        let x = _mm_setr_ps(v[0][0], v[1][0], v[2][0], 0.0);
+        let y = _mm_setr_ps(height - v[0][1], height - v[1][1], height - v[2][1], 0.0);
         const NEXT: i32 = 0b11_00_10_01; // lanes 1, 2, 0, 3
         let dx = _mm_sub_ps(_mm_shuffle_ps::<NEXT>(x, x), x);
         let dy = _mm_sub_ps(_mm_shuffle_ps::<NEXT>(y, y), y);
@@ -163,7 +164,7 @@ fn far_outside_an_edge(v: [&RasterVertex; 3], height: f32, first: (f32, f32), mo
 /// Elsewhere only the box decides.
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
-fn far_outside_an_edge(_: [&RasterVertex; 3], _: f32, _: (f32, f32), _: (f32, f32), _: f32) -> bool {
+fn far_outside_an_edge(_: &[WindowXY; 3], _: f32, _: (f32, f32), _: (f32, f32), _: f32) -> bool {
     false
 }
 
@@ -202,7 +203,7 @@ impl Edges {
 /// Elsewhere nothing is dropped here.
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
-fn far_outside_an_edge(_: [&RasterVertex; 3], _: f32, _: [(f32, f32); 2], _: f32) -> bool {
+fn far_outside_an_edge(_: &[WindowXY; 3], _: f32, _: [(f32, f32); 2], _: f32) -> bool {
     false
 }
 
@@ -210,7 +211,11 @@ fn far_outside_an_edge(_: [&RasterVertex; 3], _: f32, _: [(f32, f32); 2], _: f32
 mod tests {
     use super::*;
     use crate::raster::triangle::tests::coordinate;
-    use crate::raster::{ColorShader, FragmentOps, Framebuffer, Primitive, Rasterizer, Shading};
+    use crate::raster::{ColorShader, FragmentOps, Framebuffer, Primitive, RasterVertex, Rasterizer, Shading};
+
+    fn positions(v: &[RasterVertex; 3]) -> [WindowXY; 3] {
+        v.each_ref().map(|p| [p.x, p.y])
+    }
 
     fn random(mut seed: u32) -> impl FnMut() -> f32 {
         move || {
@@ -247,7 +252,7 @@ mod tests {
                     (v[0].x, v[0].y, v[1].x, v[1].y) = (px + dx, py + dy, px - dx * 0.5, py - dy * 0.5);
                 }
                 tried += 1;
-                if certainly_draws_nothing(v.each_ref(), &WindowBounds::of(&v), h as f32) {
+                if certainly_draws_nothing(&positions(&v), &WindowBounds::of(&positions(&v)), h as f32) {
                     dropped += 1;
                     r.triangle(&mut all_dropped, &v, &prim, &ColorShader);
                 }
@@ -282,7 +287,7 @@ mod tests {
         for _ in 0..20_000 {
             let (cx, cy) = (2.0 + rnd() * 8.0, 2.0 + rnd() * 8.0);
             let v = [0; 3].map(|_| vertex(cx + rnd() * 1.5, cy + rnd() * 1.5));
-            let b = WindowBounds::of(&v);
+            let b = WindowBounds::of(&positions(&v));
             if centres_near(&b, 12.0) > 2 {
                 continue;
             }
@@ -291,7 +296,7 @@ mod tests {
             r.triangle(&mut alone, &v, &prim, &ColorShader);
             alone.finish();
             let draws_nothing = alone.color.iter().all(|&c| c == [0; 4]);
-            let drops = certainly_draws_nothing(v.each_ref(), &b, 12.0);
+            let drops = certainly_draws_nothing(&positions(&v), &b, 12.0);
             assert!(draws_nothing || !drops, "{v:?} dropped, but it draws");
             (empty, dropped) = (empty + draws_nothing as u32, dropped + drops as u32);
         }
@@ -301,8 +306,8 @@ mod tests {
     #[test]
     fn triangles_over_a_centre_flat_or_out_of_reach_are_kept() {
         let keeps = |p: [(f32, f32); 3], height: f32| {
-            let v = p.map(|(x, y)| vertex(x, y));
-            !certainly_draws_nothing(v.each_ref(), &WindowBounds::of(&v), height)
+            let v = p.map(|(x, y)| [x, y]);
+            !certainly_draws_nothing(&v, &WindowBounds::of(&v), height)
         };
         // Window (3.5, 5.5) is the centre of pixel (3, 5), raster y 4.5 in 10 rows.
         assert!(keeps([(3.3, 5.3), (3.8, 5.4), (3.5, 5.9)], 10.0));

@@ -10,6 +10,7 @@ use super::user_clip::UserPlanes;
 use super::window::outcodes_and_window;
 use super::fog;
 use super::lighting::{LightingPlan, PixelLightingShader};
+use super::meshes::GatheredMesh;
 use super::{layout, AttribLayout, ClipVertex};
 use crate::raster::{
     ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading,
@@ -327,10 +328,60 @@ impl PrimitiveStages {
         // state) and lit alike: then the area is left to the rasterizer's set-up, which drops a
         // triangle with none as softpipe's does (from its sorted vertices).
         let facing_matters = state.cull.is_some() || state.layout.two_sided || self.ids.polygon[0] != self.ids.polygon[1];
+        // Then, when no vertex needs varyings of its own for a triangle (no fog, no flat
+        // colour), strips and lists (whose triangles name nearby vertices) are queued as meshes.
+        let queued_as_they_are = state.ops.fog.is_none() && !(state.flat && !state.layout.per_pixel_lighting);
+        let nearby_vertices = matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::Quads | Mode::QuadStrip);
+        if !facing_matters && queued_as_they_are && nearby_vertices {
+            // SAFETY: checked above.
+            return unsafe { self.meshed_triangles(mode, verts, codes, state, target) };
+        }
         for (v, provoking) in triangles(mode, verts.len()) {
             // SAFETY: `triangles` gives indices below the count it is given (tested in
             // `assemble.rs`), here the length of `verts`, `codes` and `self.window`.
             unsafe { self.filled_triangle(verts, codes, v, provoking, facing_matters, state, target) };
+        }
+    }
+
+    /// [`Self::filled_triangles`] when each triangle is queued as it is, front-facing: those
+    /// wholly inside gathered into meshes (unless they certainly draw nothing), each other
+    /// one on the general path (the mesh gathered before it queued first, so that the order
+    /// is kept).
+    ///
+    /// # Safety
+    /// `codes` and `self.window` hold as many items as `verts` (read unchecked, as in
+    /// [`Self::filled_triangle`]).
+    #[inline(always)]
+    unsafe fn meshed_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, target: &mut Target) {
+        let Some(id) = self.ids.polygon(false) else { return };
+        let mut mesh = GatheredMesh::new();
+        for (v, provoking) in triangles(mode, verts.len()) {
+            // SAFETY: `triangles` gives indices below the count it is given (tested in
+            // `assemble.rs`), the length of `codes` and `self.window`.
+            let code = |k: usize| *codes.get_unchecked(v[k]);
+            if code(0) | code(1) | code(2) != 0 {
+                self.queue_mesh(&mut mesh, id, target);
+                self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, target);
+                continue;
+            }
+            let window = |k: usize| self.window.get_unchecked(v[k]);
+            let bands = target.fb.triangle_bands([window(0), window(1), window(2)]);
+            if bands.is_empty() {
+                continue; // it draws nothing
+            }
+            if !mesh.add(v, &bands) {
+                self.queue_mesh(&mut mesh, id, target);
+                mesh.add(v, &bands);
+            }
+        }
+        self.queue_mesh(&mut mesh, id, target);
+    }
+
+    /// Queues what `mesh` gathered, and empties it.
+    #[inline(always)]
+    fn queue_mesh(&self, mesh: &mut GatheredMesh, id: StateId, target: &mut Target) {
+        if let Some(gathered) = mesh.take() {
+            target.fb.queue_triangle_mesh(&self.window[gathered.vertices], gathered.triangles, gathered.bands, Shading::Smooth, id);
         }
     }
 
@@ -688,7 +739,7 @@ mod tests {
         for layout in [color, two_sided, secondary] {
             for (flat, cull) in [(false, None), (true, None), (false, Some(CullFace::Back)), (true, Some(CullFace::Front))] {
                 let state = state(layout, flat, cull);
-                for mode in [Mode::Triangles, Mode::TriangleStrip, Mode::QuadStrip, Mode::Polygon] {
+                for mode in [Mode::Triangles, Mode::TriangleStrip, Mode::Quads, Mode::QuadStrip, Mode::Polygon] {
                     let verts = random_vertices(&mut r, 200);
                     let [fast, general] = drawn_both_ways(mode, &verts, &state);
                     drawn += fast.0.iter().any(|&p| p != [0; 4]) as usize;
@@ -697,6 +748,35 @@ mod tests {
             }
         }
         // A culled fan of random vertices may draw nothing; nearly every other case draws.
-        assert!(drawn >= 40, "only {drawn} of 48 cases drew anything");
+        assert!(drawn >= 50, "only {drawn} of 60 cases drew anything");
+    }
+
+    /// Long strips and lists wholly inside the view volume, small triangles and large, go
+    /// into full meshes (see `meshes.rs`) that reach over both bands: drawn as on the general
+    /// path, one triangle at a time.
+    #[test]
+    fn meshes_draw_as_on_the_general_path() {
+        let mut r = Random(0x9E37_79B9_7F4A_7C15);
+        let color = AttribLayout { carried: 4, rasterized: 4, two_sided: false, secondary: false, per_pixel_lighting: false };
+        let secondary = AttribLayout { carried: 8, rasterized: 8, secondary: true, ..color };
+        for layout in [color, secondary] {
+            let state = state(layout, false, None);
+            for mode in [Mode::Triangles, Mode::TriangleStrip, Mode::Quads, Mode::QuadStrip] {
+                for spread in [0.05, 0.3, 1.0] {
+                    let mut centre = [0.0f32; 2];
+                    let verts: Vec<ClipVertex> = (0..700)
+                        .map(|_| {
+                            // A walk, so that nearby vertices make small triangles.
+                            centre = centre.map(|c| (c + r.range(-spread, spread) * 0.5).clamp(-0.9, 0.9));
+                            let (x, y) = (centre[0] + r.range(-spread, spread) * 0.1, centre[1] + r.range(-spread, spread) * 0.1);
+                            ClipVertex { clip: Vec4::new(x, y, r.range(-0.9, 0.9), 1.0), attrs: std::array::from_fn(|_| r.range(0.0, 1.0)) }
+                        })
+                        .collect();
+                    let [fast, general] = drawn_both_ways(mode, &verts, &state);
+                    assert!(fast.0.iter().any(|&p| p != [0; 4]), "{mode:?}, spread {spread}: nothing drawn");
+                    assert!(fast == general, "{layout:?}, {mode:?}, spread {spread}");
+                }
+            }
+        }
     }
 }

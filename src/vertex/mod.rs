@@ -9,6 +9,7 @@ pub mod draw;
 pub mod feedback;
 pub mod fog;
 pub mod lighting;
+mod meshes;
 pub mod normals;
 pub mod offset;
 pub mod transform;
