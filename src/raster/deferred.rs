@@ -122,8 +122,8 @@ pub const MESH_VERTICES: usize = 256;
 /// A queued mesh: triangles (of a strip or a list) whose vertices are queued once, however
 /// many triangles share them, binned as one into the bands any of them touches. Each band
 /// job draws those of its triangles that touch its band. So a triangle costs the context's
-/// thread (the busier one in finely tessellated scenes) four bytes and its bands, where
-/// alone it costs three whole vertices, a command and an entry in each of its bins.
+/// thread (the busier one in finely tessellated scenes) a [`MeshTriangle`] of eight bytes,
+/// where alone it costs three whole vertices, a command and an entry in each of its bins.
 #[derive(Clone, Copy, Debug)]
 struct QueuedMesh {
     /// Where its vertices start in [`VertexFloats`].
