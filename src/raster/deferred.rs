@@ -98,7 +98,7 @@ const NO_STATE: u32 = u32::MAX;
 /// (see [`Deferred::triangle_bands`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct MeshTriangle {
-    pub vertices: [u8; 3],
+    vertices: [u8; 3],
     first_band: u16,
     end_band: u16,
 }
@@ -383,9 +383,10 @@ impl BandJob<'_, '_> {
                 }
                 Kind::TriangleMesh => {
                     let Some(mesh) = queued.mesh(first, stride) else { continue };
-                    for t in mesh.triangles {
-                        let Some(v) = mesh.touching(t, self.band) else { continue };
-                        into.raster_triangle::<AVX2>(&v.map(|k| mesh.point(k, height)), shading);
+                    // Only flat shading takes vertex 0's varyings from elsewhere.
+                    match shading {
+                        Shading::Flat => mesh.draw::<S, AVX2, true>(&mut into, self.band, height),
+                        Shading::Smooth => mesh.draw::<S, AVX2, false>(&mut into, self.band, height),
                     }
                 }
                 Kind::Line => {
@@ -425,6 +426,23 @@ struct MeshInQueue<'q> {
 }
 
 impl MeshInQueue<'_> {
+    /// Draws into `into` (band `band` of a framebuffer `height` rows high) the mesh's
+    /// triangles that may touch the band; when `FLAT`, each with its last vertex's varyings
+    /// (see [`Deferred::triangle_mesh`]).
+    #[inline(always)]
+    fn draw<S: FragmentShader, const AVX2: bool, const FLAT: bool>(&self, into: &mut DrawInto<S>, band: usize, height: f32) {
+        let shading = if FLAT { Shading::Flat } else { Shading::Smooth };
+        for t in self.triangles {
+            let Some(v) = self.touching(t, band) else { continue };
+            let mut points = v.map(|k| self.point(k, height));
+            if FLAT {
+                // Flat shading reads vertex 0's varyings alone (see `Shading::Flat`).
+                points[0].varyings = points[2].varyings;
+            }
+            into.raster_triangle::<AVX2>(&points, shading);
+        }
+    }
+
     /// The vertices of triangle `t` when it may touch `band` (and names only vertices the
     /// mesh has), checked once here so that they are read unchecked.
     #[inline(always)]
@@ -853,8 +871,10 @@ impl Deferred {
 
     /// Queues a mesh: the `triangles` over `vertices` (at most [`MESH_VERTICES`]), each
     /// with the bands [`Deferred::triangle_bands`] gave it (not empty), `bands` all of them;
-    /// drawn in order as [`Deferred::triangle`] draws each. Triangles naming a vertex past
-    /// the end are skipped.
+    /// drawn in order as [`Deferred::triangle`] draws each, except that under
+    /// [`Shading::Flat`] each takes the varyings of its last vertex (GL's provoking vertex in
+    /// every strip and list of triangles or quads), not its first. Triangles naming a vertex
+    /// past the end are skipped.
     pub fn triangle_mesh(&mut self, vertices: &[RasterVertex], triangles: &[MeshTriangle], bands: Range<usize>, shading: Shading, state: StateId) {
         if vertices.len() > MESH_VERTICES || triangles.is_empty() {
             return;

@@ -116,6 +116,17 @@ fn half_of_quad(q: [usize; 4], half: usize) -> ([usize; 3], usize) {
 mod tests {
     use super::*;
 
+    /// In strips and lists of triangles and quads every triangle's provoking vertex is its
+    /// last (flat meshes rely on it: see `PrimitiveStages::meshed_triangles`).
+    #[test]
+    fn strips_and_lists_provoke_with_their_last_vertex() {
+        for mode in [Mode::Triangles, Mode::TriangleStrip, Mode::Quads, Mode::QuadStrip] {
+            for (v, provoking) in triangles(mode, 40) {
+                assert_eq!(provoking, v[2], "{mode:?}: {v:?}");
+            }
+        }
+    }
+
     /// `triangles` names only vertices below its count (the primitive stages read the
     /// batch's vertices unchecked on that promise), and as many triangles as `assemble`.
     #[test]

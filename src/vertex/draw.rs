@@ -328,11 +328,11 @@ impl PrimitiveStages {
         // state) and lit alike: then the area is left to the rasterizer's set-up, which drops a
         // triangle with none as softpipe's does (from its sorted vertices).
         let facing_matters = state.cull.is_some() || state.layout.two_sided || self.ids.polygon[0] != self.ids.polygon[1];
-        // Then, when no vertex needs varyings of its own for a triangle (no fog, no flat
-        // colour), strips and lists (whose triangles name nearby vertices) are queued as meshes.
-        let queued_as_they_are = state.ops.fog.is_none() && !(state.flat && !state.layout.per_pixel_lighting);
+        // Then, when no vertex needs varyings of its own for a triangle (no fog, no back
+        // colours), strips and lists (whose triangles name nearby vertices) are queued as
+        // meshes.
         let nearby_vertices = matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::Quads | Mode::QuadStrip);
-        if !facing_matters && queued_as_they_are && nearby_vertices {
+        if !facing_matters && state.ops.fog.is_none() && nearby_vertices {
             // SAFETY: checked above.
             return unsafe { self.meshed_triangles(mode, verts, codes, state, target) };
         }
@@ -343,10 +343,11 @@ impl PrimitiveStages {
         }
     }
 
-    /// [`Self::filled_triangles`] when each triangle is queued as it is, front-facing: those
-    /// wholly inside gathered into meshes (unless they certainly draw nothing), each other
-    /// one on the general path (the mesh gathered before it queued first, so that the order
-    /// is kept).
+    /// [`Self::filled_triangles`] when each triangle is queued as it is, front-facing (when
+    /// flat, with the varyings of its provoking vertex, which in these modes is its last, as
+    /// a flat mesh draws it): those wholly inside
+    /// gathered into meshes (unless they certainly draw nothing), each other one on the
+    /// general path (the mesh gathered before it queued first, so that the order is kept).
     ///
     /// # Safety
     /// `codes` and `self.window` hold as many items as `verts` (read unchecked, as in
@@ -354,13 +355,14 @@ impl PrimitiveStages {
     #[inline(always)]
     unsafe fn meshed_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, target: &mut Target) {
         let Some(id) = self.ids.polygon(false) else { return };
+        let shading = if state.flat && !state.layout.per_pixel_lighting { Shading::Flat } else { Shading::Smooth };
         let mut mesh = GatheredMesh::new();
         for (v, provoking) in triangles(mode, verts.len()) {
             // SAFETY: `triangles` gives indices below the count it is given (tested in
             // `assemble.rs`), the length of `codes` and `self.window`.
             let code = |k: usize| *codes.get_unchecked(v[k]);
             if code(0) | code(1) | code(2) != 0 {
-                self.queue_mesh(&mut mesh, id, target);
+                self.queue_mesh(&mut mesh, shading, id, target);
                 self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, target);
                 continue;
             }
@@ -369,19 +371,20 @@ impl PrimitiveStages {
             if bands.is_empty() {
                 continue; // it draws nothing
             }
+            debug_assert_eq!(provoking, v[2], "{mode:?}: a flat mesh takes the last vertex's varyings");
             if !mesh.add(v, &bands) {
-                self.queue_mesh(&mut mesh, id, target);
+                self.queue_mesh(&mut mesh, shading, id, target);
                 mesh.add(v, &bands);
             }
         }
-        self.queue_mesh(&mut mesh, id, target);
+        self.queue_mesh(&mut mesh, shading, id, target);
     }
 
     /// Queues what `mesh` gathered, and empties it.
     #[inline(always)]
-    fn queue_mesh(&self, mesh: &mut GatheredMesh, id: StateId, target: &mut Target) {
+    fn queue_mesh(&self, mesh: &mut GatheredMesh, shading: Shading, id: StateId, target: &mut Target) {
         if let Some(gathered) = mesh.take() {
-            target.fb.queue_triangle_mesh(&self.window[gathered.vertices], gathered.triangles, gathered.bands, Shading::Smooth, id);
+            target.fb.queue_triangle_mesh(&self.window[gathered.vertices], gathered.triangles, gathered.bands, shading, id);
         }
     }
 
@@ -751,16 +754,16 @@ mod tests {
         assert!(drawn >= 50, "only {drawn} of 60 cases drew anything");
     }
 
-    /// Long strips and lists wholly inside the view volume, small triangles and large, go
-    /// into full meshes (see `meshes.rs`) that reach over both bands: drawn as on the general
-    /// path, one triangle at a time.
+    /// Long strips and lists wholly inside the view volume, small triangles and large, smooth
+    /// and flat, go into full meshes (see `meshes.rs`) that reach over both bands: drawn as on
+    /// the general path, one triangle at a time.
     #[test]
     fn meshes_draw_as_on_the_general_path() {
         let mut r = Random(0x9E37_79B9_7F4A_7C15);
         let color = AttribLayout { carried: 4, rasterized: 4, two_sided: false, secondary: false, per_pixel_lighting: false };
         let secondary = AttribLayout { carried: 8, rasterized: 8, secondary: true, ..color };
-        for layout in [color, secondary] {
-            let state = state(layout, false, None);
+        for (layout, flat) in [(color, false), (secondary, false), (color, true), (secondary, true)] {
+            let state = state(layout, flat, None);
             for mode in [Mode::Triangles, Mode::TriangleStrip, Mode::Quads, Mode::QuadStrip] {
                 for spread in [0.05, 0.3, 1.0] {
                     let mut centre = [0.0f32; 2];
@@ -774,7 +777,7 @@ mod tests {
                         .collect();
                     let [fast, general] = drawn_both_ways(mode, &verts, &state);
                     assert!(fast.0.iter().any(|&p| p != [0; 4]), "{mode:?}, spread {spread}: nothing drawn");
-                    assert!(fast == general, "{layout:?}, {mode:?}, spread {spread}");
+                    assert!(fast == general, "{layout:?}, flat {flat}, {mode:?}, spread {spread}");
                 }
             }
         }
