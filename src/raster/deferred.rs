@@ -214,25 +214,38 @@ impl VertexFloats {
     /// Appends the vertices with their first `count` varyings; returns where they start.
     #[inline(always)]
     fn push<const N: usize>(&mut self, v: [&RasterVertex; N], count: usize) -> usize {
+        self.push_each(v, N, count)
+    }
+
+    /// Appends `vertices` (a mesh's) with their first `count` varyings; returns where they
+    /// start.
+    #[inline(always)]
+    fn push_all(&mut self, vertices: &[RasterVertex], count: usize) -> usize {
+        self.push_each(vertices, vertices.len(), count)
+    }
+
+    /// Appends the `n` `vertices` with their first `count` varyings; returns where they
+    /// start. Always inlined: from [`Self::push`] `n` is a constant and the loop unrolls.
+    #[inline(always)]
+    fn push_each<'v>(&mut self, vertices: impl IntoIterator<Item = &'v RasterVertex>, n: usize, count: usize) -> usize {
         let start = self.used;
-        let room = start + N * VERTEX_FLOATS;
+        let room = start + n * VERTEX_FLOATS;
         if self.floats.len() < room {
             self.grow(room);
         }
         let count = count.min(MAX_VARYINGS);
         let stride = 4 + count;
-        // One bounds check for the room of all N whole vertices.
+        // One bounds check for the room of all n whole vertices.
         let Some(dest) = self.floats.get_mut(start..room) else { return start };
         if count == COLOR_VARYINGS {
             // Most states interpolate a colour and no more: a fixed stride, so that every
             // vertex's place is a constant offset into `dest`.
-            for (k, vertex) in v.iter().enumerate() {
-                let at = k * (4 + COLOR_VARYINGS);
-                dest[at..at + 4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
-                dest[at + 4..at + 4 + COLOR_VARYINGS].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
+            for (whole, vertex) in dest.chunks_exact_mut(4 + COLOR_VARYINGS).zip(vertices) {
+                whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
+                whole[4..].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
             }
         } else {
-            for (k, vertex) in v.iter().enumerate() {
+            for (k, vertex) in vertices.into_iter().take(n).enumerate() {
                 let at = k * stride;
                 let whole = &mut dest[at..at + VERTEX_FLOATS];
                 whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
@@ -246,36 +259,7 @@ impl VertexFloats {
                 }
             }
         }
-        self.used = start + N * stride;
-        start
-    }
-
-    /// Appends `vertices` with their first `count` varyings; returns where they start.
-    #[inline(always)]
-    fn push_all(&mut self, vertices: &[RasterVertex], count: usize) -> usize {
-        let start = self.used;
-        let room = start + vertices.len() * VERTEX_FLOATS;
-        if self.floats.len() < room {
-            self.grow(room);
-        }
-        let count = count.min(MAX_VARYINGS);
-        let stride = 4 + count;
-        let Some(dest) = self.floats.get_mut(start..room) else { return start };
-        if count == COLOR_VARYINGS {
-            // As in `push`: a fixed stride for the commonest state.
-            for (whole, vertex) in dest.chunks_exact_mut(4 + COLOR_VARYINGS).zip(vertices) {
-                whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
-                whole[4..].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
-            }
-        } else {
-            for (k, vertex) in vertices.iter().enumerate() {
-                let whole = &mut dest[k * stride..k * stride + VERTEX_FLOATS];
-                whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
-                let varyings: &mut [f32; MAX_VARYINGS] = (&mut whole[4..]).try_into().expect("a whole vertex");
-                *varyings = vertex.varyings;
-            }
-        }
-        self.used = start + vertices.len() * stride;
+        self.used = start + n * stride;
         start
     }
 
