@@ -345,9 +345,9 @@ impl PrimitiveStages {
 
     /// [`Self::filled_triangles`] when each triangle is queued as it is, front-facing (when
     /// flat, with the varyings of its provoking vertex, which in these modes is its last, as
-    /// a flat mesh draws it): those wholly inside
-    /// gathered into meshes (unless they certainly draw nothing), each other one on the
-    /// general path (the mesh gathered before it queued first, so that the order is kept).
+    /// a flat mesh draws it): those wholly inside gathered into meshes (unless they certainly
+    /// draw nothing), each other one on the general path (the mesh gathered before it queued
+    /// first, so that the order is kept).
     ///
     /// # Safety
     /// `codes` and `self.window` hold as many items as `verts` (read unchecked, as in
