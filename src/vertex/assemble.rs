@@ -65,7 +65,7 @@ pub fn assemble(mode: Mode, count: usize, mut emit: impl FnMut(Assembled)) {
 /// make, in drawing order; none for a mode of points or lines. An iterator rather than a
 /// callback, so that the loop over a batch's triangles is compiled (and inlined) with its body.
 #[inline(always)]
-pub fn triangles(mode: Mode, count: usize) -> impl Iterator<Item = ([usize; 3], usize)> {
+pub fn triangles(mode: Mode, count: usize) -> Triangles {
     let made = match mode {
         Mode::Triangles => count / 3,
         Mode::TriangleStrip | Mode::TriangleFan | Mode::Polygon => count.saturating_sub(2),
@@ -73,7 +73,29 @@ pub fn triangles(mode: Mode, count: usize) -> impl Iterator<Item = ([usize; 3], 
         Mode::QuadStrip => (count / 2).saturating_sub(1) * 2,
         Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip => 0,
     };
-    (0..made).map(move |t| triangle(mode, t))
+    Triangles { mode, next: 0, made }
+}
+
+/// The iterator [`triangles`] returns: a named type whose `next` is always inlined (a closure
+/// in `map` was left as a call, 22 instructions a triangle, whenever the loop around it grew).
+pub struct Triangles {
+    mode: Mode,
+    next: usize,
+    made: usize,
+}
+
+impl Iterator for Triangles {
+    type Item = ([usize; 3], usize);
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<Self::Item> {
+        let t = self.next;
+        if t >= self.made {
+            return None;
+        }
+        self.next = t + 1;
+        Some(triangle(self.mode, t))
+    }
 }
 
 /// Triangle `t` of a batch of a triangle-making `mode`.
