@@ -78,8 +78,8 @@ enum Kind {
 }
 
 /// A queued primitive. Its vertices are in [`VertexFloats`] from `first_float`, each as x, y,
-/// z, 1/w and the state's varyings (only those: the rasterizer reads no others). For a run of
-/// triangles `first_float` is its index in [`Batch::meshes`]. A clear has no state
+/// z, 1/w and the state's varyings (only those: the rasterizer reads no others). For a mesh
+/// `first_float` is its index in [`Batch::meshes`]. A clear has no state
 /// ([`NO_STATE`]) and `first_float` is its index in [`Batch::clears`].
 #[derive(Clone, Copy, Debug)]
 struct Command {
@@ -105,14 +105,10 @@ pub struct MeshTriangle {
 
 impl MeshTriangle {
     /// The triangle over `vertices` touching `bands` (not empty; from
-    /// [`Deferred::triangle_bands`], so below 2^16).
+    /// [`Deferred::triangle_bands`] of a queue that [`Deferred::takes_meshes`], so below 2^16).
     #[inline(always)]
     pub fn new(vertices: [u8; 3], bands: &Range<usize>) -> Self {
         MeshTriangle { vertices, first_band: bands.start as u16, end_band: bands.end as u16 }
-    }
-
-    pub fn bands(&self) -> Range<usize> {
-        self.first_band as usize..self.end_band as usize
     }
 }
 
@@ -853,6 +849,12 @@ impl Deferred {
         bands_touched(b.y_lo, b.y_hi, Kind::Triangle, 0.0, self.height, self.batch.bins.len())
     }
 
+    /// Whether meshes may be queued: whether every band's index fits a [`MeshTriangle`] (a
+    /// framebuffer under 2^21 rows high).
+    pub fn takes_meshes(&self) -> bool {
+        self.batch.bins.len() <= usize::from(u16::MAX)
+    }
+
     /// Queues a mesh: the `triangles` over `vertices` (at most [`MESH_VERTICES`]), each
     /// with the bands [`Deferred::triangle_bands`] gave it (not empty), `bands` all of them;
     /// drawn in order as [`Deferred::triangle`] draws each, except that under
@@ -860,7 +862,7 @@ impl Deferred {
     /// every strip and list of triangles or quads), not its first. Triangles naming a vertex
     /// past the end are skipped.
     pub fn triangle_mesh(&mut self, vertices: &[RasterVertex], triangles: &[MeshTriangle], bands: Range<usize>, shading: Shading, state: StateId) {
-        if vertices.len() > MESH_VERTICES || triangles.is_empty() {
+        if vertices.len() > MESH_VERTICES || triangles.is_empty() || !self.takes_meshes() {
             return;
         }
         let Some(registered) = self.states.get(state.index as usize) else { return };

@@ -97,6 +97,12 @@ impl Framebuffer {
         self.queue.triangle_bands(v)
     }
 
+    /// Whether [`Framebuffer::queue_triangle_mesh`] may be used (not for a framebuffer 2^21
+    /// rows high or more, whose bands a [`MeshTriangle`] cannot name).
+    pub fn takes_meshes(&self) -> bool {
+        self.queue.takes_meshes()
+    }
+
     /// Queues `triangles` over `vertices` (GL window coordinates, at most
     /// [`super::MESH_VERTICES`]), each with its bands from [`Framebuffer::triangle_bands`]
     /// (not empty) and `bands` all of them: drawn as [`Framebuffer::queue_triangle`] would

@@ -332,7 +332,7 @@ impl PrimitiveStages {
         // colours), strips and lists (whose triangles name nearby vertices) are queued as
         // meshes.
         let nearby_vertices = matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::Quads | Mode::QuadStrip);
-        if !facing_matters && state.ops.fog.is_none() && nearby_vertices {
+        if !facing_matters && state.ops.fog.is_none() && nearby_vertices && target.fb.takes_meshes() {
             // SAFETY: checked above.
             return unsafe { self.meshed_triangles(mode, verts, codes, state, target) };
         }
