@@ -24,7 +24,7 @@ fn main() {
     println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libGL.so.1");
 
     let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into()));
-    for watched in ["build.rs", "src/abi", "cbindgen-gl.toml", "cbindgen-glut.toml"] {
+    for watched in ["build.rs", "src/abi", "src/gl", "cbindgen-gl.toml", "cbindgen-glut.toml"] {
         println!("cargo:rerun-if-changed={watched}");
     }
     for spec in [gl_header(&root), glut_header(&root)] {
@@ -35,7 +35,8 @@ fn main() {
 fn gl_header(root: &Path) -> HeaderSpec {
     let abi = root.join("src/abi");
     // cbindgen follows `mod` declarations, so gl/mod.rs brings in every file of gl/ that is built.
-    let sources = vec![abi.join("types.rs"), abi.join("enums.rs"), abi.join("gl/mod.rs")];
+    let vocabulary = root.join("src/gl");
+    let sources = vec![vocabulary.join("types.rs"), vocabulary.join("enums.rs"), abi.join("gl/mod.rs")];
     let proc_type_files = rust_files_in(&abi.join("gl"));
     HeaderSpec { config: "cbindgen-gl.toml", output: "include/GL/gl.h", sources, proc_type_files }
 }

@@ -2,9 +2,9 @@
 //! through glint's exported GL entry points: its light and material values on a smooth-shaded
 //! sphere, with no C compiler, display or GPU needed.
 
-use crate::abi::enums::*;
+use crate::gl::enums::*;
 use crate::abi::gl::*;
-use crate::abi::types::GLfloat;
+use crate::gl::types::GLfloat;
 use crate::context::Context;
 use crate::image::RgbaImage;
 

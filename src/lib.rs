@@ -5,6 +5,7 @@
 //! - [`context`]: GL state, errors and the immediate-mode front end;
 //! - [`vertex`]: the vertex stages (transform, normals, lighting, clipping, viewport);
 //! - [`raster`]: the rasterizer and framebuffer, which know nothing of GL;
+//! - [`gl`]: the GL vocabulary at the bottom (types, enums, conversions, diagnostics);
 //! - [`glut`]: the headless window system and frame capture;
 //! - [`image`], [`reference`], [`cli`]: image files and diffs, the OSMesa reference backend,
 //!   and the `glint` command.
@@ -13,6 +14,7 @@ pub mod abi;
 pub mod cli;
 pub mod context;
 pub mod demo;
+pub mod gl;
 pub mod glut;
 pub mod image;
 pub mod raster;

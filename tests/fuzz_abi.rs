@@ -18,11 +18,11 @@
 //! prints every call on stderr (to find the call that aborted a run).
 
 use glint::abi::dispatch::{caught_panics, make_current, with_context};
-use glint::abi::enums::*;
+use glint::gl::enums::*;
 use glint::abi::gl::*;
 use glint::abi::glut::{glutDeviceGet, glutExtensionSupported, glutGet, glutGetModifiers, glutPostRedisplay};
 use glint::abi::glut_shapes::*;
-use glint::abi::types::*;
+use glint::gl::types::*;
 use glint::context::Context;
 use std::ffi::c_void;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};

@@ -8,13 +8,13 @@
 //! function, because the current context is process-wide.
 
 use glint::abi::dispatch::make_current;
-use glint::abi::enums::*;
+use glint::gl::enums::*;
 use glint::abi::gl::get::glReadPixels;
 use glint::abi::gl::immediate::{glBegin, glEnd, glNormal3d, glVertex3d};
 use glint::abi::gl::lighting::{glLightModelfv, glLightfv, glMaterialf, glMaterialfv};
 use glint::abi::gl::matrix::{glFrustum, glLoadIdentity, glMatrixMode, glTranslated};
 use glint::abi::gl::state::{glClear, glClearColor, glEnable, glGetError, glShadeModel};
-use glint::abi::types::GLenum;
+use glint::gl::types::GLenum;
 use glint::context::Context;
 use std::f64::consts::PI;
 

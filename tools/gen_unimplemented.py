@@ -265,8 +265,8 @@ GL_STUBS_PRELUDE = """\
 #![allow(dead_code, unused_imports)]
 
 use crate::abi::dispatch::{report_once, with_context};
-use crate::abi::enums::GL_INVALID_OPERATION;
-use crate::abi::types::*;
+use crate::gl::enums::GL_INVALID_OPERATION;
+use crate::gl::types::*;
 
 /// What every unimplemented gl* call does: says so once, and flags a GL error.
 fn unimplemented_call(name: &str) {
@@ -285,7 +285,7 @@ GLUT_STUBS_PRELUDE = """\
 #![allow(dead_code, unused_imports)]
 
 use crate::abi::dispatch::report_once;
-{glutproc_import}use crate::abi::types::*;
+{glutproc_import}use crate::gl::types::*;
 {raw_imports}
 /// What every unimplemented glut* call does: says so once.
 fn unimplemented_glut_call(name: &str) {
@@ -300,7 +300,7 @@ PROC_TYPES_PRELUDE = """\
 //! system glext.h skip its blocks for them, typedefs included; cbindgen writes these instead.
 #![allow(clippy::upper_case_acronyms)]
 
-use crate::abi::types::*;
+use crate::gl::types::*;
 """
 
 

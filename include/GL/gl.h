@@ -32,7 +32,7 @@
 #define GL_VERSION_1_2 1
 #define GL_VERSION_1_3 1
 #define GL_ARB_imaging 1
-/* src/abi/enums.rs carries its tokens; defined so that glext.h does not define them again. */
+/* src/gl/enums.rs carries its tokens; defined so that glext.h does not define them again. */
 #define GL_WIN_phong_shading 1
 
 

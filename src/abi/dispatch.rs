@@ -94,13 +94,4 @@ pub fn caught_panics() -> u64 {
     CAUGHT_PANICS.load(Ordering::Relaxed)
 }
 
-/// Prints `message` on stderr the first time it is seen.
-pub fn report_once(message: &str) {
-    use std::collections::HashSet;
-    use std::sync::Mutex;
-    static SEEN: Mutex<Option<HashSet<String>>> = Mutex::new(None);
-    let Ok(mut seen) = SEEN.lock() else { return };
-    if seen.get_or_insert_with(HashSet::new).insert(message.to_string()) {
-        eprintln!("glint: {message}");
-    }
-}
+pub use crate::gl::report_once;

@@ -217,7 +217,7 @@ pub extern "C" fn glutLeaveMainLoop() {
 /// glutMainLoopEvent: one pass of the loop is a frame in a headless run.
 #[no_mangle]
 pub extern "C" fn glutMainLoopEvent() {
-    crate::abi::dispatch::report_once("glutMainLoopEvent is accepted but does nothing headless");
+    crate::gl::report_once("glutMainLoopEvent is accepted but does nothing headless");
 }
 
 #[no_mangle]

@@ -5,7 +5,7 @@
 //! The font handles (GLUT_BITMAP_9_BY_15 ...) are addresses of data symbols, not constants; see
 //! [`super::glut_fonts`].
 
-use super::types::GLenum;
+use crate::gl::types::GLenum;
 use std::os::raw::{c_int, c_uint};
 
 /// What glutGetProcAddress returns: any function, to be cast by the caller.

@@ -5,7 +5,7 @@
 //! A panic while building a mesh is caught here so it never unwinds into C.
 
 use crate::abi::dispatch::{report_caught_panic, report_once};
-use crate::abi::types::*;
+use crate::gl::types::*;
 use crate::glut::shapes::{self, Mesh};
 use crate::glut::shapes_polyhedra::{self as polyhedra, Polyhedron};
 use crate::glut::teapot::{teaset_mesh_for_call, Teaset};

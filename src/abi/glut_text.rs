@@ -3,10 +3,10 @@
 //! (see `crate::glut::fonts`); a pointer that is not one of the font handles draws nothing and
 //! measures 0, with a note on stderr.
 
-use crate::abi::dispatch::report_once;
-use crate::abi::enums::*;
+use crate::gl::report_once;
+use crate::gl::enums::*;
 use crate::abi::glut_fonts::font_from_handle;
-use crate::abi::types::*;
+use crate::gl::types::*;
 use crate::glut::fonts::{bitmap_font, stroke_font, BitmapFont, BitmapGlyph, StrokeFont};
 use crate::glut::gl_api::{gl, GlApi};
 use std::ffi::{c_int, c_uchar, c_void};

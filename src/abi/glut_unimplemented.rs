@@ -12,7 +12,7 @@
 
 use crate::abi::dispatch::report_once;
 use crate::abi::glut_enums::GLUTproc;
-use crate::abi::types::*;
+use crate::gl::types::*;
 use std::os::raw::{c_char, c_int, c_void};
 
 /// What every unimplemented glut* call does: says so once.

@@ -13,9 +13,9 @@
 
 use super::plot::{self, Point};
 use super::tradeoff_scene::{self as scene, Mesh, Shape};
-use crate::abi::enums::*;
+use crate::gl::enums::*;
 use crate::abi::gl;
-use crate::abi::types::*;
+use crate::gl::types::*;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;

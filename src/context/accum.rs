@@ -12,8 +12,8 @@
 
 use super::select::RenderMode;
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::raster::{channel_to_u8, PixelRect};
 

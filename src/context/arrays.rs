@@ -8,9 +8,9 @@
 
 use super::command::Command;
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::gl::immediate::{byte_to_float, int_to_float, short_to_float, ubyte_to_float, uint_to_float, ushort_to_float};
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::convert::{byte_to_float, int_to_float, short_to_float, ubyte_to_float, uint_to_float, ushort_to_float};
+use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::vertex::assemble::Mode;
 use crate::vertex::ObjectVertex;
@@ -280,7 +280,7 @@ impl Context {
             _ => a.edge_flag.pointer,
         };
         if pointer == 0 {
-            crate::abi::dispatch::report_once("an enabled client array has a NULL pointer: it is ignored");
+            crate::gl::report_once("an enabled client array has a NULL pointer: it is ignored");
         }
         pointer != 0
     }

@@ -1,7 +1,7 @@
 //! The capabilities glEnable/glDisable/glIsEnabled accept.
 
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 
 /// Every capability of GL 1.3 that glint accepts, with whether glint's drawing honours it yet.
 /// Enabling one that is accepted but not drawn yet says so once on stderr.

@@ -22,7 +22,7 @@
 use super::draw_pixels::{BitmapImage, PixelImage};
 use super::eval::NewMap;
 use super::Context;
-use crate::abi::types::{GLbitfield, GLenum, GLuint};
+use crate::gl::types::{GLbitfield, GLenum, GLuint};
 use glam::{Mat4, Vec3, Vec4};
 use std::sync::Arc;
 

@@ -8,8 +8,8 @@
 
 use super::pixel_formats::{unorm8_to_float, Component, ImageLayout, PixelFormat};
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::raster::{write_pixel_fragment, write_pixel_stencil, PixelFragment, DEPTH_MAX};
 use super::pixels::PixelLayout;
@@ -196,7 +196,7 @@ impl Context {
             _ => return self.record_error(GL_INVALID_ENUM),
         }
         if t.map_color || t.map_stencil {
-            crate::abi::dispatch::report_once("GL_MAP_COLOR / GL_MAP_STENCIL are accepted but pixel maps are not applied");
+            crate::gl::report_once("GL_MAP_COLOR / GL_MAP_STENCIL are accepted but pixel maps are not applied");
         }
     }
 

@@ -10,8 +10,8 @@
 //! values are restored afterwards, as Mesa does.
 
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use glam::{Vec3, Vec4};
 use std::sync::Arc;

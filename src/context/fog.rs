@@ -2,8 +2,8 @@
 
 use super::get::Values;
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::raster::{FogMode, FogState};
 
 #[derive(Clone, Debug, PartialEq)]

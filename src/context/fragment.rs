@@ -4,8 +4,8 @@
 
 use super::get::Values;
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::raster::{BlendEquation, BlendFactor, BlendState, DepthFunc, FragmentOps, LogicOp, StencilOp, StencilState};
 
 /// The GL values, as glGet returns them.

@@ -6,8 +6,8 @@ use super::lists::MAX_LIST_NESTING;
 use super::matrix::{self, MatrixMode};
 use super::state::MAX_VIEWPORT_DIM;
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 
 /// How a state value is stored, which decides how it converts to the other types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,8 +1,8 @@
 //! Immediate mode: glBegin, the per-vertex attribute calls, glVertex and glEnd.
 
 use super::{Batch, Context};
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::vertex::assemble::Mode;
 use crate::vertex::ObjectVertex;
 use glam::{Vec3, Vec4};

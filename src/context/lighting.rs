@@ -4,8 +4,8 @@
 
 use super::get::Values;
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::vertex::assemble::Mode;
 use crate::vertex::lighting::{LightEnables, Material, BACK, FRONT, MAX_EXPONENT, MAX_LIGHTS};
 use crate::vertex::ObjectVertex;

@@ -3,8 +3,8 @@
 use super::command::{Command, ListOffsets};
 use super::get::Values;
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::{GLenum, GLuint};
+use crate::gl::enums::*;
+use crate::gl::types::{GLenum, GLuint};
 use std::collections::BTreeMap;
 use std::sync::Arc;
 

@@ -23,8 +23,8 @@ pub mod select;
 pub mod state;
 pub mod user_clip;
 
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::raster::{DepthFunc, FragmentOps, Framebuffer, PixelRect, Rasterizer};
 use crate::vertex::assemble::Mode;
 use crate::vertex::draw::{CullFace, DrawState, PrimitiveStages, ViewportTransform};

@@ -3,8 +3,8 @@
 //! components between client types and floats (tables 3.8 and 4.7).
 
 use super::pixels::PixelLayout;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 
 /// What one component of a client pixel holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,8 +1,8 @@
 //! glClear, glReadPixels and the pixel-storage modes they use.
 
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use super::pixel_formats::{Component, ImageLayout, PixelFormat};
 use crate::raster::DEPTH_MAX;
 use std::ffi::c_void;

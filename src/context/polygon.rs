@@ -3,8 +3,8 @@
 
 use super::get::Values;
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::raster::{LineStipple, StipplePattern};
 use crate::vertex::offset::PolygonOffset;
 use crate::vertex::unfilled::{FillMode, PolygonModes};

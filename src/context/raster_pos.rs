@@ -3,8 +3,8 @@
 //! take.
 
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::vertex::lighting::LitColors;
 use crate::vertex::transform::{clamp01, ColorStage};

@@ -8,8 +8,8 @@
 //! entering a mode whose buffer was never given records GL_INVALID_OPERATION but still switches.
 
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::vertex::assemble::Mode;
 use crate::vertex::feedback::{walk, FeedbackVertex, PrimitiveSink, WalkState, WindowVertex};

@@ -3,9 +3,9 @@
 
 use super::matrix::{self, MatrixMode, StackError};
 use super::Context;
-use crate::abi::dispatch::report_once;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::report_once;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::context::caps::Caps;
 use glam::{Mat4, Vec3};
 

@@ -3,8 +3,8 @@
 //! coordinates through the inverse projection when the stages are planned (as Mesa does).
 
 use super::Context;
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::vertex::user_clip::{UserPlanes, MAX_USER_PLANES};
 use glam::{Mat4, Vec4};
 

@@ -3,7 +3,7 @@
 //! PROGRAM.png in the working directory).
 
 use super::gl_api::gl;
-use crate::abi::enums::*;
+use crate::gl::enums::*;
 use crate::image::RgbaImage;
 use std::path::PathBuf;
 

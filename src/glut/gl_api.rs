@@ -5,7 +5,7 @@
 //! (`GLINT_BACKEND=osmesa`, where libOSMesa is preloaded) the same lookup finds OSMesa's, so
 //! GLUT shapes, frame capture and viewport setup go through the GL being compared.
 
-use crate::abi::types::*;
+use crate::gl::types::*;
 use std::ffi::{c_void, CStr};
 use std::sync::OnceLock;
 

@@ -4,7 +4,7 @@
 use super::callbacks::Callbacks;
 use super::capture::{self, read_frame};
 use super::{glut, names, Glut};
-use crate::abi::dispatch::report_once;
+use crate::gl::report_once;
 
 /// Virtual milliseconds per frame (60 frames a second), so animated programs are reproducible.
 pub const FRAME_STEP_MS: u64 = 16;

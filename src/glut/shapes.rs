@@ -11,9 +11,9 @@
 //! The round shapes (sphere, cone, cylinder, torus) live here; the polyhedra are in
 //! `shapes_polyhedra`, the teapot, teacup and teaspoon in `teapot`.
 
-use crate::abi::dispatch::report_once;
-use crate::abi::enums::*;
-use crate::abi::types::*;
+use crate::gl::report_once;
+use crate::gl::enums::*;
+use crate::gl::types::*;
 use crate::glut::gl_api::{gl, GlApi};
 
 /// One draw call of freeglut's: `len` entries of [`Mesh::indices`] from `start`, drawn as `mode`.

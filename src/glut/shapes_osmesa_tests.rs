@@ -4,8 +4,8 @@
 
 #[cfg(test)]
 mod tests {
-    use crate::abi::enums::*;
-    use crate::abi::types::*;
+    use crate::gl::enums::*;
+    use crate::gl::types::*;
     use crate::glut::gl_api::GlApi;
     use crate::glut::shapes::{self, Mesh};
     use crate::glut::shapes_polyhedra::*;

@@ -10,7 +10,7 @@
 #![allow(clippy::excessive_precision, clippy::approx_constant)]
 
 use super::shapes::{within_limit, Mesh};
-use crate::abi::enums::*;
+use crate::gl::enums::*;
 
 /// A polyhedron: corner positions, one unit normal per face, and each face's corners
 /// counter-clockwise seen from outside.

@@ -13,7 +13,7 @@
 
 use super::shapes::Mesh;
 use super::shapes_teaset_data::*;
-use crate::abi::enums::*;
+use crate::gl::enums::*;
 use std::sync::OnceLock;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -31,7 +31,7 @@ pub fn create_window(title: String) -> i32 {
         }
         g.backend = Some(backend);
     } else {
-        crate::abi::dispatch::report_once("glint draws only the first window; later windows are kept but not drawn");
+        crate::gl::report_once("glint draws only the first window; later windows are kept but not drawn");
     }
     g.windows.push(Window { id, title, position, size, callbacks: Callbacks::default(), needs_redisplay: true, reshape_pending: false });
     g.current_window = id;

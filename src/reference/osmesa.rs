@@ -1,6 +1,6 @@
 //! An OSMesa context as a GLUT backend.
 
-use crate::abi::types::*;
+use crate::gl::types::*;
 use crate::glut::backend::Backend;
 use std::ffi::{c_void, CStr};
 
@@ -113,7 +113,7 @@ impl OsmesaBackend {
         let make_current: MakeCurrent = self.library.function(c"OSMesaMakeCurrent")?;
         // SAFETY: the buffer holds width*height RGBA8 pixels and is kept in `self` while bound.
         let ok = unsafe {
-            make_current(self.context, buffer.as_mut_ptr().cast(), crate::abi::enums::GL_UNSIGNED_BYTE, w, h)
+            make_current(self.context, buffer.as_mut_ptr().cast(), crate::gl::enums::GL_UNSIGNED_BYTE, w, h)
         };
         if ok == 0 {
             return Err(format!("OSMesaMakeCurrent failed for {width}x{height}"));
@@ -173,7 +173,7 @@ impl Drop for OsmesaBackend {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::abi::enums::*;
+    use crate::gl::enums::*;
     use crate::glut::gl_api::GlApi;
     use crate::image::RgbaImage;
 

@@ -2,8 +2,8 @@
 //! glMaterial and glColorMaterial set, and (in `lighting_plan.rs`) the equation evaluated per
 //! vertex (Gouraud and flat) or per pixel (GL_PHONG_WIN).
 
-use crate::abi::enums::*;
-use crate::abi::types::GLenum;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use glam::{Vec3, Vec4};
 

@@ -487,7 +487,7 @@ fn clamp01(c: Vec4) -> Vec4 {
 mod tests {
     use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
     use super::*;
-    use crate::abi::enums::*;
+    use crate::gl::enums::*;
     use crate::raster::MAX_VARYINGS;
 
     /// Light 0 only, directional from +z, with the lecture's white light.

@@ -4,8 +4,8 @@
 //! per-vertex calls they stand for (see crate::context::arrays).
 
 use super::super::dispatch::with_context;
-use super::super::enums::*;
-use super::super::types::*;
+use crate::gl::enums::*;
+use crate::gl::types::*;
 use crate::context::arrays::ArrayKind;
 
 #[no_mangle]

@@ -2,7 +2,7 @@
 //! stack's calls are executed at once, as GL says.
 
 use super::super::dispatch::with_context;
-use super::super::types::*;
+use crate::gl::types::*;
 use super::submit;
 use crate::context::command::Command;
 

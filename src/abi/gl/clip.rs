@@ -3,7 +3,7 @@
 use super::super::dispatch::with_context;
 use super::submit;
 use crate::context::command::Command;
-use super::super::types::*;
+use crate::gl::types::*;
 
 /// # Safety
 /// `equation` must point to four doubles (or be null, which is ignored).

@@ -1,7 +1,7 @@
 //! Evaluators: glMap1/2, glEvalCoord1/2, glMapGrid1/2, glEvalMesh1/2, glEvalPoint1/2, glGetMap.
 
 use super::super::dispatch::with_context;
-use super::super::types::*;
+use crate::gl::types::*;
 use super::submit;
 use crate::context::command::Command;
 use crate::context::eval::{read_map, ControlPoints};
@@ -9,7 +9,7 @@ use crate::context::eval::{read_map, ControlPoints};
 /// A glMap call with control points from a C array of `T`, copied now (null: GL_INVALID_VALUE).
 unsafe fn map<T: Copy + Into<f64>>(target: GLenum, domain: [f64; 4], stride: [GLint; 2], order: [GLint; 2], points: *const T) {
     let command = if points.is_null() {
-        Command::Error { error: super::super::enums::GL_INVALID_VALUE }
+        Command::Error { error: crate::gl::enums::GL_INVALID_VALUE }
     } else {
         // SAFETY: the application promises `order` points `stride` values apart.
         let read = |i: usize| unsafe { points.add(i).read_unaligned() }.into() as f32;

@@ -2,8 +2,8 @@
 
 use super::submit;
 use crate::context::command::{Command, Params};
-use super::super::enums::GL_FOG_COLOR;
-use super::super::types::*;
+use crate::gl::enums::GL_FOG_COLOR;
+use crate::gl::types::*;
 
 /// How many values glFog*v reads for `pname`.
 fn value_count(pname: GLenum) -> usize {

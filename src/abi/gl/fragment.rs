@@ -2,7 +2,7 @@
 
 use super::submit;
 use crate::context::command::Command;
-use super::super::types::*;
+use crate::gl::types::*;
 
 #[no_mangle]
 pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {

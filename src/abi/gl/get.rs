@@ -1,8 +1,8 @@
 //! glGet*, glGetString, glPixelStore and glReadPixels.
 
 use super::super::dispatch::with_context;
-use super::super::enums::*;
-use super::super::types::*;
+use crate::gl::enums::*;
+use crate::gl::types::*;
 use crate::context::get::Values;
 use std::ffi::c_void;
 

@@ -6,33 +6,12 @@
 //! (2x + 1) / (2^b - 1)), with Mesa's float expressions so values match it bit for bit.
 //! Positions and texture coordinates convert by value.
 
-use super::super::types::*;
+use crate::gl::types::*;
 use super::submit;
 use crate::abi::dispatch::try_with_context;
+use crate::gl::convert::{ByValue, Normalized};
 use crate::context::command::Command;
 use glam::{Vec3, Vec4};
-
-pub(crate) fn byte_to_float(b: GLbyte) -> f32 { (2.0 * b as f32 + 1.0) * (1.0 / 255.0) }
-pub(crate) fn ubyte_to_float(b: GLubyte) -> f32 { b as f32 / 255.0 }
-pub(crate) fn short_to_float(s: GLshort) -> f32 { (2.0 * s as f32 + 1.0) * (1.0 / 65535.0) }
-pub(crate) fn ushort_to_float(s: GLushort) -> f32 { s as f32 * (1.0 / 65535.0) }
-pub(crate) fn int_to_float(i: GLint) -> f32 { ((2.0 * i as f64 + 1.0) * (1.0 / 4294967295.0)) as f32 }
-pub(crate) fn uint_to_float(i: GLuint) -> f32 { (i as f64 / 4294967295.0) as f32 }
-
-/// A C scalar that converts by value (positions, texture coordinates, rectangles).
-trait ByValue: Copy {
-    fn value(self) -> f32;
-}
-macro_rules! by_value { ($($t:ty),*) => { $(impl ByValue for $t { #[inline] fn value(self) -> f32 { self as f32 } })* } }
-by_value!(GLshort, GLint, GLfloat, GLdouble);
-
-/// A C scalar as a colour or normal component.
-trait Normalized: Copy {
-    fn normalized(self) -> f32;
-}
-macro_rules! normalized { ($($t:ty => $f:expr),*) => { $(impl Normalized for $t { #[inline] fn normalized(self) -> f32 { $f(self) } })* } }
-normalized!(GLbyte => byte_to_float, GLubyte => ubyte_to_float, GLshort => short_to_float, GLushort => ushort_to_float,
-    GLint => int_to_float, GLuint => uint_to_float, GLfloat => |f: f32| f, GLdouble => |d: f64| d as f32);
 
 /// Reads `N` values from a C array; a null pointer reads nothing (the call is ignored).
 #[inline]
@@ -230,11 +209,11 @@ pub extern "C" fn glEnd() {
 #[cfg(test)]
 mod tests {
     use super::super::*;
-    use crate::abi::types::*;
+    use crate::gl::types::*;
     use crate::context::command::Command;
     use glam::{Vec3, Vec4};
     use crate::abi::dispatch::{make_current, with_context};
-    use crate::abi::enums::*;
+    use crate::gl::enums::*;
     use crate::context::Context;
 
     const SIZE: usize = 24;

@@ -6,8 +6,8 @@
 //! convert by value. A null pointer makes the call do nothing.
 
 use super::super::dispatch::with_context;
-use super::super::types::*;
-use super::immediate::int_to_float;
+use crate::gl::types::*;
+use crate::gl::convert::int_to_float;
 use super::submit;
 use crate::context::command::{Command, Params};
 use crate::context::get::Values;

@@ -3,7 +3,7 @@
 //! a list is being compiled, as GL says.
 
 use super::super::dispatch::with_context;
-use super::super::types::*;
+use crate::gl::types::*;
 use super::submit;
 use crate::context::command::Command;
 use crate::context::lists::read_list_offsets;

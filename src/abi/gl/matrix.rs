@@ -1,6 +1,6 @@
 //! The matrix calls, in their f and d forms.
 
-use super::super::types::*;
+use crate::gl::types::*;
 use super::submit;
 use crate::context::command::Command;
 use crate::context::matrix::from_column_major;

@@ -5,7 +5,7 @@ use super::super::dispatch::with_context;
 use super::submit;
 use crate::context::command::Command;
 use std::sync::Arc;
-use super::super::types::*;
+use crate::gl::types::*;
 
 /// # Safety
 /// `mask` must point to 128 bytes (or be null, which is ignored).

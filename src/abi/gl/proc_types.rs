@@ -8,7 +8,7 @@
 //! system glext.h skip its blocks for them, typedefs included; cbindgen writes these instead.
 #![allow(clippy::upper_case_acronyms)]
 
-use crate::abi::types::*;
+use crate::gl::types::*;
 
 pub type PFNGLDRAWRANGEELEMENTSPROC = Option<unsafe extern "C" fn(GLenum, GLuint, GLuint, GLsizei, GLenum, *const GLvoid)>;
 pub type PFNGLTEXIMAGE3DPROC = Option<unsafe extern "C" fn(GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint, GLenum, GLenum, *const GLvoid)>;

@@ -3,7 +3,7 @@
 //! when the call is made). Coordinates convert by value, missing ones default to z = 0, w = 1.
 
 use super::super::dispatch::with_context;
-use super::super::types::*;
+use crate::gl::types::*;
 use super::submit;
 use crate::context::command::Command;
 use glam::Vec4;

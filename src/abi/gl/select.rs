@@ -4,7 +4,7 @@
 use super::super::dispatch::with_context;
 use super::submit;
 use crate::context::command::Command;
-use super::super::types::*;
+use crate::gl::types::*;
 
 #[no_mangle]
 pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {

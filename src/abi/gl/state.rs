@@ -3,7 +3,7 @@
 //! in display lists (GL executes those at once even while compiling).
 
 use super::super::dispatch::with_context;
-use super::super::types::*;
+use crate::gl::types::*;
 use super::submit;
 use crate::context::command::Command;
 

@@ -11,8 +11,8 @@
 #![allow(dead_code, unused_imports)]
 
 use crate::abi::dispatch::{report_once, with_context};
-use crate::abi::enums::GL_INVALID_OPERATION;
-use crate::abi::types::*;
+use crate::gl::enums::GL_INVALID_OPERATION;
+use crate::gl::types::*;
 
 /// What every unimplemented gl* call does: says so once, and flags a GL error.
 fn unimplemented_call(name: &str) {
