@@ -54,6 +54,10 @@ const EXTENSIONS: &[u8] = b"GL_WIN_phong_shading\0";
 
 #[no_mangle]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
+    // With no current context GL has no strings to give (Mesa returns NULL too).
+    if !super::super::dispatch::has_context() {
+        return std::ptr::null();
+    }
     let s: &[u8] = match name {
         GL_VENDOR => VENDOR,
         GL_RENDERER => RENDERER,

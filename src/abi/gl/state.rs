@@ -108,12 +108,12 @@ pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glFlush() {
-    with_context(|c| c.finish())
+    crate::abi::dispatch::finish_current()
 }
 
 #[no_mangle]
 pub extern "C" fn glFinish() {
-    with_context(|c| c.finish())
+    crate::abi::dispatch::finish_current()
 }
 
 #[no_mangle]
