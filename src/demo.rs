@@ -51,7 +51,7 @@ pub fn render() -> RgbaImage {
         glShadeModel(GL_SMOOTH);
         glClearColor(0.1, 0.1, 0.15, 1.0);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        crate::abi::glut_shapes::glutSolidSphere(1.0, 64, 32);
+        crate::glut::api::glutSolidSphere(1.0, 64, 32);
         let mut rgba = vec![0u8; WIDTH * HEIGHT * 4];
         glReadPixels(0, 0, WIDTH as i32, HEIGHT as i32, GL_RGBA, GL_UNSIGNED_BYTE, rgba.as_mut_ptr().cast());
         RgbaImage::from_bottom_up_rgba(WIDTH as u32, HEIGHT as u32, &rgba).unwrap_or_else(|_| RgbaImage::new(1, 1))

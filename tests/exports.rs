@@ -1,55 +1,71 @@
-//! libglint.so exports every GL 1.0-1.3 and freeglut entry point, so no program built for them
-//! fails to link or load, and the font data symbols with freeglut's size.
+//! libglint.so exports every entry point its API descriptions declare (src/glut/glut.api, and
+//! every GL 1.0-1.3 function), nothing of GLUT's they do not, and the font data symbols with
+//! freeglut's size.
 
 mod common;
+#[path = "../build/api.rs"]
+mod api;
 
 use common::*;
 use std::collections::BTreeSet;
 use std::process::Command;
 
 /// Names listed one per line in tools/abi/ (written by tools/gen_unimplemented.py from the
-/// system's gl.h and freeglut headers).
+/// system's gl.h).
 fn required(list: &str) -> Vec<String> {
     let text = std::fs::read_to_string(repo().join("tools/abi").join(list)).expect("name list");
     text.lines().map(str::to_string).collect()
 }
 
-fn missing_exports(list: &str) -> Vec<String> {
-    let exported: BTreeSet<String> = defined_dynamic_symbols(&library()).into_iter().collect();
-    required(list).into_iter().filter(|name| !exported.contains(name)).collect()
+fn exported() -> BTreeSet<String> {
+    defined_dynamic_symbols(&library()).into_iter().collect()
+}
+
+fn described(file: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(repo().join(file)).expect("description");
+    let api = api::parse(file, &text).unwrap_or_else(|e| panic!("{e}"));
+    api.entries.iter().map(|e| e.name.clone()).collect()
 }
 
 #[test]
 fn every_gl_1_3_function_is_exported() {
-    assert_eq!(required("gl.txt").len(), 454, "GL 1.0-1.3 + ARB_imaging + ARB_multitexture");
-    assert_eq!(missing_exports("gl.txt"), Vec::<String>::new());
+    let exported = exported();
+    let names = required("gl.txt");
+    assert_eq!(names.len(), 454, "GL 1.0-1.3 + ARB_imaging + ARB_multitexture");
+    let missing: Vec<&String> = names.iter().filter(|name| !exported.contains(*name)).collect();
+    assert_eq!(missing, Vec::<&String>::new());
 }
 
 #[test]
-fn every_freeglut_function_is_exported() {
-    let names = required("glut.txt");
+fn exactly_the_described_glut_functions_are_exported() {
+    let names = described("src/glut/glut.api");
     for classic in ["glutInit", "glutMainLoop", "glutSolidTeapot", "glutBitmapCharacter", "glutLeaveMainLoop"] {
-        assert!(names.iter().any(|n| n == classic), "{classic} missing from tools/abi/glut.txt");
+        assert!(names.iter().any(|n| n == classic), "{classic} missing from src/glut/glut.api");
     }
-    assert_eq!(missing_exports("glut.txt"), Vec::<String>::new());
+    let described: BTreeSet<String> = names.into_iter().chain(FONTS.iter().map(|f| f.to_string())).collect();
+    let exported: BTreeSet<String> = exported().into_iter().filter(|s| s.starts_with("glut")).collect();
+    assert_eq!(exported.difference(&described).collect::<Vec<_>>(), Vec::<&String>::new(), "exported but not described");
+    assert_eq!(described.difference(&exported).collect::<Vec<_>>(), Vec::<&String>::new(), "described but not exported");
 }
+
+/// The font handles, data symbols that glut.api (a list of functions) does not name.
+const FONTS: [&str; 9] = [
+    "glutStrokeRoman",
+    "glutStrokeMonoRoman",
+    "glutBitmap9By15",
+    "glutBitmap8By13",
+    "glutBitmapTimesRoman10",
+    "glutBitmapTimesRoman24",
+    "glutBitmapHelvetica10",
+    "glutBitmapHelvetica12",
+    "glutBitmapHelvetica18",
+];
 
 #[test]
 fn font_handles_are_8_byte_data_symbols_like_freeglut() {
     let out = succeed(Command::new("nm").args(["-D", "-S", "--defined-only"]).arg(library()));
     let listing = String::from_utf8_lossy(&out.stdout);
-    let fonts = [
-        "glutStrokeRoman",
-        "glutStrokeMonoRoman",
-        "glutBitmap9By15",
-        "glutBitmap8By13",
-        "glutBitmapTimesRoman10",
-        "glutBitmapTimesRoman24",
-        "glutBitmapHelvetica10",
-        "glutBitmapHelvetica12",
-        "glutBitmapHelvetica18",
-    ];
-    for font in fonts {
+    for font in FONTS {
         let line = listing.lines().find(|l| l.ends_with(&format!(" {font}")));
         let fields: Vec<&str> = line.unwrap_or_else(|| panic!("{font} not exported")).split_whitespace().collect();
         assert_eq!(fields[1], "0000000000000008", "{font} size");

@@ -20,8 +20,7 @@
 use glint::abi::dispatch::{caught_panics, make_current, with_context};
 use glint::gl::enums::*;
 use glint::abi::gl::*;
-use glint::abi::glut::{glutDeviceGet, glutExtensionSupported, glutGet, glutGetModifiers, glutPostRedisplay};
-use glint::abi::glut_shapes::*;
+use glint::glut::api::*;
 use glint::gl::types::*;
 use glint::context::Context;
 use std::ffi::c_void;

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes glint's stubs for every GL 1.0-1.3 and GLUT entry point that nothing implements yet.
+"""Writes glint's stubs for every GL 1.0-1.3 entry point that nothing implements yet (GLUT's come
+from src/glut/glut.api now).
 
 A program must never fail to link or load against glint, so each entry point of the API glint
 claims is exported even before it works. The API is read from the system headers (facts of the
@@ -351,14 +352,11 @@ def names_file(protos):
 
 def outputs():
     gl = gl_protos()
-    glut = glut_protos()
     implemented = implemented_names()
     return {
         GL_STUBS: gl_stubs_file(gl, implemented),
         GL_PROC_TYPES: proc_types_file(gl),
-        GLUT_STUBS: glut_stubs_file(glut, implemented),
         GL_NAMES: names_file(gl),
-        GLUT_NAMES: names_file(glut),
     }
 
 

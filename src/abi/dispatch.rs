@@ -13,7 +13,7 @@ use crate::context::Context;
 use std::cell::{Cell, UnsafeCell};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::NonNull;
-use std::sync::atomic::{AtomicU64, AtomicU8, Ordering};
+use std::sync::atomic::{AtomicU8, Ordering};
 
 /// What a window system shows of a context's colour buffer (an OSMesa client buffer). Told
 /// when the program flushes (glFlush, glFinish) and when the context stops being current, as
@@ -404,20 +404,7 @@ mod thread_exit {
     }
 }
 
-static CAUGHT_PANICS: AtomicU64 = AtomicU64::new(0);
-
-/// Counts a panic caught at the C boundary and reports it once. The program goes on, but a
-/// caught panic is still a bug in glint: tests read [`caught_panics`] to find them.
-pub fn report_caught_panic(message: &str) {
-    CAUGHT_PANICS.fetch_add(1, Ordering::Relaxed);
-    report_once(message);
-}
-
-/// How many panics the C boundary has caught in this process so far.
-pub fn caught_panics() -> u64 {
-    CAUGHT_PANICS.load(Ordering::Relaxed)
-}
-
+pub use crate::gl::diag::{caught_panics, report_caught_panic};
 pub use crate::gl::report_once;
 
 #[cfg(test)]

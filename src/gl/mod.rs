@@ -7,4 +7,4 @@ pub mod diag;
 pub mod enums;
 pub mod types;
 
-pub use diag::report_once;
+pub use diag::{guarded, report_once};

@@ -5,7 +5,7 @@
 //! reference draws exactly the same glyphs.
 
 use super::fonts_glyphs::{DESCENDERS, GLYPHS};
-use crate::abi::glut_fonts::Font;
+use super::font_handles::Font;
 use std::sync::OnceLock;
 
 /// Rows of the glyph design; the last sits on the baseline.

@@ -2,20 +2,25 @@
 //! glutMainLoop runs reshape, visibility and display, then idle and timer callbacks on a
 //! virtual clock, and after N presented frames writes the last one to an image file and exits.
 
+pub mod api;
 pub mod args;
 pub mod backend;
 pub mod callbacks;
 pub mod capture;
+pub mod enums;
+pub mod font_handles;
 pub mod fonts;
 pub mod fonts_glyphs;
 pub mod gl_api;
 pub mod mainloop;
+pub mod shape_calls;
 pub mod shapes;
 pub mod shapes_digests;
 pub mod shapes_osmesa_tests;
 pub mod shapes_polyhedra;
 pub mod shapes_teaset_data;
 pub mod teapot;
+pub mod text;
 pub mod window;
 
 use backend::Backend;

@@ -29,8 +29,10 @@ pub fn library() -> PathBuf {
     match (modified(&built), modified(&uplifted)) {
         (Some(b), Some(u)) if b <= u => {}
         (Some(_), _) => {
-            // Copy, then rename: other test processes may be loading the library right now.
-            let partial = cargo_output_dir().join(format!("libglint.so.{}.partial", std::process::id()));
+            // Copy, then rename: other test processes may be loading the library right now. The
+            // name is the thread's own, as other tests of this process may be copying too.
+            let copier = format!("{}.{:?}", std::process::id(), std::thread::current().id());
+            let partial = cargo_output_dir().join(format!("libglint.so.{copier}.partial").replace(['(', ')'], ""));
             std::fs::copy(&built, &partial).expect("copy libglint.so");
             std::fs::rename(&partial, &uplifted).expect("replace libglint.so");
         }

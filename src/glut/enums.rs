@@ -3,7 +3,7 @@
 //! of the parameter it is passed as, so Rust code can use them without casts.
 //!
 //! The font handles (GLUT_BITMAP_9_BY_15 ...) are addresses of data symbols, not constants; see
-//! [`super::glut_fonts`].
+//! [`super::font_handles`].
 
 use crate::gl::types::GLenum;
 use std::os::raw::{c_int, c_uint};
