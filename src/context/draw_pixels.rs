@@ -228,7 +228,7 @@ impl Context {
     /// The per-fragment operations of pixel rectangles: those of primitives without fog or
     /// polygon stipple.
     fn pixel_fragment_ops(&self) -> crate::raster::FragmentOps {
-        let ops = self.fragment_ops(1);
+        let ops = self.fragment_ops(None);
         crate::raster::FragmentOps { fog: None, polygon_stipple: None, ..ops }
     }
 

@@ -322,7 +322,7 @@ impl Context {
         let plans = self.build_plans();
         let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
         self.stages.capture_edge_flags(&plans.draw, vertices.iter().map(|v| v.edge_flag));
-        self.stages.draw(mode, &lit, &plans.draw, &mut target);
+        self.stages.draw(mode, lit.as_slice(), &plans.draw, &mut target);
         self.clip_vertices = lit;
         self.plans = Some(plans);
     }

@@ -27,11 +27,12 @@ use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::raster::{DepthFunc, FragmentOps, Framebuffer, PixelRect, Rasterizer};
 use crate::vertex::assemble::Mode;
-use crate::vertex::draw::{CullFace, DrawState, PrimitiveStages, ViewportTransform};
+use crate::vertex::draw::{CullFace, DrawState, PrimitiveStages, ShadeModel, ViewportTransform};
+use crate::vertex::layout::MAX_TEXTURE_SETS;
 use crate::vertex::lighting::{LightingPlan, LightingState};
 use crate::vertex::normals::NormalTransform;
-use crate::vertex::transform::{ColorStage, VertexPlan};
-use crate::vertex::{ClipVertex, ObjectVertex};
+use crate::vertex::transform::{ColorStage, ExtraOutputs, VertexPlan};
+use crate::vertex::{ClipVertices, ObjectVertex};
 use caps::Caps;
 use glam::{Vec3, Vec4};
 use matrix::Matrices;
@@ -177,7 +178,7 @@ pub struct Context {
     material_segments: Vec<lighting::MaterialSegment>,
     /// Vertices kept between batches so that immediate mode allocates nothing in steady state.
     spare_vertices: Vec<ObjectVertex>,
-    clip_vertices: Vec<ClipVertex>,
+    clip_vertices: ClipVertices,
     plans: Option<Plans>,
     pub framebuffer: Framebuffer,
     rasterizer: Rasterizer,
@@ -213,7 +214,7 @@ impl Context {
             batch: None,
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),
-            clip_vertices: Vec::new(),
+            clip_vertices: ClipVertices::default(),
             plans: None,
             framebuffer: Framebuffer::new(width, height),
             rasterizer: Rasterizer::new(),
@@ -276,25 +277,22 @@ impl Context {
             (true, false) => ColorStage::PerVertex(LightingPlan::new(&self.lighting, &self.light_enables())),
             (true, true) => ColorStage::PerPixel(LightingPlan::new(&self.lighting, &self.light_enables())),
         };
-        let vertex = VertexPlan {
-            modelview,
-            modelview_projection: projection * modelview,
-            normals: NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL)),
-            color,
-            fog: self.fog_enabled(),
-        };
+        let normals = NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL));
+        let extra = ExtraOutputs { texture_sets: self.texture_sets(), fog: self.fog_enabled() };
+        let vertex = VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra);
         let pixel_lighting = match &vertex.color {
             ColorStage::PerPixel(plan) => Some(plan.clone()),
             _ => None,
         };
-        let ops = self.fragment_ops(vertex.layout().rasterized);
+        let layout = vertex.layout;
+        let ops = self.fragment_ops(layout.fog);
         let draw = DrawState {
             polygon_ops: FragmentOps { polygon_stipple: self.polygon_stipple_pattern(), ..ops },
             viewport: self.viewport_transform(),
             cull: self.cull_mode(),
             front_face_ccw: self.state.front_face == GL_CCW,
-            flat: self.state.shade_model == GL_FLAT,
-            layout: vertex.layout(),
+            shade: ShadeModel::new(self.state.shade_model == GL_FLAT, &layout),
+            layout,
             ops,
             line_width: self.state.line_width,
             point_size: self.state.point_size,
@@ -305,6 +303,19 @@ impl Context {
             line_stipple: self.line_stipple(),
         };
         Plans { vertex, draw }
+    }
+
+    /// The texture units whose coordinates the vertex stages carry: those with a texture
+    /// target enabled (glint has unit 0 alone until glActiveTexture).
+    fn texture_sets(&self) -> u8 {
+        let targets = [GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP];
+        targets.iter().any(|&t| self.caps.is_on(t)) as u8
+    }
+
+    /// The texture matrix of each unit, `None` where it is the identity.
+    fn texture_matrices(&self) -> [Option<glam::Mat4>; MAX_TEXTURE_SETS] {
+        let unit0 = *self.matrices.texture.top();
+        std::array::from_fn(|unit| (unit == 0 && unit0 != glam::Mat4::IDENTITY).then_some(unit0))
     }
 
     fn viewport_transform(&self) -> ViewportTransform {
@@ -332,15 +343,14 @@ impl Context {
         })
     }
 
-    /// The per-fragment operations; `rasterized` attributes reach the rasterizer (the fog
-    /// coordinate, when fog is on, is the last).
-    fn fragment_ops(&self, rasterized: usize) -> FragmentOps {
+    /// The per-fragment operations; the fog coordinate, when fog is on, is varying `fog`.
+    fn fragment_ops(&self, fog: Option<usize>) -> FragmentOps {
         FragmentOps {
             depth_test: self.caps.is_on(GL_DEPTH_TEST).then(|| depth_func(self.state.depth_func)),
             depth_write: self.state.depth_mask,
             color_mask: self.state.color_mask,
             scissor: self.scissor_rect(),
-            fog: self.fog_enabled().then(|| self.fog.stage(rasterized - 1)),
+            fog: fog.map(|coordinate| self.fog.stage(coordinate)),
             ..self.fragment_test_ops()
         }
     }
@@ -360,7 +370,7 @@ impl Context {
         plans.vertex.run(vertices, &mut self.clip_vertices);
         self.stages.capture_edge_flags(&plans.draw, vertices.iter().map(|v| v.edge_flag));
         let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
-        self.stages.draw(mode, &self.clip_vertices, &plans.draw, &mut target);
+        self.stages.draw(mode, self.clip_vertices.as_slice(), &plans.draw, &mut target);
     }
 }
 

@@ -13,7 +13,8 @@ use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::vertex::assemble::Mode;
 use crate::vertex::feedback::{walk, FeedbackVertex, PrimitiveSink, WalkState, WindowVertex};
-use crate::vertex::{layout, ObjectVertex};
+use crate::vertex::draw::ShadeModel;
+use crate::vertex::ObjectVertex;
 use glam::Vec4;
 
 /// GL_MAX_NAME_STACK_DEPTH.
@@ -386,21 +387,20 @@ impl Context {
         let Some(plans) = self.plans.as_ref() else { return };
         plans.vertex.run(vertices, &mut self.clip_vertices);
         let draw = &plans.draw;
-        let two_sided = draw.layout.two_sided;
+        let layout = &draw.layout;
         let state = WalkState {
             viewport: draw.viewport,
             cull: draw.cull,
             front_face_ccw: draw.front_face_ccw,
-            flat: draw.flat,
-            two_sided,
+            flat: draw.shade != ShadeModel::Smooth,
+            two_sided: layout.two_sided(),
         };
-        let per_pixel = draw.layout.per_pixel_lighting;
         let color_at = |attrs: &[f32], at: usize| Vec4::from_slice(&attrs[at..at + 4]);
         let modes = &mut self.render_modes;
         modes.vertices.clear();
-        modes.vertices.extend(self.clip_vertices.iter().zip(vertices).map(|(cv, ov)| {
-            let front = if per_pixel { ov.color } else { color_at(&cv.attrs, layout::FRONT_PRIMARY) };
-            let back = if two_sided { color_at(&cv.attrs, layout::BACK_PRIMARY) } else { front };
+        modes.vertices.extend(self.clip_vertices.as_slice().iter().zip(vertices).map(|(cv, ov)| {
+            let front = layout.primary.map_or(ov.color, |at| color_at(&cv.attrs, at));
+            let back = layout.back.map_or(front, |back| color_at(&cv.attrs, back.primary));
             FeedbackVertex { clip: cv.clip, colors: [front, back], texcoord: ov.texcoord }
         }));
         let verts = std::mem::take(&mut modes.vertices);

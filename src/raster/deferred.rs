@@ -17,13 +17,13 @@
 //! submission order, while different bands of consecutive queues are drawn at the same time.
 
 use super::clear::{Clear, ClearTarget};
-use super::fragment_queue::FragmentQueue;
+use super::primitives::Scratch;
 use super::plane::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
 use super::presented::PresentedFrame;
 use super::small_triangles::{certainly_draws_nothing, WindowBounds, WindowXY};
 use super::triangle::RasterPoint;
-use super::{FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
+use super::{copy_varyings, FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
 use std::ops::Range;
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::collections::VecDeque;
@@ -245,14 +245,10 @@ impl VertexFloats {
                 let at = k * stride;
                 let whole = &mut dest[at..at + VERTEX_FLOATS];
                 whole[..4].copy_from_slice(&[vertex.x, vertex.y, vertex.z, vertex.inv_w]);
-                if count <= COLOR_VARYINGS {
-                    whole[4..4 + COLOR_VARYINGS].copy_from_slice(&vertex.varyings[..COLOR_VARYINGS]);
-                } else {
-                    // As an array assignment, a fixed-size copy made inline (a slice copy of
-                    // this length called memcpy for every vertex: 2.4% of the bench's phong).
-                    let varyings: &mut [f32; MAX_VARYINGS] = (&mut whole[4..]).try_into().expect("a whole vertex");
-                    *varyings = vertex.varyings;
-                }
+                // A fixed-size copy made inline (a slice copy of `count` floats calls memcpy
+                // for every vertex).
+                let varyings: &mut [f32; MAX_VARYINGS] = (&mut whole[4..]).try_into().expect("a whole vertex");
+                copy_varyings(varyings, &vertex.varyings, count);
             }
         }
         self.used = start + n * stride;
@@ -301,8 +297,8 @@ pub struct BandJob<'a, 'b> {
     clip: RasterClip,
     /// The band's index.
     band: usize,
-    /// The band's queue of fragments to shade (see `fragment_queue.rs`), empty between runs.
-    fragments: &'b mut FragmentQueue,
+    /// The drawing thread's working storage, empty between runs.
+    scratch: &'b mut Scratch,
 }
 
 /// The queue's primitives, as a band job reads them.
@@ -346,7 +342,7 @@ impl BandJob<'_, '_> {
         if self.clip.is_empty() {
             return; // never, as built; `raster_triangle` relies on it
         }
-        let mut into = DrawInto::new(self.target, &s.ops, shader, self.clip, s.varying_count, self.fragments);
+        let mut into = DrawInto::new(self.target, &s.ops, shader, self.clip, s.varying_count, self.scratch);
         let queued = self.queued;
         for &c in self.run {
             let command = &queued.commands[c as usize];
@@ -525,9 +521,13 @@ impl Batch {
         let mine = work.next().unwrap_or_default();
         std::thread::scope(|scope| {
             for bands in work.filter(|b| !b.is_empty()) {
-                scope.spawn(move || bands.into_iter().for_each(|band| queue.draw_band(band)));
+                scope.spawn(move || {
+                    let mut scratch = Scratch::new();
+                    bands.into_iter().for_each(|band| queue.draw_band(band, &mut scratch))
+                });
             }
-            mine.into_iter().for_each(|band| queue.draw_band(band));
+            let mut scratch = Scratch::new();
+            mine.into_iter().for_each(|band| queue.draw_band(band, &mut scratch));
         });
     }
 }
@@ -651,6 +651,8 @@ impl Job {
         let lent = &*self.pixels;
         let batch = &self.batch;
         let queue = batch.queue(&self.states, self.width, self.height);
+        // Made at the first band with something to draw (this thread may find none left).
+        let mut scratch = None;
         loop {
             let index = self.next_band.fetch_add(1, Ordering::Relaxed);
             if index >= self.batch.bins.len() {
@@ -676,7 +678,7 @@ impl Job {
                     stencil: std::slice::from_raw_parts_mut(lent.stencil.add(start), count),
                 }
             };
-            queue.draw_band(band);
+            queue.draw_band(band, scratch.get_or_insert_with(Scratch::new));
         }
     }
 
@@ -1052,14 +1054,14 @@ struct Queue<'q> {
 }
 
 impl Queue<'_> {
-    /// Draws the band's bin, one run of primitives sharing a state at a time.
-    fn draw_band(&self, band: Band) {
+    /// Draws the band's bin, one run of primitives sharing a state at a time, with the
+    /// thread's `scratch`.
+    fn draw_band(&self, band: Band, scratch: &mut Scratch) {
         let Band { index, color, depth, stencil } = band;
         let first_row = index * BAND_ROWS;
         let rows = color.len() / self.width;
         let rect = PixelRect { x0: 0, y0: first_row as i32, x1: self.width as i32, y1: (first_row + rows) as i32 };
         let mut rest = self.bins[index].as_slice();
-        let mut fragments = FragmentQueue::new();
         while let Some(&first) = rest.first() {
             let command = &self.queued.commands[first as usize];
             match command.kind {
@@ -1090,7 +1092,7 @@ impl Queue<'_> {
                 continue;
             }
             let target = PixelTarget { color: &mut *color, depth: &mut *depth, stencil: &mut *stencil, width: self.width, height: self.height, first_row };
-            state.program.draw(BandJob { run, queued: self.queued, state, target, clip, band: index, fragments: &mut fragments });
+            state.program.draw(BandJob { run, queued: self.queued, state, target, clip, band: index, scratch });
         }
     }
 

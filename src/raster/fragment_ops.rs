@@ -7,7 +7,7 @@
 //! f32 on colours clamped to [0, 1], with the destination read back as `byte * (1/255)`, and
 //! the logical operation on colours converted to bytes.
 
-use super::plane::{FragmentSink, Interpolants};
+use super::plane::{planes_read, FragmentSink, Interpolants};
 use super::{channel_to_u8, fragment_depth_to_u24, DepthFunc, FragmentOps, FragmentShader, MAX_VARYINGS};
 
 /// What glStencilOp does to the stored stencil value.
@@ -234,6 +234,9 @@ pub(crate) fn span_with_ops<S: FragmentShader>(sink: &mut FragmentSink<S>, inter
     let z_row = interp.z.row_term(quad_y);
     let w_row = interp.w.row_term(quad_y);
     let n = interp.count;
+    // The varyings the set-up made planes for; the others stay zero.
+    let read = planes_read(sink.shader, sink.ops);
+    let reads = |i: usize| read & (1 << i) != 0;
     let mut varying_rows = [0.0f32; MAX_VARYINGS];
     for (t, p) in varying_rows.iter_mut().zip(interp.varyings.iter()).take(n) {
         *t = p.row_term(quad_y);
@@ -248,11 +251,11 @@ pub(crate) fn span_with_ops<S: FragmentShader>(sink: &mut FragmentSink<S>, inter
         }
         if interp.perspective {
             let w = interp.w.at(x, w_row, bottom);
-            for i in 0..n {
+            for i in (0..n).filter(|&i| reads(i)) {
                 values[i] = interp.varyings[i].at(x, varying_rows[i], bottom) / w;
             }
         } else {
-            for i in 0..n {
+            for i in (0..n).filter(|&i| reads(i)) {
                 values[i] = interp.varyings[i].at(x, varying_rows[i], bottom);
             }
         }

@@ -89,7 +89,7 @@ pub(crate) trait BlockShader {
 
 /// The varyings `i < count` in the set `read` (a constant where inlined: the loop unrolls).
 #[inline(always)]
-fn each_read(count: usize, read: u32, mut f: impl FnMut(usize)) {
+fn each_read(count: usize, read: u64, mut f: impl FnMut(usize)) {
     for i in read_range(read, count) {
         if read & (1 << i) != 0 {
             f(i)
@@ -114,8 +114,10 @@ impl Default for FragmentQueue {
 impl FragmentQueue {
     pub fn new() -> Self {
         FragmentQueue {
-            values: [[MaybeUninit::uninit(); SLOTS]; MAX_VARYINGS],
-            pixels: [MaybeUninit::uninit(); SLOTS],
+            // SAFETY: arrays of `MaybeUninit` need no initialisation. (Written as repeated
+            // `MaybeUninit::uninit()`, the compiler cleared all of them, for every queue made.)
+            values: unsafe { MaybeUninit::uninit().assume_init() },
+            pixels: unsafe { MaybeUninit::uninit().assume_init() },
             len: 0,
             block: MaybeUninit::uninit(),
             block_zeroed: false,
@@ -140,7 +142,7 @@ impl FragmentQueue {
     /// where this is inlined) and their pixel `pixel(k)`. The whole group is stored, passing
     /// lanes first, and the queue grows by the passing lanes: no branch per lane.
     #[inline(always)]
-    pub fn push<const L: usize>(&mut self, values: &[Lanes<L>; MAX_VARYINGS], count: usize, read: u32, pass: &[u32; L], pixel: impl Fn(usize) -> u32) {
+    pub fn push<const L: usize>(&mut self, values: &[Lanes<L>; MAX_VARYINGS], count: usize, read: u64, pass: &[u32; L], pixel: impl Fn(usize) -> u32) {
         debug_assert!(L <= BLOCK && !self.is_nearly_full());
         let bits = lane_bits(pass) as usize;
         let order: [u32; BLOCK] = PACK_ORDER[bits % (1 << BLOCK)].map(u32::from);
@@ -157,7 +159,7 @@ impl FragmentQueue {
     /// them. A block's lanes past its count hold what was there before: to be shaded and not
     /// written.
     #[inline(always)]
-    pub fn shade(&mut self, partial: bool, count: usize, read: u32, shader: &mut impl BlockShader) {
+    pub fn shade(&mut self, partial: bool, count: usize, read: u64, shader: &mut impl BlockShader) {
         if !self.block_zeroed {
             self.block.write([[0.0; BLOCK]; MAX_VARYINGS]);
             self.block_zeroed = true;
@@ -224,7 +226,7 @@ mod tests {
     }
 
     /// Everything `shade` hands over: (pixel, varying 0, varying 2) per fragment.
-    fn drain(q: &mut FragmentQueue, partial: bool, read: u32) -> Vec<(u32, f32, f32)> {
+    fn drain(q: &mut FragmentQueue, partial: bool, read: u64) -> Vec<(u32, f32, f32)> {
         let mut out = Collect { partial, out: vec![] };
         q.shade(partial, 3, read, &mut out);
         out.out

@@ -36,9 +36,29 @@ pub use plane::{Lanes, LANES};
 pub(crate) use plane::has_avx2;
 pub use primitives::Rasterizer;
 
-/// How many varyings a vertex carries at most (colour, secondary colour, eye position and normal
-/// for per-pixel lighting, texture coordinates, and the fog coordinate after them).
-pub const MAX_VARYINGS: usize = 17;
+/// How many varyings a vertex carries at most: room for the largest layout the vertex stages
+/// make (two colours for each face, eight units' texture coordinates, the fog coordinate and
+/// a point size; `vertex/layout.rs` checks that it fits). A primitive's own count is usually
+/// far smaller, and every copy and plane is bounded by that count, not by this.
+pub const MAX_VARYINGS: usize = 50;
+
+/// Copies the first `count` of `from` into `to` as one fixed-size move: the smallest of a few
+/// sizes that holds them (the floats past `count` that it copies too mean nothing). A copy of
+/// exactly `count` floats would be a loop or a call, for every vertex.
+#[inline(always)]
+pub fn copy_varyings(to: &mut [f32; MAX_VARYINGS], from: &[f32; MAX_VARYINGS], count: usize) {
+    #[inline(always)]
+    fn first<const N: usize>(to: &mut [f32; MAX_VARYINGS], from: &[f32; MAX_VARYINGS]) {
+        to[..N].copy_from_slice(&from[..N]);
+    }
+    match count {
+        0..=4 => first::<4>(to, from),
+        5..=8 => first::<8>(to, from),
+        9..=16 => first::<16>(to, from),
+        17..=32 => first::<32>(to, from),
+        _ => *to = *from,
+    }
+}
 
 /// A vertex ready for rasterization. `repr(C)`: x, y, z and inv_w are adjacent, so that the
 /// window transform stores them as one vector (see `vertex/window.rs`).
@@ -169,7 +189,7 @@ pub trait FragmentShader {
     /// of some of the shader's instances reads, those for which
     /// [`FragmentShader::reads_fewer`] says so: for them the fast span path interpolates only
     /// these and leaves the others zero.
-    const FEWER_READS: u32 = !0;
+    const FEWER_READS: u64 = !0;
 
     /// Whether the shader is costly enough per fragment (per-pixel lighting) that the span
     /// loops should queue the fragments that pass the depth test and shade them a full group

@@ -70,12 +70,21 @@ impl Interpolants {
         Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false }
     }
 
-    pub fn flat(z: Plane, w: Plane, values: &[f32], count: usize) -> Interpolants {
-        let mut varyings = [Plane::default(); MAX_VARYINGS];
-        for (p, &v) in varyings.iter_mut().zip(values.iter()).take(count) {
+    /// Constant planes of the first `count` of `values` (the others are left as they are).
+    #[inline(always)]
+    pub fn set_flat(&mut self, z: Plane, w: Plane, values: &[f32], count: usize) {
+        let count = count.min(MAX_VARYINGS);
+        (self.z, self.w, self.count, self.perspective) = (z, w, count, false);
+        for (p, &v) in self.varyings[..count].iter_mut().zip(values) {
             *p = Plane::constant(v);
         }
-        Interpolants { z, w, varyings, count, perspective: false }
+    }
+
+    /// [`Self::set_flat`] into planes of their own.
+    pub fn flat(z: Plane, w: Plane, values: &[f32], count: usize) -> Interpolants {
+        let mut interp = Interpolants::empty();
+        interp.set_flat(z, w, values, count);
+        interp
     }
 }
 
@@ -583,7 +592,7 @@ impl<F: FnMut(i32, i32, i32)> SpanVisitor for F {
 }
 
 impl<S: FragmentShader> FragmentSink<'_, S> {
-    /// Shades every span of each of `items` in turn. The span loop for the sink's fragment
+    /// Shades every span of each primitive in turn, given as its planes and its coverage. The span loop for the sink's fragment
     /// operations is chosen once here, for all of them, and inlined into the walk over their
     /// spans, rather than chosen for every span (a small triangle's spans are two or three
     /// pixels long).
@@ -614,7 +623,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         }
     }
 
-    /// The spans of `items` for the common fragment operations, in groups of 8 lanes, in one
+    /// The spans of the primitives for the common fragment operations, in groups of 8 lanes, in one
     /// call compiled for AVX2, so that what the groups share (the planes' coefficients in
     /// vector registers) is set up once per primitive.
     #[inline(never)]
@@ -963,7 +972,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     }
 
     #[inline(always)]
-    fn shade_blocks_reading<const L: usize>(&mut self, partial: bool, read: u32) {
+    fn shade_blocks_reading<const L: usize>(&mut self, partial: bool, read: u64) {
         let write = PrimitiveTerms::writes_of(self.ops).color_write;
         let n = S::READS.min(MAX_VARYINGS);
         let mut blocks = ShadeBlocks::<S, L> { shader: self.shader, color: &mut *self.target.color, write, varyings_read: n };
@@ -1036,8 +1045,16 @@ pub(crate) fn reads_fewer<S: FragmentShader>(shader: &S) -> bool {
 
 /// The varyings from the first to the last of the set `read` that lie below `count`.
 #[inline(always)]
-pub(crate) fn read_range(read: u32, count: usize) -> std::ops::Range<usize> {
-    read.trailing_zeros() as usize..count.min(32 - read.leading_zeros() as usize)
+pub(crate) fn read_range(read: u64, count: usize) -> std::ops::Range<usize> {
+    read.trailing_zeros() as usize..count.min(64 - read.leading_zeros() as usize)
+}
+
+/// The varyings whose planes a primitive's set-up computes and the span loops read: the
+/// shader's own (see [`FragmentShader::FEWER_READS`]) and the fog coordinate, which the fog
+/// stage reads.
+#[inline(always)]
+pub(crate) fn planes_read<S: FragmentShader>(shader: &S, ops: &FragmentOps) -> u64 {
+    if reads_fewer(shader) { S::FEWER_READS | ops.fog.map_or(0, |fog| 1u64.checked_shl(fog.coord_varying as u32).unwrap_or(0)) } else { !0 }
 }
 
 /// Depth tests, shades and writes the lanes whose `live` mask is set; `at` gives a plane's
@@ -1177,7 +1194,7 @@ fn queue_fragments<S: FragmentShader, const L: usize>(
 /// constant where this is inlined: the loop runs from its first varying to its last, so that
 /// it unrolls.
 #[inline(always)]
-fn interpolate_varyings<const L: usize>(values: &mut [Lanes<L>; MAX_VARYINGS], interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>, n: usize, read: u32) {
+fn interpolate_varyings<const L: usize>(values: &mut [Lanes<L>; MAX_VARYINGS], interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>, n: usize, read: u64) {
     let reads = |i: usize| read & (1 << i) != 0;
     if interp.perspective {
         let w = at(&interp.w);

@@ -15,7 +15,28 @@ use super::{FragmentOps, FragmentShader, Framebuffer, PixelRect, Primitive, Rast
 /// queue theirs on the framebuffer instead (see [`Framebuffer::queue_triangle`]).
 #[derive(Default)]
 pub struct Rasterizer {
-    queue: FragmentQueue,
+    scratch: Scratch,
+}
+
+/// A drawing thread's working storage, made once per thread and lent to each run of
+/// primitives it draws (each run leaves it empty): the fragments of a queued shader and the
+/// triangles set up and waiting to be walked. Both are large (room for every varying), so
+/// making them once rather than per run saves clearing and moving them.
+pub(crate) struct Scratch {
+    fragments: FragmentQueue,
+    triangles: TriangleBatch,
+}
+
+impl Scratch {
+    pub fn new() -> Self {
+        Scratch { fragments: FragmentQueue::new(), triangles: TriangleBatch::new() }
+    }
+}
+
+impl Default for Scratch {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 /// Moves a vertex from GL window coordinates (y up) into raster space (y down).
@@ -44,18 +65,18 @@ pub(crate) struct DrawInto<'a, S: FragmentShader> {
     pub varying_count: usize,
     /// Binned triangles set up and waiting to be walked: walked before any other primitive
     /// draws, and when this is dropped.
-    batch: TriangleBatch,
+    batch: &'a mut TriangleBatch,
 }
 
 impl<'a, S: FragmentShader> DrawInto<'a, S> {
-    /// `queue` is empty; it is lent for the run (and empty again after it), so that a queue is
-    /// made once per band drawn rather than once per run.
-    pub fn new(target: PixelTarget<'a>, ops: &'a FragmentOps, shader: &'a S, clip: RasterClip, varying_count: usize, queue: &'a mut FragmentQueue) -> Self {
+    /// `scratch` is empty; it is lent for the run (and empty again after it).
+    pub fn new(target: PixelTarget<'a>, ops: &'a FragmentOps, shader: &'a S, clip: RasterClip, varying_count: usize, scratch: &'a mut Scratch) -> Self {
+        let Scratch { fragments: queue, triangles: batch } = scratch;
         if S::QUEUED {
             queue.begin_run();
         }
         // Clamped once here, not per primitive.
-        DrawInto { sink: FragmentSink { target, ops, shader, clip, queue }, varying_count: varying_count.min(MAX_VARYINGS), batch: TriangleBatch::new() }
+        DrawInto { sink: FragmentSink { target, ops, shader, clip, queue }, varying_count: varying_count.min(MAX_VARYINGS), batch }
     }
 }
 
@@ -136,7 +157,7 @@ impl Rasterizer {
         // Anything queued earlier is drawn first, so that the order of primitives is kept.
         fb.finish();
         let clip = raster_clip(fb.width(), fb.height(), prim.ops.scissor, rect);
-        DrawInto::new(PixelTarget::whole(fb), prim.ops, shader, clip, prim.varying_count, &mut self.queue)
+        DrawInto::new(PixelTarget::whole(fb), prim.ops, shader, clip, prim.varying_count, &mut self.scratch)
     }
 
     /// Fills a triangle. Either winding is accepted; culling is the caller's business.

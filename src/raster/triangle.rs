@@ -8,7 +8,7 @@
 //! Both tests are done the way softpipe does them in f32, which makes shared edges watertight:
 //! the two triangles on either side of an edge compute the same edge crossing for each row.
 
-use super::plane::{read_range, reads_fewer, FragmentSink, Interpolants, Plane, QuadRowVisitor, RasterClip, RowSpan, SpanVisitor, Spans, TALL_ROWS};
+use super::plane::{planes_read, read_range, FragmentSink, Interpolants, Plane, QuadRowVisitor, RasterClip, RowSpan, SpanVisitor, Spans, TALL_ROWS};
 use super::simd;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
@@ -92,7 +92,7 @@ impl Edge {
 }
 
 /// An edge as a half's spans walk it, from its first row down.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 struct Walk {
     /// x + PIXEL_OFFSET where the edge crosses the centre line of its first row.
     start_x: f32,
@@ -119,7 +119,7 @@ impl Walk {
 
 /// Which pixels a triangle covers: its two halves (top, then bottom), each a left and a right
 /// edge and a number of rows.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Coverage {
     halves: [(Walk, Walk, i32); 2],
 }
@@ -221,15 +221,19 @@ const BATCH: usize = 16;
 /// registers and loading what the sink's loops keep, is then paid once for them all rather
 /// than once for each small triangle). Their order is kept, and [`TriangleBatch::flush`] must
 /// walk them before anything else draws into the same pixels.
+///
+/// The planes are made once, with the batch, and each triangle sets up in place only those it
+/// interpolates: the span loops read no others (see [`set_interpolants`]), so a triangle costs
+/// what its varyings need, not the room for [`MAX_VARYINGS`] planes.
 pub(crate) struct TriangleBatch {
-    items: [std::mem::MaybeUninit<(Interpolants, SetUpCoverage)>; BATCH],
-    /// Items `..len` are written.
+    items: [(Interpolants, SetUpCoverage); BATCH],
+    /// Items `..len` are the triangles held.
     len: usize,
 }
 
 impl TriangleBatch {
     pub(crate) fn new() -> Self {
-        TriangleBatch { items: [const { std::mem::MaybeUninit::uninit() }; BATCH], len: 0 }
+        TriangleBatch { items: [(Interpolants::empty(), SetUpCoverage::default()); BATCH], len: 0 }
     }
 
     /// Walks the triangles held, in order, and empties the batch.
@@ -238,17 +242,15 @@ impl TriangleBatch {
         if self.len == 0 {
             return;
         }
-        // SAFETY: items `..len` are written (by `next`, before `commit` counted them).
-        let items = unsafe { std::slice::from_raw_parts(self.items.as_ptr() as *const (Interpolants, SetUpCoverage), self.len) };
-        sink.spans_batch(items);
+        sink.spans_batch(&self.items[..self.len]);
         self.len = 0;
     }
 
-    /// The next item, holding `coverage` and planes to set up in place; `commit` keeps it.
+    /// The next item's planes, to set up in place, its coverage `coverage`; `commit` keeps it.
     #[inline(always)]
     fn next(&mut self, coverage: &SetUpCoverage) -> Option<&mut Interpolants> {
-        let slot = self.items.get_mut(self.len)?;
-        let item = slot.write((Interpolants::empty(), *coverage));
+        let item = self.items.get_mut(self.len)?;
+        item.1 = *coverage;
         Some(&mut item.0)
     }
 
@@ -320,7 +322,7 @@ unsafe fn finish_with_a_span<const AVX2: bool>(setup: &sse2::Setup, p: &[&Raster
 #[allow(clippy::too_many_arguments)]
 fn draw_spans<S: FragmentShader>(p: &[&RasterPoint; 3], v: &[RasterPoint; 3], geometry: &PlaneGeometry, coverage: &SetUpCoverage, shading: Shading, varying_count: usize, sink: &mut FragmentSink<S>, batch: &mut TriangleBatch) {
     // The varyings the shader reads: the others' planes are not needed.
-    let read = if reads_fewer(sink.shader) { S::FEWER_READS } else { !0 };
+    let read = planes_read(sink.shader, sink.ops);
     if let Some(interp) = batch.next(coverage) {
         set_interpolants(interp, p, geometry, v, shading, varying_count, read);
         batch.commit(sink);
@@ -619,16 +621,16 @@ mod sse2 {
 }
 
 /// Sets `interp` to the planes of everything the triangle interpolates (the edges' `dx`/`dy`
-/// and the area are those of the sorted vertices `p`). Of a smooth triangle's varyings only
-/// those from the first to the last in the set `read` get planes (per-pixel lighting of the
-/// normal alone: 3 of 10, in one SIMD call rather than 3); the others keep what they held
-/// (zeros: the batch starts each item from [`Interpolants::empty`]), which the span loops do not read.
+/// and the area are those of the sorted vertices `p`): the first `count` varyings of a flat
+/// triangle; of a smooth triangle's only those from the first to the last in the set `read`
+/// (per-pixel lighting of the normal alone: 3 of 10, in one SIMD call rather than 3). The
+/// others keep what an earlier triangle left, which the span loops do not read.
 #[inline(always)]
-fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneGeometry, v: &[RasterPoint; 3], shading: Shading, count: usize, read: u32) {
+fn set_interpolants(interp: &mut Interpolants, p: &[&RasterPoint; 3], g: &PlaneGeometry, v: &[RasterPoint; 3], shading: Shading, count: usize, read: u64) {
     let [z, w] = simd::two_planes_through(g, [[p[0].z, p[0].w], [p[1].z, p[1].w], [p[2].z, p[2].w]]);
     match shading {
         // The GL layer puts the provoking vertex's values in vertex 0.
-        Shading::Flat => *interp = Interpolants::flat(z, w, v[0].varyings, count),
+        Shading::Flat => interp.set_flat(z, w, v[0].varyings, count),
         Shading::Smooth => {
             let count = count.min(MAX_VARYINGS);
             (interp.z, interp.w, interp.count, interp.perspective) = (z, w, count, true);
@@ -776,7 +778,7 @@ pub(crate) struct RowBlock {
 
 /// A triangle's coverage as the set-up leaves it for the span walk: with its first rows' spans
 /// already worked out, where its halves follow each other (see [`ContiguousRows`]).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct SetUpCoverage {
     coverage: Coverage,
     first: Option<(ContiguousRows, RowBlock)>,

@@ -8,13 +8,13 @@ use super::offset::PolygonOffset;
 use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
 use super::user_clip::UserPlanes;
 use super::window::outcodes_and_window;
-use super::fog;
+use super::layout::VaryingLayout;
 use super::lighting::{LightingPlan, PixelLightingShader};
 use super::meshes::GatheredMesh;
-use super::{layout, AttribLayout, ClipVertex};
+use super::ClipVertex;
 use crate::raster::{
-    ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading,
-    StateId, StippleCounter, MAX_VARYINGS,
+    copy_varyings, ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram,
+    Shading, StateId, StippleCounter, MAX_VARYINGS,
 };
 use glam::{Vec3, Vec4};
 use std::sync::Arc;
@@ -44,50 +44,65 @@ impl ViewportTransform {
         }
     }
 
-    /// Perspective division and viewport, multiplying by 1/w as gallium's draw module does.
-    /// Every attribute slot is copied, one fixed-size move: only the carried ones mean anything,
-    /// and the rasterizer reads no further than the rasterized ones.
-    #[inline]
-    fn to_window(&self, v: &ClipVertex) -> RasterVertex {
-        let mut out = RasterVertex::default();
-        self.to_window_into(v, &mut out, false);
-        out
-    }
-
-    /// [`Self::to_window`] into `out`, copying only the colour attributes when `color_only`
-    /// (see [`copy_window_vertex`]). x, y and z are computed side by side, each lane with the
-    /// same two products and sum as one at a time.
+    /// Perspective division and viewport, multiplying by 1/w as gallium's draw module does,
+    /// into `out`, with the first `carried` attributes (see [`copy_varyings`]: the others keep
+    /// stale values, which neither the stages nor the rasterizer read). x, y and z are
+    /// computed side by side, each lane with the same two products and sum as one at a time.
     #[inline(always)]
-    pub(super) fn to_window_into(&self, v: &ClipVertex, out: &mut RasterVertex, color_only: bool) {
+    pub(super) fn to_window_into(&self, v: &ClipVertex, out: &mut RasterVertex, carried: usize) {
         let inv_w = 1.0 / v.clip.w;
         let scale = Vec4::new(self.scale.x, self.scale.y, self.scale.z, 0.0);
         let translate = Vec4::new(self.translate.x, self.translate.y, self.translate.z, 0.0);
         let p = v.clip * inv_w * scale + translate;
         (out.x, out.y, out.z, out.inv_w) = (p.x, p.y, p.z, inv_w);
-        copy_attributes(&mut out.varyings, &v.attrs, color_only);
+        copy_varyings(&mut out.varyings, &v.attrs, carried);
     }
 }
 
-/// How many attributes the colour-only layouts carry (one RGBA colour).
-const COLOR_ATTRIBS: usize = 4;
-
-/// Copies the attributes that mean something: the first [`COLOR_ATTRIBS`] when `color_only`
-/// (the state carries no more: the rest keep stale values, which neither the stages nor the
-/// rasterizer read), else all of them in one fixed-size move.
-#[inline(always)]
-pub(super) fn copy_attributes(to: &mut [f32; MAX_VARYINGS], from: &[f32; MAX_VARYINGS], color_only: bool) {
-    if color_only {
-        to[..COLOR_ATTRIBS].copy_from_slice(&from[..COLOR_ATTRIBS]);
-    } else {
-        *to = *from;
+impl ViewportTransform {
+    /// [`Self::to_window_into`] a new vertex (whose attributes past `carried` are zero).
+    fn to_window(&self, v: &ClipVertex, carried: usize) -> RasterVertex {
+        let mut out = RasterVertex::default();
+        self.to_window_into(v, &mut out, carried);
+        out
     }
 }
 
-/// Copies a window vertex's position and meaningful attributes (see [`copy_attributes`]).
+/// Copies a window vertex's position and first `carried` attributes.
 #[inline(always)]
-fn copy_window_vertex(to: &mut RasterVertex, from: &RasterVertex, color_only: bool) {
+fn copy_window_vertex(to: &mut RasterVertex, from: &RasterVertex, carried: usize) {
     (to.x, to.y, to.z, to.inv_w) = (from.x, from.y, from.z, from.inv_w);
-    copy_attributes(&mut to.varyings, &from.varyings, color_only);
+    copy_varyings(&mut to.varyings, &from.varyings, carried);
+}
+
+/// What GL_FLAT makes of a primitive's varyings, decided once per state change.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShadeModel {
+    /// Every varying interpolated.
+    Smooth,
+    /// Every varying the provoking vertex's: the rasterizer reads vertex 0's alone
+    /// ([`Shading::Flat`]), where the provoking vertex's are put.
+    Flat,
+    /// The colours the provoking vertex's, copied onto every vertex, the varyings GL
+    /// interpolates whatever the shade model (texture and fog coordinates) interpolated.
+    FlatColors,
+}
+
+impl ShadeModel {
+    /// The shade model for GL_FLAT (`flat`) or not, with `layout`'s varyings.
+    pub fn new(flat: bool, layout: &VaryingLayout) -> Self {
+        match (flat, layout.has_smooth_only()) {
+            (false, _) => ShadeModel::Smooth,
+            (true, false) if !layout.per_pixel_lighting() => ShadeModel::Flat,
+            (true, false) => ShadeModel::Smooth,
+            (true, true) => ShadeModel::FlatColors,
+        }
+    }
+
+    /// How the rasterizer interpolates.
+    fn shading(self) -> Shading {
+        if self == ShadeModel::Flat { Shading::Flat } else { Shading::Smooth }
+    }
 }
 
 /// The state the primitive stages need, derived from GL state once per change.
@@ -96,8 +111,8 @@ pub struct DrawState {
     pub viewport: ViewportTransform,
     pub cull: Option<CullFace>,
     pub front_face_ccw: bool,
-    pub flat: bool,
-    pub layout: AttribLayout,
+    pub shade: ShadeModel,
+    pub layout: VaryingLayout,
     pub ops: FragmentOps,
     /// `ops` plus what applies to polygons only (the polygon stipple).
     pub polygon_ops: FragmentOps,
@@ -265,8 +280,7 @@ impl PrimitiveStages {
     #[inline(always)]
     fn prepare(&mut self, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
         self.ids = self.register(state, target.fb);
-        let color_only = state.layout.carried <= COLOR_ATTRIBS;
-        outcodes_and_window(verts, &state.user_clip, &state.viewport, color_only, &mut self.outcodes, &mut self.window);
+        outcodes_and_window(verts, &state.user_clip, &state.viewport, state.layout.carried, &mut self.outcodes, &mut self.window);
     }
 
     /// The framebuffer states for `state`, registered again only when the state changed or the
@@ -277,7 +291,7 @@ impl PrimitiveStages {
                 return r.ids;
             }
         }
-        let programs: [Arc<dyn ShaderProgram>; 2] = match (&state.pixel_lighting, state.layout.secondary) {
+        let programs: [Arc<dyn ShaderProgram>; 2] = match (&state.pixel_lighting, state.layout.secondary.is_some()) {
             // Only two-sided lighting lights back faces differently.
             (Some(plan), _) if plan.two_sided() => {
                 let plan = Arc::new(plan.clone());
@@ -327,12 +341,12 @@ impl PrimitiveStages {
         // Facing decides nothing when no face is culled, both faces are drawn alike (one
         // state) and lit alike: then the area is left to the rasterizer's set-up, which drops a
         // triangle with none as softpipe's does (from its sorted vertices).
-        let facing_matters = state.cull.is_some() || state.layout.two_sided || self.ids.polygon[0] != self.ids.polygon[1];
-        // Then, when no vertex needs varyings of its own for a triangle (no fog, no back
-        // colours), strips and lists (whose triangles name nearby vertices) are queued as
-        // meshes.
+        let facing_matters = state.cull.is_some() || state.layout.two_sided() || self.ids.polygon[0] != self.ids.polygon[1];
+        // Then, when no vertex needs varyings of its own for a triangle (no back colours, no
+        // flat colours copied), strips and lists (whose triangles name nearby vertices) are
+        // queued as meshes.
         let nearby_vertices = matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::Quads | Mode::QuadStrip);
-        if !facing_matters && state.ops.fog.is_none() && nearby_vertices && target.fb.takes_meshes() {
+        if !facing_matters && state.shade != ShadeModel::FlatColors && nearby_vertices && target.fb.takes_meshes() {
             // SAFETY: checked above.
             return unsafe { self.meshed_triangles(mode, verts, codes, state, target) };
         }
@@ -355,7 +369,7 @@ impl PrimitiveStages {
     #[inline(always)]
     unsafe fn meshed_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, target: &mut Target) {
         let Some(id) = self.ids.polygon(false) else { return };
-        let shading = if state.flat && !state.layout.per_pixel_lighting { Shading::Flat } else { Shading::Smooth };
+        let shading = state.shade.shading();
         let mut mesh = GatheredMesh::new();
         for (v, provoking) in triangles(mode, verts.len()) {
             // SAFETY: `triangles` gives indices below the count it is given (tested in
@@ -415,20 +429,20 @@ impl PrimitiveStages {
         };
         self.stipple.reset();
         let Some(id) = self.ids.polygon(!front) else { return };
-        let back_colors = state.layout.two_sided && !front;
-        let color_only = state.layout.carried <= COLOR_ATTRIBS;
-        match (state.ops.fog.is_some(), state.flat && !state.layout.per_pixel_lighting) {
-            (false, false) if !back_colors => target.fb.queue_triangle(tri, Shading::Smooth, id),
-            (false, true) => {
+        let back_colors = state.layout.two_sided() && !front;
+        let carried = state.layout.carried;
+        match state.shade {
+            ShadeModel::Smooth if !back_colors => target.fb.queue_triangle(tri, Shading::Smooth, id),
+            ShadeModel::Flat => {
                 let first = &mut self.triangle[0];
                 (first.x, first.y, first.z, first.inv_w) = (tri[0].x, tri[0].y, tri[0].z, tri[0].inv_w);
-                copy_attributes(&mut first.varyings, &flat_attributes(&verts[provoking], back_colors), color_only);
+                state.layout.copy_colors(&mut first.varyings, &verts[provoking].attrs, back_colors);
                 target.fb.queue_triangle([&self.triangle[0], tri[1], tri[2]], Shading::Flat, id);
             }
             _ => {
                 let copies = &mut self.triangle;
                 for (to, from) in copies.iter_mut().zip(tri) {
-                    copy_window_vertex(to, from, color_only);
+                    copy_window_vertex(to, from, carried);
                 }
                 let shading = prepare_varyings(copies, &verts[provoking], front, state);
                 target.fb.queue_triangle(self.triangle.each_ref(), shading, id);
@@ -457,8 +471,8 @@ impl PrimitiveStages {
             return;
         }
         let mut window = [RasterVertex::default(); super::clip::MAX_CLIPPED];
-        for (k, cv) in poly.as_slice().iter().enumerate() {
-            window[k] = state.viewport.to_window(cv);
+        for (w, cv) in window.iter_mut().zip(poly.as_slice()) {
+            state.viewport.to_window_into(cv, w, n);
         }
         let len = poly.len;
         self.polygon(&mut window[..len], &verts[provoking], edges, state, target);
@@ -527,20 +541,12 @@ impl PrimitiveStages {
         if starts_primitive {
             self.stipple.reset();
         }
-        let mut w = seg.map(|cv| state.viewport.to_window(&cv));
-        let fogged = state.ops.fog.is_some();
-        if fogged {
-            w.iter_mut().for_each(|x| fog::place_for_raster(&mut x.varyings, &state.layout));
+        let mut w = seg.map(|cv| state.viewport.to_window(&cv, n));
+        if state.shade != ShadeModel::Smooth {
+            // Lines have no facing: the front colours.
+            w.iter_mut().for_each(|x| state.layout.copy_colors(&mut x.varyings, &verts[provoking].attrs, false));
         }
-        let shading = if state.flat {
-            for x in w.iter_mut() {
-                set_flat(&mut x.varyings, &verts[provoking].attrs, fogged, &state.layout);
-            }
-            flat_shading(fogged)
-        } else {
-            Shading::Smooth
-        };
-        let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
+        let prim = Primitive { varying_count: state.layout.rasterized, shading: state.shade.shading(), ops: &state.ops };
         self.raster_line(&w, &prim, state, false, target);
     }
 
@@ -549,12 +555,8 @@ impl PrimitiveStages {
             return;
         }
         self.stipple.reset();
-        let mut w = self.window[i];
-        if state.ops.fog.is_some() {
-            fog::place_for_raster(&mut w.varyings, &state.layout);
-        }
         if let Some(id) = self.ids.other(false) {
-            target.fb.queue_point(&w, state.point_size, Shading::Flat, id);
+            target.fb.queue_point(&self.window[i], state.point_size, Shading::Flat, id);
         }
     }
 }
@@ -575,55 +577,19 @@ fn facing(area: f32, state: &DrawState) -> Option<bool> {
     Some(front)
 }
 
-/// Two-sided colours, fog and flat shading on a polygon's window vertices: the varyings the
+/// Two-sided colours and flat shading on a polygon's window vertices: the varyings the
 /// rasterizer reads, and how it should interpolate them.
 #[inline(always)]
 fn prepare_varyings(window: &mut [RasterVertex], provoking: &ClipVertex, front: bool, state: &DrawState) -> Shading {
-    let back_colors = state.layout.two_sided && !front;
+    let layout = &state.layout;
+    let back_colors = layout.two_sided() && !front;
     if back_colors {
-        for w in window.iter_mut() {
-            select_back_colors(&mut w.varyings);
-        }
+        window.iter_mut().for_each(|w| layout.select_back_colors(&mut w.varyings));
     }
-    let fogged = state.ops.fog.is_some();
-    if fogged {
-        window.iter_mut().for_each(|w| fog::place_for_raster(&mut w.varyings, &state.layout));
+    if state.shade != ShadeModel::Smooth {
+        window.iter_mut().for_each(|w| layout.copy_colors(&mut w.varyings, &provoking.attrs, back_colors));
     }
-    if state.flat && !state.layout.per_pixel_lighting {
-        let flat = flat_attributes(provoking, back_colors);
-        for w in window.iter_mut() {
-            set_flat(&mut w.varyings, &flat, fogged, &state.layout);
-        }
-        flat_shading(fogged)
-    } else {
-        Shading::Smooth
-    }
-}
-
-/// The attributes GL_FLAT gives every vertex of a primitive: the provoking vertex's, its back
-/// colours in the front slots when `back_colors`.
-#[inline(always)]
-fn flat_attributes(provoking: &ClipVertex, back_colors: bool) -> [f32; MAX_VARYINGS] {
-    let mut flat = provoking.attrs;
-    if back_colors {
-        select_back_colors(&mut flat);
-    }
-    flat
-}
-
-/// Gives a vertex the provoking vertex's attributes for GL_FLAT (only its colours with fog).
-fn set_flat(varyings: &mut [f32; MAX_VARYINGS], flat: &[f32; MAX_VARYINGS], fogged: bool, layout: &AttribLayout) {
-    if fogged {
-        fog::copy_flat_colors(varyings, flat, layout);
-    } else {
-        *varyings = *flat;
-    }
-}
-
-/// Flat colours are constant interpolants, unless a fog coordinate must still be interpolated
-/// (then the equal colours are interpolated too).
-fn flat_shading(fogged: bool) -> Shading {
-    if fogged { Shading::Smooth } else { Shading::Flat }
+    state.shade.shading()
 }
 
 /// Offsets `tri` in the draw module's vertex `order` (which decides the rounding of the
@@ -648,10 +614,6 @@ fn signed_area<V: std::borrow::Borrow<RasterVertex>>(poly: &[V]) -> f32 {
     poly.windows(2).fold(0.0, |sum, e| sum + cross(&e[0], &e[1])) + cross(last, first)
 }
 
-fn select_back_colors(attrs: &mut [f32; MAX_VARYINGS]) {
-    attrs.copy_within(layout::BACK_PRIMARY..layout::BACK_SECONDARY + 4, layout::FRONT_PRIMARY);
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -661,13 +623,13 @@ mod tests {
 
     const SIZE: (usize, usize) = (48, 40);
 
-    fn state(layout: AttribLayout, flat: bool, cull: Option<CullFace>) -> DrawState {
+    fn state(layout: VaryingLayout, flat: bool, cull: Option<CullFace>) -> DrawState {
         let ops = FragmentOps { depth_test: Some(DepthFunc::Less), ..FragmentOps::default() };
         DrawState {
             viewport: ViewportTransform::new(0, 0, SIZE.0 as i32, SIZE.1 as i32, 0.0, 1.0),
             cull,
             front_face_ccw: true,
-            flat,
+            shade: ShadeModel::new(flat, &layout),
             layout,
             ops,
             polygon_ops: ops,
@@ -679,6 +641,15 @@ mod tests {
             offset: None,
             line_stipple: None,
         }
+    }
+
+    /// A primary colour; two-sided with a secondary colour; a secondary colour; a colour, two
+    /// units' texture coordinates and fog (which GL_FLAT leaves interpolated).
+    fn test_layouts() -> [VaryingLayout; 4] {
+        use crate::vertex::layout::{ColorVaryings, VaryingRequest};
+        let colors = |secondary, two_sided| VaryingRequest { colors: ColorVaryings::Colors { secondary, two_sided }, ..VaryingRequest::COLOR };
+        let textured = VaryingRequest { texture_sets: 0b11, fog: true, ..VaryingRequest::COLOR };
+        [colors(false, false), colors(true, true), colors(true, false), textured].map(|r| VaryingLayout::new(&r))
     }
 
     /// A coordinate: mostly inside the view volume, sometimes outside it, huge, tiny, zero or
@@ -736,10 +707,8 @@ mod tests {
     fn filled_triangles_draw_as_on_the_general_path() {
         let mut r = Random(0x3C6E_F372_FE94_F82B);
         let mut drawn = 0;
-        let color = AttribLayout { carried: 4, rasterized: 4, two_sided: false, secondary: false, per_pixel_lighting: false };
-        let two_sided = AttribLayout { carried: 16, rasterized: 4, two_sided: true, ..color };
-        let secondary = AttribLayout { carried: 8, rasterized: 8, secondary: true, ..color };
-        for layout in [color, two_sided, secondary] {
+        let [color, two_sided, secondary, textured] = test_layouts();
+        for layout in [color, two_sided, secondary, textured] {
             for (flat, cull) in [(false, None), (true, None), (false, Some(CullFace::Back)), (true, Some(CullFace::Front))] {
                 let state = state(layout, flat, cull);
                 for mode in [Mode::Triangles, Mode::TriangleStrip, Mode::Quads, Mode::QuadStrip, Mode::Polygon] {
@@ -751,7 +720,7 @@ mod tests {
             }
         }
         // A culled fan of random vertices may draw nothing; nearly every other case draws.
-        assert!(drawn >= 50, "only {drawn} of 60 cases drew anything");
+        assert!(drawn >= 66, "only {drawn} of 80 cases drew anything");
     }
 
     /// Long strips and lists wholly inside the view volume, small triangles and large, smooth
@@ -760,9 +729,8 @@ mod tests {
     #[test]
     fn meshes_draw_as_on_the_general_path() {
         let mut r = Random(0x9E37_79B9_7F4A_7C15);
-        let color = AttribLayout { carried: 4, rasterized: 4, two_sided: false, secondary: false, per_pixel_lighting: false };
-        let secondary = AttribLayout { carried: 8, rasterized: 8, secondary: true, ..color };
-        for (layout, flat) in [(color, false), (secondary, false), (color, true), (secondary, true)] {
+        let [color, _, secondary, textured] = test_layouts();
+        for (layout, flat) in [(color, false), (secondary, false), (color, true), (secondary, true), (textured, false)] {
             let state = state(layout, flat, None);
             for mode in [Mode::Triangles, Mode::TriangleStrip, Mode::Quads, Mode::QuadStrip] {
                 for spread in [0.05, 0.3, 1.0] {

@@ -166,7 +166,7 @@ impl LightingPlan {
     /// Per-pixel lighting (GL_PHONG_WIN) from interpolated inputs laid out as
     /// [`super::super::layout`] says: eye position, eye normal (renormalised here), vertex colour.
     pub fn shade_pixel(&self, v: &[f32; crate::raster::MAX_VARYINGS], back_facing: bool) -> [f32; 4] {
-        use super::super::layout::*;
+        use super::super::layout::pixel_lighting::*;
         let eye = Vec4::new(v[EYE_POSITION], v[EYE_POSITION + 1], v[EYE_POSITION + 2], 1.0);
         let normal = unit_or_zero(Vec3::new(v[EYE_NORMAL], v[EYE_NORMAL + 1], v[EYE_NORMAL + 2]));
         let color = Vec4::new(v[VERTEX_COLOR], v[VERTEX_COLOR + 1], v[VERTEX_COLOR + 2], v[VERTEX_COLOR + 3]);
@@ -485,7 +485,7 @@ fn clamp01(c: Vec4) -> Vec4 {
 
 #[cfg(test)]
 mod tests {
-    use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
+    use crate::vertex::layout::pixel_lighting::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
     use super::*;
     use crate::gl::enums::*;
     use crate::raster::MAX_VARYINGS;

@@ -8,6 +8,7 @@ pub mod clip;
 pub mod draw;
 pub mod feedback;
 pub mod fog;
+pub mod layout;
 pub mod lighting;
 mod meshes;
 pub mod normals;
@@ -32,7 +33,7 @@ pub struct ObjectVertex {
 }
 
 /// A vertex after the per-vertex stages: clip coordinates and the attributes that are
-/// interpolated across primitives (laid out as [`AttribLayout`] says).
+/// interpolated across primitives (laid out as their plan's [`layout::VaryingLayout`] says).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClipVertex {
     pub clip: Vec4,
@@ -45,31 +46,33 @@ impl Default for ClipVertex {
     }
 }
 
-/// Where the colours sit in [`ClipVertex::attrs`]. Front colours first, so that the rasterizer
-/// always reads the primary colour at 0..4 and the secondary at 4..8; a back-facing two-sided
-/// primitive has its back colours copied over them after facing is known.
-pub mod layout {
-    pub const FRONT_PRIMARY: usize = 0;
-    pub const FRONT_SECONDARY: usize = 4;
-    pub const BACK_PRIMARY: usize = 8;
-    pub const BACK_SECONDARY: usize = 12;
-    /// Per-pixel lighting: eye position, eye normal and the vertex colour.
-    pub const EYE_POSITION: usize = 0;
-    pub const EYE_NORMAL: usize = 3;
-    pub const VERTEX_COLOR: usize = 6;
+/// The vertices of a batch after the per-vertex stages, in storage kept from batch to batch.
+/// The stages write only the attributes of their plan's layout; a vertex's other attributes
+/// keep what an earlier batch left there, which nothing reads (every stage after reads no
+/// further than the layout's `carried`). So a vertex costs what its layout holds, not the
+/// capacity of [`ClipVertex::attrs`].
+#[derive(Default)]
+pub struct ClipVertices {
+    slots: Vec<ClipVertex>,
+    len: usize,
 }
 
-/// How many attributes a plan produces and how the rasterizer should combine them.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct AttribLayout {
-    /// Attributes carried through clipping.
-    pub carried: usize,
-    /// Attributes handed to the rasterizer after facing selection.
-    pub rasterized: usize,
-    /// Back colours are present and replace the front ones on back-facing primitives.
-    pub two_sided: bool,
-    /// The secondary colour (separate specular) is present at 4..8 and added per fragment.
-    pub secondary: bool,
-    /// The attributes are per-pixel lighting inputs, not colours.
-    pub per_pixel_lighting: bool,
+impl ClipVertices {
+    pub fn as_slice(&self) -> &[ClipVertex] {
+        &self.slots[..self.len]
+    }
+
+    pub fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    /// `n` more vertices at the end, for the stages to write.
+    pub fn extend_by(&mut self, n: usize) -> &mut [ClipVertex] {
+        let (start, end) = (self.len, self.len + n);
+        if self.slots.len() < end {
+            self.slots.resize(end, ClipVertex::default());
+        }
+        self.len = end;
+        &mut self.slots[start..end]
+    }
 }

@@ -12,7 +12,7 @@ use super::lanes::{clamp_unit, unit_or_zero_lanes};
 use super::directional::DirectionalFront;
 use super::{LightingPlan, BACK, FRONT};
 use crate::raster::{FragmentShader, Lanes, MAX_VARYINGS};
-use crate::vertex::layout::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
+use crate::vertex::layout::pixel_lighting::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
 use std::sync::Arc;
 
 /// Per-pixel lighting of the front or the back faces of primitives (which only two-sided
@@ -31,7 +31,7 @@ pub struct PixelLightingShader {
 /// read: the normal alone. Any other plan reads more (a local viewer or a positional light the
 /// eye position, colour material, lit by the scalar path, the vertex colour too), and gets all
 /// of them: each smaller set is another copy of the interpolation in every span loop.
-const READS_NORMAL: u32 = 0b111 << EYE_NORMAL;
+const READS_NORMAL: u64 = 0b111 << EYE_NORMAL;
 
 impl PixelLightingShader {
     pub fn new(plan: Arc<LightingPlan>, back_facing: bool) -> Self {
@@ -48,7 +48,7 @@ impl FragmentShader for PixelLightingShader {
     const READS: usize = VERTEX_COLOR + 4;
     /// Interpolating the rest would cost a bench-like plan seven of its ten varyings' planes
     /// and divisions per fragment.
-    const FEWER_READS: u32 = READS_NORMAL;
+    const FEWER_READS: u64 = READS_NORMAL;
     /// Most lanes of a small triangle's groups are outside it or hidden: lighting only full
     /// groups of the fragments that pass the depth test costs less than half as many groups.
     const QUEUED: bool = true;

@@ -1,13 +1,16 @@
-//! The per-vertex stages run over a batch: position transform, and the colour stage the plan
-//! chose (pass-through, per-vertex lighting, or per-pixel lighting inputs).
+//! The per-vertex stages run over a batch: position transform, the colour stage the plan
+//! chose (pass-through, per-vertex lighting, or per-pixel lighting inputs), texture
+//! coordinates and the fog coordinate, each writing the attributes of the plan's
+//! [`VaryingLayout`].
 
+use super::layout::{pixel_lighting, ColorVaryings, VaryingLayout, VaryingRequest, MAX_TEXTURE_SETS, PRIMARY};
 use super::lighting::{LightingPlan, LitColors, Vec3Lanes};
 use super::normals::NormalTransform;
-use super::{layout, AttribLayout, ClipVertex, ObjectVertex};
+use super::{ClipVertex, ClipVertices, ObjectVertex};
 use glam::{Mat4, Vec4};
 
 /// How many vertices are lit together: one AVX2 register per value, or two SSE ones (which
-/// measured fewer instructions per vertex than groups of 4: lights8 1.34G against 1.45G).
+/// measured fewer instructions per vertex than groups of 4).
 const LIT_LANES: usize = 8;
 
 /// What happens to colour, chosen once per state change.
@@ -21,6 +24,17 @@ pub enum ColorStage {
     PerPixel(LightingPlan),
 }
 
+impl ColorStage {
+    /// The colour varyings this stage writes.
+    pub fn varyings(&self) -> ColorVaryings {
+        match self {
+            ColorStage::PassThrough => ColorVaryings::Colors { secondary: false, two_sided: false },
+            ColorStage::PerVertex(plan) => ColorVaryings::Colors { secondary: plan.separate_specular(), two_sided: plan.two_sided() },
+            ColorStage::PerPixel(_) => ColorVaryings::PixelLighting,
+        }
+    }
+}
+
 /// The vertex stages for the current state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VertexPlan {
@@ -30,61 +44,75 @@ pub struct VertexPlan {
     pub modelview_projection: Mat4,
     pub normals: NormalTransform,
     pub color: ColorStage,
-    /// Whether a fog coordinate follows the other attributes (see `fog.rs`).
+    /// The texture matrix of each unit whose coordinates are carried (`None`: the identity,
+    /// whose product is left out: it would turn a -0 into +0).
+    pub texture_matrices: [Option<Mat4>; MAX_TEXTURE_SETS],
+    /// Where the stages write each attribute.
+    pub layout: VaryingLayout,
+}
+
+/// What the vertex stages produce besides position and colour.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ExtraOutputs {
+    /// Bit `u`: unit `u`'s texture coordinates.
+    pub texture_sets: u8,
+    /// The fog coordinate (see `fog.rs`).
     pub fog: bool,
 }
 
 impl VertexPlan {
-    pub fn layout(&self) -> AttribLayout {
-        let layout = self.color_layout();
-        if self.fog { super::fog::with_fog(layout) } else { layout }
-    }
-
-    fn color_layout(&self) -> AttribLayout {
-        match &self.color {
-            ColorStage::PassThrough => AttribLayout { carried: 4, rasterized: 4, two_sided: false, secondary: false, per_pixel_lighting: false },
-            ColorStage::PerVertex(plan) => {
-                let secondary = plan.separate_specular();
-                let rasterized = if secondary { 8 } else { 4 };
-                let two_sided = plan.two_sided();
-                let carried = if two_sided { 16 } else { rasterized };
-                AttribLayout { carried, rasterized, two_sided, secondary, per_pixel_lighting: false }
-            }
-            ColorStage::PerPixel(_) => AttribLayout { carried: 10, rasterized: 10, two_sided: false, secondary: false, per_pixel_lighting: true },
-        }
+    /// The plan for these stages, its layout holding what `color` and `extra` produce.
+    pub fn new(modelview: Mat4, projection: Mat4, normals: NormalTransform, color: ColorStage, texture_matrices: [Option<Mat4>; MAX_TEXTURE_SETS], extra: ExtraOutputs) -> Self {
+        let request = VaryingRequest { colors: color.varyings(), texture_sets: extra.texture_sets, fog: extra.fog, point_size: false };
+        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, layout: VaryingLayout::new(&request) }
     }
 
     /// Runs the per-vertex stages over `input`, replacing the contents of `out`.
-    pub fn run(&self, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+    pub fn run(&self, input: &[ObjectVertex], out: &mut ClipVertices) {
         out.clear();
         self.run_appending(input, out);
     }
 
     /// Runs the per-vertex stages over `input`, appending to `out`.
-    pub fn run_appending(&self, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
-        out.reserve(input.len());
-        let first = out.len();
+    pub fn run_appending(&self, input: &[ObjectVertex], out: &mut ClipVertices) {
+        let out = out.extend_by(input.len());
         match &self.color {
-            ColorStage::PassThrough => out.extend(input.iter().map(|v| self.pass_through(v))),
+            ColorStage::PassThrough => out.iter_mut().zip(input).for_each(|(o, v)| self.pass_through(v, o)),
             ColorStage::PerVertex(plan) if plan.lights_in_lanes() => self.lit_in_groups(plan, input, out),
-            ColorStage::PerVertex(plan) => out.extend(input.iter().map(|v| self.lit(plan, v))),
-            ColorStage::PerPixel(_) => out.extend(input.iter().map(|v| self.per_pixel_inputs(v))),
+            ColorStage::PerVertex(plan) => out.iter_mut().zip(input).for_each(|(o, v)| self.lit(plan, v, o)),
+            ColorStage::PerPixel(_) => out.iter_mut().zip(input).for_each(|(o, v)| self.per_pixel_inputs(v, o)),
         }
-        if self.fog {
-            super::fog::write_coordinates(&self.modelview, input, &mut out[first..], self.layout().carried - 1);
+        self.texture_coordinates(input, out);
+        if let Some(slot) = self.layout.fog {
+            super::fog::write_coordinates(&self.modelview, input, out, slot);
+        }
+    }
+
+    /// The texture stage: each carried unit's coordinates through its texture matrix. Every
+    /// unit reads [`ObjectVertex::texcoord`] (glint keeps one set a vertex until
+    /// glMultiTexCoord gives the others their own).
+    fn texture_coordinates(&self, input: &[ObjectVertex], out: &mut [ClipVertex]) {
+        if self.layout.texture_sets == 0 {
+            return;
+        }
+        for (at, matrix) in self.layout.texcoords.iter().zip(&self.texture_matrices) {
+            let Some(at) = *at else { continue };
+            for (o, v) in out.iter_mut().zip(input) {
+                let coords = matrix.map_or(v.texcoord, |m| m * v.texcoord);
+                put(&mut o.attrs, at, coords);
+            }
         }
     }
 
     #[inline]
-    fn pass_through(&self, v: &ObjectVertex) -> ClipVertex {
-        let mut out = ClipVertex { clip: self.modelview_projection * v.position, ..Default::default() };
-        put(&mut out.attrs, layout::FRONT_PRIMARY, clamp01(v.color));
-        out
+    fn pass_through(&self, v: &ObjectVertex, out: &mut ClipVertex) {
+        out.clip = self.modelview_projection * v.position;
+        put(&mut out.attrs, PRIMARY, clamp01(v.color));
     }
 
     /// Lights the vertices [`LIT_LANES`] at a time, with AVX2 where the CPU has it (the same
     /// operations on wider registers: no FMA, so the same bits).
-    fn lit_in_groups(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+    fn lit_in_groups(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut [ClipVertex]) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU runs AVX2.
@@ -95,18 +123,18 @@ impl VertexPlan {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn lit_in_lanes_avx2(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+    unsafe fn lit_in_lanes_avx2(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut [ClipVertex]) {
         self.lit_in_lanes::<LIT_LANES>(plan, input, out)
     }
 
     /// Lights the vertices L at a time (a plan without colour material), the last few one by
     /// one: the same colours as [`Self::lit`] gives each.
     #[inline(always)]
-    fn lit_in_lanes<const L: usize>(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut Vec<ClipVertex>) {
+    fn lit_in_lanes<const L: usize>(&self, plan: &LightingPlan, input: &[ObjectVertex], out: &mut [ClipVertex]) {
         // Eye positions stay zero for plans that do not read them.
         let reads_eye = plan.reads_eye_position();
-        let mut groups = input.chunks_exact(L);
-        for group in &mut groups {
+        let mut groups = input.chunks_exact(L).zip(out.chunks_exact_mut(L));
+        for (group, outs) in &mut groups {
             let mut eye: Vec3Lanes<L> = [[0.0; L]; 3];
             let mut object_normal: Vec3Lanes<L> = [[0.0; L]; 3];
             for (k, v) in group.iter().enumerate() {
@@ -118,46 +146,52 @@ impl VertexPlan {
                 (0..3).for_each(|axis| object_normal[axis][k] = n[axis]);
             }
             let lit = plan.light_lanes(&eye, &self.normals.apply_lanes(&object_normal));
-            // Pushed in a plain loop: `extend` over an iterator adapter stays a call of its
-            // own, compiled without AVX2. `run_appending` reserved the room.
-            for (v, lit) in group.iter().zip(&lit) {
-                out.push(self.with_lit_colors(v, lit));
+            // A plain loop: an iterator adapter's call stays out of line, compiled without AVX2.
+            for ((v, lit), o) in group.iter().zip(&lit).zip(outs) {
+                self.with_lit_colors(v, lit, o);
             }
         }
-        for v in groups.remainder() {
-            out.push(self.lit(plan, v));
+        let done = input.len() / L * L;
+        for (v, o) in input[done..].iter().zip(&mut out[done..]) {
+            self.lit(plan, v, o);
         }
     }
 
     #[inline]
-    fn lit(&self, plan: &LightingPlan, v: &ObjectVertex) -> ClipVertex {
+    fn lit(&self, plan: &LightingPlan, v: &ObjectVertex, out: &mut ClipVertex) {
         let eye = self.modelview * v.position;
         let normal = self.normals.apply(v.normal);
         let mut lit = LitColors::default();
         plan.light(eye, normal, v.color, &mut lit);
-        self.with_lit_colors(v, &lit)
+        self.with_lit_colors(v, &lit, out)
     }
 
-    /// The clip-space vertex carrying lighting's colours.
+    /// The clip-space vertex carrying lighting's colours, those the layout holds.
     #[inline]
-    fn with_lit_colors(&self, v: &ObjectVertex, lit: &LitColors) -> ClipVertex {
-        let mut out = ClipVertex { clip: self.modelview_projection * v.position, ..Default::default() };
-        put(&mut out.attrs, layout::FRONT_PRIMARY, lit.front);
-        put(&mut out.attrs, layout::FRONT_SECONDARY, lit.front_secondary);
-        put(&mut out.attrs, layout::BACK_PRIMARY, lit.back);
-        put(&mut out.attrs, layout::BACK_SECONDARY, lit.back_secondary);
-        out
+    fn with_lit_colors(&self, v: &ObjectVertex, lit: &LitColors, out: &mut ClipVertex) {
+        out.clip = self.modelview_projection * v.position;
+        let layout = &self.layout;
+        put(&mut out.attrs, PRIMARY, lit.front);
+        if let Some(at) = layout.secondary {
+            put(&mut out.attrs, at, lit.front_secondary);
+        }
+        if let Some(back) = layout.back {
+            put(&mut out.attrs, back.primary, lit.back);
+            if let Some(at) = back.secondary {
+                put(&mut out.attrs, at, lit.back_secondary);
+            }
+        }
     }
 
     #[inline]
-    fn per_pixel_inputs(&self, v: &ObjectVertex) -> ClipVertex {
-        let mut out = ClipVertex { clip: self.modelview_projection * v.position, ..Default::default() };
+    fn per_pixel_inputs(&self, v: &ObjectVertex, out: &mut ClipVertex) {
+        use pixel_lighting::*;
+        out.clip = self.modelview_projection * v.position;
         let eye = self.modelview * v.position;
         let normal = self.normals.apply(v.normal);
-        out.attrs[layout::EYE_POSITION..layout::EYE_POSITION + 3].copy_from_slice(&eye.truncate().to_array());
-        out.attrs[layout::EYE_NORMAL..layout::EYE_NORMAL + 3].copy_from_slice(&normal.to_array());
-        put(&mut out.attrs, layout::VERTEX_COLOR, v.color);
-        out
+        out.attrs[EYE_POSITION..EYE_POSITION + 3].copy_from_slice(&eye.truncate().to_array());
+        out.attrs[EYE_NORMAL..EYE_NORMAL + 3].copy_from_slice(&normal.to_array());
+        put(&mut out.attrs, VERTEX_COLOR, v.color);
     }
 }
 
@@ -200,17 +234,13 @@ mod tests {
             * Mat4::from_axis_angle(Vec3::new(0.3, 1.0, 0.2).normalize(), 0.7)
             * Mat4::from_scale(Vec3::splat(1.5));
         let projection = Mat4::perspective_rh_gl(0.8, 1.3, 1.0, 30.0);
-        VertexPlan {
-            modelview,
-            modelview_projection: projection * modelview,
-            normals: NormalTransform::new(&modelview, normalize, false),
-            color: ColorStage::PerVertex(plan),
-            fog: false,
-        }
+        let normals = NormalTransform::new(&modelview, normalize, false);
+        VertexPlan::new(modelview, projection, normals, ColorStage::PerVertex(plan), [None; MAX_TEXTURE_SETS], ExtraOutputs::default())
     }
 
-    fn bits(vertices: &[ClipVertex]) -> Vec<[u32; 4 + crate::raster::MAX_VARYINGS]> {
-        vertices.iter().map(|v| std::array::from_fn(|i| if i < 4 { v.clip[i] } else { v.attrs[i - 4] }.to_bits())).collect()
+    /// The bits of each vertex's position and of its first `carried` attributes.
+    fn bits(vertices: &[ClipVertex], carried: usize) -> Vec<Vec<u32>> {
+        vertices.iter().map(|v| v.clip.to_array().iter().chain(&v.attrs[..carried]).map(|f| f.to_bits()).collect()).collect()
     }
 
     #[test]
@@ -223,17 +253,19 @@ mod tests {
                 let ColorStage::PerVertex(plan) = &stages.color else { unreachable!() };
                 // Groups of 8 and of 4 and a remainder.
                 let input = random_vertices(&mut r, 8 * 60 + 5);
-                let one_by_one: Vec<ClipVertex> = input.iter().map(|v| stages.lit(plan, v)).collect();
-                let mut out = Vec::new();
-                stages.run(&input, &mut out);
-                assert_eq!(bits(&out), bits(&one_by_one), "plan {i}, normalize {normalize}, as run");
+                let carried = stages.layout.carried;
+                let mut one_by_one = vec![ClipVertex::default(); input.len()];
+                input.iter().zip(&mut one_by_one).for_each(|(v, o)| stages.lit(plan, v, o));
+                let mut run = ClipVertices::default();
+                stages.run(&input, &mut run);
+                assert_eq!(bits(run.as_slice(), carried), bits(&one_by_one, carried), "plan {i}, normalize {normalize}, as run");
                 for lanes in [4, 8] {
-                    out.clear();
+                    let mut out = vec![ClipVertex::default(); input.len()];
                     match lanes {
                         4 => stages.lit_in_lanes::<4>(plan, &input, &mut out),
                         _ => stages.lit_in_lanes::<8>(plan, &input, &mut out),
                     }
-                    assert_eq!(bits(&out), bits(&one_by_one), "plan {i}, normalize {normalize}, {lanes} lanes");
+                    assert_eq!(bits(&out, carried), bits(&one_by_one, carried), "plan {i}, normalize {normalize}, {lanes} lanes");
                 }
             }
         }

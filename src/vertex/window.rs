@@ -16,19 +16,19 @@ use super::ClipVertex;
 use crate::raster::RasterVertex;
 
 /// Fills `codes` and `window` (resized to `verts.len()`) with the outcode of every vertex and
-/// the window coordinates of those inside (see [`ViewportTransform::to_window_into`] for
-/// `color_only`). The window coordinates of a vertex outside are left unspecified: nothing
+/// the window coordinates of those inside, with their first `carried` attributes (see
+/// [`ViewportTransform::to_window_into`]). The window coordinates of a vertex outside are left unspecified: nothing
 /// reads them.
 #[inline(always)]
-pub fn outcodes_and_window(verts: &[ClipVertex], user: &UserPlanes, viewport: &ViewportTransform, color_only: bool, codes: &mut Vec<ClipCode>, window: &mut Vec<RasterVertex>) {
+pub fn outcodes_and_window(verts: &[ClipVertex], user: &UserPlanes, viewport: &ViewportTransform, carried: usize, codes: &mut Vec<ClipCode>, window: &mut Vec<RasterVertex>) {
     codes.clear();
     codes.resize(verts.len(), 0);
     window.resize(verts.len(), RasterVertex::default());
-    let done = four_at_a_time(verts, user, viewport, color_only, codes, window);
+    let done = four_at_a_time(verts, user, viewport, carried, codes, window);
     for ((code, w), v) in codes[done..].iter_mut().zip(&mut window[done..]).zip(&verts[done..]) {
         *code = outcode_with(v.clip, user);
         if *code == 0 {
-            viewport.to_window_into(v, w, color_only);
+            viewport.to_window_into(v, w, carried);
         }
     }
 }
@@ -37,11 +37,11 @@ pub fn outcodes_and_window(verts: &[ClipVertex], user: &UserPlanes, viewport: &V
 /// they hold (the rest are done one by one).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn four_at_a_time(verts: &[ClipVertex], user: &UserPlanes, viewport: &ViewportTransform, color_only: bool, codes: &mut [ClipCode], window: &mut [RasterVertex]) -> usize {
+fn four_at_a_time(verts: &[ClipVertex], user: &UserPlanes, viewport: &ViewportTransform, carried: usize, codes: &mut [ClipCode], window: &mut [RasterVertex]) -> usize {
     let groups = verts.chunks_exact(4).zip(codes.chunks_exact_mut(4)).zip(window.chunks_exact_mut(4));
     for ((group, codes), window) in groups {
         // SAFETY: SSE2 is part of x86_64; each chunk has four elements.
-        unsafe { sse2::four(group, viewport, color_only, codes, window) };
+        unsafe { sse2::four(group, viewport, carried, codes, window) };
     }
     let done = verts.len() / 4 * 4;
     if user.any_enabled() {
@@ -55,14 +55,14 @@ fn four_at_a_time(verts: &[ClipVertex], user: &UserPlanes, viewport: &ViewportTr
 /// Without SSE2 every vertex is done one by one.
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
-fn four_at_a_time(_: &[ClipVertex], _: &UserPlanes, _: &ViewportTransform, _: bool, _: &mut [ClipCode], _: &mut [RasterVertex]) -> usize {
+fn four_at_a_time(_: &[ClipVertex], _: &UserPlanes, _: &ViewportTransform, _: usize, _: &mut [ClipCode], _: &mut [RasterVertex]) -> usize {
     0
 }
 
 #[cfg(target_arch = "x86_64")]
 mod sse2 {
     use super::{ClipCode, ClipVertex, RasterVertex, ViewportTransform, VIEW_PLANES};
-    use crate::vertex::draw::copy_attributes;
+    use crate::raster::copy_varyings;
     use std::arch::x86_64::*;
 
     /// `a`, `b`, `c`, `d` as the columns of a matrix, returned as its rows.
@@ -78,7 +78,7 @@ mod sse2 {
     /// # Safety
     /// Needs SSE2; every slice holds four elements.
     #[inline(always)]
-    pub(super) unsafe fn four(verts: &[ClipVertex], viewport: &ViewportTransform, color_only: bool, codes: &mut [ClipCode], window: &mut [RasterVertex]) {
+    pub(super) unsafe fn four(verts: &[ClipVertex], viewport: &ViewportTransform, carried: usize, codes: &mut [ClipCode], window: &mut [RasterVertex]) {
         let clip = |k: usize| -> __m128 { verts[k].clip.into() };
         let [x, y, z, w] = transpose(clip(0), clip(1), clip(2), clip(3));
         // `outcode`: bit i where !(p . clip >= 0), p . clip summed as (x px + z pz) + (y py + w pw).
@@ -100,7 +100,7 @@ mod sse2 {
         for ((out, v), position) in window.iter_mut().zip(verts).zip(positions) {
             // x, y, z and inv_w are adjacent (`RasterVertex` is `repr(C)`).
             _mm_storeu_ps(&mut out.x, position);
-            copy_attributes(&mut out.varyings, &v.attrs, color_only);
+            copy_varyings(&mut out.varyings, &v.attrs, carried);
         }
     }
 }
@@ -133,7 +133,7 @@ mod tests {
         let (mut inside, mut outside) = (0, 0);
         for round in 0..4_000 {
             let user = if round % 2 == 0 { UserPlanes::default() } else { UserPlanes::new(planes, 0b11) };
-            let color_only = round % 3 == 0;
+            let carried = [4, 8, 10, 17, 33, crate::raster::MAX_VARYINGS][round % 6];
             let verts: Vec<ClipVertex> = (0..round % 14)
                 .map(|_| {
                     let w = if pick() > 0.0 { 1.0 + pick().abs() } else { pick() };
@@ -143,7 +143,7 @@ mod tests {
                 })
                 .collect();
             let (mut codes, mut window) = (Vec::new(), Vec::new());
-            outcodes_and_window(&verts, &user, &viewport, color_only, &mut codes, &mut window);
+            outcodes_and_window(&verts, &user, &viewport, carried, &mut codes, &mut window);
             assert_eq!(codes.len(), verts.len());
             for ((v, &code), w) in verts.iter().zip(&codes).zip(&window) {
                 assert_eq!(code, outcode(v.clip) as ClipCode | user.outcode(v.clip), "{:?}", v.clip);
@@ -153,11 +153,10 @@ mod tests {
                 }
                 inside += 1;
                 let mut expected = RasterVertex::default();
-                viewport.to_window_into(v, &mut expected, color_only);
-                let used = if color_only { 4 } else { crate::raster::MAX_VARYINGS };
+                viewport.to_window_into(v, &mut expected, carried);
                 let bits = |r: &RasterVertex| {
                     let mut b = vec![r.x.to_bits(), r.y.to_bits(), r.z.to_bits(), r.inv_w.to_bits()];
-                    b.extend(r.varyings[..used].iter().map(|a| a.to_bits()));
+                    b.extend(r.varyings[..carried].iter().map(|a| a.to_bits()));
                     b
                 };
                 assert_eq!(bits(w), bits(&expected), "{:?}", v.clip);
