@@ -64,7 +64,7 @@ pub fn main(args: &[String]) -> i32 {
         [] => "demo.png".to_string(),
         [flag, file] if flag == "--out" => file.clone(),
         _ => {
-            eprintln!("usage: glint demo [--out FILE.png|FILE.ppm]");
+            eprintln!("glint demo: unknown arguments\n{}", crate::cli::help::usage("demo"));
             return 2;
         }
     };

@@ -101,6 +101,41 @@ fn options_reach_the_program_as_environment() {
 }
 
 #[test]
+fn a_crash_is_named() {
+    let dir = scratch("cli-crash");
+    let source = dir.join("crash.c");
+    std::fs::write(&source, "int main(void) { *(volatile int *)0 = 1; return 0; }\n").unwrap();
+    succeed(Command::new("gcc").arg(&source).arg("-o").arg(dir.join("crash")));
+    let out = glint_run(&dir.join("crash"), &[]);
+    assert_eq!(out.status.code(), Some(128 + libc::SIGSEGV));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("was killed by signal 11 (SIGSEGV: segmentation fault)"), "{stderr}");
+}
+
+#[test]
+fn frame_files_glint_cannot_write_are_refused_before_the_program_runs() {
+    for out in ["shot.jpg", "/nonexistent/shot.png"] {
+        let result = output(Command::new(glint()).args(["run", "--out", out, "--", "true"]));
+        assert_eq!(result.status.code(), Some(2), "{out}");
+        assert!(String::from_utf8_lossy(&result.stderr).contains(&format!("--out {out}")), "{out}");
+    }
+}
+
+#[test]
+fn help_pages_go_to_stdout_and_a_programs_own_help_flag_to_the_program() {
+    let overview = succeed(Command::new(glint()).arg("--help"));
+    for command in ["demo", "cc", "run", "diff", "bench", "tradeoff"] {
+        assert!(stdout(&overview).lines().any(|l| l.trim_start().starts_with(command)), "{command} not listed");
+        let page = stdout(&succeed(Command::new(glint()).args(["help", command])));
+        assert!(page.contains(&format!("usage: glint {command}")) && page.contains("example:"), "{page}");
+        assert_eq!(stdout(&succeed(Command::new(glint()).args([command, "--help"]))), page);
+    }
+    let echoed = succeed(Command::new(glint()).args(["run", "--", "printf", "%s\\n", "--help"]));
+    assert_eq!(stdout(&echoed), "--help\n");
+    assert!(stdout(&succeed(Command::new(glint()).arg("--version"))).starts_with("glint "));
+}
+
+#[test]
 fn usage_errors_are_2() {
     assert_eq!(output(Command::new(glint()).args(["run", "--frames", "x", "--", "true"])).status.code(), Some(2));
     assert_eq!(output(Command::new(glint()).arg("frobnicate")).status.code(), Some(2));

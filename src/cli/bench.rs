@@ -73,9 +73,6 @@ pub struct BenchOptions {
     pub quick: bool,
 }
 
-const USAGE: &str = "usage: glint bench [--scene NAME]... [--reps N] [--frames N] [--json] [--quick]\n\
-                     scenes: spheres fine flat lights8 fill phong (default: all; --quick: the small ones, 1 rep, 4 frames)";
-
 pub fn parse(args: &[String]) -> Result<BenchOptions, String> {
     let quick = args.iter().any(|a| a == "--quick");
     let mut options = BenchOptions { scenes: Vec::new(), reps: if quick { 1 } else { 5 }, frames: if quick { 4 } else { 10 }, json: false, quick };
@@ -103,7 +100,6 @@ pub fn parse(args: &[String]) -> Result<BenchOptions, String> {
                 options.frames = number(value()?)?.max(2);
                 i += 1;
             }
-            "-h" | "--help" => return Err("help".to_string()),
             other => return Err(format!("unknown argument {other}")),
         }
         i += 1;
@@ -137,7 +133,7 @@ pub fn main(args: &[String]) -> i32 {
     let options = match parse(args) {
         Ok(o) => o,
         Err(e) => {
-            eprintln!("glint bench: {e}\n{USAGE}");
+            eprintln!("glint bench: {e}\n{}", super::help::usage("bench"));
             return 2;
         }
     };

@@ -15,8 +15,8 @@ const GLINT_LIBRARIES: [&str; 4] = ["GL", "glut", "freeglut", "OpenGL"];
 
 /// Entry point of `glint cc ARGS...`; returns the process exit code.
 pub fn main(args: &[String]) -> i32 {
-    if args.is_empty() || args.iter().any(|a| a == "--help") {
-        eprintln!("usage: glint cc SOURCE... [-o PROGRAM] [any cc flag...]");
+    if args.is_empty() {
+        eprintln!("glint cc: no source to compile\n{}", super::help::usage("cc"));
         return 2;
     }
     let lib_dir = match libdir::lib_dir() {

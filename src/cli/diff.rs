@@ -26,9 +26,6 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
 
-pub const USAGE: &str = "usage: glint diff [--driver softpipe|llvmpipe] [--out-dir DIR] [--max-off1 P] \
-[--max-off8 P] [--timeout SECS] [--json] -- PROG ARGS...\n       glint diff [OPTIONS] A.png B.png";
-
 /// Exit status: the images agree within the tolerance.
 pub const EXIT_WITHIN: i32 = 0;
 /// Exit status: the images differ beyond the tolerance.
@@ -56,7 +53,7 @@ fn diff_with(args: &[String], glint_exe: &Path) -> i32 {
     let options = match DiffOptions::parse(args) {
         Ok(options) => options,
         Err(error) => {
-            eprintln!("glint diff: {error}\n{USAGE}");
+            eprintln!("glint diff: {error}\n{}", super::help::usage("diff"));
             return EXIT_ERROR;
         }
     };

@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod cc;
 pub mod diff;
+pub mod help;
 pub mod libdir;
 pub mod plot;
 pub mod run;
@@ -16,7 +17,14 @@ use std::process::Command;
 pub fn run_to_exit_code(command: &mut Command, name: &str) -> i32 {
     use std::os::unix::process::ExitStatusExt;
     match command.status() {
-        Ok(status) => status.code().or_else(|| status.signal().map(|s| 128 + s)).unwrap_or(1),
+        Ok(status) => match (status.code(), status.signal()) {
+            (Some(code), _) => code,
+            (None, Some(signal)) => {
+                eprintln!("glint: {name} was killed by {}", signal_name(signal));
+                128 + signal
+            }
+            (None, None) => 1,
+        },
         Err(e) => {
             eprintln!("glint: cannot run {name}: {e}");
             if e.kind() == std::io::ErrorKind::NotFound {
@@ -25,5 +33,34 @@ pub fn run_to_exit_code(command: &mut Command, name: &str) -> i32 {
                 126
             }
         }
+    }
+}
+
+/// "signal 11 (SIGSEGV: segmentation fault)", as a person reads it.
+pub fn signal_name(signal: i32) -> String {
+    const NAMES: [&str; 16] = [
+        "", "SIGHUP", "SIGINT", "SIGQUIT", "SIGILL", "SIGTRAP", "SIGABRT", "SIGBUS", "SIGFPE", "SIGKILL", "SIGUSR1", "SIGSEGV",
+        "SIGUSR2", "SIGPIPE", "SIGALRM", "SIGTERM",
+    ];
+    // SAFETY: strsignal returns a pointer to a static or thread-local string, read at once.
+    let description = unsafe {
+        let text = libc::strsignal(signal);
+        (!text.is_null()).then(|| std::ffi::CStr::from_ptr(text).to_string_lossy().to_lowercase())
+    };
+    match (NAMES.get(signal as usize).filter(|n| !n.is_empty()), description) {
+        (Some(name), Some(text)) => format!("signal {signal} ({name}: {text})"),
+        (Some(name), None) => format!("signal {signal} ({name})"),
+        (None, Some(text)) => format!("signal {signal} ({text})"),
+        (None, None) => format!("signal {signal}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn signals_are_named() {
+        assert_eq!(super::signal_name(11), "signal 11 (SIGSEGV: segmentation fault)");
+        assert!(super::signal_name(6).starts_with("signal 6 (SIGABRT"));
+        assert!(super::signal_name(40).starts_with("signal 40"));
     }
 }

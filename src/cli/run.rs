@@ -20,8 +20,8 @@ pub struct RunOptions {
     pub program: Vec<String>,
 }
 
-const USAGE: &str = "usage: glint run [--out FILE.png|FILE.ppm] [--frames N] [--backend glint|osmesa] \
-                     [--driver softpipe|llvmpipe] [--] PROGRAM [ARGS...]";
+/// The OSMesa driver when none is named.
+const DEFAULT_DRIVER: &str = "softpipe";
 
 /// The reference backend's library: preloaded, its gl* symbols come before glint's.
 const OSMESA_LIBRARY: &str = "libOSMesa.so.8";
@@ -31,7 +31,7 @@ pub fn main(args: &[String]) -> i32 {
     let options = match parse(args) {
         Ok(options) => options,
         Err(e) => {
-            eprintln!("glint run: {e}\n{USAGE}");
+            eprintln!("glint run: {e}\n{}", super::help::usage("run"));
             return 2;
         }
     };
@@ -65,7 +65,6 @@ pub fn parse(args: &[String]) -> Result<RunOptions, String> {
             "--frames" => &mut options.frames,
             "--backend" => &mut options.backend,
             "--driver" => &mut options.driver,
-            "-h" | "--help" => return Err("help".to_string()),
             _ if arg.starts_with("--") => return Err(format!("unknown option {arg}")),
             _ => break,
         };
@@ -85,8 +84,26 @@ fn check(options: &RunOptions) -> Result<(), String> {
     if let Some(frames) = &options.frames {
         frames.parse::<u32>().map_err(|_| format!("--frames wants a whole number, not {frames}"))?;
     }
+    if let Some(out) = &options.out {
+        check_output_file(out)?;
+    }
     one_of("--backend", &options.backend, &["glint", "osmesa"])?;
     one_of("--driver", &options.driver, &["softpipe", "llvmpipe"])
+}
+
+/// Refuses, before the program runs, a frame file glint could not write: a format it does
+/// not write, or a directory that is not there.
+pub fn check_output_file(out: &str) -> Result<(), String> {
+    let path = std::path::Path::new(out);
+    let extension = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    if !matches!(extension.as_deref(), Some("png" | "ppm")) {
+        return Err(format!("--out {out}: glint writes .png and .ppm images"));
+    }
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        return Err(format!("--out {out}: there is no directory {}", dir.display()));
+    }
+    Ok(())
 }
 
 fn one_of(option: &str, value: &Option<String>, allowed: &[&str]) -> Result<(), String> {
@@ -106,9 +123,19 @@ pub fn environment(options: &RunOptions, lib_dir: &str) -> Vec<(&'static str, Os
     if backend == "osmesa" {
         env.push(("LD_PRELOAD", prepend(OSMESA_LIBRARY, std::env::var_os("LD_PRELOAD"))));
     }
-    let passed = [("GLINT_OUT", &options.out), ("GLINT_FRAMES", &options.frames), ("GALLIUM_DRIVER", &options.driver)];
+    let driver = options.driver.clone().map(OsString::from);
+    if let Some(driver) = driver.clone().or_else(|| (backend == "osmesa").then(default_driver)) {
+        env.push(("GALLIUM_DRIVER", driver));
+    }
+    let passed = [("GLINT_OUT", &options.out), ("GLINT_FRAMES", &options.frames)];
     env.extend(passed.into_iter().filter_map(|(name, value)| value.as_ref().map(|v| (name, v.into()))));
     env
+}
+
+/// The OSMesa driver when `--driver` names none: the one the environment names, else softpipe,
+/// the exact reference and `glint diff`'s default (OSMesa's own default is llvmpipe).
+fn default_driver() -> OsString {
+    std::env::var_os("GALLIUM_DRIVER").filter(|d| !d.is_empty()).unwrap_or_else(|| DEFAULT_DRIVER.into())
 }
 
 /// `first:rest`, or `first` alone when `rest` is unset or empty.
@@ -152,15 +179,22 @@ mod tests {
         assert!(parse(&args(&["--colour", "red", "./p"])).is_err());
         assert!(parse(&args(&["--out"])).is_err());
         assert!(parse(&args(&["--out", "a.png"])).is_err());
+        assert!(parse(&args(&["--out", "a.jpg", "./p"])).is_err());
+        assert!(parse(&args(&["--out", "/nonexistent/a.png", "./p"])).is_err());
+        assert!(parse(&args(&["--out", "A.PNG", "./p"])).is_ok());
     }
 
     #[test]
-    fn gallium_driver_is_set_only_when_asked() {
-        let names = |options: &RunOptions| -> Vec<&str> { environment(options, "/l").iter().map(|(n, _)| *n).collect() };
-        let plain = parse(&args(&["./p"])).unwrap();
-        assert!(!names(&plain).contains(&"GALLIUM_DRIVER"));
-        let driven = parse(&args(&["--driver", "softpipe", "./p"])).unwrap();
-        assert!(names(&driven).contains(&"GALLIUM_DRIVER"));
+    fn the_osmesa_driver_defaults_to_softpipe() {
+        let driver = |list: &[&str]| -> Option<OsString> {
+            let options = parse(&args(list)).unwrap();
+            environment(&options, "/l").into_iter().find(|(n, _)| *n == "GALLIUM_DRIVER").map(|(_, v)| v)
+        };
+        assert_eq!(driver(&["./p"]), None, "glint's own backend needs no driver");
+        if std::env::var_os("GALLIUM_DRIVER").is_none() {
+            assert_eq!(driver(&["--backend", "osmesa", "./p"]), Some("softpipe".into()));
+        }
+        assert_eq!(driver(&["--backend", "osmesa", "--driver", "llvmpipe", "./p"]), Some("llvmpipe".into()));
     }
 
     #[test]

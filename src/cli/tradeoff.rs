@@ -33,8 +33,6 @@ pub struct TradeoffOptions {
     pub out_dir: PathBuf,
 }
 
-const USAGE: &str = "usage: glint tradeoff [--quick] [--out-dir DIR]   (writes DIR/tradeoff.png and DIR/tradeoff.md; default DIR: .)";
-
 pub fn parse(args: &[String]) -> Result<TradeoffOptions, String> {
     let mut options = TradeoffOptions { quick: false, out_dir: PathBuf::from(".") };
     let mut i = 0;
@@ -45,7 +43,6 @@ pub fn parse(args: &[String]) -> Result<TradeoffOptions, String> {
                 options.out_dir = PathBuf::from(args.get(i + 1).ok_or("--out-dir needs a value")?);
                 i += 1;
             }
-            "-h" | "--help" => return Err("help".to_string()),
             other => return Err(format!("unknown argument {other}")),
         }
         i += 1;
@@ -77,7 +74,7 @@ pub fn main(args: &[String]) -> i32 {
     let options = match parse(args) {
         Ok(o) => o,
         Err(e) => {
-            eprintln!("glint tradeoff: {e}\n{USAGE}");
+            eprintln!("glint tradeoff: {e}\n{}", super::help::usage("tradeoff"));
             return 2;
         }
     };
