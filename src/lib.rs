@@ -8,12 +8,14 @@
 //! - [`gl`]: the GL vocabulary at the bottom (types, enums, conversions, diagnostics);
 //! - [`glut`]: the headless window system and frame capture;
 //! - [`image`], [`reference`], [`cli`]: image files and diffs, the OSMesa reference backend,
-//!   and the `glint` command.
+//!   and the `glint` command;
+//! - [`dynlib`]: the process's dynamic symbol lookup (dlopen, dlsym, dladdr).
 
 pub mod abi;
 pub mod cli;
 pub mod context;
 pub mod demo;
+pub mod dynlib;
 pub mod gl;
 pub mod glut;
 pub mod image;

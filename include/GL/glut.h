@@ -318,7 +318,7 @@ FGAPI void glutCopyColormap(int window);
 FGAPI int glutCreateMenu(void (*callback)(int));
 
 /**
- * Subwindows are kept (their callbacks can be set) but, like further top-level windows, not drawn.
+ * A subwindow has a context of its own but, like further top-level windows, is not captured.
  */
 FGAPI int glutCreateSubWindow(int parent, int x, int y, int width, int height);
 

@@ -1,8 +1,9 @@
 //! `glint run`: runs a GL program with glint as its GL and GLUT.
 //!
-//! The program can be any binary built for the system's GL (`gcc prog.c -lglut -lGLU -lGL`) or
-//! with `glint cc`: glint-lib/ goes first on LD_LIBRARY_PATH, so each of libGL.so.1,
-//! libglut.so.3.12 and libOpenGL.so.0 (which libGLU needs) loads libglint.so. Options reach
+//! The program can be any binary built for the system's GL (`gcc prog.c -lglut -lGLU -lGL`), for
+//! Mesa's OSMesa (`-lOSMesa`), or with `glint cc`: glint-lib/ goes first on LD_LIBRARY_PATH, so
+//! each of libGL.so.1, libglut.so.3.12, libOpenGL.so.0 (which libGLU needs) and libOSMesa.so.8
+//! loads libglint.so. Options reach
 //! glint's GLUT through the environment; the program's exit status is passed through.
 
 use super::libdir;
@@ -22,9 +23,6 @@ pub struct RunOptions {
 
 /// The OSMesa driver when none is named.
 const DEFAULT_DRIVER: &str = "softpipe";
-
-/// The reference backend's library: preloaded, its gl* symbols come before glint's.
-const OSMESA_LIBRARY: &str = "libOSMesa.so.8";
 
 /// Entry point of `glint run ARGS...`; returns the program's exit code.
 pub fn main(args: &[String]) -> i32 {
@@ -117,11 +115,16 @@ fn one_of(option: &str, value: &Option<String>, allowed: &[&str]) -> Result<(), 
 pub fn environment(options: &RunOptions, lib_dir: &str) -> Vec<(&'static str, OsString)> {
     let backend = options.backend.as_deref().unwrap_or("glint");
     let mut env = vec![
-        ("LD_LIBRARY_PATH", prepend(lib_dir, std::env::var_os("LD_LIBRARY_PATH"))),
+        ("LD_LIBRARY_PATH", prepend(lib_dir.as_ref(), std::env::var_os("LD_LIBRARY_PATH"))),
         ("GLINT_BACKEND", backend.into()),
     ];
+    // The reference backend's library, preloaded by its path (glint-lib/ answers to its name
+    // too) so that its gl* symbols come before glint's. When Mesa's is not there, libglint's
+    // constructor says so.
     if backend == "osmesa" {
-        env.push(("LD_PRELOAD", prepend(OSMESA_LIBRARY, std::env::var_os("LD_PRELOAD"))));
+        if let Ok(mesa) = crate::dynlib::mesa_osmesa_path() {
+            env.push(("LD_PRELOAD", prepend(mesa.as_os_str(), std::env::var_os("LD_PRELOAD"))));
+        }
     }
     let driver = options.driver.clone().map(OsString::from);
     if let Some(driver) = driver.clone().or_else(|| (backend == "osmesa").then(default_driver)) {
@@ -138,14 +141,8 @@ fn default_driver() -> OsString {
     std::env::var_os("GALLIUM_DRIVER").filter(|d| !d.is_empty()).unwrap_or_else(|| DEFAULT_DRIVER.into())
 }
 
-/// `first:rest`, or `first` alone when `rest` is unset or empty.
-fn prepend(first: &str, rest: Option<OsString>) -> OsString {
-    let mut value = OsString::from(first);
-    if let Some(rest) = rest.filter(|r| !r.is_empty()) {
-        value.push(":");
-        value.push(rest);
-    }
-    value
+fn prepend(first: &std::ffi::OsStr, rest: Option<OsString>) -> OsString {
+    crate::reference::preload::prepend_path(first, rest.as_deref())
 }
 
 #[cfg(test)]
@@ -199,8 +196,8 @@ mod tests {
 
     #[test]
     fn prepend_keeps_what_was_there() {
-        assert_eq!(prepend("/a", Some("/b:/c".into())), OsString::from("/a:/b:/c"));
-        assert_eq!(prepend("/a", Some("".into())), OsString::from("/a"));
-        assert_eq!(prepend("/a", None), OsString::from("/a"));
+        assert_eq!(prepend("/a".as_ref(), Some("/b:/c".into())), OsString::from("/a:/b:/c"));
+        assert_eq!(prepend("/a".as_ref(), Some("".into())), OsString::from("/a"));
+        assert_eq!(prepend("/a".as_ref(), None), OsString::from("/a"));
     }
 }

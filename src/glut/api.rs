@@ -76,31 +76,6 @@ fn init_display_string(spec: &str) {
     }
 }
 
-fn create_sub_window(width: c_int, height: c_int) -> c_int {
-    let saved = glut().init_size;
-    glut().init_size = (width.max(1), height.max(1));
-    let id = window::create_window(String::new());
-    glut().init_size = saved;
-    id
-}
-
-fn destroy_window(id: c_int) {
-    let mut g = glut();
-    if g.windows.first().map(|w| w.id) == Some(id) {
-        // Destroying the window a headless run draws ends the run, with its frame.
-        drop(g);
-        mainloop::finish_and_exit(0);
-    }
-    g.windows.retain(|w| w.id != id);
-}
-
-fn set_window(id: c_int) {
-    let mut g = glut();
-    if g.windows.iter().any(|w| w.id == id) {
-        g.current_window = id;
-    }
-}
-
 fn set_window_title(title: String) {
     if let Some(w) = glut().current() {
         w.title = title;

@@ -1,53 +1,96 @@
-//! Where a GLUT window's pixels live: glint's own context, or a reference GL (OSMesa).
+//! Where GLUT windows' pixels live: glint's own contexts, or a reference GL's (OSMesa). This is
+//! GLUT's window-system glue, the one part of glut/ that creates contexts and makes them
+//! current.
 
 use super::capture::Frame;
+use crate::abi::dispatch::{self, ContextHandle};
+use crate::reference::BackendKind;
 
-/// A GL that GLUT can create a window-sized context for. After `create_context` the GL is
-/// current on the calling thread and every gl* symbol in the process's global scope draws into
-/// it; GLUT reads frames back with glReadPixels through [`super::gl_api`], unless the backend
-/// presents them itself ([`Backend::present`]).
+/// A GL that GLUT creates window contexts with (RGBA8, 24-bit depth, 8-bit stencil, 16-bit
+/// accumulation buffer). GLUT draws and reads frames back through [`super::gl_api::gl`], the
+/// same GL's entry points, unless the window presents them itself
+/// ([`WindowContext::present`]).
 pub trait Backend: Send {
-    /// Creates an RGBA8 context with a 24-bit depth and 8-bit stencil buffer, and makes it current.
-    fn create_context(&mut self, width: u32, height: u32) -> Result<(), String>;
-    /// Gives the current context a new surface size (the contents become undefined).
-    fn resize(&mut self, width: u32, height: u32) -> Result<(), String>;
+    /// A context for a new `width` x `height` window, current on the calling thread.
+    fn create_context(&mut self, width: u32, height: u32) -> Result<Box<dyn WindowContext>, String>;
     /// A short name for messages ("glint", "osmesa softpipe").
     fn name(&self) -> String;
-    /// Presents the `width` x `height` frame without reading it back (glint queues a copy,
-    /// see `raster/presented.rs`); false when it cannot, and GLUT reads the frame back then.
+    /// Leaves no context of this GL current on the calling thread.
+    fn release_current(&mut self);
+}
+
+/// One window's GL context: its own state, display lists and pixels, as freeglut gives each
+/// window.
+pub trait WindowContext: Send {
+    /// Makes the context current on the calling thread.
+    fn make_current(&mut self) -> Result<(), String>;
+    /// Gives the context a new surface size (the contents become undefined), and leaves it
+    /// current.
+    fn resize(&mut self, width: u32, height: u32) -> Result<(), String>;
+    /// Presents the `width` x `height` frame of the current context without reading it back
+    /// (glint queues a copy, see `raster/presented.rs`); false when it cannot, and GLUT reads
+    /// the frame back then.
     fn present(&mut self, _width: usize, _height: usize) -> bool {
         false
     }
-    /// The frame last presented by [`Backend::present`], once drawn.
+    /// The frame last presented by [`WindowContext::present`], once drawn.
     fn presented_frame(&mut self) -> Option<Frame> {
         None
     }
+}
+
+/// The backend GLINT_BACKEND asks for.
+pub fn from_env() -> Result<Box<dyn Backend>, String> {
+    Ok(match BackendKind::from_env()? {
+        BackendKind::Glint => Box::new(GlintBackend),
+        BackendKind::Osmesa => Box::new(super::osmesa_backend::OsmesaBackend::new(crate::reference::osmesa::preloaded()?)),
+    })
 }
 
 /// glint's own rasterizer.
 pub struct GlintBackend;
 
 impl Backend for GlintBackend {
-    fn create_context(&mut self, width: u32, height: u32) -> Result<(), String> {
-        crate::abi::dispatch::make_current(Some(crate::context::Context::new(width as usize, height as usize)));
-        Ok(())
-    }
-
-    fn resize(&mut self, width: u32, height: u32) -> Result<(), String> {
-        crate::abi::dispatch::with_context(|c| c.resize(width as usize, height as usize));
-        Ok(())
+    fn create_context(&mut self, width: u32, height: u32) -> Result<Box<dyn WindowContext>, String> {
+        let mut window = GlintWindow(ContextHandle::new(crate::context::Context::new(width as usize, height as usize)));
+        window.make_current()?;
+        Ok(Box::new(window))
     }
 
     fn name(&self) -> String {
         "glint".into()
     }
 
+    fn release_current(&mut self) {
+        if let Err(e) = dispatch::bind(None) {
+            crate::gl::report_once(&format!("cannot release the current context: {e}"));
+        }
+    }
+}
+
+/// A glint context of a window.
+struct GlintWindow(ContextHandle);
+
+impl WindowContext for GlintWindow {
+    fn make_current(&mut self) -> Result<(), String> {
+        dispatch::bind(Some(&self.0)).map_err(|e| e.to_string())
+    }
+
+    fn resize(&mut self, width: u32, height: u32) -> Result<(), String> {
+        self.make_current()?;
+        dispatch::with_context(|c| c.resize(width as usize, height as usize));
+        Ok(())
+    }
+
     fn present(&mut self, width: usize, height: usize) -> bool {
-        crate::abi::dispatch::with_context(|c| c.framebuffer_size() == (width, height) && c.present())
+        self.0.is_current() && dispatch::with_context(|c| c.framebuffer_size() == (width, height) && c.present())
     }
 
     fn presented_frame(&mut self) -> Option<Frame> {
-        let (width, height, rgba) = crate::abi::dispatch::with_context(|c| c.presented_frame())?;
+        if !self.0.is_current() {
+            return None;
+        }
+        let (width, height, rgba) = dispatch::with_context(|c| c.presented_frame())?;
         Frame::from_rgba(width, height, rgba).ok()
     }
 }

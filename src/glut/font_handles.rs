@@ -80,8 +80,8 @@ fn font_addresses() -> &'static [(Font, usize, usize); 9] {
     static ADDRESSES: OnceLock<[(Font, usize, usize); 9]> = OnceLock::new();
     ADDRESSES.get_or_init(|| {
         font_symbols().map(|(font, own, name)| {
-            // SAFETY: dlsym with a valid C string; a null result just never matches a handle.
-            let global = unsafe { libc::dlsym(libc::RTLD_DEFAULT, name.as_ptr()) } as usize;
+            // A null result just never matches a handle.
+            let global = crate::dynlib::global_symbol(name) as usize;
             (font, own as *const FontHandle as usize, global)
         })
     })

@@ -1,11 +1,13 @@
-//! The GL entry points glint's GLUT calls, looked up by name in the process's global symbol scope.
+//! The GL entry points glint's GLUT calls: those of the GL the windows are drawn with.
 //!
-//! GLUT never calls glint's GL functions directly: it calls whatever GL the program is linked to.
-//! Under glint that resolves to glint's own exports; under the OSMesa reference backend
-//! (`GLINT_BACKEND=osmesa`, where libOSMesa is preloaded) the same lookup finds OSMesa's, so
-//! GLUT shapes, frame capture and viewport setup go through the GL being compared.
+//! Under glint they are glint's own functions; under the OSMesa reference backend
+//! (`GLINT_BACKEND=osmesa`) they are Mesa's, looked up in the handle of Mesa's libOSMesa, so
+//! GLUT shapes, text, frame capture and viewport setup go through the GL being compared. A
+//! missing entry point is an error, never a fallback to glint's own: that would make a
+//! comparison with Mesa compare glint with itself.
 
 use crate::gl::types::*;
+use crate::reference::BackendKind;
 use std::ffi::{c_void, CStr};
 use std::sync::OnceLock;
 
@@ -34,8 +36,7 @@ macro_rules! gl_api_table {
                 })
             }
 
-            /// glint's own entry points, for code running inside a Rust process (the `glint`
-            /// command, Rust tests), where the C symbols are not in the dynamic symbol table.
+            /// glint's own entry points.
             pub fn builtin() -> GlApi {
                 GlApi { $($field: crate::abi::gl::$name,)* }
             }
@@ -77,15 +78,16 @@ gl_api_table! {
     vertex2f = glVertex2f: fn(GLfloat, GLfloat);
 }
 
-static GL: OnceLock<GlApi> = OnceLock::new();
-
-/// Resolves the table from the process's global scope (RTLD_DEFAULT) once; where glint's C
-/// symbols are not exported (a Rust executable), glint's own functions are used directly.
+/// The table of the GL `GLINT_BACKEND` chooses, made once; an error says what is missing.
 pub fn gl() -> Result<&'static GlApi, String> {
-    if let Some(api) = GL.get() {
-        return Ok(api);
-    }
-    let api = GlApi::resolve(&|name| unsafe { libc::dlsym(libc::RTLD_DEFAULT, name.as_ptr()) })
-        .unwrap_or_else(|_| GlApi::builtin());
-    Ok(GL.get_or_init(|| api))
+    static GL: OnceLock<Result<GlApi, String>> = OnceLock::new();
+    GL.get_or_init(|| match BackendKind::from_env()? {
+        BackendKind::Glint => Ok(GlApi::builtin()),
+        BackendKind::Osmesa => {
+            let library = crate::reference::osmesa::preloaded()?.library();
+            GlApi::resolve(&|name| library.symbol(name)).map_err(|e| format!("{e} ({})", library.path().display()))
+        }
+    })
+    .as_ref()
+    .map_err(Clone::clone)
 }

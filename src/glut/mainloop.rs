@@ -31,6 +31,7 @@ pub fn main_loop() {
         eprintln!("glint: glutMainLoop called with no window created");
         finish_and_exit(1);
     };
+    make_main_window_current();
     reshape(&callbacks, w, h);
     // SAFETY: callbacks are the program's own C functions, called as GLUT would.
     unsafe {
@@ -60,7 +61,10 @@ pub fn main_loop() {
                 glut().clock_ms += FRAME_STEP_MS;
             }
             Step::Timer(f, value) => unsafe { f(value) },
-            Step::Reshape(cb, (w, h)) => reshape(&cb, w, h),
+            Step::Reshape(cb, (w, h)) => {
+                make_main_window_current();
+                reshape(&cb, w, h)
+            }
             Step::Finished => break,
         }
     }
@@ -125,6 +129,7 @@ fn take_due_timer(g: &mut Glut, jump: bool) -> Option<(unsafe extern "C" fn(i32)
 /// the run once enough frames are done.
 fn display(callbacks: &Callbacks) {
     let started = std::time::Instant::now();
+    make_main_window_current();
     if let Some(f) = callbacks.display {
         unsafe { f() };
     }
@@ -170,26 +175,36 @@ fn record_frame_time(elapsed: std::time::Duration) {
     }
 }
 
-/// Captures the main window's current contents as the presented frame (glutSwapBuffers, or the
-/// end of display for a single-buffered window).
-pub fn present() {
-    let size = glut().main_window().map(|w| w.size);
-    let Some((w, h)) = size else { return };
-    let (w, h) = (w.max(0) as usize, h.max(0) as usize);
-    {
-        let mut g = glut();
-        let queued = g.backend.as_mut().is_some_and(|b| b.present(w, h));
-        g.capture.presented_by_backend = queued;
-        if queued {
-            g.capture.last_presented = None;
-            return;
-        }
+/// The first window's callbacks run with it as the current window and its context current,
+/// as freeglut makes a window current for its callbacks.
+fn make_main_window_current() {
+    let mut g = glut();
+    if let Some(id) = g.windows.first().map(|w| w.id) {
+        g.make_current(id);
     }
-    // The new frame replaces the previous one, in its storage.
-    let previous = glut().capture.last_presented.take();
-    match read_frame(w, h, previous) {
-        Ok(frame) => glut().capture.last_presented = Some(frame),
-        Err(e) => report_once(&format!("cannot capture the frame: {e}")),
+}
+
+/// Captures the main window's current contents as the presented frame (glutSwapBuffers, or the
+/// end of display for a single-buffered window). Whichever window is current, the first one's
+/// frame is captured, with its context current meanwhile.
+pub fn present() {
+    let mut g = glut();
+    let previous = g.capture.last_presented.take();
+    let presented = g.with_main_window_current(|window| {
+        let (w, h) = (window.size.0.max(0) as usize, window.size.1.max(0) as usize);
+        if window.context.as_mut().is_some_and(|c| c.present(w, h)) {
+            return Ok(None);
+        }
+        // The new frame replaces the previous one, in its storage.
+        read_frame(w, h, previous).map(Some)
+    });
+    match presented {
+        Some(Ok(frame)) => {
+            g.capture.presented_by_backend = frame.is_none();
+            g.capture.last_presented = frame;
+        }
+        Some(Err(e)) => report_once(&format!("cannot capture the frame: {e}")),
+        None => {}
     }
 }
 
@@ -202,22 +217,24 @@ pub fn write_output_once() {
             return;
         }
         g.capture.written = true;
-        let presented = match g.capture.last_presented.take() {
-            Some(frame) => Some(frame),
-            None if g.capture.presented_by_backend => g.backend.as_mut().and_then(|b| b.presented_frame()),
-            None => None,
-        };
-        (presented, g.program_name.clone())
+        let presented = g.capture.last_presented.take();
+        let by_backend = g.capture.presented_by_backend;
+        let frame = g.with_main_window_current(|window| match presented {
+            Some(frame) => Ok(frame),
+            None => {
+                let from_backend = if by_backend { window.context.as_mut().and_then(|c| c.presented_frame()) } else { None };
+                match from_backend {
+                    Some(frame) => Ok(frame),
+                    None => read_frame(window.size.0.max(0) as usize, window.size.1.max(0) as usize, None),
+                }
+            }
+        });
+        (frame, g.program_name.clone())
     };
     let frame = match frame {
-        Some(f) => f,
-        None => {
-            let size = glut().main_window().map(|w| w.size).unwrap_or((0, 0));
-            match read_frame(size.0.max(0) as usize, size.1.max(0) as usize, None) {
-                Ok(f) => f,
-                Err(e) => return eprintln!("glint: no frame to write: {e}"),
-            }
-        }
+        Some(Ok(frame)) => frame,
+        Some(Err(e)) => return eprintln!("glint: no frame to write: {e}"),
+        None => return,
     };
     let (path, defaulted) = capture::output_path(&name);
     match capture::write_frame(&frame, &path) {

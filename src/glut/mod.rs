@@ -13,6 +13,7 @@ pub mod fonts;
 pub mod fonts_glyphs;
 pub mod gl_api;
 pub mod mainloop;
+pub mod osmesa_backend;
 pub mod shape_calls;
 pub mod shapes;
 pub mod shapes_digests;
@@ -23,7 +24,7 @@ pub mod teapot;
 pub mod text;
 pub mod window;
 
-use backend::Backend;
+use backend::{Backend, WindowContext};
 use callbacks::{Callbacks, Timer};
 use std::sync::{Mutex, MutexGuard};
 
@@ -49,10 +50,13 @@ pub const DEFAULT_WINDOW_SIZE: (i32, i32) = (300, 300);
 /// The screen a headless window pretends to be on.
 pub const SCREEN_SIZE: (i32, i32) = (1920, 1080);
 
-/// One window. glint renders the first window created; further windows and subwindows keep
-/// their state so that programs run, but only the first is drawn and captured.
+/// One window, with a GL context of its own. Only the first window's callbacks run and only
+/// its frames are captured; further windows and subwindows keep their state and draw into
+/// their own contexts, so that programs run and nothing lands in the wrong window.
 pub struct Window {
     pub id: i32,
+    /// None only when its context could not be made (the reason was said).
+    pub context: Option<Box<dyn WindowContext>>,
     pub title: String,
     pub position: (i32, i32),
     pub size: (i32, i32),
@@ -119,6 +123,30 @@ impl Glut {
     /// The window glint draws: the first one created.
     pub fn main_window(&mut self) -> Option<&mut Window> {
         self.windows.first_mut()
+    }
+
+    /// Makes window `id` the current window, and its context current on this thread.
+    pub fn make_current(&mut self, id: i32) {
+        let Some(window) = self.window(id) else { return };
+        if let Some(Err(e)) = window.context.as_mut().map(|c| c.make_current()) {
+            crate::gl::report_once(&format!("cannot make window {id}'s context current: {e}"));
+        }
+        self.current_window = id;
+    }
+
+    /// Runs `f` with the first window's context current (to present or capture its frame),
+    /// then makes the current window's context current again.
+    pub fn with_main_window_current<R>(&mut self, f: impl FnOnce(&mut Window) -> R) -> Option<R> {
+        let current = self.current_window;
+        let main = self.windows.first().map(|w| w.id)?;
+        if main != current {
+            self.make_current(main);
+        }
+        let result = self.windows.first_mut().map(f);
+        if main != current {
+            self.make_current(current);
+        }
+        result
     }
 
     pub fn double_buffered(&self) -> bool {

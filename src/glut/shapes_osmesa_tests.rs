@@ -10,13 +10,15 @@ mod tests {
     use crate::glut::shapes::{self, Mesh};
     use crate::glut::shapes_polyhedra::*;
     use crate::glut::teapot::{teaset_mesh, Teaset};
-    use std::ffi::{c_void, CStr, CString};
+    use crate::reference::osmesa::MesaOsmesa;
+    use std::ffi::{CStr, CString};
 
     const SIZE: i32 = 160;
 
-    /// An OSMesa context current on this thread, drawing into `pixels`.
+    /// An OSMesa context of Mesa's (found by path), current on this thread, drawing into
+    /// `pixels`.
     struct OsMesa {
-        handle: *mut c_void,
+        mesa: &'static MesaOsmesa,
         _pixels: Vec<u8>,
     }
 
@@ -26,45 +28,12 @@ mod tests {
             if std::env::var_os("GALLIUM_DRIVER").is_none() {
                 std::env::set_var("GALLIUM_DRIVER", "softpipe");
             }
-            let name = CString::new("libOSMesa.so.8").unwrap();
-            let handle = unsafe { libc::dlopen(name.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-            assert!(
-                !handle.is_null(),
-                "libOSMesa.so.8 is needed (Debian: libosmesa6)"
-            );
-            let mut mesa = OsMesa {
-                handle,
-                _pixels: vec![0; (SIZE * SIZE * 4) as usize],
-            };
-            type Create =
-                unsafe extern "C" fn(GLenum, GLint, GLint, GLint, *mut c_void) -> *mut c_void;
-            type MakeCurrent = unsafe extern "C" fn(
-                *mut c_void,
-                *mut c_void,
-                GLenum,
-                GLsizei,
-                GLsizei,
-            ) -> GLboolean;
-            unsafe {
-                let create: Create = std::mem::transmute(mesa.symbol("OSMesaCreateContextExt"));
-                let make_current: MakeCurrent =
-                    std::mem::transmute(mesa.symbol("OSMesaMakeCurrent"));
-                let context = create(GL_RGBA, 24, 8, 0, std::ptr::null_mut());
-                assert!(!context.is_null(), "OSMesaCreateContextExt failed");
-                let buffer = mesa._pixels.as_mut_ptr().cast();
-                assert_eq!(
-                    make_current(context, buffer, GL_UNSIGNED_BYTE, SIZE, SIZE),
-                    1
-                );
-            }
-            mesa
-        }
-
-        fn symbol(&self, name: &str) -> *mut c_void {
-            let c_name = CString::new(name).unwrap();
-            let ptr = unsafe { libc::dlsym(self.handle, c_name.as_ptr()) };
-            assert!(!ptr.is_null(), "OSMesa has no {name}");
-            ptr
+            let mesa = crate::reference::osmesa::private().expect("Mesa's libOSMesa.so.8 is needed (Debian: libosmesa6)");
+            let mut pixels = vec![0; (SIZE * SIZE * 4) as usize];
+            let context = mesa.create_context(GL_RGBA, 24, 8, 0).unwrap();
+            // SAFETY: the buffer holds SIZE x SIZE RGBA8 pixels and lives as long as `OsMesa`.
+            unsafe { mesa.make_current(context, pixels.as_mut_ptr(), SIZE, SIZE).unwrap() };
+            OsMesa { mesa, _pixels: pixels }
         }
 
         /// A symbol as a function pointer of type `F`.
@@ -72,14 +41,12 @@ mod tests {
         /// # Safety
         /// `F` must be the C signature of the symbol `name`.
         unsafe fn function<F: Copy>(&self, name: &str) -> F {
-            let ptr = self.symbol(name);
-            assert_eq!(std::mem::size_of::<F>(), std::mem::size_of_val(&ptr));
-            std::mem::transmute_copy(&ptr)
+            let c_name = CString::new(name).unwrap();
+            unsafe { self.mesa.library().function(&c_name) }.unwrap()
         }
 
         fn api(&self) -> GlApi {
-            GlApi::resolve(&|name: &CStr| unsafe { libc::dlsym(self.handle, name.as_ptr()) })
-                .unwrap()
+            GlApi::resolve(&|name: &CStr| self.mesa.library().symbol(name)).unwrap()
         }
     }
 

@@ -2,21 +2,20 @@
 //! glint's rasterizer, through glint's own GLUT (same window sizes, same frame capture).
 //!
 //! How every gl* call reaches OSMesa: `GLINT_BACKEND=osmesa` makes libglint's load-time
-//! constructor ([`preload`]) restart the program with `LD_PRELOAD=libOSMesa.so.8`. libOSMesa
-//! exports the whole GL API, and a preloaded library comes before libglint in the global symbol
-//! scope, so the program's own gl* calls, libGLU's, and glint GLUT's (looked up with
-//! `dlsym(RTLD_DEFAULT)` in [`crate::glut::gl_api`]) all land in OSMesa. GLUT then asks
-//! [`backend_from_env`] for the backend, which under OSMesa is an [`OsmesaBackend`]: an OSMesa
-//! context drawing into a heap buffer of the window's size.
+//! constructor ([`preload`]) restart the program with Mesa's libOSMesa preloaded by its full
+//! path. libOSMesa exports the whole GL API, and a preloaded library comes before libglint in
+//! the global symbol scope, so the program's own gl* calls and libGLU's land in OSMesa; glint's
+//! GLUT calls Mesa through the library's own handle ([`osmesa::preloaded`]), and GLUT's OSMesa
+//! backend (`crate::glut::osmesa_backend`) gives each window an OSMesa context drawing into a
+//! heap buffer of the window's size.
 //!
-//! libOSMesa is only ever loaded at run time; glint has no link-time dependency on it.
+//! Mesa's library is always found by path ([`crate::dynlib::mesa_osmesa_path`]), never by the
+//! name libOSMesa.so.8, which glint answers to as well: a comparison can never compare glint
+//! with itself. libOSMesa is only ever loaded at run time; glint has no link-time dependency
+//! on it.
 
 pub mod osmesa;
 pub mod preload;
-
-pub use osmesa::{OsmesaBackend, OsmesaLibrary};
-
-use crate::glut::backend::Backend;
 
 /// The environment variable that selects the GL behind GLUT windows.
 pub const BACKEND_VAR: &str = "GLINT_BACKEND";
@@ -46,21 +45,6 @@ impl BackendKind {
     pub fn from_env() -> Result<BackendKind, String> {
         let value = std::env::var_os(BACKEND_VAR);
         BackendKind::parse(value.as_ref().map(|v| v.to_str().unwrap_or("?")))
-    }
-}
-
-/// The backend GLUT should create its window with, chosen by `GLINT_BACKEND`.
-///
-/// `glint_backend` builds glint's own backend (GLUT passes it, since the glint side lives in
-/// [`crate::glut::backend`]); it is only called when glint is the chosen backend. Under
-/// OSMesa, libOSMesa must already be in the global scope, which libglint's constructor ensures
-/// for any program linked against it.
-pub fn backend_from_env(
-    glint_backend: impl FnOnce() -> Box<dyn Backend>,
-) -> Result<Box<dyn Backend>, String> {
-    match BackendKind::from_env()? {
-        BackendKind::Glint => Ok(glint_backend()),
-        BackendKind::Osmesa => Ok(Box::new(OsmesaBackend::new(OsmesaLibrary::global()?))),
     }
 }
 

@@ -1,5 +1,6 @@
 //! libglint's load-time constructor: under `GLINT_BACKEND=osmesa`, restart the program with
-//! libOSMesa preloaded, so that every gl* symbol in the process resolves to OSMesa.
+//! Mesa's libOSMesa preloaded (by its full path, as glint-lib/ answers to its name too), so
+//! that every gl* symbol in the process resolves to OSMesa.
 //!
 //! It runs from `.init_array` when the dynamic loader maps libglint, before the program's
 //! `main`, so the restart is invisible: nothing has been drawn, printed or read yet. The
@@ -13,17 +14,17 @@
 //! Known limit: a program that `dlopen`s libglint late (not linked against it) would be
 //! restarted from the beginning at that point; glint's programs link `-lGL` and never do this.
 
-use super::osmesa::OSMESA_SONAME;
 use super::{BackendKind, BACKEND_VAR};
-use std::ffi::{c_void, CString};
+use crate::dynlib::{self, Library};
+use std::ffi::{CString, OsStr, OsString};
+use std::path::Path;
 
 /// Set across the restart; its presence means "libOSMesa should be preloaded by now".
 const RESTART_MARKER_VAR: &str = "GLINT_OSMESA_RESTARTED";
 /// The program's own `LD_PRELOAD` across the restart (absent when it had none).
 const ORIGINAL_PRELOAD_VAR: &str = "GLINT_ORIGINAL_LD_PRELOAD";
 
-/// The message, and exit status, when OSMesa is asked for but cannot be loaded.
-pub const MISSING_OSMESA_MESSAGE: &str = "glint: the OSMesa backend needs libOSMesa (install libosmesa6-dev)";
+/// The exit status when OSMesa is asked for but cannot be loaded.
 const MISSING_OSMESA_STATUS: i32 = 2;
 
 #[used]
@@ -66,67 +67,42 @@ fn preload_osmesa_if_asked() {
     if !requested {
         return;
     }
-    let step = decide(
-        true,
-        !running_inside_main_executable(),
-        osmesa_in_global_scope(),
-        std::env::var_os(RESTART_MARKER_VAR).is_some(),
-    );
+    if dynlib::glint_is_in_main_executable() {
+        return;
+    }
+    let mesa = match dynlib::mesa_osmesa_path() {
+        Ok(path) => path,
+        Err(e) => exit_with(&format!("glint: the OSMesa backend needs Mesa's libOSMesa: {e}")),
+    };
+    let step = decide(true, true, Library::already_loaded(&mesa).is_some(), std::env::var_os(RESTART_MARKER_VAR).is_some());
     match step {
         Step::Nothing | Step::AlreadyPreloaded => {}
         Step::RestoreEnvironment => restore_environment(),
         Step::Restart => {
-            if !osmesa_loadable() {
-                exit_with(MISSING_OSMESA_MESSAGE);
+            if let Err(e) = Library::open_private(&mesa) {
+                exit_with(&format!("glint: the OSMesa backend needs Mesa's libOSMesa: {e}"));
             }
-            let error = restart_with_osmesa_preloaded();
+            let error = restart_with_preloaded(&mesa);
             exit_with(&format!("glint: cannot restart the program with libOSMesa preloaded: {error}"));
         }
-        Step::PreloadFailed => exit_with(&format!(
-            "glint: {} could not be preloaded (see the loader's message above)",
-            OSMESA_SONAME.to_string_lossy()
-        )),
+        Step::PreloadFailed => {
+            exit_with(&format!("glint: {} could not be preloaded (see the loader's message above)", mesa.display()))
+        }
     }
 }
 
-/// The same code is linked into the `glint` executable and test binaries, where it must stay
-/// inert: only libglint, loaded as the program's libGL, restarts the program.
-fn running_inside_main_executable() -> bool {
-    // SAFETY: dladdr only reads the loader's tables; AT_PHDR lies in the main executable.
-    unsafe {
-        let mut ours: libc::Dl_info = std::mem::zeroed();
-        let mut main: libc::Dl_info = std::mem::zeroed();
-        let main_phdr = libc::getauxval(libc::AT_PHDR) as *const c_void;
-        libc::dladdr(on_library_load as *const c_void, &mut ours) != 0
-            && libc::dladdr(main_phdr, &mut main) != 0
-            && ours.dli_fbase == main.dli_fbase
-    }
-}
-
-fn osmesa_in_global_scope() -> bool {
-    // SAFETY: dlsym on RTLD_DEFAULT with a valid C string.
-    !unsafe { libc::dlsym(libc::RTLD_DEFAULT, c"OSMesaCreateContextExt".as_ptr()) }.is_null()
-}
-
-/// Whether the loader can find libOSMesa (and everything it needs).
-fn osmesa_loadable() -> bool {
-    // SAFETY: dlopen with a valid C string. The copy stays loaded until the exec replaces us.
-    !unsafe { libc::dlopen(OSMESA_SONAME.as_ptr(), libc::RTLD_LAZY | libc::RTLD_LOCAL) }.is_null()
-}
-
-/// Re-executes the program with libOSMesa first in `LD_PRELOAD`; returns only on failure.
-fn restart_with_osmesa_preloaded() -> String {
+/// Re-executes the program with `library` first in `LD_PRELOAD`; returns only on failure.
+fn restart_with_preloaded(library: &Path) -> String {
     let argv = match program_arguments() {
         Ok(argv) => argv,
         Err(error) => return error,
     };
-    let soname = OSMESA_SONAME.to_string_lossy();
     let preload = match std::env::var_os("LD_PRELOAD") {
         Some(original) => {
             std::env::set_var(ORIGINAL_PRELOAD_VAR, &original);
-            format!("{}:{}", soname, original.to_string_lossy())
+            prepend_path(library.as_os_str(), Some(&original))
         }
-        None => soname.into_owned(),
+        None => prepend_path(library.as_os_str(), None),
     };
     std::env::set_var("LD_PRELOAD", preload);
     std::env::set_var(RESTART_MARKER_VAR, "1");
@@ -137,6 +113,17 @@ fn restart_with_osmesa_preloaded() -> String {
     // environment (just updated) is passed on by execv.
     unsafe { libc::execv(c"/proc/self/exe".as_ptr(), pointers.as_ptr()) };
     std::io::Error::last_os_error().to_string()
+}
+
+/// A search list (`LD_PRELOAD`, `LD_LIBRARY_PATH`) with `first` first and `rest` after it,
+/// `first` alone when `rest` is unset or empty.
+pub fn prepend_path(first: &OsStr, rest: Option<&OsStr>) -> OsString {
+    let mut value = first.to_os_string();
+    if let Some(rest) = rest.filter(|r| !r.is_empty()) {
+        value.push(":");
+        value.push(rest);
+    }
+    value
 }
 
 /// The program's argv, exactly as it was started.
@@ -188,11 +175,6 @@ mod tests {
         assert_eq!(decide(true, true, true, true), Step::RestoreEnvironment);
         assert_eq!(decide(true, true, true, false), Step::AlreadyPreloaded);
         assert_eq!(decide(true, true, false, true), Step::PreloadFailed, "never restarts twice");
-    }
-
-    #[test]
-    fn test_binaries_count_as_main_executables() {
-        assert!(running_inside_main_executable());
     }
 
     #[test]
