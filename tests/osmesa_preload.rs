@@ -5,7 +5,8 @@
 //! The C program stands in for a GLUT program plus glint's GLUT: it creates the OSMesa context
 //! itself through `dlsym(RTLD_DEFAULT)` (as glint's GLUT backend does), then calls GL directly.
 //! Its gl* references are weak, so it links whatever libglint exports today; it reports where
-//! each one resolved.
+//! each one resolved. libglint exports the OSMesa API as well, so under glint the program draws
+//! with glint's OSMesa, and under the reference backend with Mesa's, preloaded by its path.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -53,6 +54,8 @@ int main(int argc, char **argv)
     typedef unsigned char (*current_fn)(void *, void *, GLenum, int, int);
     create_fn create = (create_fn)dlsym(RTLD_DEFAULT, "OSMesaCreateContextExt");
     current_fn make_current = (current_fn)dlsym(RTLD_DEFAULT, "OSMesaMakeCurrent");
+    /* glint exports the OSMesa API too: under glint, these are glint's. */
+    printf("OSMesaCreateContextExt: %s\n", library_of((void *)create));
     if (!create || !make_current || !glClear) { printf("no OSMesa\n"); return 0; }
     static unsigned char buffer[8 * 8 * 4];
     void *ctx = create(0x1908 /* OSMESA_RGBA */, 24, 8, 16, NULL);
@@ -113,10 +116,12 @@ fn run(exe: &Path, env: &[(&str, &str)]) -> (Output, String) {
 fn preload_mechanism() {
     let exe = build_program();
 
-    // glint: no restart, no OSMesa anywhere.
+    // glint: no restart, and every symbol, OSMesa's included, is glint's.
     let (output, stdout) = run(&exe, &[]);
     assert!(output.status.success(), "{stdout}");
-    assert!(stdout.contains("LD_PRELOAD=(unset)\n") && stdout.contains("no OSMesa\n"), "{stdout}");
+    assert!(stdout.contains("LD_PRELOAD=(unset)\n"), "{stdout}");
+    assert!(stdout.contains("glClear: other\ndlsym glReadPixels: other\nOSMesaCreateContextExt: other\n"), "{stdout}");
+    assert!(stdout.contains("pixel=255,128,0,255\n") && stdout.contains("after gluOrtho2D m[0]=0.5\n"), "{stdout}");
     let (_, explicit_glint) = run(&exe, &[("GLINT_BACKEND", "glint")]);
     assert_eq!(explicit_glint, stdout, "GLINT_BACKEND=glint is the same as unset");
 
@@ -127,7 +132,7 @@ fn preload_mechanism() {
     let expected_args = format!("argv[0]={}\nargv[1]=first arg\nargv[2]=--second\n", exe.display());
     assert!(stdout.starts_with(&expected_args), "{stdout}");
     assert!(stdout.contains("LD_PRELOAD=(unset)\nmarker=unset\n"), "{stdout}");
-    assert!(stdout.contains("glClear: osmesa\ndlsym glReadPixels: osmesa\n"), "{stdout}");
+    assert!(stdout.contains("glClear: osmesa\ndlsym glReadPixels: osmesa\nOSMesaCreateContextExt: osmesa\n"), "{stdout}");
     // 0.5 * 255 = 127.5 rounds to 128 in softpipe (measured; GL allows either).
     assert!(stdout.contains("pixel=255,128,0,255\n"), "{stdout}");
     assert!(stdout.contains("after gluOrtho2D m[0]=0.5\n"), "GLU's glOrtho went elsewhere: {stdout}");

@@ -278,26 +278,34 @@ pub fn make_current(context: Option<Context>) {
 pub fn with_context<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
     // SAFETY: a non-null current pointer is a live slot bound to this thread.
     let Some(slot) = (unsafe { current::get().as_ref() }) else {
-        report_once("GL call with no current context ignored (call glutCreateWindow first)");
+        report_once("GL call with no current context ignored (create a GLUT window or make an OSMesa context current first)");
         return R::default();
     };
+    enter(slot, |context, _| f(context)).unwrap_or_default()
+}
+
+/// Runs `f` on the current context and its surface (which `f` may set). `None` when no context
+/// is current, a call is in flight, or `f` panicked (reported).
+pub fn with_current_surface<R>(f: impl FnOnce(&mut Context, &mut Option<Box<dyn Surface>>) -> R) -> Option<R> {
+    // SAFETY: a non-null current pointer is a live slot bound to this thread.
+    enter(unsafe { current::get().as_ref() }?, f)
+}
+
+/// Runs `f` on `slot`, bound to this thread, as one GL call: refused while another is in
+/// flight, a panic caught.
+#[inline(always)]
+fn enter<R>(slot: &Slot, f: impl FnOnce(&mut Context, &mut Option<Box<dyn Surface>>) -> R) -> Option<R> {
     if slot.in_call.get() {
         // A re-entrant call can only come from a bug in glint itself (GL never calls back).
         report_once("re-entrant GL call ignored");
-        return R::default();
+        return None;
     }
     slot.in_call.set(true);
-    // SAFETY: the slot is bound to this thread alone and `in_call` rules out any other borrow.
-    let context = unsafe { &mut *slot.context.get() };
-    let result = match catch_unwind(AssertUnwindSafe(|| f(context))) {
-        Ok(r) => r,
-        Err(_) => {
-            report_caught_panic("internal error in a GL call (caught; the call had no effect)");
-            R::default()
-        }
-    };
+    // SAFETY: the slot is bound to this thread alone, and `in_call` rules out any other borrow.
+    let (context, surface) = unsafe { (&mut *slot.context.get(), &mut *slot.surface.get()) };
+    let result = catch_unwind(AssertUnwindSafe(|| f(context, surface)));
     slot.in_call.set(false);
-    result
+    result.map_err(|_| report_caught_panic("internal error in a GL call (caught; the call had no effect)")).ok()
 }
 
 /// The fast path of the per-vertex calls: runs `f` on the current context, unless there is
@@ -316,33 +324,24 @@ pub fn try_with_context(f: impl FnOnce(&mut Context) -> bool) -> bool {
     }
 }
 
-/// glFlush and glFinish: draws everything queued, then shows the colour buffer on the
-/// context's surface, if it has one.
+/// glFlush and glFinish: draws everything queued, and shows the colour buffer on the context's
+/// surface, if it has one (the surface copies only when something was drawn since its last
+/// copy, and then draws the queue to the end itself).
 pub fn finish_current() {
-    with_context(|c| c.finish());
     // SAFETY: a non-null current pointer is a live slot bound to this thread.
-    if let Some(slot) = unsafe { current::get().as_ref() } {
-        if !slot.in_call.get() {
-            // SAFETY: bound to this thread, no call in flight.
-            unsafe { flush_surface(slot) };
+    let Some(slot) = (unsafe { current::get().as_ref() }) else {
+        report_once("GL call with no current context ignored (create a GLUT window or make an OSMesa context current first)");
+        return;
+    };
+    enter(slot, |context, surface| {
+        if context.refuse_inside_begin_end() {
+            return;
         }
-    }
-}
-
-/// Runs `f` on the current context and its surface (which `f` may replace). `None` when no
-/// context is current or a call is in flight.
-pub fn with_current_surface<R>(f: impl FnOnce(&mut Context, &mut Option<Box<dyn Surface>>) -> R) -> Option<R> {
-    // SAFETY: a non-null current pointer is a live slot bound to this thread.
-    let slot = unsafe { current::get().as_ref() }?;
-    if slot.in_call.get() {
-        return None;
-    }
-    slot.in_call.set(true);
-    // SAFETY: bound to this thread alone, and `in_call` rules out any other borrow.
-    let (context, surface) = unsafe { (&mut *slot.context.get(), &mut *slot.surface.get()) };
-    let result = catch_unwind(AssertUnwindSafe(|| f(context, surface)));
-    slot.in_call.set(false);
-    result.map_err(|_| report_caught_panic("internal error in a context's surface (caught)")).ok()
+        match surface {
+            Some(surface) => surface.flush(context),
+            None => context.finish(),
+        }
+    });
 }
 
 /// Whether a context is current on the calling thread.

@@ -1,8 +1,8 @@
 //! `glint cc`: the system C compiler, pointed at glint's headers and library.
 //!
 //! `glint cc prog.c -o prog -lglut -lGLU -lGL` runs `cc` (or $CC) with every flag the user gave,
-//! plus `-I` glint's include directory; the GL and GLUT libraries (-lGL, -lglut, -lfreeglut,
-//! -lOpenGL) all become one `-lGL` found in glint-lib/, an rpath to glint-lib/ makes the program
+//! plus `-I` glint's include directory; the GL, GLUT and OSMesa libraries (-lGL, -lglut,
+//! -lfreeglut, -lOpenGL, -lOSMesa) all become one `-lGL` found in glint-lib/, an rpath to glint-lib/ makes the program
 //! find glint at run time, and -lGLU stays the system's (it calls GL through glint too; it is
 //! added when the user did not name it).
 
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// The libraries glint stands in for, as `-l` names.
-const GLINT_LIBRARIES: [&str; 4] = ["GL", "glut", "freeglut", "OpenGL"];
+const GLINT_LIBRARIES: [&str; 5] = ["GL", "glut", "freeglut", "OpenGL", "OSMesa"];
 
 /// Entry point of `glint cc ARGS...`; returns the process exit code.
 pub fn main(args: &[String]) -> i32 {
@@ -115,7 +115,7 @@ mod tests {
     fn gl_and_glut_become_one_glint_and_glu_stays() {
         let mut want = args(&["-I/inc", "p.c", "-o", "p", "-L/t/glint-lib", "-lGL", "-lGLU", "-O2"]);
         want.extend(args(&LINK_TAIL));
-        assert_eq!(run(&["p.c", "-o", "p", "-lglut", "-lGLU", "-lGL", "-O2", "-l", "OpenGL", "-lfreeglut"]), want);
+        assert_eq!(run(&["p.c", "-o", "p", "-lglut", "-lGLU", "-lGL", "-O2", "-l", "OpenGL", "-lfreeglut", "-lOSMesa"]), want);
     }
 
     #[test]

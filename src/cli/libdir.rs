@@ -1,8 +1,9 @@
 //! Where libglint.so is, and the directory that gives it the names programs look for.
 //!
 //! A program linked against the system's GL and freeglut records NEEDED libGL.so.1 and
-//! libglut.so.3.12, and the system libGLU.so.1 records libOpenGL.so.0. glint answers to all of
-//! them with one file: `glint-lib/`, next to libglint.so, holds symlinks to it under each name.
+//! libglut.so.3.12, the system libGLU.so.1 records libOpenGL.so.0, and an off-screen program
+//! linked against Mesa's OSMesa records libOSMesa.so.8. glint answers to all of them with one
+//! file: `glint-lib/`, next to libglint.so, holds symlinks to it under each name.
 //! The dynamic linker recognises a file it has already loaded by device and inode, so however
 //! many of these names a process asks for, it maps libglint.so once.
 
@@ -17,7 +18,7 @@ pub const LIBRARY_FILE: &str = "libglint.so";
 pub const ALIAS_DIR: &str = "glint-lib";
 
 /// Every name a GL or GLUT program (or libGLU) may ask the dynamic linker for.
-pub const ALIASES: [&str; 7] = [
+pub const ALIASES: [&str; 9] = [
     "libGL.so.1",
     "libGL.so",
     "libOpenGL.so.0",
@@ -25,6 +26,8 @@ pub const ALIASES: [&str; 7] = [
     "libglut.so.3",
     "libglut.so.3.12",
     "libglut.so",
+    "libOSMesa.so.8",
+    "libOSMesa.so",
 ];
 
 /// Finds libglint.so relative to the running `glint`: in a cargo build, the newer of the same

@@ -91,3 +91,22 @@ pub fn gl() -> Result<&'static GlApi, String> {
     .as_ref()
     .map_err(Clone::clone)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_missing_entry_point_is_an_error_that_names_it() {
+        let builtin = GlApi::builtin();
+        let lookup = |name: &CStr| -> *mut c_void {
+            if name == c"glNormal3fv" {
+                std::ptr::null_mut()
+            } else {
+                builtin.begin as *mut c_void
+            }
+        };
+        let error = GlApi::resolve(&lookup).err().expect("refused");
+        assert!(error.contains("glNormal3fv"), "{error}");
+    }
+}

@@ -23,18 +23,22 @@ pub struct Framebuffer {
     queue: Deferred,
     /// The frame last presented (see `presented.rs`), kept to be filled again by the next.
     presented: Option<Arc<PresentedFrame>>,
+    /// Something was queued or the arrays were handed out since [`Framebuffer::take_drawn`]
+    /// last looked: a window system showing the colour buffer copies it only then.
+    drawn: bool,
 }
 
 impl Framebuffer {
     pub fn new(width: usize, height: usize) -> Self {
         let n = width * height;
-        Framebuffer { width, height, color: vec![[0; 4]; n], depth: vec![0xFF_FFFF; n], stencil: vec![0; n], queue: Deferred::new(height), presented: None }
+        Framebuffer { width, height, color: vec![[0; 4]; n], depth: vec![0xFF_FFFF; n], stencil: vec![0; n], queue: Deferred::new(height), presented: None, drawn: false }
     }
 
     /// Draws everything queued and frees the registered states. The last queue too goes to the
     /// background drawer, which this thread then helps: bands are claimed one at a time by
     /// whichever thread is free, rather than dealt out in advance.
     pub fn finish(&mut self) {
+        self.drawn = true;
         self.start_background_draw();
         self.collect_background_draw();
         // Draws what is left (the whole queue when there is no background drawer), and frees
@@ -159,6 +163,7 @@ impl Framebuffer {
     /// are the drawer's until [`Framebuffer::finish`] takes them back.
     #[inline(always)]
     fn make_room(&mut self) {
+        self.drawn = true;
         if self.queue.is_full() {
             self.hand_over_full_queue();
         }
@@ -171,6 +176,12 @@ impl Framebuffer {
             self.collect_background_draw();
             self.draw_queue(false);
         }
+    }
+
+    /// Whether anything was queued, or [`Framebuffer::finish`] called (as everyone who reads or
+    /// writes the arrays does), since the last call.
+    pub fn take_drawn(&mut self) -> bool {
+        std::mem::take(&mut self.drawn)
     }
 
     pub fn width(&self) -> usize {
