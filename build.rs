@@ -1,7 +1,8 @@
 //! Build script: names the library like the system's libGL, turns the API descriptions
-//! (src/glut/glut.api) into the exported functions, and writes the C headers from them.
-//! The format of a description is explained at the top of src/glut/glut.api; build/ holds the
-//! reader (api.rs), the Rust writer (rust_gen.rs) and the header writer (headers.rs).
+//! (src/abi/gl.api and src/glut/glut.api) into the exported functions, the display-list
+//! commands and the lookup tables, and writes the C headers from them. The format of a
+//! description is explained at the top of src/abi/gl.api; build/ holds the reader (api.rs),
+//! the Rust writer (rust_gen.rs) and the header writer (headers.rs).
 
 #[path = "build/api.rs"]
 mod api;
@@ -10,9 +11,13 @@ mod headers;
 #[path = "build/rust_gen.rs"]
 mod rust_gen;
 
+use api::{Api, Entry, SectionKind};
 use headers::HeaderSpec;
 use std::fs;
 use std::path::{Path, PathBuf};
+
+const GL_API: &str = "src/abi/gl.api";
+const GLUT_API: &str = "src/glut/glut.api";
 
 fn main() {
     // Programs linked against the system GL record NEEDED libGL.so.1; with this SONAME, one
@@ -21,8 +26,9 @@ fn main() {
 
     let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into()));
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    for watched in ["build.rs", "build", "src/abi", "src/gl", "src/glut/glut.api", "src/glut/enums.rs", "cbindgen-gl.toml", "cbindgen-glut.toml"] {
-        println!("cargo:rerun-if-changed={watched}");
+    let watched = ["build.rs", "build", GL_API, GLUT_API, "src/gl/types.rs", "src/gl/enums.rs", "src/glut/enums.rs"];
+    for path in watched.iter().chain(&["cbindgen-gl.toml", "cbindgen-glut.toml"]) {
+        println!("cargo:rerun-if-changed={path}");
     }
     if let Err(e) = generate(&root, &out_dir) {
         // The crate cannot build without these files; say why as plainly as possible.
@@ -32,11 +38,28 @@ fn main() {
 }
 
 fn generate(root: &Path, out_dir: &Path) -> Result<(), String> {
-    let glut = read_api(root, "src/glut/glut.api")?;
-    let glut_entry_points = out_dir.join("glut_entry_points.rs");
-    write(&glut_entry_points, &rust_gen::entry_points(&glut, "src/glut/glut.api", |_| true)?)?;
+    let gl = read_api(root, GL_API)?;
+    let is_glx = |e: &Entry| gl.section_of(e).kind == SectionKind::Glx;
+    let (pfn_types, pfn_names) = rust_gen::pfn_types(&gl);
+    let gl_entry_points = out_dir.join("gl_entry_points.rs");
+    write(&gl_entry_points, &(rust_gen::entry_points(&gl, GL_API, |e| !is_glx(e))? + &pfn_types))?;
+    write(&out_dir.join("glx_entry_points.rs"), &rust_gen::entry_points(&gl, GL_API, is_glx)?)?;
+    write(&out_dir.join("gl_procs.rs"), &rust_gen::proc_table(&gl, GL_API, |_| true))?;
+    write(&out_dir.join("commands.rs"), &rust_gen::commands(&gl, GL_API))?;
 
-    headers::write_header(&gl_header(root));
+    let glut = read_api(root, GLUT_API)?;
+    let glut_entry_points = out_dir.join("glut_entry_points.rs");
+    write(&glut_entry_points, &rust_gen::entry_points(&glut, GLUT_API, |_| true)?)?;
+    write(&out_dir.join("glut_procs.rs"), &rust_gen::proc_table(&glut, GLUT_API, |_| true))?;
+
+    let vocabulary = root.join("src/gl");
+    headers::write_header(&HeaderSpec {
+        config: root.join("cbindgen-gl.toml"),
+        output: root.join("include/GL/gl.h"),
+        sources: vec![vocabulary.join("types.rs"), vocabulary.join("enums.rs"), gl_entry_points],
+        extra_items: pfn_names,
+        defines: version_macros(&gl),
+    });
     headers::write_header(&HeaderSpec {
         config: root.join("cbindgen-glut.toml"),
         output: root.join("include/GL/glut.h"),
@@ -47,7 +70,14 @@ fn generate(root: &Path, out_dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
-fn read_api(root: &Path, file: &str) -> Result<api::Api, String> {
+/// `#define GL_VERSION_1_1 1` and the rest: one per core section, whose functions, enums and
+/// PFN types gl.h supplies (so the system's glext.h skips its own blocks for them).
+fn version_macros(api: &Api) -> String {
+    let core = api.sections.iter().filter(|s| s.kind == SectionKind::Core);
+    core.map(|s| format!("#define {} 1\n", s.name)).collect()
+}
+
+fn read_api(root: &Path, file: &str) -> Result<Api, String> {
     let text = fs::read_to_string(root.join(file)).map_err(|e| format!("{file}: {e}"))?;
     api::parse(file, &text)
 }
@@ -58,23 +88,4 @@ fn write(path: &Path, text: &str) -> Result<(), String> {
         return Ok(());
     }
     fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
-}
-
-fn gl_header(root: &Path) -> HeaderSpec {
-    let abi = root.join("src/abi");
-    // cbindgen follows `mod` declarations, so gl/mod.rs brings in every file of gl/ that is built.
-    let vocabulary = root.join("src/gl");
-    let sources = vec![vocabulary.join("types.rs"), vocabulary.join("enums.rs"), abi.join("gl/mod.rs")];
-    let extra_items = headers::rust_files_in(&abi.join("gl")).iter().flat_map(|file| proc_type_names(file)).collect();
-    HeaderSpec { config: root.join("cbindgen-gl.toml"), output: root.join("include/GL/gl.h"), sources, extra_items, defines: String::new() }
-}
-
-/// The names of `pub type PFN...PROC` aliases in a source file.
-fn proc_type_names(source: &Path) -> Vec<String> {
-    let text = fs::read_to_string(source).unwrap_or_default();
-    text.lines()
-        .filter_map(|line| line.strip_prefix("pub type PFN"))
-        .filter_map(|rest| rest.split_whitespace().next())
-        .map(|name| format!("PFN{name}"))
-        .collect()
 }

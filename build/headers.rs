@@ -5,7 +5,7 @@
 //! line never blocks all work; tests/headers.rs catches a header left stale.
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 pub struct HeaderSpec {
     pub config: PathBuf,
@@ -92,16 +92,4 @@ fn hex_define(line: String) -> String {
         Ok(n) if n >= 16 => format!("#define {name} 0x{n:04X}"),
         _ => line,
     }
-}
-
-/// The .rs files directly in `dir`, in a stable order.
-pub fn rust_files_in(dir: &Path) -> Vec<PathBuf> {
-    let Ok(entries) = fs::read_dir(dir) else { return Vec::new() };
-    let mut files: Vec<PathBuf> = entries
-        .flatten()
-        .map(|entry| entry.path())
-        .filter(|path| path.is_file() && path.extension().is_some_and(|e| e == "rs"))
-        .collect();
-    files.sort();
-    files
 }

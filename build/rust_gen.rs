@@ -2,7 +2,7 @@
 //! per entry. The files go to OUT_DIR, where the crate `include!`s them and cbindgen reads them
 //! for the headers, so what is exported and what is declared come from the same lines.
 
-use crate::api::{Api, Entry, How, SectionKind};
+use crate::api::{Api, CommandDecl, Entry, How, SectionKind};
 use std::fmt::Write;
 
 /// The first line of every generated file.
@@ -26,14 +26,58 @@ pub fn entry_points(api: &Api, source: &str, select: impl Fn(&Entry) -> bool) ->
 }
 
 fn entry_point(api: &Api, entry: &Entry) -> Result<String, String> {
-    let kind = api.section_of(entry).kind;
     let body = match &entry.how {
-        How::Run(expression) => guarded_expression(entry, kind, expression),
+        How::Run(expression) => guarded_expression(entry, expression),
         How::Forward { target, args } => forward(api, entry, target, args.as_deref())?,
         How::Stub => stub(entry),
-        How::Record { .. } => return Err("display-list commands are written by the GL generator".into()),
+        How::Record { command, fields } => {
+            let decl = api.command(command).ok_or_else(|| format!("no command {command}"))?;
+            match &decl.fast {
+                Some(fast) => record_with_fast_path(decl, fields, fast),
+                None => record(command, fields),
+            }
+        }
     };
     Ok(function(entry, &body))
+}
+
+/// `Command::Name { field: value, ... }`, shorthand where a value is the field's own name.
+fn command_literal(command: &str, fields: &[(String, String)]) -> String {
+    let fields: Vec<String> =
+        fields.iter().map(|(name, value)| if name == value { name.clone() } else { format!("{name}: {value}") }).collect();
+    if fields.is_empty() { format!("Command::{command} {{}}") } else { format!("Command::{command} {{ {} }}", fields.join(", ")) }
+}
+
+/// Whether a value ends the call early (`read(v)?` on a NULL pointer).
+fn may_end_early(value: &str) -> bool {
+    value.contains('?')
+}
+
+/// Builds the command on the current context and submits it. A value with `?` is built in a
+/// closure returning an Option, so that None ends the call.
+fn record(command: &str, fields: &[(String, String)]) -> String {
+    let literal = command_literal(command, fields);
+    if fields.iter().any(|(_, value)| may_end_early(value)) {
+        format!("with_context(|ctx| {{\n    let Some(command) = (|| Some({literal}))() else {{ return }};\n    ctx.submit(command)\n}})")
+    } else {
+        format!("with_context(|ctx| ctx.submit({literal}))")
+    }
+}
+
+/// The per-vertex calls: the fields are built first, then the context's fast path takes the
+/// call if it can; if not, the command goes the way of every other (out of line).
+fn record_with_fast_path(decl: &CommandDecl, fields: &[(String, String)], fast: &str) -> String {
+    let mut out = String::new();
+    for (name, value) in fields {
+        if may_end_early(value) {
+            let _ = writeln!(out, "let Some({name}) = (|| Some({value}))() else {{ return }};");
+        } else {
+            let _ = writeln!(out, "let {name} = {value};");
+        }
+    }
+    let bound: Vec<(String, String)> = fields.iter().map(|(name, _)| (name.clone(), name.clone())).collect();
+    let _ = write!(out, "if !try_with_context(|ctx| ctx.{fast}) {{\n    submit_slowly({})\n}}", command_literal(&decl.name, &bound));
+    out
 }
 
 /// `#[no_mangle] pub [unsafe] extern "C" fn name(params) -> ret { body }`, with its documentation.
@@ -66,14 +110,15 @@ fn null_of(ret: Option<&str>) -> Option<&'static str> {
     }
 }
 
-/// A Rust expression run where a panic cannot escape: on the current context for GL calls (which
-/// do nothing without one), under a plain panic guard for GLX and GLUT calls.
-fn guarded_expression(entry: &Entry, kind: SectionKind, expression: &str) -> String {
+/// A Rust expression run where a panic cannot escape: on the current context when it names
+/// `ctx` (the call does nothing without one), else under a plain panic guard.
+fn guarded_expression(entry: &Entry, expression: &str) -> String {
     let null = null_of(entry.ret.as_deref());
     let value = if null.is_some() { format!("Some({expression})") } else { expression.to_string() };
-    let call = match kind {
-        SectionKind::Core | SectionKind::Extension => format!("with_context(|ctx| {value})"),
-        SectionKind::Glx | SectionKind::Glut => format!("crate::gl::guarded({:?}, || {value})", entry.name),
+    let call = if crate::api::mentions(expression, "ctx") {
+        format!("with_context(|ctx| {value})")
+    } else {
+        format!("crate::gl::guarded({:?}, || {value})", entry.name)
     };
     match null {
         Some(null) => format!("{call}.unwrap_or({null})"),
@@ -127,3 +172,62 @@ pub fn wrapped(text: &str, width: usize) -> Vec<String> {
     }
     lines
 }
+
+/// The display-list `Command` enum and its `execute`, from the `command` lines.
+pub fn commands(api: &Api, source: &str) -> String {
+    let mut out = banner(source);
+    out.push_str("\n/// One recordable GL call with its arguments.\n#[derive(Clone, Debug, PartialEq)]\npub enum Command {\n");
+    for command in &api.commands {
+        for line in wrapped(command.doc.as_deref().unwrap_or(""), 92) {
+            let _ = writeln!(out, "    /// {line}");
+        }
+        let fields: Vec<String> = command.fields.iter().map(|f| format!("{}: {}", f.name, f.ty)).collect();
+        let _ = writeln!(out, "    {} {{ {} }},", command.name, fields.join(", "));
+    }
+    out.push_str("}\n\nimpl Command {\n");
+    out.push_str("    /// Carries out the call on `ctx`. Always inlined: an entry point builds one known variant,\n");
+    out.push_str("    /// so the match folds away and immediate mode pays nothing for it.\n");
+    out.push_str("    #[inline(always)]\n    pub fn execute(self, ctx: &mut Context) {\n        match self {\n");
+    for command in &api.commands {
+        let names: Vec<&str> = command.fields.iter().map(|f| f.name.as_str()).collect();
+        let _ = writeln!(out, "            Command::{} {{ {} }} => {{\n                ctx.{};\n            }}", command.name, names.join(", "), command.execute);
+    }
+    out.push_str("        }\n    }\n}\n");
+    out
+}
+
+/// The PFNGL...PROC function pointer types of the core sections' functions, with their names
+/// (cbindgen emits an unused type only when named). gl.h defines those sections' macros, which
+/// switch off the system glext.h's blocks with these types in them; glext.h has no block for
+/// GL 1.0 and 1.1, whose functions therefore get none.
+pub fn pfn_types(api: &Api) -> (String, Vec<String>) {
+    let mut out = String::from("\n// The function pointer types of gl.h (see build/rust_gen.rs, pfn_types).\n");
+    let mut names = Vec::new();
+    for entry in &api.entries {
+        let section = api.section_of(entry);
+        if section.kind != SectionKind::Core || matches!(section.name.as_str(), "GL_VERSION_1_0" | "GL_VERSION_1_1") {
+            continue;
+        }
+        let name = format!("PFN{}PROC", entry.name.to_uppercase());
+        let params: Vec<&str> = entry.params.iter().map(|p| p.ty.as_str()).collect();
+        let ret = entry.ret.as_ref().map(|r| format!(" -> {r}")).unwrap_or_default();
+        let _ = writeln!(out, "pub type {name} = Option<unsafe extern \"C\" fn({}){ret}>;", params.join(", "));
+        names.push(name);
+    }
+    (out, names)
+}
+
+/// `static PROCS`: every entry point `select` picks, by name, sorted for a binary search, as
+/// `(name, address)`. The including module defines `Proc` (an address that may be shared).
+pub fn proc_table(api: &Api, source: &str, select: impl Fn(&Entry) -> bool) -> String {
+    let mut names: Vec<&str> = api.entries.iter().filter(|e| select(e)).map(|e| e.name.as_str()).collect();
+    names.sort_unstable();
+    let mut out = banner(source);
+    let _ = writeln!(out, "\nstatic PROCS: [(&str, Proc); {}] = [", names.len());
+    for name in names {
+        let _ = writeln!(out, "    ({name:?}, Proc({name} as *const std::ffi::c_void)),");
+    }
+    out.push_str("];\n");
+    out
+}
+

@@ -1,5 +1,6 @@
 //! glint's headers: they compile as course code uses them, together with the system's glu.h
-//! and glext.h, and they declare exactly what libglint.so exports.
+//! and glext.h and with GLEW's glew.h, they declare exactly what libglint.so exports, and every
+//! declaration agrees with Mesa's gl.h and glext.h.
 
 mod common;
 
@@ -8,13 +9,19 @@ use std::collections::BTreeSet;
 use std::process::Command;
 
 const SAMPLE: &str = "tests/c/header_sample.c";
+const GLEW_SAMPLE: &str = "tests/c/header_glew_sample.c";
 
-fn compile_sample(compiler: &str, flags: &[&str]) {
-    let object = scratch(&format!("headers-{compiler}-{}", flags.join("").replace(['-', '='], "")));
+fn compile(sample: &str, compiler: &str, flags: &[&str]) {
+    let name = std::path::Path::new(sample).file_stem().and_then(|s| s.to_str()).unwrap_or("sample");
+    let object = scratch(&format!("headers-{name}-{compiler}-{}", flags.join("").replace(['-', '='], "")));
     let mut command = Command::new(compiler);
     command.args(["-Wall", "-Werror"]).args(flags).arg("-I").arg(repo().join("include"));
-    command.arg("-c").arg(repo().join(SAMPLE)).arg("-o").arg(object.join("sample.o"));
+    command.arg("-c").arg(repo().join(sample)).arg("-o").arg(object.join("sample.o"));
     succeed(&mut command);
+}
+
+fn compile_sample(compiler: &str, flags: &[&str]) {
+    compile(SAMPLE, compiler, flags)
 }
 
 #[test]
@@ -32,6 +39,16 @@ fn sample_compiles_as_strict_c89_and_c99() {
 #[test]
 fn sample_compiles_as_cpp() {
     compile_sample("g++", &["-x", "c++"]);
+    // glext.h then declares every extension function again: each must match gl.h's exactly,
+    // or C++ takes the two for overloads of one C function and refuses them.
+    compile_sample("g++", &["-x", "c++", "-DGL_GLEXT_PROTOTYPES"]);
+}
+
+/// GLEW's glew.h (run-tests installs libglew-dev) replaces gl.h, and glut.h goes on it.
+#[test]
+fn glut_h_builds_on_glew() {
+    compile(GLEW_SAMPLE, "gcc", &["-Wextra"]);
+    compile(GLEW_SAMPLE, "g++", &["-x", "c++"]);
 }
 
 /// Function names declared in a generated header (`GLAPI ... glFoo(` / `FGAPI ... glutFoo(`).
@@ -66,7 +83,8 @@ fn exported(prefix: &str, but_not: &str) -> BTreeSet<String> {
 #[test]
 fn gl_h_declares_exactly_the_exported_gl_functions() {
     let declared = declared_functions("include/GL/gl.h", "GLAPI");
-    let exported = exported("gl", "glut");
+    // The glX* functions are the system glx.h's to declare.
+    let exported: BTreeSet<String> = exported("gl", "glut").into_iter().filter(|s| !s.starts_with("glX")).collect();
     assert_eq!(declared, exported, "include/GL/gl.h is stale: run `cargo build` and commit it");
 }
 
@@ -149,6 +167,26 @@ fn gl_h_prototypes_agree_with_mesa() {
         .chain(std::iter::once("#ifdef __cplusplus\n}\n#endif".to_string()))
         .collect();
     assert_prototypes_agree("gl", "#include <GL/gl.h>", &wrapped);
+}
+
+/// glext.h's GL 1.2-1.5 blocks, which glint's gl.h switches off by defining their macros: gl.h
+/// declares those functions itself, and must do so with glext.h's C signatures.
+#[test]
+fn gl_h_prototypes_agree_with_glext_for_gl_1_2_to_1_5() {
+    let glext = std::fs::read_to_string("/usr/include/GL/glext.h").expect("glext.h");
+    let mut declarations = Vec::new();
+    for version in ["GL_VERSION_1_2", "GL_VERSION_1_3", "GL_VERSION_1_4", "GL_VERSION_1_5"] {
+        let start = glext.find(&format!("#ifndef {version}\n")).unwrap_or_else(|| panic!("glext.h has no {version} block"));
+        let end = start + glext[start..].find(&format!("#endif /* {version} */")).expect("end of block");
+        let path = scratch("glext-block").join(format!("{version}.h"));
+        std::fs::write(&path, &glext[start..end]).expect("write");
+        declarations.extend(system_declarations(path.to_str().expect("path"), "GLAPI", None));
+    }
+    let wrapped: Vec<String> = std::iter::once("#ifdef __cplusplus\nextern \"C\" {\n#endif".to_string())
+        .chain(declarations)
+        .chain(std::iter::once("#ifdef __cplusplus\n}\n#endif".to_string()))
+        .collect();
+    assert_prototypes_agree("glext", "#include <GL/gl.h>", &wrapped);
 }
 
 #[test]

@@ -9,11 +9,10 @@
 
 use glint::abi::dispatch::make_current;
 use glint::gl::enums::*;
-use glint::abi::gl::get::glReadPixels;
-use glint::abi::gl::immediate::{glBegin, glEnd, glNormal3d, glVertex3d};
-use glint::abi::gl::lighting::{glLightModelfv, glLightfv, glMaterialf, glMaterialfv};
-use glint::abi::gl::matrix::{glFrustum, glLoadIdentity, glMatrixMode, glTranslated};
-use glint::abi::gl::state::{glClear, glClearColor, glEnable, glGetError, glShadeModel};
+use glint::abi::gl::{glBegin, glEnd, glNormal3d, glReadPixels, glVertex3d};
+use glint::abi::gl::{glClear, glClearColor, glEnable, glGetError, glShadeModel};
+use glint::abi::gl::{glFrustum, glLoadIdentity, glMatrixMode, glTranslated};
+use glint::abi::gl::{glLightModelfv, glLightfv, glMaterialf, glMaterialfv};
 use glint::gl::types::GLenum;
 use glint::context::Context;
 use std::f64::consts::PI;

@@ -10,8 +10,7 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SOURCE = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared/reference/api-surface.md"
-STUB_FILES = [ROOT / "src/abi/gl/unimplemented.rs"]
-DESCRIPTIONS = [ROOT / "src/glut/glut.api"]
+DESCRIPTIONS = [ROOT / "src/abi/gl.api", ROOT / "src/glut/glut.api"]
 TEXTURING = re.compile(r"^gl(Tex|BindTexture|GenTextures|DeleteTextures|CopyTex)|^gluBuild")
 
 
@@ -24,8 +23,6 @@ def counted_functions():
 
 def stubbed():
     names = set()
-    for f in STUB_FILES:
-        names |= set(re.findall(r"fn (gl\w+)\(", f.read_text()))
     for f in DESCRIPTIONS:
         names |= set(re.findall(r"^(gl\w+)\(.*\) = stub\b", f.read_text(), flags=re.M))
     return names

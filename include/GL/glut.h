@@ -371,6 +371,9 @@ FGAPI int *glutGetModeValues(GLenum mode, int *size);
 
 FGAPI int glutGetModifiers(void);
 
+/**
+ * Any glut*, gl* or glX* function glint exports; NULL for other names.
+ */
 FGAPI GLUTproc glutGetProcAddress(const char *name);
 
 FGAPI int glutGetWindow(void);

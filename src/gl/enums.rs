@@ -1,4 +1,4 @@
-//! The enum values of OpenGL 1.0 to 1.3 (facts of the specification), plus GL_WIN_phong_shading.
+//! The enum values of OpenGL 1.0 to 1.5 (facts of the specification), plus GL_WIN_phong_shading.
 //! cbindgen writes each one into `include/GL/gl.h` as a #define.
 
 use super::types::GLenum;
@@ -744,5 +744,100 @@ pub const GL_PREVIOUS: GLenum = 0x8578;
 pub const GL_DOT3_RGB: GLenum = 0x86AE;
 pub const GL_DOT3_RGBA: GLenum = 0x86AF;
 pub const GL_CLAMP_TO_BORDER: GLenum = 0x812D;
+
+// OpenGL 1.4
+pub const GL_BLEND_DST_RGB: GLenum = 0x80C8;
+pub const GL_BLEND_SRC_RGB: GLenum = 0x80C9;
+pub const GL_BLEND_DST_ALPHA: GLenum = 0x80CA;
+pub const GL_BLEND_SRC_ALPHA: GLenum = 0x80CB;
+pub const GL_POINT_FADE_THRESHOLD_SIZE: GLenum = 0x8128;
+pub const GL_DEPTH_COMPONENT16: GLenum = 0x81A5;
+pub const GL_DEPTH_COMPONENT24: GLenum = 0x81A6;
+pub const GL_DEPTH_COMPONENT32: GLenum = 0x81A7;
+pub const GL_MIRRORED_REPEAT: GLenum = 0x8370;
+pub const GL_MAX_TEXTURE_LOD_BIAS: GLenum = 0x84FD;
+pub const GL_TEXTURE_LOD_BIAS: GLenum = 0x8501;
+pub const GL_INCR_WRAP: GLenum = 0x8507;
+pub const GL_DECR_WRAP: GLenum = 0x8508;
+pub const GL_TEXTURE_DEPTH_SIZE: GLenum = 0x884A;
+pub const GL_TEXTURE_COMPARE_MODE: GLenum = 0x884C;
+pub const GL_TEXTURE_COMPARE_FUNC: GLenum = 0x884D;
+pub const GL_POINT_SIZE_MIN: GLenum = 0x8126;
+pub const GL_POINT_SIZE_MAX: GLenum = 0x8127;
+pub const GL_POINT_DISTANCE_ATTENUATION: GLenum = 0x8129;
+pub const GL_GENERATE_MIPMAP: GLenum = 0x8191;
+pub const GL_GENERATE_MIPMAP_HINT: GLenum = 0x8192;
+pub const GL_FOG_COORDINATE_SOURCE: GLenum = 0x8450;
+pub const GL_FOG_COORDINATE: GLenum = 0x8451;
+pub const GL_FRAGMENT_DEPTH: GLenum = 0x8452;
+pub const GL_CURRENT_FOG_COORDINATE: GLenum = 0x8453;
+pub const GL_FOG_COORDINATE_ARRAY_TYPE: GLenum = 0x8454;
+pub const GL_FOG_COORDINATE_ARRAY_STRIDE: GLenum = 0x8455;
+pub const GL_FOG_COORDINATE_ARRAY_POINTER: GLenum = 0x8456;
+pub const GL_FOG_COORDINATE_ARRAY: GLenum = 0x8457;
+pub const GL_COLOR_SUM: GLenum = 0x8458;
+pub const GL_CURRENT_SECONDARY_COLOR: GLenum = 0x8459;
+pub const GL_SECONDARY_COLOR_ARRAY_SIZE: GLenum = 0x845A;
+pub const GL_SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
+pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
+pub const GL_SECONDARY_COLOR_ARRAY_POINTER: GLenum = 0x845D;
+pub const GL_SECONDARY_COLOR_ARRAY: GLenum = 0x845E;
+pub const GL_TEXTURE_FILTER_CONTROL: GLenum = 0x8500;
+pub const GL_DEPTH_TEXTURE_MODE: GLenum = 0x884B;
+pub const GL_COMPARE_R_TO_TEXTURE: GLenum = 0x884E;
+
+// OpenGL 1.5
+pub const GL_BUFFER_SIZE: GLenum = 0x8764;
+pub const GL_BUFFER_USAGE: GLenum = 0x8765;
+pub const GL_QUERY_COUNTER_BITS: GLenum = 0x8864;
+pub const GL_CURRENT_QUERY: GLenum = 0x8865;
+pub const GL_QUERY_RESULT: GLenum = 0x8866;
+pub const GL_QUERY_RESULT_AVAILABLE: GLenum = 0x8867;
+pub const GL_ARRAY_BUFFER: GLenum = 0x8892;
+pub const GL_ELEMENT_ARRAY_BUFFER: GLenum = 0x8893;
+pub const GL_ARRAY_BUFFER_BINDING: GLenum = 0x8894;
+pub const GL_ELEMENT_ARRAY_BUFFER_BINDING: GLenum = 0x8895;
+pub const GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: GLenum = 0x889F;
+pub const GL_READ_ONLY: GLenum = 0x88B8;
+pub const GL_WRITE_ONLY: GLenum = 0x88B9;
+pub const GL_READ_WRITE: GLenum = 0x88BA;
+pub const GL_BUFFER_ACCESS: GLenum = 0x88BB;
+pub const GL_BUFFER_MAPPED: GLenum = 0x88BC;
+pub const GL_BUFFER_MAP_POINTER: GLenum = 0x88BD;
+pub const GL_STREAM_DRAW: GLenum = 0x88E0;
+pub const GL_STREAM_READ: GLenum = 0x88E1;
+pub const GL_STREAM_COPY: GLenum = 0x88E2;
+pub const GL_STATIC_DRAW: GLenum = 0x88E4;
+pub const GL_STATIC_READ: GLenum = 0x88E5;
+pub const GL_STATIC_COPY: GLenum = 0x88E6;
+pub const GL_DYNAMIC_DRAW: GLenum = 0x88E8;
+pub const GL_DYNAMIC_READ: GLenum = 0x88E9;
+pub const GL_DYNAMIC_COPY: GLenum = 0x88EA;
+pub const GL_SAMPLES_PASSED: GLenum = 0x8914;
+pub const GL_SRC1_ALPHA: GLenum = 0x8589;
+pub const GL_VERTEX_ARRAY_BUFFER_BINDING: GLenum = 0x8896;
+pub const GL_NORMAL_ARRAY_BUFFER_BINDING: GLenum = 0x8897;
+pub const GL_COLOR_ARRAY_BUFFER_BINDING: GLenum = 0x8898;
+pub const GL_INDEX_ARRAY_BUFFER_BINDING: GLenum = 0x8899;
+pub const GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: GLenum = 0x889A;
+pub const GL_EDGE_FLAG_ARRAY_BUFFER_BINDING: GLenum = 0x889B;
+pub const GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: GLenum = 0x889C;
+pub const GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING: GLenum = 0x889D;
+pub const GL_WEIGHT_ARRAY_BUFFER_BINDING: GLenum = 0x889E;
+pub const GL_FOG_COORD_SRC: GLenum = 0x8450;
+pub const GL_FOG_COORD: GLenum = 0x8451;
+pub const GL_CURRENT_FOG_COORD: GLenum = 0x8453;
+pub const GL_FOG_COORD_ARRAY_TYPE: GLenum = 0x8454;
+pub const GL_FOG_COORD_ARRAY_STRIDE: GLenum = 0x8455;
+pub const GL_FOG_COORD_ARRAY_POINTER: GLenum = 0x8456;
+pub const GL_FOG_COORD_ARRAY: GLenum = 0x8457;
+pub const GL_FOG_COORD_ARRAY_BUFFER_BINDING: GLenum = 0x889D;
+pub const GL_SRC0_RGB: GLenum = 0x8580;
+pub const GL_SRC1_RGB: GLenum = 0x8581;
+pub const GL_SRC2_RGB: GLenum = 0x8582;
+pub const GL_SRC0_ALPHA: GLenum = 0x8588;
+pub const GL_SRC2_ALPHA: GLenum = 0x858A;
+
+// GL_WIN_phong_shading
 pub const GL_PHONG_WIN: GLenum = 0x80EA;
 pub const GL_PHONG_HINT_WIN: GLenum = 0x80EB;

@@ -6,7 +6,7 @@ use super::callbacks::{Callbacks, Timer};
 use super::enums::GLUTproc;
 use super::shapes_polyhedra as polyhedra;
 use super::teapot::Teaset;
-use super::{args, capture, glut, mainloop, names, shape_calls, text, window};
+use super::{args, capture, glut, mainloop, names, proc_address, shape_calls, text, window};
 use crate::gl::report_once;
 use crate::gl::types::*;
 use std::ffi::{c_char, c_int, c_uchar, c_uint, c_void, CStr};

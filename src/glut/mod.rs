@@ -14,6 +14,7 @@ pub mod fonts_glyphs;
 pub mod gl_api;
 pub mod mainloop;
 pub mod osmesa_backend;
+pub mod proc_address;
 pub mod shape_calls;
 pub mod shapes;
 pub mod shapes_digests;

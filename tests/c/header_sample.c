@@ -49,6 +49,35 @@ static void display(void)
     glutSwapBuffers();
 }
 
+/* GL 1.4 and 1.5, and names of extensions older programs use: declared by glint's gl.h, with
+   the PFN types of gl.h (core) and of the system's glext.h (extensions) agreeing with them. */
+static void later_versions(void)
+{
+    PFNGLBLENDFUNCSEPARATEPROC blend_func_separate = glBlendFuncSeparate;
+    PFNGLGENBUFFERSPROC gen_buffers = glGenBuffers;
+    PFNGLGENBUFFERSARBPROC gen_buffers_arb = glGenBuffersARB;
+    PFNGLBUFFERDATAARBPROC buffer_data_arb = glBufferDataARB;
+    PFNGLPOLYGONOFFSETEXTPROC polygon_offset_ext = glPolygonOffsetEXT;
+    PFNGLWINDOWPOS2IARBPROC window_pos_arb = glWindowPos2iARB;
+    GLuint buffer;
+    GLfloat distance[3] = {1.0f, 0.0f, 0.0f};
+    GLfloat shear[16] = {1.0f, 0.0f, 0.0f, 0.0f, 0.5f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f};
+    blend_func_separate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ZERO);
+    gen_buffers(1, &buffer);
+    gen_buffers_arb(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)sizeof distance, distance, GL_STATIC_DRAW);
+    buffer_data_arb(GL_ARRAY_BUFFER_ARB, (GLsizeiptrARB)sizeof distance, distance, GL_STATIC_DRAW_ARB);
+    polygon_offset_ext(1.0f, 0.001f);
+    window_pos_arb(1, 2);
+    glWindowPos2i(1, 2);
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, distance);
+    glPointParameterfvARB(GL_POINT_DISTANCE_ATTENUATION_ARB, distance);
+    glBlendEquationEXT(GL_FUNC_ADD_EXT);
+    glMultiTexCoord2fARB(GL_TEXTURE0_ARB, 0.0f, 1.0f);
+    glLoadTransposeMatrixf(shear);
+}
+
 static void reshape(int w, int h)
 {
     glViewport(0, 0, (GLsizei)w, (GLsizei)h);
@@ -101,6 +130,7 @@ int main(int argc, char **argv)
     glutSpecialFunc(special);
     glutMouseFunc(mouse);
     glutTimerFunc(16, timer, 0);
+    glutIdleFunc(later_versions);
     glutIdleFunc(NULL);
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
     list = glGenLists(1);

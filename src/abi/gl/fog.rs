@@ -1,50 +1,39 @@
-//! glFog{f,i}{,v}.
+//! glFogfv and glFogiv: the values `pname` takes, read when the call is made.
 
-use super::submit;
-use crate::context::command::{Command, Params};
+use crate::context::command::Params;
 use crate::gl::enums::GL_FOG_COLOR;
 use crate::gl::types::*;
 
-/// How many values glFog*v reads for `pname`.
-fn value_count(pname: GLenum) -> usize {
-    if pname == GL_FOG_COLOR { 4 } else { 1 }
+/// A C scalar of glFog*v.
+pub(super) trait FogScalar: Copy {
+    /// `self`, given for `pname`, as the float the context takes.
+    fn fog_value(self, pname: GLenum) -> f32;
 }
 
-#[no_mangle]
-pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    submit!(Command::Fog { pname, params: Params::new(&[param]) })
-}
-
-#[no_mangle]
-pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    submit!(Command::Fog { pname, params: Params::new(&[param as f32]) })
-}
-
-/// # Safety
-/// `params` must point to as many values as `pname` takes (or be null).
-#[no_mangle]
-pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
-    if params.is_null() {
-        return submit!(Command::Fog { pname, params: Params::new(&[]) });
+impl FogScalar for GLfloat {
+    fn fog_value(self, _pname: GLenum) -> f32 {
+        self
     }
-    let values = std::slice::from_raw_parts(params, value_count(pname));
-    submit!(Command::Fog { pname, params: Params::new(values) })
 }
 
-/// Integer colours map [-2^31, 2^31-1] linearly onto [-1, 1], as GL says for glFogiv.
-///
-/// # Safety
-/// `params` must point to as many values as `pname` takes (or be null).
-#[no_mangle]
-pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
-    if params.is_null() {
-        return submit!(Command::Fog { pname, params: Params::new(&[]) });
+impl FogScalar for GLint {
+    /// Integer colours map [-2^31, 2^31-1] linearly onto [-1, 1], as GL says for glFogiv;
+    /// other values convert by value.
+    fn fog_value(self, pname: GLenum) -> f32 {
+        if pname == GL_FOG_COLOR { ((2.0 * self as f64 + 1.0) / 4_294_967_295.0) as f32 } else { self as f32 }
     }
-    let ints = std::slice::from_raw_parts(params, value_count(pname));
-    let values: Vec<f32> = if pname == GL_FOG_COLOR {
-        ints.iter().map(|&i| ((2.0 * i as f64 + 1.0) / 4_294_967_295.0) as f32).collect()
-    } else {
-        ints.iter().map(|&i| i as f32).collect()
-    };
-    submit!(Command::Fog { pname, params: Params::new(&values) })
+}
+
+/// As many values as `pname` takes (4 for the colour, else 1), none for a null pointer (the
+/// context then raises the error GL names).
+pub(super) unsafe fn read_fog_params<T: FogScalar>(pname: GLenum, params: *const T) -> Params {
+    if params.is_null() {
+        return Params::new(&[]);
+    }
+    let count = if pname == GL_FOG_COLOR { 4 } else { 1 };
+    let mut values = [0.0f32; 4];
+    for (i, slot) in values.iter_mut().enumerate().take(count) {
+        *slot = params.add(i).read_unaligned().fog_value(pname);
+    }
+    Params::new(&values[..count])
 }

@@ -1,48 +1,86 @@
-//! glGet*, glGetString, glPixelStore and glReadPixels.
+//! What the query calls write back: glGet{Boolean,Integer,Float,Double}v and the other glGet
+//! calls, glGetString and glGetPointerv. Each value converts to the C type asked for as GL
+//! section 6.1.2 says ([`Values`]); a null output pointer makes the call write nothing.
 
-use super::super::dispatch::with_context;
+use crate::abi::dispatch::{has_context, with_context};
+use crate::context::get::Values;
+use crate::context::Context;
 use crate::gl::enums::*;
 use crate::gl::types::*;
-use crate::context::get::Values;
-use std::ffi::c_void;
 
-/// Writes the value of `pname` through `out`, converted by `convert`; an unknown pname records
+/// A C type the glGet calls write.
+pub(super) trait QueryType: Copy {
+    /// Value `i` of a state answer.
+    fn from_values(values: &Values, i: usize) -> Self;
+    /// A float state value (glGetMap's control points and domains).
+    fn from_float(value: f64) -> Self;
+}
+
+impl QueryType for GLboolean {
+    fn from_values(values: &Values, i: usize) -> Self { values.to_bool(i) as GLboolean }
+    fn from_float(value: f64) -> Self { (value != 0.0) as GLboolean }
+}
+
+impl QueryType for GLint {
+    fn from_values(values: &Values, i: usize) -> Self { values.to_int(i) }
+    fn from_float(value: f64) -> Self { value.round() as GLint }
+}
+
+impl QueryType for GLfloat {
+    fn from_values(values: &Values, i: usize) -> Self { values.data[i] as f32 }
+    fn from_float(value: f64) -> Self { value as f32 }
+}
+
+impl QueryType for GLdouble {
+    fn from_values(values: &Values, i: usize) -> Self { values.data[i] }
+    fn from_float(value: f64) -> Self { value }
+}
+
+/// glGet{Boolean,Integer,Float,Double}v: the value of `pname`; an unknown pname records
 /// GL_INVALID_ENUM and writes nothing.
-unsafe fn get_into<T>(pname: GLenum, out: *mut T, convert: impl Fn(&Values, usize) -> T) {
-    with_context(|c| {
-        if c.refuse_inside_begin_end() {
-            return;
+pub(super) unsafe fn write_state<T: QueryType>(ctx: &mut Context, pname: GLenum, out: *mut T) {
+    if ctx.refuse_inside_begin_end() {
+        return;
+    }
+    match ctx.get(pname) {
+        None => ctx.record_error(GL_INVALID_ENUM),
+        values => write_values(values, out),
+    }
+}
+
+/// Writes a state answer (the context has recorded the error when there is none).
+pub(super) unsafe fn write_values<T: QueryType>(values: Option<Values>, out: *mut T) {
+    if let (Some(values), false) = (values, out.is_null()) {
+        for i in 0..values.len {
+            out.add(i).write_unaligned(T::from_values(&values, i));
         }
-        match c.get(pname) {
-            None => c.record_error(GL_INVALID_ENUM),
-            Some(v) if !out.is_null() => {
-                for i in 0..v.len {
-                    out.add(i).write_unaligned(convert(&v, i));
-                }
-            }
-            Some(_) => {}
+    }
+}
+
+/// Writes float state values of any number (glGetMap's).
+pub(super) unsafe fn write_floats<T: QueryType>(values: Option<Vec<f64>>, out: *mut T) {
+    if let (Some(values), false) = (values, out.is_null()) {
+        for (i, v) in values.into_iter().enumerate() {
+            out.add(i).write_unaligned(T::from_float(v));
         }
-    })
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
-    get_into(pname, params, |v, i| v.to_bool(i) as GLboolean)
+/// Copies an answer of a fixed size as it is (glGetClipPlane's equation, glGetPolygonStipple's
+/// bytes).
+pub(super) unsafe fn write_array<T: Copy, const N: usize>(values: Option<[T; N]>, out: *mut T) {
+    if let (Some(values), false) = (values, out.is_null()) {
+        std::ptr::write_unaligned(out as *mut [T; N], values);
+    }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
-    get_into(pname, params, |v, i| v.to_int(i))
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
-    get_into(pname, params, |v, i| v.data[i] as f32)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
-    get_into(pname, params, |v, i| v.data[i])
+/// glGetPointerv: the pointer a client array was given.
+pub(super) unsafe fn write_pointer(ctx: &mut Context, pname: GLenum, out: *mut *mut GLvoid) {
+    match ctx.array_pointer_value(pname) {
+        None => ctx.record_error(GL_INVALID_ENUM),
+        Some(_) if out.is_null() => {}
+        Some(p) => out.write_unaligned(p as *mut GLvoid),
+    }
 }
 
 /// What glGetString answers. The version says 1.1 because that is the level glint aims at; the
@@ -52,10 +90,10 @@ const RENDERER: &[u8] = b"glint CPU rasterizer (OpenGL 1.1 subset: no texturing 
 const VERSION: &[u8] = b"1.1 glint 0.1.0\0";
 const EXTENSIONS: &[u8] = b"GL_WIN_phong_shading\0";
 
-#[no_mangle]
-pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
-    // With no current context GL has no strings to give (Mesa returns NULL too).
-    if !super::super::dispatch::has_context() {
+/// glGetString. With no current context GL has no strings to give (Mesa returns NULL too),
+/// and says nothing on stderr: loaders ask before they make a context.
+pub(super) fn get_string(name: GLenum) -> *const GLubyte {
+    if !has_context() {
         return std::ptr::null();
     }
     let s: &[u8] = match name {
@@ -64,27 +102,12 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
         GL_VERSION => VERSION,
         GL_EXTENSIONS => EXTENSIONS,
         _ => {
-            with_context(|c| c.record_error(GL_INVALID_ENUM));
+            with_context(|ctx| ctx.record_error(GL_INVALID_ENUM));
             return std::ptr::null();
         }
     };
-    if with_context(|c| c.refuse_inside_begin_end()) {
+    if with_context(|ctx| ctx.refuse_inside_begin_end()) {
         return std::ptr::null();
     }
     s.as_ptr()
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
-    with_context(|c| c.pixel_store(pname, param))
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
-    with_context(|c| c.pixel_store(pname, param.round() as GLint))
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, format: GLenum, ty: GLenum, pixels: *mut c_void) {
-    with_context(|c| c.read_pixels(x, y, width, height, format, ty, pixels))
 }
