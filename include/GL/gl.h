@@ -1730,6 +1730,9 @@ GLAPI void glLoadMatrixf(const GLfloat *m);
 
 GLAPI void glLoadName(GLuint name);
 
+/**
+ * GL defines it as glLoadMatrix of the transpose, and a list records it so.
+ */
 GLAPI void glLoadTransposeMatrixd(const GLdouble *m);
 
 GLAPI void glLoadTransposeMatrixdARB(const GLdouble *m);
