@@ -1,6 +1,7 @@
 //! Build script: names the library like the system's libGL, turns the API descriptions
 //! (src/abi/gl.api and src/glut/glut.api) into the exported functions, the display-list
-//! commands and the lookup tables, and writes the C headers from them. The format of a
+//! commands and the lookup tables, writes the C headers from them, and makes the table of enum
+//! names (from src/gl/enums.rs) that messages use. The format of a
 //! description is explained at the top of src/abi/gl.api; build/ holds the reader (api.rs),
 //! the Rust writer (rust_gen.rs) and the header writer (headers.rs).
 
@@ -53,6 +54,8 @@ fn generate(root: &Path, out_dir: &Path) -> Result<(), String> {
     write(&out_dir.join("glut_procs.rs"), &rust_gen::proc_table(&glut, GLUT_API, |_| true))?;
 
     let vocabulary = root.join("src/gl");
+    let enums = fs::read_to_string(vocabulary.join("enums.rs")).map_err(|e| format!("src/gl/enums.rs: {e}"))?;
+    write(&out_dir.join("enum_names.rs"), &rust_gen::enum_names(&enums, "src/gl/enums.rs")?)?;
     headers::write_header(&HeaderSpec {
         config: root.join("cbindgen-gl.toml"),
         output: root.join("include/GL/gl.h"),

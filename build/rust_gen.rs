@@ -231,3 +231,29 @@ pub fn proc_table(api: &Api, source: &str, select: impl Fn(&Entry) -> bool) -> S
     out
 }
 
+
+/// `static NAMES`: every `pub const GL_...: GLenum = value;` of src/gl/enums.rs as (value,
+/// name), sorted by value, names of one value in the file's order.
+pub fn enum_names(enums_rs: &str, source: &str) -> Result<String, String> {
+    let mut names: Vec<(u32, &str)> = Vec::new();
+    for (i, line) in enums_rs.lines().enumerate() {
+        let Some(rest) = line.strip_prefix("pub const ") else { continue };
+        let parsed = rest.split_once(": GLenum = ").and_then(|(name, value)| {
+            let value = value.strip_suffix(';')?;
+            let number = match value.strip_prefix("0x") {
+                Some(hex) => u32::from_str_radix(hex, 16).ok()?,
+                None => value.parse().ok()?,
+            };
+            Some((number, name))
+        });
+        names.push(parsed.ok_or_else(|| format!("{source}:{}: not `pub const GL_NAME: GLenum = value;`", i + 1))?);
+    }
+    names.sort_by_key(|&(value, _)| value);
+    let mut out = banner(source);
+    let _ = writeln!(out, "\nstatic NAMES: [(GLenum, &str); {}] = [", names.len());
+    for (value, name) in names {
+        let _ = writeln!(out, "    (0x{value:04X}, {name:?}),");
+    }
+    out.push_str("];\n");
+    Ok(out)
+}

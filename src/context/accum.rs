@@ -149,7 +149,7 @@ impl Context {
     }
 
     /// The glGet values of the accumulation state.
-    pub fn accum_get(&self, pname: GLenum) -> Option<Values> {
+    pub fn get_accum(&self, pname: GLenum) -> Option<Values> {
         Some(match pname {
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => Values::ints(&[ACCUM_BITS]),
             GL_ACCUM_CLEAR_VALUE => Values::normalized(&self.accum.clear_value.map(f64::from)),

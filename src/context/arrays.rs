@@ -439,7 +439,7 @@ impl Context {
     }
 
     /// The glGet values of the arrays' sizes, types and strides.
-    pub fn array_get(&self, pname: GLenum) -> Option<Values> {
+    pub fn get_arrays(&self, pname: GLenum) -> Option<Values> {
         let a = &self.arrays;
         let int = |v: i32| Some(Values::ints(&[v]));
         match pname {

@@ -201,7 +201,7 @@ impl Context {
     }
 
     /// The glGet values of the pixel transfer and zoom state.
-    pub fn pixel_transfer_get(&self, pname: GLenum) -> Option<Values> {
+    pub fn get_pixel_transfer(&self, pname: GLenum) -> Option<Values> {
         let t = &self.pixel_transfer;
         let f = |v: f32| Some(Values::floats(&[v]));
         match pname {

@@ -491,7 +491,7 @@ impl Context {
     }
 
     /// The glGet values of the evaluator state.
-    pub fn eval_get(&self, pname: GLenum) -> Option<Values> {
+    pub fn get_evaluators(&self, pname: GLenum) -> Option<Values> {
         let [g1, g2] = &self.evaluators.grids;
         Some(match pname {
             GL_MAP1_GRID_DOMAIN => Values::floats(&[g1.from[0], g1.to[0]]),

@@ -87,12 +87,12 @@ impl Context {
             .or_else(|| self.client_arrays.get(pname).map(on_off))
             .or_else(|| self.lighting.get(pname))
             .or_else(|| self.lists.get(pname))
-            .or_else(|| self.render_mode_get(pname))
-            .or_else(|| self.accum_get(pname))
-            .or_else(|| self.eval_get(pname))
-            .or_else(|| self.array_get(pname))
-            .or_else(|| self.raster_get(pname))
-            .or_else(|| self.pixel_transfer_get(pname))
+            .or_else(|| self.get_selection(pname))
+            .or_else(|| self.get_accum(pname))
+            .or_else(|| self.get_evaluators(pname))
+            .or_else(|| self.get_arrays(pname))
+            .or_else(|| self.get_raster_pos(pname))
+            .or_else(|| self.get_pixel_transfer(pname))
             .or_else(|| self.get_fog(pname))
             .or_else(|| self.get_fragment(pname));
         if delegated.is_some() {

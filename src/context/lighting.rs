@@ -375,10 +375,10 @@ mod tests {
             let mut c = context();
             let before = c.get_light(GL_LIGHT1, pname);
             c.light(GL_LIGHT1, pname, &[bad]);
-            assert_eq!(c.take_error(), GL_INVALID_VALUE, "pname 0x{pname:04X} value {bad}");
+            assert_eq!(c.take_error(), GL_INVALID_VALUE, "pname {} value {bad}", name(pname));
             assert_eq!(c.get_light(GL_LIGHT1, pname), before);
             c.light(GL_LIGHT1, pname, &[good]);
-            assert_eq!(c.take_error(), GL_NO_ERROR, "pname 0x{pname:04X} value {good}");
+            assert_eq!(c.take_error(), GL_NO_ERROR, "pname {} value {good}", name(pname));
         }
         assert_eq!(error_of(|c| c.material(GL_FRONT, GL_SHININESS, &[128.5])), GL_INVALID_VALUE);
         assert_eq!(error_of(|c| c.material(GL_BACK, GL_SHININESS, &[-1.0])), GL_INVALID_VALUE);

@@ -75,7 +75,7 @@ impl Context {
     }
 
     /// The glGet values of the raster position state.
-    pub fn raster_get(&self, pname: GLenum) -> Option<Values> {
+    pub fn get_raster_pos(&self, pname: GLenum) -> Option<Values> {
         let r = &self.raster;
         Some(match pname {
             GL_CURRENT_RASTER_POSITION => Values::floats(&r.window.to_array()),

@@ -366,7 +366,7 @@ impl Context {
     }
 
     /// The glGet values of the render-mode state.
-    pub fn render_mode_get(&self, pname: GLenum) -> Option<Values> {
+    pub fn get_selection(&self, pname: GLenum) -> Option<Values> {
         let modes = &self.render_modes;
         Some(match pname {
             GL_RENDER_MODE => Values::ints(&[modes.mode.to_gl() as i32]),
@@ -429,7 +429,7 @@ mod tests {
     fn name_stack_is_ignored_outside_selection_mode() {
         let mut c = Context::new(8, 8);
         c.push_name(3);
-        assert_eq!(c.render_mode_get(GL_NAME_STACK_DEPTH).map(|v| v.data[0]), Some(0.0));
+        assert_eq!(c.get_selection(GL_NAME_STACK_DEPTH).map(|v| v.data[0]), Some(0.0));
         assert_eq!(c.take_error(), GL_NO_ERROR);
     }
 

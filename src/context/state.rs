@@ -21,7 +21,7 @@ impl Context {
             return self.record_error(GL_INVALID_ENUM);
         }
         if on && !Caps::is_drawn(cap) {
-            report_once(&format!("capability 0x{cap:04X} is accepted but not drawn yet"));
+            report_once(&format!("capability {} is accepted but not drawn yet", crate::gl::enums::name(cap)));
         }
         if cap == GL_COLOR_MATERIAL {
             self.color_material_changed();
@@ -288,9 +288,9 @@ impl Context {
         *slot = mode;
     }
 
-    /// glDrawBuffer / glReadBuffer: every colour buffer name is accepted and remembered; glint
-    /// draws to and reads from its one colour buffer whatever the name.
-    pub fn select_buffer_name(&mut self, buffer: GLenum, for_drawing: bool) {
+    /// glDrawBuffer (`for_drawing`) / glReadBuffer: every colour buffer name is accepted and
+    /// remembered; glint draws to and reads from its one colour buffer whatever the name.
+    pub fn set_color_buffer(&mut self, buffer: GLenum, for_drawing: bool) {
         if self.refuse_inside_begin_end() {
             return;
         }

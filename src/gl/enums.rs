@@ -1,7 +1,11 @@
 //! The enum values of OpenGL 1.0 to 1.5 (facts of the specification), plus GL_WIN_phong_shading.
-//! cbindgen writes each one into `include/GL/gl.h` as a #define.
+//! cbindgen writes each one into `include/GL/gl.h` as a #define. For messages, [`name`] gives
+//! a value's name ("GL_TEXTURE_2D"), and [`name_as`] the name among those sharing a value that
+//! fits the kind of argument (see [`super::enum_names`]).
 
 use super::types::GLenum;
+
+pub use super::enum_names::{name, name_as, EnumKind, EnumName};
 
 pub const GL_FALSE: GLenum = 0;
 pub const GL_TRUE: GLenum = 1;

@@ -4,6 +4,7 @@
 
 pub mod convert;
 pub mod diag;
+pub mod enum_names;
 pub mod enums;
 pub mod types;
 
