@@ -104,20 +104,6 @@ pub fn glint_is_in_main_executable() -> bool {
     }
 }
 
-/// `name` among libglint's own exports, null when it has none (or glint is built into an
-/// executable, whose functions are not exported).
-pub fn own_symbol(name: &CStr) -> *mut c_void {
-    static OWN: std::sync::OnceLock<Option<Library>> = std::sync::OnceLock::new();
-    let own = OWN.get_or_init(|| {
-        if glint_is_in_main_executable() {
-            return None;
-        }
-        let (path, _) = object_of(own_symbol as *const c_void)?;
-        Library::already_loaded(&path)
-    });
-    own.as_ref().map_or(std::ptr::null_mut(), |library| library.symbol(name))
-}
-
 /// The file glint's own code was loaded from (libglint.so, or the executable it is built into).
 fn glint_file() -> Option<PathBuf> {
     if glint_is_in_main_executable() {

@@ -9,7 +9,8 @@ mod api;
 use api::{Api, SectionKind};
 use common::*;
 use std::collections::BTreeSet;
-use std::process::Command;
+use std::io::Write;
+use std::process::{Command, Stdio};
 
 fn described(file: &str) -> Api {
     let text = std::fs::read_to_string(repo().join(file)).expect("description");
@@ -62,6 +63,63 @@ fn exactly_the_described_glut_functions_are_exported() {
     let names = glut.entries.iter().map(|e| e.name.clone());
     let described: BTreeSet<String> = names.chain(FONTS.iter().map(|f| f.to_string())).collect();
     assert_eq!(differences(&described, &exported("glut")), (vec![], vec![]), "(described but not exported, exported but not described)");
+}
+
+/// What tests/c/proc_addresses.c prints for each name given on its stdin: the answers of
+/// glXGetProcAddress, glXGetProcAddressARB, OSMesaGetProcAddress and glutGetProcAddress, each
+/// `same` (the exported symbol), `null` or `other`, by name.
+fn proc_addresses(names: &[String]) -> Vec<(String, String)> {
+    let dir = scratch("exports-proc-addresses");
+    let program = dir.join("proc_addresses");
+    let mut build = Command::new(glint());
+    build.args(["cc", "-Wall", "-Werror"]).arg(repo().join("tests/c/proc_addresses.c")).arg("-o").arg(&program);
+    succeed(build.args(["-lGL", "-lglut", "-lOSMesa", "-ldl"]));
+    let mut run = Command::new(&program);
+    for variable in ["LD_LIBRARY_PATH", "LD_PRELOAD", "GLINT_BACKEND"] {
+        run.env_remove(variable);
+    }
+    let mut child = run.stdin(Stdio::piped()).stdout(Stdio::piped()).spawn().expect("run proc_addresses");
+    let mut input = child.stdin.take().expect("stdin");
+    input.write_all(names.iter().map(|n| format!("{n}\n")).collect::<String>().as_bytes()).expect("write names");
+    drop(input);
+    let out = child.wait_with_output().expect("proc_addresses output");
+    assert!(out.status.success(), "proc_addresses failed: {out:?}");
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    text.lines().filter_map(|l| l.split_once(' ')).map(|(name, answers)| (name.to_string(), answers.to_string())).collect()
+}
+
+#[test]
+fn every_declared_function_resolves_through_each_get_proc_address() {
+    let gl: Vec<String> = described("src/abi/gl.api").entries.into_iter().map(|e| e.name).collect();
+    let glut: Vec<String> = described("src/glut/glut.api").entries.into_iter().map(|e| e.name).collect();
+    let osmesa: Vec<String> = exported("OSMesa").into_iter().collect();
+    let unknown = ["", "glVertex3", "glVertex3fx", "glNotAFunction", "glutNotAFunction", "OSMesaNotAFunction", "glXNotAFunction"];
+    let unknown: Vec<String> = unknown.iter().chain(&FONTS).map(|s| s.to_string()).collect();
+    let expected = [
+        // Every GL table answers every gl* and glX* name, as Mesa's do.
+        (&gl, "glX=same glXARB=same osmesa=same glut=same"),
+        // GLUT's functions are GLUT's alone; so are OSMesa's.
+        (&glut, "glX=null glXARB=null osmesa=null glut=same"),
+        (&osmesa, "glX=null glXARB=null osmesa=same glut=null"),
+        // No table has a name glint does not export, nor the font handles, which are data.
+        (&unknown, "glX=null glXARB=null osmesa=null glut=null"),
+    ];
+    let names: Vec<String> = expected.iter().flat_map(|(names, _)| names.iter().cloned()).collect();
+    let answers = proc_addresses(&names);
+    assert_eq!(answers.len(), names.len() + 1, "one line a name, and one for NULL");
+    assert!(osmesa.len() >= 13 && gl.len() > 600 && glut.len() > 100, "{} {} {}", osmesa.len(), gl.len(), glut.len());
+    let mut wrong = Vec::new();
+    let mut lines = answers.iter();
+    for (names, answer) in expected {
+        for (name, (printed, got)) in names.iter().zip(lines.by_ref()) {
+            assert_eq!(name, printed);
+            if got != answer {
+                wrong.push(format!("{name:?}: {got}, not {answer}"));
+            }
+        }
+    }
+    assert_eq!(lines.next().map(|(_, got)| got.as_str()), Some("glX=null osmesa=null glut=null"), "NULL");
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
 
 /// The font handles, data symbols that glut.api (a list of functions) does not name.

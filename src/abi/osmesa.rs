@@ -700,8 +700,9 @@ fn osmesa_function(name: &[u8]) -> Option<*const c_void> {
     Some(address)
 }
 
-/// An OSMesa or GL entry point by name; NULL for a name glint does not export. Until the API
-/// description's lookup table is there, GL names are looked up among libglint's own exports.
+/// An OSMesa or GL entry point by name; NULL for a name glint does not export. GL names come
+/// from the table behind glXGetProcAddress, so that the two lookups always agree; glut* names
+/// are not in it, as Mesa's libOSMesa has no GLUT.
 ///
 /// # Safety
 /// `name` is null or a C string.
@@ -713,15 +714,9 @@ pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> *const c_v
         }
         // SAFETY: the caller's contract.
         let name = unsafe { CStr::from_ptr(name) };
-        let bytes = name.to_bytes();
-        if let Some(address) = osmesa_function(bytes) {
-            return address;
-        }
-        // Only GL functions, as Mesa's table has no others (glint's library also has glut*).
-        if !bytes.starts_with(b"gl") || bytes.starts_with(b"glut") {
-            return std::ptr::null();
-        }
-        crate::dynlib::own_symbol(name).cast_const()
+        osmesa_function(name.to_bytes())
+            .or_else(|| super::proc_address::lookup(name).map(|f| f as *const c_void))
+            .unwrap_or(std::ptr::null())
     })
 }
 

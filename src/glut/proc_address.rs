@@ -4,13 +4,8 @@
 
 use super::api::*;
 use super::enums::GLUTproc;
-use std::ffi::{c_char, c_void, CStr};
-
-/// A function's address. Function addresses never change and may be read from any thread.
-struct Proc(*const c_void);
-
-// SAFETY: an immutable address, never written through.
-unsafe impl Sync for Proc {}
+use crate::abi::proc_address::{self, Proc};
+use std::ffi::{c_char, CStr};
 
 include!(concat!(env!("OUT_DIR"), "/glut_procs.rs"));
 
@@ -20,10 +15,6 @@ pub unsafe fn lookup(name: *const c_char) -> GLUTproc {
     if name.is_null() {
         return None;
     }
-    let wanted = CStr::from_ptr(name).to_bytes();
-    match PROCS.binary_search_by(|(entry, _)| entry.as_bytes().cmp(wanted)) {
-        // SAFETY: the address of an exported `extern "C"` function, cast back by the caller.
-        Ok(i) => Some(std::mem::transmute::<*const c_void, unsafe extern "C" fn()>(PROCS[i].1 .0)),
-        Err(_) => crate::abi::proc_address::address_of(name),
-    }
+    let name = CStr::from_ptr(name);
+    proc_address::find(&PROCS, name).or_else(|| proc_address::lookup(name))
 }
