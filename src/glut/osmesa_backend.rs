@@ -24,6 +24,11 @@ impl OsmesaBackend {
 impl Backend for OsmesaBackend {
     fn create_context(&mut self, width: u32, height: u32) -> Result<Box<dyn WindowContext>, String> {
         let context = self.mesa.create_context(OSMESA_RGBA, DEPTH_BITS, STENCIL_BITS, ACCUM_BITS)?;
+        // Mesa registers exit handlers of its own when its first context is made, and they tear
+        // down its screen. Exit handlers run last-registered first, so the frame is captured at
+        // exit only if glint's handler is registered again after Mesa's (it writes once).
+        // SAFETY: atexit with a plain extern "C" function.
+        unsafe { libc::atexit(super::mainloop::write_output_at_exit) };
         let mut window = OsmesaWindow { mesa: self.mesa, context, buffer: Vec::new(), size: (0, 0) };
         window.resize(width, height)?;
         Ok(Box::new(window))
