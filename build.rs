@@ -46,6 +46,7 @@ fn generate(root: &Path, out_dir: &Path) -> Result<(), String> {
     write(&gl_entry_points, &(rust_gen::entry_points(&gl, GL_API, |e| !is_glx(e))? + &pfn_types))?;
     write(&out_dir.join("glx_entry_points.rs"), &rust_gen::entry_points(&gl, GL_API, is_glx)?)?;
     write(&out_dir.join("gl_procs.rs"), &rust_gen::proc_table(&gl, GL_API, |_| true))?;
+    write(&out_dir.join("gl_stub_calls.rs"), &rust_gen::stub_calls(&gl, GL_API))?;
     write(&out_dir.join("commands.rs"), &rust_gen::commands(&gl, GL_API))?;
 
     let glut = read_api(root, GLUT_API)?;

@@ -70,8 +70,10 @@ pub enum How {
     /// Calls another entry point: with `args`, or with its own arguments (converted with `as`
     /// where the types differ).
     Forward { target: String, args: Option<String> },
-    /// Not implemented yet.
+    /// Not implemented yet: refused with GL_INVALID_OPERATION.
     Stub,
+    /// Not implemented yet, and GL records no error for it: nothing glint draws would change.
+    Ignored,
 }
 
 /// A `command Name { field: Type, ... } => method(args) [fast method(args)]` line.
@@ -108,13 +110,17 @@ impl Api {
         &self.sections[entry.section]
     }
 
-    /// Whether calling `entry` ends in a stub (itself, or the entry point it forwards to).
-    pub fn is_stub(&self, entry: &Entry) -> bool {
+    /// What calling `entry` ends in: its own `how`, or that of the entry point it forwards to.
+    pub fn final_how<'a>(&'a self, entry: &'a Entry) -> &'a How {
         match &entry.how {
-            How::Stub => true,
-            How::Forward { target, .. } => self.entry(target).is_some_and(|t| t.how == How::Stub),
-            _ => false,
+            How::Forward { target, .. } => self.entry(target).map_or(&entry.how, |t| &t.how),
+            how => how,
         }
+    }
+
+    /// Whether calling `entry` ends in a stub (`stub` or `ignored`, itself or where it forwards).
+    pub fn is_stub(&self, entry: &Entry) -> bool {
+        matches!(self.final_how(entry), How::Stub | How::Ignored)
     }
 }
 
@@ -232,8 +238,10 @@ fn parse_entry(code: &str, doc: Option<String>, section: usize, line: usize) -> 
 }
 
 fn parse_how(how: &str) -> Result<How, String> {
-    if how == "stub" {
-        return Ok(How::Stub);
+    match how {
+        "stub" => return Ok(How::Stub),
+        "ignored" => return Ok(How::Ignored),
+        _ => {}
     }
     // `glOther` or `glOther(args)`: forwarding to another entry point (checked to exist later).
     let head_len = how.find(|c: char| !(c.is_alphanumeric() || c == '_')).unwrap_or(how.len());
@@ -397,7 +405,7 @@ fn check(api: &Api) -> Result<(), String> {
                     return Err(at(format!("forwards to {target}, which forwards again; name the last one")));
                 }
             }
-            How::Run(_) | How::Stub => {}
+            How::Run(_) | How::Stub | How::Ignored => {}
         }
     }
     Ok(())

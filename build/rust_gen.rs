@@ -29,7 +29,8 @@ fn entry_point(api: &Api, entry: &Entry) -> Result<String, String> {
     let body = match &entry.how {
         How::Run(expression) => guarded_expression(entry, expression),
         How::Forward { target, args } => forward(api, entry, target, args.as_deref())?,
-        How::Stub => stub(entry),
+        How::Stub => stub(entry, "not_implemented"),
+        How::Ignored => stub(entry, "ignored"),
         How::Record { command, fields } => {
             let decl = api.command(command).ok_or_else(|| format!("no command {command}"))?;
             match &decl.fast {
@@ -150,12 +151,30 @@ fn forward(api: &Api, entry: &Entry, target: &str, args: Option<&str>) -> Result
     })
 }
 
-/// Not implemented yet: `not_implemented` (of the including module) says so and returns 0.
-fn stub(entry: &Entry) -> String {
+/// Not implemented yet: `handler` (`not_implemented` or `ignored`, of the including module)
+/// says so, records its error and returns 0.
+fn stub(entry: &Entry, handler: &str) -> String {
     match null_of(entry.ret.as_deref()) {
-        Some(null) => format!("not_implemented::<()>({:?});\n{null}", entry.name),
-        None => format!("not_implemented({:?})", entry.name),
+        Some(null) => format!("{handler}::<()>({:?});\n{null}", entry.name),
+        None => format!("{handler}({:?})", entry.name),
     }
+}
+
+/// `STUB_CALLS`, for the including module's tests: every entry that ends in a stub, as a call
+/// with zero arguments (NULL pointers: a stub reads none), with whether it must record
+/// GL_INVALID_OPERATION (`stub`) or no error (`ignored`).
+pub fn stub_calls(api: &Api, source: &str) -> String {
+    let mut out = banner(source);
+    out.push_str("\n// SAFETY (of every call): each parameter is a number, an enum or a pointer, for which\n");
+    out.push_str("// all-zero bits are a valid value, and a stub reads no pointer.\n");
+    out.push_str("#[allow(unused_unsafe)]\nconst STUB_CALLS: &[(&str, fn(), bool)] = &[\n");
+    for entry in api.entries.iter().filter(|e| api.is_stub(e)) {
+        let zeros = vec!["std::mem::zeroed()"; entry.params.len()].join(", ");
+        let refused = *api.final_how(entry) == How::Stub;
+        let _ = writeln!(out, "    ({:?}, || {{ let _ = unsafe {{ {}({zeros}) }}; }}, {refused}),", entry.name, entry.name);
+    }
+    out.push_str("];\n");
+    out
 }
 
 /// `text` in lines of at most `width` characters (a longer word gets a line of its own).

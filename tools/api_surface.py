@@ -22,10 +22,11 @@ def counted_functions():
 
 
 def stubbed():
-    names = set()
+    """The stubbed functions, each with its kind: `stub` (refused with an error) or `ignored`."""
+    kinds = {}
     for f in DESCRIPTIONS:
-        names |= set(re.findall(r"^(gl\w+)\(.*\) = stub\b", f.read_text(), flags=re.M))
-    return names
+        kinds.update(re.findall(r"^(gl\w+)\(.*\)(?: -> \w+)? = (stub|ignored)\b", f.read_text(), flags=re.M))
+    return kinds
 
 
 def program_text(source):
@@ -46,6 +47,8 @@ def status(name, stubs):
     shown = ", ".join(tests[:3]) + (f" (+{len(tests) - 3})" if len(tests) > 3 else "")
     if name in stubs:
         why = "texturing is a later issue" if TEXTURING.search(name) else "not implemented yet"
+        if stubs[name] == "ignored":
+            return "missing", f"{why}: exported, ignored without an error (it changes nothing glint draws), said once on stderr"
         return "missing", f"{why}: exported, records GL_INVALID_OPERATION and says so once on stderr"
     if name.startswith("glu") and not name.startswith("glut"):
         if TEXTURING.search(name):

@@ -40,6 +40,13 @@ fn not_implemented<R: Default>(name: &str) -> R {
     R::default()
 }
 
+/// What every `ignored` line of gl.api does: says once that the call is missing, and records
+/// no error, as GL records none for it and carrying it out would change nothing glint draws.
+fn ignored<R: Default>(name: &str) -> R {
+    report_once(&format!("{name} is not implemented yet; ignored"));
+    R::default()
+}
+
 /// The way of a per-vertex call that its fast path does not take (a list being compiled, a
 /// full batch, no batch, no context, a call in flight): out of line, so that the fast path
 /// saves no registers for it.
@@ -47,4 +54,30 @@ fn not_implemented<R: Default>(name: &str) -> R {
 #[inline(never)]
 fn submit_slowly(command: Command) {
     with_context(|ctx| ctx.submit(command))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::abi::dispatch::make_current;
+    use crate::context::Context;
+
+    include!(concat!(env!("OUT_DIR"), "/gl_stub_calls.rs"));
+
+    #[test]
+    fn every_stub_records_the_error_its_line_says_and_nothing_else() {
+        make_current(Some(Context::new(4, 4)));
+        assert!(STUB_CALLS.len() > 150, "only {} stubs", STUB_CALLS.len());
+        let mut wrong = Vec::new();
+        for &(name, call, refused) in STUB_CALLS {
+            call();
+            let expected = if refused { GL_INVALID_OPERATION } else { GL_NO_ERROR };
+            let recorded = glGetError();
+            if recorded != expected || glGetError() != GL_NO_ERROR {
+                wrong.push(format!("{name}: {recorded:#x}, not {expected:#x}"));
+            }
+        }
+        make_current(None);
+        assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    }
 }
