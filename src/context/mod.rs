@@ -28,6 +28,7 @@ use crate::gl::types::GLenum;
 use crate::raster::{DepthFunc, FragmentOps, Framebuffer, PixelRect, Rasterizer};
 use crate::vertex::assemble::Mode;
 use crate::vertex::draw::{CullFace, DrawState, PrimitiveStages, ShadeModel, ViewportTransform};
+use crate::vertex::fragment::{FragmentPrograms, FragmentStages};
 use crate::vertex::layout::MAX_TEXTURE_SETS;
 use crate::vertex::lighting::{LightingPlan, LightingState};
 use crate::vertex::normals::NormalTransform;
@@ -180,6 +181,8 @@ pub struct Context {
     spare_vertices: Vec<ObjectVertex>,
     clip_vertices: ClipVertices,
     plans: Option<Plans>,
+    /// The last fragment stages planned and their programs (kept across state changes).
+    fragment_programs: Option<(FragmentStages, FragmentPrograms)>,
     pub framebuffer: Framebuffer,
     rasterizer: Rasterizer,
     stages: PrimitiveStages,
@@ -216,6 +219,7 @@ impl Context {
             spare_vertices: Vec::new(),
             clip_vertices: ClipVertices::default(),
             plans: None,
+            fragment_programs: None,
             framebuffer: Framebuffer::new(width, height),
             rasterizer: Rasterizer::new(),
             stages: PrimitiveStages::default(),
@@ -267,7 +271,7 @@ impl Context {
         self.framebuffer.resize(width, height);
     }
 
-    fn build_plans(&self) -> Plans {
+    fn build_plans(&mut self) -> Plans {
         let modelview = *self.matrices.modelview.top();
         let projection = *self.matrices.projection.top();
         let lighting = self.caps.is_on(GL_LIGHTING);
@@ -280,11 +284,8 @@ impl Context {
         let normals = NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL));
         let extra = ExtraOutputs { texture_sets: self.texture_sets(), fog: self.fog_enabled() };
         let vertex = VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra);
-        let pixel_lighting = match &vertex.color {
-            ColorStage::PerPixel(plan) => Some(plan.clone()),
-            _ => None,
-        };
         let layout = vertex.layout;
+        let programs = self.fragment_programs(FragmentStages::new(&vertex.color, &layout));
         let ops = self.fragment_ops(layout.fog);
         let draw = DrawState {
             polygon_ops: FragmentOps { polygon_stipple: self.polygon_stipple_pattern(), ..ops },
@@ -296,7 +297,7 @@ impl Context {
             ops,
             line_width: self.state.line_width,
             point_size: self.state.point_size,
-            pixel_lighting,
+            programs,
             user_clip: self.user_clip_planes(),
             polygon_modes: self.polygon_modes(),
             offset: self.polygon_offset_stage(),
@@ -316,6 +317,19 @@ impl Context {
     fn texture_matrices(&self) -> [Option<glam::Mat4>; MAX_TEXTURE_SETS] {
         let unit0 = *self.matrices.texture.top();
         std::array::from_fn(|unit| (unit == 0 && unit0 != glam::Mat4::IDENTITY).then_some(unit0))
+    }
+
+    /// The programs of `stages`: the last plan's when its stages were the same, so that a state
+    /// change that keeps the fragment stages keeps the framebuffer states made for them.
+    fn fragment_programs(&mut self, stages: FragmentStages) -> FragmentPrograms {
+        if let Some((last, programs)) = &self.fragment_programs {
+            if *last == stages {
+                return programs.clone();
+            }
+        }
+        let programs = stages.programs();
+        self.fragment_programs = Some((stages, programs.clone()));
+        programs
     }
 
     fn viewport_transform(&self) -> ViewportTransform {

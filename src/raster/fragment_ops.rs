@@ -7,6 +7,7 @@
 //! f32 on colours clamped to [0, 1], with the destination read back as `byte * (1/255)`, and
 //! the logical operation on colours converted to bytes.
 
+use super::fragments::{Fragments, Place};
 use super::plane::{planes_read, FragmentSink, Interpolants};
 use super::{channel_to_u8, fragment_depth_to_u24, DepthFunc, FragmentOps, FragmentShader, MAX_VARYINGS};
 
@@ -242,7 +243,8 @@ pub(crate) fn span_with_ops<S: FragmentShader>(sink: &mut FragmentSink<S>, inter
         *t = p.row_term(quad_y);
     }
     let ops = *sink.ops;
-    let mut values = [0.0f32; MAX_VARYINGS];
+    // One lane: the shader sees one fragment at a time here.
+    let mut values = [[0.0f32; 1]; MAX_VARYINGS];
     for x in x0..x1 {
         if let Some(pattern) = &ops.polygon_stipple {
             if !stipple_passes(pattern, x, window_y) {
@@ -252,16 +254,19 @@ pub(crate) fn span_with_ops<S: FragmentShader>(sink: &mut FragmentSink<S>, inter
         if interp.perspective {
             let w = interp.w.at(x, w_row, bottom);
             for i in (0..n).filter(|&i| reads(i)) {
-                values[i] = interp.varyings[i].at(x, varying_rows[i], bottom) / w;
+                values[i] = [interp.varyings[i].at(x, varying_rows[i], bottom) / w];
             }
         } else {
             for i in (0..n).filter(|&i| reads(i)) {
-                values[i] = interp.varyings[i].at(x, varying_rows[i], bottom);
+                values[i] = [interp.varyings[i].at(x, varying_rows[i], bottom)];
             }
         }
-        let mut rgba = sink.shader.shade(&values);
+        let mut lanes = [[0.0f32; 1]; 4];
+        let fragment = Fragments::for_shader::<S>(n, Place::Row { x, row }, Some(interp), sink.target.height);
+        sink.shader.shade::<1>(&values, &fragment, &mut lanes);
+        let mut rgba = lanes.map(|[c]| c);
         if let Some(fog) = &ops.fog {
-            rgba = fog.apply(rgba, values[fog.coord_varying.min(MAX_VARYINGS - 1)]);
+            rgba = fog.apply(rgba, values[fog.coord_varying.min(MAX_VARYINGS - 1)][0]);
         }
         if let Some((func, reference)) = ops.alpha_test {
             if !compare_alpha(func, rgba[3], reference) {

@@ -9,6 +9,7 @@ mod clear;
 mod deferred;
 mod fragment_ops;
 mod fragment_queue;
+mod fragments;
 mod framebuffer;
 mod line;
 mod pixels;
@@ -28,6 +29,7 @@ mod tests;
 
 pub use deferred::{BandJob, MeshTriangle, RasterState, ShaderProgram, StateId, BAND_ROWS, MESH_VERTICES};
 pub use fragment_ops::{BlendEquation, BlendFactor, BlendState, FogMode, FogState, LogicOp, StencilOp, StencilState, StipplePattern};
+pub use fragments::Fragments;
 pub use framebuffer::Framebuffer;
 pub use presented::PresentedFrame;
 pub use line_stipple::{LineStipple, StippleCounter};
@@ -177,18 +179,18 @@ pub struct Primitive<'a> {
     pub ops: &'a FragmentOps,
 }
 
-/// Computes a fragment's RGBA colour from its interpolated varyings. Colours outside [0, 1] are
-/// clamped by the rasterizer before conversion to 8 bits.
+/// The fragment stage: computes fragments' RGBA colours from their interpolated varyings and,
+/// for shaders that ask, where they are and their quads' derivatives ([`Fragments`]). Colours outside [0, 1] are clamped by the rasterizer before conversion to 8
+/// bits.
 pub trait FragmentShader {
     /// How many varyings the shader reads, when that is fixed (0: the primitive's count). The
     /// fast span path then interpolates exactly these, in loops of constant length. A shader
     /// that sets it is only given primitives that carry at least that many varyings.
     const READS: usize = 0;
 
-    /// A smaller set of varyings (bit `i` for varying `i`) that [`FragmentShader::shade_lanes`]
-    /// of some of the shader's instances reads, those for which
-    /// [`FragmentShader::reads_fewer`] says so: for them the fast span path interpolates only
-    /// these and leaves the others zero.
+    /// A smaller set of varyings (bit `i` for varying `i`) that [`FragmentShader::shade`] of
+    /// some of the shader's instances reads, those for which [`FragmentShader::reads_fewer`]
+    /// says so: for them the fast span path interpolates only these and leaves the others zero.
     const FEWER_READS: u64 = !0;
 
     /// Whether the shader is costly enough per fragment (per-pixel lighting) that the span
@@ -197,30 +199,27 @@ pub trait FragmentShader {
     /// every group a primitive touches. Such a shader must set [`FragmentShader::READS`].
     const QUEUED: bool = false;
 
-    fn shade(&self, varyings: &[f32; MAX_VARYINGS]) -> [f32; 4];
+    /// Whether [`FragmentShader::shade`] reads its fragments' window positions
+    /// ([`Fragments::window_position`]), not their varyings alone: then a primitive whose
+    /// varyings are constant is still shaded fragment by fragment.
+    const READS_POSITION: bool = false;
+
+    /// Whether [`FragmentShader::shade`] reads its fragments' derivatives
+    /// ([`Fragments::derivatives`]): such a shader is not queued (a queued fragment's quad is
+    /// gone), and a primitive whose varyings are constant is still shaded fragment by fragment.
+    const READS_DERIVATIVES: bool = false;
+
+    /// Shades `L` fragments: `varyings[i][k]` is varying `i` of fragment `k`,
+    /// perspective-correct (see [`Fragments::count`] for which are set), and `rgba[c][k]`
+    /// receives its channel `c`. Each lane's colour depends on that fragment alone, so that
+    /// groups of 8, of 4 or a single fragment give the same bits (shaders that are plain
+    /// arithmetic on the lanes become SIMD).
+    fn shade<const L: usize>(&self, varyings: &[Lanes<L>; MAX_VARYINGS], fragments: &Fragments<L>, rgba: &mut [Lanes<L>; 4]);
 
     /// Whether this shader reads only [`FragmentShader::FEWER_READS`].
     #[inline(always)]
     fn reads_fewer(&self) -> bool {
         false
-    }
-
-    /// Shades `L` fragments at once: `varyings[i][k]` is varying `i` of fragment `k`
-    /// (only the first `count` varyings are set) and `rgba[c][k]` receives its channel `c`.
-    /// Shaders that are plain arithmetic on the varyings override this so that the lanes
-    /// become SIMD; the result must equal calling [`FragmentShader::shade`] per fragment.
-    #[inline(always)]
-    fn shade_lanes<const L: usize>(&self, varyings: &[Lanes<L>; MAX_VARYINGS], count: usize, rgba: &mut [Lanes<L>; 4]) {
-        for k in 0..L {
-            let mut one = [0.0; MAX_VARYINGS];
-            for (v, lanes) in one.iter_mut().zip(varyings.iter()).take(count) {
-                *v = lanes[k];
-            }
-            let c = self.shade(&one);
-            for (channel, value) in rgba.iter_mut().zip(c) {
-                channel[k] = value;
-            }
-        }
     }
 }
 
@@ -231,14 +230,9 @@ pub struct ColorShader;
 impl FragmentShader for ColorShader {
     const READS: usize = 4;
 
-    #[inline]
-    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
-        [v[0], v[1], v[2], v[3]]
-    }
-
     #[inline(always)]
-    fn shade_lanes<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], _count: usize, rgba: &mut [Lanes<L>; 4]) {
-        rgba.copy_from_slice(&v[..4]);
+    fn shade<const L: usize>(&self, varyings: &[Lanes<L>; MAX_VARYINGS], _: &Fragments<L>, rgba: &mut [Lanes<L>; 4]) {
+        rgba.copy_from_slice(&varyings[..4]);
     }
 }
 

@@ -13,6 +13,7 @@
 
 use super::simd;
 use super::fragment_queue::{BlockShader, FragmentQueue, BLOCK};
+use super::fragments::{Fragments, Place};
 use super::{DepthFunc, FragmentOps, FragmentShader, Framebuffer, DEPTH_MAX, MAX_VARYINGS};
 
 /// `a(x, y) = a0 + dadx * x + dady * y`, with `a0` the value at the centre of pixel (0, 0).
@@ -724,7 +725,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[inline(always)]
     fn quad_row_lanes<const TEST: u8, const FLAT: bool, const C: usize, const L: usize>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, top_row: i32, top: RowSpan, bottom: RowSpan) {
         debug_assert!(L == 2 * C && top_row & 1 == 0);
-        let rows = RowTerms { quad_y: top_row as f32, prim };
+        let rows = RowTerms { quad_y: top_row as f32, prim, height: self.target.height };
         // Framebuffer rows run up and raster rows down, so the bottom row starts a row's width
         // before the top one in memory: it is in the target when the top one is and does not
         // start at index 0.
@@ -765,7 +766,8 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                     }
                 }
             }
-            if shade_lanes::<S, TEST, FLAT, L, true>(self.shader, interp, at, &rows, live, &mut depth, &mut color, (&mut self.queue, queued_pixel)) {
+            let place = Place::QuadRow { x, top_row };
+            if shade_group::<S, TEST, FLAT, L, true>(self.shader, interp, at, place, &rows, live, &mut depth, &mut color, (&mut self.queue, queued_pixel)) {
                 if whole {
                     for (half, &start) in starts.iter().enumerate() {
                         let (d, c) = self.target.group::<C>(start + x as usize);
@@ -850,7 +852,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     #[inline(always)]
     fn span_lanes<const TEST: u8, const FLAT: bool, const BOTTOM: bool, const L: usize, const FRESH: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, row: i32, x0: i32, x1: i32) {
         let quad_y = (row & !1) as f32;
-        let rows = RowTerms { quad_y, prim };
+        let rows = RowTerms { quad_y, prim, height: self.target.height };
         let row_start = self.target.row_start(row);
         if !self.target.holds_row(row_start) {
             return;
@@ -870,11 +872,12 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             }
             let quad_x = quad_x_lanes(x);
             let at = |plane: &Plane| plane.lanes_at::<BOTTOM, L>(x, &quad_x, plane.row_term(rows.quad_y));
+            let place = Place::Row { x, row };
             if x as usize + L <= self.target.width {
                 // The whole group is in the row: masked-off pixels are loaded and stored back
                 // unchanged (they are in the same row, so no other thread owns them).
                 let (depth, color) = self.target.group::<L>(idx);
-                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, depth, color, (&mut self.queue, queued_pixel));
+                shade_group::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, place, &rows, live, depth, color, (&mut self.queue, queued_pixel));
             } else {
                 let mut depth = [0; L];
                 let mut color = [[0; 4]; L];
@@ -884,7 +887,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
                         color[k] = self.target.color[idx + k];
                     }
                 }
-                shade_lanes::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, &rows, live, &mut depth, &mut color, (&mut self.queue, queued_pixel));
+                shade_group::<S, TEST, FLAT, L, FRESH>(self.shader, interp, at, place, &rows, live, &mut depth, &mut color, (&mut self.queue, queued_pixel));
                 for k in first..end {
                     self.target.depth[idx + k] = depth[k];
                     if !queued::<S, FLAT>() {
@@ -975,7 +978,8 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     fn shade_blocks_reading<const L: usize>(&mut self, partial: bool, read: u64) {
         let write = PrimitiveTerms::writes_of(self.ops).color_write;
         let n = S::READS.min(MAX_VARYINGS);
-        let mut blocks = ShadeBlocks::<S, L> { shader: self.shader, color: &mut *self.target.color, write, varyings_read: n };
+        let (width, first_row, height) = (self.target.width, self.target.first_row, self.target.height);
+        let mut blocks = ShadeBlocks::<S, L> { shader: self.shader, color: &mut *self.target.color, write, varyings_read: n, width, first_row, height };
         self.queue.shade(partial, n, read, &mut blocks);
     }
 }
@@ -987,6 +991,11 @@ struct ShadeBlocks<'s, S: FragmentShader, const L: usize> {
     color: &'s mut [[u8; 4]],
     write: u32,
     varyings_read: usize,
+    /// Where the target's pixels are (for the fragments' window positions): its width, its
+    /// first row and the framebuffer's height.
+    width: usize,
+    first_row: usize,
+    height: usize,
 }
 
 impl<S: FragmentShader, const L: usize> BlockShader for ShadeBlocks<'_, S, L> {
@@ -994,11 +1003,14 @@ impl<S: FragmentShader, const L: usize> BlockShader for ShadeBlocks<'_, S, L> {
     fn shade(&mut self, varyings: &[Lanes<BLOCK>; MAX_VARYINGS], pixels: &[u32; BLOCK], count: usize) {
         for part in 0..BLOCK / L {
             let mut rgba = [[0.0f32; L]; 4];
+            let place = Place::Pixels { pixels: std::array::from_fn(|k| pixels[part * L + k]), width: self.width, first_row: self.first_row };
+            let (shader, read, height) = (self.shader, self.varyings_read, self.height);
+            let shade = |varyings: &[Lanes<L>; MAX_VARYINGS], rgba: &mut [Lanes<L>; 4]| shader.shade::<L>(varyings, &Fragments::for_shader::<S>(read, place, None, height), rgba);
             if L == BLOCK {
-                self.shader.shade_lanes::<L>(same_lanes(varyings), self.varyings_read, &mut rgba);
+                shade(same_lanes(varyings), &mut rgba);
             } else {
                 let varyings = varyings.map(|v| std::array::from_fn(|k| v[part * L + k]));
-                self.shader.shade_lanes::<L>(&varyings, self.varyings_read, &mut rgba);
+                shade(&varyings, &mut rgba);
             }
             let packed = packed_colors(&rgba);
             let pixels = &pixels[part * L..];
@@ -1058,13 +1070,14 @@ pub(crate) fn planes_read<S: FragmentShader>(shader: &S, ops: &FragmentOps) -> u
 }
 
 /// Depth tests, shades and writes the lanes whose `live` mask is set; `at` gives a plane's
-/// values at the lanes (whichever pixels they are).
+/// values at the lanes, which are the pixels of `place`.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usize, const FRESH: bool>(
+fn shade_group<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usize, const FRESH: bool>(
     shader: &S,
     interp: &Interpolants,
     at: impl Fn(&Plane) -> Lanes<L>,
+    place: Place<L>,
     rows: &RowTerms,
     live: [u32; L],
     depth: &mut [u32; L],
@@ -1101,7 +1114,7 @@ fn shade_lanes<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usi
         queue_fragments(shader, interp, &at, &pass, queue, pixel);
         return true;
     }
-    let packed = if FLAT { [rows.prim.flat_color.unwrap_or(0); L] } else { shaded_colors::<S, L>(shader, interp, &at) };
+    let packed = if FLAT { [rows.prim.flat_color.unwrap_or(0); L] } else { shaded_colors::<S, L>(shader, interp, &at, place, rows.height) };
     let write = rows.prim.color_write;
     for k in 0..L {
         let new = packed[k];
@@ -1130,9 +1143,10 @@ fn reread<T>(r: &T) -> &T {
     unsafe { &*p }
 }
 
-/// The packed colours the shader gives the lanes (whose plane values `at` gives).
+/// The packed colours the shader gives the lanes (whose plane values `at` gives), the pixels of
+/// `place` in a framebuffer `height` rows high.
 #[inline(always)]
-fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>) -> [u32; L] {
+fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpolants, at: &impl Fn(&Plane) -> Lanes<L>, place: Place<L>, height: usize) -> [u32; L] {
     let n = varyings_read::<S>(interp);
     // Varyings past `n`, and those the shader does not read, stay zero. Declared here, per
     // group, so that the compiler sees every use: with a shader's fixed count the array
@@ -1146,7 +1160,7 @@ fn shaded_colors<S: FragmentShader, const L: usize>(shader: &S, interp: &Interpo
         interpolate_varyings(&mut values, interp, at, n, !0)
     }
     let mut rgba = [[0.0f32; L]; 4];
-    shader.shade_lanes::<L>(&values, n, &mut rgba);
+    shader.shade::<L>(&values, &Fragments::for_shader::<S>(n, place, Some(interp), height), &mut rgba);
     packed_colors(&rgba)
 }
 
@@ -1166,7 +1180,7 @@ const fn queued<S: FragmentShader, const FLAT: bool>() -> bool {
     S::QUEUED && !FLAT
 }
 
-/// Queues the lanes that `pass` (see [`shade_lanes`]), with the varyings the shader reads,
+/// Queues the lanes that `pass` (see [`shade_group`]), with the varyings the shader reads,
 /// interpolated as [`shaded_colors`] does.
 #[inline(always)]
 fn queue_fragments<S: FragmentShader, const L: usize>(
@@ -1178,6 +1192,7 @@ fn queue_fragments<S: FragmentShader, const L: usize>(
     pixel: impl Fn(usize) -> u32,
 ) {
     const { assert!(!S::QUEUED || S::READS > 0, "a queued shader reads a fixed count of varyings") };
+    const { assert!(!S::QUEUED || !S::READS_DERIVATIVES, "a queued fragment's quad is gone") };
     let n = varyings_read::<S>(interp);
     let mut values = [[0.0f32; L]; MAX_VARYINGS];
     if reads_fewer(shader) {
@@ -1245,7 +1260,7 @@ impl PrimitiveTerms {
 fn flat_color<S: FragmentShader>(shader: &S, interp: &Interpolants) -> Option<u32> {
     let n = varyings_read::<S>(interp);
     let constant = |p: &Plane| p.dadx.to_bits() == 0 && p.dady.to_bits() == 0;
-    if interp.perspective || !interp.varyings[..n].iter().all(constant) {
+    if S::READS_POSITION || S::READS_DERIVATIVES || interp.perspective || !interp.varyings[..n].iter().all(constant) {
         return None;
     }
     #[cfg(test)]
@@ -1257,7 +1272,9 @@ fn flat_color<S: FragmentShader>(shader: &S, interp: &Interpolants) -> Option<u3
         *lanes = [(plane.a0 + 0.0) + 0.0; LANES];
     }
     let mut rgba = [[0.0f32; LANES]; 4];
-    shader.shade_lanes::<LANES>(&values, n, &mut rgba);
+    // Nothing here reads the place (see above): any will do.
+    let fragments = Fragments::new(n, Place::Row { x: 0, row: 0 }, None, 1);
+    shader.shade::<LANES>(&values, &fragments, &mut rgba);
     Some(packed_colors(&rgba)[0])
 }
 
@@ -1267,6 +1284,8 @@ struct RowTerms {
     /// (computed where it is used: the compiler keeps it out of the loop over long spans).
     quad_y: f32,
     prim: PrimitiveTerms,
+    /// The framebuffer's rows (for the fragments' window positions).
+    height: usize,
 }
 
 #[cfg(test)]

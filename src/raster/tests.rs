@@ -502,8 +502,11 @@ impl<const Q: bool> FragmentShader for Mixing<Q> {
     const READS: usize = 4;
     const QUEUED: bool = Q;
 
-    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
-        [v[0] * v[1] + v[2], (v[1] - v[3]).abs().sqrt(), 1.0 / (1.0 + v[2] * v[0]), v[3]]
+    fn shade<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], _: &Fragments<L>, rgba: &mut [Lanes<L>; 4]) {
+        for k in 0..L {
+            let mixed = [v[0][k] * v[1][k] + v[2][k], (v[1][k] - v[3][k]).abs().sqrt(), 1.0 / (1.0 + v[2][k] * v[0][k]), v[3][k]];
+            (0..4).for_each(|c| rgba[c][k] = mixed[c]);
+        }
     }
 }
 

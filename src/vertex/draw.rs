@@ -9,12 +9,12 @@ use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
 use super::user_clip::UserPlanes;
 use super::window::outcodes_and_window;
 use super::layout::VaryingLayout;
-use super::lighting::{LightingPlan, PixelLightingShader};
+use super::fragment::FragmentPrograms;
 use super::meshes::GatheredMesh;
 use super::ClipVertex;
 use crate::raster::{
-    copy_varyings, ColorShader, FragmentOps, FragmentShader, Framebuffer, Lanes, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram,
-    Shading, StateId, StippleCounter, MAX_VARYINGS,
+    copy_varyings, FragmentOps, Framebuffer, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading, StateId,
+    StippleCounter,
 };
 use glam::{Vec3, Vec4};
 use std::sync::Arc;
@@ -118,8 +118,8 @@ pub struct DrawState {
     pub polygon_ops: FragmentOps,
     pub line_width: f32,
     pub point_size: f32,
-    /// The lighting evaluated per pixel, for GL_PHONG_WIN.
-    pub pixel_lighting: Option<LightingPlan>,
+    /// The fragment stages' programs, for front- and back-facing primitives.
+    pub programs: FragmentPrograms,
     /// The enabled glClipPlane planes, in clip coordinates.
     pub user_clip: UserPlanes,
     /// glPolygonMode for each face.
@@ -176,29 +176,6 @@ impl StateIds {
 struct RegisteredStates {
     draw: DrawState,
     ids: StateIds,
-}
-
-/// The shader for a primitive: plain colour, colour plus separate specular, or per-pixel lighting.
-struct ColorSumShader;
-
-impl FragmentShader for ColorSumShader {
-    const READS: usize = 8;
-
-    #[inline]
-    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
-        // The secondary colour adds to RGB only; alpha comes from the primary colour.
-        [v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]]
-    }
-
-    #[inline(always)]
-    fn shade_lanes<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], _count: usize, rgba: &mut [Lanes<L>; 4]) {
-        for c in 0..3 {
-            for k in 0..L {
-                rgba[c][k] = v[c][k] + v[c + 4][k];
-            }
-        }
-        rgba[3] = v[3];
-    }
 }
 
 /// Everything one batch draws into.
@@ -291,31 +268,13 @@ impl PrimitiveStages {
                 return r.ids;
             }
         }
-        let programs: [Arc<dyn ShaderProgram>; 2] = match (&state.pixel_lighting, state.layout.secondary.is_some()) {
-            // Only two-sided lighting lights back faces differently.
-            (Some(plan), _) if plan.two_sided() => {
-                let plan = Arc::new(plan.clone());
-                [Arc::new(PixelLightingShader::new(plan.clone(), false)), Arc::new(PixelLightingShader::new(plan, true))]
-            }
-            (Some(plan), _) => {
-                let program: Arc<dyn ShaderProgram> = Arc::new(PixelLightingShader::new(Arc::new(plan.clone()), false));
-                [program.clone(), program]
-            }
-            (None, true) => {
-                let program: Arc<dyn ShaderProgram> = Arc::new(ColorSumShader);
-                [program.clone(), program]
-            }
-            (None, false) => {
-                let program: Arc<dyn ShaderProgram> = Arc::new(ColorShader);
-                [program.clone(), program]
-            }
-        };
+        let programs = [&state.programs.front, &state.programs.back];
         let mut register = |ops: FragmentOps, program: &Arc<dyn ShaderProgram>| {
             Some(fb.register_state(RasterState { ops, varying_count: state.layout.rasterized, program: program.clone() }))
         };
         let mut ids = StateIds::default();
-        for (back, program) in programs.iter().enumerate() {
-            if back == 1 && Arc::ptr_eq(program, &programs[0]) {
+        for (back, program) in programs.into_iter().enumerate() {
+            if back == 1 && state.programs.alike() {
                 // Both faces drawn alike share their states, so that a band draws one run of
                 // primitives across changes of facing (the bench's spheres: 1,092 runs in 12
                 // frames, not 15,969).
@@ -341,7 +300,7 @@ impl PrimitiveStages {
         // Facing decides nothing when no face is culled, both faces are drawn alike (one
         // state) and lit alike: then the area is left to the rasterizer's set-up, which drops a
         // triangle with none as softpipe's does (from its sorted vertices).
-        let facing_matters = state.cull.is_some() || state.layout.two_sided() || self.ids.polygon[0] != self.ids.polygon[1];
+        let facing_matters = state.cull.is_some() || state.layout.two_sided() || !state.programs.alike();
         // Then, when no vertex needs varyings of its own for a triangle (no back colours, no
         // flat colours copied), strips and lists (whose triangles name nearby vertices) are
         // queued as meshes.
@@ -619,6 +578,7 @@ mod tests {
     use super::*;
     use crate::raster::DepthFunc;
     use crate::vertex::lighting::fixtures::Random;
+    use crate::vertex::fragment::{ColorSource, FragmentStages};
     use crate::vertex::unfilled::FillMode;
 
     const SIZE: (usize, usize) = (48, 40);
@@ -635,7 +595,7 @@ mod tests {
             polygon_ops: ops,
             line_width: 1.0,
             point_size: 1.0,
-            pixel_lighting: None,
+            programs: FragmentStages { color: ColorSource::Interpolated, color_sum: layout.secondary.is_some() }.programs(),
             user_clip: UserPlanes::default(),
             polygon_modes: PolygonModes { front: FillMode::Fill, back: FillMode::Fill },
             offset: None,
@@ -681,6 +641,62 @@ mod tests {
     fn pixels(fb: &mut Framebuffer) -> (Vec<[u8; 4]>, Vec<u32>) {
         fb.finish();
         (fb.color.clone(), fb.depth.clone())
+    }
+
+    /// Colours each fragment with the texture coordinates at `at`.
+    struct TexCoordsAsColor {
+        at: usize,
+    }
+
+    impl crate::raster::FragmentShader for TexCoordsAsColor {
+        fn shade<const L: usize>(&self, varyings: &[crate::raster::Lanes<L>; crate::raster::MAX_VARYINGS], _: &crate::raster::Fragments<L>, rgba: &mut [crate::raster::Lanes<L>; 4]) {
+            rgba.copy_from_slice(&varyings[self.at..self.at + 4]);
+        }
+    }
+
+    /// Texture coordinates go through the texture matrix, clipping (some triangles cross the
+    /// near plane) and the window transform to the fragments, interpolated as a colour is: a
+    /// shader that takes them for its colour draws what the same values given as colours draw.
+    #[test]
+    fn texture_coordinates_reach_the_fragments() {
+        use crate::vertex::layout::MAX_TEXTURE_SETS;
+        use crate::vertex::normals::NormalTransform;
+        use crate::vertex::transform::{ColorStage, ExtraOutputs, VertexPlan};
+        use crate::vertex::{ClipVertices, ObjectVertex};
+        use glam::Mat4;
+        let mut r = Random(0x5851_F42D_4C95_7F2D);
+        let texture_matrix = Mat4::from_translation(Vec3::splat(0.25)) * Mat4::from_scale(Vec3::splat(0.5));
+        let (modelview, projection) = (Mat4::from_translation(Vec3::new(0.0, 0.0, -2.0)), Mat4::perspective_rh_gl(1.0, 1.2, 0.5, 10.0));
+        let normals = NormalTransform::new(&modelview, false, false);
+        let vertices: Vec<ObjectVertex> = (0..600)
+            .map(|_| {
+                // Eye z from -5 to -0.2: the near plane (0.5 away) cuts some triangles.
+                let position = Vec4::new(r.range(-2.0, 2.0), r.range(-2.0, 2.0), r.range(-3.0, 1.8), 1.0);
+                let texcoord = Vec4::new(r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0));
+                ObjectVertex { position, normal: Vec3::Z, color: Vec4::ONE, texcoord, edge_flag: true }
+            })
+            .collect();
+        let as_colors: Vec<ObjectVertex> = vertices.iter().map(|v| ObjectVertex { color: texture_matrix * v.texcoord, ..*v }).collect();
+        let mut matrices = [None; MAX_TEXTURE_SETS];
+        matrices[0] = Some(texture_matrix);
+        let textured = VertexPlan::new(modelview, projection, normals, ColorStage::PassThrough, matrices, ExtraOutputs { texture_sets: 1, fog: false });
+        let plain = VertexPlan::new(modelview, projection, normals, ColorStage::PassThrough, [None; MAX_TEXTURE_SETS], ExtraOutputs::default());
+        assert_eq!(textured.stage_names(), ["position", "current colour", "texture coordinates"]);
+        let draw = |plan: &VertexPlan, input: &[ObjectVertex], programs: Option<FragmentPrograms>| {
+            let mut clip = ClipVertices::default();
+            plan.run(input, &mut clip);
+            let mut draw = state(plan.layout, false, None);
+            draw.programs = programs.unwrap_or(draw.programs);
+            let mut fb = Framebuffer::new(SIZE.0, SIZE.1);
+            PrimitiveStages::default().draw(Mode::Triangles, clip.as_slice(), &draw, &mut Target { fb: &mut fb, raster: &mut Rasterizer::new() });
+            pixels(&mut fb).0
+        };
+        let at = textured.layout.texcoords[0].expect("unit 0's coordinates");
+        let program: Arc<dyn ShaderProgram> = Arc::new(TexCoordsAsColor { at });
+        let from_texcoords = draw(&textured, &vertices, Some(FragmentPrograms { front: program.clone(), back: program }));
+        let from_colors = draw(&plain, &as_colors, None);
+        assert!(from_texcoords.iter().filter(|&&p| p != [0; 4]).count() > 500, "the triangles cover the frame");
+        assert!(from_texcoords == from_colors);
     }
 
     /// Draws `verts` with [`PrimitiveStages::draw`] and again with every triangle on the

@@ -8,6 +8,7 @@ pub mod clip;
 pub mod draw;
 pub mod feedback;
 pub mod fog;
+pub mod fragment;
 pub mod layout;
 pub mod lighting;
 mod meshes;

@@ -11,7 +11,7 @@
 use super::lanes::{clamp_unit, unit_or_zero_lanes};
 use super::directional::DirectionalFront;
 use super::{LightingPlan, BACK, FRONT};
-use crate::raster::{FragmentShader, Lanes, MAX_VARYINGS};
+use crate::raster::{FragmentShader, Fragments, Lanes, MAX_VARYINGS};
 use crate::vertex::layout::pixel_lighting::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
 use std::sync::Arc;
 
@@ -58,13 +58,8 @@ impl FragmentShader for PixelLightingShader {
         self.normal_only
     }
 
-    #[inline]
-    fn shade(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
-        self.plan.shade_pixel(v, self.back_facing)
-    }
-
     #[inline(always)]
-    fn shade_lanes<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], count: usize, rgba: &mut [Lanes<L>; 4]) {
+    fn shade<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], fragments: &Fragments<L>, rgba: &mut [Lanes<L>; 4]) {
         #[cfg(target_arch = "x86_64")]
         if let (8, Some(directional), true) = (L, &self.directional, crate::raster::has_avx2()) {
             // SAFETY: L is 8, so these are the same types; the CPU runs AVX2.
@@ -76,20 +71,22 @@ impl FragmentShader for PixelLightingShader {
         if self.plan.lights_in_lanes() {
             self.plan.shade_pixel_lanes(v, self.back_facing, rgba)
         } else {
-            self.shade_each_lane(v, count, rgba)
+            self.shade_each_lane(v, fragments, rgba)
         }
     }
 }
 
 impl PixelLightingShader {
+    /// One fragment.
+    #[inline]
+    fn shade_one(&self, v: &[f32; MAX_VARYINGS]) -> [f32; 4] {
+        self.plan.shade_pixel(v, self.back_facing)
+    }
+
     /// The scalar path, one lane at a time.
-    fn shade_each_lane<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], count: usize, rgba: &mut [Lanes<L>; 4]) {
+    fn shade_each_lane<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], fragments: &Fragments<L>, rgba: &mut [Lanes<L>; 4]) {
         for k in 0..L {
-            let mut one = [0.0; MAX_VARYINGS];
-            for (value, lanes) in one.iter_mut().zip(v).take(count) {
-                *value = lanes[k];
-            }
-            let c = self.shade(&one);
+            let c = self.shade_one(&fragments.fragment(v, k));
             for (channel, value) in rgba.iter_mut().zip(c) {
                 channel[k] = value;
             }
@@ -153,10 +150,10 @@ mod tests {
             let only_read: [Lanes<L>; MAX_VARYINGS] = from_fn(|i| if read & (1 << i) != 0 { v[i] } else { [0.0; L] });
             for inputs in [&v, &only_read] {
                 let mut lanes = [[0.0; L]; 4];
-                shader.shade_lanes::<L>(inputs, PixelLightingShader::READS, &mut lanes);
+                shader.shade::<L>(inputs, &Fragments::anywhere(PixelLightingShader::READS), &mut lanes);
                 for k in 0..L {
                     let one: [f32; MAX_VARYINGS] = from_fn(|i| v[i][k]);
-                    let scalar = shader.shade(&one);
+                    let scalar = shader.shade_one(&one);
                     let got: [f32; 4] = from_fn(|c| lanes[c][k]);
                     assert_eq!(got.map(f32::to_bits), scalar.map(f32::to_bits), "{name}, L = {L}, reads {read:#b}, inputs {one:?}: {got:?} != {scalar:?}");
                 }

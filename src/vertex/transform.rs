@@ -1,7 +1,8 @@
-//! The per-vertex stages run over a batch: position transform, the colour stage the plan
-//! chose (pass-through, per-vertex lighting, or per-pixel lighting inputs), texture
-//! coordinates and the fog coordinate, each writing the attributes of the plan's
-//! [`VaryingLayout`].
+//! The per-vertex stages, chosen once per state change and run over whole batches in turn, as
+//! Mesa's tnl pipeline runs its stages over a vertex buffer: the position transform, the
+//! colour stage the plan chose (pass-through, per-vertex lighting, or per-pixel lighting's
+//! inputs), texture coordinates and the fog coordinate, each writing its attributes of the
+//! plan's [`VaryingLayout`]. A stage the state does not need is not in the plan.
 
 use super::layout::{pixel_lighting, ColorVaryings, VaryingLayout, VaryingRequest, MAX_TEXTURE_SETS, PRIMARY};
 use super::lighting::{LightingPlan, LitColors, Vec3Lanes};
@@ -49,6 +50,21 @@ pub struct VertexPlan {
     pub texture_matrices: [Option<Mat4>; MAX_TEXTURE_SETS],
     /// Where the stages write each attribute.
     pub layout: VaryingLayout,
+    /// The stages, in the order they run.
+    pub stages: Vec<VertexStage>,
+}
+
+/// One per-vertex stage (see the module's comment).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VertexStage {
+    /// Object positions to clip coordinates.
+    Position,
+    /// The plan's [`ColorStage`].
+    Color,
+    /// Each carried unit's texture coordinates through its texture matrix.
+    TextureCoordinates,
+    /// The fog coordinate (see `fog.rs`).
+    FogCoordinate,
 }
 
 /// What the vertex stages produce besides position and colour.
@@ -64,7 +80,31 @@ impl VertexPlan {
     /// The plan for these stages, its layout holding what `color` and `extra` produce.
     pub fn new(modelview: Mat4, projection: Mat4, normals: NormalTransform, color: ColorStage, texture_matrices: [Option<Mat4>; MAX_TEXTURE_SETS], extra: ExtraOutputs) -> Self {
         let request = VaryingRequest { colors: color.varyings(), texture_sets: extra.texture_sets, fog: extra.fog, point_size: false };
-        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, layout: VaryingLayout::new(&request) }
+        let layout = VaryingLayout::new(&request);
+        let mut stages = vec![VertexStage::Position, VertexStage::Color];
+        if layout.texture_sets != 0 {
+            stages.push(VertexStage::TextureCoordinates);
+        }
+        if layout.fog.is_some() {
+            stages.push(VertexStage::FogCoordinate);
+        }
+        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, layout, stages }
+    }
+
+    /// The names of the plan's stages, in order.
+    pub fn stage_names(&self) -> Vec<&'static str> {
+        let color = match self.color {
+            ColorStage::PassThrough => "current colour",
+            ColorStage::PerVertex(_) => "lighting",
+            ColorStage::PerPixel(_) => "per-pixel lighting inputs",
+        };
+        let name = |stage: &VertexStage| match stage {
+            VertexStage::Position => "position",
+            VertexStage::Color => color,
+            VertexStage::TextureCoordinates => "texture coordinates",
+            VertexStage::FogCoordinate => "fog coordinate",
+        };
+        self.stages.iter().map(name).collect()
     }
 
     /// Runs the per-vertex stages over `input`, replacing the contents of `out`.
@@ -76,15 +116,23 @@ impl VertexPlan {
     /// Runs the per-vertex stages over `input`, appending to `out`.
     pub fn run_appending(&self, input: &[ObjectVertex], out: &mut ClipVertices) {
         let out = out.extend_by(input.len());
+        for stage in &self.stages {
+            match stage {
+                VertexStage::Position => out.iter_mut().zip(input).for_each(|(o, v)| o.clip = self.modelview_projection * v.position),
+                VertexStage::Color => self.colors(input, out),
+                VertexStage::TextureCoordinates => self.texture_coordinates(input, out),
+                VertexStage::FogCoordinate => super::fog::write_coordinates(&self.modelview, input, out, self.layout.fog.unwrap_or(usize::MAX)),
+            }
+        }
+    }
+
+    /// The colour stage.
+    fn colors(&self, input: &[ObjectVertex], out: &mut [ClipVertex]) {
         match &self.color {
-            ColorStage::PassThrough => out.iter_mut().zip(input).for_each(|(o, v)| self.pass_through(v, o)),
+            ColorStage::PassThrough => out.iter_mut().zip(input).for_each(|(o, v)| put(&mut o.attrs, PRIMARY, clamp01(v.color))),
             ColorStage::PerVertex(plan) if plan.lights_in_lanes() => self.lit_in_groups(plan, input, out),
             ColorStage::PerVertex(plan) => out.iter_mut().zip(input).for_each(|(o, v)| self.lit(plan, v, o)),
             ColorStage::PerPixel(_) => out.iter_mut().zip(input).for_each(|(o, v)| self.per_pixel_inputs(v, o)),
-        }
-        self.texture_coordinates(input, out);
-        if let Some(slot) = self.layout.fog {
-            super::fog::write_coordinates(&self.modelview, input, out, slot);
         }
     }
 
@@ -92,9 +140,6 @@ impl VertexPlan {
     /// unit reads [`ObjectVertex::texcoord`] (glint keeps one set a vertex until
     /// glMultiTexCoord gives the others their own).
     fn texture_coordinates(&self, input: &[ObjectVertex], out: &mut [ClipVertex]) {
-        if self.layout.texture_sets == 0 {
-            return;
-        }
         for (at, matrix) in self.layout.texcoords.iter().zip(&self.texture_matrices) {
             let Some(at) = *at else { continue };
             for (o, v) in out.iter_mut().zip(input) {
@@ -102,12 +147,6 @@ impl VertexPlan {
                 put(&mut o.attrs, at, coords);
             }
         }
-    }
-
-    #[inline]
-    fn pass_through(&self, v: &ObjectVertex, out: &mut ClipVertex) {
-        out.clip = self.modelview_projection * v.position;
-        put(&mut out.attrs, PRIMARY, clamp01(v.color));
     }
 
     /// Lights the vertices [`LIT_LANES`] at a time, with AVX2 where the CPU has it (the same
@@ -147,8 +186,8 @@ impl VertexPlan {
             }
             let lit = plan.light_lanes(&eye, &self.normals.apply_lanes(&object_normal));
             // A plain loop: an iterator adapter's call stays out of line, compiled without AVX2.
-            for ((v, lit), o) in group.iter().zip(&lit).zip(outs) {
-                self.with_lit_colors(v, lit, o);
+            for (lit, o) in lit.iter().zip(outs) {
+                self.with_lit_colors(lit, o);
             }
         }
         let done = input.len() / L * L;
@@ -163,13 +202,12 @@ impl VertexPlan {
         let normal = self.normals.apply(v.normal);
         let mut lit = LitColors::default();
         plan.light(eye, normal, v.color, &mut lit);
-        self.with_lit_colors(v, &lit, out)
+        self.with_lit_colors(&lit, out)
     }
 
-    /// The clip-space vertex carrying lighting's colours, those the layout holds.
+    /// Lighting's colours, those the layout holds.
     #[inline]
-    fn with_lit_colors(&self, v: &ObjectVertex, lit: &LitColors, out: &mut ClipVertex) {
-        out.clip = self.modelview_projection * v.position;
+    fn with_lit_colors(&self, lit: &LitColors, out: &mut ClipVertex) {
         let layout = &self.layout;
         put(&mut out.attrs, PRIMARY, lit.front);
         if let Some(at) = layout.secondary {
@@ -186,7 +224,6 @@ impl VertexPlan {
     #[inline]
     fn per_pixel_inputs(&self, v: &ObjectVertex, out: &mut ClipVertex) {
         use pixel_lighting::*;
-        out.clip = self.modelview_projection * v.position;
         let eye = self.modelview * v.position;
         let normal = self.normals.apply(v.normal);
         out.attrs[EYE_POSITION..EYE_POSITION + 3].copy_from_slice(&eye.truncate().to_array());
@@ -238,9 +275,9 @@ mod tests {
         VertexPlan::new(modelview, projection, normals, ColorStage::PerVertex(plan), [None; MAX_TEXTURE_SETS], ExtraOutputs::default())
     }
 
-    /// The bits of each vertex's position and of its first `carried` attributes.
+    /// The bits of each vertex's first `carried` attributes.
     fn bits(vertices: &[ClipVertex], carried: usize) -> Vec<Vec<u32>> {
-        vertices.iter().map(|v| v.clip.to_array().iter().chain(&v.attrs[..carried]).map(|f| f.to_bits()).collect()).collect()
+        vertices.iter().map(|v| v.attrs[..carried].iter().map(|f| f.to_bits()).collect()).collect()
     }
 
     #[test]
@@ -259,6 +296,8 @@ mod tests {
                 let mut run = ClipVertices::default();
                 stages.run(&input, &mut run);
                 assert_eq!(bits(run.as_slice(), carried), bits(&one_by_one, carried), "plan {i}, normalize {normalize}, as run");
+                assert!(run.as_slice().iter().zip(&input).all(|(o, v)| o.clip == stages.modelview_projection * v.position));
+                assert_eq!(stages.stage_names(), ["position", "lighting"]);
                 for lanes in [4, 8] {
                     let mut out = vec![ClipVertex::default(); input.len()];
                     match lanes {
