@@ -18,6 +18,7 @@ mod plane;
 mod point;
 mod presented;
 mod primitives;
+mod resources;
 mod simd;
 mod small_triangles;
 mod triangle;
@@ -32,6 +33,7 @@ pub use fragment_ops::{BlendEquation, BlendFactor, BlendState, FogMode, FogState
 pub use fragments::Fragments;
 pub use framebuffer::Framebuffer;
 pub use presented::PresentedFrame;
+pub use resources::{Image, SharedImage};
 pub use line_stipple::{LineStipple, StippleCounter};
 pub use pixels::{write_pixel_fragment, write_pixel_stencil, PixelFragment};
 pub use plane::{Lanes, LANES};
