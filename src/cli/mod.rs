@@ -1,8 +1,11 @@
 //! The `glint` command's subcommands.
 
+pub mod batch;
 pub mod bench;
 pub mod cc;
 pub mod diff;
+#[cfg(test)]
+mod fake_glint;
 pub mod help;
 pub mod libdir;
 pub mod plot;
