@@ -140,3 +140,24 @@ fn usage_errors_are_2() {
     assert_eq!(output(Command::new(glint()).args(["run", "--frames", "x", "--", "true"])).status.code(), Some(2));
     assert_eq!(output(Command::new(glint()).arg("frobnicate")).status.code(), Some(2));
 }
+
+#[test]
+fn a_glint_cc_program_inside_the_clone_still_runs_when_the_clone_moves() {
+    let library = library();
+    let dir = scratch("cli-moving-clone");
+    // A clone's build, reduced to what glint cc needs: the executable beside its library.
+    let clone = dir.join("clone");
+    std::fs::create_dir_all(clone.join("course")).unwrap();
+    std::fs::copy(glint(), clone.join("glint")).unwrap();
+    std::fs::copy(&library, clone.join("libglint.so")).unwrap();
+    let mut build = Command::new(clone.join("glint"));
+    succeed(build.arg("cc").arg(repo().join(PROBE)).arg("-o").arg(clone.join("course/probe")));
+    let moved = dir.join("moved");
+    std::fs::rename(&clone, &moved).unwrap();
+    let run = output(Command::new(moved.join("course/probe")).arg("6").env_remove("LD_LIBRARY_PATH"));
+    assert_eq!(run.status.code(), Some(6), "{}", String::from_utf8_lossy(&run.stderr));
+    let report = stdout(&run);
+    let from = report.lines().find_map(|l| l.strip_prefix("glBegin from ")).unwrap_or("");
+    let found = Path::new(from).canonicalize().ok();
+    assert_eq!(found, moved.join("libglint.so").canonicalize().ok(), "glint not found in the moved clone:\n{report}");
+}

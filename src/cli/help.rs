@@ -42,11 +42,15 @@ pub const COMMANDS: &[Help] = &[
     Help {
         name: "cc",
         summary: "compile and link a C program against glint (every cc flag passes through)",
-        usage: &["glint cc SOURCE... [-o PROGRAM] [CC FLAGS...]"],
+        usage: &["glint cc SOURCE... [-o PROGRAM] [CC FLAGS...]", "glint cc --print-flags"],
         options: options![
             "-lGL -lglut -lGLU -lOSMesa" => "link glint's GL, GLUT and OSMesa (-lGLU stays the system's, calling GL through glint)",
+            "--print-flags" => "print the compiler and linker flags glint adds, for a Makefile of your own",
         ],
-        notes: &["The compiler is $CC (default: cc). The program finds glint at run time through an rpath."],
+        notes: &[
+            "The compiler is $CC (default: cc). The program finds glint at run time through an rpath: an installed glint's \
+             directory, or a clone's relative to the program ($ORIGIN) and then absolute, so it survives the clone moving.",
+        ],
         example: &["glint cc examples_c/lecture_shading.c -o lecture && ./lecture"],
         program_follows_options: false,
     },

@@ -8,6 +8,7 @@ pub mod diff;
 mod fake_glint;
 pub mod help;
 pub mod libdir;
+pub mod paths;
 pub mod plot;
 pub mod run;
 pub mod tradeoff;

@@ -9,7 +9,8 @@ use super::list::Shard;
 use crate::cli::diff::{Figures, Verdict};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Component, Path, PathBuf};
+use crate::cli::paths::relative_path;
+use std::path::{Path, PathBuf};
 
 /// Bumped when a field changes meaning, so that a merge refuses reports it would misread.
 pub const REPORT_FORMAT: u32 = 1;
@@ -234,42 +235,6 @@ impl Row {
     }
 }
 
-/// `path` as seen from the directory `base`, both absolute: `../shard-2/0007-spin`. A `..`
-/// in `path` (a merged report's row pointing into a shard beside it) is resolved first.
-pub fn relative_path(path: &Path, base: &Path) -> String {
-    let path = without_dot_dots(path);
-    let base = without_dot_dots(base);
-    let common = path.iter().zip(&base).take_while(|(a, b)| a == b).count();
-    let mut relative = PathBuf::new();
-    for _ in common..base.len() {
-        relative.push("..");
-    }
-    for component in &path[common..] {
-        relative.push(component);
-    }
-    if relative.as_os_str().is_empty() {
-        ".".to_string()
-    } else {
-        relative.to_string_lossy().into_owned()
-    }
-}
-
-/// The components of an absolute path with each `..` taking away the one before it. Lexical:
-/// the directories of a report come from `canonicalize`, so no symbolic link is undone.
-fn without_dot_dots(path: &Path) -> Vec<Component<'_>> {
-    let mut kept = Vec::new();
-    for component in path.components() {
-        match component {
-            Component::ParentDir if matches!(kept.last(), Some(Component::Normal(_))) => {
-                kept.pop();
-            }
-            Component::CurDir => {}
-            other => kept.push(other),
-        }
-    }
-    kept
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -387,13 +352,5 @@ mod tests {
         assert!(merge(&[root.join("a1")], &root.join("a1")).unwrap_err().contains("is one of the reports"));
         assert!(merge(&[root.join("none")], &out).unwrap_err().contains("cannot open"));
         std::fs::remove_dir_all(&root).unwrap();
-    }
-
-    #[test]
-    fn relative_paths() {
-        assert_eq!(relative_path(Path::new("/a/b/c"), Path::new("/a")), "b/c");
-        assert_eq!(relative_path(Path::new("/a/b"), Path::new("/a/c/d")), "../../b");
-        assert_eq!(relative_path(Path::new("/a"), Path::new("/a")), ".");
-        assert_eq!(relative_path(Path::new("/r/all/../s1/./x"), Path::new("/r")), "s1/x");
     }
 }
