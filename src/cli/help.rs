@@ -101,6 +101,29 @@ pub const COMMANDS: &[Help] = &[
         program_follows_options: false,
     },
     Help {
+        name: "install",
+        summary: "install the glint command, libraries, headers and pkg-config files under a prefix",
+        usage: &["glint install [--prefix DIR]"],
+        options: options!["--prefix DIR" => "where to install (default: ~/.local; /usr/local with sudo)"],
+        notes: &[
+            "Writes bin/glint, lib/glint/ (the library under the names libGL.so.1, libglut.so.3, libOSMesa.so.8 ..., off \
+             the linker's search path), include/glint/GL/, lib/pkgconfig/glint.pc, and gl.pc, glut.pc and osmesa.pc in \
+             lib/glint/pkgconfig/ (put it on PKG_CONFIG_PATH to make those names mean glint). Overwrites only what an \
+             earlier glint install wrote.",
+        ],
+        example: &["glint install && gcc spin.c $(pkg-config --cflags --libs glint) -o spin"],
+        program_follows_options: false,
+    },
+    Help {
+        name: "uninstall",
+        summary: "remove exactly what glint install wrote under a prefix",
+        usage: &["glint uninstall [--prefix DIR]"],
+        options: options!["--prefix DIR" => "the prefix given to glint install (default: ~/.local)"],
+        notes: &["Reads lib/glint/install-manifest; a directory is removed only when nothing else is left in it."],
+        example: &["glint uninstall --prefix /tmp/glint"],
+        program_follows_options: false,
+    },
+    Help {
         name: "bench",
         summary: "time lecture-style scenes on glint, OSMesa llvmpipe and softpipe, side by side",
         usage: &["glint bench [--scene NAME]... [--reps N] [--frames N] [--json] [--quick]"],

@@ -7,6 +7,7 @@ pub mod diff;
 #[cfg(test)]
 mod fake_glint;
 pub mod help;
+pub mod install;
 pub mod libdir;
 pub mod paths;
 pub mod plot;
