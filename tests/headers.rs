@@ -89,6 +89,12 @@ fn gl_h_declares_exactly_the_exported_gl_functions() {
 }
 
 #[test]
+fn osmesa_h_declares_exactly_the_exported_osmesa_functions() {
+    let declared = declared_functions("include/GL/osmesa.h", "GLAPI");
+    assert_eq!(declared, exported("OSMesa", "-"), "include/GL/osmesa.h and src/abi/osmesa.rs disagree");
+}
+
+#[test]
 fn glut_h_declares_exactly_the_exported_glut_functions() {
     let declared = declared_functions("include/GL/glut.h", "FGAPI");
     let fonts = font_symbols();
