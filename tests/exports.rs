@@ -51,7 +51,9 @@ fn every_gl_1_5_function_and_its_arb_and_ext_names_are_declared() {
         assert!(gl.entry(name).is_some(), "{name} is not declared");
     }
     let extension_names = gl.entries.iter().filter(|e| gl.section_of(e).kind == SectionKind::Extension).count();
-    assert_eq!(extension_names, 34 + 133, "the ARB_multitexture names and the ARB/EXT names of GL 1.1-1.5");
+    // GL_EXT_compiled_vertex_array's two functions and GL_MESA_window_pos's 24, which Mesa's
+    // libGL exports too.
+    assert_eq!(extension_names, 34 + 133 + 2 + 24, "the ARB_multitexture names, the ARB/EXT names of GL 1.1-1.5 and two extensions");
 }
 
 #[test]

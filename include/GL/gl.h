@@ -1037,6 +1037,8 @@ typedef void (*PFNGLGETBUFFERPOINTERVPROC)(GLenum, GLenum, GLvoid**);
 #define GL_SRC2_ALPHA 0x858A
 #define GL_PHONG_WIN 0x80EA
 #define GL_PHONG_HINT_WIN 0x80EB
+#define GL_ARRAY_ELEMENT_LOCK_FIRST_EXT 0x81A8
+#define GL_ARRAY_ELEMENT_LOCK_COUNT_EXT 0x81A9
 
 #ifdef __cplusplus
 extern "C" {
@@ -1741,6 +1743,12 @@ GLAPI void glLoadTransposeMatrixf(const GLfloat *m);
 
 GLAPI void glLoadTransposeMatrixfARB(const GLfloat *m);
 
+/**
+ * Promises that elements first..first+count-1 of the enabled arrays stay unchanged until
+ * glUnlockArraysEXT; glint reads the arrays at every draw anyway.
+ */
+GLAPI void glLockArraysEXT(GLint first, GLsizei count);
+
 GLAPI void glLogicOp(GLenum opcode);
 
 GLAPI void glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble *points);
@@ -2420,6 +2428,8 @@ GLAPI void glTranslated(GLdouble x, GLdouble y, GLdouble z);
 
 GLAPI void glTranslatef(GLfloat x, GLfloat y, GLfloat z);
 
+GLAPI void glUnlockArraysEXT(void);
+
 GLAPI GLboolean glUnmapBuffer(GLenum target);
 
 GLAPI GLboolean glUnmapBufferARB(GLenum target);
@@ -2482,65 +2492,113 @@ GLAPI void glWindowPos2d(GLdouble x, GLdouble y);
 
 GLAPI void glWindowPos2dARB(GLdouble x, GLdouble y);
 
+GLAPI void glWindowPos2dMESA(GLdouble x, GLdouble y);
+
 GLAPI void glWindowPos2dv(const GLdouble *v);
 
 GLAPI void glWindowPos2dvARB(const GLdouble *v);
+
+GLAPI void glWindowPos2dvMESA(const GLdouble *v);
 
 GLAPI void glWindowPos2f(GLfloat x, GLfloat y);
 
 GLAPI void glWindowPos2fARB(GLfloat x, GLfloat y);
 
+GLAPI void glWindowPos2fMESA(GLfloat x, GLfloat y);
+
 GLAPI void glWindowPos2fv(const GLfloat *v);
 
 GLAPI void glWindowPos2fvARB(const GLfloat *v);
+
+GLAPI void glWindowPos2fvMESA(const GLfloat *v);
 
 GLAPI void glWindowPos2i(GLint x, GLint y);
 
 GLAPI void glWindowPos2iARB(GLint x, GLint y);
 
+GLAPI void glWindowPos2iMESA(GLint x, GLint y);
+
 GLAPI void glWindowPos2iv(const GLint *v);
 
 GLAPI void glWindowPos2ivARB(const GLint *v);
+
+GLAPI void glWindowPos2ivMESA(const GLint *v);
 
 GLAPI void glWindowPos2s(GLshort x, GLshort y);
 
 GLAPI void glWindowPos2sARB(GLshort x, GLshort y);
 
+GLAPI void glWindowPos2sMESA(GLshort x, GLshort y);
+
 GLAPI void glWindowPos2sv(const GLshort *v);
 
 GLAPI void glWindowPos2svARB(const GLshort *v);
+
+GLAPI void glWindowPos2svMESA(const GLshort *v);
 
 GLAPI void glWindowPos3d(GLdouble x, GLdouble y, GLdouble z);
 
 GLAPI void glWindowPos3dARB(GLdouble x, GLdouble y, GLdouble z);
 
+GLAPI void glWindowPos3dMESA(GLdouble x, GLdouble y, GLdouble z);
+
 GLAPI void glWindowPos3dv(const GLdouble *v);
 
 GLAPI void glWindowPos3dvARB(const GLdouble *v);
+
+GLAPI void glWindowPos3dvMESA(const GLdouble *v);
 
 GLAPI void glWindowPos3f(GLfloat x, GLfloat y, GLfloat z);
 
 GLAPI void glWindowPos3fARB(GLfloat x, GLfloat y, GLfloat z);
 
+GLAPI void glWindowPos3fMESA(GLfloat x, GLfloat y, GLfloat z);
+
 GLAPI void glWindowPos3fv(const GLfloat *v);
 
 GLAPI void glWindowPos3fvARB(const GLfloat *v);
+
+GLAPI void glWindowPos3fvMESA(const GLfloat *v);
 
 GLAPI void glWindowPos3i(GLint x, GLint y, GLint z);
 
 GLAPI void glWindowPos3iARB(GLint x, GLint y, GLint z);
 
+GLAPI void glWindowPos3iMESA(GLint x, GLint y, GLint z);
+
 GLAPI void glWindowPos3iv(const GLint *v);
 
 GLAPI void glWindowPos3ivARB(const GLint *v);
+
+GLAPI void glWindowPos3ivMESA(const GLint *v);
 
 GLAPI void glWindowPos3s(GLshort x, GLshort y, GLshort z);
 
 GLAPI void glWindowPos3sARB(GLshort x, GLshort y, GLshort z);
 
+GLAPI void glWindowPos3sMESA(GLshort x, GLshort y, GLshort z);
+
 GLAPI void glWindowPos3sv(const GLshort *v);
 
 GLAPI void glWindowPos3svARB(const GLshort *v);
+
+GLAPI void glWindowPos3svMESA(const GLshort *v);
+
+GLAPI void glWindowPos4dMESA(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+
+GLAPI void glWindowPos4dvMESA(const GLdouble *v);
+
+GLAPI void glWindowPos4fMESA(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+
+GLAPI void glWindowPos4fvMESA(const GLfloat *v);
+
+GLAPI void glWindowPos4iMESA(GLint x, GLint y, GLint z, GLint w);
+
+GLAPI void glWindowPos4ivMESA(const GLint *v);
+
+GLAPI void glWindowPos4sMESA(GLshort x, GLshort y, GLshort z, GLshort w);
+
+GLAPI void glWindowPos4svMESA(const GLshort *v);
 
 #ifdef __cplusplus
 }  /* extern "C" */

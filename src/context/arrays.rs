@@ -125,6 +125,18 @@ pub struct VertexArrays {
     pub index: ArrayPointer,
     pub texcoord: ArrayPointer,
     pub edge_flag: ArrayPointer,
+    /// glLockArraysEXT's range (count 0: unlocked). glint reads the arrays at every draw, so
+    /// the promise that they stay unchanged needs nothing of it; the range only answers glGet.
+    /// It is client vertex-array state, saved and restored with the arrays, as Mesa does.
+    pub locked: LockedRange,
+}
+
+/// GL_EXT_compiled_vertex_array's locked elements: `first` and `count` as glLockArraysEXT
+/// gave them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LockedRange {
+    pub first: i32,
+    pub count: i32,
 }
 
 impl Default for VertexArrays {
@@ -136,6 +148,7 @@ impl Default for VertexArrays {
             index: ArrayPointer::new(1, GL_FLOAT),
             texcoord: ArrayPointer::new(4, GL_FLOAT),
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
+            locked: LockedRange::default(),
         }
     }
 }
@@ -224,6 +237,32 @@ impl Context {
             ArrayKind::EdgeFlag => &mut self.arrays.edge_flag,
         };
         *slot = ArrayPointer { size, ty, stride, pointer: pointer as usize };
+    }
+
+    /// glLockArraysEXT. The errors are those Mesa's softpipe gives (the extension's text lists
+    /// none): a negative first or a count of 0 or less, and locking again before unlocking.
+    pub fn lock_arrays(&mut self, first: i32, count: i32) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if first < 0 || count <= 0 {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        if self.arrays.locked.count != 0 {
+            return self.record_error(GL_INVALID_OPERATION);
+        }
+        self.arrays.locked = LockedRange { first, count };
+    }
+
+    /// glUnlockArraysEXT: GL_INVALID_OPERATION when nothing is locked, as in Mesa.
+    pub fn unlock_arrays(&mut self) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if self.arrays.locked.count == 0 {
+            return self.record_error(GL_INVALID_OPERATION);
+        }
+        self.arrays.locked = LockedRange::default();
     }
 
     /// glInterleavedArrays: sets and enables the arrays of one of GL's packed layouts.
@@ -457,6 +496,8 @@ impl Context {
             GL_TEXTURE_COORD_ARRAY_TYPE => int(a.texcoord.ty as i32),
             GL_TEXTURE_COORD_ARRAY_STRIDE => int(a.texcoord.stride),
             GL_EDGE_FLAG_ARRAY_STRIDE => int(a.edge_flag.stride),
+            GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => int(a.locked.first),
+            GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => int(a.locked.count),
             _ => None,
         }
     }

@@ -1,4 +1,5 @@
-//! The enum values of OpenGL 1.0 to 1.5 (facts of the specification), plus GL_WIN_phong_shading.
+//! The enum values of OpenGL 1.0 to 1.5 (facts of the specification), plus those of the
+//! extensions glint implements beyond them (GL_WIN_phong_shading, GL_EXT_compiled_vertex_array).
 //! cbindgen writes each one into `include/GL/gl.h` as a #define. For messages, [`name`] gives
 //! a value's name ("GL_TEXTURE_2D"), and [`name_as`] the name among those sharing a value that
 //! fits the kind of argument (see [`super::enum_names`]).
@@ -845,3 +846,7 @@ pub const GL_SRC2_ALPHA: GLenum = 0x858A;
 // GL_WIN_phong_shading
 pub const GL_PHONG_WIN: GLenum = 0x80EA;
 pub const GL_PHONG_HINT_WIN: GLenum = 0x80EB;
+
+// GL_EXT_compiled_vertex_array
+pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: GLenum = 0x81A8;
+pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81A9;

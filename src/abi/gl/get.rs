@@ -88,7 +88,7 @@ pub(super) unsafe fn write_pointer(ctx: &mut Context, pname: GLenum, out: *mut *
 const VENDOR: &[u8] = b"glint\0";
 const RENDERER: &[u8] = b"glint CPU rasterizer (OpenGL 1.1 subset: no texturing yet)\0";
 const VERSION: &[u8] = b"1.1 glint 0.1.0\0";
-const EXTENSIONS: &[u8] = b"GL_WIN_phong_shading\0";
+const EXTENSIONS: &[u8] = b"GL_EXT_compiled_vertex_array GL_WIN_phong_shading\0";
 
 /// glGetString. With no current context GL has no strings to give (Mesa returns NULL too),
 /// and says nothing on stderr: loaders ask before they make a context.

@@ -80,4 +80,49 @@ mod tests {
         make_current(None);
         assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
+
+    fn lock_range() -> [GLint; 2] {
+        let mut range = [-1; 2];
+        // SAFETY: one GLint each.
+        unsafe {
+            glGetIntegerv(GL_ARRAY_ELEMENT_LOCK_FIRST_EXT, &mut range[0]);
+            glGetIntegerv(GL_ARRAY_ELEMENT_LOCK_COUNT_EXT, &mut range[1]);
+        }
+        range
+    }
+
+    /// The errors and glGet answers of Mesa 11.2's softpipe for the same calls (measured with
+    /// a C program on libOSMesa): the extension's own text lists no errors.
+    #[test]
+    fn lock_arrays_errors_and_state_as_mesa_gives_them() {
+        make_current(Some(Context::new(4, 4)));
+        let after = |call: &dyn Fn()| {
+            call();
+            glGetError()
+        };
+        assert_eq!(after(&|| glUnlockArraysEXT()), GL_INVALID_OPERATION, "nothing locked");
+        assert_eq!(after(&|| glLockArraysEXT(-1, 3)), GL_INVALID_VALUE);
+        assert_eq!(after(&|| glLockArraysEXT(0, 0)), GL_INVALID_VALUE);
+        assert_eq!(after(&|| glLockArraysEXT(0, -1)), GL_INVALID_VALUE);
+        assert_eq!(lock_range(), [0, 0]);
+        assert_eq!(after(&|| glLockArraysEXT(2, 3)), GL_NO_ERROR);
+        assert_eq!(lock_range(), [2, 3]);
+        assert_eq!(after(&|| glLockArraysEXT(2, 3)), GL_INVALID_OPERATION, "locked twice");
+        // Client vertex-array state: popping restores the lock undone inside.
+        glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+        assert_eq!(after(&|| glUnlockArraysEXT()), GL_NO_ERROR);
+        glPopClientAttrib();
+        assert_eq!(lock_range(), [2, 3]);
+        assert_eq!(after(&|| glUnlockArraysEXT()), GL_NO_ERROR);
+        glBegin(GL_POINTS);
+        glLockArraysEXT(0, 1);
+        glEnd();
+        assert_eq!(glGetError(), GL_INVALID_OPERATION, "inside glBegin/glEnd");
+        // Not compiled into a list: it takes effect as the list is built.
+        glNewList(1, GL_COMPILE);
+        glLockArraysEXT(0, 4);
+        glEndList();
+        assert_eq!((lock_range(), glGetError()), ([0, 4], GL_NO_ERROR));
+        make_current(None);
+    }
 }
