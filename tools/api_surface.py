@@ -51,7 +51,7 @@ def status(name, stubs):
             return "missing", f"{why}: exported, ignored without an error (it changes nothing glint draws), said once on stderr"
         return "missing", f"{why}: exported, records GL_INVALID_OPERATION and says so once on stderr"
     if name.startswith("glu") and not name.startswith("glut"):
-        if TEXTURING.search(name):
+        if TEXTURING.search(name) and "glTexImage2D" in stubs:
             return "missing", "system GLU; needs texturing (a later issue)"
         return ("works", f"system libGLU over glint: {shown}") if tests else ("untested", "system libGLU over glint; no c_test calls it yet")
     return ("works", shown) if tests else ("untested", "implemented; no c_test calls it yet")

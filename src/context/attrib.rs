@@ -19,6 +19,7 @@ use super::{Context, CurrentAttribs, RenderState};
 use crate::gl::enums::*;
 use crate::gl::types::{GLbitfield, GLenum, GLuint};
 use super::fog::FogParams;
+use super::texture::TextureSnapshot;
 use super::fragment::FragmentState;
 use crate::raster::StipplePattern;
 use crate::vertex::lighting::LightingState;
@@ -46,6 +47,7 @@ struct ServerSnapshot {
     pixel_transfer: PixelTransfer,
     accum_clear_value: [f32; 4],
     eval_grids: [Grid; 2],
+    textures: TextureSnapshot,
 }
 
 /// The client state glPushClientAttrib can save.
@@ -100,6 +102,9 @@ const EVAL_CAPS: &[GLenum] = &[
     GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2,
     GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4,
 ];
+const TEXTURE_CAPS: &[GLenum] = &[
+    GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q,
+];
 const COLOR_BUFFER_CAPS: &[GLenum] = &[GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP];
 
 /// The groups of GL 1.3's table 6.x that glint keeps state for. GL_ENABLE_BIT restores every
@@ -123,6 +128,7 @@ const SERVER_GROUPS: &[Group] = &[
     Group { bit: GL_SCISSOR_BIT, caps: &[GL_SCISSOR_TEST], restore: |c, s| c.state.scissor = s.state.scissor },
     Group { bit: GL_PIXEL_MODE_BIT, caps: &[], restore: restore_pixel_mode },
     Group { bit: GL_EVAL_BIT, caps: EVAL_CAPS, restore: restore_eval },
+    Group { bit: GL_TEXTURE_BIT, caps: TEXTURE_CAPS, restore: |c, s| c.textures.restore(&s.textures) },
     Group { bit: GL_ACCUM_BUFFER_BIT, caps: &[], restore: |c, s| c.accum.clear_value = s.accum_clear_value },
     Group { bit: GL_MULTISAMPLE_BIT, caps: &[GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE], restore: |_, _| {} },
 ];
@@ -232,6 +238,7 @@ impl Context {
             pixel_transfer: self.pixel_transfer,
             accum_clear_value: self.accum.clear_value,
             eval_grids: self.evaluators.grids,
+            textures: self.textures.snapshot(),
         };
         self.attrib_stacks.server.push(Frame { mask, saved });
     }

@@ -16,6 +16,7 @@
 
 use super::draw_pixels::{BitmapImage, PixelImage};
 use super::eval::NewMap;
+use super::texture::image::{TexImage, TexSubImage};
 use super::Context;
 use crate::gl::types::{GLbitfield, GLenum, GLuint};
 use glam::{Mat4, Vec3, Vec4};

@@ -73,6 +73,9 @@ impl PixelTransfer {
 pub struct ClientImage {
     layout: ImageLayout,
     bytes: Arc<[u8]>,
+    /// The pixels it holds, `width` x `height`.
+    width: usize,
+    height: usize,
 }
 
 impl ClientImage {
@@ -87,12 +90,15 @@ impl ClientImage {
         }
         let layout = ImageLayout::new(store, format, width);
         let (layout, bytes) = layout.copy_image(pixels as *const u8, width as usize, height as usize)?;
-        Some(ClientImage { layout, bytes: bytes.into() })
+        Some(ClientImage { layout, bytes: bytes.into(), width: width as usize, height: height as usize })
     }
 
-    /// The pixel at (col, row), as [`ImageLayout::read`] gives it.
-    fn read(&self, col: usize, row: usize) -> [f32; 4] {
-        // SAFETY: the copy holds every pixel of the image and callers stay inside it.
+    /// The pixel at (col, row), as [`ImageLayout::read`] gives it (zeros outside the image).
+    pub fn read(&self, col: usize, row: usize) -> [f32; 4] {
+        if col >= self.width || row >= self.height {
+            return [0.0; 4];
+        }
+        // SAFETY: the copy holds every pixel of the image, and (col, row) is one of them.
         unsafe { self.layout.read(self.bytes.as_ptr(), col, row) }
     }
 }
@@ -138,6 +144,22 @@ impl Context {
         let image = format.ok().and_then(|f| ClientImage::copy(&self.pixel_store.unpack, f, width, height, pixels));
         PixelImage { width, height, format, image }
     }
+}
+
+/// The RGBA colour of a client pixel's colour `values` of `components`: luminance spreads to
+/// R, G and B, missing colour components are 0 and a missing alpha 1 (GL 1.4 section 3.6.5).
+pub fn client_rgba(components: &[Component], values: [f32; 4]) -> [f32; 4] {
+    let mut rgba = [0.0, 0.0, 0.0, 1.0];
+    for (c, v) in components.iter().zip(values) {
+        match c {
+            Component::Red => rgba[0] = v,
+            Component::Green => rgba[1] = v,
+            Component::Blue => rgba[2] = v,
+            Component::Alpha => rgba[3] = v,
+            _ => rgba[..3].fill(v),
+        }
+    }
+    rgba
 }
 
 /// What a source pixel of a rectangle turns into.
@@ -301,19 +323,7 @@ impl Context {
                 SourcePixel::Fragment(PixelFragment { depth, ..self.raster_fragment() })
             }
             [Component::Stencil] => SourcePixel::Stencil(t.stencil(values[0] as i64) as u8),
-            _ => {
-                let mut rgba = [0.0, 0.0, 0.0, 1.0];
-                for (c, v) in components.iter().zip(values) {
-                    match c {
-                        Component::Red => rgba[0] = v,
-                        Component::Green => rgba[1] = v,
-                        Component::Blue => rgba[2] = v,
-                        Component::Alpha => rgba[3] = v,
-                        _ => rgba[..3].fill(v),
-                    }
-                }
-                SourcePixel::Fragment(PixelFragment { color: t.color(rgba), depth: self.raster.window.z })
-            }
+            _ => SourcePixel::Fragment(PixelFragment { color: t.color(client_rgba(components, values)), depth: self.raster.window.z }),
         }
     }
 

@@ -94,7 +94,8 @@ impl Context {
             .or_else(|| self.get_raster_pos(pname))
             .or_else(|| self.get_pixel_transfer(pname))
             .or_else(|| self.get_fog(pname))
-            .or_else(|| self.get_fragment(pname));
+            .or_else(|| self.get_fragment(pname))
+            .or_else(|| self.textures.get(pname));
         if delegated.is_some() {
             return delegated;
         }
@@ -160,7 +161,6 @@ impl Context {
             GL_INDEX_MODE => Values::bools(&[false]),
             GL_DOUBLEBUFFER | GL_STEREO => Values::bools(&[false]),
             GL_MAX_CLIP_PLANES => Values::ints(&[6]),
-            GL_MAX_TEXTURE_SIZE => Values::ints(&[2048]),
             GL_MAX_LIST_NESTING => Values::ints(&[MAX_LIST_NESTING as i32]),
             GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Values::ints(&[MAX_ATTRIB_STACK_DEPTH as i32]),
             GL_ATTRIB_STACK_DEPTH => Values::ints(&[self.attrib_stacks.server_depth() as i32]),

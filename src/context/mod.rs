@@ -21,6 +21,7 @@ pub mod polygon;
 pub mod raster_pos;
 pub mod select;
 pub mod state;
+pub mod texture;
 pub mod user_clip;
 
 use crate::gl::enums::*;
@@ -190,6 +191,8 @@ pub struct Context {
     pub render_modes: select::RenderModes,
     pub accum: accum::AccumBuffer,
     pub evaluators: eval::Evaluators,
+    /// Texture objects and unit 0's bindings and environment.
+    pub textures: texture::TextureState,
 }
 
 impl Context {
@@ -226,6 +229,7 @@ impl Context {
             render_modes: select::RenderModes::default(),
             accum: accum::AccumBuffer::default(),
             evaluators: eval::Evaluators::default(),
+            textures: texture::TextureState::default(),
         }
     }
 
@@ -285,7 +289,8 @@ impl Context {
         let extra = ExtraOutputs { texture_sets: self.texture_sets(), fog: self.fog_enabled() };
         let vertex = VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra);
         let layout = vertex.layout;
-        let programs = self.fragment_programs(FragmentStages::new(&vertex.color, &layout));
+        let texturing = self.texturing_stage(layout.texcoords[0]);
+        let programs = self.fragment_programs(FragmentStages::new(&vertex.color, &layout).with_texturing(texturing));
         let ops = self.fragment_ops(layout.fog);
         let draw = DrawState {
             polygon_ops: FragmentOps { polygon_stipple: self.polygon_stipple_pattern(), ..ops },
@@ -306,11 +311,10 @@ impl Context {
         Plans { vertex, draw }
     }
 
-    /// The texture units whose coordinates the vertex stages carry: those with a texture
-    /// target enabled (glint has unit 0 alone until glActiveTexture).
+    /// The texture units whose coordinates the vertex stages carry: those that texture (an
+    /// enabled target with a complete texture; glint has unit 0 alone until glActiveTexture).
     fn texture_sets(&self) -> u8 {
-        let targets = [GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP];
-        targets.iter().any(|&t| self.caps.is_on(t)) as u8
+        self.texturing_enabled() as u8
     }
 
     /// The texture matrix of each unit, `None` where it is the identity.

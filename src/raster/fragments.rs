@@ -123,27 +123,43 @@ impl<'a, const L: usize> Fragments<'a, L> {
 
     /// The derivatives of varying `i` at each fragment, d/dx and d/dy in window coordinates:
     /// those of its quad, as softpipe takes them, the bottom-right pixel's value less the
-    /// bottom-left's and the top-left's less the bottom-left's (each value divided by the
-    /// interpolated 1/w where the primitive is perspective-correct). Every fragment of a quad
-    /// gets the same. Queued fragments have no planes, and get zeros: a shader that reads these
-    /// is never queued ([`super::FragmentShader::READS_DERIVATIVES`]).
+    /// bottom-left's and the top-left's less the bottom-left's (see [`Self::quad_values`]).
+    /// Every fragment of a quad gets the same. Queued fragments have no planes, and get zeros: a
+    /// shader that reads these is never queued ([`super::FragmentShader::READS_DERIVATIVES`]).
     #[inline(always)]
     pub fn derivatives(&self, i: usize) -> [Lanes<L>; 2] {
-        let Some(planes) = self.planes else { return [[0.0; L]; 2] };
-        let Some(plane) = planes.varyings.get(i) else { return [[0.0; L]; 2] };
-        let [columns, rows] = self.pixels();
+        let [top_left, bottom_left, bottom_right] = self.quad_values(i);
         let mut d = [[0.0; L]; 2];
         for k in 0..L {
-            let quad = [(columns[k] & !1) as f32, (rows[k] & !1) as f32];
-            let [mut top_left, mut bottom_left, mut bottom_right] = quad_values(plane, quad);
-            if planes.perspective {
-                let [w_top_left, w_bottom_left, w_bottom_right] = quad_values(&planes.w, quad);
-                (top_left, bottom_left, bottom_right) = (top_left / w_top_left, bottom_left / w_bottom_left, bottom_right / w_bottom_right);
-            }
-            d[0][k] = bottom_right - bottom_left;
-            d[1][k] = top_left - bottom_left;
+            d[0][k] = bottom_right[k] - bottom_left[k];
+            d[1][k] = top_left[k] - bottom_left[k];
         }
         d
+    }
+
+    /// The values of varying `i` at the top-left, bottom-left and bottom-right pixels of each
+    /// fragment's quad, each the plane's at that pixel (covered or not) divided by the
+    /// interpolated 1/w where the primitive is perspective-correct: what softpipe's quad holds
+    /// there. A texture sampler takes its level of detail from these after dividing by q.
+    /// Zeros for queued fragments, as [`Self::derivatives`].
+    #[inline(always)]
+    pub fn quad_values(&self, i: usize) -> [Lanes<L>; 3] {
+        let mut values = [[0.0; L]; 3];
+        let Some(planes) = self.planes else { return values };
+        let Some(plane) = planes.varyings.get(i) else { return values };
+        let [columns, rows] = self.pixels();
+        for k in 0..L {
+            let quad = [(columns[k] & !1) as f32, (rows[k] & !1) as f32];
+            let mut corners = quad_values(plane, quad);
+            if planes.perspective {
+                let w = quad_values(&planes.w, quad);
+                corners = [corners[0] / w[0], corners[1] / w[1], corners[2] / w[2]];
+            }
+            for (value, corner) in values.iter_mut().zip(corners) {
+                value[k] = corner;
+            }
+        }
+        values
     }
 }
 

@@ -21,6 +21,7 @@ mod primitives;
 mod resources;
 mod simd;
 mod small_triangles;
+mod texture;
 mod triangle;
 
 #[cfg(test)]
@@ -34,6 +35,7 @@ pub use fragments::Fragments;
 pub use framebuffer::Framebuffer;
 pub use presented::PresentedFrame;
 pub use resources::{Image, SharedImage};
+pub use texture::{Filter, MipFilter, QuadCoords, SamplerState, Texture, Wrap};
 pub use line_stipple::{LineStipple, StippleCounter};
 pub use pixels::{write_pixel_fragment, write_pixel_stencil, PixelFragment};
 pub use plane::{Lanes, LANES};

@@ -10,6 +10,7 @@
 
 use super::layout::VaryingLayout;
 use super::lighting::{LightingPlan, PixelLightingShader};
+use super::texturing::{TexturedShader, TexturingStage};
 use super::transform::ColorStage;
 use crate::raster::{ColorShader, FragmentShader, Fragments, Lanes, ShaderProgram, MAX_VARYINGS};
 use std::sync::Arc;
@@ -28,6 +29,8 @@ pub enum ColorSource {
 #[derive(Clone, Debug, PartialEq)]
 pub struct FragmentStages {
     pub color: ColorSource,
+    /// Texture unit 0's texturing, when a complete texture is enabled (see `texturing.rs`).
+    pub texturing: Option<TexturingStage>,
     /// The interpolated secondary colour (separate specular) is added to RGB.
     pub color_sum: bool,
 }
@@ -36,8 +39,17 @@ impl FragmentStages {
     /// The stages that go with the vertex stages' colour stage and layout.
     pub fn new(color: &ColorStage, layout: &VaryingLayout) -> Self {
         match color {
-            ColorStage::PerPixel(plan) => FragmentStages { color: ColorSource::PixelLighting(Arc::new(plan.clone())), color_sum: false },
-            ColorStage::PassThrough | ColorStage::PerVertex(_) => FragmentStages { color: ColorSource::Interpolated, color_sum: layout.secondary.is_some() },
+            ColorStage::PerPixel(plan) => FragmentStages { color: ColorSource::PixelLighting(Arc::new(plan.clone())), texturing: None, color_sum: false },
+            ColorStage::PassThrough | ColorStage::PerVertex(_) => FragmentStages { color: ColorSource::Interpolated, texturing: None, color_sum: layout.secondary.is_some() },
+        }
+    }
+
+    /// These stages with `texturing` between the colour and the colour sum. Per-pixel
+    /// lighting is not textured yet (it sums its colours itself): it keeps its stages.
+    pub fn with_texturing(self, texturing: Option<TexturingStage>) -> Self {
+        match self.color {
+            ColorSource::Interpolated => FragmentStages { texturing, ..self },
+            ColorSource::PixelLighting(_) => self,
         }
     }
 
@@ -47,12 +59,18 @@ impl FragmentStages {
             ColorSource::Interpolated => "interpolated colour",
             ColorSource::PixelLighting(_) => "per-pixel lighting",
         };
+        let texturing = self.texturing.as_ref().map(|_| "texturing");
         let sum = self.color_sum.then_some("colour sum");
-        std::iter::once(color).chain(sum).collect()
+        std::iter::once(color).chain(texturing).chain(sum).collect()
     }
 
     /// The programs that run these stages.
     pub fn programs(&self) -> FragmentPrograms {
+        if let (ColorSource::Interpolated, Some(stage)) = (&self.color, &self.texturing) {
+            // The secondary colour follows the primary (`layout.rs`).
+            let secondary = self.color_sum.then_some(4);
+            return FragmentPrograms::one(Arc::new(TexturedShader { stage: stage.clone(), secondary }));
+        }
         match (&self.color, self.color_sum) {
             // Only two-sided lighting lights back faces differently.
             (ColorSource::PixelLighting(plan), _) if plan.two_sided() => {

@@ -11,6 +11,7 @@ mod get;
 mod immediate;
 mod lighting;
 mod matrix;
+mod texture;
 
 use self::arrays::draw_range_elements;
 use self::eval::read_control_points;
@@ -19,11 +20,14 @@ use self::get::{get_string, write_array, write_floats, write_pointer, write_stat
 use self::immediate::{corners, gl_bool, normal3, read, rgba, values, xyzw};
 use self::lighting::read_params;
 use self::matrix::read_matrix;
+use self::texture::{read_n, write_names};
 use crate::abi::dispatch::{finish_current, try_with_context, with_context};
 use crate::context::arrays::ArrayKind;
 use crate::context::command::{Command, Params};
 use crate::context::lighting::{light_model_param, light_param, material_param};
 use crate::context::lists::read_list_offsets;
+use crate::context::texture::env::env_param_shape;
+use crate::context::texture::params::tex_param_shape;
 use crate::gl::enums::*;
 use crate::gl::report_once;
 use crate::gl::types::*;

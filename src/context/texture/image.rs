@@ -1,0 +1,230 @@
+//! Texture images: glTexImage1D/2D and glTexSubImage1D/2D, with the errors Mesa raises in its
+//! order, the internal formats of GL 1.x and their base formats, and the unpacking of client
+//! images through the pixel-store and pixel-transfer state that glDrawPixels uses.
+//!
+//! Images are stored as softpipe stores the common formats, 8 bits a channel, and expanded by
+//! their base format (a luminance texel is (L, L, L, 1)); a border (border 1) is stripped, as
+//! Mesa strips it for gallium drivers, so the level then answers its inner size and border 0.
+
+use super::{Level, Target, MAX_IMAGE_BYTES, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use crate::context::draw_pixels::{client_rgba, ClientImage};
+use crate::context::pixel_formats::{Component, PixelFormat};
+use crate::context::Context;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
+use crate::raster::{channel_to_u8, Image, SharedImage};
+use crate::vertex::texturing::BaseFormat;
+use std::ffi::c_void;
+
+/// glTexImage's arguments, with the client image copied when the call was made (a display list
+/// keeps the image as it was unpacked at compile time).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexImage {
+    pub dims: usize,
+    pub target: GLenum,
+    pub level: i32,
+    pub internal_format: i32,
+    pub size: [i32; 2],
+    pub border: i32,
+    pub format: GLenum,
+    pub ty: GLenum,
+    /// None for a NULL pointer (the image is allocated without data) or arguments that are in
+    /// error (nothing was read).
+    pub image: Option<ClientImage>,
+}
+
+/// glTexSubImage's arguments, the client image copied.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexSubImage {
+    pub dims: usize,
+    pub target: GLenum,
+    pub level: i32,
+    pub offset: [i32; 2],
+    pub size: [i32; 2],
+    pub format: GLenum,
+    pub ty: GLenum,
+    pub image: Option<ClientImage>,
+}
+
+/// The base format of an internal format (GL 1.4 tables 3.15 and 3.16), None for one GL does
+/// not know.
+pub fn base_format(internal_format: i32) -> Option<BaseFormat> {
+    use BaseFormat::*;
+    Some(match internal_format as GLenum {
+        GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_ALPHA12 | GL_ALPHA16 | GL_COMPRESSED_ALPHA => Alpha,
+        1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16 | GL_COMPRESSED_LUMINANCE => Luminance,
+        2 | GL_LUMINANCE_ALPHA | GL_LUMINANCE4_ALPHA4 | GL_LUMINANCE6_ALPHA2 | GL_LUMINANCE8_ALPHA8 | GL_LUMINANCE12_ALPHA4 | GL_LUMINANCE12_ALPHA12
+        | GL_LUMINANCE16_ALPHA16 | GL_COMPRESSED_LUMINANCE_ALPHA => LuminanceAlpha,
+        GL_INTENSITY | GL_INTENSITY4 | GL_INTENSITY8 | GL_INTENSITY12 | GL_INTENSITY16 | GL_COMPRESSED_INTENSITY => Intensity,
+        3 | GL_RGB | GL_R3_G3_B2 | GL_RGB4 | GL_RGB5 | GL_RGB8 | GL_RGB10 | GL_RGB12 | GL_RGB16 | GL_COMPRESSED_RGB => Rgb,
+        4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12 | GL_RGBA16 | GL_COMPRESSED_RGBA => Rgba,
+        _ => return None,
+    })
+}
+
+impl Context {
+    /// glTexImage's image, read now under the unpack state. Nothing is read for arguments GL
+    /// refuses before reading (a size beyond the largest texture, a bad format or type).
+    ///
+    /// # Safety
+    /// `pixels` must hold the image as the unpack state lays it out (or be null).
+    #[allow(clippy::too_many_arguments)]
+    pub unsafe fn read_tex_image(&self, dims: usize, target: GLenum, level: i32, internal_format: i32, size: [i32; 2], border: i32, format: GLenum, ty: GLenum, pixels: *const c_void) -> TexImage {
+        let image = self.read_client_texels(size, format, ty, pixels);
+        TexImage { dims, target, level, internal_format, size, border, format, ty, image }
+    }
+
+    /// glTexSubImage's image, read now under the unpack state.
+    ///
+    /// # Safety
+    /// As [`Self::read_tex_image`].
+    #[allow(clippy::too_many_arguments)]
+    pub unsafe fn read_tex_sub_image(&self, dims: usize, target: GLenum, level: i32, offset: [i32; 2], size: [i32; 2], format: GLenum, ty: GLenum, pixels: *const c_void) -> TexSubImage {
+        let image = self.read_client_texels(size, format, ty, pixels);
+        TexSubImage { dims, target, level, offset, size, format, ty, image }
+    }
+
+    unsafe fn read_client_texels(&self, size: [i32; 2], format: GLenum, ty: GLenum, pixels: *const c_void) -> Option<ClientImage> {
+        let format = PixelFormat::new(format, ty).ok()?;
+        let readable = size.iter().all(|&n| (0..=MAX_TEXTURE_SIZE + 2).contains(&n));
+        if !readable || format.is_stencil() {
+            return None;
+        }
+        ClientImage::copy(&self.pixel_store.unpack, format, size[0], size[1], pixels)
+    }
+
+    /// glTexImage1D/2D of an image read when the call was made.
+    pub fn tex_image(&mut self, args: TexImage) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let (target, proxy) = match Target::from_gl(args.target).filter(|(t, _)| t.dims() == args.dims) {
+            Some(t) => t,
+            None => return self.record_unsupported_target(args.target),
+        };
+        let checked = self.check_tex_image(target, &args);
+        let level = args.level as usize;
+        match checked {
+            Ok(new_level) => self.textures.bound_mut(target, proxy).levels[level] = Some(new_level),
+            // A proxy answers a size it cannot hold with an empty level, and no error.
+            Err(GL_INVALID_VALUE | GL_OUT_OF_MEMORY) if proxy && level < MAX_LEVELS => self.textures.bound_mut(target, true).levels[level] = None,
+            Err(error) => return self.record_error(error),
+        }
+        self.invalidate();
+    }
+
+    /// The level `args` makes, or the error GL raises, in Mesa's order of checks.
+    fn check_tex_image(&self, target: Target, args: &TexImage) -> Result<Level, GLenum> {
+        let TexImage { level, border, size, .. } = *args;
+        if !(0..MAX_LEVELS as i32).contains(&level) || !(0..=1).contains(&border) {
+            return Err(GL_INVALID_VALUE);
+        }
+        if size.iter().any(|&n| n < 0) {
+            return Err(GL_INVALID_VALUE);
+        }
+        let format = PixelFormat::new(args.format, args.ty)?;
+        let base = base_format(args.internal_format).ok_or(GL_INVALID_VALUE)?;
+        if format.is_depth() || format.is_stencil() {
+            return Err(GL_INVALID_OPERATION);
+        }
+        let max = MAX_TEXTURE_SIZE >> level;
+        let dims = target.dims();
+        let legal = |n: i32| n >= 2 * border && n - 2 * border <= max;
+        if !legal(size[0]) || (dims == 2 && !legal(size[1])) {
+            return Err(GL_INVALID_VALUE);
+        }
+        let inner = [size[0] - 2 * border, if dims == 2 { size[1] - 2 * border } else { 1 }].map(|n| n as usize);
+        let bytes = inner[0].checked_mul(inner[1]).and_then(|n| n.checked_mul(4)).ok_or(GL_OUT_OF_MEMORY)?;
+        if bytes > MAX_IMAGE_BYTES {
+            return Err(GL_OUT_OF_MEMORY);
+        }
+        let proxy = Target::from_gl(args.target).is_some_and(|(_, proxy)| proxy);
+        let image = if proxy { None } else { Some(self.unpack_texels(inner, border as usize, base, args.image.as_ref(), format)?) };
+        Ok(Level { width: inner[0], height: inner[1], internal_format: args.internal_format as GLenum, base, image })
+    }
+
+    /// The `size` texels of a level from `client` (its border of `border` texels skipped),
+    /// converted and expanded; zeros without a client image. GL_OUT_OF_MEMORY when the texels
+    /// cannot be allocated.
+    fn unpack_texels(&self, size: [usize; 2], border: usize, base: BaseFormat, client: Option<&ClientImage>, format: PixelFormat) -> Result<SharedImage, GLenum> {
+        let count = size[0] * size[1];
+        let mut texels: Vec<[u8; 4]> = Vec::new();
+        texels.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
+        match client {
+            Some(client) => {
+                for row in 0..size[1] {
+                    for col in 0..size[0] {
+                        texels.push(self.texel(base, format.components, client.read(col + border, row + border)));
+                    }
+                }
+            }
+            None => texels.resize(count, [0; 4]),
+        }
+        Ok(SharedImage::new(Image::new(size[0], size[1], texels)))
+    }
+
+    /// A client pixel as a stored texel: pixel transfer's scale and bias, the base format's
+    /// channels, 8 bits each rounded to nearest even (as Mesa's float-to-unorm conversion).
+    fn texel(&self, base: BaseFormat, components: &[Component], values: [f32; 4]) -> [u8; 4] {
+        let rgba = self.pixel_transfer.color(client_rgba(components, values));
+        base.expand(rgba).map(channel_to_u8)
+    }
+
+    /// glTexSubImage1D/2D of an image read when the call was made.
+    pub fn tex_sub_image(&mut self, args: TexSubImage) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let target = match Target::from_gl(args.target).filter(|(t, proxy)| t.dims() == args.dims && !proxy) {
+            Some((t, _)) => t,
+            None => return self.record_error(GL_INVALID_ENUM),
+        };
+        if let Err(error) = self.check_tex_sub_image(target, &args) {
+            return self.record_error(error);
+        }
+        let Ok(format) = PixelFormat::new(args.format, args.ty) else { return };
+        let Some(client) = args.image else { return };
+        let [x0, y0] = args.offset.map(|o| o as usize);
+        let [width, height] = args.size.map(|n| n as usize);
+        let object = self.textures.bound(target, false);
+        let Some(level) = object.level(args.level as usize) else { return };
+        let base = level.base;
+        let texels: Vec<[u8; 4]> = (0..height).flat_map(|row| (0..width).map(move |col| (col, row))).map(|(col, row)| self.texel(base, format.components, client.read(col, row))).collect();
+        let level_width = level.width;
+        let object = self.textures.bound_mut(target, false);
+        let Some(image) = object.levels[args.level as usize].as_mut().and_then(|l| l.image.as_mut()) else { return };
+        let stored = image.edit().texels_mut();
+        for (row, line) in texels.chunks(width.max(1)).enumerate() {
+            let start = (y0 + row) * level_width + x0;
+            if let Some(to) = stored.get_mut(start..start + line.len()) {
+                to.copy_from_slice(line);
+            }
+        }
+        self.invalidate();
+    }
+
+    /// The error glTexSubImage raises, in Mesa's order: the level's range, the size's sign, the
+    /// level's existence, the format and type, then the rectangle inside the image.
+    fn check_tex_sub_image(&self, target: Target, args: &TexSubImage) -> Result<(), GLenum> {
+        if !(0..MAX_LEVELS as i32).contains(&args.level) {
+            return Err(GL_INVALID_VALUE);
+        }
+        if args.size.iter().any(|&n| n < 0) {
+            return Err(GL_INVALID_VALUE);
+        }
+        let level = self.textures.bound(target, false).level(args.level as usize).ok_or(GL_INVALID_OPERATION)?;
+        let format = PixelFormat::new(args.format, args.ty)?;
+        if format.is_depth() || format.is_stencil() {
+            return Err(GL_INVALID_OPERATION);
+        }
+        let extent = [level.width, level.height];
+        let dims = target.dims();
+        for axis in 0..dims {
+            let (offset, size) = (args.offset[axis] as i64, args.size[axis] as i64);
+            if offset < 0 || offset + size > extent[axis] as i64 {
+                return Err(GL_INVALID_VALUE);
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,243 @@
+//! Texture state: texture objects and their images, parameters, the texture environment, and
+//! what the fragment stages are given of them (the texture of the enabled target, when it is
+//! complete). GL 1.1 texture objects with GL 1.2-1.4's parameters, for the 1D and 2D targets of
+//! unit 0; the calls are in `objects.rs`, `image.rs`, `params.rs` and `env.rs`, the derivation
+//! of the fragment stage in `stage.rs`.
+
+pub mod env;
+pub mod image;
+pub mod objects;
+pub mod params;
+pub mod stage;
+
+use crate::context::get::Values;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
+use crate::raster::SharedImage;
+use crate::vertex::texturing::BaseFormat;
+use std::collections::HashMap;
+
+/// GL_MAX_TEXTURE_SIZE, as softpipe reports it, and the levels it allows (16384 = 2^14).
+pub const MAX_TEXTURE_SIZE: i32 = 16384;
+pub const MAX_LEVELS: usize = 15;
+/// GL_MAX_TEXTURE_LOD_BIAS (softpipe's).
+pub const MAX_LOD_BIAS: f32 = 16.0;
+/// The most texel bytes one image may take (softpipe refuses resources beyond 1 GiB).
+const MAX_IMAGE_BYTES: usize = 1 << 30;
+
+/// The values a vector form of glTexParameter or glTexEnv reads: four colour components for
+/// its colour pname `color` (integers normalized), one value by value for the others.
+fn vector_shape(pname: GLenum, color: GLenum) -> crate::context::lighting::ParamShape {
+    let is_color = pname == color;
+    crate::context::lighting::ParamShape { count: if is_color { 4 } else { 1 }, color: is_color }
+}
+
+/// The texture targets glint keeps images for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    Texture1D,
+    Texture2D,
+}
+
+impl Target {
+    const ALL: [Target; 2] = [Target::Texture1D, Target::Texture2D];
+
+    /// The target a GL enum names, and whether it is its proxy.
+    pub fn from_gl(target: GLenum) -> Option<(Target, bool)> {
+        Some(match target {
+            GL_TEXTURE_1D => (Target::Texture1D, false),
+            GL_TEXTURE_2D => (Target::Texture2D, false),
+            GL_PROXY_TEXTURE_1D => (Target::Texture1D, true),
+            GL_PROXY_TEXTURE_2D => (Target::Texture2D, true),
+            _ => return None,
+        })
+    }
+
+    pub fn gl(self) -> GLenum {
+        match self {
+            Target::Texture1D => GL_TEXTURE_1D,
+            Target::Texture2D => GL_TEXTURE_2D,
+        }
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+
+    fn dims(self) -> usize {
+        match self {
+            Target::Texture1D => 1,
+            Target::Texture2D => 2,
+        }
+    }
+}
+
+/// One mipmap level's image.
+#[derive(Clone, Debug)]
+pub struct Level {
+    pub width: usize,
+    pub height: usize,
+    /// The internal format as the program named it (what GL_TEXTURE_INTERNAL_FORMAT answers).
+    pub internal_format: GLenum,
+    pub base: BaseFormat,
+    /// The texels, RGBA 8 bits each, expanded by the base format (none for a proxy).
+    pub image: Option<SharedImage>,
+}
+
+/// glTexParameter's state of a texture object.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexParams {
+    pub min_filter: GLenum,
+    pub mag_filter: GLenum,
+    pub wrap: [GLenum; 3],
+    pub border_color: [f32; 4],
+    pub min_lod: f32,
+    pub max_lod: f32,
+    pub base_level: i32,
+    pub max_level: i32,
+    pub lod_bias: f32,
+    pub priority: f32,
+    pub generate_mipmap: bool,
+}
+
+impl Default for TexParams {
+    fn default() -> Self {
+        TexParams {
+            min_filter: GL_NEAREST_MIPMAP_LINEAR,
+            mag_filter: GL_LINEAR,
+            wrap: [GL_REPEAT; 3],
+            border_color: [0.0; 4],
+            min_lod: -1000.0,
+            max_lod: 1000.0,
+            base_level: 0,
+            max_level: 1000,
+            lod_bias: 0.0,
+            priority: 1.0,
+            generate_mipmap: false,
+        }
+    }
+}
+
+/// A texture object: its target once bound, its levels and parameters.
+#[derive(Clone, Debug, Default)]
+pub struct TextureObject {
+    pub target: Option<Target>,
+    pub levels: Vec<Option<Level>>,
+    pub params: TexParams,
+}
+
+impl TextureObject {
+    fn new(target: Option<Target>) -> Self {
+        TextureObject { target, levels: vec![None; MAX_LEVELS], params: TexParams::default() }
+    }
+
+    pub fn level(&self, level: usize) -> Option<&Level> {
+        self.levels.get(level).and_then(Option::as_ref)
+    }
+}
+
+/// glTexEnv's state of a unit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvState {
+    pub mode: GLenum,
+    pub color: [f32; 4],
+    /// GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS.
+    pub lod_bias: f32,
+}
+
+impl Default for EnvState {
+    fn default() -> Self {
+        EnvState { mode: GL_MODULATE, color: [0.0; 4], lod_bias: 0.0 }
+    }
+}
+
+/// The state of texture unit 0: its bindings and environment (what GL_TEXTURE_BIT saves).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct UnitState {
+    /// The object bound to each target (0: the target's default object).
+    pub bound: [u32; 2],
+    pub env: EnvState,
+}
+
+/// What glPushAttrib(GL_TEXTURE_BIT) saves: the unit's bindings and environment, and the
+/// parameters of the objects bound then.
+#[derive(Clone, Debug)]
+pub struct TextureSnapshot {
+    unit: UnitState,
+    bound_params: [TexParams; 2],
+}
+
+/// Every texture object of a context and its unit's state.
+#[derive(Debug)]
+pub struct TextureState {
+    /// Named objects (generated or bound names).
+    objects: HashMap<u32, TextureObject>,
+    /// Each target's default object (name 0) and proxy.
+    defaults: [TextureObject; 2],
+    proxies: [TextureObject; 2],
+    pub unit: UnitState,
+}
+
+impl Default for TextureState {
+    fn default() -> Self {
+        TextureState {
+            objects: HashMap::new(),
+            defaults: Target::ALL.map(|t| TextureObject::new(Some(t))),
+            proxies: Target::ALL.map(|t| TextureObject::new(Some(t))),
+            unit: UnitState::default(),
+        }
+    }
+}
+
+impl TextureState {
+    pub fn snapshot(&self) -> TextureSnapshot {
+        TextureSnapshot { unit: self.unit, bound_params: Target::ALL.map(|t| self.bound(t, false).params) }
+    }
+
+    /// Puts back a snapshot: the bindings, the environment, and the parameters of the objects
+    /// that were bound, where they still exist.
+    pub fn restore(&mut self, saved: &TextureSnapshot) {
+        self.unit = saved.unit;
+        for target in Target::ALL {
+            let name = self.unit.bound[target.index()];
+            if name != 0 && !self.objects.contains_key(&name) {
+                self.unit.bound[target.index()] = 0;
+                continue;
+            }
+            self.bound_mut(target, false).params = saved.bound_params[target.index()];
+        }
+    }
+
+    /// glGet's texture state and limits (softpipe's).
+    pub fn get(&self, pname: GLenum) -> Option<Values> {
+        Some(match pname {
+            GL_TEXTURE_BINDING_1D => Values::ints(&[self.unit.bound[Target::Texture1D.index()] as i32]),
+            GL_TEXTURE_BINDING_2D => Values::ints(&[self.unit.bound[Target::Texture2D.index()] as i32]),
+            GL_MAX_TEXTURE_SIZE => Values::ints(&[MAX_TEXTURE_SIZE]),
+            GL_MAX_TEXTURE_LOD_BIAS => Values::floats(&[MAX_LOD_BIAS]),
+            _ => return None,
+        })
+    }
+
+    /// The object bound to `target` (or its proxy).
+    pub fn bound(&self, target: Target, proxy: bool) -> &TextureObject {
+        if proxy {
+            return &self.proxies[target.index()];
+        }
+        match self.unit.bound[target.index()] {
+            0 => &self.defaults[target.index()],
+            name => self.objects.get(&name).unwrap_or(&self.defaults[target.index()]),
+        }
+    }
+
+    pub fn bound_mut(&mut self, target: Target, proxy: bool) -> &mut TextureObject {
+        if proxy {
+            return &mut self.proxies[target.index()];
+        }
+        match self.unit.bound[target.index()] {
+            0 => &mut self.defaults[target.index()],
+            name => self.objects.entry(name).or_insert_with(|| TextureObject::new(Some(target))),
+        }
+    }
+}
+

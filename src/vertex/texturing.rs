@@ -1,0 +1,148 @@
+//! The texturing fragment stage: a unit's texture sampled at the fragment's coordinates
+//! (s/q, t/q, the level of detail taken per 2x2 quad as softpipe takes it), then combined with
+//! the fragment's colour by the unit's texture environment. It runs after the primary colour
+//! is interpolated and before the secondary colour is added (GL 1.4 section 3.9); fog follows
+//! in the rasterizer.
+//!
+//! The environment functions are GL's table 3.22 with the texel's base format (an RGB texel's
+//! alpha, a luminance texel's RGB...), stated as Mesa states them (`calculate_derived_texenv`
+//! in Mesa's `texstate.c` turns each mode into a combine of its sources).
+
+use crate::raster::{FragmentShader, Fragments, Lanes, QuadCoords, Texture, MAX_VARYINGS};
+use std::sync::Arc;
+
+/// A texture image's base internal format: which of its channels exist.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseFormat {
+    Alpha,
+    Luminance,
+    LuminanceAlpha,
+    Intensity,
+    Red,
+    Rgb,
+    Rgba,
+}
+
+impl BaseFormat {
+    /// The RGBA texel of stored channel values `c` (red holds luminance and intensity): the
+    /// channels the format lacks read 0 (colour) and 1 (alpha), as GL's table 3.15 says.
+    pub fn expand(self, c: [f32; 4]) -> [f32; 4] {
+        match self {
+            BaseFormat::Alpha => [0.0, 0.0, 0.0, c[3]],
+            BaseFormat::Luminance => [c[0], c[0], c[0], 1.0],
+            BaseFormat::LuminanceAlpha => [c[0], c[0], c[0], c[3]],
+            BaseFormat::Intensity => [c[0]; 4],
+            BaseFormat::Red => [c[0], 0.0, 0.0, 1.0],
+            BaseFormat::Rgb => [c[0], c[1], c[2], 1.0],
+            BaseFormat::Rgba => c,
+        }
+    }
+
+    fn has_color(self) -> bool {
+        self != BaseFormat::Alpha
+    }
+
+    fn has_alpha(self) -> bool {
+        matches!(self, BaseFormat::Alpha | BaseFormat::LuminanceAlpha | BaseFormat::Intensity | BaseFormat::Rgba)
+    }
+}
+
+/// GL_TEXTURE_ENV_MODE.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnvMode {
+    Modulate,
+    Decal,
+    Blend,
+    Replace,
+    Add,
+}
+
+/// A unit's texture environment, with the base format of the texture it applies.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TextureEnv {
+    pub mode: EnvMode,
+    pub base: BaseFormat,
+    /// GL_TEXTURE_ENV_COLOR, clamped to [0, 1].
+    pub color: [f32; 4],
+}
+
+impl TextureEnv {
+    /// The fragment colour `f` combined with texel `t` (its image's texels are stored expanded
+    /// by their base format, [`BaseFormat::expand`]).
+    #[inline]
+    pub fn apply(&self, f: [f32; 4], t: [f32; 4]) -> [f32; 4] {
+        let (color, alpha) = (self.base.has_color(), self.base.has_alpha());
+        let rgb = |op: &dyn Fn(usize) -> f32| -> [f32; 3] { if color { std::array::from_fn(op) } else { [f[0], f[1], f[2]] } };
+        let (c, a) = match self.mode {
+            EnvMode::Replace => (rgb(&|i| t[i]), if alpha { t[3] } else { f[3] }),
+            EnvMode::Modulate => (rgb(&|i| t[i] * f[i]), if alpha { t[3] * f[3] } else { f[3] }),
+            EnvMode::Decal => match self.base {
+                BaseFormat::Rgb | BaseFormat::Red => ([t[0], t[1], t[2]], f[3]),
+                // Mesa's reading of the undefined cases: the fragment colour unchanged.
+                BaseFormat::Rgba => (std::array::from_fn(|i| t[i] * t[3] + f[i] * (1.0 - t[3])), f[3]),
+                _ => ([f[0], f[1], f[2]], f[3]),
+            },
+            EnvMode::Blend => {
+                let k = self.color;
+                let a = match self.base {
+                    BaseFormat::Intensity => k[3] * t[3] + f[3] * (1.0 - t[3]),
+                    _ if alpha => t[3] * f[3],
+                    _ => f[3],
+                };
+                (rgb(&|i| k[i] * t[i] + f[i] * (1.0 - t[i])), a)
+            }
+            EnvMode::Add => {
+                let a = match self.base {
+                    BaseFormat::Intensity => t[3] + f[3],
+                    _ if alpha => t[3] * f[3],
+                    _ => f[3],
+                };
+                (rgb(&|i| t[i] + f[i]), a)
+            }
+        };
+        // Each unit's result is clamped, as fixed-point colours are.
+        [c[0], c[1], c[2], a].map(|x| x.clamp(0.0, 1.0))
+    }
+}
+
+/// One unit's texturing: where its coordinates are among the varyings, its texture, its
+/// environment. Compared by value (the texture by its very images), once per state change.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexturingStage {
+    /// The first of the unit's four coordinates (s, t, r, q).
+    pub texcoords: usize,
+    pub texture: Arc<Texture>,
+    pub env: TextureEnv,
+}
+
+/// The shader of a textured primitive whose primary colour is interpolated (varyings 0..4):
+/// texturing, then the secondary colour (at `secondary`) added to RGB.
+pub struct TexturedShader {
+    pub stage: TexturingStage,
+    pub secondary: Option<usize>,
+}
+
+impl FragmentShader for TexturedShader {
+    const READS_DERIVATIVES: bool = true;
+
+    #[inline(always)]
+    fn shade<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], fragments: &Fragments<L>, rgba: &mut [Lanes<L>; 4]) {
+        let at = self.stage.texcoords;
+        let [s_quad, t_quad, q_quad] = [at, at + 1, at + 3].map(|i| fragments.quad_values(i));
+        for k in 0..L {
+            let quad = QuadCoords {
+                s: std::array::from_fn(|c| s_quad[c][k] / q_quad[c][k]),
+                t: std::array::from_fn(|c| t_quad[c][k] / q_quad[c][k]),
+            };
+            let texture = &self.stage.texture;
+            let q = v[at + 3][k];
+            let texel = texture.sample(v[at][k] / q, v[at + 1][k] / q, texture.quad_lod(&quad));
+            let primary = [v[0][k], v[1][k], v[2][k], v[3][k]];
+            let mut color = self.stage.env.apply(primary, texel);
+            if let Some(secondary) = self.secondary {
+                (0..3).for_each(|c| color[c] += v[secondary + c][k]);
+            }
+            (0..4).for_each(|c| rgba[c][k] = color[c]);
+        }
+    }
+}
