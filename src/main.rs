@@ -22,6 +22,8 @@ fn dispatch(args: &[String]) -> i32 {
         "cc" => glint::cli::cc::main(rest),
         "run" => glint::cli::run::main(rest),
         "diff" => glint::cli::diff::main_diff(rest),
+        "install" => glint::cli::install::main_install(rest),
+        "uninstall" => glint::cli::install::main_uninstall(rest),
         "demo" => glint::demo::main(rest),
         "bench" => glint::cli::bench::main(rest),
         "tradeoff" => glint::cli::tradeoff::main(rest),

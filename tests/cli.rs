@@ -124,7 +124,7 @@ fn frame_files_glint_cannot_write_are_refused_before_the_program_runs() {
 #[test]
 fn help_pages_go_to_stdout_and_a_programs_own_help_flag_to_the_program() {
     let overview = succeed(Command::new(glint()).arg("--help"));
-    for command in ["demo", "cc", "run", "diff", "bench", "tradeoff"] {
+    for command in ["demo", "cc", "run", "diff", "install", "uninstall", "bench", "tradeoff"] {
         assert!(stdout(&overview).lines().any(|l| l.trim_start().starts_with(command)), "{command} not listed");
         let page = stdout(&succeed(Command::new(glint()).args(["help", command])));
         assert!(page.contains(&format!("usage: glint {command}")) && page.contains("example:"), "{page}");
@@ -139,4 +139,80 @@ fn help_pages_go_to_stdout_and_a_programs_own_help_flag_to_the_program() {
 fn usage_errors_are_2() {
     assert_eq!(output(Command::new(glint()).args(["run", "--frames", "x", "--", "true"])).status.code(), Some(2));
     assert_eq!(output(Command::new(glint()).arg("frobnicate")).status.code(), Some(2));
+}
+
+/// The flags `pkg-config --cflags --libs NAMES` gives with only `pkg_config_dir` to search.
+fn pkg_config_flags(pkg_config_dir: &Path, names: &[&str]) -> Vec<String> {
+    let mut command = Command::new("pkg-config");
+    command.env("PKG_CONFIG_PATH", pkg_config_dir).env("PKG_CONFIG_LIBDIR", pkg_config_dir);
+    let out = succeed(command.args(["--cflags", "--libs"]).args(names));
+    stdout(&out).split_whitespace().map(str::to_string).collect()
+}
+
+/// The probe built with plain gcc and `flags`, run directly: it must exit with its argument and
+/// take GL and GLUT from the installed glint.
+fn build_and_run_probe(dir: &Path, name: &str, flags: &[String], installed_lib: &Path) {
+    let program = dir.join(name);
+    succeed(Command::new("gcc").arg(repo().join(PROBE)).arg("-o").arg(&program).args(flags));
+    let run = output(Command::new(&program).arg("4").env_remove("LD_LIBRARY_PATH"));
+    assert_eq!(run.status.code(), Some(4), "{name}: {}", String::from_utf8_lossy(&run.stderr));
+    let report = stdout(&run);
+    assert_only_glint_serves_gl(&report);
+    let from = report.lines().find(|l| l.starts_with("glBegin from ")).unwrap_or("");
+    assert!(from.contains(&installed_lib.display().to_string()), "{name}: not the installed glint: {from}");
+}
+
+#[test]
+fn an_installed_glint_builds_programs_with_pkg_config_alone_and_uninstalls_cleanly() {
+    library();
+    let dir = scratch("cli-install");
+    let prefix = dir.join("prefix");
+    let install = succeed(Command::new(glint()).args(["install", "--prefix"]).arg(&prefix));
+    assert!(stdout(&install).starts_with(&format!("installed glint {} into {}", env!("CARGO_PKG_VERSION"), prefix.display())));
+    let installed_lib = prefix.join("lib/glint/glint-lib");
+    for name in ["libGL.so.1", "libglut.so.3", "libOSMesa.so.8"] {
+        assert!(installed_lib.join(name).is_file(), "{name}");
+    }
+
+    let glint_pc = pkg_config_flags(&prefix.join("lib/pkgconfig"), &["glint"]);
+    assert!(glint_pc.contains(&format!("-I{}", prefix.join("include/glint").display())), "{glint_pc:?}");
+    build_and_run_probe(&dir, "probe-glint-pc", &glint_pc, &installed_lib);
+    // The glint-only directory makes the usual names mean glint, as a Makefile asks for them.
+    let mut usual = pkg_config_flags(&prefix.join("lib/glint/pkgconfig"), &["gl", "glut"]);
+    usual.push("-lGLU".to_string());
+    build_and_run_probe(&dir, "probe-gl-glut-pc", &usual, &installed_lib);
+
+    // The installed glint cc links the installed library, and says how.
+    let installed_glint = prefix.join("bin/glint");
+    let program = dir.join("probe-installed-cc");
+    succeed(Command::new(&installed_glint).arg("cc").arg(repo().join(PROBE)).arg("-o").arg(&program));
+    let dynamic = stdout(&succeed(Command::new("readelf").arg("-d").arg(&program)));
+    assert!(dynamic.contains(&format!("Library rpath: [{}]", installed_lib.display())), "{dynamic}");
+    let flags = stdout(&succeed(Command::new(&installed_glint).args(["cc", "--print-flags"])));
+    assert!(flags.contains(&format!("-Wl,-rpath,{} ", installed_lib.display())), "{flags}");
+
+    let uninstall = succeed(Command::new(&installed_glint).args(["uninstall", "--prefix"]).arg(&prefix));
+    assert_eq!(stdout(&uninstall), format!("removed glint from {}\n", prefix.display()));
+    assert!(!prefix.exists(), "uninstall leaves nothing of what install made");
+}
+
+#[test]
+fn a_glint_cc_program_inside_the_clone_still_runs_when_the_clone_moves() {
+    let library = library();
+    let dir = scratch("cli-moving-clone");
+    // A clone's build, reduced to what glint cc needs: the executable beside its library.
+    let clone = dir.join("clone");
+    std::fs::create_dir_all(clone.join("course")).unwrap();
+    std::fs::copy(glint(), clone.join("glint")).unwrap();
+    std::fs::copy(&library, clone.join("libglint.so")).unwrap();
+    let mut build = Command::new(clone.join("glint"));
+    succeed(build.arg("cc").arg(repo().join(PROBE)).arg("-o").arg(clone.join("course/probe")));
+    let moved = dir.join("moved");
+    std::fs::rename(&clone, &moved).unwrap();
+    let run = output(Command::new(moved.join("course/probe")).arg("6").env_remove("LD_LIBRARY_PATH"));
+    assert_eq!(run.status.code(), Some(6), "{}", String::from_utf8_lossy(&run.stderr));
+    let report = stdout(&run);
+    let from = report.lines().find_map(|l| l.strip_prefix("glBegin from ")).unwrap_or("");
+    let found = Path::new(from).canonicalize().ok();
+    assert_eq!(found, moved.join("libglint.so").canonicalize().ok(), "glint not found in the moved clone:\n{report}");
 }

@@ -42,11 +42,15 @@ pub const COMMANDS: &[Help] = &[
     Help {
         name: "cc",
         summary: "compile and link a C program against glint (every cc flag passes through)",
-        usage: &["glint cc SOURCE... [-o PROGRAM] [CC FLAGS...]"],
+        usage: &["glint cc SOURCE... [-o PROGRAM] [CC FLAGS...]", "glint cc --print-flags"],
         options: options![
             "-lGL -lglut -lGLU -lOSMesa" => "link glint's GL, GLUT and OSMesa (-lGLU stays the system's, calling GL through glint)",
+            "--print-flags" => "print the compiler and linker flags glint adds, for a Makefile of your own",
         ],
-        notes: &["The compiler is $CC (default: cc). The program finds glint at run time through an rpath."],
+        notes: &[
+            "The compiler is $CC (default: cc). The program finds glint at run time through an rpath: an installed glint's \
+             directory, or a clone's relative to the program ($ORIGIN) and then absolute, so it survives the clone moving.",
+        ],
         example: &["glint cc examples_c/lecture_shading.c -o lecture && ./lecture"],
         program_follows_options: false,
     },
@@ -70,17 +74,53 @@ pub const COMMANDS: &[Help] = &[
     Help {
         name: "diff",
         summary: "render a program with glint and with OSMesa and compare the frames (or compare two images)",
-        usage: &["glint diff [OPTIONS] -- PROGRAM [ARGS...]", "glint diff [OPTIONS] A.png B.png"],
+        usage: &[
+            "glint diff [OPTIONS] [--input FILE] -- PROGRAM [ARGS...]",
+            "glint diff [OPTIONS] A.png B.png",
+            "glint diff --batch LIST [-j N] [--shard K/N] [OPTIONS]",
+            "glint diff --merge DIR... [--out-dir DIR]",
+        ],
         options: options![
             "--driver softpipe|llvmpipe" => "the OSMesa driver to compare with (default: softpipe)",
-            "--out-dir DIR" => "where glint.png, osmesa.png and heat.png go (default: glint-diff)",
+            "--out-dir DIR" => "where glint.png, osmesa.png and heat.png go, or a batch's report (default: glint-diff)",
             "--max-off1 P" => "the most percent of pixels that may differ by more than 1 (default: 0.1)",
             "--max-off8 P" => "the most percent of pixels that may differ by more than 8 (default: 0.1)",
             "--timeout SECS" => "the longest each side may run (default: 300)",
             "--json" => "print the figures as JSON",
+            "--input FILE" => "the input script both runs get (glint run --input)",
+            "--batch LIST" => "every program of LIST, one a line: `./prog ARGS... [< SCRIPT]`, # comments; writes report.json and report.html",
+            "-j N" => "how many programs of a batch render at once (also --jobs; default: the number of cores)",
+            "--shard K/N" => "run only the Kth of N parts of the list (every Nth program), for a job runner",
+            "--merge DIR..." => "join the reports of a batch's shards into one report in --out-dir",
         ],
-        notes: &["Exit status: 0 within the tolerance, 1 beyond it, 2 when a side could not render or the arguments are wrong."],
-        example: &["glint diff -- ./lecture"],
+        notes: &[
+            "Exit status: 0 within the tolerance, 1 beyond it, 2 when a side could not render or the arguments are wrong; for a batch, the worst program's.",
+            "A batch's programs run in the list's directory; its progress is a bar on a terminal, a line a program otherwise.",
+        ],
+        example: &["glint diff -- ./lecture", "glint diff --batch course.txt -j 4 --out-dir report && xdg-open report/report.html"],
+        program_follows_options: false,
+    },
+    Help {
+        name: "install",
+        summary: "install the glint command, libraries, headers and pkg-config files under a prefix",
+        usage: &["glint install [--prefix DIR]"],
+        options: options!["--prefix DIR" => "where to install (default: ~/.local; /usr/local with sudo)"],
+        notes: &[
+            "Writes bin/glint, lib/glint/ (the library under the names libGL.so.1, libglut.so.3, libOSMesa.so.8 ..., off \
+             the linker's search path), include/glint/GL/, lib/pkgconfig/glint.pc, and gl.pc, glut.pc and osmesa.pc in \
+             lib/glint/pkgconfig/ (put it on PKG_CONFIG_PATH to make those names mean glint). Overwrites only what an \
+             earlier glint install wrote.",
+        ],
+        example: &["glint install && gcc spin.c $(pkg-config --cflags --libs glint) -o spin"],
+        program_follows_options: false,
+    },
+    Help {
+        name: "uninstall",
+        summary: "remove exactly what glint install wrote under a prefix",
+        usage: &["glint uninstall [--prefix DIR]"],
+        options: options!["--prefix DIR" => "the prefix given to glint install (default: ~/.local)"],
+        notes: &["Reads lib/glint/install-manifest; a directory is removed only when nothing else is left in it."],
+        example: &["glint uninstall --prefix /tmp/glint"],
         program_follows_options: false,
     },
     Help {

@@ -17,6 +17,9 @@ pub const LIBRARY_FILE: &str = "libglint.so";
 /// The directory of aliases, created next to the library.
 pub const ALIAS_DIR: &str = "glint-lib";
 
+/// Where an installed glint keeps its library, under the prefix (`glint install`).
+pub const INSTALLED_DIR: &str = "lib/glint";
+
 /// Every name a GL or GLUT program (or libGLU) may ask the dynamic linker for.
 pub const ALIASES: [&str; 9] = [
     "libGL.so.1",
@@ -37,7 +40,7 @@ pub fn find_library() -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| format!("cannot locate the glint executable: {e}"))?;
     let exe_dir = exe.parent().ok_or("the glint executable has no directory")?;
     let cargo_build = newest([exe_dir.join(LIBRARY_FILE), exe_dir.join("deps").join(LIBRARY_FILE)]);
-    let candidates = [cargo_build, exe_dir.join("../lib/glint").join(LIBRARY_FILE)];
+    let candidates = [cargo_build, exe_dir.join("..").join(INSTALLED_DIR).join(LIBRARY_FILE)];
     candidates
         .iter()
         .find(|path| path.is_file())
@@ -57,6 +60,11 @@ fn newest(paths: [PathBuf; 2]) -> PathBuf {
         (None, Some(_)) => b,
         _ => a,
     }
+}
+
+/// Whether the alias directory `dir` is an installed glint's rather than a cargo build's.
+pub fn is_installed(dir: &Path) -> bool {
+    dir.ends_with(Path::new(INSTALLED_DIR).join(ALIAS_DIR))
 }
 
 /// The alias directory for the library `glint` finds, created if needed.

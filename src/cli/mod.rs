@@ -1,10 +1,15 @@
 //! The `glint` command's subcommands.
 
+pub mod batch;
 pub mod bench;
 pub mod cc;
 pub mod diff;
+#[cfg(test)]
+mod fake_glint;
 pub mod help;
+pub mod install;
 pub mod libdir;
+pub mod paths;
 pub mod plot;
 pub mod run;
 pub mod tradeoff;
