@@ -83,10 +83,10 @@ pub(super) unsafe fn write_pointer(ctx: &mut Context, pname: GLenum, out: *mut *
     }
 }
 
-/// What glGetString answers. The version says 1.1 because that is the level glint aims at; the
-/// renderer string says that texturing is not there yet.
+/// What glGetString answers. The version stays 1.1 until every GL 1.2-1.5 feature a program
+/// may test for by version is drawn (its missing calls are stubs that say so).
 const VENDOR: &[u8] = b"glint\0";
-const RENDERER: &[u8] = b"glint CPU rasterizer (OpenGL 1.1 subset: no texturing yet)\0";
+const RENDERER: &[u8] = b"glint CPU rasterizer\0";
 const VERSION: &[u8] = b"1.1 glint 0.1.0\0";
 const EXTENSIONS: &[u8] = b"GL_EXT_compiled_vertex_array GL_WIN_phong_shading\0";
 
