@@ -6,6 +6,7 @@
 //! Per program, in c_tests/:
 //! - NAME.c: the program (required);
 //! - NAME.args: command-line arguments, separated by whitespace (optional);
+//! - NAME.input: an input script (`glint help run`), given to both backends (optional);
 //! - NAME.expected: text mode (optional). The program's stdout under glint must equal its stdout
 //!   under OSMesa, instead of comparing images; when the file is not empty, both must also
 //!   equal its content (which must have been measured from OSMesa softpipe).
@@ -136,6 +137,8 @@ struct CTest {
     name: String,
     source: PathBuf,
     args: Vec<String>,
+    /// The input script, when there is one.
+    input: Option<PathBuf>,
     /// Text mode: the stdout both backends must print (empty: they need only agree).
     expected_stdout: Option<String>,
     tolerance: Tolerance,
@@ -171,6 +174,7 @@ fn new_ctest(name: String, table: &ToleranceTable) -> CTest {
     CTest {
         source: sources_dir().join(format!("{name}.c")),
         args: read("args").map(|a| a.split_whitespace().map(str::to_string).collect()).unwrap_or_default(),
+        input: Some(sources_dir().join(format!("{name}.input"))).filter(|p| p.exists()),
         expected_stdout: read("expected"),
         tolerance: table.rows.get(&name).unwrap_or(&table.default).clone(),
         dir: results_dir().join(&name),
@@ -262,6 +266,10 @@ impl CTest {
         label: &str,
         timeout: Duration,
     ) -> Result<(Option<i32>, String, String), String> {
+        if let Some(input) = &self.input {
+            // `glint diff` hands its environment to both runs of the program.
+            command.env("GLINT_INPUT", input);
+        }
         let stdout_path = self.dir.join(format!("{label}.stdout"));
         let stderr_path = self.dir.join(format!("{label}.stderr"));
         let create = |p: &Path| std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()));

@@ -318,7 +318,8 @@ FGAPI void glutCopyColormap(int window);
 FGAPI int glutCreateMenu(void (*callback)(int));
 
 /**
- * A subwindow has a context of its own but, like further top-level windows, is not captured.
+ * A window inside `parent`, with a context of its own; negative values count from the parent's far
+ * edges, as in freeglut.
  */
 FGAPI int glutCreateSubWindow(int parent, int x, int y, int width, int height);
 
@@ -369,6 +370,9 @@ FGAPI void *glutGetMenuData(void);
 
 FGAPI int *glutGetModeValues(GLenum mode, int *size);
 
+/**
+ * Valid in keyboard, special, mouse and motion callbacks; 0 with a warning elsewhere.
+ */
 FGAPI int glutGetModifiers(void);
 
 /**
@@ -438,8 +442,14 @@ FGAPI void glutMainLoopEvent(void);
 
 FGAPI void glutMenuDestroyFunc(void (*callback)(void));
 
+/**
+ * One for the program, as in freeglut.
+ */
 FGAPI void glutMenuStateFunc(void (*callback)(int));
 
+/**
+ * One for the program, as in freeglut.
+ */
 FGAPI void glutMenuStatusFunc(void (*callback)(int, int, int));
 
 FGAPI void glutMotionFunc(void (*callback)(int, int));

@@ -17,6 +17,12 @@ pub struct RunOptions {
     pub frames: Option<String>,
     pub backend: Option<String>,
     pub driver: Option<String>,
+    /// The input script (`--input FILE`).
+    pub input: Option<String>,
+    /// Keys typed one a frame (`--keys STRING`).
+    pub keys: Option<String>,
+    /// Write every Kth frame (`--every K`).
+    pub every: Option<String>,
     /// The program and its arguments.
     pub program: Vec<String>,
 }
@@ -63,6 +69,9 @@ pub fn parse(args: &[String]) -> Result<RunOptions, String> {
             "--frames" => &mut options.frames,
             "--backend" => &mut options.backend,
             "--driver" => &mut options.driver,
+            "--input" => &mut options.input,
+            "--keys" => &mut options.keys,
+            "--every" => &mut options.every,
             _ if arg.starts_with("--") => return Err(format!("unknown option {arg}")),
             _ => break,
         };
@@ -84,6 +93,20 @@ fn check(options: &RunOptions) -> Result<(), String> {
     }
     if let Some(out) = &options.out {
         check_output_file(out)?;
+    }
+    if let Some(every) = &options.every {
+        every.parse::<u32>().ok().filter(|&k| k > 0).ok_or_else(|| format!("--every wants a whole number from 1, not {every}"))?;
+        let numbered = options.out.as_deref().and_then(crate::glut::capture::frame_placeholder).is_some();
+        if !numbered {
+            return Err("--every needs --out with a frame number in the name, such as shot-%03d.png".to_string());
+        }
+    }
+    if options.input.is_some() && options.keys.is_some() {
+        return Err("--input and --keys cannot be given together".to_string());
+    }
+    // A bad script line is said before the program starts.
+    if let Some(input) = &options.input {
+        crate::glut::script::read_file(std::path::Path::new(input))?;
     }
     one_of("--backend", &options.backend, &["glint", "osmesa"])?;
     one_of("--driver", &options.driver, &["softpipe", "llvmpipe"])
@@ -130,7 +153,14 @@ pub fn environment(options: &RunOptions, lib_dir: &str) -> Vec<(&'static str, Os
     if let Some(driver) = driver.clone().or_else(|| (backend == "osmesa").then(default_driver)) {
         env.push(("GALLIUM_DRIVER", driver));
     }
-    let passed = [("GLINT_OUT", &options.out), ("GLINT_FRAMES", &options.frames)];
+    let input = options.input.as_ref().map(|path| std::path::absolute(path).map_or(path.clone(), |p| p.display().to_string()));
+    let passed = [
+        ("GLINT_OUT", &options.out),
+        ("GLINT_FRAMES", &options.frames),
+        ("GLINT_INPUT", &input),
+        ("GLINT_KEYS", &options.keys),
+        ("GLINT_EVERY", &options.every),
+    ];
     env.extend(passed.into_iter().filter_map(|(name, value)| value.as_ref().map(|v| (name, v.into()))));
     env
 }
@@ -179,6 +209,28 @@ mod tests {
         assert!(parse(&args(&["--out", "a.jpg", "./p"])).is_err());
         assert!(parse(&args(&["--out", "/nonexistent/a.png", "./p"])).is_err());
         assert!(parse(&args(&["--out", "A.PNG", "./p"])).is_ok());
+    }
+
+    #[test]
+    fn input_options_are_checked_and_passed() {
+        let dir = std::env::temp_dir().join(format!("glint-run-input-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let good = dir.join("good.txt");
+        let bad = dir.join("bad.txt");
+        std::fs::write(&good, "2 key a\n").unwrap();
+        std::fs::write(&bad, "2 key a\n3 hop\n").unwrap();
+        let error = parse(&args(&["--input", bad.to_str().unwrap(), "./p"])).unwrap_err();
+        assert!(error.contains("line 2: unknown event \"hop\""), "{error}");
+        let options = parse(&args(&["--input", good.to_str().unwrap(), "--every", "2", "--out", "s-%02d.png", "./p"])).unwrap();
+        let env = environment(&options, "/l");
+        let value = |name: &str| env.iter().find(|(n, _)| *n == name).map(|(_, v)| v.clone());
+        assert_eq!(value("GLINT_INPUT"), Some(good.clone().into()));
+        assert_eq!(value("GLINT_EVERY"), Some("2".into()));
+        assert!(parse(&args(&["--every", "2", "--out", "s.png", "./p"])).is_err(), "--every without a numbered name");
+        assert!(parse(&args(&["--every", "0", "--out", "s-%d.png", "./p"])).is_err());
+        assert!(parse(&args(&["--keys", "ab", "--input", good.to_str().unwrap(), "./p"])).is_err());
+        assert_eq!(parse(&args(&["--keys", "ab", "./p"])).unwrap().keys.as_deref(), Some("ab"));
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]

@@ -6,7 +6,8 @@ use super::callbacks::{Callbacks, Timer};
 use super::enums::GLUTproc;
 use super::shapes_polyhedra as polyhedra;
 use super::teapot::Teaset;
-use super::{args, capture, glut, mainloop, names, proc_address, shape_calls, text, window};
+use super::enums::*;
+use super::{args, capture, events, glut, mainloop, menus, names, proc_address, script, shape_calls, text, window};
 use crate::gl::report_once;
 use crate::gl::types::*;
 use std::ffi::{c_char, c_int, c_uchar, c_uint, c_void, CStr};
@@ -52,7 +53,19 @@ unsafe fn init(argcp: *mut c_int, argv: *mut *mut c_char) {
     }
     g.initialized = true;
     g.program_name = if program.is_empty() { executable_name() } else { program };
-    g.capture.frames_wanted = capture::frames_from_env();
+    let frames = capture::frames_from_env();
+    g.capture.frames_asked = frames.is_some();
+    g.capture.every = capture::every_from_env();
+    g.script = match script::from_env() {
+        Ok(script) => script,
+        Err(e) => {
+            // Running without the input asked for would write frames that mean nothing.
+            eprintln!("glint: {e}");
+            drop(g);
+            libc::exit(2);
+        }
+    };
+    g.capture.frames_wanted = frames.or(g.script.as_ref().map(|s| s.last_frame())).unwrap_or(1);
     if let Some(geometry) = options.geometry {
         g.init_size = geometry.size.unwrap_or(g.init_size);
         g.init_position = geometry.position.unwrap_or(g.init_position);
@@ -109,12 +122,22 @@ fn add_timer(ms: c_uint, func: Option<unsafe extern "C" fn(c_int)>, value: c_int
     g.timers.push(Timer { due_ms, seq, func, value });
 }
 
-fn create_menu() -> c_int {
+fn set_cursor(cursor: c_int) {
+    if let Some(w) = glut().current() {
+        w.cursor = cursor;
+    }
+}
+
+/// glutDeviceGet: a keyboard and a three-button mouse, and the key repeat settings.
+fn device_get(what: GLenum) -> c_int {
     let mut g = glut();
-    let id = g.next_menu_id;
-    g.next_menu_id += 1;
-    g.current_menu = id;
-    id
+    match what {
+        GLUT_HAS_KEYBOARD | GLUT_HAS_MOUSE => 1,
+        GLUT_NUM_MOUSE_BUTTONS => 3,
+        GLUT_DEVICE_IGNORE_KEY_REPEAT => g.current().is_some_and(|w| w.ignore_key_repeat) as c_int,
+        GLUT_DEVICE_KEY_REPEAT => g.input.key_repeat,
+        _ => 0,
+    }
 }
 
 /// Reads the sponge's `double offset[3]`; None for NULL (freeglut would crash).
@@ -128,8 +151,9 @@ fn glut_get(what: GLenum) -> c_int {
     let mode = g.display_mode;
     let (init_size, init_pos) = (g.init_size, g.init_position);
     let clock = g.clock_ms;
-    let window = g.current().map(|w| (w.size, w.position));
-    let ((w, h), (x, y)) = window.unwrap_or(((0, 0), (0, 0)));
+    let window = g.current().map(|w| (w.size, w.position, w.parent.unwrap_or(0), w.cursor));
+    let ((w, h), (x, y), parent, cursor) = window.unwrap_or(((0, 0), (0, 0), 0, 0));
+    let children = g.children(g.current_window).len() as c_int;
     let bit = |b: u32| (mode & b != 0) as c_int;
     match what {
         0x0064 => x,
@@ -143,12 +167,15 @@ fn glut_get(what: GLenum) -> c_int {
         0x006F..=0x0072 => 16 * bit(names::GLUT_ACCUM),
         0x0073 => bit(names::GLUT_DOUBLE),
         0x0074 => (mode & names::GLUT_INDEX == 0) as c_int,
-        0x0075 | 0x0076 | 0x0077 | 0x0078 | 0x0079 | 0x007A => 0,
+        GLUT_WINDOW_PARENT => parent,
+        GLUT_WINDOW_NUM_CHILDREN => children,
+        GLUT_WINDOW_CURSOR => cursor,
+        GLUT_WINDOW_COLORMAP_SIZE | GLUT_WINDOW_NUM_SAMPLES | GLUT_WINDOW_STEREO => 0,
         0x00C8 => super::SCREEN_SIZE.0,
         0x00C9 => super::SCREEN_SIZE.1,
         0x00CA => super::SCREEN_SIZE.0 * 254 / 960,
         0x00CB => super::SCREEN_SIZE.1 * 254 / 960,
-        0x012C => 0,
+        GLUT_MENU_NUM_ITEMS => menus::current_item_count(&g),
         0x0190 => 1,
         0x01F4 => init_pos.0,
         0x01F5 => init_pos.1,

@@ -10,8 +10,7 @@ pub type SpecialFn = Option<unsafe extern "C" fn(c_int, c_int, c_int)>;
 pub type MouseFn = Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>;
 pub type TripleFn = Option<unsafe extern "C" fn(c_int, c_int, c_int)>;
 
-/// A window's callbacks. Input callbacks are kept (a headless window never calls them) so that
-/// programs can set and query them as usual.
+/// A window's callbacks.
 #[derive(Clone, Copy, Default)]
 pub struct Callbacks {
     pub display: VoidFn,
@@ -29,8 +28,6 @@ pub struct Callbacks {
     pub mouse_wheel: MouseFn,
     pub close: VoidFn,
     pub position: SizeFn,
-    pub menu_status: TripleFn,
-    pub menu_state: IntFn,
     pub spaceball_motion: TripleFn,
     pub spaceball_rotate: TripleFn,
     pub spaceball_button: SizeFn,

@@ -24,26 +24,56 @@ impl Frame {
     }
 }
 
+/// Where a window system shows frames: each frame completed, per top-level window, as a
+/// screen shows it (the window with its subwindows on top).
+pub trait FrameSink: Send {
+    fn show(&mut self, window: i32, picture: &RgbaImage);
+}
+
+/// What a window shows on the screen.
+pub enum Presented {
+    /// Nothing presented yet: a double-buffered window shows black (its front buffer was
+    /// never drawn), a single-buffered one what it holds.
+    Nothing,
+    /// The frame last presented, read back through the GL in use (a reference GL's).
+    ReadBack(Frame),
+    /// The frame last presented is held by glint's context (queued, see `raster/presented.rs`).
+    ByBackend,
+}
+
+/// Frames as a display shows them, and where they go.
 pub struct Capture {
-    /// Frames to present before writing and exiting (GLINT_FRAMES, default 1).
+    /// Frames to present before writing and exiting (GLINT_FRAMES; a script's last frame;
+    /// default 1).
     pub frames_wanted: u32,
+    /// Whether the number of frames was asked for (GLINT_FRAMES), not defaulted.
+    pub frames_asked: bool,
+    /// Frames completed: every glutSwapBuffers (or single-buffered display) is one; the windows
+    /// presenting within one step of the loop (a top window and its subwindows) make one.
     pub frames_done: u32,
-    /// The frame last presented, when it was read back (a reference GL's).
-    pub last_presented: Option<Frame>,
-    /// Whether the backend holds the frame last presented (glint's, queued).
-    pub presented_by_backend: bool,
+    /// The windows that presented in the frame under way.
+    pub presenting: Vec<i32>,
+    /// GLINT_EVERY: write every Kth frame (to the numbered --out pattern).
+    pub every: Option<u32>,
+    /// The frame numbers already written (the last frame is not written twice).
+    pub last_written: Option<u32>,
     pub written: bool,
 }
 
 impl Capture {
     pub const fn new() -> Self {
-        Capture { frames_wanted: 1, frames_done: 0, last_presented: None, presented_by_backend: false, written: false }
+        Capture { frames_wanted: 1, frames_asked: false, frames_done: 0, presenting: Vec::new(), every: None, last_written: None, written: false }
     }
 }
 
 /// GLINT_FRAMES, when set to a positive number.
-pub fn frames_from_env() -> u32 {
-    std::env::var("GLINT_FRAMES").ok().and_then(|v| v.trim().parse().ok()).filter(|&n| n > 0).unwrap_or(1)
+pub fn frames_from_env() -> Option<u32> {
+    std::env::var("GLINT_FRAMES").ok().and_then(|v| v.trim().parse().ok()).filter(|&n| n > 0)
+}
+
+/// GLINT_EVERY, when set to a positive number.
+pub fn every_from_env() -> Option<u32> {
+    std::env::var("GLINT_EVERY").ok().and_then(|v| v.trim().parse().ok()).filter(|&n| n > 0)
 }
 
 /// Reads the current GL's colour buffer (`width` x `height` from the origin) with the pack
@@ -74,16 +104,103 @@ pub fn read_frame(width: usize, height: usize, reuse: Option<Frame>) -> Result<F
     RgbaImage::from_rgba(width as u32, height as u32, rgba).map(Frame)
 }
 
-/// Where the frame goes: GLINT_OUT, or PROGRAM.png in the working directory (and then one line
-/// on stderr says so).
-pub fn output_path(program_name: &str) -> (PathBuf, bool) {
-    match std::env::var_os("GLINT_OUT").filter(|v| !v.is_empty()) {
-        Some(p) => (PathBuf::from(p), false),
-        None => (PathBuf::from(format!("{}.png", if program_name.is_empty() { "glint" } else { program_name })), true),
+/// Where the frame of top-level window `window` goes: GLINT_OUT, or PROGRAM.png in the working
+/// directory (and then one line on stderr says so). A `%d` (or `%03d`...) in the name is the
+/// frame number; a `%w` the window's number; without `%w`, a window other than the first
+/// (number 1) gets `-N` before the extension (PROGRAM-2.png).
+pub fn output_path(program_name: &str, window: i32, frame: u32) -> (PathBuf, bool) {
+    let (name, defaulted) = match std::env::var("GLINT_OUT").ok().filter(|v| !v.is_empty()) {
+        Some(p) => (p, false),
+        None => (format!("{}.png", if program_name.is_empty() { "glint" } else { program_name }), true),
+    };
+    (PathBuf::from(numbered_name(&name, window, frame)), defaulted)
+}
+
+/// The frame-number placeholder of an output name: where it is and its zero-padded width.
+pub fn frame_placeholder(name: &str) -> Option<(std::ops::Range<usize>, usize)> {
+    name.match_indices('%').find_map(|(at, _)| {
+        let digits = name[at + 1..].bytes().take_while(u8::is_ascii_digit).count();
+        let end = at + 1 + digits;
+        (name.as_bytes().get(end) == Some(&b'd')).then(|| (at..end + 1, name[at + 1..end].parse().unwrap_or(0)))
+    })
+}
+
+fn numbered_name(name: &str, window: i32, frame: u32) -> String {
+    let mut name = match frame_placeholder(name) {
+        Some((range, width)) => format!("{}{frame:0width$}{}", &name[..range.start], &name[range.end..]),
+        None => name.to_string(),
+    };
+    if name.contains("%w") {
+        return name.replace("%w", &window.to_string());
+    }
+    if window != 1 {
+        let path = std::path::Path::new(&name);
+        let stem_end = match (path.extension(), name.rfind('.')) {
+            (Some(_), Some(dot)) => dot,
+            _ => name.len(),
+        };
+        name.insert_str(stem_end, &format!("-{window}"));
+    }
+    name
+}
+
+/// Writes `image` (top row first) as PPM when the name ends in .ppm, PNG otherwise, opaque:
+/// a screen shows the colours, not the framebuffer's alpha.
+pub fn write_image(mut image: RgbaImage, path: &std::path::Path) -> Result<(), String> {
+    make_opaque(&mut image);
+    image.save(path)
+}
+
+fn make_opaque(image: &mut RgbaImage) {
+    for y in 0..image.height() {
+        for x in 0..image.width() {
+            let [r, g, b, _] = image.pixel(x, y);
+            image.set_pixel(x, y, [r, g, b, 255]);
+        }
     }
 }
 
-/// Writes `frame` as PPM when the name ends in .ppm, PNG otherwise.
-pub fn write_frame(frame: &Frame, path: &std::path::Path) -> Result<(), String> {
-    frame.to_image().save(path)
+/// Draws `child` (top row first) over `parent` with its top-left corner at `at`, clipped to
+/// the parent, as a subwindow lies over its parent on the screen.
+pub fn overlay(parent: &mut RgbaImage, child: &RgbaImage, at: (i32, i32)) {
+    let (pw, ph) = (parent.width() as i64, parent.height() as i64);
+    for y in 0..child.height() {
+        let py = at.1 as i64 + y as i64;
+        if !(0..ph).contains(&py) {
+            continue;
+        }
+        for x in 0..child.width() {
+            let px = at.0 as i64 + x as i64;
+            if (0..pw).contains(&px) {
+                parent.set_pixel(px as u32, py as u32, child.pixel(x, y));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn output_names_take_frame_and_window_numbers() {
+        assert_eq!(numbered_name("shot-%03d.png", 1, 7), "shot-007.png");
+        assert_eq!(numbered_name("shot-%d.png", 2, 12), "shot-12-2.png");
+        assert_eq!(numbered_name("w%w-%02d.ppm", 3, 5), "w3-05.ppm");
+        assert_eq!(numbered_name("prog.png", 2, 1), "prog-2.png");
+        assert_eq!(numbered_name("dir.v2/prog", 2, 1), "dir.v2/prog-2");
+        assert_eq!(numbered_name("100%.png", 1, 1), "100%.png", "a % that is no placeholder stays");
+    }
+
+    #[test]
+    fn a_child_is_clipped_to_its_parent() {
+        let mut parent = RgbaImage::new(4, 3);
+        let mut child = RgbaImage::new(3, 2);
+        for (x, y) in [(0, 0), (1, 0), (2, 0), (0, 1), (1, 1), (2, 1)] {
+            child.set_pixel(x, y, [9, 9, 9, 9]);
+        }
+        overlay(&mut parent, &child, (2, -1));
+        let painted: Vec<(u32, u32)> = (0..3).flat_map(|y| (0..4).map(move |x| (x, y))).filter(|&(x, y)| parent.pixel(x, y)[0] == 9).collect();
+        assert_eq!(painted, vec![(2, 0), (3, 0)]);
+    }
 }

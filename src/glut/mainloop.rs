@@ -1,111 +1,146 @@
-//! glutMainLoop on a virtual clock, frame presentation, and writing the frame at the end,
-//! however the program ends.
+//! glutMainLoop on a virtual clock, frames as a display shows them, and writing the frames at
+//! the end, however the program ends.
+//!
+//! Each pass of the loop does one step: the script's input due before the next frame, a
+//! window's first reshape (then visibility), the redisplay of every window that asked for it,
+//! a timer, or idle. Every glutSwapBuffers (or display of a single-buffered window) presents
+//! the window's picture; the windows presenting within one step make one frame (a top window
+//! and its subwindows redrawn together), and a window presenting twice in a step (a display
+//! callback that loops) starts a new frame each time.
 
-use super::callbacks::Callbacks;
-use super::capture::{self, read_frame};
+use super::capture::{self, read_frame, Presented};
+use super::events::make_window_current;
 use super::{glut, names, Glut};
 use crate::gl::report_once;
+use crate::image::RgbaImage;
 
 /// Virtual milliseconds per frame (60 frames a second), so animated programs are reproducible.
 pub const FRAME_STEP_MS: u64 = 16;
 /// Loop iterations without a redisplay after which the program counts as idle for good.
 const MAX_IDLE_ITERATIONS: u32 = 100_000;
+/// Virtual time without a frame after which a program counts as waiting for input: the
+/// script's next events are delivered then, even if their frame has not come.
+const INPUT_WAIT_MS: u64 = 1000;
 
 /// What the loop does next.
 enum Step {
-    Reshape(Callbacks, (i32, i32)),
-    Display(Callbacks),
+    Input(Vec<super::script::ScriptEvent>),
+    Reshape(i32),
+    Redisplay(Vec<i32>),
     Idle(unsafe extern "C" fn()),
     Timer(unsafe extern "C" fn(i32), i32),
     Finished,
 }
 
-/// glutMainLoop: reshape, visibility, then display; idle and timers drive further frames until
-/// the wanted number of frames is presented or nothing more can happen.
+/// glutMainLoop: runs steps until the wanted number of frames is presented, the program
+/// leaves the loop, its windows are gone, or nothing more can happen.
 pub fn main_loop() {
-    let main = glut().main_window().map(|w| {
-        w.reshape_pending = false;
-        (w.callbacks, w.size)
-    });
-    let Some((callbacks, (w, h))) = main else {
+    if glut().windows.is_empty() {
         eprintln!("glint: glutMainLoop called with no window created");
         finish_and_exit(1);
-    };
-    make_main_window_current();
-    reshape(&callbacks, w, h);
-    // SAFETY: callbacks are the program's own C functions, called as GLUT would.
-    unsafe {
-        if let Some(f) = callbacks.visibility {
-            f(names::GLUT_VISIBLE);
-        }
-        if let Some(f) = callbacks.window_status {
-            f(names::GLUT_FULLY_RETAINED);
-        }
     }
     let mut idle_iterations = 0;
+    let mut last_frame_at = (0, glut().clock_ms);
     loop {
-        if glut().leave_main_loop {
-            break;
+        {
+            let g = glut();
+            if g.leave_main_loop || !g.windows.iter().any(|w| w.parent.is_none()) {
+                break;
+            }
+            if g.capture.frames_done != last_frame_at.0 {
+                last_frame_at = (g.capture.frames_done, g.clock_ms);
+            }
         }
-        match next_step() {
-            Step::Display(cb) => {
+        let waited = glut().clock_ms.saturating_sub(last_frame_at.1);
+        match next_step(waited >= INPUT_WAIT_MS, idle_iterations > MAX_IDLE_ITERATIONS) {
+            Step::Input(events) => {
+                deliver_script_events(events);
+                last_frame_at.1 = glut().clock_ms;
+                end_step(false);
+            }
+            Step::Reshape(id) => first_or_new_reshape(id),
+            Step::Redisplay(ids) => {
                 idle_iterations = 0;
-                display(&cb);
+                for id in ids {
+                    display(id);
+                }
+                end_step(true);
             }
             Step::Idle(f) => {
                 idle_iterations += 1;
-                if idle_iterations > MAX_IDLE_ITERATIONS {
-                    break;
-                }
+                // SAFETY: the program's own callback, called as GLUT would.
                 unsafe { f() };
-                glut().clock_ms += FRAME_STEP_MS;
+                end_step(true);
             }
-            Step::Timer(f, value) => unsafe { f(value) },
-            Step::Reshape(cb, (w, h)) => {
-                make_main_window_current();
-                reshape(&cb, w, h)
+            Step::Timer(f, value) => {
+                // SAFETY: as above.
+                unsafe { f(value) };
+                end_step(false);
             }
             Step::Finished => break,
         }
     }
-    let action = glut().action_on_close;
-    if action == names::GLUT_ACTION_EXIT || !glut().leave_main_loop {
+    note_frames_short();
+    let (action, left) = {
+        let g = glut();
+        (g.action_on_close, g.leave_main_loop)
+    };
+    if action == names::GLUT_ACTION_EXIT || !left {
         finish_and_exit(0);
     }
     write_output_once();
 }
 
 /// Calls the reshape callback, or does what freeglut's default does (a full-window viewport).
-pub fn reshape(callbacks: &Callbacks, w: i32, h: i32) {
+pub fn reshape(callbacks: &super::callbacks::Callbacks, w: i32, h: i32) {
     match callbacks.reshape {
+        // SAFETY: the program's own callback.
         Some(f) => unsafe { f(w, h) },
         None => {
             if let Ok(gl) = super::gl_api::gl() {
+                // SAFETY: a GL call with the window's context current.
                 unsafe { (gl.viewport)(0, 0, w, h) };
             }
         }
     }
 }
 
-/// Decides what happens next: a pending redisplay first, then a timer that is due, then idle;
-/// with nothing due but a later timer, the clock jumps to it.
-fn next_step() -> Step {
+/// Decides what happens next: the script's events due before the next frame, a pending
+/// reshape, the redisplays asked for, a timer that is due, then idle; with nothing due, the
+/// script's next events (the program waits for input) or a later timer, the clock jumping to it.
+/// `input_waited`: long enough without a frame that waiting input goes first; `idle_for_good`:
+/// idle has run too long without a redisplay to count any more.
+fn next_step(input_waited: bool, idle_for_good: bool) -> Step {
     let mut g = glut();
-    if let Some(w) = g.main_window() {
-        if w.reshape_pending {
-            w.reshape_pending = false;
-            return Step::Reshape(w.callbacks, w.size);
+    let next_frame = g.capture.frames_done + 1;
+    if let Some(script) = g.script.as_mut() {
+        let due = if input_waited { script.take_next_frame() } else { script.take_due(next_frame) };
+        if !due.is_empty() {
+            return Step::Input(due);
         }
-        if w.needs_redisplay && w.callbacks.display.is_some() {
-            w.needs_redisplay = false;
-            return Step::Display(w.callbacks);
-        }
+    }
+    if let Some(w) = g.windows.iter_mut().find(|w| w.reshape_pending) {
+        w.reshape_pending = false;
+        return Step::Reshape(w.id);
+    }
+    let redisplay: Vec<i32> = g.windows.iter_mut().filter(|w| w.needs_redisplay && w.shown && w.callbacks.display.is_some()).map(|w| {
+        w.needs_redisplay = false;
+        w.id
+    }).collect();
+    if !redisplay.is_empty() {
+        return Step::Redisplay(redisplay);
     }
     if let Some((f, value)) = take_due_timer(&mut g, false) {
         return Step::Timer(f, value);
     }
-    if let Some(f) = g.idle {
+    if let Some(f) = g.idle.filter(|_| !idle_for_good) {
         return Step::Idle(f);
+    }
+    if let Some(script) = g.script.as_mut() {
+        let next = script.take_next_frame();
+        if !next.is_empty() {
+            return Step::Input(next);
+        }
     }
     match take_due_timer(&mut g, true) {
         Some((f, value)) => Step::Timer(f, value),
@@ -125,32 +160,87 @@ fn take_due_timer(g: &mut Glut, jump: bool) -> Option<(unsafe extern "C" fn(i32)
     t.func.map(|f| (f, t.value))
 }
 
-/// One frame: the display callback, presentation for single-buffered windows, and the end of
-/// the run once enough frames are done.
-fn display(callbacks: &Callbacks) {
+/// Hands the script's events to GLUT; one that cannot be carried out is said with its line.
+fn deliver_script_events(events: Vec<super::script::ScriptEvent>) {
+    for scripted in events {
+        if let Err(e) = super::events::deliver(scripted.event) {
+            eprintln!("glint: input script line {}: {e}", scripted.line);
+        }
+    }
+}
+
+/// A window's reshape: with the size it has, its reshape callback (glViewport by default), and
+/// the first time, the visibility and window status callbacks, as when a window is mapped.
+fn first_or_new_reshape(id: i32) {
+    let Some((callbacks, size, first)) = glut().window(id).map(|w| (w.callbacks, w.size, !std::mem::replace(&mut w.mapped, true))) else {
+        return;
+    };
+    make_window_current(id);
+    reshape(&callbacks, size.0, size.1);
+    if first {
+        // SAFETY: the program's own callbacks, called as GLUT would.
+        unsafe {
+            if let Some(f) = callbacks.visibility {
+                f(names::GLUT_VISIBLE);
+            }
+            if let Some(f) = callbacks.window_status {
+                f(names::GLUT_FULLY_RETAINED);
+            }
+        }
+    }
+    end_step(false);
+}
+
+/// Window `id`'s display callback with it current; a single-buffered window is presented
+/// after it.
+fn display(id: i32) {
     let started = std::time::Instant::now();
-    make_main_window_current();
-    if let Some(f) = callbacks.display {
+    let Some((display, double)) = glut().window_ref(id).map(|w| (w.callbacks.display, w.double_buffered)) else { return };
+    make_window_current(id);
+    if let Some(f) = display {
+        // SAFETY: the program's own callback.
         unsafe { f() };
     }
-    let done = {
-        let mut g = glut();
-        g.clock_ms += FRAME_STEP_MS;
-        g.capture.frames_done += 1;
-        g.capture.frames_done >= g.capture.frames_wanted
-    };
-    if !glut().double_buffered() {
+    if !double && glut().window_ref(id).is_some() {
+        make_window_current(id);
         present();
     }
+    record_frame_time(started.elapsed());
+}
+
+/// The end of a step: the clock moves on by a frame when the step drew or idled, and the
+/// windows that presented during it make a frame.
+fn end_step(advance_clock: bool) {
+    if advance_clock {
+        glut().clock_ms += FRAME_STEP_MS;
+    }
+    if !glut().capture.presenting.is_empty() {
+        complete_frame();
+    }
+}
+
+/// A frame is complete: counted, written when `--every` asks, shown by a window system, and the
+/// run ends when it was the last one wanted.
+fn complete_frame() {
+    let (frame, write, done) = {
+        let mut g = glut();
+        g.capture.presenting.clear();
+        g.capture.frames_done += 1;
+        let frame = g.capture.frames_done;
+        let write = g.capture.every.is_some_and(|k| frame % k == 0);
+        (frame, write, frame >= g.capture.frames_wanted)
+    };
+    if write {
+        write_frames(frame);
+    }
+    show_frames();
     if done {
         // The last frame's time includes drawing what glint still has queued, so that a run's
         // frame times add up to all of its drawing.
         if let Ok(gl) = super::gl_api::gl() {
+            // SAFETY: a GL call; without a current context it does nothing.
             unsafe { (gl.finish)() };
         }
-    }
-    record_frame_time(started.elapsed());
-    if done {
         finish_and_exit(0);
     }
 }
@@ -175,79 +265,173 @@ fn record_frame_time(elapsed: std::time::Duration) {
     }
 }
 
-/// The first window's callbacks run with it as the current window and its context current,
-/// as freeglut makes a window current for its callbacks.
-fn make_main_window_current() {
+/// glutSwapBuffers (and the end of a single-buffered window's display): the current window
+/// shows what it drew. A window presenting again within the frame under way completes that
+/// frame first (the clock moving on), so that every swap of a looping display is a frame.
+pub fn present() {
+    let id = glut().current_window;
+    let again = glut().capture.presenting.contains(&id);
+    if again {
+        glut().clock_ms += FRAME_STEP_MS;
+        complete_frame();
+    }
     let mut g = glut();
-    if let Some(id) = g.windows.first().map(|w| w.id) {
+    let Some(window) = g.window(id) else { return };
+    let (w, h) = (window.size.0.max(0) as usize, window.size.1.max(0) as usize);
+    let previous = std::mem::replace(&mut window.presented, Presented::Nothing);
+    window.presented = if window.context.as_mut().is_some_and(|c| c.present(w, h)) {
+        Presented::ByBackend
+    } else {
+        // The new frame replaces the previous one, in its storage.
+        let reuse = match previous {
+            Presented::ReadBack(frame) => Some(frame),
+            _ => None,
+        };
+        match read_frame(w, h, reuse) {
+            Ok(frame) => Presented::ReadBack(frame),
+            Err(e) => {
+                report_once(&format!("cannot capture the frame: {e}"));
+                Presented::Nothing
+            }
+        }
+    };
+    g.capture.presenting.push(id);
+}
+
+/// What window `id` shows now, top row first, without its subwindows: its last presented
+/// frame; black for a double-buffered window never swapped (what a display shows of it); what
+/// it holds for a single-buffered one.
+fn window_picture(g: &mut Glut, id: i32) -> Result<RgbaImage, String> {
+    let current = g.current_window;
+    let window = g.window(id).ok_or_else(|| format!("there is no window {id}"))?;
+    let (w, h) = (window.size.0.max(1) as u32, window.size.1.max(1) as u32);
+    if matches!(window.presented, Presented::Nothing) && window.double_buffered {
+        return Ok(RgbaImage::new(w, h));
+    }
+    if let Presented::ReadBack(frame) = &window.presented {
+        return Ok(frame.to_image());
+    }
+    // Only when another window is current: at exit, OSMesa crashes making a context current
+    // again.
+    if current != id {
         g.make_current(id);
     }
+    let window = g.window(id).ok_or("the window went")?;
+    let picture = match window.presented {
+        Presented::ByBackend => window.context.as_mut().and_then(|c| c.presented_frame()).ok_or_else(|| "the presented frame is gone".to_string()),
+        _ => read_frame(w as usize, h as usize, None),
+    };
+    if current != id {
+        g.make_current(current);
+    }
+    picture.map(|frame| frame.to_image())
 }
 
-/// Captures the main window's current contents as the presented frame (glutSwapBuffers, or the
-/// end of display for a single-buffered window). Whichever window is current, the first one's
-/// frame is captured, with its context current meanwhile.
-pub fn present() {
+/// What a screen shows of top-level window `id`: its picture with its shown subwindows on top,
+/// each at its place (the last created on top).
+pub fn composed_picture(g: &mut Glut, id: i32) -> Result<RgbaImage, String> {
+    let mut picture = window_picture(g, id)?;
+    for child in g.children(id) {
+        let Some((shown, position)) = g.window_ref(child).map(|w| (w.shown, w.position)) else { continue };
+        if shown {
+            let child_picture = composed_picture(g, child)?;
+            capture::overlay(&mut picture, &child_picture, position);
+        }
+    }
+    Ok(picture)
+}
+
+/// Hands every top-level window's picture to the window system's frame sink, if there is one.
+fn show_frames() {
     let mut g = glut();
-    let previous = g.capture.last_presented.take();
-    let presented = g.with_main_window_current(|window| {
-        let (w, h) = (window.size.0.max(0) as usize, window.size.1.max(0) as usize);
-        if window.context.as_mut().is_some_and(|c| c.present(w, h)) {
-            return Ok(None);
+    let Some(mut sink) = g.sink.take() else { return };
+    let tops: Vec<i32> = g.windows.iter().filter(|w| w.parent.is_none()).map(|w| w.id).collect();
+    for id in tops {
+        match composed_picture(&mut g, id) {
+            Ok(picture) => sink.show(id, &picture),
+            Err(e) => report_once(&format!("cannot show window {id}: {e}")),
         }
-        // The new frame replaces the previous one, in its storage.
-        read_frame(w, h, previous).map(Some)
-    });
-    match presented {
-        Some(Ok(frame)) => {
-            g.capture.presented_by_backend = frame.is_none();
-            g.capture.last_presented = frame;
+    }
+    g.sink = Some(sink);
+}
+
+/// Writes the frame of every top-level window, numbered `frame` where the output name asks.
+fn write_frames(frame: u32) {
+    let (tops, name) = {
+        let mut g = glut();
+        if g.capture.last_written == Some(frame) {
+            return;
         }
-        Some(Err(e)) => report_once(&format!("cannot capture the frame: {e}")),
-        None => {}
+        g.capture.last_written = Some(frame);
+        let tops: Vec<i32> = g.windows.iter().filter(|w| w.parent.is_none()).map(|w| w.id).collect();
+        (tops, g.program_name.clone())
+    };
+    for id in tops {
+        write_window(id, frame, &name);
     }
 }
 
-/// Writes the last presented frame (or, when none was presented, what the window holds now) to
-/// the output, once.
-pub fn write_output_once() {
+/// Writes top-level window `id`'s frame, saying where when the name was defaulted.
+fn write_window(id: i32, frame: u32, program: &str) {
+    note_never_swapped(id);
+    let picture = composed_picture(&mut glut(), id);
+    let (path, defaulted) = capture::output_path(program, id, frame);
+    match picture.and_then(|p| capture::write_image(p, &path)) {
+        Ok(()) if defaulted => eprintln!("glint: wrote the frame to {}", path.display()),
+        Ok(()) => {}
+        Err(e) => eprintln!("glint: no frame written for window {id}: {e}"),
+    }
+}
+
+/// glutDestroyWindow of top-level window `id`: its frame is written now, unless the output
+/// was written already.
+pub fn write_window_before_it_goes(id: i32) {
     let (frame, name) = {
+        let g = glut();
+        if g.capture.written {
+            return;
+        }
+        (g.capture.frames_done.max(1), g.program_name.clone())
+    };
+    write_window(id, frame, &name);
+}
+
+/// Says once that a double-buffered program never swapped: a display shows nothing of it.
+fn note_never_swapped(id: i32) {
+    let g = glut();
+    let never = g.window_ref(id).is_some_and(|w| w.double_buffered && matches!(w.presented, Presented::Nothing));
+    if never && g.capture.frames_done == 0 {
+        report_once("the program never called glutSwapBuffers on its double-buffered window: a display shows it black, and so does the frame written");
+    }
+}
+
+/// `--frames N` past the last frame the program presented: says which frame is written.
+fn note_frames_short() {
+    let g = glut();
+    let (done, wanted) = (g.capture.frames_done, g.capture.frames_wanted);
+    if g.capture.frames_asked && done < wanted {
+        eprintln!("glint: the program presented {done} frame(s), not {wanted}; the frame written is frame {done}");
+    }
+}
+
+/// Writes the frames of every top-level window (numbered as the last frame) once.
+pub fn write_output_once() {
+    let frame = {
         let mut g = glut();
         if g.capture.written || g.windows.is_empty() {
             return;
         }
         g.capture.written = true;
-        let presented = g.capture.last_presented.take();
-        let by_backend = g.capture.presented_by_backend;
-        let frame = g.with_main_window_current(|window| match presented {
-            Some(frame) => Ok(frame),
-            None => {
-                let from_backend = if by_backend { window.context.as_mut().and_then(|c| c.presented_frame()) } else { None };
-                match from_backend {
-                    Some(frame) => Ok(frame),
-                    None => read_frame(window.size.0.max(0) as usize, window.size.1.max(0) as usize, None),
-                }
-            }
-        });
-        (frame, g.program_name.clone())
+        g.capture.frames_done.max(1)
     };
-    let frame = match frame {
-        Some(Ok(frame)) => frame,
-        Some(Err(e)) => return eprintln!("glint: no frame to write: {e}"),
-        None => return,
-    };
-    let (path, defaulted) = capture::output_path(&name);
-    match capture::write_frame(&frame, &path) {
-        Ok(()) if defaulted => eprintln!("glint: wrote the frame to {}", path.display()),
-        Ok(()) => {}
-        Err(e) => eprintln!("glint: {e}"),
-    }
+    write_frames(frame);
 }
 
 /// Writes the output and ends the process with `status`, running the program's atexit handlers
 /// (which flush its stdio) as exit() does.
 pub fn finish_and_exit(status: i32) -> ! {
     write_output_once();
+    // SAFETY: exit() as the program itself would call it.
     unsafe { libc::exit(status) }
 }
 

@@ -1,6 +1,8 @@
-//! Headless GLUT: windows without a display. A window is a GL context of the window's size;
-//! glutMainLoop runs reshape, visibility and display, then idle and timer callbacks on a
-//! virtual clock, and after N presented frames writes the last one to an image file and exits.
+//! GLUT over glint's windows: a window is a GL context of the window's size. Headless (no
+//! window system), glutMainLoop runs on a virtual clock, input comes from a script
+//! ([`script`], delivered through [`events::deliver`], which a window system can feed as
+//! well), and the frames are written to image files ([`mainloop`]), or shown by a
+//! [`capture::FrameSink`].
 
 pub mod api;
 pub mod args;
@@ -12,7 +14,10 @@ pub mod font_handles;
 pub mod fonts;
 pub mod fonts_glyphs;
 pub mod gl_api;
+pub mod events;
 pub mod mainloop;
+pub mod menus;
+pub mod script;
 pub mod osmesa_backend;
 pub mod proc_address;
 pub mod shape_calls;
@@ -51,20 +56,64 @@ pub const DEFAULT_WINDOW_SIZE: (i32, i32) = (300, 300);
 /// The screen a headless window pretends to be on.
 pub const SCREEN_SIZE: (i32, i32) = (1920, 1080);
 
-/// One window, with a GL context of its own. Only the first window's callbacks run and only
-/// its frames are captured; further windows and subwindows keep their state and draw into
-/// their own contexts, so that programs run and nothing lands in the wrong window.
+/// One window, with a GL context of its own: a top-level window, or a subwindow drawn inside
+/// its parent.
 pub struct Window {
     pub id: i32,
+    /// The window a subwindow lies in; None for a top-level window.
+    pub parent: Option<i32>,
     /// None only when its context could not be made (the reason was said).
     pub context: Option<Box<dyn WindowContext>>,
     pub title: String,
+    /// A top-level window's place on the screen; a subwindow's in its parent (top-left origin).
     pub position: (i32, i32),
     pub size: (i32, i32),
     pub callbacks: Callbacks,
     pub needs_redisplay: bool,
     /// glutReshapeWindow was called: the reshape callback runs before the next display.
     pub reshape_pending: bool,
+    /// The menu attached to each mouse button (0: none).
+    pub menus: [i32; menus::MENU_BUTTONS],
+    /// glutIgnoreKeyRepeat.
+    pub ignore_key_repeat: bool,
+    /// glutSetWindowData / glutGetWindowData.
+    pub data: usize,
+    /// glutSetCursor: remembered for glutGet(GLUT_WINDOW_CURSOR).
+    pub cursor: i32,
+    /// False after glutHideWindow or glutIconifyWindow: not drawn, and no pointer events.
+    pub shown: bool,
+    /// The reshape and visibility callbacks have run once (the window is on the screen).
+    pub mapped: bool,
+    /// GLUT_DOUBLE was in the display mode when the window was created.
+    pub double_buffered: bool,
+    /// What the window shows: its last presented frame, read back (a reference GL's) or held
+    /// by glint's context.
+    pub presented: capture::Presented,
+}
+
+impl Window {
+    /// A window of `size` at `position`, with no callbacks yet.
+    pub fn new(id: i32, parent: Option<i32>, context: Option<Box<dyn WindowContext>>, position: (i32, i32), size: (i32, i32)) -> Window {
+        Window {
+            id,
+            parent,
+            context,
+            title: String::new(),
+            position,
+            size,
+            callbacks: Callbacks::default(),
+            needs_redisplay: true,
+            reshape_pending: true,
+            menus: [0; menus::MENU_BUTTONS],
+            ignore_key_repeat: false,
+            data: 0,
+            cursor: 0,
+            shown: true,
+            mapped: false,
+            double_buffered: false,
+            presented: capture::Presented::Nothing,
+        }
+    }
 }
 
 /// Everything GLUT keeps.
@@ -85,8 +134,12 @@ pub struct Glut {
     pub capture: capture::Capture,
     pub leave_main_loop: bool,
     pub action_on_close: i32,
-    pub next_menu_id: i32,
-    pub current_menu: i32,
+    pub menus: menus::Menus,
+    pub input: events::InputState,
+    /// The input script of a headless run (GLINT_INPUT, GLINT_KEYS).
+    pub script: Option<script::Script>,
+    /// Where a window system shows the frames (none headless).
+    pub sink: Option<Box<dyn capture::FrameSink>>,
 }
 
 impl Glut {
@@ -107,8 +160,10 @@ impl Glut {
             capture: capture::Capture::new(),
             leave_main_loop: false,
             action_on_close: names::GLUT_ACTION_EXIT,
-            next_menu_id: 1,
-            current_menu: 0,
+            menus: menus::Menus::new(),
+            input: events::InputState::new(),
+            script: None,
+            sink: None,
         }
     }
 
@@ -116,14 +171,27 @@ impl Glut {
         self.windows.iter_mut().find(|w| w.id == id)
     }
 
+    pub fn window_ref(&self, id: i32) -> Option<&Window> {
+        self.windows.iter().find(|w| w.id == id)
+    }
+
+    /// The subwindows of `id`, bottom first (the last created or raised lies on top).
+    pub fn children(&self, id: i32) -> Vec<i32> {
+        self.windows.iter().filter(|w| w.parent == Some(id)).map(|w| w.id).collect()
+    }
+
+    /// The top-level window that `id` lies in (itself for a top-level window).
+    pub fn top_level_of(&self, id: i32) -> Option<i32> {
+        let mut window = self.window_ref(id)?;
+        while let Some(parent) = window.parent {
+            window = self.window_ref(parent)?;
+        }
+        Some(window.id)
+    }
+
     pub fn current(&mut self) -> Option<&mut Window> {
         let id = self.current_window;
         self.window(id)
-    }
-
-    /// The window glint draws: the first one created.
-    pub fn main_window(&mut self) -> Option<&mut Window> {
-        self.windows.first_mut()
     }
 
     /// Makes window `id` the current window, and its context current on this thread.
@@ -133,25 +201,6 @@ impl Glut {
             crate::gl::report_once(&format!("cannot make window {id}'s context current: {e}"));
         }
         self.current_window = id;
-    }
-
-    /// Runs `f` with the first window's context current (to present or capture its frame),
-    /// then makes the current window's context current again.
-    pub fn with_main_window_current<R>(&mut self, f: impl FnOnce(&mut Window) -> R) -> Option<R> {
-        let current = self.current_window;
-        let main = self.windows.first().map(|w| w.id)?;
-        if main != current {
-            self.make_current(main);
-        }
-        let result = self.windows.first_mut().map(f);
-        if main != current {
-            self.make_current(current);
-        }
-        result
-    }
-
-    pub fn double_buffered(&self) -> bool {
-        self.display_mode & names::GLUT_DOUBLE != 0
     }
 }
 

@@ -2,7 +2,6 @@
 //! destruction and redisplay requests.
 
 use super::backend::{self, Backend};
-use super::callbacks::Callbacks;
 use super::{glut, Glut, Window};
 
 /// The backend GLINT_BACKEND asks for, with the GL table GLUT draws through; when either cannot
@@ -20,23 +19,47 @@ fn backend_from_env() -> Box<dyn Backend> {
 
 /// glutCreateWindow: a window of the glutInitWindowSize size; its id is returned.
 pub fn create_window(title: String) -> i32 {
-    let size = glut().init_size;
-    create(title, size)
+    let (size, position) = {
+        let g = glut();
+        (g.init_size, g.init_position)
+    };
+    create(title, None, position, size)
 }
 
-/// glutCreateSubWindow. Subwindows are kept (their callbacks can be set, they have contexts of
-/// their own) but, like further top-level windows, not drawn.
-pub fn create_subwindow(width: i32, height: i32) -> i32 {
-    create(String::new(), (width.max(1), height.max(1)))
+/// glutCreateSubWindow: a window inside `parent` at (x, y) of its parent; a negative x or y
+/// counts from the parent's right or bottom edge, and a width or height of 0 or less from the
+/// parent's size, as in freeglut. An unknown parent creates nothing and returns 0.
+pub fn create_subwindow(parent: i32, x: i32, y: i32, width: i32, height: i32) -> i32 {
+    let Some(parent_size) = glut().window_ref(parent).map(|w| w.size) else { return 0 };
+    let (x, width) = place_in_parent(x, width, parent_size.0);
+    let (y, height) = place_in_parent(y, height, parent_size.1);
+    create(String::new(), Some(parent), (x, y), (width, height))
+}
+
+/// One axis of a subwindow's place in its parent (freeglut's rules for negative values).
+fn place_in_parent(mut at: i32, mut extent: i32, parent_extent: i32) -> (i32, i32) {
+    if at < 0 {
+        at = parent_extent.saturating_add(at);
+        if extent > 0 {
+            at = at.saturating_sub(extent);
+        }
+    }
+    if extent < 0 {
+        extent = parent_extent.saturating_sub(at).saturating_add(extent);
+    }
+    if extent < 0 {
+        at = at.saturating_add(extent);
+        extent = extent.saturating_neg();
+    }
+    (at, extent.max(1))
 }
 
 /// A window of `size` with a context of its own, made the current window (as freeglut does).
 /// The first window's context failing ends the run (nothing could be drawn); a later one's is
 /// said, and the window is kept without one.
-fn create(title: String, size: (i32, i32)) -> i32 {
+fn create(title: String, parent: Option<i32>, position: (i32, i32), size: (i32, i32)) -> i32 {
     let mut g = glut();
     let id = g.windows.iter().map(|w| w.id).max().unwrap_or(0) + 1;
-    let position = g.init_position;
     let mut backend = g.backend.take().unwrap_or_else(backend_from_env);
     let context = backend.create_context(size.0.max(1) as u32, size.1.max(1) as u32);
     let name = backend.name();
@@ -53,10 +76,10 @@ fn create(title: String, size: (i32, i32)) -> i32 {
             None
         }
     };
-    if !g.windows.is_empty() {
-        crate::gl::report_once("glint captures only the first window; later windows draw into their own contexts, unseen");
-    }
-    g.windows.push(Window { id, context, title, position, size, callbacks: Callbacks::default(), needs_redisplay: true, reshape_pending: false });
+    let mut window = Window::new(id, parent, context, position, size);
+    window.title = title;
+    window.double_buffered = g.display_mode & super::names::GLUT_DOUBLE != 0;
+    g.windows.push(window);
     g.current_window = id;
     id
 }
@@ -69,17 +92,34 @@ pub fn set_window(id: i32) {
     }
 }
 
-/// glutDestroyWindow: the window and its context go; when it was the current window, no
-/// window (and no context) is current until glutSetWindow. Destroying the first window, the
-/// one a headless run draws, ends the run with its frame.
+/// glutDestroyWindow: the window goes with its subwindows (theirs first), each after its close
+/// callback (glutCloseFunc) with it current, as freeglut destroys windows; when the current
+/// window goes, no window (and no context) is current until glutSetWindow. A top-level window's
+/// frame is written before it goes; glutMainLoop ends when the last one has gone.
 pub fn destroy_window(id: i32) {
-    let mut g = glut();
-    if g.windows.first().map(|w| w.id) == Some(id) {
-        drop(g);
-        super::mainloop::finish_and_exit(0);
+    let top_level = glut().window_ref(id).is_some_and(|w| w.parent.is_none());
+    if top_level {
+        super::mainloop::write_window_before_it_goes(id);
     }
+    let children = glut().children(id);
+    for child in children {
+        destroy_window(child);
+    }
+    let (close, current) = {
+        let g = glut();
+        let Some(window) = g.window_ref(id) else { return };
+        (window.callbacks.close, g.current_window)
+    };
+    if let Some(f) = close {
+        super::events::make_window_current(id);
+        // SAFETY: the program's own callback.
+        unsafe { f() };
+        super::events::make_window_current(current);
+    }
+    let mut g = glut();
     let Some(at) = g.windows.iter().position(|w| w.id == id) else { return };
     let window = g.windows.remove(at);
+    g.capture.presenting.retain(|&w| w != id);
     if g.current_window == id {
         g.current_window = 0;
         release_current(&mut g);
@@ -104,10 +144,63 @@ pub fn reshape_window(width: i32, height: i32) {
     w.reshape_pending = true;
     w.needs_redisplay = true;
     let size = w.size;
-    if let Some(context) = w.context.as_mut() {
-        if let Err(e) = context.resize(size.0 as u32, size.1 as u32) {
-            eprintln!("glint: cannot resize the window: {e}");
+    resize_surface(w, size);
+}
+
+/// Gives `window` a framebuffer of `size` (its contents undefined until drawn), leaving its
+/// context current.
+pub fn resize_surface(window: &mut Window, size: (i32, i32)) {
+    window.size = size;
+    if let Some(context) = window.context.as_mut() {
+        if let Err(e) = context.resize(size.0.max(1) as u32, size.1.max(1) as u32) {
+            eprintln!("glint: cannot resize window {}: {e}", window.id);
         }
+    }
+}
+
+/// The window system closed top-level window `id` (its close button): the window goes, with
+/// its close callback, then glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE) decides: the program
+/// exits (the default), glutMainLoop returns, or the program goes on without the window.
+pub fn close_by_window_system(id: i32) {
+    let action = glut().action_on_close;
+    destroy_window(id);
+    if action == super::names::GLUT_ACTION_EXIT {
+        super::mainloop::finish_and_exit(0);
+    }
+    if action == super::enums::GLUT_ACTION_GLUTMAINLOOP_RETURNS {
+        glut().leave_main_loop = true;
+    }
+}
+
+/// glutShowWindow, glutHideWindow and glutIconifyWindow on the current window: a hidden window
+/// is not drawn (nor composed into its parent's frame) and gets no pointer events; the window
+/// shown is redisplayed, and the parent of a subwindow hidden too (what it covered shows).
+pub fn set_shown(shown: bool) {
+    let mut g = glut();
+    let Some(w) = g.current() else { return };
+    if w.shown == shown {
+        return;
+    }
+    w.shown = shown;
+    let parent = w.parent;
+    if shown {
+        w.needs_redisplay = true;
+    } else if let Some(parent) = parent.and_then(|p| g.window(p)) {
+        parent.needs_redisplay = true;
+    }
+}
+
+/// glutPopWindow (`to_top`) and glutPushWindow: the current window goes over or under its
+/// siblings.
+pub fn restack(to_top: bool) {
+    let mut g = glut();
+    let id = g.current_window;
+    let Some(at) = g.windows.iter().position(|w| w.id == id) else { return };
+    let window = g.windows.remove(at);
+    if to_top {
+        g.windows.push(window);
+    } else {
+        g.windows.insert(0, window);
     }
 }
 
