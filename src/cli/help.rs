@@ -73,7 +73,7 @@ pub const COMMANDS: &[Help] = &[
             "Frames: every glutSwapBuffers is a frame (a single-buffered window's display, too); windows redrawn together make one. A second top-level window is written to NAME-ID.png (ID: its glutCreateWindow number; %w in --out places it); subwindows are drawn over their parent.",
             "Input script: `FRAME EVENT ARGS`, the event delivered before frame FRAME (a line without FRAME goes with the line before; # starts a comment). Events: key C, key-up C (C one character, or space, escape, enter, tab, backspace, delete; `repeat` after it marks a held key), special NAME, special-up NAME (GLUT_KEY_ names: LEFT, F1, PAGE_UP...), mouse down|up BUTTON X Y, click BUTTON X Y (BUTTON left, middle, right or 0-4), wheel up|down X Y, motion X Y, enter X Y, leave, menu BUTTON VALUE [X Y] (the entry with VALUE in the menu on BUTTON), reshape W H, close, window ID (later lines go to that top-level window). Keys and buttons take shift+, ctrl+ and alt+ (ctrl+c). Coordinates are the window's pixels, from its top-left corner.",
         ],
-        example: &["glint run --out shot.png -- ./lecture", "printf '2 key r\\n3 special LEFT\\n4 menu right 1\\n' > robot.txt && glint run --input robot.txt -- ./robot"],
+        example: &["glint run --out shot.png -- ./lecture", "glint cc c_tests/glut_input_robot.c -o robot && glint run --input c_tests/glut_input_robot.input -- ./robot"],
         program_follows_options: true,
     },
     Help {

@@ -1,0 +1,119 @@
+/* Frames as a display shows them, for tests/glut_frames.rs. argv[1] picks the case:
+ *   marker  64x48, double buffered, clear alpha 0: a left click draws a 4x4 white square with
+ *           its top-left corner at the pointer (window pixels, top-left origin); key 'g' turns
+ *           the background green; each event posts one redisplay.
+ *   loop    one display callback that swaps in a loop until 200 ms of GLUT_ELAPSED_TIME have
+ *           passed, the grey level going up 10 each swap, then exits.
+ *   never   double buffered, draws red but never swaps.
+ *   two     two top-level windows, red 40x30 and blue 20x10. */
+#include <GL/glut.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int marks[16][2], mark_count;
+static int green;
+
+static void pixel_ortho(int w, int h)
+{
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, w, h, 0, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+static void marker_display(void)
+{
+    int i;
+    glClearColor(0.0f, green ? 0.5f : 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1.0f, 1.0f, 1.0f);
+    for (i = 0; i < mark_count; i++)
+        glRecti(marks[i][0], marks[i][1], marks[i][0] + 4, marks[i][1] + 4);
+    glutSwapBuffers();
+}
+
+static void marker_mouse(int button, int state, int x, int y)
+{
+    if (button == GLUT_LEFT_BUTTON && state == GLUT_DOWN && mark_count < 16) {
+        marks[mark_count][0] = x;
+        marks[mark_count][1] = y;
+        mark_count++;
+        glutPostRedisplay();
+    }
+}
+
+static void marker_keyboard(unsigned char key, int x, int y)
+{
+    (void)x;
+    (void)y;
+    if (key == 'g') {
+        green = 1;
+        glutPostRedisplay();
+    }
+}
+
+static void loop_display(void)
+{
+    int start = glutGet(GLUT_ELAPSED_TIME), level = 0;
+    while (glutGet(GLUT_ELAPSED_TIME) - start < 200) {
+        level += 10;
+        glClearColor(level / 255.0f, level / 255.0f, level / 255.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glutSwapBuffers();
+    }
+    exit(0);
+}
+
+static void never_display(void)
+{
+    glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+static void red_display(void)
+{
+    glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glutSwapBuffers();
+}
+
+static void blue_display(void)
+{
+    glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glutSwapBuffers();
+}
+
+int main(int argc, char **argv)
+{
+    const char *mode;
+    glutInit(&argc, argv);
+    mode = argc > 1 ? argv[1] : "marker";
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGBA);
+    if (!strcmp(mode, "two")) {
+        glutInitWindowSize(40, 30);
+        glutCreateWindow("red");
+        glutDisplayFunc(red_display);
+        glutInitWindowSize(20, 10);
+        glutCreateWindow("blue");
+        glutDisplayFunc(blue_display);
+        glutMainLoop();
+        return 0;
+    }
+    glutInitWindowSize(64, 48);
+    glutCreateWindow(mode);
+    if (!strcmp(mode, "loop")) {
+        glutDisplayFunc(loop_display);
+    } else if (!strcmp(mode, "never")) {
+        glutDisplayFunc(never_display);
+    } else {
+        glutDisplayFunc(marker_display);
+        glutReshapeFunc(pixel_ortho);
+        glutMouseFunc(marker_mouse);
+        glutKeyboardFunc(marker_keyboard);
+    }
+    glutMainLoop();
+    return 0;
+}
