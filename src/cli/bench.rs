@@ -300,11 +300,12 @@ fn same_pixels(glint: &Path, reference: &Path) -> Option<f64> {
     diff::compare(&a, &b).ok().map(|c| c.identical_pct())
 }
 
-/// Under the null GL, glReadPixels writes nothing, so the frame must be all zeros; anything
-/// else means some GL call reached a real GL and the floor would be wrong.
+/// Under the null GL, glReadPixels writes nothing, so the frame must be black (GLUT writes
+/// frames opaque, so alpha says nothing); any colour means some GL call reached a real GL and
+/// the floor would be wrong.
 fn check_floor_drew_nothing(frame: &Path) -> Result<(), String> {
     let image = RgbaImage::load(frame).map_err(|e| format!("no frame from the null GL run: {e}"))?;
-    if image.as_bytes().iter().any(|&b| b != 0) {
+    if image.pixels().any(|p| p[..3] != [0, 0, 0]) {
         return Err(format!("the null GL run drew something ({}): the floor did not take the GL calls", frame.display()));
     }
     Ok(())
