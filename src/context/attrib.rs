@@ -10,6 +10,7 @@ use super::arrays::VertexArrays;
 use super::caps::Caps;
 use super::draw_pixels::PixelTransfer;
 use super::eval::Grid;
+use super::plans::Derived;
 use super::polygon::PolygonState;
 use super::raster_pos::RasterPos;
 use super::matrix::MatrixMode;
@@ -22,7 +23,7 @@ use super::fog::FogParams;
 use super::texture::TextureSnapshot;
 use super::fragment::FragmentState;
 use crate::raster::StipplePattern;
-use crate::vertex::lighting::LightingState;
+use super::lighting::LightingState;
 use crate::vertex::user_clip::MAX_USER_PLANES;
 use glam::Vec4;
 
@@ -256,7 +257,7 @@ impl Context {
             }
             (group.restore)(self, &saved);
         }
-        self.invalidate();
+        self.invalidate(Derived::All);
     }
 
     pub fn push_client_attrib(&mut self, mask: GLbitfield) {

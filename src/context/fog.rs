@@ -1,10 +1,11 @@
 //! glFog{f,i}{,v}: the fog parameters, their glGet values and the rasterizer's fog stage.
 
 use super::get::Values;
+use super::plans::Derived;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
-use crate::raster::{FogMode, FogState};
+use crate::raster::{clamp01, FogMode, FogState};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct FogParams {
@@ -70,12 +71,12 @@ impl Context {
             GL_FOG_INDEX => fog.index = first,
             GL_FOG_COLOR if values.len() >= 4 => {
                 for (c, &v) in fog.color.iter_mut().zip(values) {
-                    *c = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
+                    *c = clamp01(v);
                 }
             }
             _ => return self.record_error(GL_INVALID_ENUM),
         }
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     /// Whether fog is on (GL_FOG).

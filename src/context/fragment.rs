@@ -3,10 +3,11 @@
 //! glStencilMask, glLogicOp), its glGet values and its translation into the rasterizer's types.
 
 use super::get::Values;
+use super::plans::Derived;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
-use crate::raster::{BlendEquation, BlendFactor, BlendState, DepthFunc, FragmentOps, LogicOp, StencilOp, StencilState};
+use crate::raster::{clamp01, BlendEquation, BlendFactor, BlendState, DepthFunc, FragmentOps, LogicOp, StencilOp, StencilState};
 
 /// The GL values, as glGet returns them.
 #[derive(Clone, Debug, PartialEq)]
@@ -104,11 +105,7 @@ fn stencil_op(op: GLenum) -> Option<StencilOp> {
 
 /// A comparison function (GL_NEVER ... GL_ALWAYS) as the rasterizer's; `None` if invalid.
 pub fn compare_func(func: GLenum) -> Option<DepthFunc> {
-    (GL_NEVER..=GL_ALWAYS).contains(&func).then(|| super::depth_func(func))
-}
-
-fn clamp01(v: f32) -> f32 {
-    if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) }
+    (GL_NEVER..=GL_ALWAYS).contains(&func).then(|| super::plans::depth_func(func))
 }
 
 impl Context {
@@ -121,7 +118,7 @@ impl Context {
             return self.record_error(GL_INVALID_ENUM);
         }
         update(&mut self.fragment);
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn blend_func(&mut self, src: GLenum, dst: GLenum) {
@@ -180,9 +177,9 @@ impl Context {
     /// The rasterizer's blend, alpha, stencil and logic-op settings for the enabled tests.
     pub fn fragment_test_ops(&self) -> FragmentOps {
         let f = &self.fragment;
-        let alpha_test = self.caps.is_on(GL_ALPHA_TEST).then(|| (super::depth_func(f.alpha_func), f.alpha_ref));
+        let alpha_test = self.caps.is_on(GL_ALPHA_TEST).then(|| (super::plans::depth_func(f.alpha_func), f.alpha_ref));
         let stencil = self.caps.is_on(GL_STENCIL_TEST).then(|| StencilState {
-            func: super::depth_func(f.stencil_func),
+            func: super::plans::depth_func(f.stencil_func),
             reference: f.stencil_ref.clamp(0, STENCIL_MAX) as u8,
             value_mask: f.stencil_value_mask as u8,
             write_mask: f.stencil_write_mask as u8,

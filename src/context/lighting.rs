@@ -3,13 +3,83 @@
 //! next vertex on.
 
 use super::get::Values;
+use super::plans::Derived;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
-use crate::vertex::assemble::Mode;
-use crate::vertex::lighting::{LightEnables, Material, BACK, FRONT, MAX_EXPONENT, MAX_LIGHTS};
-use crate::vertex::ObjectVertex;
+use crate::vertex::lighting::{LightEnables, LightingInputs, Material, Tracked, BACK, FRONT, MAX_LIGHTS};
 use glam::{Mat3, Vec3, Vec4};
+
+/// GL's largest shininess and spot exponent.
+pub const MAX_EXPONENT: f32 = 128.0;
+
+/// glColorMaterial(face, mode).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ColorMaterial {
+    pub face: GLenum,
+    pub mode: GLenum,
+}
+
+impl Default for ColorMaterial {
+    fn default() -> Self {
+        ColorMaterial { face: GL_FRONT_AND_BACK, mode: GL_AMBIENT_AND_DIFFUSE }
+    }
+}
+
+impl ColorMaterial {
+    /// The colours that track the current colour on face `face` (FRONT or BACK).
+    pub fn tracked(&self, face: usize) -> Tracked {
+        let on_face = match self.face {
+            GL_FRONT => face == FRONT,
+            GL_BACK => face == BACK,
+            _ => true,
+        };
+        if !on_face {
+            return Tracked::default();
+        }
+        Tracked {
+            ambient: matches!(self.mode, GL_AMBIENT | GL_AMBIENT_AND_DIFFUSE),
+            diffuse: matches!(self.mode, GL_DIFFUSE | GL_AMBIENT_AND_DIFFUSE),
+            specular: self.mode == GL_SPECULAR,
+            emission: self.mode == GL_EMISSION,
+        }
+    }
+}
+
+/// The lighting state, except the enables (which live with the other capabilities).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LightingState {
+    /// Lights, materials and light model, as the lighting equation reads them.
+    pub inputs: LightingInputs,
+    pub color_material: ColorMaterial,
+}
+
+impl LightingState {
+    /// GL_COLOR_MATERIAL: copies `color` into the material colours glColorMaterial names, as GL
+    /// does whenever the current colour changes while it is enabled.
+    pub fn track_color(&mut self, color: Vec4) {
+        for face in [FRONT, BACK] {
+            let tracked = self.color_material.tracked(face);
+            self.inputs.materials[face] = tracked.apply(&self.inputs.materials[face], color);
+        }
+    }
+
+    /// The value of a lighting pname for glGet, or `None` when it is not lighting state.
+    pub fn get(&self, pname: u32) -> Option<Values> {
+        let enum_value = |e: GLenum| Values::ints(&[e as i32]);
+        let model = &self.inputs.model;
+        Some(match pname {
+            GL_LIGHT_MODEL_AMBIENT => Values::normalized(&model.ambient.to_array().map(f64::from)),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => Values::bools(&[model.local_viewer]),
+            GL_LIGHT_MODEL_TWO_SIDE => Values::bools(&[model.two_side]),
+            GL_LIGHT_MODEL_COLOR_CONTROL => enum_value(if model.separate_specular { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR }),
+            GL_COLOR_MATERIAL_FACE => enum_value(self.color_material.face),
+            GL_COLOR_MATERIAL_PARAMETER => enum_value(self.color_material.mode),
+            GL_MAX_LIGHTS => Values::ints(&[MAX_LIGHTS as i32]),
+            _ => return None,
+        })
+    }
+}
 
 /// How many values a pname takes and whether integer forms map them linearly like colours
 /// (GL 1.5 section 2.14.1) or convert them by value.
@@ -95,11 +165,13 @@ fn fits(shape: Option<ParamShape>, v: &[f32]) -> bool {
 }
 
 impl Context {
-    /// The light enables and GL_COLOR_MATERIAL, for [`crate::vertex::lighting::LightingPlan`].
+    /// The lights on and the colours GL_COLOR_MATERIAL tracks, for
+    /// [`crate::vertex::lighting::LightingPlan`].
     pub fn light_enables(&self) -> LightEnables {
+        let tracking = self.caps.is_on(GL_COLOR_MATERIAL);
         LightEnables {
             lights: std::array::from_fn(|i| self.caps.is_on(GL_LIGHT0 + i as GLenum)),
-            color_material: self.caps.is_on(GL_COLOR_MATERIAL),
+            tracked: [FRONT, BACK].map(|f| if tracking { self.lighting.color_material.tracked(f) } else { Tracked::default() }),
         }
     }
 
@@ -113,7 +185,7 @@ impl Context {
             return self.record_error(GL_INVALID_ENUM);
         }
         let modelview = *self.matrices.modelview.top();
-        let l = &mut self.lighting.lights[index];
+        let l = &mut self.lighting.inputs.lights[index];
         match pname {
             GL_AMBIENT => l.ambient = vec4(v),
             GL_DIFFUSE => l.diffuse = vec4(v),
@@ -127,7 +199,7 @@ impl Context {
             GL_QUADRATIC_ATTENUATION if v[0] >= 0.0 => l.attenuation.z = v[0],
             _ => return self.record_error(GL_INVALID_VALUE),
         }
-        self.invalidate();
+        self.invalidate(Derived::VertexStages);
     }
 
     /// glLightModel*.
@@ -138,7 +210,7 @@ impl Context {
         if !fits(light_model_param(pname), v) {
             return self.record_error(GL_INVALID_ENUM);
         }
-        let model = &mut self.lighting.model;
+        let model = &mut self.lighting.inputs.model;
         match pname {
             GL_LIGHT_MODEL_AMBIENT => model.ambient = vec4(v),
             GL_LIGHT_MODEL_LOCAL_VIEWER => model.local_viewer = v[0] != 0.0,
@@ -149,7 +221,7 @@ impl Context {
                 _ => return self.record_error(GL_INVALID_ENUM),
             },
         }
-        self.invalidate();
+        self.invalidate(Derived::VertexStages);
     }
 
     /// glMaterial*, also allowed between glBegin and glEnd. Colours that GL_COLOR_MATERIAL is
@@ -165,10 +237,10 @@ impl Context {
         if self.in_begin_end() {
             self.start_material_segment();
         }
-        let tracking = self.caps.is_on(GL_COLOR_MATERIAL);
+        let tracked_by_face = self.light_enables().tracked;
         for &f in faces {
-            let tracked = if tracking { self.lighting.color_material.tracked(f) } else { Default::default() };
-            let m = &mut self.lighting.materials[f];
+            let tracked = tracked_by_face[f];
+            let m = &mut self.lighting.inputs.materials[f];
             match pname {
                 GL_AMBIENT if !tracked.ambient => m.ambient = vec4(v),
                 GL_DIFFUSE if !tracked.diffuse => m.diffuse = vec4(v),
@@ -188,10 +260,10 @@ impl Context {
             }
         }
         if let Some(last) = self.material_segments.last_mut() {
-            last.materials = self.lighting.materials;
+            last.materials = self.lighting.inputs.materials;
         }
         if !self.in_begin_end() {
-            self.invalidate();
+            self.invalidate(Derived::VertexStages);
         }
     }
 
@@ -227,7 +299,7 @@ impl Context {
         if self.caps.is_on(GL_COLOR_MATERIAL) {
             self.lighting.track_color(self.current.color);
         }
-        self.invalidate();
+        self.invalidate(Derived::VertexStages);
     }
 
     /// glGetLight*: the value, or `None` with the error recorded.
@@ -239,7 +311,7 @@ impl Context {
             self.record_error(GL_INVALID_ENUM);
             return None;
         };
-        let l = &self.lighting.lights[index];
+        let l = &self.lighting.inputs.lights[index];
         Some(match pname {
             GL_AMBIENT => colour_values(l.ambient),
             GL_DIFFUSE => colour_values(l.diffuse),
@@ -271,7 +343,7 @@ impl Context {
                 return None;
             }
         };
-        let m = &self.lighting.materials[index];
+        let m = &self.lighting.inputs.materials[index];
         Some(match pname {
             GL_AMBIENT => colour_values(m.ambient),
             GL_DIFFUSE => colour_values(m.diffuse),
@@ -291,40 +363,11 @@ impl Context {
     fn start_material_segment(&mut self) {
         let next_vertex = self.batch.as_ref().map_or(0, |b| b.vertices.len());
         if self.material_segments.is_empty() {
-            self.material_segments.push(MaterialSegment { first_vertex: 0, materials: self.lighting.materials });
+            self.material_segments.push(MaterialSegment { first_vertex: 0, materials: self.lighting.inputs.materials });
         }
         if self.material_segments.last().is_some_and(|s| s.first_vertex != next_vertex) {
-            self.material_segments.push(MaterialSegment { first_vertex: next_vertex, materials: self.lighting.materials });
+            self.material_segments.push(MaterialSegment { first_vertex: next_vertex, materials: self.lighting.inputs.materials });
         }
-    }
-
-    /// Whether the batch being drawn had glMaterial calls inside it.
-    pub(super) fn has_material_segments(&self) -> bool {
-        !self.material_segments.is_empty()
-    }
-
-    /// Draws a batch whose material changed between its vertices: each run of vertices is lit
-    /// with the material it was given, then the whole batch is assembled as one. Per-pixel
-    /// lighting uses the final material for the whole batch.
-    pub(super) fn draw_batch_with_material_segments(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
-        let segments = std::mem::take(&mut self.material_segments);
-        let final_materials = self.lighting.materials;
-        let mut lit = std::mem::take(&mut self.clip_vertices);
-        lit.clear();
-        for (k, segment) in segments.iter().enumerate() {
-            let end = segments.get(k + 1).map_or(vertices.len(), |s| s.first_vertex).min(vertices.len());
-            let start = segment.first_vertex.min(end);
-            self.lighting.materials = segment.materials;
-            let plans = self.build_plans();
-            plans.vertex.run_appending(&vertices[start..end], &mut lit);
-        }
-        self.lighting.materials = final_materials;
-        let plans = self.build_plans();
-        let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
-        self.stages.capture_edge_flags(&plans.draw, vertices.iter().map(|v| v.edge_flag));
-        self.stages.draw(mode, lit.as_slice(), &plans.draw, &mut target);
-        self.clip_vertices = lit;
-        self.plans = Some(plans);
     }
 }
 

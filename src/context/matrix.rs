@@ -1,5 +1,11 @@
-//! The three matrix stacks and the matrix calls that act on the current one.
+//! The three matrix stacks and the matrix calls that act on the current one (glMatrixMode,
+//! glLoadMatrix, glMultMatrix and the calls that multiply by a matrix they build, glPushMatrix,
+//! glPopMatrix), with GL's validation.
 
+use super::plans::Derived;
+use super::Context;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
 use glam::{Mat4, Vec3, Vec4};
 
 /// The deepest each stack may grow: GL asks at least 32 for modelview, 2 for the others; Mesa
@@ -105,6 +111,89 @@ impl Matrices {
     pub fn multiply(&mut self, m: &Mat4) {
         let top = self.current().top_mut();
         *top = *top * *m;
+    }
+}
+
+impl Context {
+    pub fn matrix_mode(&mut self, mode: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.matrices.mode = match mode {
+            GL_MODELVIEW => MatrixMode::Modelview,
+            GL_PROJECTION => MatrixMode::Projection,
+            GL_TEXTURE => MatrixMode::Texture,
+            _ => return self.record_error(GL_INVALID_ENUM),
+        };
+    }
+
+    /// Replaces the current matrix.
+    pub fn load_matrix(&mut self, m: Mat4) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        *self.matrices.current().top_mut() = m;
+        self.invalidate(Derived::VertexStages);
+    }
+
+    /// Post-multiplies the current matrix by `m`.
+    pub fn mult_matrix(&mut self, m: Mat4) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        self.matrices.multiply(&m);
+        self.invalidate(Derived::VertexStages);
+    }
+
+    pub fn translate(&mut self, v: Vec3) {
+        self.mult_matrix(Mat4::from_translation(v));
+    }
+
+    pub fn scale(&mut self, v: Vec3) {
+        self.mult_matrix(Mat4::from_scale(v));
+    }
+
+    pub fn rotate(&mut self, degrees: f32, axis: Vec3) {
+        self.mult_matrix(rotation(degrees, axis));
+    }
+
+    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        self.mult_matrix(frustum(l, r, b, t, n, f));
+    }
+
+    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if l == r || b == t || n == f {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        self.mult_matrix(ortho(l, r, b, t, n, f));
+    }
+
+    pub fn push_matrix(&mut self) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        if let Err(StackError::Overflow) = self.matrices.current().push() {
+            self.record_error(GL_STACK_OVERFLOW);
+        }
+    }
+
+    pub fn pop_matrix(&mut self) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        match self.matrices.current().pop() {
+            Err(_) => self.record_error(GL_STACK_UNDERFLOW),
+            Ok(()) => self.invalidate(Derived::VertexStages),
+        }
     }
 }
 

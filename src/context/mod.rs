@@ -1,5 +1,5 @@
-//! GL state: everything a context remembers between calls, the error flag, and the derivation
-//! of the vertex and primitive stages from that state (done once per state change).
+//! GL state: everything a context remembers between calls, by topic, and the error flag; the
+//! stage plans derived from that state once per change are in `plans.rs`.
 
 pub mod accum;
 pub mod arrays;
@@ -17,6 +17,7 @@ pub mod lists;
 pub mod matrix;
 pub mod pixel_formats;
 pub mod pixels;
+pub mod plans;
 pub mod polygon;
 pub mod raster_pos;
 pub mod select;
@@ -26,14 +27,9 @@ pub mod user_clip;
 
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
-use crate::raster::{DepthFunc, FragmentOps, Framebuffer, PixelRect, Rasterizer};
+use crate::raster::{Framebuffer, PixelRect};
 use crate::vertex::assemble::Mode;
-use crate::vertex::draw::{CullFace, DrawState, PrimitiveStages, ShadeModel, ViewportTransform};
-use crate::vertex::fragment::{FragmentPrograms, FragmentStages};
-use crate::vertex::layout::MAX_TEXTURE_SETS;
-use crate::vertex::lighting::{LightingPlan, LightingState};
-use crate::vertex::normals::NormalTransform;
-use crate::vertex::transform::{ColorStage, ExtraOutputs, VertexPlan};
+use crate::vertex::draw::PrimitiveStages;
 use crate::vertex::{ClipVertices, ObjectVertex};
 use caps::Caps;
 use glam::{Vec3, Vec4};
@@ -140,12 +136,6 @@ pub struct Batch {
     pub vertices: Vec<ObjectVertex>,
 }
 
-/// The stages derived from state; rebuilt lazily after any state change.
-struct Plans {
-    vertex: VertexPlan,
-    draw: DrawState,
-}
-
 /// One GL context with its framebuffer.
 pub struct Context {
     error: GLenum,
@@ -153,7 +143,7 @@ pub struct Context {
     pub state: RenderState,
     pub caps: Caps,
     pub current: CurrentAttribs,
-    pub lighting: LightingState,
+    pub lighting: lighting::LightingState,
     pub fragment: fragment::FragmentState,
     pub fog: fog::FogParams,
     /// glPolygonStipple's pattern (all ones initially).
@@ -181,11 +171,8 @@ pub struct Context {
     /// Vertices kept between batches so that immediate mode allocates nothing in steady state.
     spare_vertices: Vec<ObjectVertex>,
     clip_vertices: ClipVertices,
-    plans: Option<Plans>,
-    /// The last fragment stages planned and their programs (kept across state changes).
-    fragment_programs: Option<(FragmentStages, FragmentPrograms)>,
+    plans: plans::Plans,
     pub framebuffer: Framebuffer,
-    rasterizer: Rasterizer,
     stages: PrimitiveStages,
     /// GL_RENDER, GL_SELECT or GL_FEEDBACK, with the selection and feedback state.
     pub render_modes: select::RenderModes,
@@ -204,7 +191,7 @@ impl Context {
             state: RenderState::new(width as i32, height as i32),
             caps: Caps::default(),
             current: CurrentAttribs::default(),
-            lighting: LightingState::default(),
+            lighting: lighting::LightingState::default(),
             fragment: fragment::FragmentState::default(),
             fog: fog::FogParams::default(),
             polygon_stipple: [u32::MAX; 32],
@@ -221,10 +208,8 @@ impl Context {
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),
             clip_vertices: ClipVertices::default(),
-            plans: None,
-            fragment_programs: None,
+            plans: plans::Plans::default(),
             framebuffer: Framebuffer::new(width, height),
-            rasterizer: Rasterizer::new(),
             stages: PrimitiveStages::default(),
             render_modes: select::RenderModes::default(),
             accum: accum::AccumBuffer::default(),
@@ -264,93 +249,10 @@ impl Context {
         false
     }
 
-    /// Forgets the derived stages; the next draw rebuilds them from state.
-    pub fn invalidate(&mut self) {
-        self.plans = None;
-    }
-
     /// Gives the framebuffer a new size (a resized window). The viewport is the caller's business,
     /// as in GL.
     pub fn resize(&mut self, width: usize, height: usize) {
         self.framebuffer.resize(width, height);
-    }
-
-    fn build_plans(&mut self) -> Plans {
-        let modelview = *self.matrices.modelview.top();
-        let projection = *self.matrices.projection.top();
-        let lighting = self.caps.is_on(GL_LIGHTING);
-        let phong = self.state.shade_model == GL_PHONG_WIN;
-        let color = match (lighting, phong) {
-            (false, _) => ColorStage::PassThrough,
-            (true, false) => ColorStage::PerVertex(LightingPlan::new(&self.lighting, &self.light_enables())),
-            (true, true) => ColorStage::PerPixel(LightingPlan::new(&self.lighting, &self.light_enables())),
-        };
-        let normals = NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL));
-        let extra = ExtraOutputs { texture_sets: self.texture_sets(), fog: self.fog_enabled() };
-        let vertex = VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra);
-        let layout = vertex.layout;
-        let texturing = self.texturing_stage(layout.texcoords[0]);
-        let programs = self.fragment_programs(FragmentStages::new(&vertex.color, &layout).with_texturing(texturing));
-        let ops = self.fragment_ops(layout.fog);
-        let draw = DrawState {
-            polygon_ops: FragmentOps { polygon_stipple: self.polygon_stipple_pattern(), ..ops },
-            viewport: self.viewport_transform(),
-            cull: self.cull_mode(),
-            front_face_ccw: self.state.front_face == GL_CCW,
-            shade: ShadeModel::new(self.state.shade_model == GL_FLAT, &layout),
-            layout,
-            ops,
-            line_width: self.state.line_width,
-            point_size: self.state.point_size,
-            programs,
-            user_clip: self.user_clip_planes(),
-            polygon_modes: self.polygon_modes(),
-            offset: self.polygon_offset_stage(),
-            line_stipple: self.line_stipple(),
-        };
-        Plans { vertex, draw }
-    }
-
-    /// The texture units whose coordinates the vertex stages carry: those that texture (an
-    /// enabled target with a complete texture; glint has unit 0 alone until glActiveTexture).
-    fn texture_sets(&self) -> u8 {
-        self.texturing_enabled() as u8
-    }
-
-    /// The texture matrix of each unit, `None` where it is the identity.
-    fn texture_matrices(&self) -> [Option<glam::Mat4>; MAX_TEXTURE_SETS] {
-        let unit0 = *self.matrices.texture.top();
-        std::array::from_fn(|unit| (unit == 0 && unit0 != glam::Mat4::IDENTITY).then_some(unit0))
-    }
-
-    /// The programs of `stages`: the last plan's when its stages were the same, so that a state
-    /// change that keeps the fragment stages keeps the framebuffer states made for them.
-    fn fragment_programs(&mut self, stages: FragmentStages) -> FragmentPrograms {
-        if let Some((last, programs)) = &self.fragment_programs {
-            if *last == stages {
-                return programs.clone();
-            }
-        }
-        let programs = stages.programs();
-        self.fragment_programs = Some((stages, programs.clone()));
-        programs
-    }
-
-    fn viewport_transform(&self) -> ViewportTransform {
-        let [x, y, w, h] = self.state.viewport;
-        let [n, f] = self.state.depth_range;
-        ViewportTransform::new(x, y, w, h, n, f)
-    }
-
-    fn cull_mode(&self) -> Option<CullFace> {
-        if !self.caps.is_on(GL_CULL_FACE) {
-            return None;
-        }
-        Some(match self.state.cull_face {
-            GL_FRONT => CullFace::Front,
-            GL_BACK => CullFace::Back,
-            _ => CullFace::FrontAndBack,
-        })
     }
 
     /// The scissor box as a pixel rectangle, when the scissor test is on.
@@ -359,49 +261,5 @@ impl Context {
             let [x, y, w, h] = self.state.scissor;
             PixelRect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }
         })
-    }
-
-    /// The per-fragment operations; the fog coordinate, when fog is on, is varying `fog`.
-    fn fragment_ops(&self, fog: Option<usize>) -> FragmentOps {
-        FragmentOps {
-            depth_test: self.caps.is_on(GL_DEPTH_TEST).then(|| depth_func(self.state.depth_func)),
-            depth_write: self.state.depth_mask,
-            color_mask: self.state.color_mask,
-            scissor: self.scissor_rect(),
-            fog: fog.map(|coordinate| self.fog.stage(coordinate)),
-            ..self.fragment_test_ops()
-        }
-    }
-
-    /// Runs a finished batch through the vertex and primitive stages into the framebuffer.
-    fn draw_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
-        if self.render_modes.mode() != select::RenderMode::Render {
-            return self.select_or_feedback_batch(mode, vertices);
-        }
-        if self.has_material_segments() {
-            return self.draw_batch_with_material_segments(mode, vertices);
-        }
-        if self.plans.is_none() {
-            self.plans = Some(self.build_plans());
-        }
-        let Some(plans) = self.plans.as_ref() else { return };
-        plans.vertex.run(vertices, &mut self.clip_vertices);
-        self.stages.capture_edge_flags(&plans.draw, vertices.iter().map(|v| v.edge_flag));
-        let mut target = crate::vertex::draw::Target { fb: &mut self.framebuffer, raster: &mut self.rasterizer };
-        self.stages.draw(mode, self.clip_vertices.as_slice(), &plans.draw, &mut target);
-    }
-}
-
-/// The rasterizer's depth comparison for a GL depth function (validated on entry).
-fn depth_func(func: GLenum) -> DepthFunc {
-    match func {
-        GL_NEVER => DepthFunc::Never,
-        GL_LESS => DepthFunc::Less,
-        GL_EQUAL => DepthFunc::Equal,
-        GL_LEQUAL => DepthFunc::LessEqual,
-        GL_GREATER => DepthFunc::Greater,
-        GL_NOTEQUAL => DepthFunc::NotEqual,
-        GL_GEQUAL => DepthFunc::GreaterEqual,
-        _ => DepthFunc::Always,
     }
 }

@@ -2,6 +2,7 @@
 //! glPolygonStipple and glGetPolygonStipple.
 
 use super::get::Values;
+use super::plans::Derived;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
@@ -59,7 +60,7 @@ impl Context {
         if face != GL_FRONT {
             self.polygon.back_mode = mode;
         }
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     /// glPolygonOffset(factor, units).
@@ -69,7 +70,7 @@ impl Context {
         }
         self.polygon.offset_factor = factor;
         self.polygon.offset_units = units;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     /// glLineStipple(factor, pattern); the factor is clamped to [1, 256].
@@ -79,7 +80,7 @@ impl Context {
         }
         self.polygon.line_stipple_repeat = factor.clamp(1, 256);
         self.polygon.line_stipple_pattern = pattern;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     /// glEdgeFlag: allowed between glBegin and glEnd, taken by the following vertices.
@@ -131,7 +132,7 @@ impl Context {
         for (row, chunk) in self.polygon_stipple.iter_mut().zip(bytes.chunks_exact(4)) {
             *row = u32::from_be_bytes([0, 1, 2, 3].map(|k| ordered(chunk[k], lsb_first)));
         }
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     /// glGetPolygonStipple: the pattern as 128 bytes in the pack state's bit order.

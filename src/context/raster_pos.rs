@@ -7,7 +7,7 @@ use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::vertex::lighting::LitColors;
-use crate::vertex::transform::{clamp01, ColorStage};
+use crate::vertex::transform::{clamp_color, ColorStage};
 use glam::Vec4;
 
 /// GL's current raster position state (GL 1.3 section 2.12).
@@ -36,11 +36,8 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        if self.plans.is_none() {
-            self.plans = Some(self.build_plans());
-        }
-        let Some(plans) = self.plans.as_ref() else { return };
-        let vertex = &plans.vertex;
+        self.derive_plans();
+        let Some((vertex, draw)) = self.plans.current() else { return };
         let clip = vertex.modelview_projection * position;
         if !inside_view_volume(clip) {
             self.raster.valid = false;
@@ -48,14 +45,14 @@ impl Context {
         }
         let eye = vertex.modelview * position;
         let color = match &vertex.color {
-            ColorStage::PassThrough => clamp01(self.current.color),
+            ColorStage::PassThrough => clamp_color(self.current.color),
             ColorStage::PerVertex(plan) | ColorStage::PerPixel(plan) => {
                 let mut lit = LitColors::default();
                 plan.light(eye, vertex.normals.apply(self.current.normal), self.current.color, &mut lit);
-                clamp01(lit.front)
+                clamp_color(lit.front)
             }
         };
-        let viewport = &plans.draw.viewport;
+        let viewport = &draw.viewport;
         let inv_w = 1.0 / clip.w;
         let window = Vec4::new(
             clip.x * inv_w * viewport.scale.x + viewport.translate.x,

@@ -13,7 +13,7 @@ use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::vertex::assemble::Mode;
 use crate::vertex::feedback::{walk, FeedbackVertex, PrimitiveSink, WalkState, WindowVertex};
-use crate::vertex::draw::ShadeModel;
+use crate::vertex::draw::{DrawState, ShadeModel};
 use crate::vertex::ObjectVertex;
 use glam::Vec4;
 
@@ -378,15 +378,10 @@ impl Context {
         })
     }
 
-    /// A finished batch in GL_SELECT or GL_FEEDBACK mode: the vertex stages as when drawing,
-    /// then the primitive walk into the hit state or the feedback buffer.
-    pub(super) fn select_or_feedback_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
-        if self.plans.is_none() {
-            self.plans = Some(self.build_plans());
-        }
-        let Some(plans) = self.plans.as_ref() else { return };
-        plans.vertex.run(vertices, &mut self.clip_vertices);
-        let draw = &plans.draw;
+    /// A finished batch in GL_SELECT or GL_FEEDBACK mode, through the vertex stages as when
+    /// drawing (in `self.clip_vertices`): the primitive walk into the hit state or the feedback
+    /// buffer.
+    pub(super) fn select_or_feedback_batch(&mut self, mode: Mode, vertices: &[ObjectVertex], draw: &DrawState) {
         let layout = &draw.layout;
         let state = WalkState {
             viewport: draw.viewport,

@@ -1,13 +1,14 @@
-//! The simple state calls: enables, matrices, viewport, depth, masks, faces, shading, sizes, hints.
+//! The simple state calls: enables, viewport, depth, masks, faces, shading, sizes, hints (the
+//! matrix calls are in `matrix.rs`).
 //! Each validates its arguments as GL does and has no effect when it records an error.
 
-use super::matrix::{self, MatrixMode, StackError};
+use super::plans::Derived;
 use super::Context;
 use crate::gl::report_once;
+use crate::raster::clamp01;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::context::caps::Caps;
-use glam::{Mat4, Vec3};
 
 /// GL_MAX_VIEWPORT_DIMS: the largest viewport glint accepts in each direction.
 pub const MAX_VIEWPORT_DIM: i32 = 16384;
@@ -26,7 +27,7 @@ impl Context {
         if cap == GL_COLOR_MATERIAL {
             self.color_material_changed();
         }
-        self.invalidate();
+        self.invalidate(Derived::by_capability(cap));
     }
 
     pub fn is_enabled(&mut self, cap: GLenum) -> bool {
@@ -54,87 +55,6 @@ impl Context {
         }
     }
 
-    pub fn matrix_mode(&mut self, mode: GLenum) {
-        if self.refuse_inside_begin_end() {
-            return;
-        }
-        self.matrices.mode = match mode {
-            GL_MODELVIEW => MatrixMode::Modelview,
-            GL_PROJECTION => MatrixMode::Projection,
-            GL_TEXTURE => MatrixMode::Texture,
-            _ => return self.record_error(GL_INVALID_ENUM),
-        };
-    }
-
-    /// Replaces the current matrix.
-    pub fn load_matrix(&mut self, m: Mat4) {
-        if self.refuse_inside_begin_end() {
-            return;
-        }
-        *self.matrices.current().top_mut() = m;
-        self.invalidate();
-    }
-
-    /// Post-multiplies the current matrix by `m`.
-    pub fn mult_matrix(&mut self, m: Mat4) {
-        if self.refuse_inside_begin_end() {
-            return;
-        }
-        self.matrices.multiply(&m);
-        self.invalidate();
-    }
-
-    pub fn translate(&mut self, v: Vec3) {
-        self.mult_matrix(Mat4::from_translation(v));
-    }
-
-    pub fn scale(&mut self, v: Vec3) {
-        self.mult_matrix(Mat4::from_scale(v));
-    }
-
-    pub fn rotate(&mut self, degrees: f32, axis: Vec3) {
-        self.mult_matrix(matrix::rotation(degrees, axis));
-    }
-
-    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-        if self.refuse_inside_begin_end() {
-            return;
-        }
-        if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
-            return self.record_error(GL_INVALID_VALUE);
-        }
-        self.mult_matrix(matrix::frustum(l, r, b, t, n, f));
-    }
-
-    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-        if self.refuse_inside_begin_end() {
-            return;
-        }
-        if l == r || b == t || n == f {
-            return self.record_error(GL_INVALID_VALUE);
-        }
-        self.mult_matrix(matrix::ortho(l, r, b, t, n, f));
-    }
-
-    pub fn push_matrix(&mut self) {
-        if self.refuse_inside_begin_end() {
-            return;
-        }
-        if let Err(StackError::Overflow) = self.matrices.current().push() {
-            self.record_error(GL_STACK_OVERFLOW);
-        }
-    }
-
-    pub fn pop_matrix(&mut self) {
-        if self.refuse_inside_begin_end() {
-            return;
-        }
-        match self.matrices.current().pop() {
-            Err(_) => self.record_error(GL_STACK_UNDERFLOW),
-            Ok(()) => self.invalidate(),
-        }
-    }
-
     pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
         if self.refuse_inside_begin_end() {
             return;
@@ -143,7 +63,7 @@ impl Context {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.state.viewport = [x, y, width.min(MAX_VIEWPORT_DIM), height.min(MAX_VIEWPORT_DIM)];
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn depth_range(&mut self, near: f64, far: f64) {
@@ -151,7 +71,7 @@ impl Context {
             return;
         }
         self.state.depth_range = [clamp01(near), clamp01(far)];
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn clear_color(&mut self, rgba: [f32; 4]) {
@@ -183,7 +103,7 @@ impl Context {
             return self.record_error(GL_INVALID_ENUM);
         }
         self.state.depth_func = func;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn depth_mask(&mut self, on: bool) {
@@ -191,7 +111,7 @@ impl Context {
             return;
         }
         self.state.depth_mask = on;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn color_mask(&mut self, mask: [bool; 4]) {
@@ -199,7 +119,7 @@ impl Context {
             return;
         }
         self.state.color_mask = mask;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn cull_face(&mut self, mode: GLenum) {
@@ -210,7 +130,7 @@ impl Context {
             return self.record_error(GL_INVALID_ENUM);
         }
         self.state.cull_face = mode;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn front_face(&mut self, mode: GLenum) {
@@ -221,7 +141,7 @@ impl Context {
             return self.record_error(GL_INVALID_ENUM);
         }
         self.state.front_face = mode;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn shade_model(&mut self, mode: GLenum) {
@@ -232,7 +152,7 @@ impl Context {
             return self.record_error(GL_INVALID_ENUM);
         }
         self.state.shade_model = mode;
-        self.invalidate();
+        self.invalidate(Derived::All);
     }
 
     pub fn line_width(&mut self, width: f32) {
@@ -243,7 +163,7 @@ impl Context {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.state.line_width = width;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn point_size(&mut self, size: f32) {
@@ -254,7 +174,7 @@ impl Context {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.state.point_size = size;
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {
@@ -265,7 +185,7 @@ impl Context {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.state.scissor = [x, y, width, height];
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     pub fn hint(&mut self, target: GLenum, mode: GLenum) {
@@ -314,10 +234,6 @@ impl Context {
             self.framebuffer.finish();
         }
     }
-}
-
-fn clamp01(v: f64) -> f64 {
-    if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) }
 }
 
 /// The six client arrays of GL 1.1, on or off.

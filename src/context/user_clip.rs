@@ -2,6 +2,7 @@
 //! inverse of the modelview matrix current at the call (as GL says), and carried into clip
 //! coordinates through the inverse projection when the stages are planned (as Mesa does).
 
+use super::plans::Derived;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
@@ -28,7 +29,7 @@ impl Context {
         let Some(i) = plane_index(plane) else { return self.record_error(GL_INVALID_ENUM) };
         let object = Vec4::from_array(equation.map(|c| c as f32));
         self.eye_clip_planes[i] = plane_times(object, &self.matrices.modelview.top().inverse());
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     /// glGetClipPlane: the plane in eye coordinates; `None` (GL_INVALID_ENUM recorded) for a bad name.

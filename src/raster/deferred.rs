@@ -5,7 +5,7 @@
 //! When the queue is drawn (it is full, or something is about to read or resize the
 //! framebuffer), every band is drawn on its own, its primitives (and clears) in submission
 //! order, each clipped to the band. A pixel's value does not depend on where a clip rectangle starts (see
-//! `plane.rs`), and every pixel sees the same primitives in the same order, so the result is
+//! `planes.rs`), and every pixel sees the same primitives in the same order, so the result is
 //! the same, bit for bit, whether the bands are drawn on one thread or on several, and the same
 //! as drawing each primitive at once. Drawing band by band also keeps each band's colour and
 //! depth in cache while all of the queue's primitives are drawn into it.
@@ -18,7 +18,7 @@
 
 use super::clear::{Clear, ClearTarget};
 use super::primitives::Scratch;
-use super::plane::{PixelTarget, RasterClip};
+use super::fragment_loop::{PixelTarget, RasterClip};
 use super::primitives::{raster_clip, DrawInto};
 use super::presented::PresentedFrame;
 use super::small_triangles::{certainly_draws_nothing, WindowBounds, WindowXY};
@@ -32,8 +32,8 @@ use std::sync::{Arc, OnceLock};
 
 /// Framebuffer rows per band: small enough to balance two threads on small frames, large
 /// enough that a triangle rarely straddles two bands (a straddling triangle is set up once per
-/// band). On the bench's spheres scene 16 rows gave 1.40 band jobs per triangle, 32 rows 1.20,
-/// and 6% fewer instructions in all.
+/// band); 32 rows gave fewer band jobs per triangle and fewer instructions than 16 on the
+/// bench (docs/performance.md).
 pub const BAND_ROWS: usize = 32;
 
 /// Primitives queued before the queue is drawn (bounded so that the queue stays in cache).
@@ -312,7 +312,7 @@ struct QueuedPrimitives<'q> {
 
 impl BandJob<'_, '_> {
     fn run<S: FragmentShader>(self, shader: &S) {
-        if super::plane::has_avx2() {
+        if super::fragment_loop::has_avx2() {
             // SAFETY: the CPU has AVX2.
             unsafe { self.run_avx2(shader) }
         } else {
@@ -321,9 +321,9 @@ impl BandJob<'_, '_> {
     }
 
     /// [`BandJob::run_primitives`] compiled for AVX2: the set-up's SSE2 code in three-operand
-    /// form, without the register copies that two-operand SSE needs (2.5-4% of the bench's
-    /// instructions). The span loops stay calls of their own (inlined here, the walk over a
-    /// small triangle's spans compiles to far worse code). Same operations, same bits: AVX2
+    /// form, without the register copies that two-operand SSE needs (a few percent of the
+    /// bench's instructions, docs/performance.md). The span loops stay calls of their own
+    /// (inlined here, the walk over a small triangle's spans compiles to far worse code). Same operations, same bits: AVX2
     /// brings no fused multiply-add, and Rust never contracts a multiply and an add.
     #[inline(never)]
     #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
@@ -828,11 +828,11 @@ impl Deferred {
     }
 
     /// Queues a triangle, unless it certainly draws nothing (as many triangles smaller than a
-    /// pixel do: 36% of those the bench's `fine` scene hands here), so that it is dropped here
+    /// pixel do: a third of those the bench's `fine` scene hands here), so that it is dropped here
     /// rather than queued and set up in a band job. (A NaN y that the box skipped bins the
     /// triangle by its other vertices: it draws nothing anyway.) Always inlined into
     /// [`super::Framebuffer::queue_triangle`]: left to itself, the compiler inlines it or not
-    /// as unrelated code changes, and the call costs 17 instructions a triangle.
+    /// as unrelated code changes, and the call costs more than the test it guards.
     #[inline(always)]
     pub fn triangle(&mut self, v: [&RasterVertex; 3], shading: Shading, state: StateId) {
         let bands = self.triangle_bands(v);

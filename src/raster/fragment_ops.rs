@@ -3,13 +3,14 @@
 //! then blending or the logical operation, and the colour mask.
 //!
 //! Fragments only come here when one of these is on ([`FragmentOps::needs_full_path`]); the
-//! plain depth-tested write stays in `plane.rs`. The arithmetic follows softpipe's: blending in
+//! plain depth-tested write stays in `fragment_loop.rs`. The arithmetic follows softpipe's: blending in
 //! f32 on colours clamped to [0, 1], with the destination read back as `byte * (1/255)`, and
 //! the logical operation on colours converted to bytes.
 
 use super::fragments::{Fragments, Place};
-use super::plane::{planes_read, FragmentSink, Interpolants};
-use super::{channel_to_u8, fragment_depth_to_u24, DepthFunc, FragmentOps, FragmentShader, MAX_VARYINGS};
+use super::fragment_loop::{planes_read, FragmentSink};
+use super::planes::Interpolants;
+use super::{channel_to_u8, clamp01, fragment_depth_to_u24, DepthFunc, FragmentOps, FragmentShader, MAX_VARYINGS};
 
 /// What glStencilOp does to the stored stencil value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -329,10 +330,6 @@ pub(crate) fn write_fragment(px: &mut [u8; 4], rgba: [f32; 4], ops: &FragmentOps
             px[c] = out[c];
         }
     }
-}
-
-fn clamp01(c: f32) -> f32 {
-    if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) }
 }
 
 /// The blend factor for channel `c` (3 is alpha).

@@ -19,7 +19,7 @@
 //!
 //! [`FragmentShader::QUEUED`]: super::FragmentShader::QUEUED
 
-use super::plane::read_range;
+use super::fragment_loop::read_range;
 use super::simd::{lane_bits, permuted_lanes};
 use super::{Lanes, MAX_VARYINGS};
 use std::mem::MaybeUninit;
@@ -29,8 +29,8 @@ pub(crate) const BLOCK: usize = 8;
 
 /// Fragments queued at most. The queue is shaded when another group might not fit, all its
 /// full blocks in one call: the call's set-up (the shader's constants, the target) is paid
-/// once for them all. On the bench's phong scene (callgrind, one thread) shading each block
-/// in a call of its own cost 815.3M instructions; 4 blocks a call 792.1M, 8 782.5M, 16 778.7M.
+/// once for them all; more blocks a call cost fewer instructions, less and less so past 8
+/// (docs/performance.md).
 const SLOTS: usize = 16 * BLOCK;
 
 /// `PACK_ORDER[bits]`: the lanes whose bit is set in `bits`, in order, then zeros: the order

@@ -17,7 +17,8 @@
 //! [`FragmentShader::READS_POSITION`]: super::FragmentShader::READS_POSITION
 //! [`FragmentShader::READS_DERIVATIVES`]: super::FragmentShader::READS_DERIVATIVES
 
-use super::plane::{Interpolants, Lanes, Plane};
+use super::fragment_loop::Lanes;
+use super::planes::{Interpolants, Plane};
 use super::MAX_VARYINGS;
 
 /// Where the lanes of a group are, in raster space (y down from the top row).
@@ -165,7 +166,7 @@ impl<'a, const L: usize> Fragments<'a, L> {
 
 /// The values of `plane` at the top-left, bottom-left and bottom-right pixel of the quad whose
 /// top-left pixel is at `quad` (raster x and y, even), exactly as the span loops evaluate
-/// those pixels (see `plane.rs`: the quad's base, then `dadx` for the right column, then `dady`
+/// those pixels (see `planes.rs`: the quad's base, then `dadx` for the right column, then `dady`
 /// for the bottom row).
 #[inline(always)]
 fn quad_values(plane: &Plane, quad: [f32; 2]) -> [f32; 3] {
@@ -176,7 +177,7 @@ fn quad_values(plane: &Plane, quad: [f32; 2]) -> [f32; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::raster::plane::{NARROW_ONLY, ROWS_ONLY};
+    use crate::raster::fragment_loop::{NARROW_ONLY, ROWS_ONLY};
     use crate::raster::{channel_to_u8, DepthFunc, FragmentOps, FragmentShader, Framebuffer, RasterState, RasterVertex, Shading};
     use std::collections::HashMap;
     use std::sync::atomic::Ordering;

@@ -2,7 +2,8 @@
 //! the truncated start point (the last pixel left out), wide lines as a rectangle made of two
 //! triangles by softpipe's draw module.
 
-use super::plane::{FragmentSink, Interpolants, Plane};
+use super::fragment_loop::FragmentSink;
+use super::planes::{Interpolants, Plane};
 use super::triangle::RasterPoint;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 

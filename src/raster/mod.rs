@@ -9,12 +9,13 @@ mod clear;
 mod deferred;
 mod fragment_ops;
 mod fragment_queue;
+mod fragment_loop;
 mod fragments;
 mod framebuffer;
 mod line;
 mod pixels;
 mod line_stipple;
-mod plane;
+mod planes;
 mod point;
 mod presented;
 mod primitives;
@@ -38,8 +39,9 @@ pub use resources::{Image, SharedImage};
 pub use texture::{Filter, MipFilter, QuadCoords, SamplerState, Texture, Wrap};
 pub use line_stipple::{LineStipple, StippleCounter};
 pub use pixels::{write_pixel_fragment, write_pixel_stencil, PixelFragment};
-pub use plane::{Lanes, LANES};
-pub(crate) use plane::has_avx2;
+pub use fragment_loop::{Lanes, LANES};
+pub(crate) use fragment_loop::has_avx2;
+#[cfg(test)]
 pub use primitives::Rasterizer;
 
 /// How many varyings a vertex carries at most: room for the largest layout the vertex stages
@@ -64,6 +66,17 @@ pub fn copy_varyings(to: &mut [f32; MAX_VARYINGS], from: &[f32; MAX_VARYINGS], c
         17..=32 => first::<32>(to, from),
         _ => *to = *from,
     }
+}
+
+/// Clamps to [0, 1], a NaN to 0 and -0 to +0: the clamp GL applies to colours, depths and
+/// colour-like parameters. Written as `max(v, 0)` then `min(v, 1)` with SSE's `maxps`/`minps`
+/// semantics (a NaN operand gives the other one, equal operands the second), so that glam's
+/// vector `max`/`min` (see `vertex::transform::clamp_color`) give the same bits.
+#[inline(always)]
+pub fn clamp01<T: PartialOrd + From<f32>>(v: T) -> T {
+    let (zero, one) = (T::from(0.0), T::from(1.0));
+    let v = if v > zero { v } else { zero };
+    if v < one { v } else { one }
 }
 
 /// A vertex ready for rasterization. `repr(C)`: x, y, z and inv_w are adjacent, so that the

@@ -1,6 +1,7 @@
 //! Square points, in raster space, placed as softpipe places them.
 
-use super::plane::{FragmentSink, Interpolants, Plane};
+use super::fragment_loop::FragmentSink;
+use super::planes::{Interpolants, Plane};
 use super::triangle::RasterPoint;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 

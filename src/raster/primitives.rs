@@ -1,18 +1,22 @@
 //! The rasterizer's entry points for triangles, lines and points.
 //!
 //! Each primitive is moved into raster space (y down from the top of the framebuffer, see
-//! `plane.rs`), set up once, and scan converted into the clip rectangle (framebuffer bounds,
+//! `planes.rs`), set up once, and scan converted into the clip rectangle (framebuffer bounds,
 //! scissor box and, for tiled callers, a pixel rectangle).
 
 use super::line::{draw_thin_line, is_wide, wide_line_triangles};
 use super::fragment_queue::FragmentQueue;
-use super::plane::{FragmentSink, PixelTarget, RasterClip};
+use super::fragment_loop::{FragmentSink, PixelTarget, RasterClip};
 use super::point::draw_square_point;
 use super::triangle::{draw_binned_triangle, draw_triangle, RasterPoint, TriangleBatch};
-use super::{FragmentOps, FragmentShader, Framebuffer, PixelRect, Primitive, RasterVertex, Shading, MAX_VARYINGS};
+use super::{FragmentOps, FragmentShader, PixelRect, Shading, MAX_VARYINGS};
+#[cfg(test)]
+use super::{Framebuffer, Primitive, RasterVertex};
 
-/// Draws primitives at once, for callers that want no deferral (tests, tools). GL contexts
-/// queue theirs on the framebuffer instead (see [`Framebuffer::queue_triangle`]).
+/// Draws primitives at once, primitive by primitive: the reference the tests hold the queued
+/// band jobs against. GL contexts queue theirs on the framebuffer (see
+/// [`Framebuffer::queue_triangle`]), which draws them the same way band by band.
+#[cfg(test)]
 #[derive(Default)]
 pub struct Rasterizer {
     scratch: Scratch,
@@ -40,6 +44,7 @@ impl Default for Scratch {
 }
 
 /// Moves a vertex from GL window coordinates (y up) into raster space (y down).
+#[cfg(test)]
 pub(crate) fn to_raster(v: &RasterVertex, height: f32) -> RasterPoint<'_> {
     RasterPoint { x: v.x, y: height - v.y, z: v.z, w: v.inv_w, varyings: &v.varyings }
 }
@@ -92,6 +97,7 @@ impl<S: FragmentShader> DrawInto<'_, S> {
         self.varying_count
     }
 
+    #[cfg(test)]
     pub fn triangle(&mut self, v: &[RasterVertex; 3], shading: Shading) {
         if self.sink.clip.is_empty() {
             return;
@@ -111,6 +117,7 @@ impl<S: FragmentShader> DrawInto<'_, S> {
         draw_binned_triangle::<S, AVX2>(points, shading, count, &mut self.sink, &mut self.batch);
     }
 
+    #[cfg(test)]
     pub fn line(&mut self, v: &[RasterVertex; 2], width: f32, shading: Shading) {
         let h = self.sink.target.height as f32;
         self.raster_line(&[to_raster(&v[0], h), to_raster(&v[1], h)], width, shading);
@@ -133,6 +140,7 @@ impl<S: FragmentShader> DrawInto<'_, S> {
         }
     }
 
+    #[cfg(test)]
     pub fn point(&mut self, v: &RasterVertex, size: f32, shading: Shading) {
         self.raster_point(&to_raster(v, self.sink.target.height as f32), size, shading);
     }
@@ -148,6 +156,7 @@ impl<S: FragmentShader> DrawInto<'_, S> {
     }
 }
 
+#[cfg(test)]
 impl Rasterizer {
     pub fn new() -> Self {
         Rasterizer::default()

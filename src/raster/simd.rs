@@ -1,14 +1,15 @@
 //! The fast span path's per-lane arithmetic written with x86 SIMD instructions: SSE2 (which
 //! every x86_64 has) for groups of 4 lanes, AVX2 for groups of 8 (only ever reached from the
-//! span loop compiled for AVX2, see `plane.rs`). Left to itself the compiler turned these loops
+//! span loop compiled for AVX2, see `fragment_loop.rs`). Left to itself the compiler turned these loops
 //! into scalar code and shuffles; written out they are a handful of instructions per group.
 //!
 //! Every function computes, lane by lane, exactly the IEEE operations of its scalar version in
-//! `plane.rs` (the same products and sums in the same order, no FMA; `max`/`min` pick the
+//! `fragment_loop.rs` (the same products and sums in the same order, no FMA; `max`/`min` pick the
 //! second operand on NaN, as the scalar `if a > b { a } else { b }` does), so the bits are
 //! the same whichever version runs. Other lane counts and other CPUs use the scalar versions.
 
-use super::plane::{Lanes, Plane};
+use super::fragment_loop::Lanes;
+use super::planes::Plane;
 use super::triangle::PlaneGeometry;
 
 #[cfg(target_arch = "x86_64")]

@@ -113,10 +113,9 @@ pub(crate) fn certainly_draws_nothing(v: &[WindowXY; 3], b: &WindowBounds, heigh
     if !(first_column <= last_column) {
         return true;
     }
-    // Four centres (two rows of two) are not looked at: in the bench's `fine` scene a fifth of
-    // such triangles draw nothing, against half of those with one or two, and testing them
-    // cost about what it saved (callgrind, 4 frames: 1,513.5M instructions with, 1,491.6M
-    // without).
+    // Four centres (two rows of two) are not looked at: far fewer of such triangles draw
+    // nothing than of those with one or two, and testing them cost more than it saved
+    // (docs/performance.md).
     let (more_rows, more_columns) = (last_row - first_row, last_column - first_column);
     if !(tall < SMALL_BOX && more_rows + more_columns <= 1.0) {
         return false;

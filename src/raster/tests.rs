@@ -524,13 +524,13 @@ fn queued_fragments_give_the_bytes_of_fragments_shaded_in_place() {
     let all_ops = [tested(DepthFunc::LessEqual), tested(DepthFunc::Less), tested(DepthFunc::Greater), FragmentOps::default(), masked];
     for (n, ops) in all_ops.into_iter().enumerate() {
         for (threads, narrow) in [(1, false), (2, false), (1, true)] {
-            super::plane::NARROW_ONLY.store(narrow, Ordering::Relaxed);
+            super::fragment_loop::NARROW_ONLY.store(narrow, Ordering::Relaxed);
             let [mut queued, mut in_place, mut queued_now, mut in_place_now] = [(); 4].map(|_| Framebuffer::new(w, h));
             queue_scene_with::<Mixing<true>>(&mut queued, &mut queued_now, threads, &sizes, 3_000, ops);
             queue_scene_with::<Mixing<false>>(&mut in_place, &mut in_place_now, threads, &sizes, 3_000, ops);
             queued.finish();
             in_place.finish();
-            super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
+            super::fragment_loop::NARROW_ONLY.store(false, Ordering::Relaxed);
             let what = format!("ops {n}, {threads} threads, narrow lanes {narrow}");
             assert!(in_place.color.iter().filter(|&&c| c != [0; 4]).count() > w * h / 2, "{what}: the scene covers the frame");
             assert!(queued.color == in_place.color && queued.depth == in_place.depth, "{what}: queued differs");
@@ -683,10 +683,10 @@ fn wide_and_narrow_lane_groups_give_the_same_bytes() {
     let (w, h) = (203, 64);
     let mut wide = Framebuffer::new(w, h);
     queued_scene(&mut wide, &mut Framebuffer::new(w, h), 1);
-    super::plane::NARROW_ONLY.store(true, Ordering::Relaxed);
+    super::fragment_loop::NARROW_ONLY.store(true, Ordering::Relaxed);
     let mut narrow = Framebuffer::new(w, h);
     queued_scene(&mut narrow, &mut Framebuffer::new(w, h), 1);
-    super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
+    super::fragment_loop::NARROW_ONLY.store(false, Ordering::Relaxed);
     assert!(wide.color == narrow.color && wide.depth == narrow.depth);
 }
 
@@ -709,12 +709,12 @@ fn quad_rows_and_single_rows_give_the_same_bytes() {
     let (w, h) = (67, 45);
     let sizes = [0.7, 1.5, 2.5, 4.0, 9.0, 30.0];
     let draw = |rows_only: bool, narrow: bool| {
-        super::plane::ROWS_ONLY.store(rows_only, Ordering::Relaxed);
-        super::plane::NARROW_ONLY.store(narrow, Ordering::Relaxed);
+        super::fragment_loop::ROWS_ONLY.store(rows_only, Ordering::Relaxed);
+        super::fragment_loop::NARROW_ONLY.store(narrow, Ordering::Relaxed);
         let mut fb = Framebuffer::new(w, h);
         queued_scene_of(&mut fb, &mut Framebuffer::new(w, h), 1, &sizes, 10_000);
-        super::plane::ROWS_ONLY.store(false, Ordering::Relaxed);
-        super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
+        super::fragment_loop::ROWS_ONLY.store(false, Ordering::Relaxed);
+        super::fragment_loop::NARROW_ONLY.store(false, Ordering::Relaxed);
         fb
     };
     for narrow in [false, true] {
@@ -743,12 +743,12 @@ fn flat_colour_computed_once_equals_every_fragment_shaded() {
         tris.push([v(), v(), v()]);
     }
     let draw = |shade_flat: bool, narrow: bool, ops: &FragmentOps| {
-        super::plane::SHADE_FLAT.store(shade_flat, Ordering::Relaxed);
-        super::plane::NARROW_ONLY.store(narrow, Ordering::Relaxed);
+        super::fragment_loop::SHADE_FLAT.store(shade_flat, Ordering::Relaxed);
+        super::fragment_loop::NARROW_ONLY.store(narrow, Ordering::Relaxed);
         let mut fb = Framebuffer::new(41, 31);
         draw_triangles(&mut fb, &tris, Shading::Flat, ops);
-        super::plane::SHADE_FLAT.store(false, Ordering::Relaxed);
-        super::plane::NARROW_ONLY.store(false, Ordering::Relaxed);
+        super::fragment_loop::SHADE_FLAT.store(false, Ordering::Relaxed);
+        super::fragment_loop::NARROW_ONLY.store(false, Ordering::Relaxed);
         fb
     };
     let tested = FragmentOps { depth_test: Some(DepthFunc::LessEqual), ..Default::default() };

@@ -1,4 +1,4 @@
-//! Triangle setup and scan conversion, in raster space (see `plane.rs`), following softpipe's
+//! Triangle setup and scan conversion, in raster space (see `planes.rs`), following softpipe's
 //! arithmetic step by step so that coverage and interpolated values agree to the bit.
 //!
 //! The triangle is split at its middle vertex (in y) into two halves. Each covered raster row
@@ -8,7 +8,8 @@
 //! Both tests are done the way softpipe does them in f32, which makes shared edges watertight:
 //! the two triangles on either side of an edge compute the same edge crossing for each row.
 
-use super::plane::{planes_read, read_range, FragmentSink, Interpolants, Plane, QuadRowVisitor, RasterClip, RowSpan, SpanVisitor, Spans, TALL_ROWS};
+use super::fragment_loop::{planes_read, read_range, FragmentSink, QuadRowVisitor, RasterClip, RowSpan, SpanVisitor, Spans, TALL_ROWS};
+use super::planes::{Interpolants, Plane};
 use super::simd;
 use super::{FragmentShader, Shading, MAX_VARYINGS};
 
@@ -212,9 +213,9 @@ pub(crate) fn draw_binned_triangle<S: FragmentShader, const AVX2: bool>(v: &[Ras
     draw_sorted::<S, AVX2>(&p, v, shading, varying_count, sink, batch);
 }
 
-/// How many set-up triangles a [`TriangleBatch`] holds. 16 since a band's runs of one state no
-/// longer end at every change of facing (callgrind against 8: spheres 597.8M -> 595.7M, fine
-/// 1,550.3M -> 1,544.5M, flat 544.2M -> 542.1M, phong 722.4M -> 720.3M).
+/// How many set-up triangles a [`TriangleBatch`] holds: large enough that the walk's set-up is
+/// paid once for many small triangles, now that a band's runs of one state no longer end at
+/// every change of facing (docs/performance.md has the measurements).
 const BATCH: usize = 16;
 
 /// Triangles set up but not yet walked, walked together by one call (whose set-up, saving

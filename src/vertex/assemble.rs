@@ -77,7 +77,7 @@ pub fn triangles(mode: Mode, count: usize) -> Triangles {
 }
 
 /// The iterator [`triangles`] returns: a named type whose `next` is always inlined (a closure
-/// in `map` was left as a call, 22 instructions a triangle, whenever the loop around it grew).
+/// in `map` was left as a call, per triangle, whenever the loop around it grew).
 pub struct Triangles {
     mode: Mode,
     next: usize,

@@ -13,7 +13,7 @@ use super::fragment::FragmentPrograms;
 use super::meshes::GatheredMesh;
 use super::ClipVertex;
 use crate::raster::{
-    copy_varyings, FragmentOps, Framebuffer, LineStipple, Primitive, RasterState, RasterVertex, Rasterizer, ShaderProgram, Shading, StateId,
+    copy_varyings, FragmentOps, Framebuffer, LineStipple, Primitive, RasterState, RasterVertex, ShaderProgram, Shading, StateId,
     StippleCounter,
 };
 use glam::{Vec3, Vec4};
@@ -105,7 +105,10 @@ impl ShadeModel {
     }
 }
 
-/// The state the primitive stages need, derived from GL state once per change.
+/// The state the primitive stages need, derived from GL state once per change. The stages
+/// take it shared (`Arc<DrawState>`), as a snapshot that nothing changes: they know the state
+/// they registered framebuffer states for by the snapshot's identity, so the GL layer hands
+/// them the same one for as long as the state is the same.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DrawState {
     pub viewport: ViewportTransform,
@@ -172,16 +175,11 @@ impl StateIds {
     }
 }
 
-/// The states registered for the last [`DrawState`] drawn.
+/// The states registered for the last [`DrawState`] drawn: that very snapshot (see
+/// [`DrawState`]), held so that its identity is not reused.
 struct RegisteredStates {
-    draw: DrawState,
+    draw: Arc<DrawState>,
     ids: StateIds,
-}
-
-/// Everything one batch draws into.
-pub struct Target<'a> {
-    pub fb: &'a mut Framebuffer,
-    pub raster: &'a mut Rasterizer,
 }
 
 impl PrimitiveStages {
@@ -195,26 +193,26 @@ impl PrimitiveStages {
 
     /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`: they are
     /// queued on the framebuffer, which draws them before anything reads it.
-    pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
+    pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2.
-            return unsafe { self.draw_avx2(mode, verts, state, target) };
+            return unsafe { self.draw_avx2(mode, verts, state, fb) };
         }
-        self.draw_primitives(mode, verts, state, target)
+        self.draw_primitives(mode, verts, state, fb)
     }
 
     /// [`Self::draw_primitives`] compiled for AVX2: the window transform, outcodes, assembly
     /// and queueing in three-operand form. Same operations, same bits (no fused multiply-add).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn draw_avx2(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
-        self.draw_primitives(mode, verts, state, target)
+    unsafe fn draw_avx2(&mut self, mode: Mode, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
+        self.draw_primitives(mode, verts, state, fb)
     }
 
     #[inline(always)]
-    fn draw_primitives(&mut self, mode: Mode, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
-        self.prepare(verts, state, target);
+    fn draw_primitives(&mut self, mode: Mode, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
+        self.prepare(verts, state, fb);
         let codes = std::mem::take(&mut self.outcodes);
         // Which edges are boundary edges, and the draw module's vertex order, matter only to
         // glPolygonMode(GL_LINE / GL_POINT) and to the rounding of the polygon offset.
@@ -223,11 +221,11 @@ impl PrimitiveStages {
             // A loop per mode, so that each works out its vertex indices without matching
             // the mode per triangle.
             match mode {
-                Mode::QuadStrip => self.filled_triangles(Mode::QuadStrip, verts, &codes, state, target),
-                Mode::TriangleStrip => self.filled_triangles(Mode::TriangleStrip, verts, &codes, state, target),
-                Mode::Triangles => self.filled_triangles(Mode::Triangles, verts, &codes, state, target),
-                Mode::Quads => self.filled_triangles(Mode::Quads, verts, &codes, state, target),
-                _ => self.filled_triangles(mode, verts, &codes, state, target),
+                Mode::QuadStrip => self.filled_triangles(Mode::QuadStrip, verts, &codes, state, fb),
+                Mode::TriangleStrip => self.filled_triangles(Mode::TriangleStrip, verts, &codes, state, fb),
+                Mode::Triangles => self.filled_triangles(Mode::Triangles, verts, &codes, state, fb),
+                Mode::Quads => self.filled_triangles(Mode::Quads, verts, &codes, state, fb),
+                _ => self.filled_triangles(mode, verts, &codes, state, fb),
             }
             self.outcodes = codes;
             return;
@@ -241,13 +239,13 @@ impl PrimitiveStages {
                     TriangleEdges::FILLED
                 };
                 triangle_index += 1;
-                self.triangle(verts, &codes, v, provoking, edges, state, target)
+                self.triangle(verts, &codes, v, provoking, edges, state, fb)
             }
             Assembled::Line { v, provoking } => {
                 let starts_primitive = mode == Mode::Lines || v == [0, 1];
-                self.line(verts, &codes, v, provoking, starts_primitive, state, target)
+                self.line(verts, &codes, v, provoking, starts_primitive, state, fb)
             }
-            Assembled::Point(i) => self.point(i, codes[i], state, target),
+            Assembled::Point(i) => self.point(i, codes[i], state, fb),
         });
         self.outcodes = codes;
     }
@@ -255,16 +253,16 @@ impl PrimitiveStages {
     /// The batch's framebuffer states, outcodes and window coordinates. Inlined so that they
     /// are compiled for AVX2 with [`Self::draw_avx2`].
     #[inline(always)]
-    fn prepare(&mut self, verts: &[ClipVertex], state: &DrawState, target: &mut Target) {
-        self.ids = self.register(state, target.fb);
+    fn prepare(&mut self, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
+        self.ids = self.register(state, fb);
         outcodes_and_window(verts, &state.user_clip, &state.viewport, state.layout.carried, &mut self.outcodes, &mut self.window);
     }
 
     /// The framebuffer states for `state`, registered again only when the state changed or the
     /// framebuffer freed them.
-    fn register(&mut self, state: &DrawState, fb: &mut Framebuffer) -> StateIds {
+    fn register(&mut self, state: &Arc<DrawState>, fb: &mut Framebuffer) -> StateIds {
         if let Some(r) = &self.registered {
-            if r.draw == *state && r.ids.all_valid(fb) {
+            if Arc::ptr_eq(&r.draw, state) && r.ids.all_valid(fb) {
                 return r.ids;
             }
         }
@@ -276,8 +274,8 @@ impl PrimitiveStages {
         for (back, program) in programs.into_iter().enumerate() {
             if back == 1 && state.programs.alike() {
                 // Both faces drawn alike share their states, so that a band draws one run of
-                // primitives across changes of facing (the bench's spheres: 1,092 runs in 12
-                // frames, not 15,969).
+                // primitives across changes of facing (a sphere's front and back faces
+                // alternate: docs/performance.md counts the runs).
                 (ids.polygon[1], ids.other[1]) = (ids.polygon[0], ids.other[0]);
                 break;
             }
@@ -292,7 +290,7 @@ impl PrimitiveStages {
     /// [`Self::filled_triangle`]). Always inlined: called with a constant mode, each copy's
     /// loop computes that mode's indices alone.
     #[inline(always)]
-    fn filled_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, target: &mut Target) {
+    fn filled_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, fb: &mut Framebuffer) {
         // `prepare` made one code and one window vertex per vertex.
         if codes.len() != verts.len() || self.window.len() != verts.len() {
             return;
@@ -305,14 +303,14 @@ impl PrimitiveStages {
         // flat colours copied), strips and lists (whose triangles name nearby vertices) are
         // queued as meshes.
         let nearby_vertices = matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::Quads | Mode::QuadStrip);
-        if !facing_matters && state.shade != ShadeModel::FlatColors && nearby_vertices && target.fb.takes_meshes() {
+        if !facing_matters && state.shade != ShadeModel::FlatColors && nearby_vertices && fb.takes_meshes() {
             // SAFETY: checked above.
-            return unsafe { self.meshed_triangles(mode, verts, codes, state, target) };
+            return unsafe { self.meshed_triangles(mode, verts, codes, state, fb) };
         }
         for (v, provoking) in triangles(mode, verts.len()) {
             // SAFETY: `triangles` gives indices below the count it is given (tested in
             // `assemble.rs`), here the length of `verts`, `codes` and `self.window`.
-            unsafe { self.filled_triangle(verts, codes, v, provoking, facing_matters, state, target) };
+            unsafe { self.filled_triangle(verts, codes, v, provoking, facing_matters, state, fb) };
         }
     }
 
@@ -326,7 +324,7 @@ impl PrimitiveStages {
     /// `codes` and `self.window` hold as many items as `verts` (read unchecked, as in
     /// [`Self::filled_triangle`]).
     #[inline(always)]
-    unsafe fn meshed_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, target: &mut Target) {
+    unsafe fn meshed_triangles(&mut self, mode: Mode, verts: &[ClipVertex], codes: &[ClipCode], state: &DrawState, fb: &mut Framebuffer) {
         let Some(id) = self.ids.polygon(false) else { return };
         let shading = state.shade.shading();
         let mut mesh = GatheredMesh::new();
@@ -335,29 +333,29 @@ impl PrimitiveStages {
             // `assemble.rs`), the length of `codes` and `self.window`.
             let code = |k: usize| *codes.get_unchecked(v[k]);
             if code(0) | code(1) | code(2) != 0 {
-                self.queue_mesh(&mut mesh, shading, id, target);
-                self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, target);
+                self.queue_mesh(&mut mesh, shading, id, fb);
+                self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, fb);
                 continue;
             }
             let window = |k: usize| self.window.get_unchecked(v[k]);
-            let bands = target.fb.triangle_bands([window(0), window(1), window(2)]);
+            let bands = fb.triangle_bands([window(0), window(1), window(2)]);
             if bands.is_empty() {
                 continue; // it draws nothing
             }
             debug_assert_eq!(provoking, v[2], "{mode:?}: a flat mesh takes the last vertex's varyings");
             if !mesh.add(v, &bands) {
-                self.queue_mesh(&mut mesh, shading, id, target);
+                self.queue_mesh(&mut mesh, shading, id, fb);
                 mesh.add(v, &bands);
             }
         }
-        self.queue_mesh(&mut mesh, shading, id, target);
+        self.queue_mesh(&mut mesh, shading, id, fb);
     }
 
     /// Queues what `mesh` gathered, and empties it.
     #[inline(always)]
-    fn queue_mesh(&self, mesh: &mut GatheredMesh, shading: Shading, id: StateId, target: &mut Target) {
+    fn queue_mesh(&self, mesh: &mut GatheredMesh, shading: Shading, id: StateId, fb: &mut Framebuffer) {
         if let Some(gathered) = mesh.take() {
-            target.fb.queue_triangle_mesh(&self.window[gathered.vertices], gathered.triangles, gathered.bands, shading, id);
+            fb.queue_triangle_mesh(&self.window[gathered.vertices], gathered.triangles, gathered.bands, shading, id);
         }
     }
 
@@ -373,10 +371,10 @@ impl PrimitiveStages {
     /// `v` indexes `codes` and `self.window` (read unchecked: this runs for every triangle).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn filled_triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, facing_matters: bool, state: &DrawState, target: &mut Target) {
+    unsafe fn filled_triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, facing_matters: bool, state: &DrawState, fb: &mut Framebuffer) {
         let code = |k: usize| *codes.get_unchecked(v[k]);
         if code(0) | code(1) | code(2) != 0 {
-            return self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, target);
+            return self.triangle(verts, codes, v, provoking, TriangleEdges::FILLED, state, fb);
         }
         let window = &self.window;
         let tri = [window.get_unchecked(v[0]), window.get_unchecked(v[1]), window.get_unchecked(v[2])];
@@ -391,12 +389,12 @@ impl PrimitiveStages {
         let back_colors = state.layout.two_sided() && !front;
         let carried = state.layout.carried;
         match state.shade {
-            ShadeModel::Smooth if !back_colors => target.fb.queue_triangle(tri, Shading::Smooth, id),
+            ShadeModel::Smooth if !back_colors => fb.queue_triangle(tri, Shading::Smooth, id),
             ShadeModel::Flat => {
                 let first = &mut self.triangle[0];
                 (first.x, first.y, first.z, first.inv_w) = (tri[0].x, tri[0].y, tri[0].z, tri[0].inv_w);
                 state.layout.copy_colors(&mut first.varyings, &verts[provoking].attrs, back_colors);
-                target.fb.queue_triangle([&self.triangle[0], tri[1], tri[2]], Shading::Flat, id);
+                fb.queue_triangle([&self.triangle[0], tri[1], tri[2]], Shading::Flat, id);
             }
             _ => {
                 let copies = &mut self.triangle;
@@ -404,14 +402,14 @@ impl PrimitiveStages {
                     copy_window_vertex(to, from, carried);
                 }
                 let shading = prepare_varyings(copies, &verts[provoking], front, state);
-                target.fb.queue_triangle(self.triangle.each_ref(), shading, id);
+                fb.queue_triangle(self.triangle.each_ref(), shading, id);
             }
         }
     }
 
     #[allow(clippy::too_many_arguments)]
     #[inline(never)]
-    fn triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, edges: TriangleEdges, state: &DrawState, target: &mut Target) {
+    fn triangle(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 3], provoking: usize, edges: TriangleEdges, state: &DrawState, fb: &mut Framebuffer) {
         let c = v.map(|i| codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return; // wholly outside one plane
@@ -421,7 +419,7 @@ impl PrimitiveStages {
             self.clipped.edges[..3].copy_from_slice(&edges.drawn);
             // Gathered in place (`v.map` would build the array twice).
             let mut window = [self.window[v[0]], self.window[v[1]], self.window[v[2]]];
-            return self.polygon(&mut window, &verts[provoking], edges, state, target);
+            return self.polygon(&mut window, &verts[provoking], edges, state, fb);
         }
         let n = state.layout.carried;
         clip_triangle_with_edges([&verts[v[0]], &verts[v[1]], &verts[v[2]]], c, edges.drawn, n, &state.user_clip, &mut self.clipped, &mut self.scratch);
@@ -434,20 +432,20 @@ impl PrimitiveStages {
             state.viewport.to_window_into(cv, w, n);
         }
         let len = poly.len;
-        self.polygon(&mut window[..len], &verts[provoking], edges, state, target);
+        self.polygon(&mut window[..len], &verts[provoking], edges, state, fb);
     }
 
     /// Facing, culling, two-sided colours, fog, flat shading, polygon mode and offset for a
     /// convex polygon in window coordinates (a triangle, or what clipping made of one, whose
     /// edge flags are in `self.clipped`), then its fan of triangles.
-    fn polygon(&mut self, window: &mut [RasterVertex], provoking: &ClipVertex, edges: TriangleEdges, state: &DrawState, target: &mut Target) {
+    fn polygon(&mut self, window: &mut [RasterVertex], provoking: &ClipVertex, edges: TriangleEdges, state: &DrawState, fb: &mut Framebuffer) {
         let Some(front) = facing(signed_area(window), state) else { return };
         let shading = prepare_varyings(window, provoking, front, state);
         let fill_mode = state.polygon_modes.for_face(front);
         if fill_mode != FillMode::Fill {
             let prim = Primitive { varying_count: state.layout.rasterized, shading, ops: &state.ops };
             let drawn = self.clipped.edges;
-            let pieces = |p: Piece| self.unfilled_piece(&p, &prim, state, !front, target);
+            let pieces = |p: Piece| self.unfilled_piece(&p, &prim, state, !front, fb);
             return unfilled::decompose(window, &drawn[..window.len()], edges.order, edges.starts_primitive, fill_mode, state.offset.as_ref(), pieces);
         }
         self.stipple.reset();
@@ -457,7 +455,7 @@ impl PrimitiveStages {
             if let Some(off) = &offset {
                 offset_in_order(off, tri, order);
             }
-            target.fb.queue_triangle(tri.each_ref(), shading, id);
+            fb.queue_triangle(tri.each_ref(), shading, id);
         };
         if let Ok(tri) = <&mut [RasterVertex; 3]>::try_from(&mut *window) {
             // A triangle is drawn from the caller's copy, as it is.
@@ -470,29 +468,29 @@ impl PrimitiveStages {
     }
 
     /// Draws a line or point of a glPolygonMode(GL_LINE / GL_POINT) polygon.
-    fn unfilled_piece(&mut self, piece: &Piece, prim: &Primitive, state: &DrawState, back_facing: bool, target: &mut Target) {
+    fn unfilled_piece(&mut self, piece: &Piece, prim: &Primitive, state: &DrawState, back_facing: bool, fb: &mut Framebuffer) {
         match piece {
             Piece::RestartStipple => self.stipple.reset(),
-            Piece::Line(w) => self.raster_line(w, prim, state, back_facing, target),
+            Piece::Line(w) => self.raster_line(w, prim, state, back_facing, fb),
             Piece::Point(p) => {
                 if let Some(id) = self.ids.other(back_facing) {
-                    target.fb.queue_point(p, state.point_size, prim.shading, id);
+                    fb.queue_point(p, state.point_size, prim.shading, id);
                 }
             }
         }
     }
 
     /// Draws a window-space line, cut into its "on" pieces when the line stipple is on.
-    fn raster_line(&mut self, w: &[RasterVertex; 2], prim: &Primitive, state: &DrawState, back_facing: bool, target: &mut Target) {
+    fn raster_line(&mut self, w: &[RasterVertex; 2], prim: &Primitive, state: &DrawState, back_facing: bool, fb: &mut Framebuffer) {
         let Some(id) = self.ids.other(back_facing) else { return };
         match &state.line_stipple {
-            Some(stipple) => stipple.split(w, &mut self.stipple, |piece| target.fb.queue_line(piece, state.line_width, prim.shading, id)),
-            None => target.fb.queue_line(w, state.line_width, prim.shading, id),
+            Some(stipple) => stipple.split(w, &mut self.stipple, |piece| fb.queue_line(piece, state.line_width, prim.shading, id)),
+            None => fb.queue_line(w, state.line_width, prim.shading, id),
         }
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn line(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 2], provoking: usize, starts_primitive: bool, state: &DrawState, target: &mut Target) {
+    fn line(&mut self, verts: &[ClipVertex], codes: &[ClipCode], v: [usize; 2], provoking: usize, starts_primitive: bool, state: &DrawState, fb: &mut Framebuffer) {
         let n = state.layout.carried;
         let Some(seg) = clip_line(&verts[v[0]], &verts[v[1]], [codes[v[0]], codes[v[1]]], n, &state.user_clip) else { return };
         // Only a line that is drawn restarts the stipple (as in the draw module, where the
@@ -506,16 +504,16 @@ impl PrimitiveStages {
             w.iter_mut().for_each(|x| state.layout.copy_colors(&mut x.varyings, &verts[provoking].attrs, false));
         }
         let prim = Primitive { varying_count: state.layout.rasterized, shading: state.shade.shading(), ops: &state.ops };
-        self.raster_line(&w, &prim, state, false, target);
+        self.raster_line(&w, &prim, state, false, fb);
     }
 
-    fn point(&mut self, i: usize, code: ClipCode, state: &DrawState, target: &mut Target) {
+    fn point(&mut self, i: usize, code: ClipCode, state: &DrawState, fb: &mut Framebuffer) {
         if code != 0 {
             return;
         }
         self.stipple.reset();
         if let Some(id) = self.ids.other(false) {
-            target.fb.queue_point(&self.window[i], state.point_size, Shading::Flat, id);
+            fb.queue_point(&self.window[i], state.point_size, Shading::Flat, id);
         }
     }
 }
@@ -688,7 +686,7 @@ mod tests {
             let mut draw = state(plan.layout, false, None);
             draw.programs = programs.unwrap_or(draw.programs);
             let mut fb = Framebuffer::new(SIZE.0, SIZE.1);
-            PrimitiveStages::default().draw(Mode::Triangles, clip.as_slice(), &draw, &mut Target { fb: &mut fb, raster: &mut Rasterizer::new() });
+            PrimitiveStages::default().draw(Mode::Triangles, clip.as_slice(), &Arc::new(draw), &mut fb);
             pixels(&mut fb).0
         };
         let at = textured.layout.texcoords[0].expect("unit 0's coordinates");
@@ -702,18 +700,17 @@ mod tests {
     /// Draws `verts` with [`PrimitiveStages::draw`] and again with every triangle on the
     /// general path (clipping, polygon); both images.
     fn drawn_both_ways(mode: Mode, verts: &[ClipVertex], state: &DrawState) -> [(Vec<[u8; 4]>, Vec<u32>); 2] {
-        let mut raster = Rasterizer::new();
+        let state = &Arc::new(state.clone());
         let mut fast_fb = Framebuffer::new(SIZE.0, SIZE.1);
         let mut stages = PrimitiveStages::default();
-        stages.draw(mode, verts, state, &mut Target { fb: &mut fast_fb, raster: &mut raster });
+        stages.draw(mode, verts, state, &mut fast_fb);
         let mut general_fb = Framebuffer::new(SIZE.0, SIZE.1);
         let mut stages = PrimitiveStages::default();
-        let target = &mut Target { fb: &mut general_fb, raster: &mut raster };
-        stages.prepare(verts, state, target);
+        stages.prepare(verts, state, &mut general_fb);
         let codes = std::mem::take(&mut stages.outcodes);
         assemble(mode, verts.len(), |prim| {
             if let Assembled::Triangle { v, provoking } = prim {
-                stages.triangle(verts, &codes, v, provoking, TriangleEdges::FILLED, state, target);
+                stages.triangle(verts, &codes, v, provoking, TriangleEdges::FILLED, state, &mut general_fb);
             }
         });
         [pixels(&mut fast_fb), pixels(&mut general_fb)]

@@ -1,10 +1,8 @@
-//! Fixed-function lighting (OpenGL 1.5 section 2.14): the state glLight, glLightModel,
-//! glMaterial and glColorMaterial set, and (in `lighting_plan.rs`) the equation evaluated per
-//! vertex (Gouraud and flat) or per pixel (GL_PHONG_WIN).
+//! Fixed-function lighting (OpenGL 1.5 section 2.14): the values the equation reads (lights,
+//! materials, the light model: GL's state as plain values, which `context/lighting.rs` sets and
+//! validates) and, in `lighting_plan.rs`, the equation evaluated per vertex (Gouraud and flat)
+//! or per pixel (GL_PHONG_WIN).
 
-use crate::gl::enums::*;
-use crate::gl::types::GLenum;
-use crate::context::get::Values;
 use glam::{Vec3, Vec4};
 
 #[path = "lighting_plan.rs"]
@@ -15,8 +13,6 @@ pub use plan::{LightEnables, LightingPlan, PixelLightingShader, Vec3Lanes};
 
 /// GL_MAX_LIGHTS.
 pub const MAX_LIGHTS: usize = 8;
-/// GL's largest shininess and spot exponent.
-pub const MAX_EXPONENT: f32 = 128.0;
 
 /// Indices of the two materials.
 pub const FRONT: usize = 0;
@@ -116,6 +112,9 @@ pub struct Tracked {
 }
 
 impl Tracked {
+    /// glColorMaterial's initial mode, GL_AMBIENT_AND_DIFFUSE.
+    pub const AMBIENT_AND_DIFFUSE: Tracked = Tracked { ambient: true, diffuse: true, specular: false, emission: false };
+
     pub fn any(&self) -> bool {
         self.ambient || self.diffuse || self.specular || self.emission
     }
@@ -133,84 +132,19 @@ impl Tracked {
     }
 }
 
-/// glColorMaterial(face, mode).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct ColorMaterial {
-    pub face: GLenum,
-    pub mode: GLenum,
-}
-
-impl Default for ColorMaterial {
-    fn default() -> Self {
-        ColorMaterial { face: GL_FRONT_AND_BACK, mode: GL_AMBIENT_AND_DIFFUSE }
-    }
-}
-
-impl ColorMaterial {
-    /// The colours that track the current colour on face `face` (FRONT or BACK).
-    pub fn tracked(&self, face: usize) -> Tracked {
-        let on_face = match self.face {
-            GL_FRONT => face == FRONT,
-            GL_BACK => face == BACK,
-            _ => true,
-        };
-        if !on_face {
-            return Tracked::default();
-        }
-        Tracked {
-            ambient: matches!(self.mode, GL_AMBIENT | GL_AMBIENT_AND_DIFFUSE),
-            diffuse: matches!(self.mode, GL_DIFFUSE | GL_AMBIENT_AND_DIFFUSE),
-            specular: self.mode == GL_SPECULAR,
-            emission: self.mode == GL_EMISSION,
-        }
-    }
-}
-
-/// Everything lighting depends on, except the enables (which live with the other capabilities).
+/// What the lighting equation reads of GL's lighting state, as plain values: the context
+/// validates and stores glLight, glLightModel and glMaterial here (and keeps what only GL's
+/// side needs, such as which colours glColorMaterial names).
 #[derive(Clone, Debug, PartialEq)]
-pub struct LightingState {
+pub struct LightingInputs {
     pub lights: [Light; MAX_LIGHTS],
     /// Indexed by [`FRONT`] and [`BACK`].
     pub materials: [Material; 2],
     pub model: LightModel,
-    pub color_material: ColorMaterial,
 }
 
-impl Default for LightingState {
+impl Default for LightingInputs {
     fn default() -> Self {
-        LightingState {
-            lights: std::array::from_fn(Light::initial),
-            materials: [Material::default(); 2],
-            model: LightModel::default(),
-            color_material: ColorMaterial::default(),
-        }
-    }
-}
-
-impl LightingState {
-    /// GL_COLOR_MATERIAL: copies `color` into the material colours glColorMaterial names, as GL
-    /// does whenever the current colour changes while it is enabled.
-    pub fn track_color(&mut self, color: Vec4) {
-        for face in [FRONT, BACK] {
-            let tracked = self.color_material.tracked(face);
-            self.materials[face] = tracked.apply(&self.materials[face], color);
-        }
-    }
-
-    /// The value of a lighting pname for glGet, or `None` when it is not lighting state.
-    pub fn get(&self, pname: u32) -> Option<Values> {
-        let enum_value = |e: GLenum| Values::ints(&[e as i32]);
-        Some(match pname {
-            GL_LIGHT_MODEL_AMBIENT => Values::normalized(&self.model.ambient.to_array().map(f64::from)),
-            GL_LIGHT_MODEL_LOCAL_VIEWER => Values::bools(&[self.model.local_viewer]),
-            GL_LIGHT_MODEL_TWO_SIDE => Values::bools(&[self.model.two_side]),
-            GL_LIGHT_MODEL_COLOR_CONTROL => {
-                enum_value(if self.model.separate_specular { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR })
-            }
-            GL_COLOR_MATERIAL_FACE => enum_value(self.color_material.face),
-            GL_COLOR_MATERIAL_PARAMETER => enum_value(self.color_material.mode),
-            GL_MAX_LIGHTS => Values::ints(&[MAX_LIGHTS as i32]),
-            _ => return None,
-        })
+        LightingInputs { lights: std::array::from_fn(Light::initial), materials: [Material::default(); 2], model: LightModel::default() }
     }
 }

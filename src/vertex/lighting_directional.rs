@@ -2,15 +2,15 @@
 //! infinite) on the front face, written out in AVX2 for a block of 8 fragments.
 //!
 //! The lanes code (`lighting_lanes.rs`) expresses the equation for any plan as loops over
-//! lanes that the compiler turns into vector code; for a block of queued fragments that came to
-//! some 230 instructions (here about 170), with the plan's general case (positional lights,
-//! attenuation, faces) walked for every block and half of the vector registers spilled. Here the plan is reduced
+//! lanes that the compiler turns into vector code; for a block of queued fragments that walks
+//! the plan's general case (positional lights, attenuation, faces) for every block and spills
+//! half of the vector registers (docs/performance.md compares the two). Here the plan is reduced
 //! once per state to splatted constants, and the same f32 (and, for the power, f64) operations
 //! are issued in the same order, so every lane has the bits the lanes code gives it (a test
 //! compares them).
 
 use super::{pow_unsettled_lanes, Geometry, LightingPlan, FRONT, POW_MARGIN};
-use crate::raster::Lanes;
+use crate::raster::{clamp01, Lanes};
 
 /// 8 copies of a value, for a vector operand read from memory.
 type Splat = [f32; 8];
@@ -64,7 +64,7 @@ impl LightingPlan {
         };
         Some(DirectionalFront {
             scene: splat3(face.scene),
-            alpha: [super::lanes::clamp_unit(face.material.diffuse.w); 8],
+            alpha: [clamp01(face.material.diffuse.w); 8],
             power,
             separate_specular: self.separate_specular,
             lights: self.lights.iter().map(light).collect::<Option<_>>()?,
@@ -125,7 +125,7 @@ impl DirectionalFront {
                 (None, _) => {}
             }
         }
-        // clamp_unit: (c > 0 ? c : 0), then (c < 1 ? c : 1); max and min take their second
+        // clamp01: (c > 0 ? c : 0), then (c < 1 ? c : 1); max and min take their second
         // operand on NaN and on equal zeros, which is what those selects give.
         let clamp = |c: __m256| _mm256_min_ps(_mm256_max_ps(c, zero), one);
         for c in 0..3 {

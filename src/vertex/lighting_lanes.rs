@@ -9,7 +9,7 @@
 //! point) are not evaluated here.
 
 use super::{dot3, pow_lanes, Geometry, LightingPlan, PlannedLight, BACK, FRONT};
-use crate::raster::Lanes;
+use crate::raster::{clamp01, Lanes};
 use crate::vertex::lighting::LitColors;
 use glam::{Vec3, Vec4};
 use std::array::from_fn;
@@ -73,14 +73,14 @@ impl LightingPlan {
         out: &mut [LitColors; L],
         colours: impl Fn(&mut LitColors) -> (&mut Vec4, &mut Vec4),
     ) {
-        let alpha = clamp_unit(self.faces[face].material.diffuse.w);
+        let alpha = clamp01(self.faces[face].material.diffuse.w);
         // Clamped in lanes first (plain loops, which become vector code), then gathered per
         // point.
         let (mut primary, mut secondary) = (sums.primary, sums.secondary);
         for c in 0..3 {
             for k in 0..L {
-                primary[c][k] = clamp_unit(primary[c][k]);
-                secondary[c][k] = clamp_unit(secondary[c][k]);
+                primary[c][k] = clamp01(primary[c][k]);
+                secondary[c][k] = clamp01(secondary[c][k]);
             }
         }
         for (k, lit) in out.iter_mut().enumerate() {
@@ -301,18 +301,10 @@ fn add_scaled<const L: usize>(sum: &mut Vec3Lanes<L>, colour: Vec3, weight: &Lan
     }
 }
 
-/// One channel of [`super::clamp01`], with SSE's max and min semantics (a NaN becomes 0, -0
-/// becomes +0), which glam's Vec4 clamp has.
-#[inline(always)]
-pub(super) fn clamp_unit(c: f32) -> f32 {
-    let c = if c > 0.0 { c } else { 0.0 };
-    if c < 1.0 { c } else { 1.0 }
-}
-
 /// Random inputs and plans for the tests that compare the lanes with the one-point path.
 #[cfg(test)]
 pub(crate) mod fixtures {
-    use crate::vertex::lighting::{LightEnables, LightingState, Material, BACK, FRONT};
+    use crate::vertex::lighting::{LightEnables, LightingInputs, Material, Tracked, BACK, FRONT};
     use glam::{Vec3, Vec4};
 
     /// xorshift64*: reproducible inputs without a dependency.
@@ -369,8 +361,8 @@ pub(crate) mod fixtures {
 
     /// One white directional light with a white specular material of shininess 40: the `phong`
     /// bench scene's plan.
-    pub fn bench_like() -> (LightingState, LightEnables) {
-        let mut s = LightingState::default();
+    pub fn bench_like() -> (LightingInputs, LightEnables) {
+        let mut s = LightingInputs::default();
         s.lights[0].position = Vec4::new(1.0, 1.0, 1.0, 0.0);
         s.materials[FRONT].specular = Vec4::ONE;
         s.materials[FRONT].shininess = 40.0;
@@ -381,7 +373,7 @@ pub(crate) mod fixtures {
 
     /// The `lights8` bench scene's plan (bench/spheres.c with LIGHTS=8): a directional light and
     /// seven attenuated positional ones, shininess 40.
-    pub fn lights8() -> (LightingState, LightEnables) {
+    pub fn lights8() -> (LightingInputs, LightEnables) {
         let (mut s, mut e) = bench_like();
         s.lights[0].diffuse = Vec4::new(0.8, 0.8, 0.8, 1.0);
         s.lights[0].specular = s.lights[0].diffuse;
@@ -403,7 +395,7 @@ pub(crate) mod fixtures {
 
     /// Four lights: directional, positional with attenuation, two spots (an integer and a
     /// fractional exponent, one attenuated); local viewer and separate specular.
-    pub fn several_lights(r: &mut Random) -> (LightingState, LightEnables) {
+    pub fn several_lights(r: &mut Random) -> (LightingInputs, LightEnables) {
         let (mut s, mut e) = bench_like();
         s.materials[FRONT] = random_material(r, 17.0, s.materials[FRONT]);
         for i in 1..4 {
@@ -425,7 +417,7 @@ pub(crate) mod fixtures {
     }
 
     /// Two-sided, with a shiny back (fractional shininess) and a dull front (shininess 0).
-    pub fn two_sided(r: &mut Random) -> (LightingState, LightEnables) {
+    pub fn two_sided(r: &mut Random) -> (LightingInputs, LightEnables) {
         let (mut s, e) = bench_like();
         s.model.two_side = true;
         s.materials[FRONT].shininess = 0.0;
@@ -436,7 +428,7 @@ pub(crate) mod fixtures {
     }
 
     /// [`several_lights`] lit on both sides, with a shiny back.
-    pub fn two_sided_spots(r: &mut Random) -> (LightingState, LightEnables) {
+    pub fn two_sided_spots(r: &mut Random) -> (LightingInputs, LightEnables) {
         let (mut s, e) = several_lights(r);
         s.model.two_side = true;
         s.materials[BACK].specular = material_colour(r);
@@ -447,7 +439,7 @@ pub(crate) mod fixtures {
     /// Three directional lights (the last without a specular colour), an infinite viewer,
     /// separate specular, an emissive material of the largest shininess and a global ambient:
     /// the block shader's general case.
-    pub fn directional_lights(r: &mut Random) -> (LightingState, LightEnables) {
+    pub fn directional_lights(r: &mut Random) -> (LightingInputs, LightEnables) {
         let (mut s, mut e) = bench_like();
         s.model.ambient = material_colour(r) * 0.3;
         s.model.separate_specular = true;
@@ -461,14 +453,14 @@ pub(crate) mod fixtures {
         (s, e)
     }
 
-    pub fn colour_material() -> (LightingState, LightEnables) {
+    pub fn colour_material() -> (LightingInputs, LightEnables) {
         let (s, mut e) = bench_like();
-        e.color_material = true;
+        e.tracked = [Tracked::AMBIENT_AND_DIFFUSE; 2];
         (s, e)
     }
 
     /// Directional with a local viewer and a black specular material (no specular term).
-    pub fn matte_local_viewer() -> (LightingState, LightEnables) {
+    pub fn matte_local_viewer() -> (LightingInputs, LightEnables) {
         let (mut s, e) = bench_like();
         s.materials[FRONT].specular = Vec4::new(0.0, 0.0, 0.0, 1.0);
         s.model.local_viewer = true;

@@ -13,7 +13,8 @@
 //! where they can differ from 1, the half vector only where a specular term can be non-zero and
 //! the shininess is not 0, the back face only under two-sided lighting.
 
-use super::{LightingState, LitColors, Material, Tracked, BACK, FRONT, MAX_LIGHTS};
+use super::{LightingInputs, LitColors, Material, Tracked, BACK, FRONT, MAX_LIGHTS};
+use crate::vertex::transform::clamp_color;
 use glam::{Vec3, Vec4};
 use std::array::from_fn;
 
@@ -28,11 +29,13 @@ pub(crate) use lanes::fixtures;
 pub use lanes::Vec3Lanes;
 pub use pixel_shader::PixelLightingShader;
 
-/// The enables lighting reads (GL_LIGHTi and GL_COLOR_MATERIAL).
+/// Which lights are on (GL_LIGHTi), and which material colours of each face follow the
+/// current colour (none unless GL_COLOR_MATERIAL is on).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LightEnables {
     pub lights: [bool; MAX_LIGHTS],
-    pub color_material: bool,
+    /// Indexed by [`FRONT`] and [`BACK`].
+    pub tracked: [Tracked; 2],
 }
 
 /// A light's colours times one face's material colours (GL's light products).
@@ -118,13 +121,12 @@ pub struct LightingPlan {
 }
 
 impl LightingPlan {
-    pub fn new(state: &LightingState, enables: &LightEnables) -> Self {
+    pub fn new(state: &LightingInputs, enables: &LightEnables) -> Self {
         let face_count = if state.model.two_side { 2 } else { 1 };
         let global_ambient = state.model.ambient;
         let faces = [FRONT, BACK].map(|f| {
             let material = state.materials[f];
-            let tracked = if enables.color_material { state.color_material.tracked(f) } else { Tracked::default() };
-            FacePlan { material, scene: scene_color(&material, global_ambient), tracked }
+            FacePlan { material, scene: scene_color(&material, global_ambient), tracked: enables.tracked[f] }
         });
         let lights: Vec<PlannedLight> = (0..MAX_LIGHTS)
             .filter(|&i| enables.lights[i])
@@ -221,10 +223,10 @@ impl LightingPlan {
                 primary[face] = sum;
             }
         }
-        let finish = |c: Vec4, face: usize| clamp01(c.truncate().extend(source.diffuse_alpha(face)));
+        let finish = |c: Vec4, face: usize| clamp_color(c.truncate().extend(source.diffuse_alpha(face)));
         out.front = finish(primary[FRONT], FRONT);
         // The secondary colour has no alpha of its own (only its RGB is added).
-        let secondary_rgb = |c: Vec4| clamp01(c.truncate().extend(0.0));
+        let secondary_rgb = |c: Vec4| clamp_color(c.truncate().extend(0.0));
         out.front_secondary = secondary_rgb(secondary[FRONT]);
         if FACES == 2 {
             out.back = finish(primary[BACK], BACK);
@@ -478,21 +480,15 @@ fn unit_or_zero(v: Vec3) -> Vec3 {
     if len2 > 0.0 { v * (1.0 / len2.sqrt()) } else { v }
 }
 
-#[inline]
-fn clamp01(c: Vec4) -> Vec4 {
-    c.max(Vec4::ZERO).min(Vec4::ONE)
-}
-
 #[cfg(test)]
 mod tests {
     use crate::vertex::layout::pixel_lighting::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
     use super::*;
-    use crate::gl::enums::*;
     use crate::raster::MAX_VARYINGS;
 
     /// Light 0 only, directional from +z, with the lecture's white light.
-    fn state() -> LightingState {
-        let mut s = LightingState::default();
+    fn state() -> LightingInputs {
+        let mut s = LightingInputs::default();
         s.model.ambient = Vec4::ZERO;
         s.materials[FRONT].diffuse = Vec4::new(0.0, 1.0, 0.0, 1.0);
         s.materials[BACK].diffuse = Vec4::new(1.0, 0.0, 0.0, 0.5);
@@ -532,8 +528,8 @@ mod tests {
     #[test]
     fn per_pixel_colour_material_uses_the_interpolated_colour() {
         let mut enables = light0();
-        enables.color_material = true;
-        let plan = LightingPlan::new(&state(), &enables); // GL_AMBIENT_AND_DIFFUSE by default
+        enables.tracked = [Tracked::AMBIENT_AND_DIFFUSE; 2];
+        let plan = LightingPlan::new(&state(), &enables);
         let v = pixel_inputs(Vec3::new(0.0, 0.0, -3.0), Vec3::Z, Vec4::new(0.25, 0.5, 0.75, 1.0));
         assert_eq!(plan.shade_pixel(&v, false), [0.25, 0.5, 0.75, 1.0]);
     }
@@ -587,7 +583,7 @@ mod tests {
         s.lights[0].position = Vec4::new(0.0, 1.0, 0.0, 1.0);
         let plan = LightingPlan::new(&s, &light0());
         assert!(matches!(plan.lights[0].geometry, Geometry::Positional { attenuation: None, spot: None, .. }));
-        assert!(!plan.two_sided() && s.color_material.face == GL_FRONT_AND_BACK);
+        assert!(!plan.two_sided());
     }
 
     #[test]

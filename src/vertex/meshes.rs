@@ -10,8 +10,8 @@ use crate::raster::{MeshTriangle, MESH_VERTICES};
 use std::ops::Range;
 
 /// The most vertices gathered into one mesh. Larger meshes cost less to queue but have larger
-/// boxes, so that more band jobs go through triangles that do not reach their rows. (On the
-/// bench's `fine` scene, callgrind, one thread: see the commit that set it.)
+/// boxes, so that more band jobs go through triangles that do not reach their rows
+/// (docs/performance.md).
 const GATHERED_VERTICES: usize = 32;
 
 /// The most triangles of one mesh: as many as a list of separate triangles (three vertices

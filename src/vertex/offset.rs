@@ -3,7 +3,7 @@
 //! window depth and the result clamped to [0, 1].
 
 use super::unfilled::FillMode;
-use crate::raster::RasterVertex;
+use crate::raster::{clamp01, RasterVertex};
 
 /// The minimum resolvable depth difference of the 24-bit depth buffer, 1 / (2^24 - 1), as
 /// Mesa's `util_get_depth_format_mrd` gives it for a 24-bit unsigned normalized depth.
@@ -47,14 +47,10 @@ impl PolygonOffset {
         let dzdy = (b * inv_det).abs();
         let offset = self.scaled_units + dzdx.max(dzdy) * self.factor;
         for v in tri.iter_mut() {
-            v.z = saturate(v.z + offset);
+            // Clamped, a NaN to 0, as Mesa's SATURATE does.
+            v.z = clamp01(v.z + offset);
         }
     }
-}
-
-/// Clamps to [0, 1], NaN to 0 (as Mesa's SATURATE does).
-fn saturate(z: f32) -> f32 {
-    if z > 0.0 { z.min(1.0) } else { 0.0 }
 }
 
 #[cfg(test)]

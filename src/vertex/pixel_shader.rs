@@ -8,10 +8,10 @@
 //! operations written out in AVX2 (`lighting_directional.rs`). Colour material (whose material
 //! colours vary per fragment) takes the scalar path per lane.
 
-use super::lanes::{clamp_unit, unit_or_zero_lanes};
+use super::lanes::unit_or_zero_lanes;
 use super::directional::DirectionalFront;
 use super::{LightingPlan, BACK, FRONT};
-use crate::raster::{FragmentShader, Fragments, Lanes, MAX_VARYINGS};
+use crate::raster::{clamp01, FragmentShader, Fragments, Lanes, MAX_VARYINGS};
 use crate::vertex::layout::pixel_lighting::{EYE_NORMAL, EYE_POSITION, VERTEX_COLOR};
 use std::sync::Arc;
 
@@ -110,18 +110,18 @@ impl LightingPlan {
             // the secondary sum is zero, and a clamped primary (+0 to 1, never -0) plus +0 is
             // itself: the addition is left out.
             for k in 0..L {
-                let primary = clamp_unit(sums.primary[c][k]);
-                rgba[c][k] = if self.separate_specular() { primary + clamp_unit(sums.secondary[c][k]) } else { primary };
+                let primary = clamp01(sums.primary[c][k]);
+                rgba[c][k] = if self.separate_specular() { primary + clamp01(sums.secondary[c][k]) } else { primary };
             }
         }
-        rgba[3] = [clamp_unit(self.faces[face].material.diffuse.w); L];
+        rgba[3] = [clamp01(self.faces[face].material.diffuse.w); L];
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::lanes::fixtures::*;
-    use crate::vertex::lighting::{LightEnables, LightingState};
+    use crate::vertex::lighting::{LightEnables, LightingInputs};
     use super::*;
     use std::array::from_fn;
 
@@ -188,7 +188,7 @@ mod tests {
     #[test]
     fn directional_lights_seen_from_afar_take_the_block_shader() {
         let mut r = Random(0x3C6E_F372_FE94_F82B);
-        let takes = |(state, enables): (LightingState, LightEnables), back_facing: bool| {
+        let takes = |(state, enables): (LightingInputs, LightEnables), back_facing: bool| {
             PixelLightingShader::new(Arc::new(LightingPlan::new(&state, &enables)), back_facing).directional.is_some()
         };
         assert!(takes(bench_like(), false) && takes(bench_like(), true), "one-sided: both facings light the front");

@@ -10,8 +10,8 @@ use super::normals::NormalTransform;
 use super::{ClipVertex, ClipVertices, ObjectVertex};
 use glam::{Mat4, Vec4};
 
-/// How many vertices are lit together: one AVX2 register per value, or two SSE ones (which
-/// measured fewer instructions per vertex than groups of 4).
+/// How many vertices are lit together: one AVX2 register per value, or two SSE ones (fewer
+/// instructions per vertex than groups of 4, docs/performance.md).
 const LIT_LANES: usize = 8;
 
 /// What happens to colour, chosen once per state change.
@@ -129,7 +129,7 @@ impl VertexPlan {
     /// The colour stage.
     fn colors(&self, input: &[ObjectVertex], out: &mut [ClipVertex]) {
         match &self.color {
-            ColorStage::PassThrough => out.iter_mut().zip(input).for_each(|(o, v)| put(&mut o.attrs, PRIMARY, clamp01(v.color))),
+            ColorStage::PassThrough => out.iter_mut().zip(input).for_each(|(o, v)| put(&mut o.attrs, PRIMARY, clamp_color(v.color))),
             ColorStage::PerVertex(plan) if plan.lights_in_lanes() => self.lit_in_groups(plan, input, out),
             ColorStage::PerVertex(plan) => out.iter_mut().zip(input).for_each(|(o, v)| self.lit(plan, v, o)),
             ColorStage::PerPixel(_) => out.iter_mut().zip(input).for_each(|(o, v)| self.per_pixel_inputs(v, o)),
@@ -237,10 +237,11 @@ fn put(attrs: &mut [f32], at: usize, v: Vec4) {
     attrs[at..at + 4].copy_from_slice(&v.to_array());
 }
 
-/// GL clamps the current colour to [0, 1] before it is interpolated when lighting is off.
+/// [`crate::raster::clamp01`] on each channel, in one vector `max` and `min` (the same bits):
+/// GL clamps the current colour this way before it is interpolated when lighting is off, and
+/// lit colours too.
 #[inline]
-pub fn clamp01(c: Vec4) -> Vec4 {
-    // max/min with a NaN operand return the other operand, so NaN becomes 0 here.
+pub fn clamp_color(c: Vec4) -> Vec4 {
     c.max(Vec4::ZERO).min(Vec4::ONE)
 }
 

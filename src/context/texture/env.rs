@@ -1,5 +1,6 @@
 //! glTexEnv and glGetTexEnv: the texture environment of unit 0.
 
+use crate::context::plans::Derived;
 use crate::context::get::{ValueKind, Values};
 use crate::context::lighting::ParamShape;
 use crate::context::Context;
@@ -38,7 +39,7 @@ impl Context {
         if let Err(error) = result {
             return self.record_error(error);
         }
-        self.invalidate();
+        self.invalidate(Derived::DrawState);
     }
 
     /// glGetTexEnv{i,f}v: `None` for an error (recorded).

@@ -7,6 +7,7 @@
 //! Mesa strips it for gallium drivers, so the level then answers its inner size and border 0.
 
 use super::{Level, Target, MAX_IMAGE_BYTES, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use crate::context::plans::Derived;
 use crate::context::draw_pixels::{client_rgba, ClientImage};
 use crate::context::pixel_formats::{Component, PixelFormat};
 use crate::context::Context;
@@ -110,7 +111,7 @@ impl Context {
             Err(GL_INVALID_VALUE | GL_OUT_OF_MEMORY) if proxy && level < MAX_LEVELS => self.textures.bound_mut(target, true).levels[level] = None,
             Err(error) => return self.record_error(error),
         }
-        self.invalidate();
+        self.invalidate(Derived::All);
     }
 
     /// The level `args` makes, or the error GL raises, in Mesa's order of checks.
@@ -200,7 +201,7 @@ impl Context {
                 to.copy_from_slice(line);
             }
         }
-        self.invalidate();
+        self.invalidate(Derived::All);
     }
 
     /// The error glTexSubImage raises, in Mesa's order: the level's range, the size's sign, the

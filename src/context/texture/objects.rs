@@ -2,6 +2,7 @@
 //! glAreTexturesResident, glPrioritizeTextures.
 
 use super::{Target, TextureObject};
+use crate::context::plans::Derived;
 use crate::context::Context;
 use crate::gl::enums::*;
 use crate::gl::types::{GLenum, GLuint};
@@ -52,7 +53,7 @@ impl Context {
             }
         }
         self.textures.unit.bound[target.index()] = name;
-        self.invalidate();
+        self.invalidate(Derived::All);
     }
 
     /// An unknown texture target: GL_INVALID_ENUM, and a note when it is one glint does not
@@ -82,7 +83,7 @@ impl Context {
                 }
             }
         }
-        self.invalidate();
+        self.invalidate(Derived::All);
     }
 
     /// glIsTexture: a name that has been bound and not deleted.

@@ -1,6 +1,7 @@
 //! glTexParameter, glGetTexParameter and glGetTexLevelParameter.
 
 use super::{Target, TexParams};
+use crate::context::plans::Derived;
 use crate::context::get::{ValueKind, Values};
 use crate::context::lighting::ParamShape;
 use crate::context::Context;
@@ -62,7 +63,7 @@ impl Context {
             crate::gl::report_once("GL_GENERATE_MIPMAP is not implemented yet: levels are not generated");
         }
         self.textures.bound_mut(target, false).params = p;
-        self.invalidate();
+        self.invalidate(Derived::All);
     }
 
     /// glGetTexParameter{i,f}v: `None` for an error (recorded).

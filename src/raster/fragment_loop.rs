@@ -1,93 +1,17 @@
-//! Plane equations of interpolated values and the fragment loop that evaluates them.
-//!
-//! Everything here works in *raster space*: x to the right, y downwards from the top edge of the
-//! framebuffer, pixel centres at half-integers. This is the space softpipe rasterizes in (Gallium
-//! puts the origin at the top for window-system buffers, so the GL viewport is flipped), and its
-//! float rounding only matches ours if we compute in the same space. Raster row `r` is
-//! framebuffer row `height - 1 - r`.
-//!
-//! Values are evaluated exactly as softpipe does, per 2x2 quad: for the quad whose top-left
-//! pixel is at the even coordinates (qx, qy), `base = (a0 + dadx*qx) + dady*qy`, and a pixel
-//! adds `dadx` if it is in the right column, then `dady` if it is in the bottom row. The value of
-//! a pixel therefore depends only on its own coordinates, never on where a span or tile starts.
+//! The fragment loop: a primitive's spans (from the triangle, line and point set-ups) walked
+//! in groups of lanes, rows or 2x2 quad rows, each group's varyings evaluated from the
+//! primitive's planes (`planes.rs`), shaded by the primitive's [`FragmentShader`] (with the
+//! window positions and quad derivatives of `fragments.rs` for a shader that reads them),
+//! then depth-tested and written, or handed to the full per-fragment path of
+//! `fragment_ops.rs`. Coordinates are in raster space (see `planes.rs`).
 
 use super::simd;
 use super::fragment_queue::{BlockShader, FragmentQueue, BLOCK};
 use super::fragments::{Fragments, Place};
-use super::{DepthFunc, FragmentOps, FragmentShader, Framebuffer, DEPTH_MAX, MAX_VARYINGS};
-
-/// `a(x, y) = a0 + dadx * x + dady * y`, with `a0` the value at the centre of pixel (0, 0).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub(crate) struct Plane {
-    pub a0: f32,
-    pub dadx: f32,
-    pub dady: f32,
-}
-
-impl Plane {
-    pub fn constant(value: f32) -> Plane {
-        Plane { a0: value, dadx: 0.0, dady: 0.0 }
-    }
-
-    /// The part of the quad's base value that is the same for the whole quad row.
-    #[inline(always)]
-    pub(crate) fn row_term(&self, quad_y: f32) -> f32 {
-        self.dady * quad_y
-    }
-
-    /// The value at pixel `x` of a row whose quad-row term is `row_term`.
-    #[inline(always)]
-    pub(crate) fn at(&self, x: i32, row_term: f32, bottom_of_quad: bool) -> f32 {
-        let quad_x = (x & !1) as f32;
-        let mut v = (self.a0 + self.dadx * quad_x) + row_term;
-        if x & 1 != 0 {
-            v += self.dadx;
-        }
-        if bottom_of_quad {
-            v += self.dady;
-        }
-        v
-    }
-}
-
-/// The planes of everything a primitive interpolates.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Interpolants {
-    /// Window depth, interpolated linearly in screen space.
-    pub z: Plane,
-    /// 1/w, interpolated linearly in screen space.
-    pub w: Plane,
-    /// Varyings premultiplied by 1/w when `perspective`, else the values themselves.
-    pub varyings: [Plane; MAX_VARYINGS],
-    pub count: usize,
-    /// Whether a varying's plane value is divided by the interpolated 1/w (smooth shading).
-    pub perspective: bool,
-}
-
-impl Interpolants {
-    /// No planes yet: every one zero, for the set-up to write in place.
-    #[inline(always)]
-    pub fn empty() -> Interpolants {
-        Interpolants { z: Plane::default(), w: Plane::default(), varyings: [Plane::default(); MAX_VARYINGS], count: 0, perspective: false }
-    }
-
-    /// Constant planes of the first `count` of `values` (the others are left as they are).
-    #[inline(always)]
-    pub fn set_flat(&mut self, z: Plane, w: Plane, values: &[f32], count: usize) {
-        let count = count.min(MAX_VARYINGS);
-        (self.z, self.w, self.count, self.perspective) = (z, w, count, false);
-        for (p, &v) in self.varyings[..count].iter_mut().zip(values) {
-            *p = Plane::constant(v);
-        }
-    }
-
-    /// [`Self::set_flat`] into planes of their own.
-    pub fn flat(z: Plane, w: Plane, values: &[f32], count: usize) -> Interpolants {
-        let mut interp = Interpolants::empty();
-        interp.set_flat(z, w, values, count);
-        interp
-    }
-}
+use super::planes::{Interpolants, Plane};
+use super::{DepthFunc, FragmentOps, FragmentShader, DEPTH_MAX, MAX_VARYINGS};
+#[cfg(test)]
+use super::Framebuffer;
 
 /// A clip rectangle in raster space, `min <= coordinate < max`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -118,8 +42,7 @@ const WIDE_LANES: usize = 8;
 
 /// Spans at least this long use [`WIDE_LANES`] when the CPU allows: a group of 8 lanes costs
 /// about as many instructions as one of 4, so from 4 pixels on (which often straddle two
-/// groups of 4) the wide groups win. Measured with callgrind on the bench's spheres scene:
-/// 1081M instructions with 16, 1057M with 5, 1049M with 4 and 3, 1053M with 1.
+/// groups of 4) the wide groups win (docs/performance.md has the threshold measured).
 const WIDE_SPAN: i32 = 4;
 
 /// One value per lane.
@@ -261,6 +184,7 @@ pub(crate) struct PixelTarget<'a> {
 }
 
 impl<'a> PixelTarget<'a> {
+    #[cfg(test)]
     pub fn whole(fb: &'a mut Framebuffer) -> PixelTarget<'a> {
         let (width, height) = (fb.width(), fb.height());
         PixelTarget { color: &mut fb.color, depth: &mut fb.depth, stencil: &mut fb.stencil, width, height, first_row: 0 }
@@ -419,8 +343,8 @@ impl RowSpan {
 
 /// Two rows both at least this long are shaded one row at a time: their groups are full
 /// either way, and the row loop reads and writes the pixels in place where the quad-row loop
-/// copies two rows in and out. Measured with callgrind on the bench's fill scene (big quads):
-/// 1809M instructions when every pair of rows went through the quad-row loop, 1272M with 16.
+/// copies two rows in and out: on big quads, far fewer instructions than sending every pair
+/// of rows through the quad-row loop (docs/performance.md).
 const LONG_SPAN: i32 = 16;
 
 /// The live lanes of the quad-row group at the even column `x` (see
@@ -449,10 +373,9 @@ struct QuadRowWalk<'w, 'a, S: FragmentShader, const TEST: u8, const WIDE: bool, 
 impl<S: FragmentShader, const TEST: u8, const WIDE: bool, const FLAT: bool> QuadRowVisitor for QuadRowWalk<'_, '_, S, TEST, WIDE, FLAT> {
     /// Both rows together where both have a span and not both are long; else each row with a
     /// span on its own. Inlined, this is the bulk of a walk's code (a copy of the shading for
-    /// each span loop), so a walk inlines it in as few places as it can. (The lone rows in
-    /// one loop, for one call site rather than two, cost 7.7M more instructions in 12 frames
-    /// of the bench's spheres: 571.9M against 564.2M, both with the rows after the set-up's
-    /// block walked out of line.)
+    /// each span loop), so a walk inlines it in as few places as it can. (The lone rows are
+    /// walked at two call sites: one loop for both measured more instructions,
+    /// docs/performance.md.)
     #[inline(always)]
     fn quad_row(&mut self, top_row: i32, top: RowSpan, bottom: RowSpan) {
         let both = !top.is_empty() && !bottom.is_empty();
@@ -1088,8 +1011,8 @@ fn shade_group<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usi
     // shader's state afresh for every group. Left to itself the compiler computes what every
     // group of the primitive shares (each plane's coefficients spread over the lanes, the
     // shader's constants) once, before the first span, and keeps it on the stack, which costs
-    // a small triangle more than its one or two groups would pay to compute it (per-pixel
-    // lighting: 7.8% of the bench's phong instructions). A long span's loop keeps it, and so
+    // a small triangle more than its one or two groups would pay to compute it (most of all
+    // under per-pixel lighting, docs/performance.md). A long span's loop keeps it, and so
     // does a flat colour (which is all that a flat group reads).
     let (shader, interp) = if FRESH && !FLAT { (reread(shader), reread(interp)) } else { (shader, interp) };
     let mut pass = live;
