@@ -9,6 +9,7 @@ pub mod args;
 pub mod backend;
 pub mod callbacks;
 pub mod capture;
+pub mod display;
 pub mod enums;
 pub mod font_handles;
 pub mod fonts;
