@@ -91,6 +91,7 @@ fn init_display_string(spec: &str) {
 
 fn set_window_title(title: String) {
     if let Some(w) = glut().current() {
+        super::display::set_title(w.id, &title);
         w.title = title;
     }
 }
@@ -98,6 +99,9 @@ fn set_window_title(title: String) {
 fn position_window(x: c_int, y: c_int) {
     if let Some(w) = glut().current() {
         w.position = (x, y);
+        if w.parent.is_none() {
+            super::display::set_position(w.id, (x, y));
+        }
     }
 }
 
@@ -150,7 +154,8 @@ fn glut_get(what: GLenum) -> c_int {
     let mut g = glut();
     let mode = g.display_mode;
     let (init_size, init_pos) = (g.init_size, g.init_position);
-    let clock = g.clock_ms;
+    // In a window on a screen, time is real: it moves on within a callback too.
+    let clock = super::display::elapsed_ms().map_or(g.clock_ms, |real| real.max(g.clock_ms));
     let window = g.current().map(|w| (w.size, w.position, w.parent.unwrap_or(0), w.cursor));
     let ((w, h), (x, y), parent, cursor) = window.unwrap_or(((0, 0), (0, 0), 0, 0));
     let children = g.children(g.current_window).len() as c_int;

@@ -10,7 +10,7 @@
 
 use super::capture::{self, read_frame, Presented};
 use super::events::make_window_current;
-use super::{glut, names, Glut};
+use super::{display, glut, names, Glut};
 use crate::gl::report_once;
 use crate::image::RgbaImage;
 
@@ -41,7 +41,11 @@ pub fn main_loop() {
     }
     let mut idle_iterations = 0;
     let mut last_frame_at = (0, glut().clock_ms);
+    let windowed = display::windowed();
     loop {
+        if windowed {
+            display::dispatch(Some(std::time::Duration::ZERO));
+        }
         {
             let g = glut();
             if g.leave_main_loop || !g.windows.iter().any(|w| w.parent.is_none()) {
@@ -52,7 +56,9 @@ pub fn main_loop() {
             }
         }
         let waited = glut().clock_ms.saturating_sub(last_frame_at.1);
-        match next_step(waited >= INPUT_WAIT_MS, idle_iterations > MAX_IDLE_ITERATIONS) {
+        // On a screen idle runs as long as the program keeps it, and the clock is real time.
+        let idle_for_good = idle_iterations > MAX_IDLE_ITERATIONS && !windowed;
+        match next_step(waited >= INPUT_WAIT_MS, idle_for_good, windowed) {
             Step::Input(events) => {
                 deliver_script_events(events);
                 last_frame_at.1 = glut().clock_ms;
@@ -76,6 +82,10 @@ pub fn main_loop() {
                 // SAFETY: as above.
                 unsafe { f(value) };
                 end_step(false);
+            }
+            Step::Finished if windowed => {
+                let next_timer = glut().timers.iter().map(|t| t.due_ms).min();
+                display::wait(next_timer);
             }
             Step::Finished => break,
         }
@@ -109,8 +119,9 @@ pub fn reshape(callbacks: &super::callbacks::Callbacks, w: i32, h: i32) {
 /// reshape, the redisplays asked for, a timer that is due, then idle; with nothing due, the
 /// script's next events (the program waits for input) or a later timer, the clock jumping to it.
 /// `input_waited`: long enough without a frame that waiting input goes first; `idle_for_good`:
-/// idle has run too long without a redisplay to count any more.
-fn next_step(input_waited: bool, idle_for_good: bool) -> Step {
+/// idle has run too long without a redisplay to count any more; `windowed`: the clock is real,
+/// and a later timer is waited for (by the caller), not jumped to.
+fn next_step(input_waited: bool, idle_for_good: bool, windowed: bool) -> Step {
     let mut g = glut();
     let next_frame = g.capture.frames_done + 1;
     if let Some(script) = g.script.as_mut() {
@@ -142,7 +153,7 @@ fn next_step(input_waited: bool, idle_for_good: bool) -> Step {
             return Step::Input(next);
         }
     }
-    match take_due_timer(&mut g, true) {
+    match take_due_timer(&mut g, !windowed) {
         Some((f, value)) => Step::Timer(f, value),
         None => Step::Finished,
     }
@@ -212,7 +223,11 @@ fn display(id: i32) {
 /// windows that presented during it make a frame.
 fn end_step(advance_clock: bool) {
     if advance_clock {
-        glut().clock_ms += FRAME_STEP_MS;
+        let mut g = glut();
+        g.clock_ms = match display::elapsed_ms() {
+            Some(real) => g.clock_ms.max(real),
+            None => g.clock_ms + FRAME_STEP_MS,
+        };
     }
     if !glut().capture.presenting.is_empty() {
         complete_frame();
@@ -228,7 +243,9 @@ fn complete_frame() {
         g.capture.frames_done += 1;
         let frame = g.capture.frames_done;
         let write = g.capture.every.is_some_and(|k| frame % k == 0);
-        (frame, write, frame >= g.capture.frames_wanted)
+        // A window on a screen stays until it is closed, unless a number of frames was asked.
+        let counted = g.capture.frames_asked || !display::windowed();
+        (frame, write, counted && frame >= g.capture.frames_wanted)
     };
     if write {
         write_frames(frame);
@@ -376,6 +393,10 @@ fn write_window(id: i32, frame: u32, program: &str) {
     note_never_swapped(id);
     let picture = composed_picture(&mut glut(), id);
     let (path, defaulted) = capture::output_path(program, id, frame);
+    if defaulted && display::windowed() {
+        // The window on the screen was the output; a file only when one is named.
+        return;
+    }
     match picture.and_then(|p| capture::write_image(p, &path)) {
         Ok(()) if defaulted => eprintln!("glint: wrote the frame to {}", path.display()),
         Ok(()) => {}

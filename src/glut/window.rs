@@ -81,6 +81,11 @@ fn create(title: String, parent: Option<i32>, position: (i32, i32), size: (i32, 
     window.double_buffered = g.display_mode & super::names::GLUT_DOUBLE != 0;
     g.windows.push(window);
     g.current_window = id;
+    if parent.is_none() && super::display::windowed() {
+        let title = g.windows.last().map(|w| w.title.clone()).unwrap_or_default();
+        super::display::open_window(id, &title, position, size);
+        g.sink.get_or_insert_with(|| Box::new(super::display::ScreenSink));
+    }
     id
 }
 
@@ -119,6 +124,7 @@ pub fn destroy_window(id: i32) {
     let mut g = glut();
     let Some(at) = g.windows.iter().position(|w| w.id == id) else { return };
     let window = g.windows.remove(at);
+    super::display::close_window(id);
     g.capture.presenting.retain(|&w| w != id);
     if g.current_window == id {
         g.current_window = 0;
@@ -143,8 +149,10 @@ pub fn reshape_window(width: i32, height: i32) {
     w.size = (width.max(1), height.max(1));
     w.reshape_pending = true;
     w.needs_redisplay = true;
-    let size = w.size;
+    let (id, size) = (w.id, w.size);
     resize_surface(w, size);
+    // On a screen the window system is asked too; its reshape, of the same size, changes nothing.
+    super::display::request_size(id, size);
 }
 
 /// Gives `window` a framebuffer of `size` (its contents undefined until drawn), leaving its
