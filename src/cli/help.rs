@@ -66,10 +66,12 @@ pub const COMMANDS: &[Help] = &[
             "--input FILE" => "input for the program: a script of one event a line (below); the run goes up to its last frame unless --frames says otherwise",
             "--keys STRING" => "shorthand input: one key of STRING typed before each frame from the 2nd on",
             "--every K" => "write every Kth frame too; --out then names them with a frame number (shot-%03d.png)",
+            "--window" => "show the program's windows on the display (DISPLAY or WAYLAND_DISPLAY) and give it the window system's input, as when it is run directly; it runs until its window closes",
         ],
         notes: &[
             "Exit status: the program's own; 128+N when signal N ended it (glint names the signal).",
-            "Environment instead of options: GLINT_OUT, GLINT_FRAMES, GLINT_BACKEND, GLINT_INPUT, GLINT_KEYS, GLINT_EVERY.",
+            "Environment instead of options: GLINT_OUT, GLINT_FRAMES, GLINT_BACKEND, GLINT_INPUT, GLINT_KEYS, GLINT_EVERY; GLINT_HEADLESS=1 keeps a program started directly headless.",
+            "A program started directly (./prog) where a display exists opens real windows; without --window, glint run is headless.",
             "Frames: every glutSwapBuffers is a frame (a single-buffered window's display, too); windows redrawn together make one. A second top-level window is written to NAME-ID.png (ID: its glutCreateWindow number; %w in --out places it); subwindows are drawn over their parent.",
             "Input script: `FRAME EVENT ARGS`, the event delivered before frame FRAME (a line without FRAME goes with the line before; # starts a comment). Events: key C, key-up C (C one character, or space, escape, enter, tab, backspace, delete; `repeat` after it marks a held key), special NAME, special-up NAME (GLUT_KEY_ names: LEFT, F1, PAGE_UP...), mouse down|up BUTTON X Y, click BUTTON X Y (BUTTON left, middle, right or 0-4), wheel up|down X Y, motion X Y, enter X Y, leave, menu BUTTON VALUE [X Y] (the entry with VALUE in the menu on BUTTON), reshape W H, close, window ID (later lines go to that top-level window). Keys and buttons take shift+, ctrl+ and alt+ (ctrl+c). Coordinates are the window's pixels, from its top-left corner.",
         ],

@@ -23,6 +23,8 @@ pub struct RunOptions {
     pub keys: Option<String>,
     /// Write every Kth frame (`--every K`).
     pub every: Option<String>,
+    /// `--window`: a real window where a display exists, instead of a headless run.
+    pub window: bool,
     /// The program and its arguments.
     pub program: Vec<String>,
 }
@@ -63,6 +65,11 @@ pub fn parse(args: &[String]) -> Result<RunOptions, String> {
         if arg == "--" {
             i += 1;
             break;
+        }
+        if arg == "--window" {
+            options.window = true;
+            i += 1;
+            continue;
         }
         let slot = match arg {
             "--out" => &mut options.out,
@@ -162,6 +169,10 @@ pub fn environment(options: &RunOptions, lib_dir: &str) -> Vec<(&'static str, Os
         ("GLINT_EVERY", &options.every),
     ];
     env.extend(passed.into_iter().filter_map(|(name, value)| value.as_ref().map(|v| (name, v.into()))));
+    if !options.window {
+        // A run is headless, even where a display exists (a program started directly is not).
+        env.push(("GLINT_HEADLESS", "1".into()));
+    }
     env
 }
 
@@ -231,6 +242,14 @@ mod tests {
         assert!(parse(&args(&["--keys", "ab", "--input", good.to_str().unwrap(), "./p"])).is_err());
         assert_eq!(parse(&args(&["--keys", "ab", "./p"])).unwrap().keys.as_deref(), Some("ab"));
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn runs_are_headless_unless_a_window_is_asked_for() {
+        let headless = |list: &[&str]| environment(&parse(&args(list)).unwrap(), "/l").iter().any(|(n, v)| *n == "GLINT_HEADLESS" && v == "1");
+        assert!(headless(&["./p"]));
+        assert!(!headless(&["--window", "--out", "a.png", "./p"]));
+        assert_eq!(parse(&args(&["--window", "./p", "--window"])).unwrap().program, args(&["./p", "--window"]));
     }
 
     #[test]
