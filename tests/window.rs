@@ -1,0 +1,222 @@
+//! A GLUT program in a real window: started directly under an X server of the test's own
+//! (Xvfb), it is sent keys, clicks, a drag, a menu choice and a resize with xdotool, and its
+//! printed trace and the window's pixels (read with xwd) must show each reaction.
+//!
+//! Needs Xvfb, xdotool and xwd (./run-tests installs them); without Xvfb the test says so and
+//! passes without running.
+
+mod common;
+
+use common::*;
+use std::io::{BufRead, BufReader, Read};
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::sync::mpsc::{channel, Receiver};
+use std::time::{Duration, Instant};
+
+const TITLE: &str = "glint window test";
+/// How long any one reaction may take (a debug build on a loaded machine).
+const PATIENCE: Duration = Duration::from_secs(8);
+
+/// A child process killed (by its PID) when the test ends, however it ends.
+struct Killed(Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// Starts Xvfb on a display number it picks itself (-displayfd), and returns it with the
+/// display's name; None when Xvfb is not installed.
+fn start_xvfb() -> Option<(Killed, String)> {
+    let spawned = Command::new("Xvfb")
+        .args(["-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn();
+    let mut child = match spawned {
+        Ok(child) => child,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return None,
+        Err(e) => panic!("cannot start Xvfb: {e}"),
+    };
+    let mut line = String::new();
+    BufReader::new(child.stdout.take().expect("piped")).read_line(&mut line).expect("Xvfb's display number");
+    let number: u32 = line.trim().parse().unwrap_or_else(|_| panic!("Xvfb printed {line:?}, not a display number"));
+    Some((Killed(child), format!(":{number}")))
+}
+
+/// Runs a tool of the X server's, insisting that it succeeds.
+fn x_tool(display: &str, tool: &str, args: &[&str]) -> Vec<u8> {
+    let out = Command::new(tool).args(args).env("DISPLAY", display).output();
+    let out = out.unwrap_or_else(|e| panic!("cannot run {tool} (./run-tests installs xdotool and x11-apps): {e}"));
+    assert!(out.status.success(), "{tool} {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    out.stdout
+}
+
+fn xdotool(display: &str, args: &[&str]) {
+    x_tool(display, "xdotool", args);
+}
+
+/// The program's stdout, a line at a time, as it prints them.
+struct Trace {
+    lines: Receiver<String>,
+    seen: Vec<String>,
+}
+
+impl Trace {
+    fn of(stdout: impl Read + Send + 'static) -> Trace {
+        let (send, lines) = channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                if send.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        Trace { lines, seen: Vec::new() }
+    }
+
+    /// Waits for the next lines, which must be `expected`.
+    fn expect(&mut self, expected: &[&str]) {
+        for want in expected {
+            let got = self.lines.recv_timeout(PATIENCE).unwrap_or_else(|_| panic!("waited for {want:?}; the program printed:\n{}", self.seen.join("\n")));
+            self.seen.push(got.clone());
+            assert_eq!(&got, want, "the program printed:\n{}", self.seen.join("\n"));
+        }
+    }
+}
+
+/// A window's pixels as xwd reads them: 0xRRGGBB, rows top first.
+struct Snapshot {
+    width: usize,
+    height: usize,
+    pixels: Vec<u32>,
+}
+
+impl Snapshot {
+    fn at(&self, x: usize, y: usize) -> u32 {
+        self.pixels[y * self.width + x]
+    }
+}
+
+/// Reads an XWD dump of a TrueColor window (what xwd writes for a 24-bit screen).
+fn parse_xwd(data: &[u8]) -> Snapshot {
+    let field = |i: usize| u32::from_be_bytes(data[i * 4..i * 4 + 4].try_into().unwrap()) as usize;
+    let (header, width, height) = (field(0), field(4), field(5));
+    let (little_endian, bits_per_pixel, bytes_per_line) = (field(7) == 0, field(11), field(12));
+    let masks = [field(13 + 1), field(13 + 2), field(13 + 3)];
+    let colours = field(19);
+    assert_eq!(bits_per_pixel, 32, "an XWD of {bits_per_pixel} bits a pixel");
+    let image = &data[header + colours * 12..];
+    let channel = |value: usize, mask: usize| ((value & mask) >> mask.trailing_zeros()) as u32;
+    let mut pixels = Vec::with_capacity(width * height);
+    for y in 0..height {
+        for x in 0..width {
+            let bytes: [u8; 4] = image[y * bytes_per_line + x * 4..][..4].try_into().unwrap();
+            let value = if little_endian { u32::from_le_bytes(bytes) } else { u32::from_be_bytes(bytes) } as usize;
+            pixels.push(channel(value, masks[0]) << 16 | channel(value, masks[1]) << 8 | channel(value, masks[2]));
+        }
+    }
+    Snapshot { width, height, pixels }
+}
+
+fn snapshot(display: &str, window: &str) -> Snapshot {
+    parse_xwd(&x_tool(display, "xwd", &["-silent", "-id", window]))
+}
+
+/// Takes snapshots until `ready` holds of one, which is returned.
+fn snapshot_when(display: &str, window: &str, what: &str, ready: impl Fn(&Snapshot) -> bool) -> Snapshot {
+    let started = Instant::now();
+    loop {
+        let shot = snapshot(display, window);
+        if ready(&shot) {
+            return shot;
+        }
+        assert!(started.elapsed() < PATIENCE, "the window never showed {what}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// The program's window, once it is on the screen.
+fn find_window(display: &str) -> String {
+    let started = Instant::now();
+    loop {
+        let out = Command::new("xdotool").args(["search", "--name", TITLE]).env("DISPLAY", display).output().expect("xdotool");
+        if let Some(id) = String::from_utf8_lossy(&out.stdout).lines().next() {
+            return id.to_string();
+        }
+        assert!(started.elapsed() < PATIENCE, "no window named {TITLE:?} appeared");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+fn build_program(dir: &Path) -> std::path::PathBuf {
+    library();
+    let program = dir.join("window_input");
+    let mut command = Command::new(glint());
+    command.args(["cc", "-Wall", "-Werror"]).arg(repo().join("tests/c/window_input.c")).arg("-o").arg(&program);
+    succeed(command.args(["-lglut", "-lGLU", "-lGL"]));
+    program
+}
+
+const RED: u32 = 0xFF0000;
+const GREEN: u32 = 0x00FF00;
+const BLUE: u32 = 0x0000FF;
+
+#[test]
+fn a_program_run_directly_gets_a_window_that_answers_keys_mouse_menus_and_resizes() {
+    let Some((_xvfb, display)) = start_xvfb() else {
+        eprintln!("skipped: Xvfb is not installed (./run-tests installs it), so no window can be tested");
+        return;
+    };
+    let dir = scratch("window-input");
+    let program = build_program(&dir);
+    let mut child = Command::new(&program);
+    child.env("DISPLAY", &display).env_remove("WAYLAND_DISPLAY").env_remove("GLINT_HEADLESS").env_remove("GLINT_FRAMES");
+    let mut child = Killed(child.current_dir(&dir).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("start the program"));
+    let mut trace = Trace::of(child.0.stdout.take().expect("piped"));
+    trace.expect(&["reshape 200 150", "drew red"]);
+    let window = find_window(&display);
+    let shot = snapshot_when(&display, &window, "the first frame", |s| s.at(100, 75) == RED);
+    assert_eq!((shot.width, shot.height), (200, 150));
+
+    // Keys go to the focused window, with the pointer's place in it.
+    xdotool(&display, &["windowfocus", "--sync", &window]);
+    xdotool(&display, &["mousemove", "--window", &window, "--sync", "50", "40"]);
+    xdotool(&display, &["key", "g"]);
+    trace.expect(&["key 103 50 40 modifiers 0", "drew green", "key-up 103 50 40"]);
+    snapshot_when(&display, &window, "green after the key g", |s| s.at(100, 75) == GREEN);
+    xdotool(&display, &["key", "Left", "ctrl+a"]);
+    trace.expect(&["special 100 50 40", "special 114 50 40", "key 1 50 40 modifiers 2", "key-up 1 50 40"]);
+
+    // A click, and a drag: motion while a button is held.
+    xdotool(&display, &["click", "1"]);
+    trace.expect(&["mouse 0 0 50 40", "mouse 0 1 50 40"]);
+    xdotool(&display, &["mousedown", "1", "mousemove", "--window", &window, "--sync", "60", "45", "mouseup", "1"]);
+    trace.expect(&["mouse 0 0 50 40", "motion 60 45", "mouse 0 1 60 45"]);
+
+    // The right button's menu, drawn by glint at the pointer: entries 20 pixels high below a
+    // 2-pixel border; releasing on the third ("Blue", value 3) chooses it.
+    xdotool(&display, &["mousemove", "--window", &window, "--sync", "20", "20", "mousedown", "3"]);
+    let open = snapshot_when(&display, &window, "the menu", |s| s.at(24, 80) != GREEN);
+    assert_eq!(open.at(100, 120), GREEN, "the menu covers only its box");
+    xdotool(&display, &["mousemove", "--window", &window, "--sync", "30", "72", "mouseup", "3"]);
+    trace.expect(&["menu 3", "drew blue"]);
+    snapshot_when(&display, &window, "blue, the menu gone", |s| s.at(24, 40) == BLUE && s.at(100, 120) == BLUE);
+
+    // A resize: the framebuffer follows and the program draws at the new size.
+    xdotool(&display, &["windowsize", &window, "240", "180"]);
+    trace.expect(&["reshape 240 180", "drew blue"]);
+    let resized = snapshot_when(&display, &window, "the resized frame", |s| s.width == 240 && s.at(235, 175) == BLUE);
+    assert_eq!(resized.height, 180);
+
+    xdotool(&display, &["key", "Escape"]);
+    trace.expect(&["key 27 30 72 modifiers 0", "bye"]);
+    let status = child.0.wait().expect("the program ends");
+    let mut stderr = String::new();
+    let _ = child.0.stderr.take().expect("piped").read_to_string(&mut stderr);
+    assert!(status.success(), "{status}: {stderr}");
+    assert!(!dir.join("window_input.png").exists(), "a windowed run writes no file unless asked");
+}
