@@ -220,3 +220,18 @@ fn a_program_run_directly_gets_a_window_that_answers_keys_mouse_menus_and_resize
     assert!(status.success(), "{status}: {stderr}");
     assert!(!dir.join("window_input.png").exists(), "a windowed run writes no file unless asked");
 }
+
+#[test]
+fn a_display_that_cannot_be_opened_leaves_the_run_headless_with_one_line() {
+    let dir = scratch("window-unreachable");
+    let program = build_program(&dir);
+    let mut command = Command::new(&program);
+    command.env("DISPLAY", ":65001").env_remove("WAYLAND_DISPLAY").env_remove("GLINT_HEADLESS").env_remove("GLINT_FRAMES");
+    let out = output(command.env("GLINT_OUT", dir.join("frame.png")).current_dir(&dir));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "reshape 200 150\ndrew red\n", "the headless run of one frame");
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert!(lines.len() == 1 && lines[0].contains("cannot open a window") && lines[0].ends_with("running headless"), "{stderr}");
+    assert!(dir.join("frame.png").exists(), "the headless frame is written");
+}

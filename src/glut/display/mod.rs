@@ -278,3 +278,25 @@ fn add_view(tree: &mut menu::MenuTree, view: &MenuView) -> usize {
     }
     index
 }
+
+#[cfg(test)]
+mod tests {
+    use super::menus::ItemView;
+    use super::*;
+
+    fn entry(label: &str) -> ItemView {
+        ItemView { label: label.into(), submenu: None }
+    }
+
+    #[test]
+    fn a_menu_and_its_submenus_become_the_pop_up_tree() {
+        let colours = MenuView { id: 2, items: vec![entry("Red"), entry("Blue")] };
+        let view = MenuView { id: 1, items: vec![entry("Reset"), ItemView { label: "Colour".into(), submenu: Some(colours) }, entry("Quit")] };
+        let tree = menu::MenuTree::from_view(&view);
+        let ids: Vec<i32> = tree.menus.iter().map(|m| m.id).collect();
+        assert_eq!(ids, vec![1, 2]);
+        let actions: Vec<&menu::Action> = tree.menus[0].items.iter().map(|i| &i.action).collect();
+        assert_eq!(actions, vec![&menu::Action::Entry, &menu::Action::Submenu(1), &menu::Action::Entry]);
+        assert_eq!(tree.menus[1].items[1].label, "Blue");
+    }
+}
