@@ -47,6 +47,15 @@ fn start_xvfb() -> Option<(Killed, String)> {
     Some((Killed(child), format!(":{number}")))
 }
 
+/// [`start_xvfb`], saying why the test is skipped when there is no Xvfb.
+fn start_xvfb_or_say_why() -> Option<(Killed, String)> {
+    let started = start_xvfb();
+    if started.is_none() {
+        eprintln!("skipped: Xvfb is not installed (./run-tests installs it), so no window can be tested");
+    }
+    started
+}
+
 /// Runs a tool of the X server's, insisting that it succeeds.
 fn x_tool(display: &str, tool: &str, args: &[&str]) -> Vec<u8> {
     let out = Command::new(tool).args(args).env("DISPLAY", display).output();
@@ -167,10 +176,7 @@ const BLUE: u32 = 0x0000FF;
 
 #[test]
 fn a_program_run_directly_gets_a_window_that_answers_keys_mouse_menus_and_resizes() {
-    let Some((_xvfb, display)) = start_xvfb() else {
-        eprintln!("skipped: Xvfb is not installed (./run-tests installs it), so no window can be tested");
-        return;
-    };
+    let Some((_xvfb, display)) = start_xvfb_or_say_why() else { return };
     let dir = scratch("window-input");
     let program = build_program(&dir);
     let mut child = Command::new(&program);
@@ -218,6 +224,7 @@ fn a_program_run_directly_gets_a_window_that_answers_keys_mouse_menus_and_resize
     let mut stderr = String::new();
     let _ = child.0.stderr.take().expect("piped").read_to_string(&mut stderr);
     assert!(status.success(), "{status}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(!dir.join("window_input.png").exists(), "a windowed run writes no file unless asked");
 }
 
@@ -234,4 +241,35 @@ fn a_display_that_cannot_be_opened_leaves_the_run_headless_with_one_line() {
     let lines: Vec<&str> = stderr.lines().collect();
     assert!(lines.len() == 1 && lines[0].contains("cannot open a window") && lines[0].ends_with("running headless"), "{stderr}");
     assert!(dir.join("frame.png").exists(), "the headless frame is written");
+}
+
+/// Runs `program` on `display` (a window there) with the system's libraries alone, for at most
+/// 30 seconds; its stdout.
+fn run_on_display(display: &str, dir: &Path, program: &Path) -> String {
+    let mut command = Command::new("timeout");
+    command.arg("30").arg(program).current_dir(dir).env("DISPLAY", display);
+    for variable in ["WAYLAND_DISPLAY", "GLINT_HEADLESS", "GLINT_FRAMES", "LD_LIBRARY_PATH", "LD_PRELOAD"] {
+        command.env_remove(variable);
+    }
+    let out = output(&mut command);
+    assert!(out.status.success(), "{program:?}: {}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// freeglut's loop order, measured on freeglut itself: c_tests/glut_loop_order.c built against
+/// the system's freeglut prints, in a window, the trace its .expected holds (which glint's
+/// headless runs give, tests/c_tests.rs), and so does glint's build of it in a window.
+#[test]
+fn the_main_loop_runs_timers_redisplays_and_idle_in_freeglut_order_as_freeglut_does() {
+    let Some((_xvfb, display)) = start_xvfb_or_say_why() else { return };
+    let dir = scratch("window-loop-order");
+    let source = repo().join("c_tests/glut_loop_order.c");
+    let expected = std::fs::read_to_string(repo().join("c_tests/glut_loop_order.expected")).expect("the expected trace");
+    let with_freeglut = dir.join("with_freeglut");
+    succeed(Command::new("gcc").arg(&source).arg("-o").arg(&with_freeglut).args(["-lglut", "-lGL"]));
+    assert_eq!(run_on_display(&display, &dir, &with_freeglut), expected, "freeglut's own order");
+    library();
+    let with_glint = dir.join("with_glint");
+    succeed(Command::new(glint()).arg("cc").arg(&source).arg("-o").arg(&with_glint).args(["-lglut", "-lGL"]));
+    assert_eq!(run_on_display(&display, &dir, &with_glint), expected, "glint in a window");
 }

@@ -436,7 +436,7 @@ FGAPI void glutLeaveMainLoop(void);
 FGAPI void glutMainLoop(void);
 
 /**
- * One pass of the loop is a frame in a headless run.
+ * One iteration of glutMainLoop without idle, as freeglut: input, timers due, redisplays.
  */
 FGAPI void glutMainLoopEvent(void);
 

@@ -122,7 +122,7 @@ fn add_timer(ms: c_uint, func: Option<unsafe extern "C" fn(c_int)>, value: c_int
     let mut g = glut();
     let seq = g.timer_seq;
     g.timer_seq += 1;
-    let due_ms = g.clock_ms + ms as u64;
+    let due_ms = super::display::now_ms(g.clock_ms) + ms as u64;
     g.timers.push(Timer { due_ms, seq, func, value });
 }
 
@@ -154,8 +154,7 @@ fn glut_get(what: GLenum) -> c_int {
     let mut g = glut();
     let mode = g.display_mode;
     let (init_size, init_pos) = (g.init_size, g.init_position);
-    // In a window on a screen, time is real: it moves on within a callback too.
-    let clock = super::display::elapsed_ms().map_or(g.clock_ms, |real| real.max(g.clock_ms));
+    let clock = super::display::now_ms(g.clock_ms);
     let window = g.current().map(|w| (w.size, w.position, w.parent.unwrap_or(0), w.cursor));
     let ((w, h), (x, y), parent, cursor) = window.unwrap_or(((0, 0), (0, 0), 0, 0));
     let children = g.children(g.current_window).len() as c_int;

@@ -1,12 +1,13 @@
-//! glutMainLoop on a virtual clock, frames as a display shows them, and writing the frames at
-//! the end, however the program ends.
+//! glutMainLoop and glutMainLoopEvent on a virtual clock, frames as a display shows them, and
+//! writing the frames at the end, however the program ends.
 //!
-//! Each pass of the loop does one step: the script's input due before the next frame, a
-//! window's first reshape (then visibility), the redisplay of every window that asked for it,
-//! a timer, or idle. Every glutSwapBuffers (or display of a single-buffered window) presents
-//! the window's picture; the windows presenting within one step make one frame (a top window
-//! and its subwindows redrawn together), and a window presenting twice in a step (a display
-//! callback that loops) starts a new frame each time.
+//! Each iteration of the loop goes as freeglut's does: the input that came (the window
+//! system's, or the script's due before the next frame) with the windows' reshapes, then the
+//! timers due, then the redisplay of every window that asked for it, then idle (glutMainLoop
+//! only). Every glutSwapBuffers (or display of a single-buffered window) presents the window's
+//! picture; the windows presenting within one iteration make one frame (a top window and its
+//! subwindows redrawn together), and a window presenting twice in one (a display callback
+//! that loops) starts a new frame each time.
 
 use super::capture::{self, read_frame, Presented};
 use super::events::make_window_current;
@@ -16,78 +17,70 @@ use crate::image::RgbaImage;
 
 /// Virtual milliseconds per frame (60 frames a second), so animated programs are reproducible.
 pub const FRAME_STEP_MS: u64 = 16;
-/// Loop iterations without a redisplay after which the program counts as idle for good.
+/// Iterations in a row in which only idle ran (no frame) after which the program counts as
+/// idle for good; as many glutMainLoopEvent calls in which nothing happened end a headless run.
 const MAX_IDLE_ITERATIONS: u32 = 100_000;
 /// Virtual time without a frame after which a program counts as waiting for input: the
 /// script's next events are delivered then, even if their frame has not come.
 const INPUT_WAIT_MS: u64 = 1000;
+/// Timers fired in one iteration at the most (see [`fire_due_timers`]).
+const MAX_TIMERS_PER_ITERATION: u32 = 10_000;
 
-/// What the loop does next.
-enum Step {
-    Input(Vec<super::script::ScriptEvent>),
-    Reshape(i32),
-    Redisplay(Vec<i32>),
-    Idle(unsafe extern "C" fn()),
-    Timer(unsafe extern "C" fn(i32), i32),
-    Finished,
+/// What the loop remembers between iterations (and between glutMainLoopEvent calls).
+pub struct LoopState {
+    /// Iterations that ran idle since the last frame.
+    idle_iterations: u32,
+    /// glutMainLoopEvent calls in a row in which nothing happened.
+    empty_events: u32,
+    /// The frame count when it last changed, and the clock then.
+    last_frame: (u32, u64),
 }
 
-/// glutMainLoop: runs steps until the wanted number of frames is presented, the program
+impl LoopState {
+    pub const fn new() -> LoopState {
+        LoopState { idle_iterations: 0, empty_events: 0, last_frame: (0, 0) }
+    }
+}
+
+/// What one iteration did.
+#[derive(Clone, Copy, Default)]
+struct Activity {
+    /// Input was delivered, a window reshaped or a timer fired.
+    handled: bool,
+    /// Some window was redisplayed or presented a frame.
+    drew: bool,
+    idled: bool,
+}
+
+impl Activity {
+    fn any(self) -> bool {
+        self.handled || self.drew || self.idled
+    }
+}
+
+/// glutMainLoop: runs iterations until the wanted number of frames is presented, the program
 /// leaves the loop, its windows are gone, or nothing more can happen.
 pub fn main_loop() {
     if glut().windows.is_empty() {
         eprintln!("glint: glutMainLoop called with no window created");
         finish_and_exit(1);
     }
-    let mut idle_iterations = 0;
-    let mut last_frame_at = (0, glut().clock_ms);
-    let windowed = display::windowed();
+    // As freeglut's, the loop runs until left again, even after an earlier one was.
+    glut().leave_main_loop = false;
     loop {
-        if windowed {
-            display::dispatch(Some(std::time::Duration::ZERO));
-        }
-        {
+        let mut activity = handle_events();
+        // freeglut looks after the events, before idle: a loop left from idle still gets one
+        // more pass of events, timers and redisplays.
+        let leaving = {
             let g = glut();
-            if g.leave_main_loop || !g.windows.iter().any(|w| w.parent.is_none()) {
-                break;
-            }
-            if g.capture.frames_done != last_frame_at.0 {
-                last_frame_at = (g.capture.frames_done, g.clock_ms);
-            }
+            g.leave_main_loop || !g.windows.iter().any(|w| w.parent.is_none())
+        };
+        if !leaving {
+            activity.idled = run_idle();
         }
-        let waited = glut().clock_ms.saturating_sub(last_frame_at.1);
-        // On a screen idle runs as long as the program keeps it, and the clock is real time.
-        let idle_for_good = idle_iterations > MAX_IDLE_ITERATIONS && !windowed;
-        match next_step(waited >= INPUT_WAIT_MS, idle_for_good, windowed) {
-            Step::Input(events) => {
-                deliver_script_events(events);
-                last_frame_at.1 = glut().clock_ms;
-                end_step(false);
-            }
-            Step::Reshape(id) => first_or_new_reshape(id),
-            Step::Redisplay(ids) => {
-                idle_iterations = 0;
-                for id in ids {
-                    display(id);
-                }
-                end_step(true);
-            }
-            Step::Idle(f) => {
-                idle_iterations += 1;
-                // SAFETY: the program's own callback, called as GLUT would.
-                unsafe { f() };
-                end_step(true);
-            }
-            Step::Timer(f, value) => {
-                // SAFETY: as above.
-                unsafe { f(value) };
-                end_step(false);
-            }
-            Step::Finished if windowed => {
-                let next_timer = glut().timers.iter().map(|t| t.due_ms).min();
-                display::wait(next_timer);
-            }
-            Step::Finished => break,
+        let activity = end_iteration(activity);
+        if leaving || (!activity.any() && !wait_for_something()) {
+            break;
         }
     }
     note_frames_short();
@@ -99,6 +92,41 @@ pub fn main_loop() {
         finish_and_exit(0);
     }
     write_output_once();
+}
+
+/// glutMainLoopEvent: one iteration of the loop without idle, as freeglut's, for programs that
+/// run their own loop. Headless, a call with nothing to do moves on to what comes next (the
+/// script's next events, the next timer), and when nothing can come any more the run ends as
+/// glutMainLoop's would, rather than the program's loop spinning for ever.
+pub fn main_loop_event() {
+    if glut().windows.is_empty() {
+        return;
+    }
+    if end_iteration(handle_events()).any() || display::windowed() {
+        // On a screen the program's loop runs on real time: the call returns at once, as
+        // freeglut's does.
+        glut().looping.empty_events = 0;
+        return;
+    }
+    let waited = wait_for_something();
+    let gave_up = {
+        let mut g = glut();
+        g.looping.empty_events = if waited { 0 } else { g.looping.empty_events + 1 };
+        g.looping.empty_events > MAX_IDLE_ITERATIONS
+    };
+    if gave_up {
+        eprintln!("glint: the program keeps calling glutMainLoopEvent with nothing left to happen; the run ends");
+        note_frames_short();
+        finish_and_exit(0);
+    }
+}
+
+/// An iteration up to idle, in freeglut's order (glutMainLoopEvent's part).
+fn handle_events() -> Activity {
+    let input = deliver_input();
+    let reshaped = reshape_windows();
+    let fired = fire_due_timers();
+    Activity { handled: input || reshaped || fired, drew: redisplay_windows(), idled: false }
 }
 
 /// Calls the reshape callback, or does what freeglut's default does (a full-window viewport).
@@ -115,69 +143,44 @@ pub fn reshape(callbacks: &super::callbacks::Callbacks, w: i32, h: i32) {
     }
 }
 
-/// Decides what happens next: the script's events due before the next frame, a pending
-/// reshape, the redisplays asked for, a timer that is due, then idle; with nothing due, the
-/// script's next events (the program waits for input) or a later timer, the clock jumping to it.
-/// `input_waited`: long enough without a frame that waiting input goes first; `idle_for_good`:
-/// idle has run too long without a redisplay to count any more; `windowed`: the clock is real,
-/// and a later timer is waited for (by the caller), not jumped to.
-fn next_step(input_waited: bool, idle_for_good: bool, windowed: bool) -> Step {
-    let mut g = glut();
-    let next_frame = g.capture.frames_done + 1;
-    if let Some(script) = g.script.as_mut() {
-        let due = if input_waited { script.take_next_frame() } else { script.take_due(next_frame) };
-        if !due.is_empty() {
-            return Step::Input(due);
-        }
+/// The window system's events that came, or the script's due before the next frame (its next
+/// frame's, once the program has gone long enough without a frame: it waits for input).
+fn deliver_input() -> bool {
+    if display::windowed() {
+        return display::dispatch(Some(std::time::Duration::ZERO));
     }
-    if let Some(w) = g.windows.iter_mut().find(|w| w.reshape_pending) {
-        w.reshape_pending = false;
-        return Step::Reshape(w.id);
-    }
-    let redisplay: Vec<i32> = g.windows.iter_mut().filter(|w| w.needs_redisplay && w.shown && w.callbacks.display.is_some()).map(|w| {
-        w.needs_redisplay = false;
-        w.id
-    }).collect();
-    if !redisplay.is_empty() {
-        return Step::Redisplay(redisplay);
-    }
-    if let Some((f, value)) = take_due_timer(&mut g, false) {
-        return Step::Timer(f, value);
-    }
-    if let Some(f) = g.idle.filter(|_| !idle_for_good) {
-        return Step::Idle(f);
-    }
-    if let Some(script) = g.script.as_mut() {
-        let next = script.take_next_frame();
-        if !next.is_empty() {
-            return Step::Input(next);
-        }
-    }
-    match take_due_timer(&mut g, !windowed) {
-        Some((f, value)) => Step::Timer(f, value),
-        None => Step::Finished,
-    }
-}
-
-/// Removes and returns the earliest timer due now; with `jump`, the earliest at all, moving the
-/// clock forward to it.
-fn take_due_timer(g: &mut Glut, jump: bool) -> Option<(unsafe extern "C" fn(i32), i32)> {
-    let (i, t) = g.timers.iter().enumerate().min_by_key(|(_, t)| (t.due_ms, t.seq)).map(|(i, t)| (i, *t))?;
-    if t.due_ms > g.clock_ms && !jump {
-        return None;
-    }
-    g.timers.remove(i);
-    g.clock_ms = g.clock_ms.max(t.due_ms);
-    t.func.map(|f| (f, t.value))
+    let due = {
+        let mut g = glut();
+        let waited = g.clock_ms.saturating_sub(g.looping.last_frame.1) >= INPUT_WAIT_MS;
+        let next_frame = g.capture.frames_done + 1;
+        let Some(script) = g.script.as_mut() else { return false };
+        if waited { script.take_next_frame() } else { script.take_due(next_frame) }
+    };
+    deliver_script_events(due)
 }
 
 /// Hands the script's events to GLUT; one that cannot be carried out is said with its line.
-fn deliver_script_events(events: Vec<super::script::ScriptEvent>) {
+/// Whether there were any.
+fn deliver_script_events(events: Vec<super::script::ScriptEvent>) -> bool {
+    if events.is_empty() {
+        return false;
+    }
     for scripted in events {
         if let Err(e) = super::events::deliver(scripted.event) {
             eprintln!("glint: input script line {}: {e}", scripted.line);
         }
     }
+    let mut g = glut();
+    g.looping.last_frame.1 = g.clock_ms;
+    true
+}
+
+/// Every window's pending reshape (a window system reports them with its events, before
+/// timers). Whether there were any.
+fn reshape_windows() -> bool {
+    let pending: Vec<i32> = glut().windows.iter_mut().filter_map(|w| std::mem::take(&mut w.reshape_pending).then_some(w.id)).collect();
+    pending.iter().for_each(|&id| first_or_new_reshape(id));
+    !pending.is_empty()
 }
 
 /// A window's reshape: with the size it has, its reshape callback (glViewport by default), and
@@ -199,7 +202,59 @@ fn first_or_new_reshape(id: i32) {
             }
         }
     }
-    end_step(false);
+}
+
+/// Fires the timers due now, earliest first (those due together in the order they were set),
+/// before any redisplay, as freeglut does; a timer of 0 ms set by one of them is due now too.
+/// freeglut's pass ends when the real clock ticks over, which virtual time never does, so a
+/// timer setting itself again for ever gives way to the windows after a number of calls.
+/// Whether any fired.
+fn fire_due_timers() -> bool {
+    let mut fired = 0;
+    while fired < MAX_TIMERS_PER_ITERATION {
+        let due = {
+            let mut g = glut();
+            let now = g.clock_ms;
+            take_timer(&mut g, |t| t.due_ms <= now)
+        };
+        let Some(timer) = due else { break };
+        fired += 1;
+        if let Some(f) = timer.func {
+            // SAFETY: the program's own callback, called as GLUT would.
+            unsafe { f(timer.value) };
+        }
+    }
+    fired > 0
+}
+
+/// Removes and returns the earliest timer (by due time, then order set) that `eligible` accepts.
+fn take_timer(g: &mut Glut, eligible: impl Fn(&super::callbacks::Timer) -> bool) -> Option<super::callbacks::Timer> {
+    let (i, _) = g.timers.iter().enumerate().filter(|(_, t)| eligible(t)).min_by_key(|(_, t)| (t.due_ms, t.seq))?;
+    Some(g.timers.remove(i))
+}
+
+/// Redisplays every shown window that asked for it (with a display callback). Whether any.
+fn redisplay_windows() -> bool {
+    let ids: Vec<i32> = glut().windows.iter_mut().filter(|w| w.needs_redisplay && w.shown && w.callbacks.display.is_some()).map(|w| {
+        w.needs_redisplay = false;
+        w.id
+    }).collect();
+    ids.iter().for_each(|&id| display(id));
+    !ids.is_empty()
+}
+
+/// The idle callback, unless idle has run so long without a frame that it no longer counts
+/// (headless; on a screen it runs as long as the program keeps it). Whether it ran.
+fn run_idle() -> bool {
+    let idle = {
+        let g = glut();
+        let for_good = g.looping.idle_iterations > MAX_IDLE_ITERATIONS && !display::windowed();
+        g.idle.filter(|_| !for_good)
+    };
+    let Some(f) = idle else { return false };
+    // SAFETY: the program's own callback, called as GLUT would.
+    unsafe { f() };
+    true
 }
 
 /// Window `id`'s display callback with it current; a single-buffered window is presented
@@ -219,19 +274,55 @@ fn display(id: i32) {
     record_frame_time(started.elapsed());
 }
 
-/// The end of a step: the clock moves on by a frame when the step drew or idled, and the
-/// windows that presented during it make a frame.
-fn end_step(advance_clock: bool) {
-    if advance_clock {
+/// The end of an iteration: the clock moves on by a frame when it drew, presented or idled,
+/// and the windows that presented during it make a frame.
+fn end_iteration(mut activity: Activity) -> Activity {
+    let presented = !glut().capture.presenting.is_empty();
+    activity.drew |= presented;
+    {
         let mut g = glut();
-        g.clock_ms = match display::elapsed_ms() {
-            Some(real) => g.clock_ms.max(real),
-            None => g.clock_ms + FRAME_STEP_MS,
-        };
+        if activity.drew || activity.idled {
+            g.clock_ms = match display::elapsed_ms() {
+                Some(real) => g.clock_ms.max(real),
+                None => g.clock_ms + FRAME_STEP_MS,
+            };
+        }
+        // Only a frame ends a run of idling: an iteration that skipped idle does not.
+        let looping = &mut g.looping;
+        if activity.drew {
+            looping.idle_iterations = 0;
+        } else if activity.idled {
+            looping.idle_iterations += 1;
+        }
     }
-    if !glut().capture.presenting.is_empty() {
+    if presented {
         complete_frame();
     }
+    let mut g = glut();
+    if g.capture.frames_done != g.looping.last_frame.0 {
+        g.looping.last_frame = (g.capture.frames_done, g.clock_ms);
+    }
+    activity
+}
+
+/// After an iteration in which nothing happened: on a screen, waits for the window system's
+/// events (up to the next timer); headless, the script's next events are delivered (the
+/// program waits for input) or the clock jumps to the next timer. False when nothing can
+/// happen any more.
+fn wait_for_something() -> bool {
+    if display::windowed() {
+        let next_timer = glut().timers.iter().map(|t| t.due_ms).min();
+        display::wait(next_timer);
+        return true;
+    }
+    let next_input = glut().script.as_mut().map(|s| s.take_next_frame()).unwrap_or_default();
+    if deliver_script_events(next_input) {
+        return true;
+    }
+    let mut g = glut();
+    let Some(due) = g.timers.iter().map(|t| t.due_ms).min() else { return false };
+    g.clock_ms = g.clock_ms.max(due);
+    true
 }
 
 /// A frame is complete: counted, written when `--every` asks, shown by a window system, and the

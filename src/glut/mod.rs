@@ -141,6 +141,7 @@ pub struct Glut {
     pub script: Option<script::Script>,
     /// Where a window system shows the frames (none headless).
     pub sink: Option<Box<dyn capture::FrameSink>>,
+    pub looping: mainloop::LoopState,
 }
 
 impl Glut {
@@ -165,6 +166,7 @@ impl Glut {
             input: events::InputState::new(),
             script: None,
             sink: None,
+            looping: mainloop::LoopState::new(),
         }
     }
 

@@ -24,6 +24,7 @@ use screen::{Screen, Shown};
 use std::cell::RefCell;
 use std::os::raw::c_int;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// Whether windows go to a screen, decided at the first GLUT call that asks.
@@ -37,6 +38,10 @@ thread_local! {
     static CHOICE: RefCell<Choice> = const { RefCell::new(Choice::Undecided) };
 }
 
+/// Whether the run went to a screen, for the exit handlers: the C library destroys the
+/// thread's locals (the screen with them) before it runs them.
+static ON_SCREEN: AtomicBool = AtomicBool::new(false);
+
 /// Whether the environment asks for windows: a display is named and GLINT_HEADLESS is not set
 /// (to anything but 0).
 fn display_wanted() -> bool {
@@ -48,7 +53,7 @@ fn display_wanted() -> bool {
 /// Runs `f` on the screen, when windows go to one. A panic in the window system ends the
 /// windowed run: glint says so once and goes on headless.
 fn with_screen<R>(f: impl FnOnce(&mut Screen) -> R) -> Option<R> {
-    CHOICE.with(|choice| {
+    let on_screen = CHOICE.try_with(|choice| {
         let mut choice = choice.try_borrow_mut().ok()?;
         if matches!(*choice, Choice::Undecided) {
             *choice = decide();
@@ -58,11 +63,17 @@ fn with_screen<R>(f: impl FnOnce(&mut Screen) -> R) -> Option<R> {
             Ok(result) => Some(result),
             Err(_) => {
                 eprintln!("glint: the window system failed; going on without a window");
+                ON_SCREEN.store(false, Ordering::Relaxed);
                 *choice = Choice::Headless;
                 None
             }
         }
-    })
+    });
+    let result = on_screen.ok().flatten();
+    if result.is_some() {
+        ON_SCREEN.store(true, Ordering::Relaxed);
+    }
+    result
 }
 
 fn decide() -> Choice {
@@ -77,30 +88,35 @@ fn decide() -> Choice {
 }
 
 fn fall_back(reason: &str) -> Choice {
+    ON_SCREEN.store(false, Ordering::Relaxed);
     eprintln!("glint: cannot open a window on the display ({reason}); running headless");
     Choice::Headless
 }
 
 /// Gives up the screen after a failure, with one line saying why.
 fn give_up(reason: &str) {
-    CHOICE.with(|choice| {
+    let _ = CHOICE.try_with(|choice| {
         if let Ok(mut choice) = choice.try_borrow_mut() {
             *choice = fall_back(reason);
         }
     });
 }
 
-/// Whether GLUT's windows are shown on a screen.
+/// Whether GLUT's windows are shown on a screen (were, once the program is ending).
 pub fn windowed() -> bool {
-    with_screen(|_| ()).is_some()
+    with_screen(|_| ()).is_some() || ON_SCREEN.load(Ordering::Relaxed)
 }
 
 /// Milliseconds since the screen was opened: GLUT's clock in a window is real time.
 pub fn elapsed_ms() -> Option<u64> {
-    windowed().then(|| CHOICE.with(|c| match &*c.borrow() {
-        Choice::Windowed { started, .. } => started.elapsed().as_millis() as u64,
-        _ => 0,
-    }))
+    if !windowed() {
+        return None;
+    }
+    let started = CHOICE.try_with(|c| match &*c.try_borrow().ok()? {
+        Choice::Windowed { started, .. } => Some(*started),
+        _ => None,
+    });
+    started.ok().flatten().map(|at| at.elapsed().as_millis() as u64)
 }
 
 /// Shows top-level GLUT window `id` on the screen. When the window system refuses, the run goes
@@ -163,14 +179,16 @@ impl super::capture::FrameSink for ScreenSink {
 
 /// Delivers what happened on the screen since the last call to GLUT, waiting up to `timeout`
 /// for something to happen (None: until something does); GLUT's clock is then the real time.
-pub fn dispatch(timeout: Option<Duration>) {
-    for input in pump(timeout) {
-        deliver(input);
-    }
+/// Whether anything happened.
+pub fn dispatch(timeout: Option<Duration>) -> bool {
+    let inputs = pump(timeout);
+    let happened = !inputs.is_empty();
+    inputs.into_iter().for_each(deliver);
     if let Some(ms) = elapsed_ms() {
         let mut g = super::glut();
         g.clock_ms = g.clock_ms.max(ms);
     }
+    happened
 }
 
 /// Waits for the screen's events until GLUT's clock reaches `until_ms` (a timer due then), or
@@ -178,6 +196,12 @@ pub fn dispatch(timeout: Option<Duration>) {
 pub fn wait(until_ms: Option<u64>) {
     let now = elapsed_ms().unwrap_or(0);
     dispatch(until_ms.map(|due| Duration::from_millis(due.saturating_sub(now))));
+}
+
+/// GLUT's clock now: real time on a screen (moving on within a callback too), the virtual
+/// clock headless.
+pub fn now_ms(virtual_ms: u64) -> u64 {
+    elapsed_ms().map_or(virtual_ms, |real| real.max(virtual_ms))
 }
 
 /// Hands one input to GLUT's event model, unless an open menu takes it; a button press that
