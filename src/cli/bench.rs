@@ -13,6 +13,9 @@
 //! function returns at once, is preloaded (LD_PRELOAD) in front of glint. The program, libGLU and
 //! glint's GLUT (which looks its GL calls up by name) then all reach the empty functions, so the
 //! floor is what the program itself costs: its loops and sin/cos, the calls, GLUT's frame copy.
+//!
+//! `--against LIB` adds another build of libglint.so (an earlier commit, say) as a fifth target,
+//! so that a change's effect on speed is measured side by side in one run, like the peers.
 
 use super::{cc, libdir, run};
 use crate::image::{diff, RgbaImage};
@@ -49,9 +52,20 @@ pub enum Target {
     Llvmpipe,
     Softpipe,
     NullGl,
+    /// Another build of libglint.so, given by `--against`.
+    Against,
 }
 
 pub const TARGETS: [Target; 4] = [Target::Glint, Target::Llvmpipe, Target::Softpipe, Target::NullGl];
+
+/// The targets a run times, in the order they take turns.
+fn targets(options: &BenchOptions) -> Vec<Target> {
+    let mut list = TARGETS.to_vec();
+    if options.against.is_some() {
+        list.push(Target::Against);
+    }
+    list
+}
 
 impl Target {
     pub fn name(self) -> &'static str {
@@ -60,6 +74,7 @@ impl Target {
             Target::Llvmpipe => "llvmpipe",
             Target::Softpipe => "softpipe",
             Target::NullGl => "null-gl",
+            Target::Against => "against",
         }
     }
 }
@@ -71,11 +86,13 @@ pub struct BenchOptions {
     pub frames: u32,
     pub json: bool,
     pub quick: bool,
+    /// Another libglint.so to time alongside this one.
+    pub against: Option<PathBuf>,
 }
 
 pub fn parse(args: &[String]) -> Result<BenchOptions, String> {
     let quick = args.iter().any(|a| a == "--quick");
-    let mut options = BenchOptions { scenes: Vec::new(), reps: if quick { 1 } else { 5 }, frames: if quick { 4 } else { 10 }, json: false, quick };
+    let mut options = BenchOptions { scenes: Vec::new(), reps: if quick { 1 } else { 5 }, frames: if quick { 4 } else { 10 }, json: false, quick, against: None };
     let mut i = 0;
     while i < args.len() {
         let value = || args.get(i + 1).ok_or_else(|| format!("{} needs a value", args[i]));
@@ -89,6 +106,14 @@ pub fn parse(args: &[String]) -> Result<BenchOptions, String> {
                     return Err(format!("no scene called {name}"));
                 }
                 options.scenes.push(name.clone());
+                i += 1;
+            }
+            "--against" => {
+                let library = PathBuf::from(value()?);
+                if !library.is_file() {
+                    return Err(format!("--against wants a libglint.so; {} is not a file", library.display()));
+                }
+                options.against = Some(library);
                 i += 1;
             }
             "--reps" => {
@@ -173,16 +198,20 @@ impl Drop for Scratch {
 
 fn bench(options: &BenchOptions) -> Result<Vec<SceneResult>, String> {
     let scratch = Scratch::new("bench")?;
-    let lib_dir = libdir::lib_dir()?.display().to_string();
-    let null_gl = build_null_gl(&scratch.0)?;
+    let libraries = Libraries {
+        glint: libdir::lib_dir()?.display().to_string(),
+        against: options.against.as_deref().map(alias_dir).transpose()?,
+        null_gl: build_null_gl(&scratch.0)?,
+    };
+    let targets = targets(options);
     let mut results = Vec::new();
     for scene in selected(options) {
-        eprintln!("glint bench: {} ({} reps x {} frames on {} targets)", scene.name, options.reps, options.frames, TARGETS.len());
+        eprintln!("glint bench: {} ({} reps x {} frames on {} targets)", scene.name, options.reps, options.frames, targets.len());
         let program = compile(scene, &scratch.0)?;
-        let mut rep_medians: Vec<(Target, Vec<f64>)> = TARGETS.iter().map(|&t| (t, Vec::new())).collect();
+        let mut rep_medians: Vec<(Target, Vec<f64>)> = targets.iter().map(|&t| (t, Vec::new())).collect();
         for rep in 0..options.reps {
             for (target, medians) in rep_medians.iter_mut() {
-                let run = Run { program: &program, target: *target, frames: options.frames, lib_dir: &lib_dir, null_gl: &null_gl };
+                let run = Run { program: &program, target: *target, frames: options.frames, libraries: &libraries };
                 let times = run.frame_times(&scratch.0.join(format!("{}-{}-{rep}", scene.name, target.name())))?;
                 medians.push(median(&times[1..]));
             }
@@ -249,20 +278,35 @@ fn build_null_gl(dir: &Path) -> Result<PathBuf, String> {
     Ok(library)
 }
 
+/// The libraries the targets load.
+struct Libraries {
+    /// This build's alias directory.
+    glint: String,
+    /// The `--against` build's alias directory.
+    against: Option<String>,
+    null_gl: PathBuf,
+}
+
+/// The alias directory for another build of libglint.so.
+fn alias_dir(library: &Path) -> Result<String, String> {
+    libdir::ensure_alias_dir(library)
+        .map(|dir| dir.display().to_string())
+        .map_err(|e| format!("cannot create {} next to {}: {e}", libdir::ALIAS_DIR, library.display()))
+}
+
 /// One run of a scene program.
 struct Run<'a> {
     program: &'a Path,
     target: Target,
     frames: u32,
-    lib_dir: &'a str,
-    null_gl: &'a Path,
+    libraries: &'a Libraries,
 }
 
 impl Run<'_> {
     /// The program's environment, as `glint run` would set it for this target.
     fn environment(&self) -> Vec<(&'static str, std::ffi::OsString)> {
         let (backend, driver) = match self.target {
-            Target::Glint | Target::NullGl => ("glint", None),
+            Target::Glint | Target::NullGl | Target::Against => ("glint", None),
             Target::Llvmpipe => ("osmesa", Some("llvmpipe")),
             Target::Softpipe => ("osmesa", Some("softpipe")),
         };
@@ -272,9 +316,13 @@ impl Run<'_> {
             driver: driver.map(str::to_string),
             ..run::RunOptions::default()
         };
-        let mut env = run::environment(&options, self.lib_dir);
+        let lib_dir = match (self.target, &self.libraries.against) {
+            (Target::Against, Some(dir)) => dir,
+            _ => &self.libraries.glint,
+        };
+        let mut env = run::environment(&options, lib_dir);
         if self.target == Target::NullGl {
-            env.push(("LD_PRELOAD", self.null_gl.as_os_str().to_owned()));
+            env.push(("LD_PRELOAD", self.libraries.null_gl.as_os_str().to_owned()));
         }
         env
     }
@@ -328,25 +376,35 @@ pub fn table(options: &BenchOptions, results: &[SceneResult]) -> String {
         "glint bench: median ms/frame over {} rep(s) of {} frames (first frame of each run dropped), targets interleaved\n\n",
         options.reps, options.frames
     );
-    let _ = writeln!(
+    let against = options.against.is_some();
+    let _ = write!(
         out,
         "{:<8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10} {:>8} {:>10}",
         "scene", "triangles", "glint", "llvmpipe", "softpipe", "null-gl", "glint/llvm", "glint/soft", "floor%", "=softpipe"
     );
+    out.push_str(if against { "   against glint/against\n" } else { "\n" });
     for r in results {
         let [g, l, s, n] = TARGETS.map(|t| r.median(t));
         let same = r.identical_to_softpipe_pct.map_or("-".to_string(), |p| format!("{p:.2}%"));
-        let _ = writeln!(
+        let _ = write!(
             out,
             "{:<8} {:>9} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>10.2} {:>10.3} {:>7.1}% {:>10}",
             r.scene.name, r.scene.triangles, g, l, s, n, g / l, g / s, 100.0 * n / g, same
         );
+        if against {
+            let a = r.median(Target::Against);
+            let _ = write!(out, " {a:>9.2} {:>13.3}", g / a);
+        }
+        out.push('\n');
     }
     out.push_str(
         "\nglint/llvm, glint/soft: glint's time over the other's (below 1 = glint is faster).\n\
          floor%: the null GL's time (the program's own work, GL calls doing nothing) as a share of glint's.\n\
          =softpipe: pixels of glint's last frame identical to softpipe's (phong: OSMesa has no GL_PHONG_WIN and draws Gouraud).\n",
     );
+    if let Some(library) = &options.against {
+        let _ = writeln!(out, "against: {}; glint/against below 1 = this build is faster.", library.display());
+    }
     out
 }
 
@@ -362,8 +420,9 @@ pub fn json(options: &BenchOptions, results: &[SceneResult]) -> String {
             .collect();
         let same = r.identical_to_softpipe_pct.map_or("null".to_string(), |p| format!("{p:.4}"));
         let (g, l, s) = (r.median(Target::Glint), r.median(Target::Llvmpipe), r.median(Target::Softpipe));
+        let against = if options.against.is_some() { format!(", \"glint_over_against\": {:.4}", g / r.median(Target::Against)) } else { String::new() };
         scenes.push(format!(
-            "    {{\"name\": \"{}\", \"triangles\": {}, {}, \"glint_over_llvmpipe\": {:.4}, \"glint_over_softpipe\": {:.4}, \"floor_share\": {:.4}, \"identical_to_softpipe_pct\": {same}}}",
+            "    {{\"name\": \"{}\", \"triangles\": {}, {}, \"glint_over_llvmpipe\": {:.4}, \"glint_over_softpipe\": {:.4}, \"floor_share\": {:.4}, \"identical_to_softpipe_pct\": {same}{against}}}",
             r.scene.name,
             r.scene.triangles,
             targets.join(", "),
@@ -389,6 +448,7 @@ mod tests {
         assert_eq!((options.reps, options.frames), (1, 4));
         let names: Vec<&str> = selected(&options).iter().map(|s| s.name).collect();
         assert_eq!(names, ["spheres", "flat", "lights8", "phong"]);
+        assert_eq!(targets(&options), TARGETS);
     }
 
     #[test]
@@ -399,6 +459,9 @@ mod tests {
         assert!(parse(&args(&["--scene", "teapots"])).is_err());
         assert!(parse(&args(&["--reps", "0"])).is_err());
         assert!(parse(&args(&["--frames"])).is_err());
+        assert!(parse(&args(&["--against", "/nonexistent/libglint.so"])).is_err());
+        let against = parse(&args(&["--against", "Cargo.toml"])).unwrap();
+        assert_eq!(targets(&against).last(), Some(&Target::Against));
     }
 
     #[test]

@@ -133,13 +133,14 @@ pub const COMMANDS: &[Help] = &[
     Help {
         name: "bench",
         summary: "time lecture-style scenes on glint, OSMesa llvmpipe and softpipe, side by side",
-        usage: &["glint bench [--scene NAME]... [--reps N] [--frames N] [--json] [--quick]"],
+        usage: &["glint bench [--scene NAME]... [--reps N] [--frames N] [--json] [--quick] [--against LIB]"],
         options: options![
             "--scene NAME" => "one scene, repeatable: spheres fine flat lights8 fill phong (default: all)",
             "--reps N" => "repetitions of each run, interleaved across targets (default: 5)",
             "--frames N" => "frames per run; the first is dropped (default: 10)",
             "--json" => "print the results as JSON",
             "--quick" => "the small scenes, 1 repetition of 4 frames (a smoke run)",
+            "--against LIB" => "also time another build's libglint.so (an earlier commit's), taking turns with the rest",
         ],
         notes: &["Times are medians, in ms per frame; the ratios compare glint with each peer in the same run."],
         example: &["glint bench --scene spheres --reps 3"],
