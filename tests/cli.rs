@@ -121,6 +121,47 @@ fn frame_files_glint_cannot_write_are_refused_before_the_program_runs() {
     }
 }
 
+/// A GLUT program that draws `body` in its display callback, swaps, and then ends as `ending` says.
+fn frame_program(dir: &Path, name: &str, body: &str, ending: &str) -> PathBuf {
+    let source = dir.join(format!("{name}.c"));
+    let text = format!(
+        "#include <GL/glut.h>\n#include <stdio.h>\n#include <stdlib.h>\n\
+         static void display(void) {{ glClear(GL_COLOR_BUFFER_BIT); {body} glutSwapBuffers(); {ending} }}\n\
+         int main(int argc, char **argv) {{ glutInit(&argc, argv); glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB);\n\
+         glutCreateWindow(\"{name}\"); glutDisplayFunc(display); printf(\"unflushed output\"); glutMainLoop(); return 0; }}\n"
+    );
+    std::fs::write(&source, text).unwrap();
+    let program = dir.join(name);
+    succeed(Command::new(glint()).arg("cc").arg(&source).arg("-o").arg(&program).args(["-lglut", "-lGL"]));
+    program
+}
+
+#[test]
+fn a_frame_that_cannot_be_written_ends_the_run_with_74_and_keeps_the_programs_output() {
+    let dir = scratch("cli-unwritable");
+    let triangle = "glBegin(GL_TRIANGLES); glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(0, 1); glEnd();";
+    for (name, ending) in [("loop_ends", ""), ("exits_itself", "exit(3);")] {
+        let program = frame_program(&dir, name, triangle, ending);
+        let out = output(Command::new(&program).env("GLINT_HEADLESS", "1").env("GLINT_OUT", "/nonexistent/dir/frame.png"));
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(74), "{name}: {stderr}");
+        assert!(stderr.contains("no frame written for window 1") && stderr.contains("exit status 74"), "{name}: {stderr}");
+        assert_eq!(stdout(&out), "unflushed output", "{name}");
+    }
+}
+
+#[test]
+fn a_frame_of_one_colour_gets_a_note_and_a_drawn_one_none() {
+    let dir = scratch("cli-nothing-drawn");
+    let blank = frame_program(&dir, "blank", "", "");
+    let out = succeed(Command::new(&blank).env("GLINT_HEADLESS", "1").env("GLINT_OUT", dir.join("blank.png")));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("window 1's frame 1 is one colour throughout (0, 0, 0)"), "{stderr}");
+    let drawn = frame_program(&dir, "drawn", "glRectf(-0.5, -0.5, 0.5, 0.5);", "");
+    let out = succeed(Command::new(&drawn).env("GLINT_HEADLESS", "1").env("GLINT_OUT", dir.join("drawn.png")));
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("one colour"));
+}
+
 #[test]
 fn help_pages_go_to_stdout_and_a_programs_own_help_flag_to_the_program() {
     let overview = succeed(Command::new(glint()).arg("--help"));

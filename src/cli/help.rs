@@ -69,7 +69,7 @@ pub const COMMANDS: &[Help] = &[
             "--window" => "show the program's windows on the display (DISPLAY or WAYLAND_DISPLAY) and give it the window system's input, as when it is run directly; it runs until its window closes",
         ],
         notes: &[
-            "Exit status: the program's own; 128+N when signal N ended it (glint names the signal).",
+            "Exit status: the program's own; 74 when the frame could not be written; 128+N when signal N ended it (glint names the signal).",
             "Environment instead of options: GLINT_OUT, GLINT_FRAMES, GLINT_BACKEND, GLINT_INPUT, GLINT_KEYS, GLINT_EVERY; GLINT_HEADLESS=1 keeps a program started directly headless.",
             "A program started directly (./prog) where a display exists opens real windows; without --window, glint run is headless.",
             "Frames: every glutSwapBuffers is a frame (a single-buffered window's display, too); windows redrawn together make one. A second top-level window is written to NAME-ID.png (ID: its glutCreateWindow number; %w in --out places it); subwindows are drawn over their parent.",

@@ -58,11 +58,17 @@ pub struct Capture {
     /// The frame numbers already written (the last frame is not written twice).
     pub last_written: Option<u32>,
     pub written: bool,
+    /// A frame could not be written: the process then ends with FRAME_NOT_WRITTEN.
+    pub write_failed: bool,
 }
+
+/// The exit status of a run whose frame could not be written (sysexits' EX_IOERR), whatever
+/// status the program itself ended with, so that a script never mistakes it for a good run.
+pub const FRAME_NOT_WRITTEN: i32 = 74;
 
 impl Capture {
     pub const fn new() -> Self {
-        Capture { frames_wanted: 1, frames_asked: false, frames_done: 0, presenting: Vec::new(), every: None, last_written: None, written: false }
+        Capture { frames_wanted: 1, frames_asked: false, frames_done: 0, presenting: Vec::new(), every: None, last_written: None, written: false, write_failed: false }
     }
 }
 
@@ -149,6 +155,19 @@ fn numbered_name(name: &str, window: i32, frame: u32) -> String {
 pub fn write_image(mut image: RgbaImage, path: &std::path::Path) -> Result<(), String> {
     make_opaque(&mut image);
     image.save(path)
+}
+
+/// The one colour of a picture every pixel of which is the same (a program that drew nothing).
+pub fn single_colour(image: &RgbaImage) -> Option<[u8; 3]> {
+    let rgb = |x, y| {
+        let [r, g, b, _] = image.pixel(x, y);
+        [r, g, b]
+    };
+    if image.width() == 0 || image.height() == 0 {
+        return None;
+    }
+    let first = rgb(0, 0);
+    (0..image.height()).all(|y| (0..image.width()).all(|x| rgb(x, y) == first)).then_some(first)
 }
 
 fn make_opaque(image: &mut RgbaImage) {

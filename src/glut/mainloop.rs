@@ -488,10 +488,16 @@ fn write_window(id: i32, frame: u32, program: &str) {
         // The window on the screen was the output; a file only when one is named.
         return;
     }
+    if let Some([r, g, b]) = picture.as_ref().ok().and_then(capture::single_colour) {
+        eprintln!("glint: window {id}'s frame {frame} is one colour throughout ({r}, {g}, {b}): nothing was drawn on it, or all of it fell outside the view");
+    }
     match picture.and_then(|p| capture::write_image(p, &path)) {
         Ok(()) if defaulted => eprintln!("glint: wrote the frame to {}", path.display()),
         Ok(()) => {}
-        Err(e) => eprintln!("glint: no frame written for window {id}: {e}"),
+        Err(e) => {
+            eprintln!("glint: no frame written for window {id}: {e}; exit status {}", capture::FRAME_NOT_WRITTEN);
+            glut().capture.write_failed = true;
+        }
     }
 }
 
@@ -543,12 +549,22 @@ pub fn write_output_once() {
 /// (which flush its stdio) as exit() does.
 pub fn finish_and_exit(status: i32) -> ! {
     write_output_once();
+    let status = if glut().capture.write_failed { capture::FRAME_NOT_WRITTEN } else { status };
     // SAFETY: exit() as the program itself would call it.
     unsafe { libc::exit(status) }
 }
 
 /// Registered with atexit at glutInit: when the program ends on its own (exit() in a callback,
-/// returning from main), its frame is still written.
+/// returning from main), its frame is still written; if it cannot be, the process ends with
+/// FRAME_NOT_WRITTEN instead of the program's status.
 pub extern "C" fn write_output_at_exit() {
     let _ = std::panic::catch_unwind(write_output_once);
+    if glut().capture.write_failed {
+        // SAFETY: flushing every stdio stream, as exit() would after this handler, then ending
+        // the process with the status that tells the frame is missing.
+        unsafe {
+            libc::fflush(std::ptr::null_mut());
+            libc::_exit(capture::FRAME_NOT_WRITTEN)
+        }
+    }
 }
