@@ -87,6 +87,22 @@ impl Trace {
         Trace { lines, seen: Vec::new() }
     }
 
+    /// Waits for the next lines, which must be `expected` in some order: events that come
+    /// together are all delivered before the redisplay they ask for, as freeglut does, so a
+    /// key's release may come before or after the frame its press asked for.
+    fn expect_in_any_order(&mut self, expected: &[&str]) {
+        let start = self.seen.len();
+        for want in expected {
+            let got = self.lines.recv_timeout(PATIENCE).unwrap_or_else(|_| panic!("waited for {want:?}; the program printed:\n{}", self.seen.join("\n")));
+            self.seen.push(got);
+        }
+        let mut got: Vec<&str> = self.seen[start..].iter().map(String::as_str).collect();
+        let mut want = expected.to_vec();
+        got.sort_unstable();
+        want.sort_unstable();
+        assert_eq!(got, want, "the program printed:\n{}", self.seen.join("\n"));
+    }
+
     /// Waits for the next lines, which must be `expected`.
     fn expect(&mut self, expected: &[&str]) {
         for want in expected {
@@ -192,7 +208,8 @@ fn a_program_run_directly_gets_a_window_that_answers_keys_mouse_menus_and_resize
     xdotool(&display, &["windowfocus", "--sync", &window]);
     xdotool(&display, &["mousemove", "--window", &window, "--sync", "50", "40"]);
     xdotool(&display, &["key", "g"]);
-    trace.expect(&["key 103 50 40 modifiers 0", "drew green", "key-up 103 50 40"]);
+    trace.expect(&["key 103 50 40 modifiers 0"]);
+    trace.expect_in_any_order(&["drew green", "key-up 103 50 40"]);
     snapshot_when(&display, &window, "green after the key g", |s| s.at(100, 75) == GREEN);
     xdotool(&display, &["key", "Left", "ctrl+a"]);
     trace.expect(&["special 100 50 40", "special 114 50 40", "key 1 50 40 modifiers 2", "key-up 1 50 40"]);
