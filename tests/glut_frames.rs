@@ -90,6 +90,23 @@ fn a_double_buffered_window_never_swapped_shows_black_and_says_so() {
 }
 
 #[test]
+fn a_single_buffered_window_shows_what_it_flushed() {
+    let dir = scratch("glut-frames-single");
+    let program = build(&dir);
+    let frame = |mode: &str| {
+        let out = dir.join(format!("{mode}.png"));
+        let run = succeed(Command::new(glint()).arg("run").arg("--out").arg(&out).arg("--").arg(&program).arg(mode));
+        (load(&out), String::from_utf8_lossy(&run.stderr).into_owned())
+    };
+    let (flushed, stderr) = frame("single");
+    assert_eq!(pixels_of(&flushed, [255, 0, 0, 255]).len(), 64 * 48, "the square drawn after the last glFlush is not shown: {stderr}");
+    assert!(!stderr.contains("without glFlush"), "{stderr}");
+    let (unflushed, stderr) = frame("unflushed");
+    assert!(stderr.contains("without glFlush or glFinish"), "{stderr}");
+    assert_eq!(pixels_of(&unflushed, [0, 0, 0, 255]).len(), 64 * 48, "a display shows nothing of it");
+}
+
+#[test]
 fn a_second_top_level_window_is_written_to_its_own_file() {
     let dir = scratch("glut-frames-two");
     let program = build(&dir);

@@ -5,6 +5,8 @@
 use super::capture::Frame;
 use crate::abi::dispatch::{self, ContextHandle};
 use crate::reference::BackendKind;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::Arc;
 
 /// A GL that GLUT creates window contexts with (RGBA8, 24-bit depth, 8-bit stencil, 16-bit
 /// accumulation buffer). GLUT draws and reads frames back through [`super::gl_api::gl`], the
@@ -37,6 +39,16 @@ pub trait WindowContext: Send {
     fn presented_frame(&mut self) -> Option<Frame> {
         None
     }
+    /// For a single-buffered window: from now on, the context presents its frame at each
+    /// glFlush and glFinish, as a display shows a front buffer. False when the GL cannot say
+    /// (a reference GL's calls never reach glint), and GLUT presents at the end of display.
+    fn present_at_flush(&mut self) -> bool {
+        false
+    }
+    /// How many times the program flushed since [`WindowContext::present_at_flush`].
+    fn flushes(&self) -> u32 {
+        0
+    }
 }
 
 /// The backend GLINT_BACKEND asks for.
@@ -52,7 +64,8 @@ pub struct GlintBackend;
 
 impl Backend for GlintBackend {
     fn create_context(&mut self, width: u32, height: u32) -> Result<Box<dyn WindowContext>, String> {
-        let mut window = GlintWindow(ContextHandle::new(crate::context::Context::new(width as usize, height as usize)));
+        let handle = ContextHandle::new(crate::context::Context::new(width as usize, height as usize));
+        let mut window = GlintWindow { handle, flushes: Arc::new(AtomicU32::new(0)) };
         window.make_current()?;
         Ok(Box::new(window))
     }
@@ -69,11 +82,30 @@ impl Backend for GlintBackend {
 }
 
 /// A glint context of a window.
-struct GlintWindow(ContextHandle);
+struct GlintWindow {
+    handle: ContextHandle,
+    /// glFlush and glFinish calls seen by its [`FrontBuffer`], if it has one.
+    flushes: Arc<AtomicU32>,
+}
+
+/// A single-buffered window's front buffer: what a display shows is what the program flushed.
+struct FrontBuffer(Arc<AtomicU32>);
+
+impl dispatch::Surface for FrontBuffer {
+    fn flush(&mut self, context: &mut crate::context::Context) {
+        // A flush glint cannot present (inside glBegin, with a pixel transfer set) still draws
+        // everything queued, as glFlush must.
+        if context.present() {
+            self.0.fetch_add(1, Ordering::Relaxed);
+        } else {
+            context.finish();
+        }
+    }
+}
 
 impl WindowContext for GlintWindow {
     fn make_current(&mut self) -> Result<(), String> {
-        dispatch::bind(Some(&self.0)).map_err(|e| e.to_string())
+        dispatch::bind(Some(&self.handle)).map_err(|e| e.to_string())
     }
 
     fn resize(&mut self, width: u32, height: u32) -> Result<(), String> {
@@ -83,14 +115,23 @@ impl WindowContext for GlintWindow {
     }
 
     fn present(&mut self, width: usize, height: usize) -> bool {
-        self.0.is_current() && dispatch::with_context(|c| c.framebuffer_size() == (width, height) && c.present())
+        self.handle.is_current() && dispatch::with_context(|c| c.framebuffer_size() == (width, height) && c.present())
     }
 
     fn presented_frame(&mut self) -> Option<Frame> {
-        if !self.0.is_current() {
+        if !self.handle.is_current() {
             return None;
         }
         let (width, height, rgba) = dispatch::with_context(|c| c.presented_frame())?;
         Frame::from_rgba(width, height, rgba).ok()
+    }
+
+    fn present_at_flush(&mut self) -> bool {
+        let flushes = self.flushes.clone();
+        self.make_current().is_ok() && dispatch::with_current_surface(|_, surface| *surface = Some(Box::new(FrontBuffer(flushes)))).is_some()
+    }
+
+    fn flushes(&self) -> u32 {
+        self.flushes.load(Ordering::Relaxed)
     }
 }

@@ -258,20 +258,35 @@ fn run_idle() -> bool {
 }
 
 /// Window `id`'s display callback with it current; a single-buffered window is presented
-/// after it.
+/// after it, with what it flushed where the context can tell.
 fn display(id: i32) {
     let started = std::time::Instant::now();
     let Some((display, double)) = glut().window_ref(id).map(|w| (w.callbacks.display, w.double_buffered)) else { return };
+    let flushes_before = flushes(id);
     make_window_current(id);
     if let Some(f) = display {
         // SAFETY: the program's own callback.
         unsafe { f() };
     }
-    if !double && glut().window_ref(id).is_some() {
-        make_window_current(id);
-        present();
+    let single = glut().window_ref(id).filter(|_| !double).map(|w| (w.presents_at_flush, w.flushes_presented));
+    match single {
+        None => {}
+        Some((false, _)) => {
+            make_window_current(id);
+            present();
+        }
+        Some((true, taken)) => match flushes(id) {
+            now if now == flushes_before => report_once("the display callback of a single-buffered window ended without glFlush or glFinish: a display may show none of what it drew; glint shows what was flushed last"),
+            now if now != taken => present_flushed(id),
+            _ => {}
+        },
     }
     record_frame_time(started.elapsed());
+}
+
+/// How many times window `id`'s context was flushed (glFlush, glFinish), where it counts them.
+fn flushes(id: i32) -> u32 {
+    glut().window_ref(id).and_then(|w| w.context.as_ref()).map_or(0, |c| c.flushes())
 }
 
 /// The end of an iteration: the clock moves on by a frame when it drew, presented or idled,
@@ -344,8 +359,10 @@ fn complete_frame() {
     show_frames();
     if done {
         // The last frame's time includes drawing what glint still has queued, so that a run's
-        // frame times add up to all of its drawing.
-        if let Ok(gl) = super::gl_api::gl() {
+        // frame times add up to all of its drawing. Not on a window that presents at flushes:
+        // this glFinish would show what the program did not flush.
+        let at_flush = glut().current().is_some_and(|w| w.presents_at_flush);
+        if let Some(gl) = super::gl_api::gl().ok().filter(|_| !at_flush) {
             // SAFETY: a GL call; without a current context it does nothing.
             unsafe { (gl.finish)() };
         }
@@ -376,13 +393,21 @@ fn record_frame_time(elapsed: std::time::Duration) {
 /// glutSwapBuffers (and the end of a single-buffered window's display): the current window
 /// shows what it drew. A window presenting again within the frame under way completes that
 /// frame first (the clock moving on), so that every swap of a looping display is a frame.
+/// On a single-buffered window that presents at flushes it is a glFlush, as freeglut's.
 pub fn present() {
-    let id = glut().current_window;
-    let again = glut().capture.presenting.contains(&id);
-    if again {
-        glut().clock_ms += FRAME_STEP_MS;
-        complete_frame();
+    let (id, at_flush) = {
+        let g = glut();
+        (g.current_window, g.window_ref(g.current_window).is_some_and(|w| w.presents_at_flush))
+    };
+    if at_flush {
+        if let Ok(gl) = super::gl_api::gl() {
+            // SAFETY: a GL call with the window's context current (glFinish flushes as glFlush).
+            unsafe { (gl.finish)() };
+        }
+        present_flushed(id);
+        return;
     }
+    complete_frame_under_way(id);
     let mut g = glut();
     let Some(window) = g.window(id) else { return };
     let (w, h) = (window.size.0.max(0) as usize, window.size.1.max(0) as usize);
@@ -406,6 +431,27 @@ pub fn present() {
     g.capture.presenting.push(id);
 }
 
+/// Window `id` presents what its context presented at the program's last flush.
+fn present_flushed(id: i32) {
+    let flushes = flushes(id);
+    complete_frame_under_way(id);
+    let mut g = glut();
+    let Some(window) = g.window(id) else { return };
+    window.presented = Presented::ByBackend;
+    window.flushes_presented = flushes;
+    g.capture.presenting.push(id);
+}
+
+/// When window `id` already presented within the frame under way, that frame is complete and
+/// the clock moves on.
+fn complete_frame_under_way(id: i32) {
+    let again = glut().capture.presenting.contains(&id);
+    if again {
+        glut().clock_ms += FRAME_STEP_MS;
+        complete_frame();
+    }
+}
+
 /// What window `id` shows now, top row first, without its subwindows: its last presented
 /// frame; black for a double-buffered window never swapped (what a display shows of it); what
 /// it holds for a single-buffered one.
@@ -413,7 +459,13 @@ fn window_picture(g: &mut Glut, id: i32) -> Result<RgbaImage, String> {
     let current = g.current_window;
     let window = g.window(id).ok_or_else(|| format!("there is no window {id}"))?;
     let (w, h) = (window.size.0.max(1) as u32, window.size.1.max(1) as u32);
-    if matches!(window.presented, Presented::Nothing) && window.double_buffered {
+    if window.presents_at_flush {
+        // What it shows is what it flushed last, whether GLUT took it at a display's end or
+        // not (a program that draws and exits); never flushed, it shows nothing.
+        let flushed = window.context.as_ref().is_some_and(|c| c.flushes() > 0);
+        window.presented = if flushed { Presented::ByBackend } else { Presented::Nothing };
+    }
+    if matches!(window.presented, Presented::Nothing) && (window.double_buffered || window.presents_at_flush) {
         return Ok(RgbaImage::new(w, h));
     }
     if let Presented::ReadBack(frame) = &window.presented {

@@ -87,6 +87,11 @@ pub struct Window {
     pub mapped: bool,
     /// GLUT_DOUBLE was in the display mode when the window was created.
     pub double_buffered: bool,
+    /// A single-buffered window whose context presents at each glFlush and glFinish (glint's):
+    /// what it shows is what the program flushed.
+    pub presents_at_flush: bool,
+    /// The context's flush count when GLUT last took a flushed frame of it.
+    pub flushes_presented: u32,
     /// What the window shows: its last presented frame, read back (a reference GL's) or held
     /// by glint's context.
     pub presented: capture::Presented,
@@ -112,6 +117,8 @@ impl Window {
             shown: true,
             mapped: false,
             double_buffered: false,
+            presents_at_flush: false,
+            flushes_presented: 0,
             presented: capture::Presented::Nothing,
         }
     }

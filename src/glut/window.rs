@@ -79,6 +79,9 @@ fn create(title: String, parent: Option<i32>, position: (i32, i32), size: (i32, 
     let mut window = Window::new(id, parent, context, position, size);
     window.title = title;
     window.double_buffered = g.display_mode & super::names::GLUT_DOUBLE != 0;
+    if !window.double_buffered {
+        window.presents_at_flush = window.context.as_mut().is_some_and(|c| c.present_at_flush());
+    }
     g.windows.push(window);
     g.current_window = id;
     if parent.is_none() && super::display::windowed() {

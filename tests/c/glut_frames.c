@@ -5,7 +5,9 @@
  *   loop    one display callback that swaps in a loop until 200 ms of GLUT_ELAPSED_TIME have
  *           passed, the grey level going up 10 each swap, then exits.
  *   never   double buffered, draws red but never swaps.
- *   two     two top-level windows, red 40x30 and blue 20x10. */
+ *   two     two top-level windows, red 40x30 and blue 20x10.
+ *   single  single buffered: clears red, glFlush, then draws a blue square it never flushes.
+ *   unflushed  single buffered: clears red and never flushes. */
 #include <GL/glut.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,6 +74,15 @@ static void never_display(void)
     glClear(GL_COLOR_BUFFER_BIT);
 }
 
+static void single_display(void)
+{
+    glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFlush();
+    glColor3f(0.0f, 0.0f, 1.0f);
+    glRectf(-0.5f, -0.5f, 0.5f, 0.5f);
+}
+
 static void red_display(void)
 {
     glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
@@ -91,7 +102,7 @@ int main(int argc, char **argv)
     const char *mode;
     glutInit(&argc, argv);
     mode = argc > 1 ? argv[1] : "marker";
-    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGBA);
+    glutInitDisplayMode(strncmp(mode, "single", 6) && strcmp(mode, "unflushed") ? GLUT_DOUBLE | GLUT_RGBA : GLUT_SINGLE | GLUT_RGBA);
     if (!strcmp(mode, "two")) {
         glutInitWindowSize(40, 30);
         glutCreateWindow("red");
@@ -106,8 +117,10 @@ int main(int argc, char **argv)
     glutCreateWindow(mode);
     if (!strcmp(mode, "loop")) {
         glutDisplayFunc(loop_display);
-    } else if (!strcmp(mode, "never")) {
+    } else if (!strcmp(mode, "never") || !strcmp(mode, "unflushed")) {
         glutDisplayFunc(never_display);
+    } else if (!strcmp(mode, "single")) {
+        glutDisplayFunc(single_display);
     } else {
         glutDisplayFunc(marker_display);
         glutReshapeFunc(pixel_ortho);
