@@ -255,7 +255,8 @@ fn a_display_that_cannot_be_opened_leaves_the_run_headless_with_one_line() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert_eq!(String::from_utf8_lossy(&out.stdout), "reshape 200 150\ndrew red\n", "the headless run of one frame");
-    let lines: Vec<&str> = stderr.lines().collect();
+    // One line about the display (the frame, red throughout, gets a note of its own).
+    let lines: Vec<&str> = stderr.lines().filter(|l| l.contains("window on the display") || l.contains("window system")).collect();
     assert!(lines.len() == 1 && lines[0].contains("cannot open a window") && lines[0].ends_with("running headless"), "{stderr}");
     assert!(dir.join("frame.png").exists(), "the headless frame is written");
 }
