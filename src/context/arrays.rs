@@ -5,17 +5,35 @@
 //! two paths draw identical pixels. As in Mesa, glDrawArrays and glDrawElements leave the current
 //! colour, normal and texture coordinates alone (GL calls them indeterminate afterwards), while
 //! glArrayElement behaves like the glColor/glNormal/glTexCoord/glVertex calls it stands for.
+//!
+//! An array set while a buffer object is bound to GL_ARRAY_BUFFER reads that buffer, its
+//! pointer an offset into it (GL 1.5); so do glDrawElements' indices with one bound to
+//! GL_ELEMENT_ARRAY_BUFFER. Each draw finds where its arrays' data starts once ([`DrawSources`]),
+//! and refuses to read past the end of a buffer.
 
 use super::command::Command;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::convert::{byte_to_float, int_to_float, short_to_float, ubyte_to_float, uint_to_float, ushort_to_float};
-use crate::gl::types::GLenum;
+use crate::gl::types::{GLenum, GLuint};
 use crate::context::get::Values;
 use crate::vertex::assemble::Mode;
 use crate::vertex::ObjectVertex;
 use glam::Vec4;
 use std::ffi::c_void;
+
+/// Where an array's data lives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArraySource {
+    /// Client memory: the pointer is an address.
+    Client,
+    /// A buffer object (bound to GL_ARRAY_BUFFER when the pointer was set): the pointer is an
+    /// offset into it.
+    Buffer(GLuint),
+    /// A buffer since deleted. GL unbinds it, which would leave the offset to be read as an
+    /// address; glint ignores the array instead.
+    DeletedBuffer,
+}
 
 /// What one gl*Pointer call recorded.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -25,11 +43,29 @@ pub struct ArrayPointer {
     /// The stride the program gave (0: tightly packed).
     pub stride: i32,
     pub pointer: usize,
+    pub source: ArraySource,
 }
 
 impl ArrayPointer {
     const fn new(size: i32, ty: GLenum) -> ArrayPointer {
-        ArrayPointer { size, ty, stride: 0, pointer: 0 }
+        ArrayPointer { size, ty, stride: 0, pointer: 0, source: ArraySource::Client }
+    }
+
+    /// The buffer name glGet answers for the array (0: none).
+    fn buffer_binding(&self) -> GLuint {
+        match self.source {
+            ArraySource::Buffer(name) => name,
+            _ => 0,
+        }
+    }
+
+    /// How many elements a data store of `len` bytes holds from the array's offset.
+    fn elements_in(&self, len: usize) -> usize {
+        let element = self.size.clamp(0, 4) as usize * type_size(self.ty);
+        match len.checked_sub(self.pointer).and_then(|room| room.checked_sub(element)) {
+            Some(after_first) => after_first / self.step().max(1) + 1,
+            None => 0,
+        }
     }
 
     /// The distance between consecutive elements in bytes.
@@ -106,6 +142,10 @@ unsafe fn read_component(base: *const u8, k: usize, ty: GLenum, convert: Convers
     }
 }
 
+/// GL_MAX_ELEMENTS_VERTICES and GL_MAX_ELEMENTS_INDICES: only a hint of what draws fastest
+/// with glDrawRangeElements; glint answers Mesa's figure, as programs size their batches by it.
+const MAX_ELEMENTS: i32 = 3000;
+
 /// The size in bytes of one component of a GL type (validated on entry).
 pub fn type_size(ty: GLenum) -> usize {
     match ty {
@@ -129,6 +169,10 @@ pub struct VertexArrays {
     /// the promise that they stay unchanged needs nothing of it; the range only answers glGet.
     /// It is client vertex-array state, saved and restored with the arrays, as Mesa does.
     pub locked: LockedRange,
+    /// The buffers bound to GL_ARRAY_BUFFER and GL_ELEMENT_ARRAY_BUFFER (0: none), which
+    /// glPushClientAttrib saves with the arrays, as GL 1.5 says.
+    pub array_buffer: GLuint,
+    pub element_buffer: GLuint,
 }
 
 /// GL_EXT_compiled_vertex_array's locked elements: `first` and `count` as glLockArraysEXT
@@ -149,8 +193,66 @@ impl Default for VertexArrays {
             texcoord: ArrayPointer::new(4, GL_FLOAT),
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             locked: LockedRange::default(),
+            array_buffer: 0,
+            element_buffer: 0,
         }
     }
+}
+
+impl VertexArrays {
+    fn all_mut(&mut self) -> [&mut ArrayPointer; 6] {
+        [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index, &mut self.texcoord, &mut self.edge_flag]
+    }
+
+    /// Unbinds the deleted buffer `name` from the targets and the arrays.
+    pub fn forget_buffer(&mut self, name: GLuint) {
+        for binding in [&mut self.array_buffer, &mut self.element_buffer] {
+            if *binding == name {
+                *binding = 0;
+            }
+        }
+        for array in self.all_mut() {
+            if array.source == ArraySource::Buffer(name) {
+                array.source = ArraySource::DeletedBuffer;
+            }
+        }
+    }
+}
+
+/// An enabled array of one draw, its pointer made an address, with how many elements it has
+/// (as many as asked for in client memory, which GL cannot know).
+#[derive(Clone, Copy)]
+struct Source {
+    array: ArrayPointer,
+    elements: usize,
+}
+
+/// The arrays one draw reads (None: disabled, or with nothing to read).
+#[derive(Clone, Copy)]
+pub struct DrawSources {
+    vertex: Option<Source>,
+    normal: Option<Source>,
+    color: Option<Source>,
+    texcoord: Option<Source>,
+    edge_flag: Option<Source>,
+}
+
+impl DrawSources {
+    /// How many elements every enabled array has.
+    fn elements(&self) -> usize {
+        [self.vertex, self.normal, self.color, self.texcoord, self.edge_flag].iter().flatten().map(|s| s.elements).min().unwrap_or(usize::MAX)
+    }
+
+    /// Whether every enabled array has element `index`; says once when one has not.
+    fn has(&self, index: usize) -> bool {
+        index < self.elements() || overrun()
+    }
+}
+
+/// Says once that a draw was refused for reading past the end of a buffer: false.
+fn overrun() -> bool {
+    crate::gl::report_once("a draw reads past the end of a buffer object: it is not drawn");
+    false
 }
 
 /// Which array a gl*Pointer call sets.
@@ -228,6 +330,10 @@ impl Context {
         if stride < 0 {
             return self.record_error(GL_INVALID_VALUE);
         }
+        let source = match self.arrays.array_buffer {
+            0 => ArraySource::Client,
+            name => ArraySource::Buffer(name),
+        };
         let slot = match kind {
             ArrayKind::Vertex => &mut self.arrays.vertex,
             ArrayKind::Normal => &mut self.arrays.normal,
@@ -236,7 +342,7 @@ impl Context {
             ArrayKind::TexCoord => &mut self.arrays.texcoord,
             ArrayKind::EdgeFlag => &mut self.arrays.edge_flag,
         };
-        *slot = ArrayPointer { size, ty, stride, pointer: pointer as usize };
+        *slot = ArrayPointer { size, ty, stride, pointer: pointer as usize, source };
     }
 
     /// glLockArraysEXT. The errors are those Mesa's softpipe gives (the extension's text lists
@@ -302,62 +408,61 @@ impl Context {
         self.array_pointer(ArrayKind::Vertex, layout.vertices, GL_FLOAT, stride, at(texcoord_bytes + color_bytes + normal_bytes));
     }
 
-    /// Whether `array` is read when drawing: enabled, and pointing somewhere. GL 1.x has no
-    /// buffer objects, so a NULL pointer can only be a mistake; GL leaves the draw undefined (Mesa
-    /// crashes), glint ignores the array and says so once.
-    fn array_on(&self, array: GLenum) -> bool {
+    /// Where `array` is read from when drawing, if it is: enabled, and pointing somewhere.
+    /// A NULL client pointer can only be a mistake; GL leaves the draw undefined (Mesa
+    /// crashes), glint ignores the array and says so once. So it does for an array whose
+    /// buffer was deleted.
+    fn source(&self, array: GLenum, pointer: &ArrayPointer) -> Option<Source> {
         if !self.client_arrays.get(array).unwrap_or(false) {
-            return false;
+            return None;
         }
-        let a = &self.arrays;
-        let pointer = match array {
-            GL_VERTEX_ARRAY => a.vertex.pointer,
-            GL_NORMAL_ARRAY => a.normal.pointer,
-            GL_COLOR_ARRAY => a.color.pointer,
-            GL_INDEX_ARRAY => a.index.pointer,
-            GL_TEXTURE_COORD_ARRAY => a.texcoord.pointer,
-            _ => a.edge_flag.pointer,
+        let (base, elements) = match pointer.source {
+            ArraySource::Client if pointer.pointer == 0 => {
+                crate::gl::report_once("an enabled client array has a NULL pointer: it is ignored");
+                return None;
+            }
+            ArraySource::Client => (0, usize::MAX),
+            ArraySource::Buffer(name) => match self.buffers.object(name) {
+                Some(buffer) => (buffer.bytes().as_ptr() as usize, pointer.elements_in(buffer.bytes().len())),
+                None => return self.deleted_buffer_array(),
+            },
+            ArraySource::DeletedBuffer => return self.deleted_buffer_array(),
         };
-        if pointer == 0 {
-            crate::gl::report_once("an enabled client array has a NULL pointer: it is ignored");
+        let array = ArrayPointer { pointer: base.wrapping_add(pointer.pointer), ..*pointer };
+        Some(Source { array, elements })
+    }
+
+    fn deleted_buffer_array(&self) -> Option<Source> {
+        crate::gl::report_once("an enabled array's buffer object was deleted: the array is ignored");
+        None
+    }
+
+    /// The arrays a draw starting now reads.
+    fn draw_sources(&self) -> DrawSources {
+        let a = &self.arrays;
+        DrawSources {
+            vertex: self.source(GL_VERTEX_ARRAY, &a.vertex),
+            normal: self.source(GL_NORMAL_ARRAY, &a.normal),
+            color: self.source(GL_COLOR_ARRAY, &a.color),
+            texcoord: self.source(GL_TEXTURE_COORD_ARRAY, &a.texcoord),
+            edge_flag: self.source(GL_EDGE_FLAG_ARRAY, &a.edge_flag),
         }
-        pointer != 0
     }
 
     /// The vertex element `index` of the enabled arrays makes, with the current values standing
     /// in for disabled arrays; colours and normals converted by `normalized`.
     ///
     /// # Safety
-    /// Every enabled array must have element `index`.
-    unsafe fn array_vertex(&self, index: usize, normalized: Conversion) -> ObjectVertex {
-        let a = &self.arrays;
+    /// Every array of `sources` must have element `index`.
+    unsafe fn array_vertex(&self, sources: &DrawSources, index: usize, normalized: Conversion) -> ObjectVertex {
         let current = &self.current;
-        let normal = if self.array_on(GL_NORMAL_ARRAY) {
-            a.normal.fetch(index, current.normal.extend(0.0), normalized).truncate()
-        } else {
-            current.normal
-        };
-        let color = if self.array_on(GL_COLOR_ARRAY) {
-            a.color.fetch(index, Vec4::ONE, normalized)
-        } else {
-            current.color
-        };
-        let texcoord = if self.array_on(GL_TEXTURE_COORD_ARRAY) {
-            a.texcoord.fetch(index, Vec4::W, Conversion::ByValue)
-        } else {
-            current.texcoord
-        };
-        let edge_flag = if self.array_on(GL_EDGE_FLAG_ARRAY) {
-            a.edge_flag.fetch(index, Vec4::ZERO, Conversion::ByValue).x != 0.0
-        } else {
-            current.edge_flag
-        };
+        let fetch = |source: Option<Source>, default: Vec4, convert| source.map(|s| s.array.fetch(index, default, convert));
+        let normal = fetch(sources.normal, current.normal.extend(0.0), normalized).map_or(current.normal, Vec4::truncate);
+        let color = fetch(sources.color, Vec4::ONE, normalized).unwrap_or(current.color);
+        let texcoord = fetch(sources.texcoord, Vec4::W, Conversion::ByValue).unwrap_or(current.texcoord);
+        let edge_flag = fetch(sources.edge_flag, Vec4::ZERO, Conversion::ByValue).map_or(current.edge_flag, |f| f.x != 0.0);
         // Without a vertex array no vertex is emitted (glArrayElement sets attributes only).
-        let position = if self.array_on(GL_VERTEX_ARRAY) {
-            a.vertex.fetch(index, Vec4::W, Conversion::ByValue)
-        } else {
-            Vec4::W
-        };
+        let position = fetch(sources.vertex, Vec4::W, Conversion::ByValue).unwrap_or(Vec4::W);
         ObjectVertex { position, normal, color, texcoord, edge_flag }
     }
 
@@ -371,25 +476,28 @@ impl Context {
         if index < 0 {
             return self.submit(Command::Error { error: GL_INVALID_VALUE });
         }
-        self.submit_element(index as usize);
+        let sources = self.draw_sources();
+        if sources.has(index as usize) {
+            self.submit_element(&sources, index as usize);
+        }
     }
 
     /// Submits the calls element `index` of the enabled arrays stands for.
-    unsafe fn submit_element(&mut self, index: usize) {
-        let v = self.array_vertex(index, Conversion::Immediate);
-        if self.array_on(GL_NORMAL_ARRAY) {
+    unsafe fn submit_element(&mut self, sources: &DrawSources, index: usize) {
+        let v = self.array_vertex(sources, index, Conversion::Immediate);
+        if sources.normal.is_some() {
             self.submit(Command::Normal { normal: v.normal });
         }
-        if self.array_on(GL_COLOR_ARRAY) {
+        if sources.color.is_some() {
             self.submit(Command::Color { rgba: v.color });
         }
-        if self.array_on(GL_TEXTURE_COORD_ARRAY) {
+        if sources.texcoord.is_some() {
             self.submit(Command::TexCoord { coords: v.texcoord });
         }
-        if self.array_on(GL_EDGE_FLAG_ARRAY) {
+        if sources.edge_flag.is_some() {
             self.submit(Command::EdgeFlag { flag: v.edge_flag });
         }
-        if self.array_on(GL_VERTEX_ARRAY) {
+        if sources.vertex.is_some() {
             self.submit(Command::Vertex { position: v.position });
         }
     }
@@ -416,18 +524,18 @@ impl Context {
     /// glArrayElement calls with the array data read now, and glEnd; so playing the list back
     /// draws the compile-time data and leaves the current values where the last element put them
     /// (as Mesa's playback does).
-    unsafe fn draw_array_elements(&mut self, mode: GLenum, prim: Mode, indices: impl Iterator<Item = usize>) {
-        if !self.array_on(GL_VERTEX_ARRAY) {
+    unsafe fn draw_array_elements(&mut self, mode: GLenum, prim: Mode, sources: &DrawSources, indices: impl Iterator<Item = usize>) {
+        if sources.vertex.is_none() {
             return;
         }
         if self.lists.is_compiling() {
             self.submit(Command::Begin { mode });
-            indices.for_each(|i| self.submit_element(i));
+            indices.for_each(|i| self.submit_element(sources, i));
             return self.submit(Command::End {});
         }
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
-        vertices.extend(indices.map(|i| self.array_vertex(i, Conversion::Normalized)));
+        vertices.extend(indices.map(|i| self.array_vertex(sources, i, Conversion::Normalized)));
         self.draw_batch(prim, &vertices);
         self.spare_vertices = vertices;
     }
@@ -435,20 +543,25 @@ impl Context {
     /// glDrawArrays.
     ///
     /// # Safety
-    /// Every enabled array must have elements `first .. first + count`.
+    /// Every enabled array in client memory must have elements `first .. first + count`.
     pub unsafe fn draw_arrays(&mut self, mode: GLenum, first: i32, count: i32) {
         let Some(prim) = self.array_draw_mode(mode, count) else { return };
         if first < 0 {
             return self.submit(Command::Error { error: GL_INVALID_VALUE });
         }
-        let first = first as usize;
-        self.draw_array_elements(mode, prim, first..first + count as usize);
+        let (first, count) = (first as usize, count as usize);
+        let sources = self.draw_sources();
+        if count > 0 && !sources.has(first + count - 1) {
+            return;
+        }
+        self.draw_array_elements(mode, prim, &sources, first..first + count);
     }
 
     /// glDrawElements with indices of type `ty`.
     ///
     /// # Safety
-    /// `indices` must hold `count` indices, each naming an element every enabled array has.
+    /// `indices` must hold `count` indices (when no buffer is bound to
+    /// GL_ELEMENT_ARRAY_BUFFER), each naming an element every enabled array in client memory has.
     pub unsafe fn draw_elements(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: *const c_void) {
         let Some(prim) = self.array_draw_mode(mode, count) else { return };
         let read: unsafe fn(*const c_void, usize) -> usize = match ty {
@@ -457,10 +570,30 @@ impl Context {
             GL_UNSIGNED_INT => |p, i| (p as *const u32).add(i).read_unaligned() as usize,
             _ => return self.submit(Command::Error { error: GL_INVALID_ENUM }),
         };
-        if indices.is_null() {
+        let count = count as usize;
+        let Some(indices) = self.element_indices(indices, count * type_size(ty)) else { return };
+        let sources = self.draw_sources();
+        let elements = sources.elements();
+        if elements != usize::MAX && (0..count).any(|i| read(indices, i) >= elements) {
+            overrun();
             return;
         }
-        self.draw_array_elements(mode, prim, (0..count as usize).map(|i| read(indices, i)));
+        self.draw_array_elements(mode, prim, &sources, (0..count).map(|i| read(indices, i)));
+    }
+
+    /// Where a draw's `bytes` of indices start: `indices` itself, or with a buffer bound to
+    /// GL_ELEMENT_ARRAY_BUFFER that offset into it. None (said once) when they are not there.
+    fn element_indices(&self, indices: *const c_void, bytes: usize) -> Option<*const c_void> {
+        if self.arrays.element_buffer == 0 {
+            return (!indices.is_null()).then_some(indices);
+        }
+        let offset = indices as usize;
+        let store = self.buffers.object(self.arrays.element_buffer).map_or(&[][..], |b| b.bytes());
+        if offset.checked_add(bytes).is_none_or(|end| end > store.len()) {
+            crate::gl::report_once("glDrawElements reads indices past the end of the element buffer: it is not drawn");
+            return None;
+        }
+        Some(store[offset..].as_ptr() as *const c_void)
     }
 
     /// glGetPointerv for the array pointers; None for other names.
@@ -498,6 +631,15 @@ impl Context {
             GL_EDGE_FLAG_ARRAY_STRIDE => int(a.edge_flag.stride),
             GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => int(a.locked.first),
             GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => int(a.locked.count),
+            GL_ARRAY_BUFFER_BINDING => int(a.array_buffer as i32),
+            GL_ELEMENT_ARRAY_BUFFER_BINDING => int(a.element_buffer as i32),
+            GL_VERTEX_ARRAY_BUFFER_BINDING => int(a.vertex.buffer_binding() as i32),
+            GL_NORMAL_ARRAY_BUFFER_BINDING => int(a.normal.buffer_binding() as i32),
+            GL_COLOR_ARRAY_BUFFER_BINDING => int(a.color.buffer_binding() as i32),
+            GL_INDEX_ARRAY_BUFFER_BINDING => int(a.index.buffer_binding() as i32),
+            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => int(a.texcoord.buffer_binding() as i32),
+            GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => int(a.edge_flag.buffer_binding() as i32),
+            GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(MAX_ELEMENTS),
             _ => None,
         }
     }

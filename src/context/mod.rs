@@ -4,6 +4,7 @@
 pub mod accum;
 pub mod arrays;
 pub mod attrib;
+pub mod buffers;
 pub mod caps;
 pub mod command;
 pub mod draw_pixels;
@@ -155,8 +156,10 @@ pub struct Context {
     pub pixel_store: pixels::PixelStore,
     /// The client-side arrays glEnableClientState turned on (vertex arrays come with them).
     pub client_arrays: state::ClientArrays,
-    /// Where each vertex array lives (glVertexPointer and friends).
+    /// Where each vertex array lives (glVertexPointer and friends), and the buffer bindings.
     pub arrays: arrays::VertexArrays,
+    /// Buffer objects (glGenBuffers, glBufferData...).
+    pub buffers: buffers::BufferObjects,
     /// The current raster position (glRasterPos).
     pub raster: raster_pos::RasterPos,
     /// glPixelTransfer and glPixelZoom.
@@ -200,6 +203,7 @@ impl Context {
             pixel_store: pixels::PixelStore::default(),
             client_arrays: state::ClientArrays::default(),
             arrays: arrays::VertexArrays::default(),
+            buffers: buffers::BufferObjects::default(),
             raster: raster_pos::RasterPos::default(),
             pixel_transfer: draw_pixels::PixelTransfer::default(),
             lists: lists::DisplayLists::default(),

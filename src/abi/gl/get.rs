@@ -83,6 +83,14 @@ pub(super) unsafe fn write_pointer(ctx: &mut Context, pname: GLenum, out: *mut *
     }
 }
 
+/// glGetBufferPointerv: the mapped pointer (the context has recorded the error when there is
+/// none).
+pub(super) unsafe fn write_buffer_pointer(pointer: Option<*mut GLvoid>, out: *mut *mut GLvoid) {
+    if let (Some(pointer), false) = (pointer, out.is_null()) {
+        out.write_unaligned(pointer);
+    }
+}
+
 /// What glGetString answers. The version stays 1.1 until every GL 1.2-1.5 feature a program
 /// may test for by version is drawn (its missing calls are stubs that say so).
 const VENDOR: &[u8] = b"glint\0";

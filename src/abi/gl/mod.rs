@@ -13,10 +13,10 @@ mod lighting;
 mod matrix;
 mod texture;
 
-use self::arrays::draw_range_elements;
+use self::arrays::{draw_range_elements, multi_draw_arrays, multi_draw_elements};
 use self::eval::read_control_points;
 use self::fog::read_fog_params;
-use self::get::{get_string, write_array, write_floats, write_pointer, write_state, write_values};
+use self::get::{get_string, write_array, write_buffer_pointer, write_floats, write_pointer, write_state, write_values};
 use self::immediate::{corners, gl_bool, normal3, read, rgba, values, xyzw};
 use self::lighting::read_params;
 use self::matrix::read_matrix;
