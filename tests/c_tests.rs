@@ -6,6 +6,8 @@
 //! Per program, in c_tests/:
 //! - NAME.c: the program (required);
 //! - NAME.args: command-line arguments, separated by whitespace (optional);
+//! - NAME.libs: the libraries to link, as a user would name them (`-lGLEW -lglut -lGLU -lGL`),
+//!   separated by whitespace (optional; `glint cc` links glint's GL, GLUT and GLU without);
 //! - NAME.input: an input script (`glint help run`), given to both backends (optional);
 //! - NAME.expected: text mode (optional). The program's stdout under glint must equal its stdout
 //!   under OSMesa, instead of comparing images; when the file is not empty, both must also
@@ -137,6 +139,8 @@ struct CTest {
     name: String,
     source: PathBuf,
     args: Vec<String>,
+    /// Link flags given to `glint cc` after the source.
+    libs: Vec<String>,
     /// The input script, when there is one.
     input: Option<PathBuf>,
     /// Text mode: the stdout both backends must print (empty: they need only agree).
@@ -171,9 +175,11 @@ fn discover(table: &ToleranceTable) -> Result<Vec<CTest>, Vec<String>> {
 
 fn new_ctest(name: String, table: &ToleranceTable) -> CTest {
     let read = |ext: &str| std::fs::read_to_string(sources_dir().join(format!("{name}.{ext}"))).ok();
+    let words = |ext: &str| read(ext).map(|a| a.split_whitespace().map(str::to_string).collect()).unwrap_or_default();
     CTest {
         source: sources_dir().join(format!("{name}.c")),
-        args: read("args").map(|a| a.split_whitespace().map(str::to_string).collect()).unwrap_or_default(),
+        args: words("args"),
+        libs: words("libs"),
         input: Some(sources_dir().join(format!("{name}.input"))).filter(|p| p.exists()),
         expected_stdout: read("expected"),
         tolerance: table.rows.get(&name).unwrap_or(&table.default).clone(),
@@ -227,7 +233,7 @@ impl CTest {
         let log_path = self.dir.join("build.log");
         let log = std::fs::File::create(&log_path).map_err(|e| e.to_string())?;
         let mut command = Command::new(glint_exe());
-        command.arg("cc").arg(&self.source).arg("-o").arg(self.executable());
+        command.arg("cc").arg(&self.source).arg("-o").arg(self.executable()).args(&self.libs);
         command.stdin(Stdio::null()).stdout(log.try_clone().map_err(|e| e.to_string())?).stderr(log);
         let status = run_with_timeout(&mut command, BUILD_TIMEOUT)?;
         if !status.success() {

@@ -345,6 +345,10 @@ FGAPI void glutEstablishOverlay(void);
 
 FGAPI void glutExit(void);
 
+/**
+ * Whether the current GL lists `name` among its extensions (glGetString(GL_EXTENSIONS)), as
+ * freeglut answers; 0 with no current window.
+ */
 FGAPI int glutExtensionSupported(const char *name);
 
 FGAPI void glutForceJoystickFunc(void);

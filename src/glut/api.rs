@@ -25,6 +25,18 @@ unsafe fn c_string(s: *const c_char) -> String {
     if s.is_null() { String::new() } else { CStr::from_ptr(s).to_string_lossy().into_owned() }
 }
 
+/// glutExtensionSupported: `name` is one whole word of the current GL's extension string.
+fn extension_supported(name: &str) -> bool {
+    if name.is_empty() || name.contains(' ') || glut().current_window == 0 {
+        return false;
+    }
+    let Ok(gl) = super::gl_api::gl() else { return false };
+    // SAFETY: glGetString takes any enum and gives NULL or a NUL-terminated string that lives
+    // with the context.
+    let extensions = unsafe { c_bytes((gl.get_string)(crate::gl::enums::GL_EXTENSIONS)) };
+    extensions.split(|&b| b == b' ').any(|word| word == name.as_bytes())
+}
+
 /// The bytes of a C string, none for a null pointer.
 unsafe fn c_bytes<'a>(s: *const c_uchar) -> &'a [u8] {
     if s.is_null() { &[] } else { CStr::from_ptr(s as *const c_char).to_bytes() }

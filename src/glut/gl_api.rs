@@ -76,6 +76,7 @@ gl_api_table! {
     disable_client_state = glDisableClientState: fn(GLenum);
     bitmap = glBitmap: fn(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, *const GLubyte);
     vertex2f = glVertex2f: fn(GLfloat, GLfloat);
+    get_string = glGetString: fn(GLenum) -> *const GLubyte;
 }
 
 /// The table of the GL `GLINT_BACKEND` chooses, made once; an error says what is missing.
