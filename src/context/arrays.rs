@@ -533,11 +533,12 @@ impl Context {
             indices.for_each(|i| self.submit_element(sources, i));
             return self.submit(Command::End {});
         }
-        let mut vertices = std::mem::take(&mut self.spare_vertices);
-        vertices.clear();
-        vertices.extend(indices.map(|i| self.array_vertex(sources, i, Conversion::Normalized)));
-        self.draw_batch(prim, &vertices);
-        self.spare_vertices = vertices;
+        self.open_batch(prim);
+        for i in indices {
+            let vertex = self.array_vertex(sources, i, Conversion::Normalized);
+            self.push_vertex(vertex);
+        }
+        self.end();
     }
 
     /// glDrawArrays.

@@ -12,8 +12,9 @@ use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::raster::{write_pixel_fragment, write_pixel_stencil, PixelFragment, DEPTH_MAX};
-use super::pixels::PixelLayout;
+use super::pixels::{inside_framebuffer, PixelLayout};
 use std::ffi::c_void;
+use std::ops::Range;
 use std::sync::Arc;
 
 /// glPixelTransfer and glPixelZoom state.
@@ -120,6 +121,8 @@ pub struct PixelImage {
     pub height: i32,
     /// The format and type, or the error they give.
     pub format: Result<PixelFormat, GLenum>,
+    /// GL_COLOR_INDEX: the image holds indices, read as stencil indices are.
+    pub color_index: bool,
     pub image: Option<ClientImage>,
 }
 
@@ -140,9 +143,10 @@ impl Context {
     /// # Safety
     /// `pixels` must hold the image as the unpack state lays it out (or be null).
     pub unsafe fn read_pixel_image(&self, width: i32, height: i32, format: GLenum, ty: GLenum, pixels: *const c_void) -> PixelImage {
-        let format = PixelFormat::new(format, ty);
+        let color_index = format == GL_COLOR_INDEX;
+        let format = PixelFormat::new(if color_index { GL_STENCIL_INDEX } else { format }, ty);
         let image = format.ok().and_then(|f| ClientImage::copy(&self.pixel_store.unpack, f, width, height, pixels));
-        PixelImage { width, height, format, image }
+        PixelImage { width, height, format, color_index, image }
     }
 }
 
@@ -168,13 +172,15 @@ enum SourcePixel {
     Stencil(u8),
 }
 
-/// The pixels `lo <= i < hi` whose centres lie in [a, b) (`upper_edge_in`: in (a, b]).
-fn covered_pixels(a: f32, b: f32, upper_edge_in: bool) -> (i32, i32) {
+/// The pixels `lo <= i < hi` whose centres lie in [a, b) (`upper_edge_in`: in (a, b]), in
+/// i64 so that a rectangle zoomed past the largest int still ends where it ends.
+fn covered_pixels(a: f32, b: f32, upper_edge_in: bool) -> (i64, i64) {
     let (a, b) = if a <= b { (a, b) } else { (b, a) };
+    let (a, b) = (a as f64 - 0.5, b as f64 - 0.5);
     if upper_edge_in {
-        ((a - 0.5).floor() as i32 + 1, (b - 0.5).floor() as i32 + 1)
+        ((a.floor() as i64).saturating_add(1), (b.floor() as i64).saturating_add(1))
     } else {
-        ((a - 0.5).ceil() as i32, (b - 0.5).ceil() as i32)
+        (a.ceil() as i64, b.ceil() as i64)
     }
 }
 
@@ -280,10 +286,12 @@ impl Context {
             let y0 = (self.raster.window.y + EPSILON - origin[1]).floor() as i32;
             let fragment = self.raster_fragment();
             let ops = self.pixel_fragment_ops();
-            for row in 0..height {
-                for col in 0..width {
+            let (fw, fh) = (self.framebuffer.width() as i64, self.framebuffer.height() as i64);
+            let (cols, rows) = inside_framebuffer(x0, y0, width, height, fw, fh);
+            for row in rows {
+                for col in cols.clone() {
                     if image.read(col as usize, row as usize)[0] != 0.0 {
-                        write_pixel_fragment(&mut self.framebuffer, &ops, x0 + col, y0 + row, &fragment);
+                        write_pixel_fragment(&mut self.framebuffer, &ops, x0 + col as i32, y0 + row as i32, &fragment);
                     }
                 }
             }
@@ -296,14 +304,21 @@ impl Context {
     fn draw_rectangle(&mut self, width: i32, height: i32, mut source: impl FnMut(&Self, usize, usize) -> Option<SourcePixel>) {
         let [zx, zy] = self.pixel_transfer.zoom;
         let (x0, y0) = (self.raster.window.x, self.raster.window.y);
-        let (cols_lo, cols_hi) = covered_pixels(x0, x0 + width as f32 * zx, false);
-        let (rows_lo, rows_hi) = covered_pixels(y0, y0 + height as f32 * zy, true);
-        let (fw, fh) = (self.framebuffer.width() as i32, self.framebuffer.height() as i32);
+        let (x1, y1) = (x0 + width as f32 * zx, y0 + height as f32 * zy);
+        // A rectangle with no finite far corner (a NaN or infinite zoom) draws nothing, as in Mesa.
+        if !(x1.is_finite() && y1.is_finite()) {
+            return;
+        }
+        let (cols_lo, cols_hi) = covered_pixels(x0, x1, false);
+        let (rows_lo, rows_hi) = covered_pixels(y0, y1, true);
+        let (fw, fh) = (self.framebuffer.width() as i64, self.framebuffer.height() as i64);
         let ops = self.pixel_fragment_ops();
         let stencil_mask = self.stencil_write_mask();
         for y in rows_lo.max(0)..rows_hi.min(fh) {
+            let y = y as i32;
             let row = image_index(y as f32 + 0.5, y0, zy, height);
             for x in cols_lo.max(0)..cols_hi.min(fw) {
+                let x = x as i32;
                 let col = image_index(x as f32 + 0.5, x0, zx, width);
                 match source(self, col, row) {
                     Some(SourcePixel::Fragment(f)) => write_pixel_fragment(&mut self.framebuffer, &ops, x, y, &f),
@@ -332,7 +347,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        let PixelImage { width, height, format, image } = pixels;
+        let PixelImage { width, height, format, color_index, image } = pixels;
         let format = match format {
             Ok(f) => f,
             Err(error) => return self.record_error(error),
@@ -341,6 +356,13 @@ impl Context {
             return self.record_error(GL_INVALID_VALUE);
         }
         let Some(image) = image.filter(|_| self.raster.valid && width > 0 && height > 0) else { return };
+        if color_index {
+            // An RGBA framebuffer takes indices through the GL_PIXEL_MAP_I_TO_* maps, whose
+            // one entry is 0 unless glPixelMap (not implemented) changed it: as in Mesa, every
+            // index draws (0, 0, 0, 0).
+            let fragment = PixelFragment { color: [0.0; 4], depth: self.raster.window.z };
+            return self.draw_rectangle(width, height, |_, _, _| Some(SourcePixel::Fragment(fragment)));
+        }
         self.draw_rectangle(width, height, |ctx, col, row| Some(ctx.unpacked_pixel(format.components, image.read(col, row))));
     }
 
@@ -366,32 +388,47 @@ impl Context {
         // Queued primitives are drawn before the framebuffer is read.
         self.framebuffer.finish();
         let snapshot = self.read_rectangle(x, y, width, height, components);
-        self.draw_rectangle(width, height, |ctx, col, row| {
-            snapshot[row * width as usize + col].map(|values| ctx.unpacked_pixel(components, values))
-        });
+        self.draw_rectangle(width, height, |ctx, col, row| snapshot.get(col, row).map(|values| ctx.unpacked_pixel(components, values)));
     }
 
-    /// The framebuffer's values of a rectangle, row by row, as glDrawPixels would receive them
-    /// from a float image (None outside the framebuffer).
-    fn read_rectangle(&self, x: i32, y: i32, width: i32, height: i32, components: &[Component]) -> Vec<Option<[f32; 4]>> {
+    /// The framebuffer's values of the part of a rectangle inside the framebuffer, as
+    /// glDrawPixels would receive them from a float image.
+    fn read_rectangle(&self, x: i32, y: i32, width: i32, height: i32, components: &[Component]) -> RectangleSnapshot {
         let fb = &self.framebuffer;
-        let (fw, fh) = (fb.width() as i64, fb.height() as i64);
-        let mut out = Vec::with_capacity(width as usize * height as usize);
-        for row in 0..height as i64 {
-            for col in 0..width as i64 {
-                let (sx, sy) = (x as i64 + col, y as i64 + row);
-                if sx < 0 || sy < 0 || sx >= fw || sy >= fh {
-                    out.push(None);
-                    continue;
-                }
-                let idx = (sy * fw + sx) as usize;
-                out.push(Some(match components {
+        let fw = fb.width() as i64;
+        let (cols, rows) = inside_framebuffer(x, y, width, height, fw, fb.height() as i64);
+        let mut values = Vec::with_capacity(cols.clone().count() * rows.clone().count());
+        for row in rows.clone() {
+            for col in cols.clone() {
+                let idx = ((y as i64 + row) * fw + x as i64 + col) as usize;
+                values.push(match components {
                     [Component::Depth] => [(fb.depth[idx] as f64 / DEPTH_MAX as f64) as f32, 0.0, 0.0, 0.0],
                     [Component::Stencil] => [fb.stencil[idx] as f32, 0.0, 0.0, 0.0],
                     _ => fb.color[idx].map(unorm8_to_float),
-                }));
+                });
             }
         }
-        out
+        RectangleSnapshot { cols, rows, values }
+    }
+}
+
+/// What glCopyPixels read: the values of the columns and rows (counted from the copied
+/// rectangle's corner) that were inside the framebuffer, so that its size follows the window
+/// however large the requested rectangle.
+struct RectangleSnapshot {
+    cols: Range<i64>,
+    rows: Range<i64>,
+    values: Vec<[f32; 4]>,
+}
+
+impl RectangleSnapshot {
+    /// The values at (col, row) of the copied rectangle; None where it was outside.
+    fn get(&self, col: usize, row: usize) -> Option<[f32; 4]> {
+        let (col, row) = (col as i64, row as i64);
+        if !self.cols.contains(&col) || !self.rows.contains(&row) {
+            return None;
+        }
+        let width = self.cols.end - self.cols.start;
+        Some(self.values[((row - self.rows.start) * width + col - self.cols.start) as usize])
     }
 }

@@ -117,6 +117,16 @@ fn target_of(target: GLenum) -> Option<(usize, usize)> {
     }
 }
 
+/// Whether each of glMap`axes`'s domains has an extent and each order is in range.
+pub fn domain_and_order_valid(axes: usize, domain: [f32; 4], order: [i32; 2]) -> bool {
+    (0..axes).all(|a| domain[2 * a] != domain[2 * a + 1] && (1..=MAX_EVAL_ORDER as i32).contains(&order[a]))
+}
+
+/// Whether `target` is a map of glMap`axes` (glMap1 takes only GL_MAP1_*, glMap2 GL_MAP2_*).
+pub fn target_is_for(axes: usize, target: GLenum) -> bool {
+    target_of(target).is_some_and(|(dims, _)| dims + 1 == axes)
+}
+
 fn target_enum(dims: usize, kind: usize) -> GLenum {
     [GL_MAP1_COLOR_4, GL_MAP2_COLOR_4][dims] + kind as GLenum
 }
@@ -146,11 +156,8 @@ pub fn read_map(target: GLenum, points: &ControlPoints) -> NewMap {
     let (dims, kind) = target_of(target).ok_or(GL_INVALID_ENUM)?;
     let axes = dims + 1;
     let dim = COMPONENTS[kind];
-    for a in 0..axes {
-        let order = points.order[a];
-        if points.domain[2 * a] == points.domain[2 * a + 1] || !(1..=MAX_EVAL_ORDER as i32).contains(&order) || points.stride[a] < dim as i32 {
-            return Err(GL_INVALID_VALUE);
-        }
+    if !domain_and_order_valid(axes, points.domain, points.order) || points.stride[..axes].iter().any(|&s| s < dim as i32) {
+        return Err(GL_INVALID_VALUE);
     }
     let order = [points.order[0] as usize, if dims == 1 { points.order[1] as usize } else { 1 }];
     let stride = [points.stride[0] as usize, if dims == 1 { points.stride[1] as usize } else { 0 }];

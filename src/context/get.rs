@@ -9,6 +9,9 @@ use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 
+/// GL_POINT_SIZE_RANGE and GL_LINE_WIDTH_RANGE (and their aliased forms): Mesa's softpipe values.
+pub const SIZE_RANGE: [f32; 2] = [1.0, 255.0];
+
 /// How a state value is stored, which decides how it converts to the other types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ValueKind {
@@ -122,7 +125,7 @@ impl Context {
             GL_LINE_WIDTH => Values::floats(&[s.line_width]),
             GL_POINT_SIZE => Values::floats(&[s.point_size]),
             GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE | GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => {
-                Values::floats(&[1.0, 255.0])
+                Values::floats(&SIZE_RANGE)
             }
             GL_LINE_WIDTH_GRANULARITY | GL_POINT_SIZE_GRANULARITY => Values::floats(&[1.0]),
             GL_SCISSOR_BOX => Values::ints(&s.scissor),

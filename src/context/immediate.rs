@@ -3,7 +3,7 @@
 use super::{Batch, Context};
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
-use crate::vertex::assemble::Mode;
+use crate::vertex::assemble::{split_part, triangles, Mode, Part};
 use crate::vertex::ObjectVertex;
 use glam::{Vec3, Vec4};
 
@@ -16,16 +16,22 @@ impl Context {
         let Some(mode) = Mode::from_gl(mode) else {
             return self.record_error(GL_INVALID_ENUM);
         };
+        self.open_batch(mode);
+    }
+
+    /// Opens a batch of `mode` (between glBegin and glEnd, or for an array draw).
+    pub(super) fn open_batch(&mut self, mode: Mode) {
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
-        self.batch = Some(Batch { mode, vertices });
+        self.batch = Some(Batch { mode, vertices, part: Part { first: true, last: false, triangles_before: 0 }, carried: 0 });
     }
 
     pub fn end(&mut self) {
-        let Some(batch) = self.batch.take() else {
+        let Some(mut batch) = self.batch.take() else {
             return self.record_error(GL_INVALID_OPERATION);
         };
-        self.draw_batch(batch.mode, &batch.vertices);
+        batch.part.last = true;
+        self.draw_batch(&batch, batch.vertices.len());
         self.spare_vertices = batch.vertices;
     }
 
@@ -34,13 +40,50 @@ impl Context {
     #[inline]
     pub fn vertex(&mut self, position: Vec4) {
         let Some(batch) = self.batch.as_mut() else { return };
-        let vertices = &mut batch.vertices;
-        if vertices.len() == vertices.capacity() {
+        if batch.vertices.len() == batch.vertices.capacity() {
             // Out of line, so that the current attributes are read after it, straight into
             // the new vertex, rather than kept on the stack across a call.
-            grow(vertices);
+            self.make_room();
         }
-        vertices.push(self.current.vertex_at(position));
+        let Some(batch) = self.batch.as_mut() else { return };
+        batch.vertices.push(self.current.vertex_at(position));
+    }
+
+    /// Adds a vertex to the open batch (an array draw's).
+    #[inline]
+    pub(super) fn push_vertex(&mut self, vertex: ObjectVertex) {
+        let Some(batch) = self.batch.as_mut() else { return };
+        if batch.vertices.len() == batch.vertices.capacity() {
+            self.make_room();
+        }
+        if let Some(batch) = self.batch.as_mut() {
+            batch.vertices.push(vertex);
+        }
+    }
+
+    /// Room for one more vertex in the open batch: more memory while it is short, and once it
+    /// is long, its complete primitives drawn, so that a primitive of any length (a polygon of
+    /// millions of vertices, a draw of INT_MAX elements) is drawn in bounded memory.
+    #[cold]
+    #[inline(never)]
+    fn make_room(&mut self) {
+        let Some(batch) = self.batch.as_mut() else { return };
+        let len = batch.vertices.len();
+        if len < PART_VERTICES {
+            return batch.vertices.reserve(len.max(64));
+        }
+        let Some(mut batch) = self.batch.take() else { return };
+        let split = split_part(batch.mode, len);
+        self.draw_batch(&batch, split.drawn);
+        self.clip_vertices.keep(split.kept());
+        for (to, &from) in split.kept().iter().enumerate() {
+            batch.vertices[to] = batch.vertices[from];
+        }
+        batch.vertices.truncate(split.kept().len());
+        batch.carried = split.kept().len();
+        let triangles_before = batch.part.triangles_before + triangles(batch.mode, split.drawn).len();
+        batch.part = Part { first: false, last: false, triangles_before };
+        self.batch = Some(batch);
     }
 
     /// glVertex's fast path (see `abi::dispatch::try_with_context`): emits the vertex when it
@@ -103,8 +146,6 @@ impl Context {
     }
 }
 
-#[cold]
-#[inline(never)]
-fn grow(vertices: &mut Vec<ObjectVertex>) {
-    vertices.reserve(vertices.len().max(64));
-}
+/// How many vertices a batch holds before its complete primitives are drawn: enough that
+/// drawing a part costs little next to the vertices in it.
+const PART_VERTICES: usize = 4096;

@@ -22,9 +22,13 @@ struct Compiling {
 /// Every list name in use, the list being compiled and the playback depth.
 #[derive(Debug, Default)]
 pub struct DisplayLists {
-    /// Names in use: defined by glEndList or reserved (empty) by glGenLists. Shared so that a
-    /// list plays back while the map stays borrowable.
+    /// The lists defined by glEndList. Shared so that a list plays back while the map stays
+    /// borrowable.
     lists: BTreeMap<GLuint, Arc<[Command]>>,
+    /// Names glGenLists reserved (as empty lists), first to last inclusive, keyed by the
+    /// first: spans rather than one entry a name, so that reserving INT_MAX names costs what
+    /// reserving one does. A name may be in a span and in `lists` at once; `lists` wins.
+    reserved: BTreeMap<GLuint, GLuint>,
     compiling: Option<Compiling>,
     /// glListBase, added to each name glCallLists is given.
     pub base: GLuint,
@@ -51,18 +55,57 @@ impl DisplayLists {
             return above;
         }
         let mut candidate: GLuint = 1;
-        for &used in self.lists.keys() {
-            if used - candidate >= count {
+        for (first, last) in self.used_spans() {
+            if first >= candidate && first - candidate >= count {
                 break;
             }
-            candidate = used.saturating_add(1);
+            candidate = candidate.max(last.saturating_add(1));
         }
         if candidate.checked_add(count - 1).is_some() { candidate } else { 0 }
+    }
+
+    /// Every name in use, as spans (first, last) in increasing order of their first names.
+    fn used_spans(&self) -> Vec<(GLuint, GLuint)> {
+        let mut spans: Vec<(GLuint, GLuint)> = self.lists.keys().map(|&name| (name, name)).chain(self.reserved.iter().map(|(&f, &l)| (f, l))).collect();
+        spans.sort_unstable();
+        spans
     }
 
     fn insert(&mut self, name: GLuint, list: Arc<[Command]>) {
         self.highest_name = self.highest_name.max(name);
         self.lists.insert(name, list);
+    }
+
+    fn reserve(&mut self, first: GLuint, last: GLuint) {
+        self.highest_name = self.highest_name.max(last);
+        self.reserved.insert(first, last);
+    }
+
+    fn is_reserved(&self, name: GLuint) -> bool {
+        self.reserved.range(..=name).next_back().is_some_and(|(_, &last)| name <= last)
+    }
+
+    fn is_used(&self, name: GLuint) -> bool {
+        self.lists.contains_key(&name) || self.is_reserved(name)
+    }
+
+    /// Frees the names first..=last, whether defined or reserved.
+    fn remove(&mut self, first: GLuint, last: GLuint) {
+        let doomed: Vec<GLuint> = self.lists.range(first..=last).map(|(&k, _)| k).collect();
+        for name in doomed {
+            self.lists.remove(&name);
+        }
+        let overlapping: Vec<(GLuint, GLuint)> =
+            self.reserved.range(..=last).rev().take_while(|(_, &l)| l >= first).map(|(&f, &l)| (f, l)).collect();
+        for (f, l) in overlapping {
+            self.reserved.remove(&f);
+            if f < first {
+                self.reserved.insert(f, first - 1);
+            }
+            if l > last {
+                self.reserved.insert(last + 1, l);
+            }
+        }
     }
 
     /// glGet values for the list state.
@@ -175,10 +218,7 @@ impl Context {
         }
         let first = self.lists.free_block(range as u32);
         if first != 0 {
-            let empty: Arc<[Command]> = Arc::new([]);
-            for name in first..=first + (range as u32 - 1) {
-                self.lists.insert(name, empty.clone());
-            }
+            self.lists.reserve(first, first + (range as u32 - 1));
         }
         first
     }
@@ -192,10 +232,7 @@ impl Context {
         }
         let last = first.saturating_add((range as u32).saturating_sub(1));
         if range > 0 {
-            let doomed: Vec<GLuint> = self.lists.lists.range(first..=last).map(|(&k, _)| k).collect();
-            for name in doomed {
-                self.lists.lists.remove(&name);
-            }
+            self.lists.remove(first, last);
         }
     }
 
@@ -203,7 +240,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return false;
         }
-        self.lists.lists.contains_key(&name)
+        self.lists.is_used(name)
     }
 }
 
@@ -259,6 +296,21 @@ mod tests {
         lists.insert(u32::MAX - 1, Arc::new([]));
         assert_eq!(lists.free_block(1), u32::MAX);
         assert_eq!(lists.free_block(3), 2, "the gap after 1");
+    }
+
+    #[test]
+    fn reserved_spans_are_names_in_use_until_deleted() {
+        let mut c = Context::new(4, 4);
+        assert_eq!(c.gen_lists(i32::MAX), 1);
+        assert!(c.is_list(1) && c.is_list(i32::MAX as u32) && !c.is_list(i32::MAX as u32 + 1));
+        assert_eq!(c.gen_lists(i32::MAX), i32::MAX as u32 + 1);
+        assert_eq!(c.gen_lists(2), 0, "one name is left, at u32::MAX");
+        c.delete_lists(10, 5);
+        assert!(c.is_list(9) && !c.is_list(10) && !c.is_list(14) && c.is_list(15));
+        assert_eq!(c.gen_lists(5), 10, "the gap");
+        c.delete_lists(1, i32::MAX);
+        assert!(!c.is_list(1) && !c.is_list(i32::MAX as u32) && c.is_list(i32::MAX as u32 + 1));
+        assert_eq!(c.lists.reserved.len(), 1);
     }
 
     #[test]

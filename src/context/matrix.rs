@@ -161,7 +161,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
+        if invalid_volume(l, r, b, t, n, f) || n as f32 <= 0.0 || f as f32 <= 0.0 {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.mult_matrix(frustum(l, r, b, t, n, f));
@@ -171,7 +171,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        if l == r || b == t || n == f {
+        if invalid_volume(l, r, b, t, n, f) {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.mult_matrix(ortho(l, r, b, t, n, f));
@@ -228,6 +228,13 @@ pub fn frustum(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Mat4 {
         [0.0, 0.0, -2.0 * f * n / (f - n), 0.0],
     ];
     mat4_from_f64_cols(&m)
+}
+
+/// Whether glFrustum's or glOrtho's volume has no extent in some direction. Mesa takes the
+/// bounds to float first (glFrustum's near of 1e-300 is 0 there), and so does this test.
+fn invalid_volume(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> bool {
+    let [l, r, b, t, n, f] = [l, r, b, t, n, f].map(|v| v as f32);
+    l == r || b == t || n == f
 }
 
 /// glOrtho's parallel projection.

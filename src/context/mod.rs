@@ -29,7 +29,7 @@ pub mod user_clip;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::raster::{Framebuffer, PixelRect};
-use crate::vertex::assemble::Mode;
+use crate::vertex::assemble::{Mode, Part};
 use crate::vertex::draw::PrimitiveStages;
 use crate::vertex::{ClipVertices, ObjectVertex};
 use caps::Caps;
@@ -130,11 +130,15 @@ impl RenderState {
     }
 }
 
-/// A glBegin in progress.
+/// A glBegin in progress: the vertices of the part of its primitive not drawn yet.
 #[derive(Debug)]
 pub struct Batch {
     pub mode: Mode,
     pub vertices: Vec<ObjectVertex>,
+    pub part: Part,
+    /// How many of `vertices` the part drawn before shares with this one: their clip
+    /// vertices, computed then, are the first in `Context::clip_vertices`.
+    pub carried: usize,
 }
 
 /// One GL context with its framebuffer.

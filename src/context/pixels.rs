@@ -6,6 +6,7 @@ use crate::gl::types::GLenum;
 use super::pixel_formats::{Component, ImageLayout, PixelFormat};
 use crate::raster::DEPTH_MAX;
 use std::ffi::c_void;
+use std::ops::Range;
 
 /// glPixelStore's state for packing (reads) and unpacking (draws).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -125,6 +126,11 @@ impl Context {
         }
         let pixel_format = match PixelFormat::new(format, ty) {
             Ok(f) => f,
+            // An RGBA framebuffer has no indices to read: a valid index type is Mesa's
+            // GL_INVALID_OPERATION.
+            Err(_) if format == GL_COLOR_INDEX && PixelFormat::new(GL_STENCIL_INDEX, ty).is_ok() => {
+                return self.record_error(GL_INVALID_OPERATION)
+            }
             Err(error) => return self.record_error(error),
         };
         if width < 0 || height < 0 {
@@ -143,22 +149,22 @@ impl Context {
         let plain_bytes = pixel_format.components == [Component::Red, Component::Green, Component::Blue, Component::Alpha]
             && ty == GL_UNSIGNED_BYTE
             && self.pixel_transfer == super::draw_pixels::PixelTransfer::default();
-        for row in 0..height as i64 {
+        // Only the part inside the framebuffer is read: the rest of the destination is left as
+        // it is, so a request far outside costs nothing.
+        let (cols, rows) = inside_framebuffer(x, y, width, height, fw, fh);
+        for row in rows {
             let sy = y as i64 + row;
             if plain_bytes {
-                let (x0, x1) = ((x as i64).max(0), (x as i64 + width as i64).min(fw));
-                if (0..fh).contains(&sy) && x0 < x1 {
-                    let src = &self.framebuffer.color[(sy * fw + x0) as usize..(sy * fw + x1) as usize];
-                    let at = (dest as *mut u8).add(layout.pixel_offset((x0 - x as i64) as usize, row as usize));
+                if !cols.is_empty() {
+                    let x0 = x as i64 + cols.start;
+                    let src = &self.framebuffer.color[(sy * fw + x0) as usize..(sy * fw + x0) as usize + cols.clone().count()];
+                    let at = (dest as *mut u8).add(layout.pixel_offset(cols.start as usize, row as usize));
                     std::ptr::copy_nonoverlapping(src.as_ptr().cast::<u8>(), at, src.len() * 4);
                 }
                 continue;
             }
-            for col in 0..width as i64 {
+            for col in cols.clone() {
                 let sx = x as i64 + col;
-                if sx < 0 || sx >= fw || sy < 0 || sy >= fh {
-                    continue;
-                }
                 let values = self.packed_values(pixel_format.components, (sy * fw + sx) as usize);
                 layout.write(dest as *mut u8, col as usize, row as usize, values);
             }
@@ -186,3 +192,14 @@ impl Context {
     }
 }
 
+
+/// The columns and rows (counted from the rectangle's corner) of the `width` x `height`
+/// rectangle at (x, y) that lie inside a `fw` x `fh` framebuffer.
+pub(super) fn inside_framebuffer(x: i32, y: i32, width: i32, height: i32, fw: i64, fh: i64) -> (Range<i64>, Range<i64>) {
+    let axis = |at: i32, len: i32, size: i64| {
+        let start = (-(at as i64)).max(0);
+        let end = (size - at as i64).min(len as i64);
+        start..end.max(start)
+    };
+    (axis(x, width, fw), axis(y, height, fh))
+}

@@ -10,11 +10,10 @@
 //! tell "the same state" per draw by comparing pointers, and keep the framebuffer states they
 //! registered for it.
 
-use super::{select, Context};
+use super::{get, select, Batch, Context};
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::raster::{DepthFunc, FragmentOps};
-use crate::vertex::assemble::Mode;
 use crate::vertex::draw::{CullFace, DrawState, ShadeModel, ViewportTransform};
 use crate::vertex::fragment::{FragmentPrograms, FragmentStages};
 use crate::vertex::layout::{VaryingLayout, MAX_TEXTURE_SETS};
@@ -177,8 +176,8 @@ impl Context {
             shade: ShadeModel::new(self.state.shade_model == GL_FLAT, &layout),
             layout,
             ops,
-            line_width: self.state.line_width,
-            point_size: self.state.point_size,
+            line_width: drawn_size(self.state.line_width),
+            point_size: drawn_size(self.state.point_size),
             programs,
             user_clip: self.user_clip_planes(),
             polygon_modes: self.polygon_modes(),
@@ -240,30 +239,34 @@ impl Context {
         }
     }
 
-    /// Runs a finished batch through the vertex stages, then the primitive stages into the
-    /// framebuffer (or, in GL_SELECT and GL_FEEDBACK, into their buffers).
-    pub(super) fn draw_batch(&mut self, mode: Mode, vertices: &[ObjectVertex]) {
-        self.run_vertex_stages(vertices);
+    /// Runs a batch's vertices through the vertex stages, then its first `drawn` through the
+    /// primitive stages into the framebuffer (or, in GL_SELECT and GL_FEEDBACK, into their
+    /// buffers).
+    pub(super) fn draw_batch(&mut self, batch: &Batch, drawn: usize) {
+        self.run_vertex_stages(&batch.vertices, batch.carried);
         self.derive_plans();
         let Some((_, draw)) = self.plans.current() else { return };
+        let vertices = &batch.vertices[..drawn.min(batch.vertices.len())];
         if self.render_modes.mode() != select::RenderMode::Render {
             let draw = draw.clone();
-            return self.select_or_feedback_batch(mode, vertices, &draw);
+            return self.select_or_feedback_batch(batch.mode, batch.part, vertices, &draw);
         }
         self.stages.capture_edge_flags(draw, vertices.iter().map(|v| v.edge_flag));
-        self.stages.draw(mode, self.clip_vertices.as_slice(), draw, &mut self.framebuffer);
+        let clip = self.clip_vertices.as_slice();
+        self.stages.draw(batch.mode, batch.part, &clip[..vertices.len().min(clip.len())], draw, &mut self.framebuffer);
     }
 
-    /// The vertex stages over `vertices`, into `self.clip_vertices`: each run of vertices lit
-    /// with the material glMaterial gave it between glBegin and glEnd, when it did (per-pixel
-    /// lighting, which lights in the fragment stage, uses the last material for them all).
-    fn run_vertex_stages(&mut self, vertices: &[ObjectVertex]) {
-        self.clip_vertices.clear();
+    /// The vertex stages over `vertices` but the first `carried` (whose clip vertices are
+    /// there already), into `self.clip_vertices`: each run of vertices lit with the material
+    /// glMaterial gave it between glBegin and glEnd, when it did (per-pixel lighting, which
+    /// lights in the fragment stage, uses the last material for them all).
+    fn run_vertex_stages(&mut self, vertices: &[ObjectVertex], carried: usize) {
+        self.clip_vertices.truncate(carried);
         let segments = std::mem::take(&mut self.material_segments);
         let final_materials = self.lighting.inputs.materials;
         for (k, segment) in segments.iter().enumerate() {
             let end = segments.get(k + 1).map_or(vertices.len(), |s| s.first_vertex).min(vertices.len());
-            let start = segment.first_vertex.min(end);
+            let start = segment.first_vertex.max(carried).min(end);
             self.lighting.inputs.materials = segment.materials;
             self.invalidate(Derived::VertexStages);
             self.append_vertex_stages(&vertices[start..end]);
@@ -273,7 +276,7 @@ impl Context {
             self.invalidate(Derived::VertexStages);
             self.derive_vertex_stages();
         } else {
-            self.append_vertex_stages(vertices);
+            self.append_vertex_stages(&vertices[carried.min(vertices.len())..]);
         }
         self.material_segments = segments;
         self.material_segments.clear();
@@ -285,6 +288,13 @@ impl Context {
             vertex.run_appending(vertices, &mut self.clip_vertices);
         }
     }
+}
+
+/// A line width or point size as drawn: at most the largest of the range glGet reports (GL
+/// clamps to it, so FLT_MAX and infinity draw as Mesa draws them), and NaN the smallest.
+fn drawn_size(size: f32) -> f32 {
+    let [smallest, largest] = get::SIZE_RANGE;
+    if size.is_nan() { smallest } else { size.min(largest) }
 }
 
 /// The rasterizer's depth comparison for a GL depth function (validated on entry).

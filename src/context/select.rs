@@ -11,7 +11,7 @@ use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::context::get::Values;
-use crate::vertex::assemble::Mode;
+use crate::vertex::assemble::{Mode, Part};
 use crate::vertex::feedback::{walk, FeedbackVertex, PrimitiveSink, WalkState, WindowVertex};
 use crate::vertex::draw::{DrawState, ShadeModel};
 use crate::vertex::ObjectVertex;
@@ -381,7 +381,7 @@ impl Context {
     /// A finished batch in GL_SELECT or GL_FEEDBACK mode, through the vertex stages as when
     /// drawing (in `self.clip_vertices`): the primitive walk into the hit state or the feedback
     /// buffer.
-    pub(super) fn select_or_feedback_batch(&mut self, mode: Mode, vertices: &[ObjectVertex], draw: &DrawState) {
+    pub(super) fn select_or_feedback_batch(&mut self, mode: Mode, part: Part, vertices: &[ObjectVertex], draw: &DrawState) {
         let layout = &draw.layout;
         let state = WalkState {
             viewport: draw.viewport,
@@ -400,8 +400,8 @@ impl Context {
         }));
         let verts = std::mem::take(&mut modes.vertices);
         match modes.mode {
-            RenderMode::Select => walk(mode, &verts, &state, &mut SelectSink(modes)),
-            RenderMode::Feedback => walk(mode, &verts, &state, &mut FeedbackSink(modes)),
+            RenderMode::Select => walk(mode, part, &verts, &state, &mut SelectSink(modes)),
+            RenderMode::Feedback => walk(mode, part, &verts, &state, &mut FeedbackSink(modes)),
             RenderMode::Render => {}
         }
         modes.vertices = verts;

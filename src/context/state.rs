@@ -159,7 +159,8 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        if !(width > 0.0) {
+        // NaN is kept, as Mesa keeps it, and drawn as the smallest width.
+        if width <= 0.0 {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.state.line_width = width;
@@ -170,7 +171,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        if !(size > 0.0) {
+        if size <= 0.0 {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.state.point_size = size;

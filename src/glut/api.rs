@@ -79,6 +79,11 @@ unsafe fn init(argcp: *mut c_int, argv: *mut *mut c_char) {
     };
     g.capture.frames_wanted = frames.or(g.script.as_ref().map(|s| s.last_frame())).unwrap_or(1);
     if let Some(geometry) = options.geometry {
+        if let Some((width, height)) = geometry.size {
+            drop(g);
+            window::refuse_oversized("-geometry", width, height);
+            g = glut();
+        }
         g.init_size = geometry.size.unwrap_or(g.init_size);
         g.init_position = geometry.position.unwrap_or(g.init_position);
     }
@@ -90,6 +95,7 @@ fn executable_name() -> String {
 }
 
 fn init_window_size(width: c_int, height: c_int) {
+    window::refuse_oversized("glutInitWindowSize", width, height);
     if width > 0 && height > 0 {
         glut().init_size = (width, height);
     }

@@ -147,6 +147,7 @@ fn release_current(g: &mut Glut) {
 /// glutReshapeWindow: the current window's surface takes the new size at once and the reshape
 /// callback runs before the next display.
 pub fn reshape_window(width: i32, height: i32) {
+    refuse_oversized("glutReshapeWindow", width, height);
     let mut g = glut();
     let Some(w) = g.current() else { return };
     w.size = (width.max(1), height.max(1));
@@ -156,6 +157,22 @@ pub fn reshape_window(width: i32, height: i32) {
     resize_surface(w, size);
     // On a screen the window system is asked too; its reshape, of the same size, changes nothing.
     super::display::request_size(id, size);
+}
+
+/// The widest and tallest window glint's GLUT opens: GL_MAX_VIEWPORT_DIMS, the largest
+/// framebuffer a viewport can cover.
+pub const MAX_WINDOW_SIZE: i32 = crate::context::state::MAX_VIEWPORT_DIM;
+
+/// Ends the program with a message and status 1 when `call` asks for a window larger than
+/// [`MAX_WINDOW_SIZE`], as freeglut ends it when the display cannot give the window asked for
+/// (rather than failing to allocate its framebuffer later, which would abort).
+pub fn refuse_oversized(call: &str, width: i32, height: i32) {
+    if width <= MAX_WINDOW_SIZE && height <= MAX_WINDOW_SIZE {
+        return;
+    }
+    eprintln!("glint: {call}({width}, {height}): glint's GLUT opens windows of at most {MAX_WINDOW_SIZE} x {MAX_WINDOW_SIZE} pixels");
+    // SAFETY: exit() as the program itself would call it; no lock of GLUT's is held here.
+    unsafe { libc::exit(1) }
 }
 
 /// Gives `window` a framebuffer of `size` (its contents undefined until drawn), leaving its

@@ -30,6 +30,67 @@ impl Mode {
     }
 }
 
+/// Which part of its glBegin/glEnd primitive a run of vertices is. A long primitive is drawn
+/// in parts of bounded length (see [`split_part`]), each beginning with the vertices it shares
+/// with the part before, so that memory follows the part and not the primitive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Part {
+    /// The part holds the primitive's first vertex, where lines and outlines start over.
+    pub first: bool,
+    /// glEnd came: the primitive closes in this part (a loop's last segment, a polygon's last edge).
+    pub last: bool,
+    /// How many triangles the parts before made.
+    pub triangles_before: usize,
+}
+
+impl Part {
+    /// A primitive drawn in one piece.
+    pub const WHOLE: Part = Part { first: true, last: true, triangles_before: 0 };
+}
+
+/// How a part that is not the last is drawn: its first `drawn` vertices, then the next part
+/// begins with the vertices `kept` names (those it shares with this one, then those of its
+/// incomplete primitive).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Split {
+    pub drawn: usize,
+    kept: [usize; 4],
+    kept_len: usize,
+}
+
+impl Split {
+    pub fn kept(&self) -> &[usize] {
+        &self.kept[..self.kept_len]
+    }
+}
+
+/// Where a part of `count` vertices of `mode` (count at least 8) is cut. Strips are cut after
+/// an even number of triangles, so that the next part's triangles keep their winding; a
+/// polygon keeps its last triangle for the next part, so that the part glEnd closes always
+/// has one to carry the closing edge.
+pub fn split_part(mode: Mode, count: usize) -> Split {
+    let whole = |size: usize| count - count % size;
+    let (drawn, shared): (usize, &[usize]) = match mode {
+        Mode::Points => (count, &[]),
+        Mode::Lines => (whole(2), &[]),
+        Mode::Triangles => (whole(3), &[]),
+        Mode::Quads => (whole(4), &[]),
+        Mode::LineStrip => (count, &[1]),
+        Mode::TriangleStrip | Mode::QuadStrip => (whole(2), &[2, 1]),
+        Mode::LineLoop | Mode::TriangleFan => (count, &[0, 1]),
+        Mode::Polygon => (count - 1, &[0, 1]),
+    };
+    let mut split = Split { drawn, kept: [0; 4], kept_len: 0 };
+    // `shared` counts back from the end of what is drawn (0: the primitive's first vertex),
+    // then the vertices not drawn follow.
+    let from_end = |&back: &usize| if back == 0 { 0 } else { drawn - back };
+    for index in shared.iter().map(from_end).chain(drawn..count) {
+        split.kept[split.kept_len] = index;
+        split.kept_len += 1;
+    }
+    split
+}
+
 /// One assembled primitive: vertex indices into the batch and the provoking vertex's index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Assembled {
@@ -40,16 +101,19 @@ pub enum Assembled {
 
 /// Calls `emit` for each primitive that `count` vertices of `mode` make, in drawing order.
 /// Incomplete trailing primitives are dropped, as GL says.
-pub fn assemble(mode: Mode, count: usize, mut emit: impl FnMut(Assembled)) {
+pub fn assemble(mode: Mode, count: usize, part: Part, mut emit: impl FnMut(Assembled)) {
     use Assembled::*;
     match mode {
         Mode::Points => (0..count).for_each(|i| emit(Point(i))),
         Mode::Lines => (0..count / 2).for_each(|i| emit(Line { v: [2 * i, 2 * i + 1], provoking: 2 * i + 1 })),
         Mode::LineStrip | Mode::LineLoop => {
-            for i in 1..count {
+            // A later part of a loop begins with the loop's first vertex and then the last one
+            // drawn: no segment joins those two.
+            let from = if mode == Mode::LineLoop && !part.first { 2 } else { 1 };
+            for i in from..count {
                 emit(Line { v: [i - 1, i], provoking: i });
             }
-            if mode == Mode::LineLoop && count >= 2 {
+            if mode == Mode::LineLoop && part.last && count >= 2 {
                 emit(Line { v: [count - 1, 0], provoking: 0 });
             }
         }
@@ -84,8 +148,15 @@ pub struct Triangles {
     made: usize,
 }
 
+impl ExactSizeIterator for Triangles {}
+
 impl Iterator for Triangles {
     type Item = ([usize; 3], usize);
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = self.made - self.next.min(self.made);
+        (left, Some(left))
+    }
 
     #[inline(always)]
     fn next(&mut self) -> Option<Self::Item> {
@@ -169,7 +240,7 @@ mod tests {
 
     fn collect(mode: Mode, n: usize) -> Vec<Assembled> {
         let mut out = Vec::new();
-        assemble(mode, n, |a| out.push(a));
+        assemble(mode, n, Part::WHOLE, |a| out.push(a));
         out
     }
 
@@ -196,6 +267,52 @@ mod tests {
     fn quad_strip_splits_like_softpipe_and_last_vertex_provokes() {
         let q = collect(Mode::QuadStrip, 4);
         assert_eq!(q, vec![Assembled::Triangle { v: [2, 0, 3], provoking: 3 }, Assembled::Triangle { v: [0, 1, 3], provoking: 3 }]);
+    }
+
+    /// Drawing a primitive in parts of every length makes the same primitives, of the same
+    /// vertices, in the same order, as drawing it whole (for the triangles of strips, with the
+    /// same winding).
+    #[test]
+    fn parts_make_what_the_whole_makes() {
+        let modes = [Mode::Points, Mode::Lines, Mode::LineLoop, Mode::LineStrip, Mode::Triangles, Mode::TriangleStrip, Mode::TriangleFan, Mode::Quads, Mode::QuadStrip, Mode::Polygon];
+        for mode in modes {
+            for count in 0..60 {
+                for part_length in 8..14 {
+                    assert_eq!(in_parts(mode, count, part_length), collect(mode, count), "{mode:?} of {count} in parts of {part_length}");
+                }
+            }
+        }
+    }
+
+    /// `assemble` over parts of `part_length` vertices, with indices into the whole batch.
+    fn in_parts(mode: Mode, count: usize, part_length: usize) -> Vec<Assembled> {
+        let mut out = Vec::new();
+        let mut pending: Vec<usize> = Vec::new();
+        let mut part = Part { first: true, last: false, triangles_before: 0 };
+        for next in 0..=count {
+            let ended = next == count;
+            if !ended {
+                pending.push(next);
+            }
+            if !ended && pending.len() < part_length {
+                continue;
+            }
+            part.last = ended;
+            let split = if ended { None } else { Some(split_part(mode, pending.len())) };
+            let drawn = split.map_or(pending.len(), |s| s.drawn);
+            let at = |i: usize| pending[i];
+            assemble(mode, drawn, part, |a| {
+                out.push(match a {
+                    Assembled::Point(i) => Assembled::Point(at(i)),
+                    Assembled::Line { v, provoking } => Assembled::Line { v: v.map(at), provoking: at(provoking) },
+                    Assembled::Triangle { v, provoking } => Assembled::Triangle { v: v.map(at), provoking: at(provoking) },
+                })
+            });
+            let Some(split) = split else { break };
+            part = Part { first: false, last: false, triangles_before: part.triangles_before + triangles(mode, drawn).count() };
+            pending = split.kept().iter().map(|&i| pending[i]).collect();
+        }
+        out
     }
 
     #[test]

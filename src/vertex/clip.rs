@@ -134,6 +134,28 @@ pub fn clip_triangle_with_edges(tri: [&ClipVertex; 3], codes: [ClipCode; 3], edg
     }
 }
 
+/// Where the edge from `inside` to `outside` crosses `plane`, with the attributes interpolated
+/// from the inside vertex. The position is found in f64 and put on the plane exactly: in f32 an
+/// edge reaching 1e10 finds a crossing hundreds of pixels off, and a rectangle that covers the
+/// window loses part of it or all.
+fn crossing(inside: &ClipVertex, outside: &ClipVertex, plane: &Vec4, n: usize) -> ClipVertex {
+    let (d_in, d_out) = (plane.dot(inside.clip), plane.dot(outside.clip));
+    let mut v = interpolate(inside, outside, d_in / (d_in - d_out), n);
+    let (a, b, p) = (inside.clip.as_dvec4(), outside.clip.as_dvec4(), plane.as_dvec4());
+    let (da, db) = (p.dot(a), p.dot(b));
+    let mut at = a + (b - a) * (da / (da - db));
+    // A view plane is w + s x_k >= 0 (s = +-1): on it, x_k = -s w.
+    if p.w == 1.0 {
+        if let Some(k) = (0..3).find(|&k| p[k] != 0.0) {
+            at[k] = -p[k] * at.w;
+        }
+    }
+    if at.is_finite() {
+        v.clip = at.as_vec4();
+    }
+    v
+}
+
 fn clip_against(plane: &Vec4, user_plane: bool, n: usize, input: &ClipPolygon, output: &mut ClipPolygon) {
     output.len = 0;
     let count = input.len;
@@ -147,11 +169,7 @@ fn clip_against(plane: &Vec4, user_plane: bool, n: usize, input: &ClipPolygon, o
             push(output, *a, a_edge);
         }
         if a_in != b_in {
-            let v = if a_in {
-                interpolate(a, b, da / (da - db), n)
-            } else {
-                interpolate(b, a, db / (db - da), n)
-            };
+            let v = if a_in { crossing(a, b, plane, n) } else { crossing(b, a, plane, n) };
             // Leaving, the new edge runs along the plane; coming back in, it is part of a-b.
             push(output, v, if a_in { user_plane } else { a_edge });
         }
@@ -229,6 +247,29 @@ mod tests {
         clip_triangle([&tri[0], &tri[1], &tri[2]], codes, 0, &UserPlanes::default(), &mut out, &mut scratch);
         assert_eq!(out.len, 4);
         assert!(out.as_slice().iter().all(|v| v.clip.z >= -v.clip.w - 1e-6));
+    }
+
+    /// A rectangle reaching far outside the view volume, as the two triangles of a fan, keeps
+    /// the whole volume (the square of area 4), at any size up to the largest float: each
+    /// vertex clipping makes lies on the volume, and the triangles meet along the same edge.
+    #[test]
+    fn huge_rectangles_clip_to_the_view_volume() {
+        let area = |p: &[ClipVertex]| {
+            let at = |k: usize| p[k % p.len()].clip;
+            (0..p.len()).map(|k| (at(k).x as f64) * (at(k + 1).y as f64) - (at(k + 1).x as f64) * (at(k).y as f64)).sum::<f64>() / 2.0
+        };
+        for size in [1e6f32, 1e10, 1e30, f32::MAX] {
+            let corners = [(-size, -size), (size, -size), (size, size), (-size, size)].map(|(x, y)| vertex(x, y, 0.0, 1.0));
+            let mut covered = 0.0;
+            for tri in [[0, 1, 2], [0, 2, 3]].map(|t| t.map(|k| &corners[k])) {
+                let codes = tri.map(|v| outcode(v.clip) as ClipCode);
+                let (mut out, mut scratch) = (ClipPolygon::new(), ClipPolygon::new());
+                clip_triangle(tri, codes, 0, &UserPlanes::default(), &mut out, &mut scratch);
+                assert!(out.as_slice().iter().all(|v| outcode(v.clip) == 0), "size {size}: {:?}", out.as_slice());
+                covered += area(out.as_slice());
+            }
+            assert!((covered - 4.0).abs() < 1e-5, "size {size}: area {covered}");
+        }
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! viewport transform, then the rasterizer. Everything here is chosen per batch from a
 //! [`DrawState`] the GL layer builds once per state change.
 
-use super::assemble::{assemble, triangles, Assembled, Mode};
+use super::assemble::{assemble, triangles, Assembled, Mode, Part};
 use super::clip::{clip_line, clip_triangle_with_edges, ClipCode, ClipPolygon};
 use super::offset::PolygonOffset;
 use super::unfilled::{self, FillMode, Piece, PolygonModes, TriangleEdges};
@@ -191,27 +191,27 @@ impl PrimitiveStages {
         }
     }
 
-    /// Draws `verts` (already through the per-vertex stages) as primitives of `mode`: they are
-    /// queued on the framebuffer, which draws them before anything reads it.
-    pub fn draw(&mut self, mode: Mode, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
+    /// Draws `verts` (already through the per-vertex stages), `part` of a primitive of `mode`:
+    /// they are queued on the framebuffer, which draws them before anything reads it.
+    pub fn draw(&mut self, mode: Mode, part: Part, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2.
-            return unsafe { self.draw_avx2(mode, verts, state, fb) };
+            return unsafe { self.draw_avx2(mode, part, verts, state, fb) };
         }
-        self.draw_primitives(mode, verts, state, fb)
+        self.draw_primitives(mode, part, verts, state, fb)
     }
 
     /// [`Self::draw_primitives`] compiled for AVX2: the window transform, outcodes, assembly
     /// and queueing in three-operand form. Same operations, same bits (no fused multiply-add).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn draw_avx2(&mut self, mode: Mode, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
-        self.draw_primitives(mode, verts, state, fb)
+    unsafe fn draw_avx2(&mut self, mode: Mode, part: Part, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
+        self.draw_primitives(mode, part, verts, state, fb)
     }
 
     #[inline(always)]
-    fn draw_primitives(&mut self, mode: Mode, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
+    fn draw_primitives(&mut self, mode: Mode, part: Part, verts: &[ClipVertex], state: &Arc<DrawState>, fb: &mut Framebuffer) {
         self.prepare(verts, state, fb);
         let codes = std::mem::take(&mut self.outcodes);
         // Which edges are boundary edges, and the draw module's vertex order, matter only to
@@ -231,10 +231,10 @@ impl PrimitiveStages {
             return;
         }
         let mut triangle_index = 0;
-        assemble(mode, verts.len(), |prim| match prim {
+        assemble(mode, verts.len(), part, |prim| match prim {
             Assembled::Triangle { v, provoking } => {
                 let edges = if needs_edges {
-                    unfilled::triangle_edges(mode, triangle_index, verts.len(), v, &self.edge_flags)
+                    unfilled::triangle_edges(mode, triangle_index, verts.len(), part, v, &self.edge_flags)
                 } else {
                     TriangleEdges::FILLED
                 };
@@ -242,7 +242,7 @@ impl PrimitiveStages {
                 self.triangle(verts, &codes, v, provoking, edges, state, fb)
             }
             Assembled::Line { v, provoking } => {
-                let starts_primitive = mode == Mode::Lines || v == [0, 1];
+                let starts_primitive = mode == Mode::Lines || (part.first && v == [0, 1]);
                 self.line(verts, &codes, v, provoking, starts_primitive, state, fb)
             }
             Assembled::Point(i) => self.point(i, codes[i], state, fb),
@@ -686,7 +686,7 @@ mod tests {
             let mut draw = state(plan.layout, false, None);
             draw.programs = programs.unwrap_or(draw.programs);
             let mut fb = Framebuffer::new(SIZE.0, SIZE.1);
-            PrimitiveStages::default().draw(Mode::Triangles, clip.as_slice(), &Arc::new(draw), &mut fb);
+            PrimitiveStages::default().draw(Mode::Triangles, Part::WHOLE, clip.as_slice(), &Arc::new(draw), &mut fb);
             pixels(&mut fb).0
         };
         let at = textured.layout.texcoords[0].expect("unit 0's coordinates");
@@ -703,12 +703,12 @@ mod tests {
         let state = &Arc::new(state.clone());
         let mut fast_fb = Framebuffer::new(SIZE.0, SIZE.1);
         let mut stages = PrimitiveStages::default();
-        stages.draw(mode, verts, state, &mut fast_fb);
+        stages.draw(mode, Part::WHOLE, verts, state, &mut fast_fb);
         let mut general_fb = Framebuffer::new(SIZE.0, SIZE.1);
         let mut stages = PrimitiveStages::default();
         stages.prepare(verts, state, &mut general_fb);
         let codes = std::mem::take(&mut stages.outcodes);
-        assemble(mode, verts.len(), |prim| {
+        assemble(mode, verts.len(), Part::WHOLE, |prim| {
             if let Assembled::Triangle { v, provoking } = prim {
                 stages.triangle(verts, &codes, v, provoking, TriangleEdges::FILLED, state, &mut general_fb);
             }

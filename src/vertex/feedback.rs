@@ -16,7 +16,7 @@
 //! Selection needs exact window depths (hit records scale them to 32-bit integers), which is why
 //! the arithmetic follows the same order of operations as the reference.
 
-use super::assemble::{assemble, Assembled, Mode};
+use super::assemble::{assemble, Assembled, Mode, Part};
 use super::draw::{CullFace, ViewportTransform};
 use glam::Vec4;
 
@@ -126,10 +126,10 @@ impl WalkState {
     }
 }
 
-/// Sends the primitives `verts` make under `mode` to `sink`.
-pub fn walk(mode: Mode, verts: &[FeedbackVertex], state: &WalkState, sink: &mut dyn PrimitiveSink) {
+/// Sends the primitives `verts`, `part` of a primitive of `mode`, make to `sink`.
+pub fn walk(mode: Mode, part: Part, verts: &[FeedbackVertex], state: &WalkState, sink: &mut dyn PrimitiveSink) {
     let staged: Vec<Staged> = verts.iter().map(|v| state.stage(v)).collect();
-    assemble(mode, staged.len(), |prim| match prim {
+    assemble(mode, staged.len(), part, |prim| match prim {
         Assembled::Point(i) => {
             if staged[i].mask == 0 {
                 sink.point(&state.output(&staged[i], false));
@@ -333,7 +333,7 @@ mod tests {
     #[test]
     fn polygon_triangles_put_the_first_vertex_last() {
         let mut out = Collect(Vec::new());
-        walk(Mode::Polygon, &[at(0.0, 0.0), at(0.5, 0.0), at(0.5, 0.5), at(0.0, 0.5)], &state(), &mut out);
+        walk(Mode::Polygon, Part::WHOLE, &[at(0.0, 0.0), at(0.5, 0.0), at(0.5, 0.5), at(0.0, 0.5)], &state(), &mut out);
         assert_eq!(out.0.len(), 2);
         assert_eq!(out.0[0][2], Vec4::new(50.0, 50.0, 0.5, 1.0));
         assert_eq!(out.0[0][0], Vec4::new(75.0, 50.0, 0.5, 1.0));
@@ -345,7 +345,7 @@ mod tests {
         // (40,20) (40,80) (0,37.14) and (40,80) (0,62.86) (0,37.14).
         let to_clip = |x: f32, y: f32| at(x / 50.0 - 1.0, y / 50.0 - 1.0);
         let mut out = Collect(Vec::new());
-        walk(Mode::Triangles, &[to_clip(-30.0, 50.0), to_clip(40.0, 20.0), to_clip(40.0, 80.0)], &state(), &mut out);
+        walk(Mode::Triangles, Part::WHOLE, &[to_clip(-30.0, 50.0), to_clip(40.0, 20.0), to_clip(40.0, 80.0)], &state(), &mut out);
         assert_eq!(out.0.len(), 2);
         assert!((out.0[0][0].x - 40.0).abs() < 1e-4 && (out.0[0][0].y - 20.0).abs() < 1e-4);
         assert!(out.0[0][2].x.abs() < 1e-4 && (out.0[0][2].y - 37.142857).abs() < 1e-3);
@@ -357,7 +357,7 @@ mod tests {
         let mut s = state();
         s.cull = Some(CullFace::Back);
         let mut out = Collect(Vec::new());
-        walk(Mode::Triangles, &[at(0.0, 0.0), at(0.0, 0.5), at(0.5, 0.0)], &s, &mut out);
+        walk(Mode::Triangles, Part::WHOLE, &[at(0.0, 0.0), at(0.0, 0.5), at(0.5, 0.0)], &s, &mut out);
         assert!(out.0.is_empty());
     }
 }

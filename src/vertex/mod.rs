@@ -68,6 +68,23 @@ impl ClipVertices {
         self.len = 0;
     }
 
+    /// Drops every vertex after the first `len`.
+    pub fn truncate(&mut self, len: usize) {
+        self.len = self.len.min(len);
+    }
+
+    /// Keeps the vertices at `indices` (increasing, each below the length), moved to the front
+    /// in that order: what a long primitive's next part shares with the part drawn.
+    pub fn keep(&mut self, indices: &[usize]) {
+        if indices.iter().any(|&i| i >= self.len) {
+            return self.clear();
+        }
+        for (to, &from) in indices.iter().enumerate() {
+            self.slots[to] = self.slots[from];
+        }
+        self.len = indices.len();
+    }
+
     /// `n` more vertices at the end, for the stages to write.
     pub fn extend_by(&mut self, n: usize) -> &mut [ClipVertex] {
         let (start, end) = (self.len, self.len + n);

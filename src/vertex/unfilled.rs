@@ -5,7 +5,7 @@
 //! the interior edges of strips and fans are (they are triangles of their own). glEdgeFlag
 //! turns off the edge that starts at a vertex of GL_TRIANGLES, GL_QUADS and GL_POLYGON.
 
-use super::assemble::Mode;
+use super::assemble::{Mode, Part};
 use super::offset::PolygonOffset;
 use crate::raster::RasterVertex;
 
@@ -52,12 +52,12 @@ impl TriangleEdges {
     pub const FILLED: TriangleEdges = TriangleEdges { drawn: [true; 3], order: [0, 1, 2], starts_primitive: false };
 }
 
-/// The edges of triangle number `index` (counted from 0 in the batch) that [`super::assemble`]
-/// makes of `count` vertices of `mode`, with vertices `v`. `edge_flags` holds glEdgeFlag per
-/// vertex (empty: all on).
-pub fn triangle_edges(mode: Mode, index: usize, count: usize, v: [usize; 3], edge_flags: &[bool]) -> TriangleEdges {
+/// The edges of triangle number `index` (counted from 0 in the part) that [`super::assemble`]
+/// makes of `count` vertices of `mode` in `part`, with vertices `v`. `edge_flags` holds
+/// glEdgeFlag per vertex (empty: all on).
+pub fn triangle_edges(mode: Mode, index: usize, count: usize, part: Part, v: [usize; 3], edge_flags: &[bool]) -> TriangleEdges {
     let flag = |i: usize| edge_flags.get(i).copied().unwrap_or(true);
-    let first = index == 0;
+    let first = part.first && index == 0;
     let plain = TriangleEdges { drawn: [true; 3], order: [0, 1, 2], starts_primitive: first };
     match mode {
         Mode::Triangles => TriangleEdges { drawn: v.map(flag), starts_primitive: true, ..plain },
@@ -71,7 +71,7 @@ pub fn triangle_edges(mode: Mode, index: usize, count: usize, v: [usize; 3], edg
         }
         // The fan (0, i, i+1): only the first has edge 0-1 and only the last has edge i+1-0.
         Mode::Polygon => {
-            let last = index + 3 == count;
+            let last = part.last && index + 3 == count;
             TriangleEdges { drawn: [first && flag(v[0]), flag(v[1]), last && flag(v[2])], order: [1, 2, 0], starts_primitive: first }
         }
         _ => plain,
@@ -137,9 +137,9 @@ mod tests {
     fn edges_of(mode: Mode, count: usize, flags: &[bool]) -> Vec<[bool; 3]> {
         let mut out = Vec::new();
         let mut index = 0;
-        assemble(mode, count, |a| {
+        assemble(mode, count, Part::WHOLE, |a| {
             if let Assembled::Triangle { v, .. } = a {
-                out.push(triangle_edges(mode, index, count, v, flags).drawn);
+                out.push(triangle_edges(mode, index, count, Part::WHOLE, v, flags).drawn);
                 index += 1;
             }
         });
