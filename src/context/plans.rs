@@ -19,6 +19,7 @@ use crate::vertex::fragment::{FragmentPrograms, FragmentStages};
 use crate::vertex::layout::{VaryingLayout, MAX_TEXTURE_SETS};
 use crate::vertex::lighting::LightingPlan;
 use crate::vertex::normals::NormalTransform;
+use crate::vertex::texgen::TexGen;
 use crate::vertex::transform::{ColorStage, ExtraOutputs, VertexPlan};
 use crate::vertex::ObjectVertex;
 use glam::Mat4;
@@ -38,7 +39,7 @@ pub enum Derived {
 }
 
 /// The capabilities the vertex stages read; every other one is the draw state's.
-const VERTEX_CAPS: [GLenum; 17] = [
+const VERTEX_CAPS: [GLenum; 21] = [
     GL_LIGHTING,
     GL_LIGHT0,
     GL_LIGHT1,
@@ -56,6 +57,10 @@ const VERTEX_CAPS: [GLenum; 17] = [
     GL_TEXTURE_2D,
     GL_TEXTURE_3D,
     GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_GEN_S,
+    GL_TEXTURE_GEN_T,
+    GL_TEXTURE_GEN_R,
+    GL_TEXTURE_GEN_Q,
 ];
 
 impl Derived {
@@ -155,7 +160,7 @@ impl Context {
         };
         let normals = NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL));
         let extra = ExtraOutputs { texture_sets: self.texture_sets(), fog: self.fog_enabled() };
-        VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra)
+        VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra).with_texgen(self.texgens())
     }
 
     /// The fragment stages that go with `vertex` in the current state.
@@ -190,6 +195,12 @@ impl Context {
     /// enabled target with a complete texture; glint has unit 0 alone until glActiveTexture).
     fn texture_sets(&self) -> u8 {
         self.texturing_enabled() as u8
+    }
+
+    /// The coordinate generation of each unit whose coordinates are carried and generated.
+    fn texgens(&self) -> [Option<TexGen>; MAX_TEXTURE_SETS] {
+        let unit0 = if self.texture_sets() & 1 != 0 { self.texgen_plan() } else { None };
+        std::array::from_fn(|unit| if unit == 0 { unit0 } else { None })
     }
 
     /// The texture matrix of each unit, `None` where it is the identity.

@@ -7,6 +7,7 @@
 use super::layout::{pixel_lighting, ColorVaryings, VaryingLayout, VaryingRequest, MAX_TEXTURE_SETS, PRIMARY};
 use super::lighting::{LightingPlan, LitColors, Vec3Lanes};
 use super::normals::NormalTransform;
+use super::texgen::TexGen;
 use super::{ClipVertex, ClipVertices, ObjectVertex};
 use glam::{Mat4, Vec4};
 
@@ -48,6 +49,8 @@ pub struct VertexPlan {
     /// The texture matrix of each unit whose coordinates are carried (`None`: the identity,
     /// whose product is left out: it would turn a -0 into +0).
     pub texture_matrices: [Option<Mat4>; MAX_TEXTURE_SETS],
+    /// The texture coordinate generation of each carried unit that generates some.
+    pub texgen: [Option<TexGen>; MAX_TEXTURE_SETS],
     /// Where the stages write each attribute.
     pub layout: VaryingLayout,
     /// The stages, in the order they run.
@@ -88,7 +91,13 @@ impl VertexPlan {
         if layout.fog.is_some() {
             stages.push(VertexStage::FogCoordinate);
         }
-        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, layout, stages }
+        let texgen = [None; MAX_TEXTURE_SETS];
+        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, texgen, layout, stages }
+    }
+
+    /// The plan with each unit's texture coordinate generation.
+    pub fn with_texgen(self, texgen: [Option<TexGen>; MAX_TEXTURE_SETS]) -> Self {
+        VertexPlan { texgen, ..self }
     }
 
     /// The names of the plan's stages, in order.
@@ -136,15 +145,18 @@ impl VertexPlan {
         }
     }
 
-    /// The texture stage: each carried unit's coordinates through its texture matrix. Every
-    /// unit reads [`ObjectVertex::texcoord`] (glint keeps one set a vertex until
-    /// glMultiTexCoord gives the others their own).
+    /// The texture stage: each carried unit's coordinates, generated where its plan says,
+    /// through its texture matrix. Every unit reads [`ObjectVertex::texcoord`] (glint keeps one
+    /// set a vertex until glMultiTexCoord gives the others their own).
     fn texture_coordinates(&self, input: &[ObjectVertex], out: &mut [ClipVertex]) {
-        for (at, matrix) in self.layout.texcoords.iter().zip(&self.texture_matrices) {
+        for ((at, matrix), texgen) in self.layout.texcoords.iter().zip(&self.texture_matrices).zip(&self.texgen) {
             let Some(at) = *at else { continue };
-            for (o, v) in out.iter_mut().zip(input) {
-                let coords = matrix.map_or(v.texcoord, |m| m * v.texcoord);
-                put(&mut o.attrs, at, coords);
+            match texgen {
+                None => out.iter_mut().zip(input).for_each(|(o, v)| put(&mut o.attrs, at, transformed(matrix, v.texcoord))),
+                Some(texgen) => out.iter_mut().zip(input).for_each(|(o, v)| {
+                    let generated = texgen.generate(v, &self.modelview, &self.normals);
+                    put(&mut o.attrs, at, transformed(matrix, generated));
+                }),
             }
         }
     }
@@ -230,6 +242,12 @@ impl VertexPlan {
         out.attrs[EYE_NORMAL..EYE_NORMAL + 3].copy_from_slice(&normal.to_array());
         put(&mut out.attrs, VERTEX_COLOR, v.color);
     }
+}
+
+/// Texture coordinates through a texture matrix (`None`: the identity).
+#[inline]
+fn transformed(matrix: &Option<Mat4>, coords: Vec4) -> Vec4 {
+    matrix.map_or(coords, |m| m * coords)
 }
 
 #[inline]

@@ -21,6 +21,11 @@ impl LightingScalar for GLfloat {
     fn as_value(self) -> f32 { self }
 }
 
+impl LightingScalar for GLdouble {
+    fn as_color(self) -> f32 { self as f32 }
+    fn as_value(self) -> f32 { self as f32 }
+}
+
 impl LightingScalar for GLint {
     fn as_color(self) -> f32 { int_to_float(self) }
     fn as_value(self) -> f32 { self as f32 }

@@ -27,6 +27,7 @@ use crate::context::command::{Command, Params};
 use crate::context::lighting::{light_model_param, light_param, material_param};
 use crate::context::lists::read_list_offsets;
 use crate::context::texture::env::env_param_shape;
+use crate::context::texture::texgen::tex_gen_param_shape;
 use crate::context::texture::params::tex_param_shape;
 use crate::gl::enums::*;
 use crate::gl::report_once;

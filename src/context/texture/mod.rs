@@ -9,6 +9,7 @@ pub mod image;
 pub mod objects;
 pub mod params;
 pub mod stage;
+pub mod texgen;
 
 use crate::context::get::Values;
 use crate::gl::enums::*;
@@ -151,15 +152,17 @@ impl Default for EnvState {
     }
 }
 
-/// The state of texture unit 0: its bindings and environment (what GL_TEXTURE_BIT saves).
+/// The state of texture unit 0: its bindings, environment and coordinate generation (what
+/// GL_TEXTURE_BIT saves).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct UnitState {
     /// The object bound to each target (0: the target's default object).
     pub bound: [u32; 2],
     pub env: EnvState,
+    pub texgen: texgen::TexGenState,
 }
 
-/// What glPushAttrib(GL_TEXTURE_BIT) saves: the unit's bindings and environment, and the
+/// What glPushAttrib(GL_TEXTURE_BIT) saves: the unit's bindings, environment and generation, and the
 /// parameters of the objects bound then.
 #[derive(Clone, Debug)]
 pub struct TextureSnapshot {
