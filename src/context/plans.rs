@@ -159,8 +159,13 @@ impl Context {
             (true, true) => ColorStage::PerPixel(LightingPlan::new(&self.lighting.inputs, &self.light_enables())),
         };
         let normals = NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL));
-        let extra = ExtraOutputs { texture_sets: self.texture_sets(), fog: self.fog_enabled() };
-        VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra).with_texgen(self.texgens())
+        let texture_sets = self.texture_sets();
+        let extra = ExtraOutputs { texture_sets, fog: self.fog_enabled() };
+        let mut plan = VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra);
+        if texture_sets != 0 {
+            plan.texgen = self.texgens(texture_sets);
+        }
+        plan
     }
 
     /// The fragment stages that go with `vertex` in the current state.
@@ -197,9 +202,9 @@ impl Context {
         self.texturing_enabled() as u8
     }
 
-    /// The coordinate generation of each unit whose coordinates are carried and generated.
-    fn texgens(&self) -> [Option<TexGen>; MAX_TEXTURE_SETS] {
-        let unit0 = if self.texture_sets() & 1 != 0 { self.texgen_plan() } else { None };
+    /// The coordinate generation of each unit of `texture_sets` (those carried) that generates.
+    fn texgens(&self, texture_sets: u8) -> [Option<TexGen>; MAX_TEXTURE_SETS] {
+        let unit0 = if texture_sets & 1 != 0 { self.texgen_plan() } else { None };
         std::array::from_fn(|unit| if unit == 0 { unit0 } else { None })
     }
 

@@ -49,7 +49,8 @@ pub struct VertexPlan {
     /// The texture matrix of each unit whose coordinates are carried (`None`: the identity,
     /// whose product is left out: it would turn a -0 into +0).
     pub texture_matrices: [Option<Mat4>; MAX_TEXTURE_SETS],
-    /// The texture coordinate generation of each carried unit that generates some.
+    /// The texture coordinate generation of each carried unit that generates some (none
+    /// unless set after [`VertexPlan::new`]).
     pub texgen: [Option<TexGen>; MAX_TEXTURE_SETS],
     /// Where the stages write each attribute.
     pub layout: VaryingLayout,
@@ -93,11 +94,6 @@ impl VertexPlan {
         }
         let texgen = [None; MAX_TEXTURE_SETS];
         VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, texgen, layout, stages }
-    }
-
-    /// The plan with each unit's texture coordinate generation.
-    pub fn with_texgen(self, texgen: [Option<TexGen>; MAX_TEXTURE_SETS]) -> Self {
-        VertexPlan { texgen, ..self }
     }
 
     /// The names of the plan's stages, in order.
