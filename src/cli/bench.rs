@@ -208,10 +208,15 @@ fn bench(options: &BenchOptions) -> Result<Vec<SceneResult>, String> {
     for scene in selected(options) {
         eprintln!("glint bench: {} ({} reps x {} frames on {} targets)", scene.name, options.reps, options.frames, targets.len());
         let program = compile(scene, &scratch.0)?;
+        let against_program = libraries.against.as_deref().map(|dir| compile_against(scene, &scratch.0, dir)).transpose()?;
         let mut rep_medians: Vec<(Target, Vec<f64>)> = targets.iter().map(|&t| (t, Vec::new())).collect();
         for rep in 0..options.reps {
             for (target, medians) in rep_medians.iter_mut() {
-                let run = Run { program: &program, target: *target, frames: options.frames, libraries: &libraries };
+                let program = match (*target, &against_program) {
+                    (Target::Against, Some(other)) => other,
+                    _ => &program,
+                };
+                let run = Run { program, target: *target, frames: options.frames, libraries: &libraries };
                 let times = run.frame_times(&scratch.0.join(format!("{}-{}-{rep}", scene.name, target.name())))?;
                 medians.push(median(&times[1..]));
             }
@@ -233,6 +238,22 @@ fn compile(scene: &Scene, dir: &Path) -> Result<PathBuf, String> {
     let mut command = Command::new(glint);
     command.arg("cc").arg("-O2").args(scene.defines).arg(&source).arg("-o").arg(&program).args(["-lglut", "-lGLU", "-lGL", "-lm"]);
     check_output(&mut command, &format!("compiling {}", scene.name))?;
+    Ok(program)
+}
+
+/// Compiles `scene` (its source already written by `compile`) against the `--against` build's
+/// alias directory `lib_dir`: a program built by `glint cc` finds this build through its rpath,
+/// which LD_LIBRARY_PATH cannot override, so the other build needs a program of its own.
+fn compile_against(scene: &Scene, dir: &Path, lib_dir: &str) -> Result<PathBuf, String> {
+    let source = dir.join(format!("{}.c", scene.name));
+    let program = dir.join(format!("{}-against", scene.name));
+    let mut args: Vec<String> = vec!["-O2".to_string()];
+    args.extend(scene.defines.iter().map(|d| d.to_string()));
+    args.extend([source.display().to_string(), "-o".to_string(), program.display().to_string()]);
+    args.extend(["-lglut", "-lGLU", "-lGL", "-lm"].map(str::to_string));
+    let mut command = Command::new("cc");
+    command.args(cc::compiler_args(&args, &cc::include_dir(), Path::new(lib_dir), &[lib_dir.to_string()]));
+    check_output(&mut command, &format!("compiling {} against {lib_dir}", scene.name))?;
     Ok(program)
 }
 
@@ -320,6 +341,7 @@ impl Run<'_> {
             (Target::Against, Some(dir)) => dir,
             _ => &self.libraries.glint,
         };
+        // The rpath decides which build a program loads; LD_LIBRARY_PATH only serves the rest.
         let mut env = run::environment(&options, lib_dir);
         if self.target == Target::NullGl {
             env.push(("LD_PRELOAD", self.libraries.null_gl.as_os_str().to_owned()));
