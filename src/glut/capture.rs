@@ -152,9 +152,8 @@ fn numbered_name(name: &str, window: i32, frame: u32) -> String {
 
 /// Writes `image` (top row first) as PPM when the name ends in .ppm, PNG otherwise, opaque:
 /// a screen shows the colours, not the framebuffer's alpha.
-pub fn write_image(mut image: RgbaImage, path: &std::path::Path) -> Result<(), String> {
-    make_opaque(&mut image);
-    image.save(path)
+pub fn write_image(image: RgbaImage, path: &std::path::Path) -> Result<(), String> {
+    opaque(image)?.save(path)
 }
 
 /// The one colour of a picture every pixel of which is the same (a program that drew nothing).
@@ -170,13 +169,14 @@ pub fn single_colour(image: &RgbaImage) -> Option<[u8; 3]> {
     (0..image.height()).all(|y| (0..image.width()).all(|x| rgb(x, y) == first)).then_some(first)
 }
 
-fn make_opaque(image: &mut RgbaImage) {
-    for y in 0..image.height() {
-        for x in 0..image.width() {
-            let [r, g, b, _] = image.pixel(x, y);
-            image.set_pixel(x, y, [r, g, b, 255]);
-        }
+/// The picture with every alpha set to 255, as a display shows it.
+fn opaque(image: RgbaImage) -> Result<RgbaImage, String> {
+    let (width, height) = (image.width(), image.height());
+    let mut bytes = image.into_bytes();
+    for pixel in bytes.chunks_exact_mut(4) {
+        pixel[3] = 255;
     }
+    RgbaImage::from_rgba(width, height, bytes)
 }
 
 /// Draws `child` (top row first) over `parent` with its top-left corner at `at`, clipped to
