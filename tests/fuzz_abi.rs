@@ -13,6 +13,12 @@
 //!   state gives exactly the pixels and depths it gives on a fresh context, so no NaN or
 //!   infinity from the poisoned calls survives in any state.
 //!
+//! Beyond immediate mode, the calls reach display lists (nested, recursive, compiled around any
+//! other call), pixel rectangles (glDrawPixels and glBitmap read from buffers that end at a
+//! page no one may read, glCopyPixels and glReadPixels up to INT_MAX, any zoom), selection and
+//! feedback into buffers of every size, evaluators, the accumulation buffer and client arrays
+//! with real pointers. A separate test pins the peak memory of long primitives.
+//!
 //! The run is seeded and deterministic. `GLINT_FUZZ_CALLS=N` sets the number of calls (default
 //! [`DEFAULT_CALLS`], a few seconds), `GLINT_FUZZ_SEED=S` the seed, and `GLINT_FUZZ_TRACE=1`
 //! prints every call on stderr (to find the call that aborted a run).
@@ -122,6 +128,15 @@ struct Fuzzer {
     output: Vec<u8>,
     progress: Arc<AtomicU64>,
     calls: u64,
+    /// The selection or feedback buffer glint may write until glRenderMode(GL_RENDER), with a
+    /// guard zone after the size it was given.
+    render_buffer: Vec<u32>,
+    render_buffer_size: usize,
+    /// Whether the list being compiled (if any) already calls another: playing lists back then
+    /// nests as a chain, never as a tree that doubles at each of the 64 levels GL allows.
+    list_calls_another: bool,
+    /// The vertices, colours and indices client arrays point at.
+    arrays: ClientArrays,
     /// The slowest call so far: how long it took, its name and its number.
     slowest: (Duration, &'static str, u64),
 }
@@ -155,6 +170,10 @@ impl Fuzzer {
             output: Vec::new(),
             progress,
             calls: 0,
+            render_buffer: vec![GUARD_WORD; RENDER_BUFFER + GUARD / 4],
+            render_buffer_size: 0,
+            list_calls_another: false,
+            arrays: ClientArrays::new(),
             slowest: (Duration::ZERO, "", 0),
         }
     }
@@ -210,6 +229,13 @@ impl Fuzzer {
     /// Slices, stacks and levels for GLUT shapes: small (freeglut's meshes grow as their product).
     fn detail(&mut self) -> i32 {
         self.rng.below(40) as i32 - 3
+    }
+
+    /// One of `known`, or now and then any enum (as often as each known one).
+    fn pick_enum(&mut self, known: &[GLenum]) -> GLenum {
+        let any = self.gl_enum();
+        let choice = self.rng.below(known.len() as u64 + 1) as usize;
+        known.get(choice).copied().unwrap_or(any)
     }
 
     fn gl_enum(&mut self) -> GLenum {
@@ -305,8 +331,211 @@ impl Fuzzer {
             60..=75 => self.state_call(),
             76..=83 => self.lighting_call(),
             84..=91 => self.query_call(),
-            92..=95 => self.glut_call(),
-            _ => self.later_features_call(),
+            92..=93 => self.glut_call(),
+            94 => self.list_call(),
+            95 => self.pixel_call(),
+            96 => self.render_mode_call(),
+            97 => self.evaluator_call(),
+            98 => self.array_call(),
+            _ => match self.rng.below(3) {
+                0 => self.accum_call(),
+                _ => self.later_features_call(),
+            },
+        }
+    }
+
+    /// A list name: mostly one of a few, so that lists call lists that exist.
+    fn list_name(&mut self) -> GLuint {
+        match self.rng.below(8) {
+            0..=5 => 1 + self.rng.below(8) as GLuint,
+            6 => self.rng.pick(&[0, u32::MAX, i32::MAX as u32, 1 << 31]),
+            _ => self.rng.next() as GLuint,
+        }
+    }
+
+    fn list_call(&mut self) {
+        let fz = self;
+        let mut index = 0;
+        unsafe { glGetIntegerv(GL_LIST_INDEX, &mut index) };
+        let compiling = index != 0;
+        match fz.rng.below(8) {
+            0 | 1 => {
+                fz.list_calls_another = false;
+                let mode = if fz.rng.one_in(6) { fz.gl_enum() } else { fz.rng.pick(&[GL_COMPILE, GL_COMPILE_AND_EXECUTE]) };
+                call!(fz, glNewList(name = fz.list_name(), mode = mode))
+            }
+            2 | 3 => call!(fz, glEndList()),
+            4 if compiling && fz.list_calls_another => call!(fz, glEndList()),
+            4 => {
+                fz.list_calls_another |= compiling;
+                call!(fz, glCallList(name = fz.list_name()))
+            }
+            5 if compiling => call!(fz, glListBase(base = fz.list_name())),
+            5 => {
+                let names: [u32; 4] = std::array::from_fn(|_| fz.list_name());
+                let n = fz.rng.below(5) as i32 - if fz.rng.one_in(8) { 5 } else { 0 };
+                let ty = if fz.rng.one_in(6) { fz.gl_enum() } else { fz.rng.pick(&[GL_UNSIGNED_INT, GL_INT, GL_UNSIGNED_BYTE, GL_2_BYTES, GL_4_BYTES]) };
+                // Four u32 hold four names of any of these types.
+                call!(fz, glCallLists(n = n, ty = ty, lists = names.as_ptr() as *const c_void))
+            }
+            6 => {
+                let range = if fz.rng.one_in(3) { fz.rng.pick(&[i32::MAX, i32::MAX - 1, 1 << 30, -1, 0]) } else { fz.size() };
+                call!(fz, glGenLists(range = range));
+            }
+            _ => {
+                let range = if fz.rng.one_in(3) { i32::MAX } else { fz.size() };
+                call!(fz, glDeleteLists(first = fz.list_name(), range = range))
+            }
+        }
+    }
+
+    /// A width or height for a pixel rectangle: mostly small, sometimes reaching far outside.
+    fn extent(&mut self) -> i32 {
+        match self.rng.below(8) {
+            0..=5 => self.rng.below(40) as i32,
+            6 => self.rng.pick(&[100_000, i32::MAX, i32::MAX - 1, 1 << 20, -1]),
+            _ => self.int(),
+        }
+    }
+
+    fn pixel_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(7) {
+            0 => call!(fz, glPixelZoom(x = fz.float() * 3.0, y = fz.float() * 3.0)),
+            1 => call!(fz, glRasterPos2f(x = fz.float(), y = fz.float())),
+            2 => {
+                let ty = fz.pick_enum(&[GL_COLOR, GL_DEPTH, GL_STENCIL, GL_COLOR]);
+                call!(fz, glCopyPixels(x = fz.int(), y = fz.int(), w = fz.extent(), h = fz.extent(), ty = ty))
+            }
+            3 => {
+                // Nothing inside the window: nothing written, whatever the size asked for.
+                let (x, w) = fz.rng.pick(&[(i32::MAX, i32::MAX), (i32::MIN, i32::MAX), (WIDTH, 100_000), (-100_000, 100_000)]);
+                let out: *mut c_void = fz.out(0);
+                call!(fz, glReadPixels(x = x, y = fz.int(), w = w, h = fz.rng.below(3) as i32, f = GL_RGBA, t = GL_FLOAT, out = out));
+                fz.check_guard(0, "glReadPixels outside the window");
+            }
+            4 => {
+                let (w, h) = (fz.rng.below(40) as i32, fz.rng.below(40) as i32);
+                let Some(image) = unpack_size(w, h, GL_STENCIL_INDEX, GL_BITMAP).and_then(|bytes| GuardPaged::new(bytes, &mut fz.rng)) else { return };
+                call!(fz, glBitmap(w = w, h = h, x = fz.float() * 8.0, y = fz.float() * 8.0, mx = fz.float() * 8.0, my = fz.float() * 8.0, bits = image.as_ptr()))
+            }
+            _ => {
+                let (w, h) = (fz.rng.below(40) as i32, fz.rng.below(40) as i32);
+                let format = fz.rng.pick(&[GL_RGBA, GL_RGB, GL_LUMINANCE, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_COLOR_INDEX, GL_BGRA, GL_ALPHA]);
+                let ty = fz.rng.pick(&[GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT, GL_UNSIGNED_INT, GL_BITMAP, GL_UNSIGNED_SHORT_5_6_5]);
+                let Some(image) = unpack_size(w, h, format, ty).and_then(|bytes| GuardPaged::new(bytes, &mut fz.rng)) else { return };
+                call!(fz, glDrawPixels(w = w, h = h, f = format, t = ty, pixels = image.as_ptr() as *const c_void))
+            }
+        }
+    }
+
+    /// Selection and feedback into the harness's buffer, at any size up to its capacity.
+    fn render_mode_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(9) {
+            0 => {
+                let size = fz.rng.below(RENDER_BUFFER as u64 + 1) as usize;
+                fz.render_buffer_size = fz.render_buffer_size.max(size);
+                let buffer = fz.render_buffer.as_mut_ptr();
+                call!(fz, glSelectBuffer(size = size as i32, buffer = buffer))
+            }
+            1 => {
+                let size = fz.rng.below(RENDER_BUFFER as u64 + 1) as usize;
+                fz.render_buffer_size = fz.render_buffer_size.max(size);
+                let ty = fz.pick_enum(&[GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE]);
+                let buffer = fz.render_buffer.as_mut_ptr() as *mut f32;
+                call!(fz, glFeedbackBuffer(size = size as i32, ty = ty, buffer = buffer))
+            }
+            2 | 3 => {
+                let mode = fz.pick_enum(&[GL_RENDER, GL_SELECT, GL_FEEDBACK]);
+                call!(fz, glRenderMode(mode = mode));
+                fz.check_render_buffer();
+            }
+            4 => call!(fz, glInitNames()),
+            5 => call!(fz, glPushName(n = fz.list_name())),
+            6 => call!(fz, glPopName()),
+            7 => call!(fz, glLoadName(n = fz.list_name())),
+            _ => call!(fz, glPassThrough(t = fz.float())),
+        }
+    }
+
+    /// Fails when selection or feedback wrote past the largest size the buffer was given.
+    fn check_render_buffer(&self) {
+        let guard = &self.render_buffer[self.render_buffer_size..self.render_buffer_size + GUARD / 4];
+        assert!(guard.iter().all(|&w| w == GUARD_WORD), "selection or feedback wrote past its buffer, {}", self.context());
+    }
+
+    fn evaluator_call(&mut self) {
+        let fz = self;
+        let target1 = |fz: &mut Fuzzer| fz.pick_enum(&[GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP1_COLOR_4, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_2, GL_MAP2_VERTEX_3]);
+        let target2 = |fz: &mut Fuzzer| fz.pick_enum(&[GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP2_COLOR_4, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_2, GL_MAP1_VERTEX_3]);
+        // 16 floats: orders and strides kept within them.
+        let order = |fz: &mut Fuzzer| fz.rng.below(5) as i32;
+        match fz.rng.below(8) {
+            0 => {
+                let (o, points) = (order(fz), fz.floats());
+                call!(fz, glMap1f(t = target1(fz), u1 = fz.float(), u2 = fz.float(), stride = 4 - o % 2, order = o, p = points))
+            }
+            1 => {
+                let (uo, vo, points) = (order(fz).min(2), order(fz).min(2), fz.floats());
+                call!(fz, glMap2f(t = target2(fz), u1 = fz.float(), u2 = fz.float(), us = 4, uo = uo, v1 = fz.float(), v2 = fz.float(), vs = 8, vo = vo, p = points))
+            }
+            2 => call!(fz, glMapGrid1f(n = fz.rng.below(60) as i32 - 2, u1 = fz.float(), u2 = fz.float())),
+            3 => call!(fz, glMapGrid2f(un = fz.rng.below(30) as i32 - 2, u1 = fz.float(), u2 = fz.float(), vn = fz.rng.below(30) as i32 - 2, v1 = fz.float(), v2 = fz.float())),
+            4 => {
+                let mode = fz.pick_enum(&[GL_POINT, GL_LINE, GL_FILL]);
+                call!(fz, glEvalMesh1(m = mode, i1 = fz.rng.below(70) as i32 - 5, i2 = fz.rng.below(70) as i32 - 5))
+            }
+            5 => {
+                let mode = fz.pick_enum(&[GL_POINT, GL_LINE, GL_FILL]);
+                call!(fz, glEvalMesh2(m = mode, i1 = fz.rng.below(40) as i32 - 5, i2 = fz.rng.below(40) as i32 - 5, j1 = fz.rng.below(40) as i32 - 5, j2 = fz.rng.below(40) as i32 - 5))
+            }
+            6 => call!(fz, glEvalCoord2f(u = fz.float(), v = fz.float())),
+            _ => {
+                let cap = fz.rng.pick(&[GL_MAP1_VERTEX_3, GL_MAP2_VERTEX_3, GL_MAP2_COLOR_4, GL_AUTO_NORMAL, GL_MAP2_NORMAL]);
+                call!(fz, glEnable(cap = cap))
+            }
+        }
+    }
+
+    fn accum_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(3) {
+            0 => call!(fz, glClearAccum(r = fz.float(), g = fz.float(), b = fz.float(), a = fz.float())),
+            _ => {
+                let op = fz.pick_enum(&[GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD]);
+                call!(fz, glAccum(op = op, value = fz.float()))
+            }
+        }
+    }
+
+    /// Client arrays over the harness's own vertices: draws name only elements that exist.
+    fn array_call(&mut self) {
+        let fz = self;
+        match fz.rng.below(7) {
+            0 => {
+                let (size, pointer) = (fz.rng.pick(&[2, 3, 4, 1, 5]), fz.arrays.vertices.as_ptr() as *const c_void);
+                call!(fz, glVertexPointer(size = size, ty = GL_FLOAT, stride = 0, pointer = pointer))
+            }
+            1 => {
+                let pointer = fz.arrays.colors.as_ptr() as *const c_void;
+                call!(fz, glColorPointer(size = fz.rng.pick(&[3, 4]), ty = GL_UNSIGNED_BYTE, stride = 0, pointer = pointer))
+            }
+            2 => {
+                let array = fz.rng.pick(&[GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY]);
+                if fz.rng.one_in(3) { call!(fz, glDisableClientState(a = array)) } else { call!(fz, glEnableClientState(a = array)) }
+            }
+            3 | 4 => {
+                let first = fz.rng.below(ARRAY_ELEMENTS as u64) as i32;
+                let count = fz.rng.below(ARRAY_ELEMENTS as u64 - first as u64 + 1) as i32;
+                call!(fz, glDrawArrays(m = fz.rng.below(10) as GLenum, first = first, count = count))
+            }
+            5 => {
+                let count = fz.rng.below(ARRAY_ELEMENTS as u64 + 1) as i32;
+                let indices = fz.arrays.indices.as_ptr() as *const c_void;
+                call!(fz, glDrawElements(m = fz.rng.below(10) as GLenum, count = count, ty = GL_UNSIGNED_SHORT, indices = indices))
+            }
+            _ => call!(fz, glArrayElement(i = fz.rng.below(ARRAY_ELEMENTS as u64) as i32)),
         }
     }
 
@@ -555,6 +784,110 @@ impl Fuzzer {
     }
 }
 
+/// Capacity of the selection and feedback buffer, in words.
+const RENDER_BUFFER: usize = 512;
+const GUARD_WORD: u32 = u32::from_ne_bytes([GUARD_BYTE; 4]);
+/// The largest client image the harness maps (the unpack state may ask for gigabytes).
+const MAX_CLIENT_IMAGE: usize = 1 << 24;
+/// Elements of the harness's client arrays.
+const ARRAY_ELEMENTS: usize = 96;
+
+/// What the client arrays point at, kept for the whole run (GL reads them at draw time). The
+/// vertex array has room for four floats per element, the colour array four bytes.
+struct ClientArrays {
+    vertices: Vec<f32>,
+    colors: Vec<u8>,
+    indices: Vec<u16>,
+}
+
+impl ClientArrays {
+    fn new() -> ClientArrays {
+        let mut rng = Rng::new(11);
+        ClientArrays {
+            vertices: (0..ARRAY_ELEMENTS * 4).map(|_| rng.uniform(-1.2, 1.2) as f32).collect(),
+            colors: (0..ARRAY_ELEMENTS * 4).map(|_| rng.next() as u8).collect(),
+            indices: (0..ARRAY_ELEMENTS).map(|_| rng.below(ARRAY_ELEMENTS as u64) as u16).collect(),
+        }
+    }
+}
+
+/// A client image of random bytes that ends where an unreadable page begins, so that a call
+/// reading past the size GL gives it faults at once instead of reading stale memory.
+struct GuardPaged {
+    mapping: *mut u8,
+    mapped: usize,
+    data: *const u8,
+}
+
+impl GuardPaged {
+    /// None when `bytes` is more than the harness maps.
+    fn new(bytes: usize, rng: &mut Rng) -> Option<GuardPaged> {
+        if bytes > MAX_CLIENT_IMAGE {
+            return None;
+        }
+        let page = 4096;
+        let mapped = bytes.div_ceil(page) * page + page;
+        // SAFETY: a fresh private anonymous mapping, its last page made unreadable.
+        unsafe {
+            let mapping = libc::mmap(std::ptr::null_mut(), mapped, libc::PROT_READ | libc::PROT_WRITE, libc::MAP_PRIVATE | libc::MAP_ANONYMOUS, -1, 0);
+            assert!(mapping != libc::MAP_FAILED, "mmap of {mapped} bytes");
+            let mapping = mapping as *mut u8;
+            assert_eq!(libc::mprotect(mapping.add(mapped - page) as *mut c_void, page, libc::PROT_NONE), 0);
+            let data = mapping.add(mapped - page - bytes);
+            for i in 0..bytes {
+                *data.add(i) = rng.next() as u8;
+            }
+            Some(GuardPaged { mapping, mapped, data })
+        }
+    }
+
+    fn as_ptr(&self) -> *const u8 {
+        self.data
+    }
+}
+
+impl Drop for GuardPaged {
+    fn drop(&mut self) {
+        // SAFETY: the mapping `new` made.
+        unsafe { libc::munmap(self.mapping as *mut c_void, self.mapped) };
+    }
+}
+
+/// The bytes glDrawPixels or glBitmap reads for the current unpack state (GL 1.5 section
+/// 3.6.4); an invalid format or type gets room for the largest pixel.
+fn unpack_size(w: i32, h: i32, format: GLenum, ty: GLenum) -> Option<usize> {
+    if w <= 0 || h <= 0 {
+        return Some(0);
+    }
+    // Between glBegin and glEnd glGet answers nothing (GL_INVALID_OPERATION), so the size is
+    // unknown and the call is not made.
+    let unpack = |pname| {
+        let mut v = -1;
+        unsafe { glGetIntegerv(pname, &mut v) };
+        (v >= 0).then_some(v as usize)
+    };
+    let (alignment, row_length) = (unpack(GL_UNPACK_ALIGNMENT)?.max(1), unpack(GL_UNPACK_ROW_LENGTH)?);
+    let (skip_rows, skip_pixels) = (unpack(GL_UNPACK_SKIP_ROWS)?, unpack(GL_UNPACK_SKIP_PIXELS)?);
+    let row_pixels = if row_length > 0 { row_length } else { w as usize };
+    if ty == GL_BITMAP {
+        let row_bytes = row_pixels.div_ceil(8 * alignment) * alignment;
+        return Some((skip_rows + h as usize - 1).saturating_mul(row_bytes).saturating_add((skip_pixels + w as usize).div_ceil(8)));
+    }
+    let components = match format {
+        GL_RGBA | GL_BGRA => 4,
+        GL_RGB => 3,
+        _ => 1,
+    };
+    let pixel_bytes = match ty {
+        GL_UNSIGNED_BYTE | GL_BYTE => components,
+        GL_UNSIGNED_SHORT | GL_SHORT => 2 * components,
+        GL_UNSIGNED_SHORT_5_6_5 => 2,
+        _ => 4 * components,
+    };
+    let row_bytes = row_pixels.saturating_mul(pixel_bytes).div_ceil(alignment) * alignment;
+    Some((skip_rows + h as usize - 1).saturating_mul(row_bytes).saturating_add((skip_pixels + w as usize).saturating_mul(pixel_bytes)))
+}
+
 /// Runs `f` with an output buffer of `bytes` (plus the guard) and checks the guard after.
 fn self_checked(fz: &mut Fuzzer, bytes: usize, f: impl FnOnce(&mut Fuzzer, *mut u8)) {
     let out = fz.out::<u8>(bytes);
@@ -601,6 +934,8 @@ fn pack_size(w: i32, h: i32, format: GLenum, ty: GLenum) -> Option<usize> {
 fn reset_state() {
     {
         glEnd();
+        glEndList();
+        glRenderMode(GL_RENDER);
         for mode in [GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW] {
             glMatrixMode(mode);
             for _ in 0..40 {
@@ -610,7 +945,9 @@ fn reset_state() {
         }
         for cap in [
             GL_DEPTH_TEST, GL_CULL_FACE, GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_COLOR_MATERIAL,
-            GL_SCISSOR_TEST, GL_BLEND, GL_ALPHA_TEST, GL_TEXTURE_2D,
+            GL_SCISSOR_TEST, GL_BLEND, GL_ALPHA_TEST, GL_TEXTURE_2D, GL_STENCIL_TEST, GL_POLYGON_OFFSET_FILL,
+            GL_POLYGON_STIPPLE, GL_FOG, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4,
+            GL_CLIP_PLANE5, GL_COLOR_LOGIC_OP,
         ] {
             glDisable(cap);
         }
@@ -623,6 +960,8 @@ fn reset_state() {
         glFrontFace(GL_CCW);
         glLineWidth(1.0);
         glPointSize(1.0);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glListBase(0);
         for (pname, value) in [(GL_PACK_ALIGNMENT, 4), (GL_PACK_ROW_LENGTH, 0), (GL_PACK_SKIP_ROWS, 0), (GL_PACK_SKIP_PIXELS, 0), (GL_PACK_SWAP_BYTES, 0)] {
             glPixelStorei(pname, value);
         }
@@ -709,6 +1048,7 @@ fn fuzz(seed: u64, calls: u64, progress: Arc<AtomicU64>) -> (u64, String) {
         }
         assert_eq!(caught_panics(), panics_before, "a panic was caught at the C boundary, {}", fz.context());
         assert!(depth_buffer_is_sound(), "a depth value beyond 24 bits, {}", fz.context());
+        fz.check_render_buffer();
         reset_state();
         let frame = clean_draw();
         let e = glGetError();
@@ -804,6 +1144,35 @@ fn calls_the_fuzzer_found() {
             glVertex3f(0.2, 0.2, 0.0);
             glEnd();
         }),
+        // Issue 28's probes, each an abort or a walk over every requested pixel before.
+        ("huge pixel rectangles", || unsafe {
+            glRasterPos2f(0.0, 0.0);
+            glCopyPixels(100_000, 100_000, 100_000, 100_000, GL_DEPTH);
+            glCopyPixels(0, 0, i32::MAX, i32::MAX, GL_COLOR);
+            let mut pixel = [0u8; 4 + GUARD];
+            glReadPixels(i32::MAX, 0, i32::MAX, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel.as_mut_ptr() as *mut c_void);
+            glReadPixels(i32::MIN, -5, i32::MAX, i32::MAX, GL_RGBA, GL_FLOAT, pixel.as_mut_ptr() as *mut c_void);
+            assert!(pixel.iter().all(|&b| b == 0), "nothing inside the window, nothing written");
+            glPixelZoom(f32::NAN, f32::NAN);
+            glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel.as_ptr() as *const c_void);
+            glPixelZoom(1e30, 1e30);
+            glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel.as_ptr() as *const c_void);
+            glPixelZoom(1.0, 1.0);
+        }),
+        ("every list name", || {
+            assert_eq!(glGenLists(i32::MAX), 1);
+            assert_eq!(glIsList(i32::MAX as u32), 1);
+            assert_eq!(glGenLists(i32::MAX), i32::MAX as u32 + 1);
+            glDeleteLists(1, i32::MAX);
+            assert_eq!(glIsList(5), 0);
+        }),
+        ("draws of INT_MAX from NULL", || unsafe {
+            glEnableClientState(GL_VERTEX_ARRAY);
+            glVertexPointer(3, GL_FLOAT, 0, std::ptr::null());
+            glDrawArrays(GL_TRIANGLES, 0, i32::MAX);
+            glDrawElements(GL_TRIANGLES, i32::MAX, GL_UNSIGNED_INT, std::ptr::null());
+            glDisableClientState(GL_VERTEX_ARRAY);
+        }),
         // Client arrays enabled with no pointer given: drawing read through NULL.
         ("arrays enabled without pointers", || unsafe {
             glEnableClientState(GL_VERTEX_ARRAY);
@@ -827,6 +1196,48 @@ fn calls_the_fuzzer_found() {
         assert!(clean_draw() == expected, "{name}: the clean draw after it differs");
         make_current(None);
     }
+}
+
+/// The process's peak resident memory so far, in bytes.
+fn peak_rss() -> u64 {
+    // SAFETY: getrusage fills the struct it is given.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut usage) };
+    usage.ru_maxrss as u64 * 1024
+}
+
+/// Long primitives are drawn in parts: a GL_POLYGON of ten million vertices and glDrawArrays of
+/// fifty million elements (from pages no one wrote, so that the array costs no memory) raise
+/// the peak memory by less than 64 MB (drawn whole, they took 235 and 64 bytes a vertex).
+#[test]
+fn long_primitives_run_in_bounded_memory() {
+    const POLYGON: usize = 10_000_000;
+    const ELEMENTS: usize = 50_000_000;
+    let _turn = ONE_CONTEXT_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    make_current(Some(Context::new(WIDTH as usize, HEIGHT as usize)));
+    let before = peak_rss();
+    unsafe {
+        glBegin(GL_POLYGON);
+        for k in 0..POLYGON {
+            let a = k as f32 * (std::f32::consts::TAU / POLYGON as f32);
+            glVertex2f(0.9 * a.cos(), 0.9 * a.sin());
+        }
+        glEnd();
+        let bytes = ELEMENTS * 8;
+        let zeros = libc::mmap(std::ptr::null_mut(), bytes, libc::PROT_READ, libc::MAP_PRIVATE | libc::MAP_ANONYMOUS | libc::MAP_NORESERVE, -1, 0);
+        assert!(zeros != libc::MAP_FAILED);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(2, GL_FLOAT, 0, zeros);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, ELEMENTS as i32);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glFinish();
+        libc::munmap(zeros, bytes);
+    }
+    let grown = peak_rss().saturating_sub(before);
+    let covered = with_context(|c| c.framebuffer.color.iter().filter(|p| p[0] != 0).count());
+    make_current(None);
+    assert!(covered > (WIDTH * HEIGHT) as usize / 2, "the polygon is drawn ({covered} pixels)");
+    assert!(grown < 64 << 20, "peak memory grew by {} MB", grown >> 20);
 }
 
 #[test]
