@@ -47,8 +47,13 @@ const MAX_BURST: u64 = 400;
 struct Rng(u64);
 
 impl Rng {
+    /// Every seed its own sequence: the state is the seed's splitmix64 mix, which is never 0
+    /// for the seeds one types (xorshift must not start at 0).
     fn new(seed: u64) -> Rng {
-        Rng(seed | 1)
+        let mut z = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        Rng((z ^ (z >> 31)).max(1))
     }
 
     fn next(&mut self) -> u64 {
@@ -355,12 +360,15 @@ impl Fuzzer {
 
     fn list_call(&mut self) {
         let fz = self;
-        let mut index = 0;
+        // Between glBegin and glEnd glGet answers nothing: then count the list as compiling,
+        // so that it never gains a second call.
+        let mut index = -1;
         unsafe { glGetIntegerv(GL_LIST_INDEX, &mut index) };
         let compiling = index != 0;
         match fz.rng.below(8) {
             0 | 1 => {
-                fz.list_calls_another = false;
+                // glNewList while compiling is refused and the list goes on.
+                fz.list_calls_another &= compiling;
                 let mode = if fz.rng.one_in(6) { fz.gl_enum() } else { fz.rng.pick(&[GL_COMPILE, GL_COMPILE_AND_EXECUTE]) };
                 call!(fz, glNewList(name = fz.list_name(), mode = mode))
             }
