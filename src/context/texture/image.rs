@@ -128,17 +128,7 @@ impl Context {
         if format.is_depth() || format.is_stencil() {
             return Err(GL_INVALID_OPERATION);
         }
-        let max = MAX_TEXTURE_SIZE >> level;
-        let dims = target.dims();
-        let legal = |n: i32| n >= 2 * border && n - 2 * border <= max;
-        if !legal(size[0]) || (dims == 2 && !legal(size[1])) {
-            return Err(GL_INVALID_VALUE);
-        }
-        let inner = [size[0] - 2 * border, if dims == 2 { size[1] - 2 * border } else { 1 }].map(|n| n as usize);
-        let bytes = inner[0].checked_mul(inner[1]).and_then(|n| n.checked_mul(4)).ok_or(GL_OUT_OF_MEMORY)?;
-        if bytes > MAX_IMAGE_BYTES {
-            return Err(GL_OUT_OF_MEMORY);
-        }
+        let inner = inner_size(target, level, border, size)?;
         let proxy = Target::from_gl(args.target).is_some_and(|(_, proxy)| proxy);
         let image = if proxy { None } else { Some(self.unpack_texels(inner, border as usize, base, args.image.as_ref(), format)?) };
         Ok(Level { width: inner[0], height: inner[1], internal_format: args.internal_format as GLenum, base, image })
@@ -148,25 +138,20 @@ impl Context {
     /// converted and expanded; zeros without a client image. GL_OUT_OF_MEMORY when the texels
     /// cannot be allocated.
     fn unpack_texels(&self, size: [usize; 2], border: usize, base: BaseFormat, client: Option<&ClientImage>, format: PixelFormat) -> Result<SharedImage, GLenum> {
-        let count = size[0] * size[1];
-        let mut texels: Vec<[u8; 4]> = Vec::new();
-        texels.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
-        match client {
-            Some(client) => {
-                for row in 0..size[1] {
-                    for col in 0..size[0] {
-                        texels.push(self.texel(base, format.components, client.read(col + border, row + border)));
-                    }
+        let mut texels = allocate_texels(size[0] * size[1])?;
+        if let Some(client) = client {
+            for row in 0..size[1] {
+                for col in 0..size[0] {
+                    texels[row * size[0] + col] = self.texel(base, format.components, client.read(col + border, row + border));
                 }
             }
-            None => texels.resize(count, [0; 4]),
         }
         Ok(SharedImage::new(Image::new(size[0], size[1], texels)))
     }
 
     /// A client pixel as a stored texel: pixel transfer's scale and bias, the base format's
     /// channels, 8 bits each rounded to nearest even (as Mesa's float-to-unorm conversion).
-    fn texel(&self, base: BaseFormat, components: &[Component], values: [f32; 4]) -> [u8; 4] {
+    pub(super) fn texel(&self, base: BaseFormat, components: &[Component], values: [f32; 4]) -> [u8; 4] {
         let rgba = self.pixel_transfer.color(client_rgba(components, values));
         base.expand(rgba).map(channel_to_u8)
     }
@@ -218,14 +203,45 @@ impl Context {
         if format.is_depth() || format.is_stencil() {
             return Err(GL_INVALID_OPERATION);
         }
-        let extent = [level.width, level.height];
-        let dims = target.dims();
-        for axis in 0..dims {
-            let (offset, size) = (args.offset[axis] as i64, args.size[axis] as i64);
-            if offset < 0 || offset + size > extent[axis] as i64 {
-                return Err(GL_INVALID_VALUE);
-            }
-        }
-        Ok(())
+        rectangle_inside(level, target.dims(), args.offset, args.size)
     }
+}
+
+/// The inner size of a level `level` of `size` texels with `border` (its height 1 for a 1D
+/// target): GL_INVALID_VALUE for a size below the border or beyond the level's largest,
+/// GL_OUT_OF_MEMORY beyond what one image may take.
+pub(super) fn inner_size(target: Target, level: i32, border: i32, size: [i32; 2]) -> Result<[usize; 2], GLenum> {
+    let max = MAX_TEXTURE_SIZE >> level;
+    let dims = target.dims();
+    let legal = |n: i32| n >= 2 * border && n - 2 * border <= max;
+    if !legal(size[0]) || (dims == 2 && !legal(size[1])) {
+        return Err(GL_INVALID_VALUE);
+    }
+    let inner = [size[0] - 2 * border, if dims == 2 { size[1] - 2 * border } else { 1 }].map(|n| n as usize);
+    let bytes = inner[0].checked_mul(inner[1]).and_then(|n| n.checked_mul(4)).ok_or(GL_OUT_OF_MEMORY)?;
+    if bytes > MAX_IMAGE_BYTES {
+        return Err(GL_OUT_OF_MEMORY);
+    }
+    Ok(inner)
+}
+
+/// `count` transparent black texels, or GL_OUT_OF_MEMORY when they cannot be allocated.
+pub(super) fn allocate_texels(count: usize) -> Result<Vec<[u8; 4]>, GLenum> {
+    let mut texels: Vec<[u8; 4]> = Vec::new();
+    texels.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
+    texels.resize(count, [0; 4]);
+    Ok(texels)
+}
+
+/// Whether the `size` rectangle at `offset` lies inside `level` (in its first `dims` axes):
+/// GL_INVALID_VALUE when it does not.
+pub(super) fn rectangle_inside(level: &Level, dims: usize, offset: [i32; 2], size: [i32; 2]) -> Result<(), GLenum> {
+    let extent = [level.width, level.height];
+    for axis in 0..dims {
+        let (offset, size) = (offset[axis] as i64, size[axis] as i64);
+        if offset < 0 || offset + size > extent[axis] as i64 {
+            return Err(GL_INVALID_VALUE);
+        }
+    }
+    Ok(())
 }

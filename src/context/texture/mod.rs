@@ -4,7 +4,9 @@
 //! unit 0; the calls are in `objects.rs`, `image.rs`, `params.rs` and `env.rs`, the derivation
 //! of the fragment stage in `stage.rs`.
 
+pub mod copy;
 pub mod env;
+pub mod get_image;
 pub mod image;
 pub mod objects;
 pub mod params;

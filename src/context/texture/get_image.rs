@@ -1,0 +1,108 @@
+//! glGetTexImage: a level's texels written to client memory in any format and type
+//! glReadPixels takes, under the pack modes (pixel transfer does not apply), with Mesa's errors
+//! in Mesa's order.
+
+use super::{Target, MAX_LEVELS};
+use crate::context::pixel_formats::{Component, DataType, ImageLayout, PixelFormat};
+use crate::context::Context;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
+use crate::vertex::texturing::BaseFormat;
+use std::ffi::c_void;
+
+/// The targets glGetTexImage takes: `Some` those glint keeps images for, `None` the others
+/// (3D and cube-map faces: valid, and without an image to return).
+fn get_target(target: GLenum) -> Result<Option<Target>, GLenum> {
+    match target {
+        GL_TEXTURE_1D => Ok(Some(Target::Texture1D)),
+        GL_TEXTURE_2D => Ok(Some(Target::Texture2D)),
+        GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z => Ok(None),
+        _ => Err(GL_INVALID_ENUM),
+    }
+}
+
+/// The R, G, B and A a stored texel returns (GL 1.5 table 6.1): luminance and intensity in
+/// red alone, and the components the base format lacks 0 (colour) or 1 (alpha).
+fn returned_rgba(base: BaseFormat, texel: [u8; 4]) -> [f64; 4] {
+    let [r, g, b, a] = texel.map(|c| c as f64 / 255.0);
+    match base {
+        BaseFormat::Luminance | BaseFormat::Intensity => [r, 0.0, 0.0, 1.0],
+        BaseFormat::LuminanceAlpha => [r, 0.0, 0.0, a],
+        BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
+        BaseFormat::Red => [r, 0.0, 0.0, 1.0],
+        BaseFormat::Rgb => [r, g, b, 1.0],
+        BaseFormat::Rgba => [r, g, b, a],
+    }
+}
+
+/// The components of format `components` from `rgba`; luminance is red (not the sum
+/// glReadPixels takes).
+fn packed_components(components: &[Component], rgba: [f64; 4]) -> [f64; 4] {
+    let mut out = [0.0; 4];
+    for (slot, component) in out.iter_mut().zip(components) {
+        *slot = match component {
+            Component::Red | Component::Luminance => rgba[0],
+            Component::Green => rgba[1],
+            Component::Blue => rgba[2],
+            _ => rgba[3],
+        };
+    }
+    out
+}
+
+/// An 8-bit channel `v` (a multiple of 1/255) as a packed field of `bits` bits takes it: Mesa
+/// widens unorm8 by repeating its high bits (200 gives 803 of 1023, not the nearest 802) and
+/// narrows by rounding, which `ImageLayout::write` does.
+fn widened(v: f64, bits: u32) -> f64 {
+    if bits <= 8 {
+        return v;
+    }
+    let b = (v * 255.0).round() as u32;
+    let max = (1u32 << bits) - 1;
+    ((b << (bits - 8)) | (b >> (16 - bits))) as f64 / max as f64
+}
+
+/// `values` adjusted so that packing them widens 8-bit channels as Mesa does.
+fn as_mesa_packs(format: PixelFormat, values: [f64; 4]) -> [f64; 4] {
+    match format.data {
+        DataType::Packed { bits, .. } => std::array::from_fn(|k| bits.get(k).map_or(values[k], |&b| widened(values[k], b))),
+        _ => values,
+    }
+}
+
+impl Context {
+    /// glGetTexImage.
+    ///
+    /// # Safety
+    /// `pixels` must point to enough memory for the level as the pack state lays it out (or be
+    /// null).
+    pub unsafe fn get_tex_image(&mut self, target: GLenum, level: i32, format: GLenum, ty: GLenum, pixels: *mut c_void) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let target = match get_target(target) {
+            Ok(target) => target,
+            Err(error) => return self.record_error(error),
+        };
+        if !(0..MAX_LEVELS as i32).contains(&level) {
+            return self.record_error(GL_INVALID_VALUE);
+        }
+        let pixel_format = match PixelFormat::new(format, ty) {
+            Ok(f) if f.is_depth() || f.is_stencil() => return self.record_error(GL_INVALID_OPERATION),
+            Ok(f) => f,
+            Err(error) => return self.record_error(error),
+        };
+        // A level without an image writes nothing, and is no error.
+        let Some(level) = target.and_then(|t| self.textures.bound(t, false).level(level as usize)) else { return };
+        let Some(image) = level.image.as_ref().filter(|_| !pixels.is_null()) else { return };
+        let layout = ImageLayout::new(&self.pixel_store.pack, pixel_format, level.width as i32);
+        let image = image.share();
+        for row in 0..level.height {
+            for col in 0..level.width {
+                let rgba = returned_rgba(level.base, image.texel(col, row).unwrap_or([0; 4]));
+                let values = as_mesa_packs(pixel_format, packed_components(pixel_format.components, rgba));
+                layout.write(pixels as *mut u8, col, row, values);
+            }
+        }
+    }
+}
