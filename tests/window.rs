@@ -1,6 +1,7 @@
 //! A GLUT program in a real window: started directly under an X server of the test's own
 //! (Xvfb), it is sent keys, clicks, a drag, a menu choice and a resize with xdotool, and its
-//! printed trace and the window's pixels (read with xwd) must show each reaction.
+//! printed trace and the window's pixels (read with xwd) must show each reaction; and the
+//! robot arm given the same input in a window and headless must show the very same pixels.
 //!
 //! Needs Xvfb, xdotool and xwd (./run-tests installs them); without Xvfb the test says so and
 //! passes without running.
@@ -164,26 +165,45 @@ fn snapshot_when(display: &str, window: &str, what: &str, ready: impl Fn(&Snapsh
     }
 }
 
-/// The program's window, once it is on the screen.
-fn find_window(display: &str) -> String {
+/// The window titled `title` of the program `child`, once it is on the screen; when there is
+/// none, the failure says what the program printed on stderr.
+fn find_window(display: &str, title: &str, child: &mut Killed) -> String {
     let started = Instant::now();
     loop {
-        let out = Command::new("xdotool").args(["search", "--name", TITLE]).env("DISPLAY", display).output().expect("xdotool");
+        let out = Command::new("xdotool").args(["search", "--name", title]).env("DISPLAY", display).output().expect("xdotool");
         if let Some(id) = String::from_utf8_lossy(&out.stdout).lines().next() {
             return id.to_string();
         }
-        assert!(started.elapsed() < PATIENCE, "no window named {TITLE:?} appeared");
+        let ended = child.0.try_wait().expect("the program's status");
+        if ended.is_some() || started.elapsed() > 2 * PATIENCE {
+            let _ = child.0.kill();
+            let mut stderr = String::new();
+            let _ = child.0.stderr.take().map(|mut e| e.read_to_string(&mut stderr));
+            panic!("no window named {title:?} appeared (the program: {ended:?}; its stderr: {stderr})");
+        }
         std::thread::sleep(Duration::from_millis(50));
     }
 }
 
 fn build_program(dir: &Path) -> std::path::PathBuf {
+    build(&repo().join("tests/c/window_input.c"), dir)
+}
+
+/// `source` built with `glint cc` into `dir`.
+fn build(source: &Path, dir: &Path) -> std::path::PathBuf {
     library();
-    let program = dir.join("window_input");
+    let program = dir.join(source.file_stem().expect("a file name"));
     let mut command = Command::new(glint());
-    command.args(["cc", "-Wall", "-Werror"]).arg(repo().join("tests/c/window_input.c")).arg("-o").arg(&program);
+    command.args(["cc", "-Wall", "-Werror"]).arg(source).arg("-o").arg(&program);
     succeed(command.args(["-lglut", "-lGLU", "-lGL"]));
     program
+}
+
+/// Starts `program` in a window on `display`.
+fn start_windowed(program: &Path, display: &str, dir: &Path) -> Killed {
+    let mut child = Command::new(program);
+    child.env("DISPLAY", display).env_remove("WAYLAND_DISPLAY").env_remove("GLINT_HEADLESS").env_remove("GLINT_FRAMES");
+    Killed(child.current_dir(dir).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("start the program"))
 }
 
 const RED: u32 = 0xFF0000;
@@ -195,12 +215,10 @@ fn a_program_run_directly_gets_a_window_that_answers_keys_mouse_menus_and_resize
     let Some((_xvfb, display)) = start_xvfb_or_say_why() else { return };
     let dir = scratch("window-input");
     let program = build_program(&dir);
-    let mut child = Command::new(&program);
-    child.env("DISPLAY", &display).env_remove("WAYLAND_DISPLAY").env_remove("GLINT_HEADLESS").env_remove("GLINT_FRAMES");
-    let mut child = Killed(child.current_dir(&dir).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("start the program"));
+    let mut child = start_windowed(&program, &display, &dir);
     let mut trace = Trace::of(child.0.stdout.take().expect("piped"));
     trace.expect(&["reshape 200 150", "drew red"]);
-    let window = find_window(&display);
+    let window = find_window(&display, TITLE, &mut child);
     let shot = snapshot_when(&display, &window, "the first frame", |s| s.at(100, 75) == RED);
     assert_eq!((shot.width, shot.height), (200, 150));
 
@@ -290,4 +308,70 @@ fn the_main_loop_runs_timers_redisplays_and_idle_in_freeglut_order_as_freeglut_d
     let with_glint = dir.join("with_glint");
     succeed(Command::new(glint()).arg("cc").arg(&source).arg("-o").arg(&with_glint).args(["-lglut", "-lGL"]));
     assert_eq!(run_on_display(&display, &dir, &with_glint), expected, "glint in a window");
+}
+
+/// The input both runs of the robot get: the shoulder and elbow keys, the base turned with and
+/// without shift, a left-button drag that turns the view, and three notches of the wheel.
+const ROBOT_SCRIPT: &str = concat!(
+    "2 key s\n3 key s\n4 key s\n5 key e\n6 key e\n7 key E\n8 special LEFT\n9 special shift+LEFT\n",
+    "10 mouse down left 100 100\n11 motion 130 115\n12 mouse up left 130 115\n",
+    "13 wheel up 130 115\n14 wheel up 130 115\n15 wheel down 130 115\n",
+);
+
+/// The same input sent to the window with xdotool.
+fn send_robot_input(display: &str, window: &str) {
+    xdotool(display, &["windowfocus", "--sync", window]);
+    xdotool(display, &["mousemove", "--window", window, "--sync", "100", "100"]);
+    xdotool(display, &["key", "s", "s", "s", "e", "e", "E", "Left", "shift+Left"]);
+    xdotool(display, &["mousedown", "1", "mousemove", "--window", window, "--sync", "130", "115", "mouseup", "1"]);
+    // Each click is one notch, as in freeglut (winit 0.30 alone reports two: WheelButtons).
+    xdotool(display, &["click", "4", "click", "4", "click", "5"]);
+}
+
+/// The two paths GLUT has, a real window and a headless run, show the same pixels: the Red
+/// Book's robot arm (c_tests/glut_input_robot.c), lit and depth-tested, given the same keys,
+/// drag and wheel through xdotool in a window and through an input script headless.
+#[test]
+fn a_window_shows_exactly_the_frame_a_headless_run_of_the_same_input_writes() {
+    let Some((_xvfb, display)) = start_xvfb_or_say_why() else { return };
+    let dir = scratch("window-equals-headless");
+    let program = build(&repo().join("c_tests/glut_input_robot.c"), &dir);
+    std::fs::write(dir.join("robot.input"), ROBOT_SCRIPT).expect("write the script");
+    let headless = dir.join("headless.png");
+    let mut run = Command::new(glint());
+    run.arg("run").arg("--input").arg(dir.join("robot.input")).arg("--out").arg(&headless);
+    succeed(run.arg("--").arg(&program).current_dir(&dir).env_remove("DISPLAY").env_remove("WAYLAND_DISPLAY"));
+    let headless = glint::image::RgbaImage::load(&headless).expect("the headless frame");
+
+    let mut child = start_windowed(&program, &display, &dir);
+    let window = find_window(&display, "glut_input_robot", &mut child);
+    let first = snapshot_when(&display, &window, "the first frame", |s| s.at(160, 120) != 0);
+    assert_eq!((first.width, first.height), (headless.width() as usize, headless.height() as usize));
+    assert!(first.pixels.iter().zip(headless.pixels()).any(|(&p, [r, ..])| (p >> 16) as u8 != r), "the input moves the arm");
+    send_robot_input(&display, &window);
+    wait_for_pixels(&display, &window, &headless, &dir.join("window.png"));
+}
+
+/// Takes snapshots until one has exactly the pixels of `expected`; else saves the last one at
+/// `save` and fails with how far it is off.
+fn wait_for_pixels(display: &str, window: &str, expected: &glint::image::RgbaImage, save: &Path) {
+    let wanted: Vec<u32> = expected.pixels().map(|[r, g, b, _]| (r as u32) << 16 | (g as u32) << 8 | b as u32).collect();
+    let started = Instant::now();
+    loop {
+        let shot = snapshot(display, window);
+        if shot.pixels == wanted {
+            return;
+        }
+        if started.elapsed() > PATIENCE {
+            let mut image = glint::image::RgbaImage::new(shot.width as u32, shot.height as u32);
+            for (i, &p) in shot.pixels.iter().enumerate() {
+                let (x, y) = ((i % shot.width) as u32, (i / shot.width) as u32);
+                image.set_pixel(x, y, [(p >> 16) as u8, (p >> 8) as u8, p as u8, 255]);
+            }
+            image.save(save).expect("save the window's pixels");
+            let off = shot.pixels.iter().zip(&wanted).filter(|(a, b)| a != b).count();
+            panic!("the window never showed the headless frame: {off} of {} pixels differ (the window's: {save:?})", wanted.len());
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
 }

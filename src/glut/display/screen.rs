@@ -16,8 +16,8 @@ use std::rc::Rc;
 use std::time::Duration;
 use winit::application::ApplicationHandler;
 use winit::dpi::{PhysicalPosition, PhysicalSize};
-use winit::event::{ElementState, MouseScrollDelta, WindowEvent};
-use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::event::{DeviceEvent, DeviceId, ElementState, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, DeviceEvents, EventLoop};
 use winit::keyboard::PhysicalKey;
 use winit::platform::modifier_supplement::KeyEventExtModifierSupplement;
 use winit::platform::pump_events::EventLoopExtPumpEvents;
@@ -27,6 +27,42 @@ use winit::window::{Window, WindowId};
 pub struct Screen {
     event_loop: EventLoop<()>,
     windows: Vec<Shown>,
+    wheel_buttons: WheelButtons,
+}
+
+/// X11 wheel notches sent as buttons 4-7 (xdotool, VNC and other XTEST clients; evdev's wheel
+/// emulation), whose release winit 0.30 reports as a second MouseWheel (fixed in winit 0.31,
+/// rust-windowing/winit#4386). The raw device event of each release is counted, and the
+/// wheel event that follows it dropped; a real wheel scrolls through valuators, whose button
+/// events are flagged as emulated and reach neither count, so it is left alone.
+#[derive(Default)]
+struct WheelButtons {
+    /// Releases seen and not yet matched, for X buttons 4, 5, 6 and 7.
+    released: [u32; 4],
+}
+
+impl WheelButtons {
+    fn device_event(&mut self, event: &DeviceEvent) {
+        if let DeviceEvent::Button { button: button @ 4..=7, state: ElementState::Released } = *event {
+            self.released[button as usize - 4] += 1;
+        }
+    }
+
+    /// Whether `event` is the duplicate a button release gave.
+    fn is_release_echo(&mut self, event: &WindowEvent) -> bool {
+        let WindowEvent::MouseWheel { delta: MouseScrollDelta::LineDelta(x, y), .. } = *event else { return false };
+        let button = match (x, y) {
+            (0.0, 1.0) => 4,
+            (0.0, -1.0) => 5,
+            (1.0, 0.0) => 6,
+            (-1.0, 0.0) => 7,
+            _ => return false,
+        };
+        let pending = &mut self.released[button - 4];
+        let echo = *pending > 0;
+        *pending = pending.saturating_sub(1);
+        echo
+    }
 }
 
 /// A GLUT window on the screen.
@@ -51,7 +87,10 @@ impl Screen {
         winit::platform::x11::EventLoopBuilderExtX11::with_any_thread(&mut builder, true);
         winit::platform::wayland::EventLoopBuilderExtWayland::with_any_thread(&mut builder, true);
         let event_loop = builder.build().map_err(|e| e.to_string())?;
-        Ok(Screen { event_loop, windows: Vec::new() })
+        // Raw button events also when no window has the focus: the wheel goes to the window
+        // under the pointer (see WheelButtons).
+        event_loop.listen_device_events(DeviceEvents::Always);
+        Ok(Screen { event_loop, windows: Vec::new(), wheel_buttons: WheelButtons::default() })
     }
 
     /// Opens a window on the screen for GLUT window `glut_id`; a negative coordinate of
@@ -83,7 +122,7 @@ impl Screen {
     /// happen (None: until something does). Windows are redrawn from their pictures when the
     /// window system asks, without a GLUT event.
     pub fn pump(&mut self, timeout: Option<Duration>) -> Vec<InputEvent> {
-        let mut collector = Collector { windows: &mut self.windows, inputs: Vec::new() };
+        let mut collector = Collector { windows: &mut self.windows, wheel_buttons: &mut self.wheel_buttons, inputs: Vec::new() };
         let _ = self.event_loop.pump_app_events(timeout, &mut collector);
         collector.inputs
     }
@@ -172,6 +211,7 @@ impl Shown {
 /// Gathers one pump's events.
 struct Collector<'a> {
     windows: &'a mut Vec<Shown>,
+    wheel_buttons: &'a mut WheelButtons,
     inputs: Vec<InputEvent>,
 }
 
@@ -186,10 +226,17 @@ impl ApplicationHandler for Collector<'_> {
             }
             return;
         }
+        if self.wheel_buttons.is_release_echo(&event) {
+            return;
+        }
         let mut events = Vec::new();
         shown.translate(event, &mut events);
         // The pointer is in the top-level window's pixels (None before it was seen there).
         let (window, position, modifiers) = (shown.glut_id, shown.pointer, shown.modifiers);
         self.inputs.extend(events.into_iter().map(|event| InputEvent { window, position, modifiers, event }));
+    }
+
+    fn device_event(&mut self, _: &ActiveEventLoop, _: DeviceId, event: DeviceEvent) {
+        self.wheel_buttons.device_event(&event);
     }
 }
