@@ -16,7 +16,7 @@ fn bench_quick_prints_a_row_per_small_scene_on_every_target() {
     for column in ["glint", "llvmpipe", "softpipe", "null-gl", "glint/llvm", "glint/soft", "floor%"] {
         assert!(header.contains(column), "no {column} column in {header}");
     }
-    for scene in ["spheres", "flat", "lights8", "phong"] {
+    for scene in ["spheres", "flat", "lights8", "phong", "texmip"] {
         let row = stdout.lines().find(|l| l.split_whitespace().next() == Some(scene)).unwrap_or_else(|| panic!("no {scene} row in\n{stdout}"));
         // Every figure is a number (a failed run would have ended the command, NaN shows a gap).
         assert!(!row.contains("NaN"), "{row}");

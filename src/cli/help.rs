@@ -135,7 +135,7 @@ pub const COMMANDS: &[Help] = &[
         summary: "time lecture-style scenes on glint, OSMesa llvmpipe and softpipe, side by side",
         usage: &["glint bench [--scene NAME]... [--reps N] [--frames N] [--json] [--quick] [--against LIB]"],
         options: options![
-            "--scene NAME" => "one scene, repeatable: spheres fine flat lights8 fill phong (default: all)",
+            "--scene NAME" => "one scene, repeatable: spheres fine flat lights8 fill phong texfill texmip (default: all)",
             "--reps N" => "repetitions of each run, interleaved across targets (default: 5)",
             "--frames N" => "frames per run; the first is dropped (default: 10)",
             "--json" => "print the results as JSON",
