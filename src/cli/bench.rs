@@ -505,10 +505,10 @@ mod tests {
 
     #[test]
     fn null_gl_functions_return_zero_where_gl_returns_something() {
-        let src = null_gl_source("GLAPI void glBegin(GLenum mode);\nGLAPI GLenum glGetError(void);\nGLAPI const GLubyte *glGetString(GLenum name);\n#define X 1\nGLAPI\nvoid glCompressedTexImage2D(GLenum target,\n    GLint level);\n");
+        let src = null_gl_source("GLAPI void glBegin(GLenum mode);\nGLAPI GLenum glGetError(void);\nGLAPI const GLubyte *glGetString(GLenum name);\nGLAPI GLubyte *glMapBuffer(GLenum target);\n#define X 1\nGLAPI\nvoid glCompressedTexImage2D(GLenum target,\n    GLint level);\n");
         assert!(src.contains("void glBegin(void) {}"));
         assert!(src.contains("long glGetError(void) { return 0; }"));
-        assert!(src.contains("long glGetString(void) { return 0; }"));
+        assert!(src.contains("long glMapBuffer(void) { return 0; }"));
         assert!(src.contains("void glCompressedTexImage2D(void) {}"));
         assert_eq!(src.matches("glGetString(").count(), 1, "the answering glGetString alone");
         assert!(src.contains("return \"1.4\""));
