@@ -324,6 +324,9 @@ fn interleaved_layout(format: GLenum) -> Option<InterleavedLayout> {
 impl Context {
     /// glVertexPointer, glNormalPointer, ...: records where an array lives.
     pub fn array_pointer(&mut self, kind: ArrayKind, size: i32, ty: GLenum, stride: i32, pointer: *const c_void) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         if let Err(error) = kind.accepts(size, ty) {
             return self.record_error(error);
         }

@@ -49,6 +49,7 @@ struct ServerSnapshot {
     accum_clear_value: [f32; 4],
     eval_grids: [Grid; 2],
     textures: TextureSnapshot,
+    points: super::points::PointParams,
 }
 
 /// The client state glPushClientAttrib can save.
@@ -112,7 +113,7 @@ const COLOR_BUFFER_CAPS: &[GLenum] = &[GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_CO
 /// capability; the others restore their own fields and the capabilities listed with them.
 const SERVER_GROUPS: &[Group] = &[
     Group { bit: GL_CURRENT_BIT, caps: &[], restore: restore_current },
-    Group { bit: GL_POINT_BIT, caps: &[GL_POINT_SMOOTH], restore: |c, s| c.state.point_size = s.state.point_size },
+    Group { bit: GL_POINT_BIT, caps: &[GL_POINT_SMOOTH], restore: restore_point },
     Group { bit: GL_LINE_BIT, caps: &[GL_LINE_SMOOTH, GL_LINE_STIPPLE], restore: restore_line },
     Group { bit: GL_POLYGON_BIT, caps: POLYGON_CAPS, restore: restore_polygon },
     Group { bit: GL_LIGHTING_BIT, caps: LIGHT_CAPS, restore: restore_lighting },
@@ -196,6 +197,11 @@ fn restore_transform(c: &mut Context, s: &ServerSnapshot) {
     c.eye_clip_planes = s.eye_clip_planes;
 }
 
+fn restore_point(c: &mut Context, s: &ServerSnapshot) {
+    c.state.point_size = s.state.point_size;
+    c.points = s.points.clone();
+}
+
 fn restore_viewport(c: &mut Context, s: &ServerSnapshot) {
     c.state.viewport = s.state.viewport;
     c.state.depth_range = s.state.depth_range;
@@ -208,6 +214,8 @@ fn restore_color_buffer(c: &mut Context, s: &ServerSnapshot) {
     let (to, from) = (&mut c.fragment, &s.fragment);
     to.blend_src = from.blend_src;
     to.blend_dst = from.blend_dst;
+    to.blend_src_alpha = from.blend_src_alpha;
+    to.blend_dst_alpha = from.blend_dst_alpha;
     to.blend_equation = from.blend_equation;
     to.blend_color = from.blend_color;
     to.alpha_func = from.alpha_func;
@@ -240,6 +248,7 @@ impl Context {
             accum_clear_value: self.accum.clear_value,
             eval_grids: self.evaluators.grids,
             textures: self.textures.snapshot(),
+            points: self.points.clone(),
         };
         self.attrib_stacks.server.push(Frame { mask, saved });
     }
@@ -261,6 +270,9 @@ impl Context {
     }
 
     pub fn push_client_attrib(&mut self, mask: GLbitfield) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         if self.attrib_stacks.client.len() >= MAX_ATTRIB_STACK_DEPTH {
             return self.record_error(GL_STACK_OVERFLOW);
         }
@@ -269,6 +281,9 @@ impl Context {
     }
 
     pub fn pop_client_attrib(&mut self) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
         let Some(Frame { mask, saved }) = self.attrib_stacks.client.pop() else {
             return self.record_error(GL_STACK_UNDERFLOW);
         };

@@ -167,9 +167,14 @@ pub fn client_rgba(components: &[Component], values: [f32; 4]) -> [f32; 4] {
 }
 
 /// What a source pixel of a rectangle turns into.
+/// GL_EXT_packed_depth_stencil's format (GL 3.0; Mesa accepts it in glCopyPixels); from glext.h.
+const GL_DEPTH_STENCIL: GLenum = 0x84F9;
+
 enum SourcePixel {
     Fragment(PixelFragment),
     Stencil(u8),
+    /// glCopyPixels(GL_DEPTH_STENCIL)'s.
+    DepthStencil(PixelFragment, u8),
 }
 
 /// The pixels `lo <= i < hi` whose centres lie in [a, b) (`upper_edge_in`: in (a, b]), in
@@ -260,6 +265,14 @@ impl Context {
         crate::raster::FragmentOps { fog: None, polygon_stipple: None, ..ops }
     }
 
+    /// Writes a pixel rectangle's fragment; an active occlusion query counts it when it passes
+    /// the depth and stencil tests.
+    fn write_counted_fragment(&mut self, ops: &crate::raster::FragmentOps, x: i32, y: i32, fragment: &PixelFragment) {
+        if write_pixel_fragment(&mut self.framebuffer, ops, x, y, fragment) {
+            self.queries.count_samples(1);
+        }
+    }
+
     /// A fragment with the raster position's colour and depth.
     fn raster_fragment(&self) -> PixelFragment {
         PixelFragment { color: self.raster.color.to_array(), depth: self.raster.window.z }
@@ -291,7 +304,7 @@ impl Context {
             for row in rows {
                 for col in cols.clone() {
                     if image.read(col as usize, row as usize)[0] != 0.0 {
-                        write_pixel_fragment(&mut self.framebuffer, &ops, x0 + col as i32, y0 + row as i32, &fragment);
+                        self.write_counted_fragment(&ops, x0 + col as i32, y0 + row as i32, &fragment);
                     }
                 }
             }
@@ -321,8 +334,12 @@ impl Context {
                 let x = x as i32;
                 let col = image_index(x as f32 + 0.5, x0, zx, width);
                 match source(self, col, row) {
-                    Some(SourcePixel::Fragment(f)) => write_pixel_fragment(&mut self.framebuffer, &ops, x, y, &f),
+                    Some(SourcePixel::Fragment(f)) => self.write_counted_fragment(&ops, x, y, &f),
                     Some(SourcePixel::Stencil(s)) => write_pixel_stencil(&mut self.framebuffer, &ops, x, y, s, stencil_mask),
+                    Some(SourcePixel::DepthStencil(f, s)) => {
+                        self.write_counted_fragment(&ops, x, y, &f);
+                        write_pixel_stencil(&mut self.framebuffer, &ops, x, y, s, stencil_mask);
+                    }
                     None => {}
                 }
             }
@@ -338,6 +355,10 @@ impl Context {
                 SourcePixel::Fragment(PixelFragment { depth, ..self.raster_fragment() })
             }
             [Component::Stencil] => SourcePixel::Stencil(t.stencil(values[0] as i64) as u8),
+            [Component::Depth, Component::Stencil] => {
+                let depth = t.depth(values[0] as f64) as f32;
+                SourcePixel::DepthStencil(PixelFragment { depth, ..self.raster_fragment() }, t.stencil(values[1] as i64) as u8)
+            }
             _ => SourcePixel::Fragment(PixelFragment { color: t.color(client_rgba(components, values)), depth: self.raster.window.z }),
         }
     }
@@ -377,6 +398,8 @@ impl Context {
             GL_COLOR => &[Component::Red, Component::Green, Component::Blue, Component::Alpha],
             GL_DEPTH => &[Component::Depth],
             GL_STENCIL => &[Component::Stencil],
+            // GL_EXT_packed_depth_stencil: both, each pixel a depth fragment then a stencil value.
+            GL_DEPTH_STENCIL => &[Component::Depth, Component::Stencil],
             _ => return self.record_error(GL_INVALID_ENUM),
         };
         if width < 0 || height < 0 {
@@ -404,6 +427,7 @@ impl Context {
                 values.push(match components {
                     [Component::Depth] => [(fb.depth[idx] as f64 / DEPTH_MAX as f64) as f32, 0.0, 0.0, 0.0],
                     [Component::Stencil] => [fb.stencil[idx] as f32, 0.0, 0.0, 0.0],
+                    [Component::Depth, Component::Stencil] => [(fb.depth[idx] as f64 / DEPTH_MAX as f64) as f32, fb.stencil[idx] as f32, 0.0, 0.0],
                     _ => fb.color[idx].map(unorm8_to_float),
                 });
             }

@@ -1,5 +1,5 @@
 //! Per-fragment state: blending, the alpha test, the stencil test and the logical operation
-//! (glBlendFunc, glBlendEquation, glBlendColor, glAlphaFunc, glStencilFunc, glStencilOp,
+//! (glBlendFunc, glBlendFuncSeparate, glBlendEquation, glBlendColor, glAlphaFunc, glStencilFunc, glStencilOp,
 //! glStencilMask, glLogicOp), its glGet values and its translation into the rasterizer's types.
 
 use super::get::Values;
@@ -12,8 +12,11 @@ use crate::raster::{clamp01, BlendEquation, BlendFactor, BlendState, DepthFunc, 
 /// The GL values, as glGet returns them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FragmentState {
+    /// The colour factors (GL_BLEND_SRC_RGB is GL_BLEND_SRC) and the alpha factors.
     pub blend_src: GLenum,
     pub blend_dst: GLenum,
+    pub blend_src_alpha: GLenum,
+    pub blend_dst_alpha: GLenum,
     pub blend_equation: GLenum,
     pub blend_color: [f32; 4],
     pub alpha_func: GLenum,
@@ -33,6 +36,8 @@ impl Default for FragmentState {
         FragmentState {
             blend_src: GL_ONE,
             blend_dst: GL_ZERO,
+            blend_src_alpha: GL_ONE,
+            blend_dst_alpha: GL_ZERO,
             blend_equation: GL_FUNC_ADD,
             blend_color: [0.0; 4],
             alpha_func: GL_ALWAYS,
@@ -122,10 +127,15 @@ impl Context {
     }
 
     pub fn blend_func(&mut self, src: GLenum, dst: GLenum) {
-        let valid = blend_factor(src, true).is_some() && blend_factor(dst, false).is_some();
+        self.blend_func_separate([src, dst], [src, dst]);
+    }
+
+    /// glBlendFuncSeparate: `[source, destination]` for the colour and for alpha.
+    pub fn blend_func_separate(&mut self, rgb: [GLenum; 2], alpha: [GLenum; 2]) {
+        let valid = [rgb, alpha].iter().all(|&[src, dst]| blend_factor(src, true).is_some() && blend_factor(dst, false).is_some());
         self.set_fragment_state(valid, |f| {
-            f.blend_src = src;
-            f.blend_dst = dst;
+            [f.blend_src, f.blend_dst] = rgb;
+            [f.blend_src_alpha, f.blend_dst_alpha] = alpha;
         });
     }
 
@@ -187,9 +197,10 @@ impl Context {
             depth_fail: stencil_op(f.stencil_depth_fail).unwrap_or_default(),
             depth_pass: stencil_op(f.stencil_depth_pass).unwrap_or_default(),
         });
-        let blend = match (blend_factor(f.blend_src, true), blend_factor(f.blend_dst, false), blend_equation(f.blend_equation)) {
-            (Some(src), Some(dst), Some(equation)) if self.caps.is_on(GL_BLEND) => {
-                Some(BlendState { src, dst, equation, color: f.blend_color })
+        let factors = |src, dst| Some([blend_factor(src, true)?, blend_factor(dst, false)?]);
+        let blend = match (factors(f.blend_src, f.blend_dst), factors(f.blend_src_alpha, f.blend_dst_alpha), blend_equation(f.blend_equation)) {
+            (Some(rgb), Some(alpha), Some(equation)) if self.caps.is_on(GL_BLEND) => {
+                Some(BlendState { rgb, alpha, equation, color: f.blend_color })
             }
             _ => None,
         };
@@ -208,6 +219,10 @@ impl Context {
         Some(match pname {
             GL_BLEND_SRC => e(f.blend_src),
             GL_BLEND_DST => e(f.blend_dst),
+            GL_BLEND_SRC_RGB => e(f.blend_src),
+            GL_BLEND_DST_RGB => e(f.blend_dst),
+            GL_BLEND_SRC_ALPHA => e(f.blend_src_alpha),
+            GL_BLEND_DST_ALPHA => e(f.blend_dst_alpha),
             GL_BLEND_EQUATION => e(f.blend_equation),
             GL_BLEND_COLOR => Values::normalized(&f.blend_color.map(f64::from)),
             GL_ALPHA_TEST_FUNC => e(f.alpha_func),

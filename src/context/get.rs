@@ -97,6 +97,7 @@ impl Context {
             .or_else(|| self.get_raster_pos(pname))
             .or_else(|| self.get_pixel_transfer(pname))
             .or_else(|| self.get_fog(pname))
+            .or_else(|| self.get_point_params(pname))
             .or_else(|| self.get_fragment(pname))
             .or_else(|| self.textures.get(pname));
         if delegated.is_some() {

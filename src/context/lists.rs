@@ -179,7 +179,15 @@ impl Context {
         }
         let Some(list) = self.lists.lists.get(&name).cloned() else { return };
         self.lists.depth += 1;
-        for command in list.iter() {
+        let mut commands = list.iter();
+        while let Some(command) = commands.next() {
+            if matches!(command, Command::Begin { .. }) && self.in_begin_end() {
+                // A primitive of the list inside the caller's glBegin/glEnd: Mesa refuses it
+                // whole (GL_INVALID_OPERATION, none of its vertices drawn).
+                self.record_error(GL_INVALID_OPERATION);
+                commands.by_ref().find(|c| matches!(c, Command::End {}));
+                continue;
+            }
             command.clone().execute(self);
         }
         self.lists.depth -= 1;

@@ -19,7 +19,9 @@ pub mod matrix;
 pub mod pixel_formats;
 pub mod pixels;
 pub mod plans;
+pub mod points;
 pub mod polygon;
+pub mod queries;
 pub mod raster_pos;
 pub mod select;
 pub mod state;
@@ -187,6 +189,10 @@ pub struct Context {
     pub evaluators: eval::Evaluators,
     /// Texture objects and unit 0's bindings and environment.
     pub textures: texture::TextureState,
+    /// Occlusion queries.
+    pub queries: queries::Queries,
+    /// glPointParameter's state.
+    pub points: points::PointParams,
 }
 
 impl Context {
@@ -223,6 +229,8 @@ impl Context {
             accum: accum::AccumBuffer::default(),
             evaluators: eval::Evaluators::default(),
             textures: texture::TextureState::default(),
+            queries: queries::Queries::default(),
+            points: points::PointParams::default(),
         }
     }
 

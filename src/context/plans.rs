@@ -160,7 +160,7 @@ impl Context {
         };
         let normals = NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL));
         let texture_sets = self.texture_sets();
-        let extra = ExtraOutputs { texture_sets, fog: self.fog_enabled() };
+        let extra = ExtraOutputs { texture_sets, fog: self.fog_enabled(), point_size: self.point_size_stage() };
         let mut plan = VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra);
         if texture_sets != 0 {
             plan.texgen = self.texgens(texture_sets);
@@ -187,12 +187,13 @@ impl Context {
             layout,
             ops,
             line_width: drawn_size(self.state.line_width),
-            point_size: drawn_size(self.state.point_size),
+            point_size: drawn_size(self.clamped_point_size()),
             programs,
             user_clip: self.user_clip_planes(),
             polygon_modes: self.polygon_modes(),
             offset: self.polygon_offset_stage(),
             line_stipple: self.line_stipple(),
+            samples: self.queries.active_counter(),
         }
     }
 
@@ -251,6 +252,7 @@ impl Context {
             color_mask: self.state.color_mask,
             scissor: self.scissor_rect(),
             fog: fog.map(|coordinate| self.fog.stage(coordinate)),
+            count_samples: self.queries.active_counter().is_some(),
             ..self.fragment_test_ops()
         }
     }

@@ -8,6 +8,11 @@ use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::raster::{LineStipple, StipplePattern};
 use crate::vertex::offset::PolygonOffset;
+
+/// GL_POLYGON_OFFSET_BIAS_EXT (the other names of GL_EXT_polygon_offset are those of GL 1.1).
+const GL_POLYGON_OFFSET_BIAS_EXT: GLenum = 0x8039;
+/// The largest value of the 24-bit depth buffer.
+const DEPTH_MAX: f32 = ((1 << 24) - 1) as f32;
 use crate::vertex::unfilled::{FillMode, PolygonModes};
 
 /// glPolygonMode, glPolygonOffset and glLineStipple as GL keeps them.
@@ -73,6 +78,14 @@ impl Context {
         self.invalidate(Derived::DrawState);
     }
 
+    /// glPolygonOffsetEXT(factor, bias) (GL_EXT_polygon_offset, the GL 1.0 extension that
+    /// glPolygonOffset replaced): the bias is a fraction of the depth range, not a count of
+    /// depth steps, so it becomes units as old Mesa converted it, times the depth buffer's
+    /// largest value. (Mesa 22 no longer offers the extension.)
+    pub fn polygon_offset_ext(&mut self, factor: f32, bias: f32) {
+        self.polygon_offset(factor, bias * DEPTH_MAX);
+    }
+
     /// glLineStipple(factor, pattern); the factor is clamped to [1, 256].
     pub fn line_stipple_pattern(&mut self, factor: i32, pattern: u16) {
         if self.refuse_inside_begin_end() {
@@ -113,6 +126,7 @@ impl Context {
             GL_POLYGON_MODE => Values::ints(&[p.front_mode as i32, p.back_mode as i32]),
             GL_POLYGON_OFFSET_FACTOR => Values::floats(&[p.offset_factor]),
             GL_POLYGON_OFFSET_UNITS => Values::floats(&[p.offset_units]),
+            GL_POLYGON_OFFSET_BIAS_EXT => Values::floats(&[p.offset_units / DEPTH_MAX]),
             GL_LINE_STIPPLE_PATTERN => Values::ints(&[p.line_stipple_pattern as i32]),
             GL_LINE_STIPPLE_REPEAT => Values::ints(&[p.line_stipple_repeat]),
             GL_EDGE_FLAG => Values::bools(&[self.current.edge_flag]),

@@ -1,6 +1,6 @@
-//! The current raster position (glRasterPos): where glBitmap, glDrawPixels and glCopyPixels
-//! put their lower left corner, with the colour, depth and texture coordinates their fragments
-//! take.
+//! The current raster position (glRasterPos, glWindowPos): where glBitmap, glDrawPixels and
+//! glCopyPixels put their lower left corner, with the colour, depth and texture coordinates
+//! their fragments take.
 
 use super::Context;
 use crate::gl::enums::*;
@@ -63,6 +63,20 @@ impl Context {
         self.raster = RasterPos { window, valid: true, color, distance: eye.truncate().length(), texcoord: self.current.texcoord };
     }
 
+    /// glWindowPos (GL 1.4 section 2.13): `position` is in window coordinates already, its z
+    /// clamped to [0, 1] and mapped into the depth range; the position is valid, and takes the
+    /// current colour (lighting does not apply) and texture coordinates as they are.
+    pub fn set_window_pos(&mut self, position: Vec4) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let [near, far] = self.state.depth_range;
+        let z = (position.z.clamp(0.0, 1.0) as f64 * (far - near) + near) as f32;
+        let window = Vec4::new(position.x, position.y, z, position.w);
+        let current = &self.current;
+        self.raster = RasterPos { window, valid: true, color: clamp_color(current.color), distance: 0.0, texcoord: current.texcoord };
+    }
+
     /// Moves the raster position by (dx, dy) pixels, as glBitmap does after drawing.
     pub fn advance_raster_pos(&mut self, dx: f32, dy: f32) {
         if self.raster.valid {
@@ -91,4 +105,24 @@ impl Context {
 fn inside_view_volume(c: Vec4) -> bool {
     let w = c.w;
     -w <= c.x && c.x <= w && -w <= c.y && c.y <= w && -w <= c.z && c.z <= w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn window_pos_is_untransformed_valid_and_maps_z_into_the_depth_range() {
+        let mut c = Context::new(8, 8);
+        c.rotate(30.0, glam::Vec3::Z);
+        c.set_raster_pos(Vec4::new(5.0, 5.0, 0.0, 1.0));
+        assert!(!c.raster.valid);
+        c.depth_range(0.2, 0.6);
+        c.color(Vec4::new(2.0, 0.5, -1.0, 1.0));
+        c.set_window_pos(Vec4::new(3.5, -2.0, 0.5, 1.0));
+        assert_eq!(c.raster, RasterPos { window: Vec4::new(3.5, -2.0, 0.4, 1.0), valid: true, color: Vec4::new(1.0, 0.5, 0.0, 1.0), distance: 0.0, texcoord: Vec4::W });
+        // glWindowPos4*MESA's w is kept; z outside [0, 1] is clamped first.
+        c.set_window_pos(Vec4::new(1.0, 2.0, 7.0, 0.25));
+        assert_eq!(c.raster.window, Vec4::new(1.0, 2.0, 0.6, 0.25));
+    }
 }

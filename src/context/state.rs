@@ -18,6 +18,10 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
+        // The client arrays' names are capabilities too, in Mesa's compatibility contexts.
+        if self.client_arrays.set(cap, on) {
+            return;
+        }
         if !self.caps.set(cap, on) {
             return self.record_error(GL_INVALID_ENUM);
         }

@@ -23,7 +23,7 @@ use super::primitives::{raster_clip, DrawInto};
 use super::presented::PresentedFrame;
 use super::small_triangles::{certainly_draws_nothing, WindowBounds, WindowXY};
 use super::triangle::RasterPoint;
-use super::{copy_varyings, FragmentOps, FragmentShader, PixelRect, RasterVertex, Shading, MAX_VARYINGS};
+use super::{copy_varyings, FragmentOps, FragmentShader, PixelRect, RasterVertex, SampleCounter, Shading, MAX_VARYINGS};
 use std::ops::Range;
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::collections::VecDeque;
@@ -52,6 +52,8 @@ pub struct RasterState {
     pub ops: FragmentOps,
     pub varying_count: usize,
     pub program: Arc<dyn ShaderProgram>,
+    /// The active occlusion query's count (with `ops.count_samples`).
+    pub samples: Option<SampleCounter>,
 }
 
 /// A registered [`RasterState`]; valid until the queue's states are next freed (see
@@ -342,7 +344,7 @@ impl BandJob<'_, '_> {
         if self.clip.is_empty() {
             return; // never, as built; `raster_triangle` relies on it
         }
-        let mut into = DrawInto::new(self.target, &s.ops, shader, self.clip, s.varying_count, self.scratch);
+        let mut into = DrawInto::counting(self.target, &s.ops, s.samples.as_ref(), shader, self.clip, s.varying_count, self.scratch);
         let queued = self.queued;
         for &c in self.run {
             let command = &queued.commands[c as usize];
@@ -1114,7 +1116,7 @@ mod tests {
     /// A queue of `count` triangles covering the whole `width` x `height` frame in `rgba`.
     fn covering_batch(width: usize, height: usize, rgba: [f32; 4], count: usize) -> (Batch, Vec<Arc<RasterState>>) {
         let mut queue = Deferred::new(height);
-        let id = queue.register(RasterState { ops: FragmentOps::default(), varying_count: 4, program: Arc::new(ColorShader) });
+        let id = queue.register(RasterState { ops: FragmentOps::default(), varying_count: 4, program: Arc::new(ColorShader), samples: None });
         let corner = |x: f32, y: f32| {
             let mut v = RasterVertex { x, y, z: 0.5, inv_w: 1.0, ..RasterVertex::default() };
             v.varyings[..4].copy_from_slice(&rgba);

@@ -9,7 +9,7 @@ use super::simd;
 use super::fragment_queue::{BlockShader, FragmentQueue, BLOCK};
 use super::fragments::{Fragments, Place};
 use super::planes::{Interpolants, Plane};
-use super::{DepthFunc, FragmentOps, FragmentShader, DEPTH_MAX, MAX_VARYINGS};
+use super::{DepthFunc, FragmentOps, FragmentShader, SampleCounter, DEPTH_MAX, MAX_VARYINGS};
 #[cfg(test)]
 use super::Framebuffer;
 
@@ -470,6 +470,10 @@ pub(crate) struct FragmentSink<'a, S: FragmentShader> {
     /// The fragments of a [`FragmentShader::QUEUED`] shader that passed the depth test and
     /// wait to be shaded (see `fragment_queue.rs`); emptied by [`FragmentSink::finish`].
     pub queue: &'a mut FragmentQueue,
+    /// The occlusion query's count, when [`FragmentOps::count_samples`], and the fragments
+    /// counted here since (added to it by [`FragmentSink::finish`]).
+    pub samples: Option<&'a SampleCounter>,
+    pub samples_passed: u64,
 }
 
 /// The spans of a primitive, handed one at a time to the span loop.
@@ -855,6 +859,9 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     pub fn finish(&mut self) {
         if S::QUEUED {
             self.shade_queued(true);
+        }
+        if let Some(counter) = self.samples {
+            counter.add(std::mem::take(&mut self.samples_passed));
         }
     }
 

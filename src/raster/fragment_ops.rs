@@ -95,8 +95,10 @@ pub enum BlendEquation {
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BlendState {
-    pub src: BlendFactor,
-    pub dst: BlendFactor,
+    /// `[source, destination]` for red, green and blue (glBlendFuncSeparate's first pair).
+    pub rgb: [BlendFactor; 2],
+    /// `[source, destination]` for alpha.
+    pub alpha: [BlendFactor; 2],
     pub equation: BlendEquation,
     /// glBlendColor, clamped to [0, 1].
     pub color: [f32; 4],
@@ -211,6 +213,7 @@ impl FragmentOps {
             || self.logic_op.is_some()
             || self.fog.is_some()
             || self.polygon_stipple.is_some()
+            || self.count_samples
     }
 }
 
@@ -279,6 +282,7 @@ pub(crate) fn span_with_ops<S: FragmentShader>(sink: &mut FragmentSink<S>, inter
         if !stencil_and_depth(sink.target.stencil, sink.target.depth, &ops, idx, z) {
             continue;
         }
+        sink.samples_passed += ops.count_samples as u64;
         write_fragment(&mut sink.target.color[idx], rgba, &ops);
     }
 }
@@ -366,8 +370,9 @@ pub fn blend_pixel(blend: &BlendState, src: [f32; 4], dst: [f32; 4]) -> [f32; 4]
     };
     let mut out = [0.0; 4];
     for c in 0..4 {
-        let s = term(blend.src, src[c], c);
-        let d = term(blend.dst, dst[c], c);
+        let [src_factor, dst_factor] = if c == 3 { blend.alpha } else { blend.rgb };
+        let s = term(src_factor, src[c], c);
+        let d = term(dst_factor, dst[c], c);
         out[c] = clamp01(match blend.equation {
             BlendEquation::Add => s + d,
             BlendEquation::Subtract => s - d,
@@ -408,9 +413,17 @@ mod tests {
 
     #[test]
     fn src_alpha_blend_mixes() {
-        let b = BlendState { src: BlendFactor::SrcAlpha, dst: BlendFactor::OneMinusSrcAlpha, equation: BlendEquation::Add, color: [0.0; 4] };
+        let factors = [BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha];
+        let b = BlendState { rgb: factors, alpha: factors, equation: BlendEquation::Add, color: [0.0; 4] };
         let out = blend_pixel(&b, [1.0, 0.0, 0.0, 0.5], [0.0, 0.0, 1.0, 1.0]);
         assert_eq!(out, [0.5, 0.0, 0.5, 0.75]);
+    }
+
+    #[test]
+    fn separate_alpha_factors_blend_alpha_alone() {
+        let rgb = [BlendFactor::One, BlendFactor::Zero];
+        let b = BlendState { rgb, alpha: [BlendFactor::Zero, BlendFactor::One], equation: BlendEquation::Add, color: [0.0; 4] };
+        assert_eq!(blend_pixel(&b, [1.0, 0.5, 0.0, 0.5], [0.0, 0.0, 1.0, 0.25]), [1.0, 0.5, 0.0, 0.25]);
     }
 
     #[test]

@@ -199,7 +199,7 @@ mod tests {
         // The alpha test (always passing) sends every fragment down the full path.
         let ops = FragmentOps { alpha_test: full.then_some((DepthFunc::Always, 0.0)), ..FragmentOps::default() };
         for tri in triangles {
-            let id = fb.register_state(RasterState { ops, varying_count: 4, program: program.clone() });
+            let id = fb.register_state(RasterState { ops, varying_count: 4, program: program.clone(), samples: None });
             fb.queue_triangle(tri.each_ref(), Shading::Smooth, id);
             fb.finish();
             between(&mut fb);

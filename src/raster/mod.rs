@@ -19,6 +19,7 @@ mod planes;
 mod point;
 mod presented;
 mod primitives;
+mod samples;
 mod resources;
 mod simd;
 mod small_triangles;
@@ -39,6 +40,7 @@ pub use resources::{Image, SharedImage};
 pub use texture::{Filter, MipFilter, QuadCoords, SamplerState, Texture, Wrap};
 pub use line_stipple::{LineStipple, StippleCounter};
 pub use pixels::{write_pixel_fragment, write_pixel_stencil, PixelFragment};
+pub use samples::SampleCounter;
 pub use fragment_loop::{Lanes, LANES};
 pub(crate) use fragment_loop::has_avx2;
 #[cfg(test)]
@@ -159,6 +161,9 @@ pub struct FragmentOps {
     pub logic_op: Option<LogicOp>,
     pub fog: Option<FogState>,
     pub polygon_stipple: Option<StipplePattern>,
+    /// An occlusion query is active: the fragments that pass the depth and stencil tests are
+    /// counted (into the state's [`SampleCounter`]).
+    pub count_samples: bool,
 }
 
 impl Default for FragmentOps {
@@ -174,6 +179,7 @@ impl Default for FragmentOps {
             logic_op: None,
             fog: None,
             polygon_stipple: None,
+            count_samples: false,
         }
     }
 }

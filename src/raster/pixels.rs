@@ -31,20 +31,22 @@ fn writable_index(fb: &Framebuffer, ops: &FragmentOps, x: i32, y: i32) -> Option
 /// Writes one fragment at window pixel (x, y) through the per-fragment operations a primitive's
 /// fragment meets after shading: scissor, alpha test, stencil and depth tests against the
 /// fragment's depth (converted as a primitive's would be), then blending or the logic op and the
-/// colour mask. Fog and polygon stipple do not apply to pixel rectangles here.
-pub fn write_pixel_fragment(fb: &mut Framebuffer, ops: &FragmentOps, x: i32, y: i32, fragment: &PixelFragment) {
+/// colour mask. Fog and polygon stipple do not apply to pixel rectangles here. True when the
+/// fragment passed the depth and stencil tests (an occlusion query counts it).
+pub fn write_pixel_fragment(fb: &mut Framebuffer, ops: &FragmentOps, x: i32, y: i32, fragment: &PixelFragment) -> bool {
     // After the primitives queued before it.
     fb.finish();
-    let Some(idx) = writable_index(fb, ops, x, y) else { return };
+    let Some(idx) = writable_index(fb, ops, x, y) else { return false };
     if let Some((func, reference)) = ops.alpha_test {
         if !compare_alpha(func, fragment.color[3].clamp(0.0, 1.0), reference) {
-            return;
+            return false;
         }
     }
     if !stencil_and_depth(&mut fb.stencil, &mut fb.depth, ops, idx, fragment_depth_to_u24(fragment.depth)) {
-        return;
+        return false;
     }
     write_fragment(&mut fb.color[idx], fragment.color, ops);
+    true
 }
 
 /// Writes a stencil value at window pixel (x, y) through `write_mask` (glDrawPixels and

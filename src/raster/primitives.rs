@@ -9,7 +9,7 @@ use super::fragment_queue::FragmentQueue;
 use super::fragment_loop::{FragmentSink, PixelTarget, RasterClip};
 use super::point::draw_square_point;
 use super::triangle::{draw_binned_triangle, draw_triangle, RasterPoint, TriangleBatch};
-use super::{FragmentOps, FragmentShader, PixelRect, Shading, MAX_VARYINGS};
+use super::{FragmentOps, FragmentShader, PixelRect, SampleCounter, Shading, MAX_VARYINGS};
 #[cfg(test)]
 use super::{Framebuffer, Primitive, RasterVertex};
 
@@ -75,13 +75,20 @@ pub(crate) struct DrawInto<'a, S: FragmentShader> {
 
 impl<'a, S: FragmentShader> DrawInto<'a, S> {
     /// `scratch` is empty; it is lent for the run (and empty again after it).
+    #[cfg(test)]
     pub fn new(target: PixelTarget<'a>, ops: &'a FragmentOps, shader: &'a S, clip: RasterClip, varying_count: usize, scratch: &'a mut Scratch) -> Self {
+        Self::counting(target, ops, None, shader, clip, varying_count, scratch)
+    }
+
+    /// [`DrawInto::new`] adding the fragments that pass the depth and stencil tests to
+    /// `samples` (an occlusion query's).
+    pub fn counting(target: PixelTarget<'a>, ops: &'a FragmentOps, samples: Option<&'a SampleCounter>, shader: &'a S, clip: RasterClip, varying_count: usize, scratch: &'a mut Scratch) -> Self {
         let Scratch { fragments: queue, triangles: batch } = scratch;
         if S::QUEUED {
             queue.begin_run();
         }
         // Clamped once here, not per primitive.
-        DrawInto { sink: FragmentSink { target, ops, shader, clip, queue }, varying_count: varying_count.min(MAX_VARYINGS), batch }
+        DrawInto { sink: FragmentSink { target, ops, shader, clip, queue, samples, samples_passed: 0 }, varying_count: varying_count.min(MAX_VARYINGS), batch }
     }
 }
 

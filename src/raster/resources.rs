@@ -119,7 +119,7 @@ mod tests {
             fb.set_threads(threads);
             // The left half queued with the gradient, handed to the drawer while it fills.
             let left = FragmentOps { scissor: Some(crate::raster::PixelRect { x0: 0, y0: 0, x1: SIZE as i32 / 2, y1: SIZE as i32 }), ..FragmentOps::default() };
-            let id = fb.register_state(RasterState { ops: left, varying_count: 0, program: Arc::new(Sampler { image: image.share() }) });
+            let id = fb.register_state(RasterState { ops: left, varying_count: 0, program: Arc::new(Sampler { image: image.share() }), samples: None });
             for _ in 0..3000 {
                 fb.queue_triangle(covering(SIZE as f32).each_ref(), Shading::Smooth, id);
             }
@@ -129,7 +129,7 @@ mod tests {
             assert_eq!(image.version(), before + 1);
             assert!(!Arc::ptr_eq(&queued_with, &image.share()) && *queued_with == gradient, "the edit copied the shared texels");
             let right = FragmentOps { scissor: Some(crate::raster::PixelRect { x0: SIZE as i32 / 2, y0: 0, x1: SIZE as i32, y1: SIZE as i32 }), ..FragmentOps::default() };
-            let id = fb.register_state(RasterState { ops: right, varying_count: 0, program: Arc::new(Sampler { image: image.share() }) });
+            let id = fb.register_state(RasterState { ops: right, varying_count: 0, program: Arc::new(Sampler { image: image.share() }), samples: None });
             fb.queue_triangle(covering(SIZE as f32).each_ref(), Shading::Smooth, id);
             fb.finish();
             for y in 0..SIZE {

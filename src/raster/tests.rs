@@ -456,7 +456,7 @@ fn queue_scene_with<S: FragmentShader + Default + Send + Sync + 'static>(fb: &mu
     let scissored = FragmentOps { scissor: Some(PixelRect { x0: 7, y0: 5, x1: 90, y1: 61 }), ..ops };
     let mut r = Rasterizer::new();
     let shader = S::default();
-    let states = [ops, scissored].map(|ops| (ops, fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(S::default()) })));
+    let states = [ops, scissored].map(|ops| (ops, fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(S::default()), samples: None })));
     // More than the queue holds, so that it is also drawn while full.
     for i in 0..count {
         let size = sizes[i % sizes.len()];
@@ -548,7 +548,7 @@ fn a_flat_colour_is_written_after_the_fragments_queued_before_it() {
     let (w, h) = (40, 30);
     let ops = FragmentOps { depth_test: Some(DepthFunc::Less), ..Default::default() };
     let draw = |fb: &mut Framebuffer, program: Arc<dyn super::ShaderProgram>| {
-        let id = fb.register_state(RasterState { ops, varying_count: 4, program });
+        let id = fb.register_state(RasterState { ops, varying_count: 4, program, samples: None });
         for i in 0..60 {
             let (x, y) = ((i * 7 % 34) as f32, (i * 5 % 24) as f32);
             let at = |dx: f32, dy: f32, z: f32, rgba| vertex(x + dx, y + dy, z, 1.0, rgba);
@@ -581,7 +581,7 @@ fn lines_and_points_keep_their_place_among_batched_triangles() {
     for threads in [1, 2] {
         let (mut fb, mut immediate) = (Framebuffer::new(w, h), Framebuffer::new(w, h));
         fb.set_threads(threads);
-        let id = fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(ColorShader) });
+        let id = fb.register_state(RasterState { ops, varying_count: 4, program: Arc::new(ColorShader), samples: None });
         let mut r = Rasterizer::new();
         for i in 0..400 {
             // Four primitives at a place (two triangles, then a line and a point over them).

@@ -13,8 +13,8 @@ use super::fragment::FragmentPrograms;
 use super::meshes::GatheredMesh;
 use super::ClipVertex;
 use crate::raster::{
-    copy_varyings, FragmentOps, Framebuffer, LineStipple, Primitive, RasterState, RasterVertex, ShaderProgram, Shading, StateId,
-    StippleCounter,
+    copy_varyings, FragmentOps, Framebuffer, LineStipple, Primitive, RasterState, RasterVertex, SampleCounter, ShaderProgram, Shading,
+    StateId, StippleCounter,
 };
 use glam::{Vec3, Vec4};
 use std::sync::Arc;
@@ -131,6 +131,16 @@ pub struct DrawState {
     pub offset: Option<PolygonOffset>,
     /// glLineStipple, when GL_LINE_STIPPLE is on.
     pub line_stipple: Option<LineStipple>,
+    /// The active occlusion query's count (with `ops.count_samples`).
+    pub samples: Option<SampleCounter>,
+}
+
+impl DrawState {
+    /// The size of point `p`: its own under point parameters' attenuation (clamped by the
+    /// vertex stage to sizes the rasterizer draws), else the state's.
+    fn size_of_point(&self, p: &RasterVertex) -> f32 {
+        self.layout.point_size.map_or(self.point_size, |at| p.varyings[at])
+    }
 }
 
 /// Scratch storage reused across batches.
@@ -268,7 +278,7 @@ impl PrimitiveStages {
         }
         let programs = [&state.programs.front, &state.programs.back];
         let mut register = |ops: FragmentOps, program: &Arc<dyn ShaderProgram>| {
-            Some(fb.register_state(RasterState { ops, varying_count: state.layout.rasterized, program: program.clone() }))
+            Some(fb.register_state(RasterState { ops, varying_count: state.layout.rasterized, program: program.clone(), samples: state.samples.clone() }))
         };
         let mut ids = StateIds::default();
         for (back, program) in programs.into_iter().enumerate() {
@@ -474,7 +484,7 @@ impl PrimitiveStages {
             Piece::Line(w) => self.raster_line(w, prim, state, back_facing, fb),
             Piece::Point(p) => {
                 if let Some(id) = self.ids.other(back_facing) {
-                    fb.queue_point(p, state.point_size, prim.shading, id);
+                    fb.queue_point(p, state.size_of_point(p), prim.shading, id);
                 }
             }
         }
@@ -513,7 +523,8 @@ impl PrimitiveStages {
         }
         self.stipple.reset();
         if let Some(id) = self.ids.other(false) {
-            fb.queue_point(&self.window[i], state.point_size, Shading::Flat, id);
+            let p = &self.window[i];
+            fb.queue_point(p, state.size_of_point(p), Shading::Flat, id);
         }
     }
 }
@@ -598,6 +609,7 @@ mod tests {
             polygon_modes: PolygonModes { front: FillMode::Fill, back: FillMode::Fill },
             offset: None,
             line_stipple: None,
+            samples: None,
         }
     }
 
@@ -677,7 +689,7 @@ mod tests {
         let as_colors: Vec<ObjectVertex> = vertices.iter().map(|v| ObjectVertex { color: texture_matrix * v.texcoord, ..*v }).collect();
         let mut matrices = [None; MAX_TEXTURE_SETS];
         matrices[0] = Some(texture_matrix);
-        let textured = VertexPlan::new(modelview, projection, normals, ColorStage::PassThrough, matrices, ExtraOutputs { texture_sets: 1, fog: false });
+        let textured = VertexPlan::new(modelview, projection, normals, ColorStage::PassThrough, matrices, ExtraOutputs { texture_sets: 1, ..ExtraOutputs::default() });
         let plain = VertexPlan::new(modelview, projection, normals, ColorStage::PassThrough, [None; MAX_TEXTURE_SETS], ExtraOutputs::default());
         assert_eq!(textured.stage_names(), ["position", "current colour", "texture coordinates"]);
         let draw = |plan: &VertexPlan, input: &[ObjectVertex], programs: Option<FragmentPrograms>| {

@@ -52,7 +52,8 @@ impl LightingPlan {
         }
         let splat3 = |v: glam::Vec4| [[v.x; 8], [v.y; 8], [v.z; 8]];
         let light = |planned: &super::PlannedLight| {
-            let Geometry::Directional { to_light, infinite_half } = planned.geometry else { return None };
+            // A spot factor (rare on a directional light) leaves the general per-pixel path.
+            let Geometry::Directional { to_light, infinite_half, spot: None } = planned.geometry else { return None };
             let products = &planned.products[FRONT];
             Some(SplatLight {
                 to_light: splat3(to_light.extend(0.0)),

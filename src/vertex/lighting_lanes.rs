@@ -146,14 +146,14 @@ impl LightingPlan {
             // The direction (and, for an infinite viewer, the half vector) is the same for
             // every lane: dotted as a vector, not spread over lanes first, which the compiler
             // did one lane at a time.
-            Geometry::Directional { to_light, infinite_half } => {
+            Geometry::Directional { to_light, infinite_half, spot } => {
                 let n_dot_l = dot3_with(normal, to_light);
                 let n_dot_h = match (wants_half, self.local_viewer) {
                     (false, _) => None,
                     (true, true) => Some(dot3_lanes(normal, &self.half_lanes(&splat3(to_light), eye_dir))),
                     (true, false) => Some(dot3_with(normal, infinite_half)),
                 };
-                RayLanes { n_dot_l, n_dot_h, attenuation: None }
+                RayLanes { n_dot_l, n_dot_h, attenuation: spot.map(|factor| [factor; L]) }
             }
             Geometry::Positional { position, attenuation, spot } => {
                 let position = position.to_array();

@@ -6,8 +6,9 @@
 //! attenuation as 1 / (kc + kl d + kq d^2) with d = 1 / (1/sqrt(|VP|^2)), the spot factor as
 //! (-L . s)^e when it is strictly above cos(cutoff), LIT's max(n.L, 0) and
 //! (n.L > 0 ? max(n.H, 0)^shininess : 0), and the terms summed in Mesa's order: scene colour, then
-//! per light ambient, diffuse, specular. As in Mesa, directional lights have neither spot nor
-//! attenuation, and the alpha is the diffuse material's alpha.
+//! per light ambient, diffuse, specular. Directional lights have no distance attenuation, and
+//! their spot factor (GL's, and softpipe's: -P is the direction from the light to every vertex)
+//! is the same at every vertex; the alpha is the diffuse material's alpha.
 //!
 //! The plan keeps only what the state needs: enabled lights, attenuation and spot factors only
 //! where they can differ from 1, the half vector only where a specular term can be non-zero and
@@ -72,11 +73,20 @@ struct Spot {
     exponent: f32,
 }
 
+impl Spot {
+    /// The spot factor at a vertex whose unit vector towards the light is `to_light`.
+    #[inline(always)]
+    fn factor(&self, to_light: Vec3) -> f32 {
+        let c = dot3(-to_light, self.direction);
+        if self.cos_cutoff < c { pow(c, self.exponent) } else { 0.0 }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Geometry {
-    /// w = 0: a fixed unit vector towards the light, and the fixed half vector of an infinite
-    /// viewer.
-    Directional { to_light: Vec3, infinite_half: Vec3 },
+    /// w = 0: a fixed unit vector towards the light, the fixed half vector of an infinite
+    /// viewer, and the spot factor (the same at every vertex) unless the cutoff is 180.
+    Directional { to_light: Vec3, infinite_half: Vec3, spot: Option<f32> },
     /// w != 0: the light's position divided by w, with the factors that are not identically 1.
     Positional { position: Vec3, attenuation: Option<Vec3>, spot: Option<Spot> },
 }
@@ -240,19 +250,16 @@ impl LightingPlan {
             if self.local_viewer { unit(to_light - eye_dir) } else { unit(to_light + Vec3::Z) }
         };
         match light.geometry {
-            Geometry::Directional { to_light, infinite_half } => {
+            Geometry::Directional { to_light, infinite_half, spot } => {
                 let half = (self.needs_half && light.specular)
                     .then(|| if self.local_viewer { half_from(to_light) } else { infinite_half });
-                LightRay { to_light, half, attenuation: None }
+                LightRay { to_light, half, attenuation: spot }
             }
             Geometry::Positional { position, attenuation, spot } => {
                 let v = position - eye;
                 let inv_dist = 1.0 / dot3(v, v).sqrt();
                 let to_light = v * inv_dist;
-                let spot_factor = spot.map(|s| {
-                    let c = dot3(-to_light, s.direction);
-                    if s.cos_cutoff < c { pow(c, s.exponent) } else { 0.0 }
-                });
+                let spot_factor = spot.map(|s| s.factor(to_light));
                 let distance_factor = attenuation.map(|k| {
                     let d = 1.0 / inv_dist;
                     1.0 / (k.x * (inv_dist * d) + k.y * d + k.z * (d * d))
@@ -348,19 +355,20 @@ fn plan_light(light: &super::Light, faces: &[FacePlan; 2], face_count: usize) ->
 
 fn plan_geometry(light: &super::Light) -> Geometry {
     let p = light.position;
-    if p.w == 0.0 {
-        let to_light = unit_or_zero(p.truncate());
-        return Geometry::Directional { to_light, infinite_half: unit_or_zero(to_light + Vec3::Z) };
-    }
-    let inv_w = 1.0 / p.w;
-    let position = p.truncate() * inv_w;
-    let attenuation = (light.attenuation != Vec3::new(1.0, 0.0, 0.0)).then_some(light.attenuation);
     let spot = (light.spot_cutoff != 180.0).then(|| Spot {
         direction: unit_or_zero(light.spot_direction),
         // In f64 as Mesa does, then to f32.
         cos_cutoff: ((light.spot_cutoff as f64).to_radians().cos() as f32).max(0.0),
         exponent: light.spot_exponent,
     });
+    if p.w == 0.0 {
+        let to_light = unit_or_zero(p.truncate());
+        let spot = spot.map(|s| s.factor(to_light));
+        return Geometry::Directional { to_light, infinite_half: unit_or_zero(to_light + Vec3::Z), spot };
+    }
+    let inv_w = 1.0 / p.w;
+    let position = p.truncate() * inv_w;
+    let attenuation = (light.attenuation != Vec3::new(1.0, 0.0, 0.0)).then_some(light.attenuation);
     Geometry::Positional { position, attenuation, spot }
 }
 

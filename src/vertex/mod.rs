@@ -14,6 +14,7 @@ pub mod lighting;
 mod meshes;
 pub mod normals;
 pub mod offset;
+pub mod points;
 pub mod texgen;
 pub mod texturing;
 pub mod transform;

@@ -7,6 +7,7 @@
 use super::layout::{pixel_lighting, ColorVaryings, VaryingLayout, VaryingRequest, MAX_TEXTURE_SETS, PRIMARY};
 use super::lighting::{LightingPlan, LitColors, Vec3Lanes};
 use super::normals::NormalTransform;
+use super::points::PointSizeStage;
 use super::texgen::TexGen;
 use super::{ClipVertex, ClipVertices, ObjectVertex};
 use glam::{Mat4, Vec4};
@@ -52,6 +53,8 @@ pub struct VertexPlan {
     /// The texture coordinate generation of each carried unit that generates some (none
     /// unless set after [`VertexPlan::new`]).
     pub texgen: [Option<TexGen>; MAX_TEXTURE_SETS],
+    /// The point size of point parameters' distance attenuation, when on.
+    pub point_size: Option<PointSizeStage>,
     /// Where the stages write each attribute.
     pub layout: VaryingLayout,
     /// The stages, in the order they run.
@@ -69,6 +72,8 @@ pub enum VertexStage {
     TextureCoordinates,
     /// The fog coordinate (see `fog.rs`).
     FogCoordinate,
+    /// Each vertex's point size (see `points.rs`).
+    PointSize,
 }
 
 /// What the vertex stages produce besides position and colour.
@@ -78,12 +83,14 @@ pub struct ExtraOutputs {
     pub texture_sets: u8,
     /// The fog coordinate (see `fog.rs`).
     pub fog: bool,
+    /// A point size per vertex (see `points.rs`).
+    pub point_size: Option<PointSizeStage>,
 }
 
 impl VertexPlan {
     /// The plan for these stages, its layout holding what `color` and `extra` produce.
     pub fn new(modelview: Mat4, projection: Mat4, normals: NormalTransform, color: ColorStage, texture_matrices: [Option<Mat4>; MAX_TEXTURE_SETS], extra: ExtraOutputs) -> Self {
-        let request = VaryingRequest { colors: color.varyings(), texture_sets: extra.texture_sets, fog: extra.fog, point_size: false };
+        let request = VaryingRequest { colors: color.varyings(), texture_sets: extra.texture_sets, fog: extra.fog, point_size: extra.point_size.is_some() };
         let layout = VaryingLayout::new(&request);
         let mut stages = vec![VertexStage::Position, VertexStage::Color];
         if layout.texture_sets != 0 {
@@ -92,8 +99,11 @@ impl VertexPlan {
         if layout.fog.is_some() {
             stages.push(VertexStage::FogCoordinate);
         }
+        if layout.point_size.is_some() {
+            stages.push(VertexStage::PointSize);
+        }
         let texgen = [None; MAX_TEXTURE_SETS];
-        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, texgen, layout, stages }
+        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, texgen, point_size: extra.point_size, layout, stages }
     }
 
     /// The names of the plan's stages, in order.
@@ -108,6 +118,7 @@ impl VertexPlan {
             VertexStage::Color => color,
             VertexStage::TextureCoordinates => "texture coordinates",
             VertexStage::FogCoordinate => "fog coordinate",
+            VertexStage::PointSize => "point size",
         };
         self.stages.iter().map(name).collect()
     }
@@ -127,6 +138,11 @@ impl VertexPlan {
                 VertexStage::Color => self.colors(input, out),
                 VertexStage::TextureCoordinates => self.texture_coordinates(input, out),
                 VertexStage::FogCoordinate => super::fog::write_coordinates(&self.modelview, input, out, self.layout.fog.unwrap_or(usize::MAX)),
+                VertexStage::PointSize => {
+                    if let (Some(stage), Some(at)) = (&self.point_size, self.layout.point_size) {
+                        stage.write_sizes(&self.modelview, input, out, at);
+                    }
+                }
             }
         }
     }

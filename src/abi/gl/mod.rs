@@ -11,6 +11,7 @@ mod get;
 mod immediate;
 mod lighting;
 mod matrix;
+mod points;
 mod texture;
 
 use self::arrays::{draw_range_elements, multi_draw_arrays, multi_draw_elements};
@@ -20,6 +21,7 @@ use self::get::{get_string, write_array, write_buffer_pointer, write_floats, wri
 use self::immediate::{corners, gl_bool, normal3, read, rgba, values, xyzw};
 use self::lighting::read_params;
 use self::matrix::read_matrix;
+use self::points::read_point_params;
 use self::texture::{read_n, write_names};
 use crate::abi::dispatch::{finish_current, try_with_context, with_context};
 use crate::context::arrays::ArrayKind;

@@ -1,0 +1,89 @@
+//! glPointParameter{f,i}{,v} (GL 1.4, ARB/EXT_point_parameters): the size bounds, the distance
+//! attenuation and the fade threshold, their glGet values, and the point sizes they derive.
+//!
+//! The fade threshold is kept for glGet alone: GL fades points below it only when
+//! multisampling, which a single-sample framebuffer never does (nor does softpipe's).
+
+use super::get::{Values, SIZE_RANGE};
+use super::plans::Derived;
+use super::Context;
+use crate::gl::enums::*;
+use crate::gl::types::GLenum;
+use crate::vertex::points::PointSizeStage;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct PointParams {
+    pub min: f32,
+    pub max: f32,
+    pub fade_threshold: f32,
+    pub attenuation: [f32; 3],
+}
+
+impl Default for PointParams {
+    fn default() -> Self {
+        PointParams { min: 0.0, max: SIZE_RANGE[1], fade_threshold: 1.0, attenuation: [1.0, 0.0, 0.0] }
+    }
+}
+
+impl PointParams {
+    fn attenuated(&self) -> bool {
+        self.attenuation != [1.0, 0.0, 0.0]
+    }
+
+    /// The size bounds, each within the sizes the rasterizer draws.
+    fn bounds(&self) -> [f32; 2] {
+        [self.min.min(SIZE_RANGE[1]), self.max.min(SIZE_RANGE[1])]
+    }
+
+    /// `size` clamped to the bounds, `max` after `min` as Mesa clamps (NaN stays NaN).
+    fn clamped(&self, size: f32) -> f32 {
+        let [min, max] = self.bounds();
+        size.max(min).min(max)
+    }
+}
+
+impl Context {
+    /// glPointParameter with its values (three for GL_POINT_DISTANCE_ATTENUATION) as floats.
+    pub fn point_parameter(&mut self, pname: GLenum, values: &[f32]) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        let Some(&first) = values.first() else { return self.record_error(GL_INVALID_VALUE) };
+        let p = &mut self.points;
+        match pname {
+            GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE if first < 0.0 => {
+                return self.record_error(GL_INVALID_VALUE)
+            }
+            GL_POINT_SIZE_MIN => p.min = first,
+            GL_POINT_SIZE_MAX => p.max = first,
+            GL_POINT_FADE_THRESHOLD_SIZE => p.fade_threshold = first,
+            GL_POINT_DISTANCE_ATTENUATION if values.len() >= 3 => p.attenuation.copy_from_slice(&values[..3]),
+            _ => return self.record_error(GL_INVALID_ENUM),
+        }
+        // The attenuation decides the vertex stages, the bounds the draw state's size too.
+        self.invalidate(Derived::All);
+    }
+
+    /// The vertex stage of attenuated point sizes, when the attenuation is not (1, 0, 0).
+    pub fn point_size_stage(&self) -> Option<PointSizeStage> {
+        let p = &self.points;
+        let [min, max] = p.bounds();
+        p.attenuated().then(|| PointSizeStage { size: p.clamped(self.state.point_size), min, max, attenuation: p.attenuation })
+    }
+
+    /// The size of every point when the attenuation is off: glPointSize within the bounds.
+    pub fn clamped_point_size(&self) -> f32 {
+        self.points.clamped(self.state.point_size)
+    }
+
+    pub fn get_point_params(&self, pname: GLenum) -> Option<Values> {
+        let p = &self.points;
+        Some(match pname {
+            GL_POINT_SIZE_MIN => Values::floats(&[p.min]),
+            GL_POINT_SIZE_MAX => Values::floats(&[p.max]),
+            GL_POINT_FADE_THRESHOLD_SIZE => Values::floats(&[p.fade_threshold]),
+            GL_POINT_DISTANCE_ATTENUATION => Values::floats(&p.attenuation),
+            _ => return None,
+        })
+    }
+}

@@ -1,0 +1,65 @@
+//! The size of each point under GL 1.4's point parameters (section 3.3): the point size
+//! attenuated by the vertex's distance d from the eye, `size / sqrt(a + b d + c d^2)`, clamped to
+//! [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX]. The stage runs only when the attenuation is not
+//! (1, 0, 0); otherwise every point has the one clamped size of the draw state.
+
+use super::{ClipVertex, ObjectVertex};
+use crate::raster::MAX_VARYINGS;
+use glam::Mat4;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointSizeStage {
+    /// glPointSize, already clamped to [min, max] (as Mesa hands it to its vertex program).
+    pub size: f32,
+    pub min: f32,
+    pub max: f32,
+    /// GL_POINT_DISTANCE_ATTENUATION: a, b, c.
+    pub attenuation: [f32; 3],
+}
+
+impl PointSizeStage {
+    /// The derived size of a point at eye-space position `eye` (w = 1). The factor is
+    /// evaluated as Mesa's fixed-function program does, `(c d + b) d + a`, and its reciprocal
+    /// square root taken of its magnitude (the RSQ instruction's rule), so that a negative
+    /// factor gives a size, not NaN. GL's distance is the eye distance, not |z| as Mesa
+    /// approximates it.
+    pub fn size_at(&self, eye: glam::Vec3) -> f32 {
+        let d = eye.length();
+        let [a, b, c] = self.attenuation;
+        let factor = (c * d + b) * d + a;
+        let size = self.size * (1.0 / factor.abs().sqrt());
+        // `max` then `min`, as Mesa's program clamps: a NaN size becomes the minimum.
+        size.max(self.min).min(self.max)
+    }
+
+    /// Writes the derived size of each vertex at index `slot` of its attributes.
+    pub fn write_sizes(&self, modelview: &Mat4, input: &[ObjectVertex], out: &mut [ClipVertex], slot: usize) {
+        if slot >= MAX_VARYINGS {
+            return;
+        }
+        for (v, o) in input.iter().zip(out.iter_mut()) {
+            let eye = *modelview * v.position;
+            o.attrs[slot] = self.size_at(eye.truncate() / eye.w);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    #[test]
+    fn size_falls_with_the_eye_distance_and_is_clamped() {
+        let stage = PointSizeStage { size: 8.0, min: 1.5, max: 6.0, attenuation: [0.0, 0.0, 1.0] };
+        // 8 / 2 at distance 2, on the axis or off it (the distance, not |z|).
+        assert_eq!(stage.size_at(Vec3::new(0.0, 0.0, -2.0)), 4.0);
+        assert_eq!(stage.size_at(Vec3::new(1.2, 0.0, -1.6)), 4.0);
+        assert_eq!(stage.size_at(Vec3::new(0.0, 0.0, -1.0)), 6.0);
+        assert_eq!(stage.size_at(Vec3::new(0.0, 0.0, -100.0)), 1.5);
+        // At the eye the factor is 0: an infinite size, clamped.
+        assert_eq!(stage.size_at(Vec3::ZERO), 6.0);
+        let linear = PointSizeStage { attenuation: [1.0, 0.5, 0.0], max: 100.0, ..stage };
+        assert_eq!(linear.size_at(Vec3::new(0.0, 0.0, -6.0)), 4.0);
+    }
+}
