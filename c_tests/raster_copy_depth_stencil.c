@@ -1,9 +1,11 @@
 /* raster_copy_depth_stencil: glCopyPixels(GL_DEPTH_STENCIL) copies depth and
  * stencil together (GL_EXT_packed_depth_stencil). The left half gets a depth
- * ramp and a stencil pattern; it is copied to the right half (with the depth
- * test off, then a second copy with it on over a nearer quad), and both
- * buffers are shown afterwards: depth by quads drawn at several depths with
- * GL_LESS, stencil by quads that pass where it equals 1, 2 or 3. */
+ * ramp and a stencil pattern; it is copied to the right half in two parts,
+ * and both buffers are shown afterwards: depth by quads drawn at several
+ * depths with GL_LESS, stencil by quads that pass where it equals 1, 2 or 3.
+ * The copies are made with the depth test on as GL_ALWAYS and the colour
+ * masked: there GL's rule (depth fragments through the fragment operations)
+ * and Mesa's blit of the two buffers agree (README: where they differ). */
 #include <GL/glut.h>
 
 static void quad(float x0, float y0, float x1, float y1, float z)
@@ -37,21 +39,17 @@ static void display(void)
         glColor3f(0.1f * i, 0.2f, 0.5f);
         quad(4, 4 + 15 * i, 60, 18 + 15 * i, -0.9f + 0.24f * i);
     }
-    glDepthFunc(GL_LESS);
     glDisable(GL_STENCIL_TEST);
-    glDisable(GL_DEPTH_TEST);
-    /* Copy it to the right half, depth test off: depth and stencil both land. */
+    /* Copy it to the right half in two parts, the lower one shifted by a few pixels. */
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glColor3f(1, 1, 1);
-    glRasterPos2i(64, 0);
+    glRasterPos2i(64, 3);
     glCopyPixels(0, 0, 64, 64, GL_DEPTH_STENCIL);
-    /* A nearer quad, then a copy with the depth test on: only nearer depths land. */
-    glEnable(GL_DEPTH_TEST);
-    glColor3f(0.6f, 0.1f, 0.1f);
-    quad(64, 64, 128, 128, 0.0f);
-    glColor3f(0.9f, 0.9f, 0.2f);
     glRasterPos2i(64, 64);
     glCopyPixels(0, 64, 64, 64, GL_DEPTH_STENCIL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     /* Show the depth: grey quads at rising depths pass where the stored depth is farther. */
+    glDepthFunc(GL_LESS);
     for (i = 0; i < 4; i++) {
         glColor3f(0.25f + 0.25f * i, 0.25f + 0.25f * i, 0.25f + 0.25f * i);
         quad(64 + 16 * i, 0, 80 + 16 * i, 128, -0.6f + 0.4f * i);

@@ -30,15 +30,9 @@ impl PointParams {
         self.attenuation != [1.0, 0.0, 0.0]
     }
 
-    /// The size bounds, each within the sizes the rasterizer draws.
-    fn bounds(&self) -> [f32; 2] {
-        [self.min.min(SIZE_RANGE[1]), self.max.min(SIZE_RANGE[1])]
-    }
-
     /// `size` clamped to the bounds, `max` after `min` as Mesa clamps (NaN stays NaN).
     fn clamped(&self, size: f32) -> f32 {
-        let [min, max] = self.bounds();
-        size.max(min).min(max)
+        size.max(self.min).min(self.max.min(SIZE_RANGE[1]))
     }
 }
 
@@ -64,11 +58,14 @@ impl Context {
         self.invalidate(Derived::All);
     }
 
-    /// The vertex stage of attenuated point sizes, when the attenuation is not (1, 0, 0).
+    /// The vertex stage of attenuated point sizes, when the attenuation is not (1, 0, 0): the
+    /// point size attenuated, then clamped to the bounds taken within the sizes the rasterizer
+    /// draws (as Mesa's program clamps, so that no other clamp is needed).
     pub fn point_size_stage(&self) -> Option<PointSizeStage> {
         let p = &self.points;
-        let [min, max] = p.bounds();
-        p.attenuated().then(|| PointSizeStage { size: p.clamped(self.state.point_size), min, max, attenuation: p.attenuation })
+        let [smallest, largest] = SIZE_RANGE;
+        let (min, max) = (p.min.max(smallest), p.max.min(largest));
+        p.attenuated().then(|| PointSizeStage { size: self.state.point_size, min, max, attenuation: p.attenuation })
     }
 
     /// The size of every point when the attenuation is off: glPointSize within the bounds.

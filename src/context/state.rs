@@ -179,7 +179,8 @@ impl Context {
             return self.record_error(GL_INVALID_VALUE);
         }
         self.state.point_size = size;
-        self.invalidate(Derived::DrawState);
+        // Attenuated sizes are the vertex stages' (point parameters).
+        self.invalidate(if self.point_size_stage().is_some() { Derived::All } else { Derived::DrawState });
     }
 
     pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {

@@ -9,7 +9,7 @@ use glam::Mat4;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PointSizeStage {
-    /// glPointSize, already clamped to [min, max] (as Mesa hands it to its vertex program).
+    /// glPointSize.
     pub size: f32,
     pub min: f32,
     pub max: f32,
