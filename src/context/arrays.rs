@@ -18,7 +18,8 @@ use crate::gl::convert::{byte_to_float, int_to_float, short_to_float, ubyte_to_f
 use crate::gl::types::{GLenum, GLuint};
 use crate::context::get::Values;
 use crate::vertex::assemble::Mode;
-use crate::vertex::ObjectVertex;
+use crate::vertex::{MoreTexcoords, ObjectVertex};
+use super::texture::MAX_TEXTURE_UNITS;
 use glam::Vec4;
 use std::ffi::c_void;
 
@@ -163,8 +164,12 @@ pub struct VertexArrays {
     pub normal: ArrayPointer,
     pub color: ArrayPointer,
     pub index: ArrayPointer,
-    pub texcoord: ArrayPointer,
+    /// Each texture unit's coordinates.
+    pub texcoords: [ArrayPointer; MAX_TEXTURE_UNITS],
     pub edge_flag: ArrayPointer,
+    /// glClientActiveTexture's unit: the one glTexCoordPointer, GL_TEXTURE_COORD_ARRAY and
+    /// their queries act on.
+    pub client_active: usize,
     /// glLockArraysEXT's range (count 0: unlocked). glint reads the arrays at every draw, so
     /// the promise that they stay unchanged needs nothing of it; the range only answers glGet.
     /// It is client vertex-array state, saved and restored with the arrays, as Mesa does.
@@ -190,8 +195,9 @@ impl Default for VertexArrays {
             normal: ArrayPointer::new(3, GL_FLOAT),
             color: ArrayPointer::new(4, GL_FLOAT),
             index: ArrayPointer::new(1, GL_FLOAT),
-            texcoord: ArrayPointer::new(4, GL_FLOAT),
+            texcoords: [ArrayPointer::new(4, GL_FLOAT); MAX_TEXTURE_UNITS],
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
+            client_active: 0,
             locked: LockedRange::default(),
             array_buffer: 0,
             element_buffer: 0,
@@ -200,8 +206,13 @@ impl Default for VertexArrays {
 }
 
 impl VertexArrays {
-    fn all_mut(&mut self) -> [&mut ArrayPointer; 6] {
-        [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index, &mut self.texcoord, &mut self.edge_flag]
+    fn all_mut(&mut self) -> impl Iterator<Item = &mut ArrayPointer> {
+        [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index, &mut self.edge_flag].into_iter().chain(&mut self.texcoords)
+    }
+
+    /// The client-active unit's texture-coordinate array.
+    pub fn texcoord(&self) -> &ArrayPointer {
+        &self.texcoords[self.client_active]
     }
 
     /// Unbinds the deleted buffer `name` from the targets and the arrays.
@@ -233,14 +244,16 @@ pub struct DrawSources {
     vertex: Option<Source>,
     normal: Option<Source>,
     color: Option<Source>,
-    texcoord: Option<Source>,
+    texcoords: [Option<Source>; MAX_TEXTURE_UNITS],
     edge_flag: Option<Source>,
+    /// Whether a unit but the first reads an array.
+    more_texcoords: bool,
 }
 
 impl DrawSources {
     /// How many elements every enabled array has.
     fn elements(&self) -> usize {
-        [self.vertex, self.normal, self.color, self.texcoord, self.edge_flag].iter().flatten().map(|s| s.elements).min().unwrap_or(usize::MAX)
+        [self.vertex, self.normal, self.color, self.edge_flag].iter().chain(&self.texcoords).flatten().map(|s| s.elements).min().unwrap_or(usize::MAX)
     }
 
     /// Whether every enabled array has element `index`; says once when one has not.
@@ -342,7 +355,7 @@ impl Context {
             ArrayKind::Normal => &mut self.arrays.normal,
             ArrayKind::Color => &mut self.arrays.color,
             ArrayKind::Index => &mut self.arrays.index,
-            ArrayKind::TexCoord => &mut self.arrays.texcoord,
+            ArrayKind::TexCoord => &mut self.arrays.texcoords[self.arrays.client_active],
             ArrayKind::EdgeFlag => &mut self.arrays.edge_flag,
         };
         *slot = ArrayPointer { size, ty, stride, pointer: pointer as usize, source };
@@ -391,23 +404,24 @@ impl Context {
         let stride = if stride == 0 { packed } else { stride };
         let base = pointer as usize;
         let at = |offset: i32| (base + offset as usize) as *const c_void;
+        let unit = self.arrays.client_active;
         for array in [GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY] {
-            self.client_arrays.set(array, false);
+            self.client_arrays.set(array, false, unit);
         }
-        self.client_arrays.set(GL_TEXTURE_COORD_ARRAY, layout.texcoords > 0);
+        self.client_arrays.set(GL_TEXTURE_COORD_ARRAY, layout.texcoords > 0, unit);
         if layout.texcoords > 0 {
             self.array_pointer(ArrayKind::TexCoord, layout.texcoords, GL_FLOAT, stride, at(0));
         }
-        self.client_arrays.set(GL_COLOR_ARRAY, layout.colors > 0);
+        self.client_arrays.set(GL_COLOR_ARRAY, layout.colors > 0, unit);
         if layout.colors > 0 {
             let ty = if layout.ubyte_color { GL_UNSIGNED_BYTE } else { GL_FLOAT };
             self.array_pointer(ArrayKind::Color, layout.colors, ty, stride, at(texcoord_bytes));
         }
-        self.client_arrays.set(GL_NORMAL_ARRAY, layout.normal);
+        self.client_arrays.set(GL_NORMAL_ARRAY, layout.normal, unit);
         if layout.normal {
             self.array_pointer(ArrayKind::Normal, 3, GL_FLOAT, stride, at(texcoord_bytes + color_bytes));
         }
-        self.client_arrays.set(GL_VERTEX_ARRAY, true);
+        self.client_arrays.set(GL_VERTEX_ARRAY, true, unit);
         self.array_pointer(ArrayKind::Vertex, layout.vertices, GL_FLOAT, stride, at(texcoord_bytes + color_bytes + normal_bytes));
     }
 
@@ -415,8 +429,8 @@ impl Context {
     /// A NULL client pointer can only be a mistake; GL leaves the draw undefined (Mesa
     /// crashes), glint ignores the array and says so once. So it does for an array whose
     /// buffer was deleted.
-    fn source(&self, array: GLenum, pointer: &ArrayPointer) -> Option<Source> {
-        if !self.client_arrays.get(array).unwrap_or(false) {
+    fn source(&self, array: GLenum, unit: usize, pointer: &ArrayPointer) -> Option<Source> {
+        if !self.client_arrays.get(array, unit).unwrap_or(false) {
             return None;
         }
         let (base, elements) = match pointer.source {
@@ -443,12 +457,14 @@ impl Context {
     /// The arrays a draw starting now reads.
     fn draw_sources(&self) -> DrawSources {
         let a = &self.arrays;
+        let texcoords: [Option<Source>; MAX_TEXTURE_UNITS] = std::array::from_fn(|unit| self.source(GL_TEXTURE_COORD_ARRAY, unit, &a.texcoords[unit]));
         DrawSources {
-            vertex: self.source(GL_VERTEX_ARRAY, &a.vertex),
-            normal: self.source(GL_NORMAL_ARRAY, &a.normal),
-            color: self.source(GL_COLOR_ARRAY, &a.color),
-            texcoord: self.source(GL_TEXTURE_COORD_ARRAY, &a.texcoord),
-            edge_flag: self.source(GL_EDGE_FLAG_ARRAY, &a.edge_flag),
+            vertex: self.source(GL_VERTEX_ARRAY, 0, &a.vertex),
+            normal: self.source(GL_NORMAL_ARRAY, 0, &a.normal),
+            color: self.source(GL_COLOR_ARRAY, 0, &a.color),
+            more_texcoords: texcoords[1..].iter().any(Option::is_some),
+            texcoords,
+            edge_flag: self.source(GL_EDGE_FLAG_ARRAY, 0, &a.edge_flag),
         }
     }
 
@@ -462,11 +478,31 @@ impl Context {
         let fetch = |source: Option<Source>, default: Vec4, convert| source.map(|s| s.array.fetch(index, default, convert));
         let normal = fetch(sources.normal, current.normal.extend(0.0), normalized).map_or(current.normal, Vec4::truncate);
         let color = fetch(sources.color, Vec4::ONE, normalized).unwrap_or(current.color);
-        let texcoord = fetch(sources.texcoord, Vec4::W, Conversion::ByValue).unwrap_or(current.texcoord);
+        let texcoord = fetch(sources.texcoords[0], Vec4::W, Conversion::ByValue).unwrap_or(current.texcoords[0]);
         let edge_flag = fetch(sources.edge_flag, Vec4::ZERO, Conversion::ByValue).map_or(current.edge_flag, |f| f.x != 0.0);
         // Without a vertex array no vertex is emitted (glArrayElement sets attributes only).
         let position = fetch(sources.vertex, Vec4::W, Conversion::ByValue).unwrap_or(Vec4::W);
         ObjectVertex { position, normal, color, texcoord, edge_flag }
+    }
+
+    /// The coordinates of units 1.. at element `index`: each unit's array's, or the current
+    /// coordinates of the units without one.
+    ///
+    /// # Safety
+    /// Every array of `sources` must have element `index`.
+    unsafe fn array_more_texcoords(&self, sources: &DrawSources, index: usize) -> MoreTexcoords {
+        std::array::from_fn(|i| sources.texcoords[i + 1].map_or(self.current.texcoords[i + 1], |s| s.array.fetch(index, Vec4::W, Conversion::ByValue)))
+    }
+
+    /// glClientActiveTexture: GL_INVALID_ENUM beyond the units that have coordinates.
+    pub fn client_active_texture(&mut self, texture: GLenum) {
+        if self.refuse_inside_begin_end() {
+            return;
+        }
+        match texture.checked_sub(GL_TEXTURE0).map(|u| u as usize).filter(|&u| u < MAX_TEXTURE_UNITS) {
+            Some(unit) => self.arrays.client_active = unit,
+            None => self.record_error(GL_INVALID_ENUM),
+        }
     }
 
     /// glArrayElement: the attribute calls for element `index`, then glVertex if the vertex array
@@ -494,8 +530,16 @@ impl Context {
         if sources.color.is_some() {
             self.submit(Command::Color { rgba: v.color });
         }
-        if sources.texcoord.is_some() {
+        if sources.texcoords[0].is_some() {
             self.submit(Command::TexCoord { coords: v.texcoord });
+        }
+        if sources.more_texcoords {
+            let more = self.array_more_texcoords(sources, index);
+            for (unit, coords) in (1..).zip(more) {
+                if sources.texcoords[unit].is_some() {
+                    self.submit(Command::MultiTexCoord { target: GL_TEXTURE0 + unit as GLenum, coords });
+                }
+            }
         }
         if sources.edge_flag.is_some() {
             self.submit(Command::EdgeFlag { flag: v.edge_flag });
@@ -537,9 +581,13 @@ impl Context {
             return self.submit(Command::End {});
         }
         self.open_batch(prim);
+        if sources.more_texcoords {
+            self.start_carrying_more_texcoords();
+        }
         for i in indices {
             let vertex = self.array_vertex(sources, i, Conversion::Normalized);
-            self.push_vertex(vertex);
+            let more = if sources.more_texcoords { Some(self.array_more_texcoords(sources, i)) } else { None };
+            self.push_vertex(vertex, more);
         }
         self.end();
     }
@@ -608,7 +656,7 @@ impl Context {
             GL_NORMAL_ARRAY_POINTER => a.normal.pointer,
             GL_COLOR_ARRAY_POINTER => a.color.pointer,
             GL_INDEX_ARRAY_POINTER => a.index.pointer,
-            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord.pointer,
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord().pointer,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.pointer,
             _ => return None,
         })
@@ -629,9 +677,10 @@ impl Context {
             GL_COLOR_ARRAY_STRIDE => int(a.color.stride),
             GL_INDEX_ARRAY_TYPE => int(a.index.ty as i32),
             GL_INDEX_ARRAY_STRIDE => int(a.index.stride),
-            GL_TEXTURE_COORD_ARRAY_SIZE => int(a.texcoord.size),
-            GL_TEXTURE_COORD_ARRAY_TYPE => int(a.texcoord.ty as i32),
-            GL_TEXTURE_COORD_ARRAY_STRIDE => int(a.texcoord.stride),
+            GL_TEXTURE_COORD_ARRAY_SIZE => int(a.texcoord().size),
+            GL_TEXTURE_COORD_ARRAY_TYPE => int(a.texcoord().ty as i32),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => int(a.texcoord().stride),
+            GL_CLIENT_ACTIVE_TEXTURE => int((GL_TEXTURE0 as usize + a.client_active) as i32),
             GL_EDGE_FLAG_ARRAY_STRIDE => int(a.edge_flag.stride),
             GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => int(a.locked.first),
             GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => int(a.locked.count),
@@ -641,7 +690,7 @@ impl Context {
             GL_NORMAL_ARRAY_BUFFER_BINDING => int(a.normal.buffer_binding() as i32),
             GL_COLOR_ARRAY_BUFFER_BINDING => int(a.color.buffer_binding() as i32),
             GL_INDEX_ARRAY_BUFFER_BINDING => int(a.index.buffer_binding() as i32),
-            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => int(a.texcoord.buffer_binding() as i32),
+            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => int(a.texcoord().buffer_binding() as i32),
             GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => int(a.edge_flag.buffer_binding() as i32),
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(MAX_ELEMENTS),
             _ => None,

@@ -104,9 +104,6 @@ const EVAL_CAPS: &[GLenum] = &[
     GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2,
     GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4,
 ];
-const TEXTURE_CAPS: &[GLenum] = &[
-    GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q,
-];
 const COLOR_BUFFER_CAPS: &[GLenum] = &[GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP];
 
 /// The groups of GL 1.3's table 6.x that glint keeps state for. GL_ENABLE_BIT restores every
@@ -130,7 +127,7 @@ const SERVER_GROUPS: &[Group] = &[
     Group { bit: GL_SCISSOR_BIT, caps: &[GL_SCISSOR_TEST], restore: |c, s| c.state.scissor = s.state.scissor },
     Group { bit: GL_PIXEL_MODE_BIT, caps: &[], restore: restore_pixel_mode },
     Group { bit: GL_EVAL_BIT, caps: EVAL_CAPS, restore: restore_eval },
-    Group { bit: GL_TEXTURE_BIT, caps: TEXTURE_CAPS, restore: |c, s| c.textures.restore(&s.textures) },
+    Group { bit: GL_TEXTURE_BIT, caps: &[], restore: restore_texture },
     Group { bit: GL_ACCUM_BUFFER_BIT, caps: &[], restore: |c, s| c.accum.clear_value = s.accum_clear_value },
     Group { bit: GL_MULTISAMPLE_BIT, caps: &[GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE], restore: |_, _| {} },
 ];
@@ -207,6 +204,12 @@ fn restore_viewport(c: &mut Context, s: &ServerSnapshot) {
     c.state.depth_range = s.state.depth_range;
 }
 
+/// Every unit's texture state and enables (`caps.rs`'s unit capabilities), and the active unit.
+fn restore_texture(c: &mut Context, s: &ServerSnapshot) {
+    c.textures.restore(&s.textures);
+    c.caps.units = s.caps.units;
+}
+
 fn restore_color_buffer(c: &mut Context, s: &ServerSnapshot) {
     c.state.clear_color = s.state.clear_color;
     c.state.draw_buffer = s.state.draw_buffer;
@@ -262,7 +265,7 @@ impl Context {
         };
         for group in SERVER_GROUPS.iter().filter(|g| mask & g.bit != 0) {
             for &cap in group.caps {
-                self.caps.set(cap, saved.caps.is_on(cap));
+                self.caps.set(cap, saved.caps.is_on(cap), 0);
             }
             (group.restore)(self, &saved);
         }

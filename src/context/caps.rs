@@ -2,6 +2,7 @@
 
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
+use super::texture::MAX_TEXTURE_UNITS;
 
 /// Every capability of GL 1.3 that glint accepts, with whether glint's drawing honours it yet.
 /// Enabling one that is accepted but not drawn yet says so once on stderr.
@@ -26,14 +27,6 @@ const CAPS: &[(GLenum, bool)] = &[
     (GL_ALPHA_TEST, true),
     (GL_STENCIL_TEST, true),
     (GL_FOG, true),
-    (GL_TEXTURE_1D, true),
-    (GL_TEXTURE_2D, true),
-    (GL_TEXTURE_3D, false),
-    (GL_TEXTURE_CUBE_MAP, false),
-    (GL_TEXTURE_GEN_S, true),
-    (GL_TEXTURE_GEN_T, true),
-    (GL_TEXTURE_GEN_R, true),
-    (GL_TEXTURE_GEN_Q, true),
     (GL_LINE_SMOOTH, false),
     (GL_POLYGON_SMOOTH, false),
     (GL_POINT_SMOOTH, false),
@@ -75,18 +68,33 @@ const CAPS: &[(GLenum, bool)] = &[
     (GL_SAMPLE_COVERAGE, false),
 ];
 
-/// The on/off state of every capability in [`CAPS`].
+/// The capabilities each texture unit has of its own: glEnable and glIsEnabled act on the
+/// active unit's (GL 1.3 section 3.8.15), with whether glint draws them yet.
+pub const UNIT_CAPS: [(GLenum, bool); 8] = [
+    (GL_TEXTURE_1D, true),
+    (GL_TEXTURE_2D, true),
+    (GL_TEXTURE_3D, false),
+    (GL_TEXTURE_CUBE_MAP, false),
+    (GL_TEXTURE_GEN_S, true),
+    (GL_TEXTURE_GEN_T, true),
+    (GL_TEXTURE_GEN_R, true),
+    (GL_TEXTURE_GEN_Q, true),
+];
+
+/// The on/off state of every capability in [`CAPS`], and of every unit's [`UNIT_CAPS`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Caps {
     on: Vec<bool>,
+    /// Bit `i` of unit `u`'s entry: `UNIT_CAPS[i]` is on for unit `u`.
+    pub units: [u8; MAX_TEXTURE_UNITS],
 }
 
 impl Default for Caps {
     fn default() -> Self {
-        let mut caps = Caps { on: vec![false; CAPS.len()] };
+        let mut caps = Caps { on: vec![false; CAPS.len()], units: [0; MAX_TEXTURE_UNITS] };
         // GL's initial state: only dithering and multisampling are on.
-        caps.set(GL_DITHER, true);
-        caps.set(GL_MULTISAMPLE, true);
+        caps.set(GL_DITHER, true, 0);
+        caps.set(GL_MULTISAMPLE, true, 0);
         caps
     }
 }
@@ -96,18 +104,28 @@ impl Caps {
         CAPS.iter().position(|&(c, _)| c == cap)
     }
 
+    fn unit_bit(cap: GLenum) -> Option<u8> {
+        UNIT_CAPS.iter().position(|&(c, _)| c == cap).map(|i| 1 << i)
+    }
+
     /// Whether `cap` is a capability at all.
     pub fn is_valid(cap: GLenum) -> bool {
-        Self::index(cap).is_some()
+        Self::index(cap).is_some() || Self::unit_bit(cap).is_some()
     }
 
     /// Whether glint's drawing honours `cap` yet.
     pub fn is_drawn(cap: GLenum) -> bool {
-        Self::index(cap).is_some_and(|i| CAPS[i].1)
+        Self::index(cap).map(|i| CAPS[i].1).or_else(|| UNIT_CAPS.iter().find(|&&(c, _)| c == cap).map(|&(_, drawn)| drawn)) == Some(true)
     }
 
-    /// Sets `cap`; false when it is not a capability.
-    pub fn set(&mut self, cap: GLenum, on: bool) -> bool {
+    /// Sets `cap` (texture unit `unit`'s, for a capability of [`UNIT_CAPS`]); false when it is
+    /// not a capability.
+    pub fn set(&mut self, cap: GLenum, on: bool, unit: usize) -> bool {
+        if let Some(bit) = Self::unit_bit(cap) {
+            let bits = &mut self.units[unit];
+            *bits = if on { *bits | bit } else { *bits & !bit };
+            return true;
+        }
         match Self::index(cap) {
             Some(i) => {
                 self.on[i] = on;
@@ -117,12 +135,21 @@ impl Caps {
         }
     }
 
-    pub fn get(&self, cap: GLenum) -> Option<bool> {
+    /// The state of `cap` (unit `unit`'s, for a capability of [`UNIT_CAPS`]).
+    pub fn get(&self, cap: GLenum, unit: usize) -> Option<bool> {
+        if let Some(bit) = Self::unit_bit(cap) {
+            return Some(self.units[unit] & bit != 0);
+        }
         Self::index(cap).map(|i| self.on[i])
     }
 
-    /// The state of a capability glint knows; false for anything else.
+    /// The state of a capability glint knows (unit 0's, for a unit's); false for anything else.
     pub fn is_on(&self, cap: GLenum) -> bool {
-        self.get(cap).unwrap_or(false)
+        self.get(cap, 0).unwrap_or(false)
+    }
+
+    /// Whether texture unit `unit` has `cap` of [`UNIT_CAPS`] on.
+    pub fn unit_is_on(&self, unit: usize, cap: GLenum) -> bool {
+        self.get(cap, unit).unwrap_or(false)
     }
 }

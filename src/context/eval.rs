@@ -332,7 +332,7 @@ impl Context {
         }
         // The highest enabled texture coordinate map wins.
         if let Some(tex) = (TEXTURE_COORD_1..TEXTURE_COORD_1 + 4).rev().find_map(|k| eval(self, k)) {
-            self.current.texcoord = tex;
+            self.current.texcoords[0] = tex;
         }
         if let Some(normal) = eval(self, NORMAL) {
             self.current.normal = normal.truncate();

@@ -86,8 +86,8 @@ impl Context {
     pub fn get(&mut self, pname: GLenum) -> Option<Values> {
         let on_off = |on: bool| Values::bools(&[on]);
         // Each state group answers for its own pnames; the core state below answers the rest.
-        let delegated = (self.caps.get(pname).map(on_off))
-            .or_else(|| self.client_arrays.get(pname).map(on_off))
+        let delegated = (self.caps.get(pname, self.textures.active).map(on_off))
+            .or_else(|| self.client_arrays.get(pname, self.arrays.client_active).map(on_off))
             .or_else(|| self.lighting.get(pname))
             .or_else(|| self.lists.get(pname))
             .or_else(|| self.get_selection(pname))
@@ -108,6 +108,7 @@ impl Context {
         }
         let s = &self.state;
         let mat = |m: &glam::Mat4| Values::floats(&m.to_cols_array());
+        let texture = &self.matrices.texture[self.textures.active];
         Some(match pname {
             GL_VIEWPORT => Values::ints(&s.viewport),
             GL_MAX_VIEWPORT_DIMS => Values::ints(&[MAX_VIEWPORT_DIM, MAX_VIEWPORT_DIM]),
@@ -143,19 +144,19 @@ impl Context {
             }),
             GL_MODELVIEW_MATRIX => mat(self.matrices.modelview.top()),
             GL_PROJECTION_MATRIX => mat(self.matrices.projection.top()),
-            GL_TEXTURE_MATRIX => mat(self.matrices.texture.top()),
+            GL_TEXTURE_MATRIX => mat(texture.top()),
             GL_TRANSPOSE_MODELVIEW_MATRIX => mat(&self.matrices.modelview.top().transpose()),
             GL_TRANSPOSE_PROJECTION_MATRIX => mat(&self.matrices.projection.top().transpose()),
-            GL_TRANSPOSE_TEXTURE_MATRIX => mat(&self.matrices.texture.top().transpose()),
+            GL_TRANSPOSE_TEXTURE_MATRIX => mat(&texture.top().transpose()),
             GL_MODELVIEW_STACK_DEPTH => Values::ints(&[self.matrices.modelview.depth() as i32]),
             GL_PROJECTION_STACK_DEPTH => Values::ints(&[self.matrices.projection.depth() as i32]),
-            GL_TEXTURE_STACK_DEPTH => Values::ints(&[self.matrices.texture.depth() as i32]),
+            GL_TEXTURE_STACK_DEPTH => Values::ints(&[texture.depth() as i32]),
             GL_MAX_MODELVIEW_STACK_DEPTH => Values::ints(&[matrix::MODELVIEW_DEPTH as i32]),
             GL_MAX_PROJECTION_STACK_DEPTH => Values::ints(&[matrix::PROJECTION_DEPTH as i32]),
             GL_MAX_TEXTURE_STACK_DEPTH => Values::ints(&[matrix::TEXTURE_DEPTH as i32]),
             GL_CURRENT_COLOR => Values::normalized(&self.current.color.to_array().map(f64::from)),
             GL_CURRENT_NORMAL => Values::normalized(&self.current.normal.to_array().map(f64::from)),
-            GL_CURRENT_TEXTURE_COORDS => Values::floats(&self.current.texcoord.to_array()),
+            GL_CURRENT_TEXTURE_COORDS => Values::floats(&self.current.texcoords[self.textures.active].to_array()),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Values::ints(&[8]),
             GL_DEPTH_BITS => Values::ints(&[24]),
             GL_STENCIL_BITS => Values::ints(&[8]),

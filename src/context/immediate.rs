@@ -4,7 +4,8 @@ use super::{Batch, Context};
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::vertex::assemble::{split_part, triangles, Mode, Part};
-use crate::vertex::ObjectVertex;
+use crate::vertex::{MoreTexcoords, ObjectVertex};
+use super::texture::MAX_TEXTURE_UNITS;
 use glam::{Vec3, Vec4};
 
 impl Context {
@@ -23,7 +24,10 @@ impl Context {
     pub(super) fn open_batch(&mut self, mode: Mode) {
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
-        self.batch = Some(Batch { mode, vertices, part: Part { first: true, last: false, triangles_before: 0 }, carried: 0 });
+        let mut more_texcoords = std::mem::take(&mut self.spare_more_texcoords);
+        more_texcoords.clear();
+        let part = Part { first: true, last: false, triangles_before: 0 };
+        self.batch = Some(Batch { mode, vertices, more_texcoords, carries_more: self.carry_more_texcoords, part, carried: 0 });
     }
 
     pub fn end(&mut self) {
@@ -33,6 +37,7 @@ impl Context {
         batch.part.last = true;
         self.draw_batch(&batch, batch.vertices.len());
         self.spare_vertices = batch.vertices;
+        self.spare_more_texcoords = batch.more_texcoords;
     }
 
     /// glVertex: emits a vertex with the current attributes. Outside glBegin/glEnd GL leaves the
@@ -47,17 +52,34 @@ impl Context {
         }
         let Some(batch) = self.batch.as_mut() else { return };
         batch.vertices.push(self.current.vertex_at(position));
+        if batch.carries_more {
+            batch.more_texcoords.push(self.current.more_texcoords());
+        }
     }
 
-    /// Adds a vertex to the open batch (an array draw's).
+    /// Adds a vertex to the open batch (an array draw's), with the coordinates of units 1..
+    /// when it has them.
     #[inline]
-    pub(super) fn push_vertex(&mut self, vertex: ObjectVertex) {
+    pub(super) fn push_vertex(&mut self, vertex: ObjectVertex, more: Option<MoreTexcoords>) {
         let Some(batch) = self.batch.as_mut() else { return };
         if batch.vertices.len() == batch.vertices.capacity() {
             self.make_room();
         }
         if let Some(batch) = self.batch.as_mut() {
             batch.vertices.push(vertex);
+            if batch.carries_more {
+                batch.more_texcoords.push(more.unwrap_or_else(|| self.current.more_texcoords()));
+            }
+        }
+    }
+
+    /// From now on, batches carry the coordinates of units 1.. per vertex; the open one
+    /// starts to, its vertices so far having had (0, 0, 0, 1) there.
+    pub(super) fn start_carrying_more_texcoords(&mut self) {
+        self.carry_more_texcoords = true;
+        if let Some(batch) = self.batch.as_mut().filter(|b| !b.carries_more) {
+            batch.carries_more = true;
+            batch.more_texcoords.resize(batch.vertices.len(), [Vec4::W; MAX_TEXTURE_UNITS - 1]);
         }
     }
 
@@ -78,8 +100,12 @@ impl Context {
         self.clip_vertices.keep(split.kept());
         for (to, &from) in split.kept().iter().enumerate() {
             batch.vertices[to] = batch.vertices[from];
+            if batch.carries_more {
+                batch.more_texcoords[to] = batch.more_texcoords[from];
+            }
         }
         batch.vertices.truncate(split.kept().len());
+        batch.more_texcoords.truncate(split.kept().len());
         batch.carried = split.kept().len();
         let triangles_before = batch.part.triangles_before + triangles(batch.mode, split.drawn).len();
         batch.part = Part { first: false, last: false, triangles_before };
@@ -94,7 +120,7 @@ impl Context {
         if self.lists.is_compiling() {
             return false;
         }
-        let Some(batch) = self.batch.as_mut() else { return false };
+        let Some(batch) = self.batch.as_mut().filter(|b| !b.carries_more) else { return false };
         let vertices = &mut batch.vertices;
         let Some(slot) = vertices.spare_capacity_mut().first_mut() else { return false };
         slot.write(self.current.vertex_at(position));
@@ -129,7 +155,17 @@ impl Context {
 
     #[inline]
     pub fn texcoord(&mut self, texcoord: Vec4) {
-        self.current.texcoord = texcoord;
+        self.current.texcoords[0] = texcoord;
+    }
+
+    /// glMultiTexCoord: the unit is `target`'s low three bits, as in Mesa (GL names no error
+    /// for a target beyond the units, and Mesa records none).
+    pub fn multi_tex_coord(&mut self, target: GLenum, coords: Vec4) {
+        let unit = (target & 7) as usize;
+        if unit != 0 && !self.carry_more_texcoords {
+            self.start_carrying_more_texcoords();
+        }
+        self.current.texcoords[unit] = coords;
     }
 
     /// glRect: a GL_POLYGON with corners (x1, y1) and (x2, y2), wound counter-clockwise when

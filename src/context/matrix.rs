@@ -6,6 +6,7 @@ use super::plans::Derived;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
+use super::texture::MAX_TEXTURE_UNITS;
 use glam::{Mat4, Vec3, Vec4};
 
 /// The deepest each stack may grow: GL asks at least 32 for modelview, 2 for the others; Mesa
@@ -78,13 +79,13 @@ impl MatrixStack {
     }
 }
 
-/// The three stacks and which one the matrix calls act on.
+/// The stacks (a texture stack for each texture unit) and which one the matrix calls act on.
 #[derive(Clone, Debug)]
 pub struct Matrices {
     pub mode: MatrixMode,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
-    pub texture: MatrixStack,
+    pub texture: [MatrixStack; MAX_TEXTURE_UNITS],
 }
 
 impl Default for Matrices {
@@ -93,23 +94,24 @@ impl Default for Matrices {
             mode: MatrixMode::Modelview,
             modelview: MatrixStack::new(MODELVIEW_DEPTH),
             projection: MatrixStack::new(PROJECTION_DEPTH),
-            texture: MatrixStack::new(TEXTURE_DEPTH),
+            texture: std::array::from_fn(|_| MatrixStack::new(TEXTURE_DEPTH)),
         }
     }
 }
 
 impl Matrices {
-    pub fn current(&mut self) -> &mut MatrixStack {
+    /// The stack the matrix calls act on, GL_TEXTURE's being that of unit `active_texture`.
+    pub fn current(&mut self, active_texture: usize) -> &mut MatrixStack {
         match self.mode {
             MatrixMode::Modelview => &mut self.modelview,
             MatrixMode::Projection => &mut self.projection,
-            MatrixMode::Texture => &mut self.texture,
+            MatrixMode::Texture => &mut self.texture[active_texture],
         }
     }
 
     /// Post-multiplies the current matrix: C = C * m, as every GL matrix call does.
-    pub fn multiply(&mut self, m: &Mat4) {
-        let top = self.current().top_mut();
+    pub fn multiply(&mut self, m: &Mat4, active_texture: usize) {
+        let top = self.current(active_texture).top_mut();
         *top = *top * *m;
     }
 }
@@ -132,7 +134,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        *self.matrices.current().top_mut() = m;
+        *self.matrices.current(self.textures.active).top_mut() = m;
         self.invalidate(Derived::VertexStages);
     }
 
@@ -141,7 +143,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        self.matrices.multiply(&m);
+        self.matrices.multiply(&m, self.textures.active);
         self.invalidate(Derived::VertexStages);
     }
 
@@ -181,7 +183,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        if let Err(StackError::Overflow) = self.matrices.current().push() {
+        if let Err(StackError::Overflow) = self.matrices.current(self.textures.active).push() {
             self.record_error(GL_STACK_OVERFLOW);
         }
     }
@@ -190,7 +192,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        match self.matrices.current().pop() {
+        match self.matrices.current(self.textures.active).pop() {
             Err(_) => self.record_error(GL_STACK_UNDERFLOW),
             Ok(()) => self.invalidate(Derived::VertexStages),
         }

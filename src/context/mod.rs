@@ -33,7 +33,7 @@ use crate::gl::types::GLenum;
 use crate::raster::{Framebuffer, PixelRect};
 use crate::vertex::assemble::{Mode, Part};
 use crate::vertex::draw::PrimitiveStages;
-use crate::vertex::{ClipVertices, ObjectVertex};
+use crate::vertex::{ClipVertices, MoreTexcoords, ObjectVertex};
 use caps::Caps;
 use glam::{Vec3, Vec4};
 use matrix::Matrices;
@@ -43,7 +43,8 @@ use matrix::Matrices;
 pub struct CurrentAttribs {
     pub color: Vec4,
     pub normal: Vec3,
-    pub texcoord: Vec4,
+    /// Each texture unit's coordinates.
+    pub texcoords: [Vec4; texture::MAX_TEXTURE_UNITS],
     pub edge_flag: bool,
 }
 
@@ -51,13 +52,18 @@ impl CurrentAttribs {
     /// The vertex glVertex(position) emits.
     #[inline(always)]
     pub fn vertex_at(&self, position: Vec4) -> ObjectVertex {
-        ObjectVertex { position, normal: self.normal, color: self.color, texcoord: self.texcoord, edge_flag: self.edge_flag }
+        ObjectVertex { position, normal: self.normal, color: self.color, texcoord: self.texcoords[0], edge_flag: self.edge_flag }
+    }
+
+    /// The coordinates of units 1.., which a vertex carries beside it.
+    pub fn more_texcoords(&self) -> MoreTexcoords {
+        std::array::from_fn(|i| self.texcoords[i + 1])
     }
 }
 
 impl Default for CurrentAttribs {
     fn default() -> Self {
-        CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::W, edge_flag: true }
+        CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoords: [Vec4::W; texture::MAX_TEXTURE_UNITS], edge_flag: true }
     }
 }
 
@@ -137,6 +143,9 @@ impl RenderState {
 pub struct Batch {
     pub mode: Mode,
     pub vertices: Vec<ObjectVertex>,
+    /// The coordinates of units 1.. of each vertex, while `carries_more` (else empty).
+    pub more_texcoords: Vec<MoreTexcoords>,
+    pub carries_more: bool,
     pub part: Part,
     /// How many of `vertices` the part drawn before shares with this one: their clip
     /// vertices, computed then, are the first in `Context::clip_vertices`.
@@ -179,6 +188,10 @@ pub struct Context {
     material_segments: Vec<lighting::MaterialSegment>,
     /// Vertices kept between batches so that immediate mode allocates nothing in steady state.
     spare_vertices: Vec<ObjectVertex>,
+    spare_more_texcoords: Vec<MoreTexcoords>,
+    /// Whether units 1.. may have coordinates other than (0, 0, 0, 1): set for good by the
+    /// first glMultiTexCoord or array of theirs, after which batches carry them per vertex.
+    carry_more_texcoords: bool,
     clip_vertices: ClipVertices,
     plans: plans::Plans,
     pub framebuffer: Framebuffer,
@@ -221,6 +234,8 @@ impl Context {
             batch: None,
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),
+            spare_more_texcoords: Vec::new(),
+            carry_more_texcoords: false,
             clip_vertices: ClipVertices::default(),
             plans: plans::Plans::default(),
             framebuffer: Framebuffer::new(width, height),

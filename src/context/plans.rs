@@ -21,7 +21,7 @@ use crate::vertex::lighting::LightingPlan;
 use crate::vertex::normals::NormalTransform;
 use crate::vertex::texgen::TexGen;
 use crate::vertex::transform::{ColorStage, ExtraOutputs, VertexPlan};
-use crate::vertex::ObjectVertex;
+use crate::vertex::{MoreTexcoords, ObjectVertex};
 use glam::Mat4;
 use std::sync::Arc;
 
@@ -170,7 +170,7 @@ impl Context {
 
     /// The fragment stages that go with `vertex` in the current state.
     fn fragment_stages(&self, vertex: &VertexPlan) -> FragmentStages {
-        let texturing = self.texturing_stage(vertex.layout.texcoords[0]);
+        let texturing = if vertex.layout.texture_sets == 0 { Vec::new() } else { self.texturing_stages(&vertex.layout.texcoords) };
         FragmentStages::new(&vertex.color, &vertex.layout).with_texturing(texturing)
     }
 
@@ -198,21 +198,19 @@ impl Context {
     }
 
     /// The texture units whose coordinates the vertex stages carry: those that texture (an
-    /// enabled target with a complete texture; glint has unit 0 alone until glActiveTexture).
+    /// enabled target with a complete texture).
     fn texture_sets(&self) -> u8 {
-        self.texturing_enabled() as u8
+        self.texturing_units()
     }
 
     /// The coordinate generation of each unit of `texture_sets` (those carried) that generates.
     fn texgens(&self, texture_sets: u8) -> [Option<TexGen>; MAX_TEXTURE_SETS] {
-        let unit0 = if texture_sets & 1 != 0 { self.texgen_plan() } else { None };
-        std::array::from_fn(|unit| if unit == 0 { unit0 } else { None })
+        std::array::from_fn(|unit| if texture_sets & (1 << unit) != 0 { self.texgen_plan(unit) } else { None })
     }
 
     /// The texture matrix of each unit, `None` where it is the identity.
     fn texture_matrices(&self) -> [Option<Mat4>; MAX_TEXTURE_SETS] {
-        let unit0 = *self.matrices.texture.top();
-        std::array::from_fn(|unit| (unit == 0 && unit0 != Mat4::IDENTITY).then_some(unit0))
+        std::array::from_fn(|unit| Some(*self.matrices.texture[unit].top()).filter(|m| *m != Mat4::IDENTITY))
     }
 
     /// The programs of `stages`: the last ones when the stages are the same.
@@ -261,7 +259,7 @@ impl Context {
     /// primitive stages into the framebuffer (or, in GL_SELECT and GL_FEEDBACK, into their
     /// buffers).
     pub(super) fn draw_batch(&mut self, batch: &Batch, drawn: usize) {
-        self.run_vertex_stages(&batch.vertices, batch.carried);
+        self.run_vertex_stages(&batch.vertices, &batch.more_texcoords, batch.carried);
         self.derive_plans();
         let Some((_, draw)) = self.plans.current() else { return };
         let vertices = &batch.vertices[..drawn.min(batch.vertices.len())];
@@ -278,7 +276,9 @@ impl Context {
     /// there already), into `self.clip_vertices`: each run of vertices lit with the material
     /// glMaterial gave it between glBegin and glEnd, when it did (per-pixel lighting, which
     /// lights in the fragment stage, uses the last material for them all).
-    fn run_vertex_stages(&mut self, vertices: &[ObjectVertex], carried: usize) {
+    fn run_vertex_stages(&mut self, vertices: &[ObjectVertex], more: &[MoreTexcoords], carried: usize) {
+        // Units 1.. read `more` only when it holds every vertex's (see `Batch`).
+        let more_of = |start: usize, end: usize| if more.len() == vertices.len() { &more[start..end] } else { &[][..] };
         self.clip_vertices.truncate(carried);
         let segments = std::mem::take(&mut self.material_segments);
         let final_materials = self.lighting.inputs.materials;
@@ -287,23 +287,24 @@ impl Context {
             let start = segment.first_vertex.max(carried).min(end);
             self.lighting.inputs.materials = segment.materials;
             self.invalidate(Derived::VertexStages);
-            self.append_vertex_stages(&vertices[start..end]);
+            self.append_vertex_stages(&vertices[start..end], more_of(start, end));
         }
         if !segments.is_empty() {
             self.lighting.inputs.materials = final_materials;
             self.invalidate(Derived::VertexStages);
             self.derive_vertex_stages();
         } else {
-            self.append_vertex_stages(&vertices[carried.min(vertices.len())..]);
+            let start = carried.min(vertices.len());
+            self.append_vertex_stages(&vertices[start..], more_of(start, vertices.len()));
         }
         self.material_segments = segments;
         self.material_segments.clear();
     }
 
-    fn append_vertex_stages(&mut self, vertices: &[ObjectVertex]) {
+    fn append_vertex_stages(&mut self, vertices: &[ObjectVertex], more: &[MoreTexcoords]) {
         self.derive_vertex_stages();
         if let Some(vertex) = &self.plans.vertex {
-            vertex.run_appending(vertices, &mut self.clip_vertices);
+            vertex.run_appending(vertices, more, &mut self.clip_vertices);
         }
     }
 }

@@ -8,6 +8,7 @@ use crate::gl::types::GLenum;
 use crate::context::get::Values;
 use crate::vertex::lighting::LitColors;
 use crate::vertex::transform::{clamp_color, ColorStage};
+use super::texture::MAX_TEXTURE_UNITS;
 use glam::Vec4;
 
 /// GL's current raster position state (GL 1.3 section 2.12).
@@ -20,12 +21,13 @@ pub struct RasterPos {
     pub color: Vec4,
     /// The eye-space distance from the eye to the point (used by fog).
     pub distance: f32,
-    pub texcoord: Vec4,
+    /// Each texture unit's coordinates.
+    pub texcoords: [Vec4; MAX_TEXTURE_UNITS],
 }
 
 impl Default for RasterPos {
     fn default() -> Self {
-        RasterPos { window: Vec4::new(0.0, 0.0, 0.0, 1.0), valid: true, color: Vec4::ONE, distance: 0.0, texcoord: Vec4::W }
+        RasterPos { window: Vec4::new(0.0, 0.0, 0.0, 1.0), valid: true, color: Vec4::ONE, distance: 0.0, texcoords: [Vec4::W; MAX_TEXTURE_UNITS] }
     }
 }
 
@@ -52,6 +54,7 @@ impl Context {
                 clamp_color(lit.front)
             }
         };
+        let texcoords = self.raster_texcoords(&self.current.vertex_at(position), &vertex.normals);
         let viewport = &draw.viewport;
         let inv_w = 1.0 / clip.w;
         let window = Vec4::new(
@@ -60,7 +63,7 @@ impl Context {
             clip.z * inv_w * viewport.scale.z + viewport.translate.z,
             clip.w,
         );
-        self.raster = RasterPos { window, valid: true, color, distance: eye.truncate().length(), texcoord: self.current.texcoord };
+        self.raster = RasterPos { window, valid: true, color, distance: eye.truncate().length(), texcoords };
     }
 
     /// glWindowPos (GL 1.4 section 2.13): `position` is in window coordinates already, its z
@@ -74,7 +77,7 @@ impl Context {
         let z = (position.z.clamp(0.0, 1.0) as f64 * (far - near) + near) as f32;
         let window = Vec4::new(position.x, position.y, z, position.w);
         let current = &self.current;
-        self.raster = RasterPos { window, valid: true, color: clamp_color(current.color), distance: 0.0, texcoord: current.texcoord };
+        self.raster = RasterPos { window, valid: true, color: clamp_color(current.color), distance: 0.0, texcoords: current.texcoords };
     }
 
     /// Moves the raster position by (dx, dy) pixels, as glBitmap does after drawing.
@@ -93,7 +96,7 @@ impl Context {
             GL_CURRENT_RASTER_POSITION_VALID => Values::bools(&[r.valid]),
             GL_CURRENT_RASTER_COLOR => Values::normalized(&r.color.to_array().map(f64::from)),
             GL_CURRENT_RASTER_DISTANCE => Values::floats(&[r.distance]),
-            GL_CURRENT_RASTER_TEXTURE_COORDS => Values::floats(&r.texcoord.to_array()),
+            GL_CURRENT_RASTER_TEXTURE_COORDS => Values::floats(&r.texcoords[self.textures.active].to_array()),
             GL_CURRENT_RASTER_INDEX => Values::ints(&[1]),
             _ => return None,
         })
@@ -120,7 +123,7 @@ mod tests {
         c.depth_range(0.2, 0.6);
         c.color(Vec4::new(2.0, 0.5, -1.0, 1.0));
         c.set_window_pos(Vec4::new(3.5, -2.0, 0.5, 1.0));
-        assert_eq!(c.raster, RasterPos { window: Vec4::new(3.5, -2.0, 0.4, 1.0), valid: true, color: Vec4::new(1.0, 0.5, 0.0, 1.0), distance: 0.0, texcoord: Vec4::W });
+        assert_eq!(c.raster, RasterPos { window: Vec4::new(3.5, -2.0, 0.4, 1.0), valid: true, color: Vec4::new(1.0, 0.5, 0.0, 1.0), distance: 0.0, texcoords: [Vec4::W; MAX_TEXTURE_UNITS] });
         // glWindowPos4*MESA's w is kept; z outside [0, 1] is clamped first.
         c.set_window_pos(Vec4::new(1.0, 2.0, 7.0, 0.25));
         assert_eq!(c.raster.window, Vec4::new(1.0, 2.0, 0.6, 0.25));

@@ -19,10 +19,10 @@ impl Context {
             return;
         }
         // The client arrays' names are capabilities too, in Mesa's compatibility contexts.
-        if self.client_arrays.set(cap, on) {
+        if self.client_arrays.set(cap, on, self.arrays.client_active) {
             return;
         }
-        if !self.caps.set(cap, on) {
+        if !self.caps.set(cap, on, self.textures.active) {
             return self.record_error(GL_INVALID_ENUM);
         }
         if on && !Caps::is_drawn(cap) {
@@ -38,10 +38,10 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return false;
         }
-        if let Some(on) = self.client_arrays.get(cap) {
+        if let Some(on) = self.client_arrays.get(cap, self.arrays.client_active) {
             return on;
         }
-        match self.caps.get(cap) {
+        match self.caps.get(cap, self.textures.active) {
             Some(on) => on,
             None => {
                 self.record_error(GL_INVALID_ENUM);
@@ -54,7 +54,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        if !self.client_arrays.set(array, on) {
+        if !self.client_arrays.set(array, on, self.arrays.client_active) {
             self.record_error(GL_INVALID_ENUM);
         }
     }
@@ -242,28 +242,33 @@ impl Context {
     }
 }
 
-/// The six client arrays of GL 1.1, on or off.
+/// The client arrays of GL 1.3, on or off: the five of GL 1.1 and each texture unit's
+/// texture-coordinate array.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ClientArrays {
-    bits: u8,
+    /// Bit `i`: `ARRAYS[i]`; bit 8 + `u`: unit `u`'s GL_TEXTURE_COORD_ARRAY.
+    bits: u16,
 }
 
 impl ClientArrays {
-    const ARRAYS: [GLenum; 6] =
-        [GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_INDEX_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY];
+    const ARRAYS: [GLenum; 5] = [GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY];
 
-    fn bit(array: GLenum) -> Option<u8> {
+    /// The bit of `array`, GL_TEXTURE_COORD_ARRAY's being client-active unit `unit`'s.
+    fn bit(array: GLenum, unit: usize) -> Option<u16> {
+        if array == GL_TEXTURE_COORD_ARRAY {
+            return Some(1 << (8 + unit));
+        }
         Self::ARRAYS.iter().position(|&a| a == array).map(|i| 1 << i)
     }
 
-    /// Sets `array`; false when it is not a client array.
-    pub fn set(&mut self, array: GLenum, on: bool) -> bool {
-        let Some(bit) = Self::bit(array) else { return false };
+    /// Sets `array` (unit `unit`'s, for texture coordinates); false when it is not a client array.
+    pub fn set(&mut self, array: GLenum, on: bool, unit: usize) -> bool {
+        let Some(bit) = Self::bit(array, unit) else { return false };
         if on { self.bits |= bit } else { self.bits &= !bit }
         true
     }
 
-    pub fn get(&self, array: GLenum) -> Option<bool> {
-        Self::bit(array).map(|bit| self.bits & bit != 0)
+    pub fn get(&self, array: GLenum, unit: usize) -> Option<bool> {
+        Self::bit(array, unit).map(|bit| self.bits & bit != 0)
     }
 }

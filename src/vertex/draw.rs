@@ -604,7 +604,7 @@ mod tests {
             polygon_ops: ops,
             line_width: 1.0,
             point_size: 1.0,
-            programs: FragmentStages { color: ColorSource::Interpolated, texturing: None, color_sum: layout.secondary.is_some() }.programs(),
+            programs: FragmentStages { color: ColorSource::Interpolated, texturing: Vec::new(), color_sum: layout.secondary.is_some() }.programs(),
             user_clip: UserPlanes::default(),
             polygon_modes: PolygonModes { front: FillMode::Fill, back: FillMode::Fill },
             offset: None,

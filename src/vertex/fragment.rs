@@ -10,7 +10,7 @@
 
 use super::layout::VaryingLayout;
 use super::lighting::{LightingPlan, PixelLightingShader};
-use super::texturing::{TexturedShader, TexturingStage};
+use super::texturing::{MultiTexturedShader, TexturedShader, TexturingStage};
 use super::transform::ColorStage;
 use crate::raster::{ColorShader, FragmentShader, Fragments, Lanes, ShaderProgram, MAX_VARYINGS};
 use std::sync::Arc;
@@ -29,8 +29,9 @@ pub enum ColorSource {
 #[derive(Clone, Debug, PartialEq)]
 pub struct FragmentStages {
     pub color: ColorSource,
-    /// Texture unit 0's texturing, when a complete texture is enabled (see `texturing.rs`).
-    pub texturing: Option<TexturingStage>,
+    /// The texturing of each unit with a complete texture enabled, in order (see
+    /// `texturing.rs`).
+    pub texturing: Vec<TexturingStage>,
     /// The interpolated secondary colour (separate specular) is added to RGB.
     pub color_sum: bool,
 }
@@ -39,14 +40,14 @@ impl FragmentStages {
     /// The stages that go with the vertex stages' colour stage and layout.
     pub fn new(color: &ColorStage, layout: &VaryingLayout) -> Self {
         match color {
-            ColorStage::PerPixel(plan) => FragmentStages { color: ColorSource::PixelLighting(Arc::new(plan.clone())), texturing: None, color_sum: false },
-            ColorStage::PassThrough | ColorStage::PerVertex(_) => FragmentStages { color: ColorSource::Interpolated, texturing: None, color_sum: layout.secondary.is_some() },
+            ColorStage::PerPixel(plan) => FragmentStages { color: ColorSource::PixelLighting(Arc::new(plan.clone())), texturing: Vec::new(), color_sum: false },
+            ColorStage::PassThrough | ColorStage::PerVertex(_) => FragmentStages { color: ColorSource::Interpolated, texturing: Vec::new(), color_sum: layout.secondary.is_some() },
         }
     }
 
     /// These stages with `texturing` between the colour and the colour sum. Per-pixel
     /// lighting is not textured yet (it sums its colours itself): it keeps its stages.
-    pub fn with_texturing(self, texturing: Option<TexturingStage>) -> Self {
+    pub fn with_texturing(self, texturing: Vec<TexturingStage>) -> Self {
         match self.color {
             ColorSource::Interpolated => FragmentStages { texturing, ..self },
             ColorSource::PixelLighting(_) => self,
@@ -59,17 +60,19 @@ impl FragmentStages {
             ColorSource::Interpolated => "interpolated colour",
             ColorSource::PixelLighting(_) => "per-pixel lighting",
         };
-        let texturing = self.texturing.as_ref().map(|_| "texturing");
+        let texturing = (!self.texturing.is_empty()).then_some("texturing");
         let sum = self.color_sum.then_some("colour sum");
         std::iter::once(color).chain(texturing).chain(sum).collect()
     }
 
     /// The programs that run these stages.
     pub fn programs(&self) -> FragmentPrograms {
-        if let (ColorSource::Interpolated, Some(stage)) = (&self.color, &self.texturing) {
-            // The secondary colour follows the primary (`layout.rs`).
-            let secondary = self.color_sum.then_some(4);
-            return FragmentPrograms::one(Arc::new(TexturedShader { stage: stage.clone(), secondary }));
+        // The secondary colour follows the primary (`layout.rs`).
+        let secondary = self.color_sum.then_some(4);
+        match (&self.color, &self.texturing[..]) {
+            (ColorSource::Interpolated, [stage]) => return FragmentPrograms::one(Arc::new(TexturedShader { stage: stage.clone(), secondary })),
+            (ColorSource::Interpolated, [_, _, ..]) => return FragmentPrograms::one(Arc::new(MultiTexturedShader { stages: self.texturing.clone(), secondary })),
+            _ => {}
         }
         match (&self.color, self.color_sum) {
             // Only two-sided lighting lights back faces differently.

@@ -31,10 +31,15 @@ pub struct ObjectVertex {
     pub position: Vec4,
     pub normal: Vec3,
     pub color: Vec4,
+    /// Texture unit 0's coordinates (the other units' are [`MoreTexcoords`], kept beside the
+    /// vertices only by programs that give them, so that a vertex stays this small).
     pub texcoord: Vec4,
     /// glEdgeFlag: whether the polygon edge starting at this vertex is a boundary edge.
     pub edge_flag: bool,
 }
+
+/// The texture coordinates of units 1.. of a vertex.
+pub type MoreTexcoords = [Vec4; layout::MAX_TEXTURE_SETS - 1];
 
 /// A vertex after the per-vertex stages: clip coordinates and the attributes that are
 /// interpolated across primitives (laid out as their plan's [`layout::VaryingLayout`] says).

@@ -62,11 +62,12 @@ impl TexGen {
         })
     }
 
-    /// The coordinates of vertex `v`, under `modelview` and the normal transform `normals`.
+    /// The coordinates of vertex `v` whose unit was given `given`, under `modelview` and the
+    /// normal transform `normals`.
     #[inline]
-    pub fn generate(&self, v: &ObjectVertex, modelview: &Mat4, normals: &NormalTransform) -> Vec4 {
+    pub fn generate(&self, v: &ObjectVertex, given: Vec4, modelview: &Mat4, normals: &NormalTransform) -> Vec4 {
         let eye = self.eye_inputs(v, modelview, normals);
-        let mut coords = v.texcoord.to_array();
+        let mut coords = given.to_array();
         for (coordinate, function) in self.functions.iter().enumerate() {
             let Some(function) = function else { continue };
             coords[coordinate] = match function {
@@ -137,7 +138,7 @@ mod tests {
         let modelview = Mat4::from_translation(Vec3::new(0.0, 0.0, -5.0));
         let normals = NormalTransform::new(&modelview, false, false);
         let v = vertex(Vec4::new(1.0, 1.0, 1.0, 1.0), Vec3::Z, Vec4::new(7.0, 8.0, 9.0, 10.0));
-        assert_eq!(generation.generate(&v, &modelview, &normals), Vec4::new(3.5, 8.0, 9.0, -4.0));
+        assert_eq!(generation.generate(&v, v.texcoord, &modelview, &normals), Vec4::new(3.5, 8.0, 9.0, -4.0));
     }
 
     #[test]
@@ -147,10 +148,10 @@ mod tests {
         let normals = NormalTransform::new(&modelview, true, false);
         // Seen along -z, a normal towards the eye reflects straight back: r = (0,0,1).
         let v = vertex(Vec4::new(0.0, 0.0, -3.0, 1.0), Vec3::Z, Vec4::W);
-        assert_eq!(generation.generate(&v, &modelview, &normals), Vec4::new(0.5, 0.5, 0.0, 1.0));
+        assert_eq!(generation.generate(&v, v.texcoord, &modelview, &normals), Vec4::new(0.5, 0.5, 0.0, 1.0));
         // A normal at 45 degrees to the view reflects sideways: r = (1,0,0), m = 2 sqrt(2).
         let v = vertex(Vec4::new(0.0, 0.0, -3.0, 1.0), Vec3::new(1.0, 0.0, 1.0), Vec4::W);
-        let s = generation.generate(&v, &modelview, &normals).x;
+        let s = generation.generate(&v, v.texcoord, &modelview, &normals).x;
         assert!((s - (0.5 + 1.0 / (2.0 * 2f32.sqrt()))).abs() < 1e-6, "{s}");
     }
 
@@ -162,9 +163,9 @@ mod tests {
         let normals = NormalTransform::new(&modelview, false, false);
         let v = vertex(Vec4::new(3.0, 0.0, 0.0, 1.0), Vec3::NEG_X, Vec4::W);
         // The rotation takes the object's +x to the eye's -z: the vertex lies ahead, its normal faces the eye.
-        let n = normal.generate(&v, &modelview, &normals);
+        let n = normal.generate(&v, v.texcoord, &modelview, &normals);
         assert!((n - Vec4::new(0.0, 0.0, 1.0, 1.0)).abs().max_element() < 1e-6, "{n}");
-        let r = reflect.generate(&v, &modelview, &normals);
+        let r = reflect.generate(&v, v.texcoord, &modelview, &normals);
         assert!((r - Vec4::new(0.0, 0.0, 1.0, 1.0)).abs().max_element() < 1e-6, "{r}");
     }
 }

@@ -127,18 +127,68 @@ impl FragmentShader for TexturedShader {
 
     #[inline(always)]
     fn shade<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], fragments: &Fragments<L>, rgba: &mut [Lanes<L>; 4]) {
-        let at = self.stage.texcoords;
-        let [s_quad, t_quad, q_quad] = [at, at + 1, at + 3].map(|i| fragments.quad_values(i));
+        let sampler = StageSampler::new(&self.stage, fragments);
         for k in 0..L {
-            let quad = QuadCoords {
-                s: std::array::from_fn(|c| s_quad[c][k] / q_quad[c][k]),
-                t: std::array::from_fn(|c| t_quad[c][k] / q_quad[c][k]),
-            };
-            let texture = &self.stage.texture;
-            let q = v[at + 3][k];
-            let texel = texture.sample(v[at][k] / q, v[at + 1][k] / q, texture.quad_lod(&quad));
             let primary = [v[0][k], v[1][k], v[2][k], v[3][k]];
-            let mut color = self.stage.env.apply(primary, texel);
+            let mut color = self.stage.env.apply(primary, sampler.texel(v, k));
+            if let Some(secondary) = self.secondary {
+                (0..3).for_each(|c| color[c] += v[secondary + c][k]);
+            }
+            (0..4).for_each(|c| rgba[c][k] = color[c]);
+        }
+    }
+}
+
+/// One stage's texel lookups over a group of fragments: the quads' coordinates it takes the
+/// level of detail from.
+struct StageSampler<'a, const L: usize> {
+    stage: &'a TexturingStage,
+    quads: [[Lanes<L>; 3]; 3],
+}
+
+impl<'a, const L: usize> StageSampler<'a, L> {
+    #[inline(always)]
+    fn new(stage: &'a TexturingStage, fragments: &Fragments<L>) -> Self {
+        let at = stage.texcoords;
+        StageSampler { stage, quads: [at, at + 1, at + 3].map(|i| fragments.quad_values(i)) }
+    }
+
+    /// The texel of fragment `k`, at s/q, t/q.
+    #[inline(always)]
+    fn texel(&self, v: &[Lanes<L>; MAX_VARYINGS], k: usize) -> [f32; 4] {
+        let at = self.stage.texcoords;
+        let [s_quad, t_quad, q_quad] = &self.quads;
+        let quad = QuadCoords {
+            s: std::array::from_fn(|c| s_quad[c][k] / q_quad[c][k]),
+            t: std::array::from_fn(|c| t_quad[c][k] / q_quad[c][k]),
+        };
+        let texture = &self.stage.texture;
+        let q = v[at + 3][k];
+        texture.sample(v[at][k] / q, v[at + 1][k] / q, texture.quad_lod(&quad))
+    }
+}
+
+/// The shader of a primitive textured by two units or more: each unit's environment takes the
+/// previous unit's result (the primary colour for the first, GL 1.3 section 3.8.13), then the
+/// secondary colour is added.
+pub struct MultiTexturedShader {
+    pub stages: Vec<TexturingStage>,
+    pub secondary: Option<usize>,
+}
+
+impl FragmentShader for MultiTexturedShader {
+    const READS_DERIVATIVES: bool = true;
+
+    #[inline(always)]
+    fn shade<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], fragments: &Fragments<L>, rgba: &mut [Lanes<L>; 4]) {
+        let mut colors: [[f32; 4]; L] = std::array::from_fn(|k| [v[0][k], v[1][k], v[2][k], v[3][k]]);
+        for stage in &self.stages {
+            let sampler = StageSampler::new(stage, fragments);
+            for (k, color) in colors.iter_mut().enumerate() {
+                *color = stage.env.apply(*color, sampler.texel(v, k));
+            }
+        }
+        for (k, mut color) in colors.into_iter().enumerate() {
             if let Some(secondary) = self.secondary {
                 (0..3).for_each(|c| color[c] += v[secondary + c][k]);
             }

@@ -9,7 +9,7 @@ use super::lighting::{LightingPlan, LitColors, Vec3Lanes};
 use super::normals::NormalTransform;
 use super::points::PointSizeStage;
 use super::texgen::TexGen;
-use super::{ClipVertex, ClipVertices, ObjectVertex};
+use super::{ClipVertex, ClipVertices, MoreTexcoords, ObjectVertex};
 use glam::{Mat4, Vec4};
 
 /// How many vertices are lit together: one AVX2 register per value, or two SSE ones (fewer
@@ -126,17 +126,18 @@ impl VertexPlan {
     /// Runs the per-vertex stages over `input`, replacing the contents of `out`.
     pub fn run(&self, input: &[ObjectVertex], out: &mut ClipVertices) {
         out.clear();
-        self.run_appending(input, out);
+        self.run_appending(input, &[], out);
     }
 
-    /// Runs the per-vertex stages over `input`, appending to `out`.
-    pub fn run_appending(&self, input: &[ObjectVertex], out: &mut ClipVertices) {
+    /// Runs the per-vertex stages over `input`, appending to `out`. `more` holds the other
+    /// units' coordinates of each vertex, or is empty when every vertex has (0, 0, 0, 1) there.
+    pub fn run_appending(&self, input: &[ObjectVertex], more: &[MoreTexcoords], out: &mut ClipVertices) {
         let out = out.extend_by(input.len());
         for stage in &self.stages {
             match stage {
                 VertexStage::Position => out.iter_mut().zip(input).for_each(|(o, v)| o.clip = self.modelview_projection * v.position),
                 VertexStage::Color => self.colors(input, out),
-                VertexStage::TextureCoordinates => self.texture_coordinates(input, out),
+                VertexStage::TextureCoordinates => self.texture_coordinates(input, more, out),
                 VertexStage::FogCoordinate => super::fog::write_coordinates(&self.modelview, input, out, self.layout.fog.unwrap_or(usize::MAX)),
                 VertexStage::PointSize => {
                     if let (Some(stage), Some(at)) = (&self.point_size, self.layout.point_size) {
@@ -158,18 +159,29 @@ impl VertexPlan {
     }
 
     /// The texture stage: each carried unit's coordinates, generated where its plan says,
-    /// through its texture matrix. Every unit reads [`ObjectVertex::texcoord`] (glint keeps one
-    /// set a vertex until glMultiTexCoord gives the others their own).
-    fn texture_coordinates(&self, input: &[ObjectVertex], out: &mut [ClipVertex]) {
-        for ((at, matrix), texgen) in self.layout.texcoords.iter().zip(&self.texture_matrices).zip(&self.texgen) {
+    /// through its texture matrix.
+    fn texture_coordinates(&self, input: &[ObjectVertex], more: &[MoreTexcoords], out: &mut [ClipVertex]) {
+        for (unit, ((at, matrix), texgen)) in self.layout.texcoords.iter().zip(&self.texture_matrices).zip(&self.texgen).enumerate() {
             let Some(at) = *at else { continue };
-            match texgen {
-                None => out.iter_mut().zip(input).for_each(|(o, v)| put(&mut o.attrs, at, transformed(matrix, v.texcoord))),
-                Some(texgen) => out.iter_mut().zip(input).for_each(|(o, v)| {
-                    let generated = texgen.generate(v, &self.modelview, &self.normals);
-                    put(&mut o.attrs, at, transformed(matrix, generated));
-                }),
+            if unit == 0 {
+                self.unit_coordinates(input, |v, _| v.texcoord, at, matrix, texgen, out);
+            } else if more.len() == input.len() {
+                self.unit_coordinates(input, |_, i| more[i][unit - 1], at, matrix, texgen, out);
+            } else {
+                self.unit_coordinates(input, |_, _| Vec4::W, at, matrix, texgen, out);
             }
+        }
+    }
+
+    /// One unit's coordinates, `given` those of the vertex at an index, to varying `at`.
+    #[inline(always)]
+    fn unit_coordinates(&self, input: &[ObjectVertex], given: impl Fn(&ObjectVertex, usize) -> Vec4, at: usize, matrix: &Option<Mat4>, texgen: &Option<TexGen>, out: &mut [ClipVertex]) {
+        match texgen {
+            None => out.iter_mut().zip(input).enumerate().for_each(|(i, (o, v))| put(&mut o.attrs, at, transformed(matrix, given(v, i)))),
+            Some(texgen) => out.iter_mut().zip(input).enumerate().for_each(|(i, (o, v))| {
+                let generated = texgen.generate(v, given(v, i), &self.modelview, &self.normals);
+                put(&mut o.attrs, at, transformed(matrix, generated));
+            }),
         }
     }
 

@@ -1,4 +1,4 @@
-//! glTexEnv and glGetTexEnv: the texture environment of unit 0.
+//! glTexEnv and glGetTexEnv: the texture environment of the active unit.
 
 use crate::context::plans::Derived;
 use crate::context::get::{ValueKind, Values};
@@ -22,7 +22,7 @@ impl Context {
             return;
         }
         let Some(&value) = params.first() else { return self.record_error(GL_INVALID_ENUM) };
-        let env = &mut self.textures.unit.env;
+        let env = &mut self.textures.unit_mut().env;
         let result = match (target, pname) {
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => match MODES.iter().find(|&&m| m as f32 == value) {
                 Some(&mode) => Ok(env.mode = mode),
@@ -47,7 +47,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return None;
         }
-        let env = &self.textures.unit.env;
+        let env = &self.textures.unit().env;
         let value = match (target, pname) {
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => Values::ints(&[env.mode as i32]),
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => Values::new(ValueKind::Normalized, &env.color.map(f64::from)),

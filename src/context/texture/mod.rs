@@ -1,8 +1,11 @@
-//! Texture state: texture objects and their images, parameters, the texture environment, and
-//! what the fragment stages are given of them (the texture of the enabled target, when it is
-//! complete). GL 1.1 texture objects with GL 1.2-1.4's parameters, for the 1D and 2D targets of
-//! unit 0; the calls are in `objects.rs`, `image.rs`, `params.rs` and `env.rs`, the derivation
-//! of the fragment stage in `stage.rs`.
+//! Texture state: texture objects and their images, parameters, the texture units (each with
+//! its bindings, environment and coordinate generation; glActiveTexture selects the one the
+//! calls act on), and what the fragment stages are given of them (each unit's texture of its
+//! enabled target, when it is complete). GL 1.1 texture objects with GL 1.2-1.4's parameters,
+//! for the 1D and 2D targets; the calls are in `objects.rs`, `image.rs`, `params.rs`, `env.rs`
+//! and `texgen.rs`, the derivation of the fragment stages in `stage.rs`. A unit's enables are
+//! capabilities (`caps.rs`), its texture matrix stack is with the others (`matrix.rs`), its
+//! current coordinates with the current values and its array with the arrays.
 
 pub mod copy;
 pub mod env;
@@ -12,6 +15,7 @@ pub mod objects;
 pub mod params;
 pub mod stage;
 pub mod texgen;
+pub mod units;
 
 use crate::context::get::Values;
 use crate::gl::enums::*;
@@ -19,6 +23,9 @@ use crate::gl::types::GLenum;
 use crate::raster::SharedImage;
 use crate::vertex::texturing::BaseFormat;
 use std::collections::HashMap;
+
+/// GL_MAX_TEXTURE_UNITS, as softpipe reports it (and its GL_MAX_TEXTURE_COORDS).
+pub const MAX_TEXTURE_UNITS: usize = crate::vertex::layout::MAX_TEXTURE_SETS;
 
 /// GL_MAX_TEXTURE_SIZE, as softpipe reports it, and the levels it allows (16384 = 2^14).
 pub const MAX_TEXTURE_SIZE: i32 = 16384;
@@ -154,8 +161,8 @@ impl Default for EnvState {
     }
 }
 
-/// The state of texture unit 0: its bindings, environment and coordinate generation (what
-/// GL_TEXTURE_BIT saves).
+/// The state of a texture unit: its bindings, environment and coordinate generation (what
+/// GL_TEXTURE_BIT saves of it, with its enables).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct UnitState {
     /// The object bound to each target (0: the target's default object).
@@ -164,15 +171,16 @@ pub struct UnitState {
     pub texgen: texgen::TexGenState,
 }
 
-/// What glPushAttrib(GL_TEXTURE_BIT) saves: the unit's bindings, environment and generation, and the
-/// parameters of the objects bound then.
+/// What glPushAttrib(GL_TEXTURE_BIT) saves: the active unit, every unit's bindings,
+/// environment and generation, and the parameters of the objects bound then.
 #[derive(Clone, Debug)]
 pub struct TextureSnapshot {
-    unit: UnitState,
-    bound_params: [TexParams; 2],
+    active: usize,
+    units: [UnitState; MAX_TEXTURE_UNITS],
+    bound_params: [[TexParams; 2]; MAX_TEXTURE_UNITS],
 }
 
-/// Every texture object of a context and its unit's state.
+/// Every texture object of a context and its units' state.
 #[derive(Debug)]
 pub struct TextureState {
     /// Named objects (generated or bound names).
@@ -180,7 +188,9 @@ pub struct TextureState {
     /// Each target's default object (name 0) and proxy.
     defaults: [TextureObject; 2],
     proxies: [TextureObject; 2],
-    pub unit: UnitState,
+    pub units: [UnitState; MAX_TEXTURE_UNITS],
+    /// glActiveTexture's unit, which the texture calls act on.
+    pub active: usize,
 }
 
 impl Default for TextureState {
@@ -189,57 +199,82 @@ impl Default for TextureState {
             objects: HashMap::new(),
             defaults: Target::ALL.map(|t| TextureObject::new(Some(t))),
             proxies: Target::ALL.map(|t| TextureObject::new(Some(t))),
-            unit: UnitState::default(),
+            units: [UnitState::default(); MAX_TEXTURE_UNITS],
+            active: 0,
         }
     }
 }
 
 impl TextureState {
-    pub fn snapshot(&self) -> TextureSnapshot {
-        TextureSnapshot { unit: self.unit, bound_params: Target::ALL.map(|t| self.bound(t, false).params) }
+    /// The active unit's state.
+    pub fn unit(&self) -> &UnitState {
+        &self.units[self.active]
     }
 
-    /// Puts back a snapshot: the bindings, the environment, and the parameters of the objects
-    /// that were bound, where they still exist.
+    pub fn unit_mut(&mut self) -> &mut UnitState {
+        &mut self.units[self.active]
+    }
+
+    pub fn snapshot(&self) -> TextureSnapshot {
+        let bound_params = std::array::from_fn(|unit| Target::ALL.map(|t| self.bound_on(unit, t).params));
+        TextureSnapshot { active: self.active, units: self.units, bound_params }
+    }
+
+    /// Puts back a snapshot: the active unit, the bindings, the environments, and the
+    /// parameters of the objects that were bound, where they still exist.
     pub fn restore(&mut self, saved: &TextureSnapshot) {
-        self.unit = saved.unit;
-        for target in Target::ALL {
-            let name = self.unit.bound[target.index()];
-            if name != 0 && !self.objects.contains_key(&name) {
-                self.unit.bound[target.index()] = 0;
-                continue;
+        self.units = saved.units;
+        self.active = saved.active;
+        for unit in 0..MAX_TEXTURE_UNITS {
+            for target in Target::ALL {
+                let name = self.units[unit].bound[target.index()];
+                if name != 0 && !self.objects.contains_key(&name) {
+                    self.units[unit].bound[target.index()] = 0;
+                    continue;
+                }
+                self.bound_on_mut(unit, target).params = saved.bound_params[unit][target.index()];
             }
-            self.bound_mut(target, false).params = saved.bound_params[target.index()];
         }
     }
 
-    /// glGet's texture state and limits (softpipe's).
+    /// glGet's texture state (the active unit's) and limits (softpipe's).
     pub fn get(&self, pname: GLenum) -> Option<Values> {
         Some(match pname {
-            GL_TEXTURE_BINDING_1D => Values::ints(&[self.unit.bound[Target::Texture1D.index()] as i32]),
-            GL_TEXTURE_BINDING_2D => Values::ints(&[self.unit.bound[Target::Texture2D.index()] as i32]),
+            GL_TEXTURE_BINDING_1D => Values::ints(&[self.unit().bound[Target::Texture1D.index()] as i32]),
+            GL_TEXTURE_BINDING_2D => Values::ints(&[self.unit().bound[Target::Texture2D.index()] as i32]),
+            GL_ACTIVE_TEXTURE => Values::ints(&[(GL_TEXTURE0 as usize + self.active) as i32]),
+            GL_MAX_TEXTURE_UNITS => Values::ints(&[MAX_TEXTURE_UNITS as i32]),
             GL_MAX_TEXTURE_SIZE => Values::ints(&[MAX_TEXTURE_SIZE]),
             GL_MAX_TEXTURE_LOD_BIAS => Values::floats(&[MAX_LOD_BIAS]),
             _ => return None,
         })
     }
 
-    /// The object bound to `target` (or its proxy).
+    /// The object bound to `target` (or its proxy) on the active unit.
     pub fn bound(&self, target: Target, proxy: bool) -> &TextureObject {
         if proxy {
             return &self.proxies[target.index()];
         }
-        match self.unit.bound[target.index()] {
-            0 => &self.defaults[target.index()],
-            name => self.objects.get(&name).unwrap_or(&self.defaults[target.index()]),
-        }
+        self.bound_on(self.active, target)
     }
 
     pub fn bound_mut(&mut self, target: Target, proxy: bool) -> &mut TextureObject {
         if proxy {
             return &mut self.proxies[target.index()];
         }
-        match self.unit.bound[target.index()] {
+        self.bound_on_mut(self.active, target)
+    }
+
+    /// The object bound to `target` on unit `unit`.
+    pub fn bound_on(&self, unit: usize, target: Target) -> &TextureObject {
+        match self.units[unit].bound[target.index()] {
+            0 => &self.defaults[target.index()],
+            name => self.objects.get(&name).unwrap_or(&self.defaults[target.index()]),
+        }
+    }
+
+    fn bound_on_mut(&mut self, unit: usize, target: Target) -> &mut TextureObject {
+        match self.units[unit].bound[target.index()] {
             0 => &mut self.defaults[target.index()],
             name => self.objects.entry(name).or_insert_with(|| TextureObject::new(Some(target))),
         }

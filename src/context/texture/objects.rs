@@ -52,7 +52,7 @@ impl Context {
                 Some(_) => {}
             }
         }
-        self.textures.unit.bound[target.index()] = name;
+        self.textures.unit_mut().bound[target.index()] = name;
         self.invalidate(Derived::All);
     }
 
@@ -65,7 +65,7 @@ impl Context {
         self.record_error(GL_INVALID_ENUM)
     }
 
-    /// glDeleteTextures: a bound name reverts to the target's default object.
+    /// glDeleteTextures: a bound name reverts to the target's default object, on every unit.
     pub fn delete_textures(&mut self, names: &[GLuint], n: i32) {
         if self.refuse_inside_begin_end() {
             return;
@@ -77,7 +77,7 @@ impl Context {
             if name == 0 || self.textures.objects.remove(&name).is_none() {
                 continue;
             }
-            for bound in &mut self.textures.unit.bound {
+            for bound in self.textures.units.iter_mut().flat_map(|unit| &mut unit.bound) {
                 if *bound == name {
                     *bound = 0;
                 }

@@ -1,5 +1,5 @@
-//! glTexGen and glGetTexGen: the texture coordinate generation state of unit 0, and the
-//! generation the vertex stages are given of it (`crate::vertex::texgen`).
+//! glTexGen and glGetTexGen: the texture coordinate generation state of the active unit, and
+//! the generation the vertex stages are given of each unit's (`crate::vertex::texgen`).
 
 use crate::context::get::Values;
 use crate::context::lighting::ParamShape;
@@ -8,6 +8,9 @@ use crate::context::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::vertex::texgen::{TexGen, TexGenFunction};
+use super::MAX_TEXTURE_UNITS;
+use crate::vertex::normals::NormalTransform;
+use crate::vertex::ObjectVertex;
 use glam::{Mat4, Vec4};
 
 /// The capability that enables each of s, t, r and q.
@@ -86,7 +89,7 @@ impl Context {
             return;
         }
         let Some(index) = coordinate_index(coord) else { return self.record_error(GL_INVALID_ENUM) };
-        let coordinates = &mut self.textures.unit.texgen.coordinates;
+        let coordinates = &mut self.textures.units[self.textures.active].texgen.coordinates;
         let accepted = match (pname, params) {
             (GL_TEXTURE_GEN_MODE, &[value]) if mode_allowed(index, value as GLenum) => {
                 coordinates[index].mode = value as GLenum;
@@ -98,7 +101,7 @@ impl Context {
             }
             (GL_EYE_PLANE, &[a, b, c, d]) => {
                 let plane = transformed_plane([a, b, c, d], &modelview_inverse(self.matrices.modelview.top()));
-                self.textures.unit.texgen.coordinates[index].eye_plane = plane;
+                self.textures.unit_mut().texgen.coordinates[index].eye_plane = plane;
                 true
             }
             _ => false,
@@ -119,7 +122,7 @@ impl Context {
             self.record_error(GL_INVALID_ENUM);
             return None;
         };
-        let state = &self.textures.unit.texgen.coordinates[index];
+        let state = &self.textures.unit().texgen.coordinates[index];
         let plane = match pname {
             GL_TEXTURE_GEN_MODE => return Some(Values::ints(&[state.mode as i32])),
             GL_OBJECT_PLANE => state.object_plane,
@@ -132,12 +135,12 @@ impl Context {
         Some(if integers { Values::ints(&plane.map(|x| x as i32)) } else { Values::floats(&plane) })
     }
 
-    /// The generation of unit 0's coordinates: `None` when no coordinate's is enabled.
-    pub fn texgen_plan(&self) -> Option<TexGen> {
-        let coordinates = &self.textures.unit.texgen.coordinates;
+    /// The generation of unit `unit`'s coordinates: `None` when no coordinate's is enabled.
+    pub fn texgen_plan(&self, unit: usize) -> Option<TexGen> {
+        let coordinates = &self.textures.units[unit].texgen.coordinates;
         TexGen::new(std::array::from_fn(|i| {
             let state = &coordinates[i];
-            self.caps.is_on(ENABLES[i]).then(|| match state.mode {
+            self.caps.unit_is_on(unit, ENABLES[i]).then(|| match state.mode {
                 GL_OBJECT_LINEAR => TexGenFunction::ObjectLinear(Vec4::from_array(state.object_plane)),
                 GL_SPHERE_MAP => TexGenFunction::SphereMap,
                 GL_REFLECTION_MAP => TexGenFunction::ReflectionMap,
@@ -145,6 +148,20 @@ impl Context {
                 _ => TexGenFunction::EyeLinear(Vec4::from_array(state.eye_plane)),
             })
         }))
+    }
+}
+
+impl Context {
+    /// The texture coordinates of each unit at a raster position set at `vertex`: generated
+    /// where the unit generates, then through its texture matrix, as a vertex's are (whether
+    /// the unit textures or not, as in Mesa).
+    pub fn raster_texcoords(&self, vertex: &ObjectVertex, normals: &NormalTransform) -> [Vec4; MAX_TEXTURE_UNITS] {
+        let modelview = self.matrices.modelview.top();
+        std::array::from_fn(|unit| {
+            let given = self.current.texcoords[unit];
+            let generated = self.texgen_plan(unit).map_or(given, |texgen| texgen.generate(vertex, given, modelview, normals));
+            *self.matrices.texture[unit].top() * generated
+        })
     }
 }
 
@@ -176,11 +193,11 @@ mod tests {
             c.tex_gen(coord, pname, params);
             assert_eq!(c.take_error(), GL_INVALID_ENUM, "{coord:#x} {pname:#x} {params:?}");
         }
-        assert_eq!(c.textures.unit.texgen, TexGenState::default());
+        assert_eq!(c.textures.unit().texgen, TexGenState::default());
         c.tex_gen(GL_R, GL_TEXTURE_GEN_MODE, &[GL_REFLECTION_MAP as f32]);
         assert_eq!(c.take_error(), GL_NO_ERROR);
-        assert!(c.texgen_plan().is_none(), "nothing enabled");
+        assert!(c.texgen_plan(0).is_none(), "nothing enabled");
         c.set_capability(GL_TEXTURE_GEN_R, true);
-        assert!(c.texgen_plan().is_some());
+        assert!(c.texgen_plan(0).is_some());
     }
 }
