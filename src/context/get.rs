@@ -137,6 +137,7 @@ impl Context {
             GL_POLYGON_SMOOTH_HINT => enum_value(s.hints.polygon_smooth),
             GL_FOG_HINT => enum_value(s.hints.fog),
             GL_PHONG_HINT_WIN => enum_value(s.hints.phong),
+            GL_GENERATE_MIPMAP_HINT => enum_value(s.hints.generate_mipmap),
             GL_MATRIX_MODE => enum_value(match self.matrices.mode {
                 MatrixMode::Modelview => GL_MODELVIEW,
                 MatrixMode::Projection => GL_PROJECTION,

@@ -76,6 +76,7 @@ pub struct Hints {
     pub polygon_smooth: GLenum,
     pub fog: GLenum,
     pub phong: GLenum,
+    pub generate_mipmap: GLenum,
 }
 
 impl Default for Hints {
@@ -87,6 +88,7 @@ impl Default for Hints {
             polygon_smooth: GL_DONT_CARE,
             fog: GL_DONT_CARE,
             phong: GL_DONT_CARE,
+            generate_mipmap: GL_DONT_CARE,
         }
     }
 }

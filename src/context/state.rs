@@ -209,6 +209,7 @@ impl Context {
             GL_POLYGON_SMOOTH_HINT => &mut hints.polygon_smooth,
             GL_FOG_HINT => &mut hints.fog,
             GL_PHONG_HINT_WIN => &mut hints.phong,
+            GL_GENERATE_MIPMAP_HINT => &mut hints.generate_mipmap,
             _ => return self.record_error(GL_INVALID_ENUM),
         };
         *slot = mode;

@@ -1,5 +1,6 @@
 //! The enum values of OpenGL 1.0 to 1.5 (facts of the specification), plus those of the
-//! extensions glint implements beyond them (GL_WIN_phong_shading, GL_EXT_compiled_vertex_array).
+//! extensions glint implements beyond them (GL_WIN_phong_shading, GL_EXT_compiled_vertex_array,
+//! GL_EXT_texture_filter_anisotropic).
 //! cbindgen writes each one into `include/GL/gl.h` as a #define. For messages, [`name`] gives
 //! a value's name ("GL_TEXTURE_2D"), and [`name_as`] the name among those sharing a value that
 //! fits the kind of argument (see [`super::enum_names`]).
@@ -850,3 +851,7 @@ pub const GL_PHONG_HINT_WIN: GLenum = 0x80EB;
 // GL_EXT_compiled_vertex_array
 pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: GLenum = 0x81A8;
 pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81A9;
+
+// GL_EXT_texture_filter_anisotropic
+pub const GL_TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84FE;
+pub const GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84FF;

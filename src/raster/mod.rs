@@ -37,7 +37,7 @@ pub use fragments::Fragments;
 pub use framebuffer::Framebuffer;
 pub use presented::PresentedFrame;
 pub use resources::{Image, SharedImage};
-pub use texture::{Filter, MipFilter, QuadCoords, SamplerState, Texture, Wrap};
+pub use texture::{CubeQuadCoords, DepthMode, DepthSampling, Filter, MipFilter, QuadCoords, SamplerState, Texture, Wrap, CUBE_FACES};
 pub use line_stipple::{LineStipple, StippleCounter};
 pub use pixels::{write_pixel_fragment, write_pixel_stencil, PixelFragment};
 pub use samples::SampleCounter;
@@ -120,7 +120,7 @@ pub enum DepthFunc {
 
 impl DepthFunc {
     #[inline]
-    pub fn passes(self, incoming: u32, stored: u32) -> bool {
+    pub fn passes<T: PartialOrd>(self, incoming: T, stored: T) -> bool {
         match self {
             DepthFunc::Never => false,
             DepthFunc::Less => incoming < stored,

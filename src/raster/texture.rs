@@ -7,6 +7,7 @@
 //! clamped into its image or names the border colour: an image is never read out of bounds.
 
 use super::resources::Image;
+use super::DepthFunc;
 use std::sync::Arc;
 
 /// How a coordinate outside [0, 1] maps to texels.
@@ -54,18 +55,63 @@ pub struct SamplerState {
 /// A texture's images, the base level first, and how they are sampled.
 #[derive(Clone, Debug)]
 pub struct Texture {
-    /// The base level and the levels after it that the mipmap filters may select (at least one).
+    /// The base level and the levels after it that the mipmap filters may select (at least one);
+    /// a cube map's six faces one after the other, `per_face` levels each.
     levels: Vec<Arc<Image>>,
+    per_face: usize,
     /// A 1D texture reads row 0 alone: t neither wraps nor selects.
     one_dimensional: bool,
     sampler: SamplerState,
+    depth: Option<DepthSampling>,
+    /// GL_TEXTURE_MAX_ANISOTROPY_EXT above 1 with a linear mipmap filter: softpipe's
+    /// elliptical weighted average ([`Self::sample_anisotropic`]).
+    anisotropy: Option<f32>,
 }
+
+/// The entries of softpipe's table of EWA weights.
+const EWA_TABLE: std::ops::Range<usize> = 0..1024;
+
+/// The widest ellipse bounding box [`Texture::ewa`] scans, in texels.
+const EWA_MAX_SPAN: f32 = 1024.0;
+
+/// softpipe's `weightLut[i]`: exp(-2 r^2), r^2 = i / 1023, in float.
+#[inline]
+fn ewa_weight(i: usize) -> f32 {
+    let r2 = i as f32 / (EWA_TABLE.len() - 1) as f32;
+    (-2.0 * r2).exp()
+}
+
+/// GL_DEPTH_TEXTURE_MODE: the channels a depth (or its comparison) fills.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DepthMode {
+    Luminance,
+    Intensity,
+    Alpha,
+    /// GL_RED (GL 3.0's, which Mesa takes in any context).
+    Red,
+}
+
+/// How a depth texture is read (GL 1.4's depth textures and GL_ARB_shadow).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthSampling {
+    /// GL_COMPARE_R_TO_TEXTURE's function (`r OP depth`), `None` for the depth itself.
+    pub compare: Option<DepthFunc>,
+    pub mode: DepthMode,
+    /// The stored value of depth 1.0 (2^bits - 1).
+    pub max: u32,
+}
+
+/// The cube-map faces in GL's order (+x, -x, +y, -y, +z, -z).
+pub const CUBE_FACES: usize = 6;
 
 /// Two textures are the same when they sample the very same images the same way.
 impl PartialEq for Texture {
     fn eq(&self, other: &Self) -> bool {
         self.one_dimensional == other.one_dimensional
+            && self.per_face == other.per_face
             && self.sampler == other.sampler
+            && self.depth == other.depth
+            && self.anisotropy == other.anisotropy
             && self.levels.len() == other.levels.len()
             && self.levels.iter().zip(&other.levels).all(|(a, b)| Arc::ptr_eq(a, b))
     }
@@ -79,11 +125,152 @@ pub struct QuadCoords {
     pub t: [f32; 3],
 }
 
+/// A cube map's direction coordinates (s, t, r) at the same three pixels of a quad.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CubeQuadCoords {
+    pub s: [f32; 3],
+    pub t: [f32; 3],
+    pub r: [f32; 3],
+}
+
 impl Texture {
     /// `None` without a level, or with an empty base level.
     pub fn new(levels: Vec<Arc<Image>>, one_dimensional: bool, sampler: SamplerState) -> Option<Texture> {
         let base = levels.first()?;
-        (base.width() > 0 && base.height() > 0).then_some(Texture { levels, one_dimensional, sampler })
+        let per_face = levels.len();
+        (base.width() > 0 && base.height() > 0).then_some(Texture { levels, per_face, one_dimensional, sampler, depth: None, anisotropy: None })
+    }
+
+    /// A cube map: `faces` holds the six faces' levels in GL's face order, the same number of
+    /// square levels each. `None` when a face has no level or they differ in count.
+    pub fn new_cube(faces: Vec<Vec<Arc<Image>>>, sampler: SamplerState) -> Option<Texture> {
+        let per_face = faces.first()?.len();
+        let complete = faces.len() == CUBE_FACES && per_face > 0 && faces.iter().all(|f| f.len() == per_face && f[0].width() > 0 && f[0].height() > 0);
+        complete.then(|| Texture { levels: faces.into_iter().flatten().collect(), per_face, one_dimensional: false, sampler, depth: None, anisotropy: None })
+    }
+
+    /// This texture filtered anisotropically up to `max` (GL_TEXTURE_MAX_ANISOTROPY_EXT), as
+    /// softpipe filters: only under a linear mipmap filter and above 1, else as before.
+    pub fn with_anisotropy(self, max: f32) -> Texture {
+        let anisotropic = max > 1.0 && self.sampler.mip_filter == MipFilter::Linear && !self.is_cube();
+        Texture { anisotropy: anisotropic.then_some(max), ..self }
+    }
+
+    pub fn is_anisotropic(&self) -> bool {
+        self.anisotropy.is_some()
+    }
+
+    /// The anisotropic filter of softpipe's `mip_filter_linear_aniso` and `img_filter_2d_ewa`
+    /// at (s, t) of a quad: the level from the minor axis of the footprint (the major one
+    /// limited to `max` times it), then the texels of that level inside the ellipse of the
+    /// quad's derivatives, weighted by exp(-2 r^2) from a 1024-entry table; nearest texels of
+    /// the last level when the level reaches it.
+    pub fn sample_anisotropic(&self, s: f32, t: f32, quad: &QuadCoords) -> [f32; 4] {
+        let max = self.anisotropy.unwrap_or(1.0);
+        let base = &self.levels[0];
+        let (w0, h0) = (base.width() as f32, base.height() as f32);
+        let dudx = (quad.s[2] - quad.s[1]) * w0;
+        let dudy = (quad.s[0] - quad.s[1]) * w0;
+        let dvdx = (quad.t[2] - quad.t[1]) * h0;
+        let dvdy = (quad.t[0] - quad.t[1]) * h0;
+        let px2 = dudx * dudx + dvdx * dvdx;
+        let py2 = dudy * dudy + dvdy * dvdy;
+        let (pmax2, mut pmin2) = if px2 < py2 { (py2, px2) } else { (px2, py2) };
+        if pmax2 / pmin2 > max * max {
+            pmin2 = pmax2 / (max * max);
+        }
+        let lambda = 0.5 * fast_log2(pmin2) + self.sampler.lod_bias;
+        let lod = clamp(lambda, self.sampler.min_lod, self.sampler.max_lod);
+        let last = self.levels.len() - 1;
+        let level = if lod > 0.0 { lod as usize } else { 0 };
+        if level >= last {
+            return self.filter::<Colour>(Filter::Nearest, last, s, t);
+        }
+        self.ewa(level, s, t, [dudx, dvdx, dudy, dvdy])
+    }
+
+    /// softpipe's `img_filter_2d_ewa` on level `level` for one pixel; `d` holds du/dx, dv/dx,
+    /// du/dy, dv/dy in base-level texels. The ellipse's bounding box is limited to
+    /// [`EWA_MAX_SPAN`] texels a side, which only a degenerate footprint (NaN, infinite or
+    /// beyond the anisotropy limit's reach) meets.
+    fn ewa(&self, level: usize, s: f32, t: f32, d: [f32; 4]) -> [f32; 4] {
+        let image = &self.levels[level];
+        let (width, height) = (image.width() as f32, image.height() as f32);
+        let base = &self.levels[0];
+        let scaling = 1.0 / (1u64 << level.min(63)) as f32;
+        let [ux, vx, uy, vy] = d.map(|v| v * scaling);
+        let mut a = vx * vx + vy * vy + 1.0;
+        let mut b = -2.0 * (ux * vx + uy * vy);
+        let mut c = ux * ux + uy * uy + 1.0;
+        let f = a * c - b * b / 4.0;
+        let det = -b * b + 4.0 * c * a;
+        let box_u = 2.0 / det * (det * c * f).sqrt();
+        let box_v = 2.0 / det * (a * det * f).sqrt();
+        let form_scale = (EWA_TABLE.len() - 1) as f64 / f as f64;
+        a = (a as f64 * form_scale) as f32;
+        b = (b as f64 * form_scale) as f32;
+        c = (c as f64 * form_scale) as f32;
+        let ddq = 2.0 * a;
+        let tex_u = -0.5 + s * base.width() as f32 * scaling;
+        let tex_v = -0.5 + t * base.height() as f32 * scaling;
+        let span = |lo: f32, hi: f32| {
+            let (lo, hi) = (lo.floor(), hi.ceil());
+            let sane = lo.is_finite() && hi.is_finite() && hi - lo <= EWA_MAX_SPAN;
+            sane.then(|| (lo as i64, hi as i64))
+        };
+        let (Some((u0, u1)), Some((v0, v1))) = (span(tex_u - box_u, tex_u + box_u), span(tex_v - box_v, tex_v + box_v)) else {
+            return self.filter::<Colour>(Filter::Nearest, level, s, t);
+        };
+        let big_u = u0 as f32 - tex_u;
+        let (mut num, mut den) = ([0.0f32; 4], 0.0f32);
+        for v in v0..=v1 {
+            let big_v = v as f32 - tex_v;
+            let mut dq = a * (2.0 * big_u + 1.0) + b * big_v;
+            let mut q = (c * big_v + b * big_u) * big_v + a * big_u * big_u;
+            for u in u0..=u1 {
+                if q < EWA_TABLE.len() as f32 {
+                    let weight = ewa_weight(if q >= 0.0 { q as usize } else { 0 });
+                    let texel = self.filter::<Colour>(Filter::Nearest, level, (u as f32 + 0.5) / width, (v as f32 + 0.5) / height);
+                    (0..4).for_each(|k| num[k] += weight * texel[k]);
+                    den += weight;
+                }
+                q += dq;
+                dq += ddq;
+            }
+        }
+        if den <= 0.0 {
+            return self.filter::<Colour>(Filter::Nearest, level, s, t);
+        }
+        num.map(|n| n / den)
+    }
+
+    /// This texture as a depth texture: its texels hold depths, read as `depth` says.
+    pub fn with_depth(self, depth: DepthSampling) -> Texture {
+        Texture { depth: Some(depth), ..self }
+    }
+
+    /// Whether this is a cube map (sampled with [`Self::sample_cube`]).
+    pub fn is_cube(&self) -> bool {
+        self.per_face < self.levels.len()
+    }
+
+    /// A cube map quad's level of detail, as softpipe's `compute_lambda_cube`: the largest step
+    /// of the direction coordinates themselves (not of the face coordinates), times half the
+    /// face's width.
+    #[inline]
+    pub fn cube_quad_lod(&self, quad: &CubeQuadCoords) -> f32 {
+        let steps = |c: [f32; 3]| max2((c[2] - c[1]).abs(), (c[0] - c[1]).abs());
+        let rho = max2(max2(steps(quad.s), steps(quad.t)), steps(quad.r)) * self.levels[0].width() as f32 / 2.0;
+        clamp(fast_log2(rho) + self.sampler.lod_bias, self.sampler.min_lod, self.sampler.max_lod)
+    }
+
+    /// A cube map's filtered colour in direction (s, t, r): the face of the major axis (GL 1.3
+    /// table 3.19, a tie going to x, then y, as softpipe's `convert_cube` breaks it), sampled
+    /// at ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2) with the sampler's wraps.
+    #[inline]
+    pub fn sample_cube(&self, s: f32, t: f32, r: f32, lod: f32) -> [f32; 4] {
+        let (face, fs, ft) = cube_face(s, t, r);
+        self.sample_levels::<Colour>(face * self.per_face, self.per_face, fs, ft, lod)
     }
 
     /// The level of detail of a quad, as softpipe's `compute_lambda_2d` (1D: s alone) has it:
@@ -104,57 +291,136 @@ impl Texture {
     /// filter on the level or levels the mipmap filter selects.
     #[inline]
     pub fn sample(&self, s: f32, t: f32, lod: f32) -> [f32; 4] {
+        self.sample_levels::<Colour>(0, self.per_face, s, t, lod)
+    }
+
+    /// Whether this is a depth texture (sampled with [`Self::sample_depth`]).
+    pub fn is_depth(&self) -> bool {
+        self.depth.is_some()
+    }
+
+    /// A depth texture's colour at (s, t) with reference `r` (r/q): the depth filtered as
+    /// colours are, then, as softpipe's `sample_compare` does after filtering, compared with
+    /// `r` clamped to [0, 1] (1 when the comparison passes, else 0), or the depth itself
+    /// without a comparison; spread by GL_DEPTH_TEXTURE_MODE.
+    #[inline]
+    pub fn sample_depth(&self, s: f32, t: f32, r: f32, lod: f32) -> [f32; 4] {
+        let Some(depth) = self.depth else { return self.sample(s, t, lod) };
+        let d = self.sample_levels::<DepthTexels>(0, self.per_face, s, t, lod)[0];
+        let value = match depth.compare {
+            Some(func) => {
+                if func.passes(clamp(r, 0.0, 1.0), d) { 1.0 } else { 0.0 }
+            }
+            None => d,
+        };
+        match depth.mode {
+            DepthMode::Luminance => [value, value, value, 1.0],
+            DepthMode::Intensity => [value; 4],
+            DepthMode::Alpha => [0.0, 0.0, 0.0, value],
+            DepthMode::Red => [value, 0.0, 0.0, 1.0],
+        }
+    }
+
+    /// [`Self::sample`] on the `count` levels from `levels[first]` on (one cube face's), their
+    /// texels read by `T`.
+    #[inline(always)]
+    fn sample_levels<T: Texels>(&self, first: usize, count: usize, s: f32, t: f32, lod: f32) -> [f32; 4] {
         let sampler = &self.sampler;
-        let last = self.levels.len() - 1;
+        let last = first + count - 1;
         if lod <= 0.0 || lod.is_nan() {
-            return self.filter(sampler.mag_filter, 0, s, t);
+            return self.filter::<T>(sampler.mag_filter, first, s, t);
         }
         match sampler.mip_filter {
-            MipFilter::None => self.filter(sampler.min_filter, 0, s, t),
-            MipFilter::Nearest => self.filter(sampler.min_filter, ((lod + 0.5) as usize).min(last), s, t),
+            MipFilter::None => self.filter::<T>(sampler.min_filter, first, s, t),
+            MipFilter::Nearest => self.filter::<T>(sampler.min_filter, first.saturating_add((lod + 0.5) as usize).min(last), s, t),
             MipFilter::Linear => {
-                let level = lod as usize;
+                let level = first.saturating_add(lod as usize);
                 if level >= last {
-                    return self.filter(sampler.min_filter, last, s, t);
+                    return self.filter::<T>(sampler.min_filter, last, s, t);
                 }
                 let blend = frac(lod);
-                let (near, far) = (self.filter(sampler.min_filter, level, s, t), self.filter(sampler.min_filter, level + 1, s, t));
+                let (near, far) = (self.filter::<T>(sampler.min_filter, level, s, t), self.filter::<T>(sampler.min_filter, level + 1, s, t));
                 std::array::from_fn(|c| lerp(blend, near[c], far[c]))
             }
         }
     }
 
-    fn filter(&self, filter: Filter, level: usize, s: f32, t: f32) -> [f32; 4] {
+    fn filter<T: Texels>(&self, filter: Filter, level: usize, s: f32, t: f32) -> [f32; 4] {
         let image = &self.levels[level];
         match filter {
             Filter::Nearest => {
                 let x = wrap_nearest(self.sampler.wrap[0], s, image.width());
                 let y = if self.one_dimensional { 0 } else { wrap_nearest(self.sampler.wrap[1], t, image.height()) };
-                self.texel(image, x, y)
+                T::texel(self, image, x, y)
             }
             Filter::Linear => {
                 let (x0, x1, a) = wrap_linear(self.sampler.wrap[0], s, image.width());
                 if self.one_dimensional {
-                    let (left, right) = (self.texel(image, x0, 0), self.texel(image, x1, 0));
+                    let (left, right) = (T::texel(self, image, x0, 0), T::texel(self, image, x1, 0));
                     return std::array::from_fn(|c| lerp(a, left[c], right[c]));
                 }
                 let (y0, y1, b) = wrap_linear(self.sampler.wrap[1], t, image.height());
-                let texels = [self.texel(image, x0, y0), self.texel(image, x1, y0), self.texel(image, x0, y1), self.texel(image, x1, y1)];
+                let texels = [T::texel(self, image, x0, y0), T::texel(self, image, x1, y0), T::texel(self, image, x0, y1), T::texel(self, image, x1, y1)];
                 std::array::from_fn(|c| lerp(b, lerp(a, texels[0][c], texels[1][c]), lerp(a, texels[2][c], texels[3][c])))
             }
         }
     }
+}
 
-    /// The texel at (x, y) of `image` as floats, or the border colour outside the image.
-    #[inline]
-    fn texel(&self, image: &Image, x: i64, y: i64) -> [f32; 4] {
+/// How a texture's stored texels read as floats.
+trait Texels {
+    /// The texel at (x, y) of `image`, or the border colour outside the image.
+    fn texel(texture: &Texture, image: &Image, x: i64, y: i64) -> [f32; 4];
+}
+
+/// Colour texels: 8-bit channels.
+struct Colour;
+
+impl Texels for Colour {
+    #[inline(always)]
+    fn texel(texture: &Texture, image: &Image, x: i64, y: i64) -> [f32; 4] {
         if x < 0 || y < 0 {
-            return self.sampler.border;
+            return texture.sampler.border;
         }
         match image.texel(x as usize, y as usize) {
             Some(texel) => texel.map(|b| b as f32 * (1.0 / 255.0)),
-            None => self.sampler.border,
+            None => texture.sampler.border,
         }
+    }
+}
+
+/// Depth texels: an unsigned normalized depth of [`DepthSampling::max`] in each texel's four
+/// bytes (little-endian), read in every channel.
+struct DepthTexels;
+
+impl Texels for DepthTexels {
+    #[inline(always)]
+    fn texel(texture: &Texture, image: &Image, x: i64, y: i64) -> [f32; 4] {
+        let max = texture.depth.map_or(u32::MAX, |d| d.max);
+        match (x >= 0 && y >= 0).then(|| image.texel(x as usize, y as usize)).flatten() {
+            Some(texel) => [(u32::from_le_bytes(texel) as f64 / max as f64) as f32; 4],
+            None => texture.sampler.border,
+        }
+    }
+}
+
+/// The face a direction selects and the face's (s, t), as softpipe's `convert_cube` computes
+/// them. A zero or NaN direction gives +z at NaN coordinates, which the wraps keep in range.
+#[inline]
+fn cube_face(rx: f32, ry: f32, rz: f32) -> (usize, f32, f32) {
+    let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
+    if ax >= ay && ax >= az {
+        let ima = -0.5 / ax;
+        let sign = if rx >= 0.0 { 1.0 } else { -1.0 };
+        (if rx >= 0.0 { 0 } else { 1 }, sign * rz * ima + 0.5, ry * ima + 0.5)
+    } else if ay >= ax && ay >= az {
+        let ima = -0.5 / ay;
+        let sign = if ry >= 0.0 { 1.0 } else { -1.0 };
+        (if ry >= 0.0 { 2 } else { 3 }, -rx * ima + 0.5, sign * -rz * ima + 0.5)
+    } else {
+        let ima = -0.5 / az;
+        let sign = if rz >= 0.0 { 1.0 } else { -1.0 };
+        (if rz >= 0.0 { 4 } else { 5 }, sign * -rx * ima + 0.5, ry * ima + 0.5)
     }
 }
 
@@ -327,6 +593,42 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Cube maps, depth textures and the anisotropic filter under the same hostile values:
+    /// every read stays inside the images and the anisotropic filter's scan stays bounded.
+    #[test]
+    fn hostile_coordinates_stay_inside_cube_depth_and_anisotropic_textures() {
+        let chain = || vec![checker(4), checker(2), checker(1)];
+        let values = [f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30, -1e30, 0.0, 1.0, -0.5, 7.25];
+        let sampled = sampler(Filter::Linear, MipFilter::Linear, Filter::Linear, Wrap::Repeat);
+        let cube = Texture::new_cube((0..CUBE_FACES).map(|_| chain()).collect(), sampled).unwrap();
+        let depth = Texture::new(chain(), false, sampled).unwrap().with_depth(DepthSampling { compare: Some(DepthFunc::LessEqual), mode: DepthMode::Intensity, max: 0xFF_FFFF });
+        let anisotropic = Texture::new(chain(), false, sampled).unwrap().with_anisotropy(16.0);
+        assert!(cube.is_cube() && depth.is_depth() && anisotropic.is_anisotropic());
+        for &s in &values {
+            for &t in &values {
+                for &r in &values {
+                    let quad = CubeQuadCoords { s: [s, t, r], t: [t, r, s], r: [r, s, t] };
+                    let _ = cube.sample_cube(s, t, r, cube.cube_quad_lod(&quad));
+                    let flat = QuadCoords { s: [s, t, r], t: [r, s, t] };
+                    let _ = depth.sample_depth(s, t, r, depth.quad_lod(&flat));
+                    let _ = anisotropic.sample_anisotropic(s, t, &flat);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn cube_faces_are_chosen_by_the_major_axis() {
+        assert_eq!(cube_face(1.0, 0.2, -0.3).0, 0);
+        assert_eq!(cube_face(-1.0, 0.2, -0.3).0, 1);
+        assert_eq!(cube_face(0.1, 2.0, -0.3).0, 2);
+        assert_eq!(cube_face(0.1, -2.0, -0.3).0, 3);
+        assert_eq!(cube_face(0.1, 0.2, 3.0).0, 4);
+        assert_eq!(cube_face(0.1, 0.2, -3.0).0, 5);
+        // +x: s runs along -z, t along -y (GL 1.3 table 3.19).
+        assert_eq!(cube_face(1.0, -1.0, -1.0), (0, 1.0, 1.0));
     }
 
     #[test]

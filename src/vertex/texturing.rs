@@ -8,7 +8,7 @@
 //! alpha, a luminance texel's RGB...), stated as Mesa states them (`calculate_derived_texenv`
 //! in Mesa's `texstate.c` turns each mode into a combine of its sources).
 
-use crate::raster::{FragmentShader, Fragments, Lanes, QuadCoords, Texture, MAX_VARYINGS};
+use crate::raster::{CubeQuadCoords, FragmentShader, Fragments, Lanes, QuadCoords, Texture, MAX_VARYINGS};
 use std::sync::Arc;
 
 /// A texture image's base internal format: which of its channels exist.
@@ -139,32 +139,87 @@ impl FragmentShader for TexturedShader {
     }
 }
 
+/// How a stage's texture is sampled, chosen once per shaded group.
+#[derive(Clone, Copy, PartialEq)]
+enum SampleKind {
+    Plain,
+    Cube,
+    Depth,
+    Anisotropic,
+}
+
 /// One stage's texel lookups over a group of fragments: the quads' coordinates it takes the
-/// level of detail from.
+/// level of detail from (s, t, q, and r for a cube map).
 struct StageSampler<'a, const L: usize> {
     stage: &'a TexturingStage,
-    quads: [[Lanes<L>; 3]; 3],
+    kind: SampleKind,
+    quads: [[Lanes<L>; 3]; 4],
 }
 
 impl<'a, const L: usize> StageSampler<'a, L> {
     #[inline(always)]
     fn new(stage: &'a TexturingStage, fragments: &Fragments<L>) -> Self {
+        let texture = &stage.texture;
+        let kind = if texture.is_cube() {
+            SampleKind::Cube
+        } else if texture.is_depth() {
+            SampleKind::Depth
+        } else if texture.is_anisotropic() {
+            SampleKind::Anisotropic
+        } else {
+            SampleKind::Plain
+        };
         let at = stage.texcoords;
-        StageSampler { stage, quads: [at, at + 1, at + 3].map(|i| fragments.quad_values(i)) }
+        let [s, t, q] = [at, at + 1, at + 3].map(|i| fragments.quad_values(i));
+        let r = if kind == SampleKind::Cube { fragments.quad_values(at + 2) } else { [[0.0; L]; 3] };
+        StageSampler { stage, kind, quads: [s, t, q, r] }
     }
 
-    /// The texel of fragment `k`, at s/q, t/q.
+    /// The texel of fragment `k`, at s/q, t/q (and r/q for cube and depth textures).
     #[inline(always)]
     fn texel(&self, v: &[Lanes<L>; MAX_VARYINGS], k: usize) -> [f32; 4] {
         let at = self.stage.texcoords;
-        let [s_quad, t_quad, q_quad] = &self.quads;
-        let quad = QuadCoords {
-            s: std::array::from_fn(|c| s_quad[c][k] / q_quad[c][k]),
-            t: std::array::from_fn(|c| t_quad[c][k] / q_quad[c][k]),
-        };
         let texture = &self.stage.texture;
         let q = v[at + 3][k];
-        texture.sample(v[at][k] / q, v[at + 1][k] / q, texture.quad_lod(&quad))
+        let (s, t) = (v[at][k] / q, v[at + 1][k] / q);
+        match self.kind {
+            SampleKind::Plain => texture.sample(s, t, texture.quad_lod(&self.quad_coords(k))),
+            SampleKind::Cube => self.cube_texel(s, t, v[at + 2][k] / q, k),
+            SampleKind::Depth => self.depth_texel(s, t, v[at + 2][k] / q, k),
+            SampleKind::Anisotropic => self.anisotropic_texel(s, t, k),
+        }
+    }
+
+    /// The quad's s/q and t/q at fragment `k`.
+    #[inline(always)]
+    fn quad_coords(&self, k: usize) -> QuadCoords {
+        let [s_quad, t_quad, q_quad, _] = &self.quads;
+        let divided = |quad: &[Lanes<L>; 3]| std::array::from_fn(|c| quad[c][k] / q_quad[c][k]);
+        QuadCoords { s: divided(s_quad), t: divided(t_quad) }
+    }
+
+    /// A cube map's texel: the direction and its quad's differences select the face and the
+    /// level.
+    #[inline(never)]
+    fn cube_texel(&self, s: f32, t: f32, r: f32, k: usize) -> [f32; 4] {
+        let [s_quad, t_quad, q_quad, r_quad] = &self.quads;
+        let divided = |quad: &[Lanes<L>; 3]| std::array::from_fn(|c| quad[c][k] / q_quad[c][k]);
+        let quad = CubeQuadCoords { s: divided(s_quad), t: divided(t_quad), r: divided(r_quad) };
+        let texture = &self.stage.texture;
+        texture.sample_cube(s, t, r, texture.cube_quad_lod(&quad))
+    }
+
+    /// A depth texture's texel: the level of detail as for colours, the depth compared with r.
+    #[inline(never)]
+    fn depth_texel(&self, s: f32, t: f32, r: f32, k: usize) -> [f32; 4] {
+        let texture = &self.stage.texture;
+        texture.sample_depth(s, t, r, texture.quad_lod(&self.quad_coords(k)))
+    }
+
+    /// An anisotropically filtered texel: the quad's derivatives shape the filter itself.
+    #[inline(never)]
+    fn anisotropic_texel(&self, s: f32, t: f32, k: usize) -> [f32; 4] {
+        self.stage.texture.sample_anisotropic(s, t, &self.quad_coords(k))
     }
 }
 

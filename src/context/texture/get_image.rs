@@ -2,7 +2,7 @@
 //! glReadPixels takes, under the pack modes (pixel transfer does not apply), with Mesa's errors
 //! in Mesa's order.
 
-use super::{Target, MAX_LEVELS};
+use super::{ImageTarget, Target, MAX_LEVELS};
 use crate::context::pixel_formats::{Component, DataType, ImageLayout, PixelFormat};
 use crate::context::Context;
 use crate::gl::enums::*;
@@ -10,13 +10,12 @@ use crate::gl::types::GLenum;
 use crate::vertex::texturing::BaseFormat;
 use std::ffi::c_void;
 
-/// The targets glGetTexImage takes: `Some` those glint keeps images for, `None` the others
-/// (3D and cube-map faces: valid, and without an image to return).
-fn get_target(target: GLenum) -> Result<Option<Target>, GLenum> {
-    match target {
-        GL_TEXTURE_1D => Ok(Some(Target::Texture1D)),
-        GL_TEXTURE_2D => Ok(Some(Target::Texture2D)),
-        GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z => Ok(None),
+/// The targets glGetTexImage takes (no proxy): `Some` those glint keeps images for, with the
+/// face, `None` the others (3D: valid, and without an image to return).
+fn get_target(target: GLenum) -> Result<Option<(Target, usize)>, GLenum> {
+    match ImageTarget::from_gl(target) {
+        Some(t) if !t.proxy => Ok(Some((t.target, t.face))),
+        _ if target == GL_TEXTURE_3D => Ok(None),
         _ => Err(GL_INVALID_ENUM),
     }
 }
@@ -84,22 +83,34 @@ impl Context {
             Ok(target) => target,
             Err(error) => return self.record_error(error),
         };
-        if !(0..MAX_LEVELS as i32).contains(&level) {
+        let levels = target.map_or(MAX_LEVELS, |(t, _)| t.max_levels());
+        if !(0..levels as i32).contains(&level) {
             return self.record_error(GL_INVALID_VALUE);
         }
         let pixel_format = match PixelFormat::new(format, ty) {
-            Ok(f) if f.is_depth() || f.is_stencil() => return self.record_error(GL_INVALID_OPERATION),
+            Ok(f) if f.is_stencil() => return self.record_error(GL_INVALID_OPERATION),
             Ok(f) => f,
             Err(error) => return self.record_error(error),
         };
+        let level = target.and_then(|(t, face)| self.textures.bound(t, false).face_level(face, level as usize));
+        // Depths are read from depth textures alone, colours from the others.
+        if pixel_format.is_depth() != level.is_some_and(|l| l.is_depth()) {
+            return self.record_error(GL_INVALID_OPERATION);
+        }
         // A level without an image writes nothing, and is no error.
-        let Some(level) = target.and_then(|t| self.textures.bound(t, false).level(level as usize)) else { return };
+        let Some(level) = level else { return };
         let Some(image) = level.image.as_ref().filter(|_| !pixels.is_null()) else { return };
         let layout = ImageLayout::new(&self.pixel_store.pack, pixel_format, level.width as i32);
         let image = image.share();
         for row in 0..level.height {
             for col in 0..level.width {
-                let rgba = returned_rgba(level.base, image.texel(col, row).unwrap_or([0; 4]));
+                let texel = image.texel(col, row).unwrap_or([0; 4]);
+                if level.is_depth() {
+                    let depth = u32::from_le_bytes(texel) as f64 / ((1u64 << level.depth_bits) - 1) as f64;
+                    layout.write(pixels as *mut u8, col, row, [depth, 0.0, 0.0, 0.0]);
+                    continue;
+                }
+                let rgba = returned_rgba(level.base, texel);
                 let values = as_mesa_packs(pixel_format, packed_components(pixel_format.components, rgba));
                 layout.write(pixels as *mut u8, col, row, values);
             }

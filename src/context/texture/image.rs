@@ -6,7 +6,7 @@
 //! their base format (a luminance texel is (L, L, L, 1)); a border (border 1) is stripped, as
 //! Mesa strips it for gallium drivers, so the level then answers its inner size and border 0.
 
-use super::{Level, Target, MAX_IMAGE_BYTES, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use super::{ImageTarget, Level, Target, MAX_IMAGE_BYTES, MAX_TEXTURE_SIZE};
 use crate::context::plans::Derived;
 use crate::context::draw_pixels::{client_rgba, ClientImage};
 use crate::context::pixel_formats::{Component, PixelFormat};
@@ -63,6 +63,53 @@ pub fn base_format(internal_format: i32) -> Option<BaseFormat> {
     })
 }
 
+/// The depth bits of a depth internal format (GL 1.4), stored as softpipe stores them
+/// (GL_DEPTH_COMPONENT as 24 bits); `None` for any other format.
+pub fn depth_bits(internal_format: i32) -> Option<u32> {
+    Some(match internal_format as GLenum {
+        GL_DEPTH_COMPONENT16 => 16,
+        GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => 24,
+        GL_DEPTH_COMPONENT32 => 32,
+        _ => return None,
+    })
+}
+
+/// A depth in [0, 1] as a depth texel of `bits`, truncated as Mesa packs depths (0.5 is
+/// 0x7FFFFF of 24 bits, measured through glGetTexImage).
+pub(super) fn depth_texel(bits: u32, depth: f64) -> [u8; 4] {
+    let max = ((1u64 << bits) - 1) as f64;
+    // The guard keeps a depth buffer's own integer (z / max * max a hair below z) whole.
+    ((depth.clamp(0.0, 1.0) * max + 1e-7) as u32).to_le_bytes()
+}
+
+/// What a level stores: the base format of its colours, or the bits of its depths.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct Stored {
+    pub base: BaseFormat,
+    pub depth_bits: u32,
+}
+
+impl Stored {
+    pub fn of(level: &Level) -> Stored {
+        Stored { base: level.base, depth_bits: level.depth_bits }
+    }
+
+    /// The stored format of `internal_format`: GL_INVALID_VALUE for one GL does not know,
+    /// GL_INVALID_OPERATION when a depth format meets colour data or colours depth data.
+    fn of_internal(internal_format: i32, format: PixelFormat) -> Result<Stored, GLenum> {
+        let stored = match depth_bits(internal_format) {
+            Some(depth_bits) => Stored { base: BaseFormat::Luminance, depth_bits },
+            None => Stored { base: base_format(internal_format).ok_or(GL_INVALID_VALUE)?, depth_bits: 0 },
+        };
+        stored.accepts(format).then_some(stored).ok_or(GL_INVALID_OPERATION)
+    }
+
+    /// Whether client data of `format` may fill it: depths a depth level, colours the others.
+    pub fn accepts(self, format: PixelFormat) -> bool {
+        !format.is_stencil() && format.is_depth() == (self.depth_bits > 0)
+    }
+}
+
 impl Context {
     /// glTexImage's image, read now under the unpack state. Nothing is read for arguments GL
     /// refuses before reading (a size beyond the largest texture, a bad format or type).
@@ -99,50 +146,51 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        let (target, proxy) = match Target::from_gl(args.target).filter(|(t, _)| t.dims() == args.dims) {
-            Some(t) => t,
-            None => return self.record_unsupported_target(args.target),
-        };
-        let checked = self.check_tex_image(target, &args);
+        let Some(image_target) = ImageTarget::of_dims(args.target, args.dims) else { return self.record_unsupported_target(args.target) };
+        let ImageTarget { target, face, proxy } = image_target;
+        let checked = self.check_tex_image(image_target, &args);
         let level = args.level as usize;
         match checked {
-            Ok(new_level) => self.textures.bound_mut(target, proxy).levels[level] = Some(new_level),
+            Ok(new_level) => {
+                *self.textures.bound_mut(target, proxy).slot_mut(face, level) = Some(new_level);
+                if !proxy {
+                    self.generate_mipmaps_after(target, face, level);
+                }
+            }
             // A proxy answers a size it cannot hold with an empty level, and no error.
-            Err(GL_INVALID_VALUE | GL_OUT_OF_MEMORY) if proxy && level < MAX_LEVELS => self.textures.bound_mut(target, true).levels[level] = None,
+            Err(GL_INVALID_VALUE | GL_OUT_OF_MEMORY) if proxy && level < target.max_levels() => *self.textures.bound_mut(target, true).slot_mut(face, level) = None,
             Err(error) => return self.record_error(error),
         }
         self.invalidate(Derived::All);
     }
 
     /// The level `args` makes, or the error GL raises, in Mesa's order of checks.
-    fn check_tex_image(&self, target: Target, args: &TexImage) -> Result<Level, GLenum> {
+    fn check_tex_image(&self, image_target: ImageTarget, args: &TexImage) -> Result<Level, GLenum> {
         let TexImage { level, border, size, .. } = *args;
-        if !(0..MAX_LEVELS as i32).contains(&level) || !(0..=1).contains(&border) {
+        let target = image_target.target;
+        if !(0..target.max_levels() as i32).contains(&level) || !(0..=1).contains(&border) {
             return Err(GL_INVALID_VALUE);
         }
         if size.iter().any(|&n| n < 0) {
             return Err(GL_INVALID_VALUE);
         }
         let format = PixelFormat::new(args.format, args.ty)?;
-        let base = base_format(args.internal_format).ok_or(GL_INVALID_VALUE)?;
-        if format.is_depth() || format.is_stencil() {
-            return Err(GL_INVALID_OPERATION);
-        }
+        let stored = Stored::of_internal(args.internal_format, format)?;
         let inner = inner_size(target, level, border, size)?;
-        let proxy = Target::from_gl(args.target).is_some_and(|(_, proxy)| proxy);
-        let image = if proxy { None } else { Some(self.unpack_texels(inner, border as usize, base, args.image.as_ref(), format)?) };
-        Ok(Level { width: inner[0], height: inner[1], internal_format: args.internal_format as GLenum, base, image })
+        let image = if image_target.proxy { None } else { Some(self.unpack_texels(inner, border as usize, stored, args.image.as_ref(), format)?) };
+        let Stored { base, depth_bits } = stored;
+        Ok(Level { width: inner[0], height: inner[1], internal_format: args.internal_format as GLenum, base, depth_bits, image })
     }
 
     /// The `size` texels of a level from `client` (its border of `border` texels skipped),
     /// converted and expanded; zeros without a client image. GL_OUT_OF_MEMORY when the texels
     /// cannot be allocated.
-    fn unpack_texels(&self, size: [usize; 2], border: usize, base: BaseFormat, client: Option<&ClientImage>, format: PixelFormat) -> Result<SharedImage, GLenum> {
+    fn unpack_texels(&self, size: [usize; 2], border: usize, stored: Stored, client: Option<&ClientImage>, format: PixelFormat) -> Result<SharedImage, GLenum> {
         let mut texels = allocate_texels(size[0] * size[1])?;
         if let Some(client) = client {
             for row in 0..size[1] {
                 for col in 0..size[0] {
-                    texels[row * size[0] + col] = self.texel(base, format.components, client.read(col + border, row + border));
+                    texels[row * size[0] + col] = self.texel(stored, format.components, client.read(col + border, row + border));
                 }
             }
         }
@@ -150,10 +198,14 @@ impl Context {
     }
 
     /// A client pixel as a stored texel: pixel transfer's scale and bias, the base format's
-    /// channels, 8 bits each rounded to nearest even (as Mesa's float-to-unorm conversion).
-    pub(super) fn texel(&self, base: BaseFormat, components: &[Component], values: [f32; 4]) -> [u8; 4] {
+    /// channels, 8 bits each rounded to nearest even (as Mesa's float-to-unorm conversion); or
+    /// a depth, through GL_DEPTH_SCALE and GL_DEPTH_BIAS.
+    pub(super) fn texel(&self, stored: Stored, components: &[Component], values: [f32; 4]) -> [u8; 4] {
+        if stored.depth_bits > 0 {
+            return depth_texel(stored.depth_bits, self.pixel_transfer.depth(values[0] as f64));
+        }
         let rgba = self.pixel_transfer.color(client_rgba(components, values));
-        base.expand(rgba).map(channel_to_u8)
+        stored.base.expand(rgba).map(channel_to_u8)
     }
 
     /// glTexSubImage1D/2D of an image read when the call was made.
@@ -161,11 +213,8 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        let target = match Target::from_gl(args.target).filter(|(t, proxy)| t.dims() == args.dims && !proxy) {
-            Some((t, _)) => t,
-            None => return self.record_error(GL_INVALID_ENUM),
-        };
-        if let Err(error) = self.check_tex_sub_image(target, &args) {
+        let Some(ImageTarget { target, face, proxy: false }) = ImageTarget::of_dims(args.target, args.dims) else { return self.record_error(GL_INVALID_ENUM) };
+        if let Err(error) = self.check_tex_sub_image(target, face, &args) {
             return self.record_error(error);
         }
         let Ok(format) = PixelFormat::new(args.format, args.ty) else { return };
@@ -173,12 +222,12 @@ impl Context {
         let [x0, y0] = args.offset.map(|o| o as usize);
         let [width, height] = args.size.map(|n| n as usize);
         let object = self.textures.bound(target, false);
-        let Some(level) = object.level(args.level as usize) else { return };
-        let base = level.base;
-        let texels: Vec<[u8; 4]> = (0..height).flat_map(|row| (0..width).map(move |col| (col, row))).map(|(col, row)| self.texel(base, format.components, client.read(col, row))).collect();
+        let Some(level) = object.face_level(face, args.level as usize) else { return };
+        let stored = Stored::of(level);
+        let texels: Vec<[u8; 4]> = (0..height).flat_map(|row| (0..width).map(move |col| (col, row))).map(|(col, row)| self.texel(stored, format.components, client.read(col, row))).collect();
         let level_width = level.width;
         let object = self.textures.bound_mut(target, false);
-        let Some(image) = object.levels[args.level as usize].as_mut().and_then(|l| l.image.as_mut()) else { return };
+        let Some(image) = object.slot_mut(face, args.level as usize).as_mut().and_then(|l| l.image.as_mut()) else { return };
         let stored = image.edit().texels_mut();
         for (row, line) in texels.chunks(width.max(1)).enumerate() {
             let start = (y0 + row) * level_width + x0;
@@ -186,21 +235,22 @@ impl Context {
                 to.copy_from_slice(line);
             }
         }
+        self.generate_mipmaps_after(target, face, args.level as usize);
         self.invalidate(Derived::All);
     }
 
     /// The error glTexSubImage raises, in Mesa's order: the level's range, the size's sign, the
     /// level's existence, the format and type, then the rectangle inside the image.
-    fn check_tex_sub_image(&self, target: Target, args: &TexSubImage) -> Result<(), GLenum> {
-        if !(0..MAX_LEVELS as i32).contains(&args.level) {
+    fn check_tex_sub_image(&self, target: Target, face: usize, args: &TexSubImage) -> Result<(), GLenum> {
+        if !(0..target.max_levels() as i32).contains(&args.level) {
             return Err(GL_INVALID_VALUE);
         }
         if args.size.iter().any(|&n| n < 0) {
             return Err(GL_INVALID_VALUE);
         }
-        let level = self.textures.bound(target, false).level(args.level as usize).ok_or(GL_INVALID_OPERATION)?;
+        let level = self.textures.bound(target, false).face_level(face, args.level as usize).ok_or(GL_INVALID_OPERATION)?;
         let format = PixelFormat::new(args.format, args.ty)?;
-        if format.is_depth() || format.is_stencil() {
+        if !Stored::of(level).accepts(format) {
             return Err(GL_INVALID_OPERATION);
         }
         rectangle_inside(level, target.dims(), args.offset, args.size)
@@ -210,11 +260,12 @@ impl Context {
 /// The inner size of a level `level` of `size` texels with `border` (its height 1 for a 1D
 /// target): GL_INVALID_VALUE for a size below the border or beyond the level's largest,
 /// GL_OUT_OF_MEMORY beyond what one image may take.
+/// A cube map's faces must be square.
 pub(super) fn inner_size(target: Target, level: i32, border: i32, size: [i32; 2]) -> Result<[usize; 2], GLenum> {
-    let max = MAX_TEXTURE_SIZE >> level;
+    let max = target.max_size() >> level;
     let dims = target.dims();
     let legal = |n: i32| n >= 2 * border && n - 2 * border <= max;
-    if !legal(size[0]) || (dims == 2 && !legal(size[1])) {
+    if !legal(size[0]) || (dims == 2 && !legal(size[1])) || (target == Target::TextureCube && size[0] != size[1]) {
         return Err(GL_INVALID_VALUE);
     }
     let inner = [size[0] - 2 * border, if dims == 2 { size[1] - 2 * border } else { 1 }].map(|n| n as usize);

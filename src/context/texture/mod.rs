@@ -2,7 +2,8 @@
 //! its bindings, environment and coordinate generation; glActiveTexture selects the one the
 //! calls act on), and what the fragment stages are given of them (each unit's texture of its
 //! enabled target, when it is complete). GL 1.1 texture objects with GL 1.2-1.4's parameters,
-//! for the 1D and 2D targets; the calls are in `objects.rs`, `image.rs`, `params.rs`, `env.rs`
+//! for the 1D, 2D and cube-map targets; the calls are in `objects.rs`, `image.rs` (with depth
+//! textures), `copy.rs`, `get_image.rs`, `mipmap.rs` (GL_GENERATE_MIPMAP), `params.rs`, `env.rs`
 //! and `texgen.rs`, the derivation of the fragment stages in `stage.rs`. A unit's enables are
 //! capabilities (`caps.rs`), its texture matrix stack is with the others (`matrix.rs`), its
 //! current coordinates with the current values and its array with the arrays.
@@ -11,6 +12,7 @@ pub mod copy;
 pub mod env;
 pub mod get_image;
 pub mod image;
+pub mod mipmap;
 pub mod objects;
 pub mod params;
 pub mod stage;
@@ -30,6 +32,8 @@ pub const MAX_TEXTURE_UNITS: usize = crate::vertex::layout::MAX_TEXTURE_SETS;
 /// GL_MAX_TEXTURE_SIZE, as softpipe reports it, and the levels it allows (16384 = 2^14).
 pub const MAX_TEXTURE_SIZE: i32 = 16384;
 pub const MAX_LEVELS: usize = 15;
+/// GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT (softpipe's).
+pub const MAX_ANISOTROPY: f32 = 16.0;
 /// GL_MAX_TEXTURE_LOD_BIAS (softpipe's).
 pub const MAX_LOD_BIAS: f32 = 16.0;
 /// The most texel bytes one image may take (softpipe refuses resources beyond 1 GiB).
@@ -47,18 +51,29 @@ fn vector_shape(pname: GLenum, color: GLenum) -> crate::context::lighting::Param
 pub enum Target {
     Texture1D,
     Texture2D,
+    /// GL_TEXTURE_CUBE_MAP (GL 1.3): six square faces, each a 2D image chain.
+    TextureCube,
 }
 
-impl Target {
-    const ALL: [Target; 2] = [Target::Texture1D, Target::Texture2D];
+/// How many targets there are (the length of a unit's bindings).
+pub const TARGETS: usize = 3;
 
-    /// The target a GL enum names, and whether it is its proxy.
+/// GL_MAX_CUBE_MAP_TEXTURE_SIZE, as softpipe reports it (4096 = 2^12).
+pub const MAX_CUBE_MAP_SIZE: i32 = 4096;
+
+impl Target {
+    const ALL: [Target; TARGETS] = [Target::Texture1D, Target::Texture2D, Target::TextureCube];
+
+    /// The target a GL enum names for binding, parameters and enables, and whether it is its
+    /// proxy (a cube face is none of these: see [`ImageTarget`]).
     pub fn from_gl(target: GLenum) -> Option<(Target, bool)> {
         Some(match target {
             GL_TEXTURE_1D => (Target::Texture1D, false),
             GL_TEXTURE_2D => (Target::Texture2D, false),
+            GL_TEXTURE_CUBE_MAP => (Target::TextureCube, false),
             GL_PROXY_TEXTURE_1D => (Target::Texture1D, true),
             GL_PROXY_TEXTURE_2D => (Target::Texture2D, true),
+            GL_PROXY_TEXTURE_CUBE_MAP => (Target::TextureCube, true),
             _ => return None,
         })
     }
@@ -67,6 +82,7 @@ impl Target {
         match self {
             Target::Texture1D => GL_TEXTURE_1D,
             Target::Texture2D => GL_TEXTURE_2D,
+            Target::TextureCube => GL_TEXTURE_CUBE_MAP,
         }
     }
 
@@ -77,8 +93,59 @@ impl Target {
     fn dims(self) -> usize {
         match self {
             Target::Texture1D => 1,
-            Target::Texture2D => 2,
+            Target::Texture2D | Target::TextureCube => 2,
         }
+    }
+
+    /// The largest image side, as softpipe reports it.
+    fn max_size(self) -> i32 {
+        match self {
+            Target::TextureCube => MAX_CUBE_MAP_SIZE,
+            _ => MAX_TEXTURE_SIZE,
+        }
+    }
+
+    /// How many levels an image may have (log2 of the largest side, plus one).
+    pub fn max_levels(self) -> usize {
+        self.max_size().ilog2() as usize + 1
+    }
+
+    pub fn faces(self) -> usize {
+        match self {
+            Target::TextureCube => FACES,
+            _ => 1,
+        }
+    }
+}
+
+/// The cube-map faces.
+pub const FACES: usize = 6;
+
+/// What an image call (glTexImage, glTexSubImage, glCopyTex*, glGetTexImage,
+/// glGetTexLevelParameter) names: a target's image, a cube map's face (GL_TEXTURE_CUBE_MAP
+/// itself names none), or a proxy.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ImageTarget {
+    pub target: Target,
+    pub face: usize,
+    pub proxy: bool,
+}
+
+impl ImageTarget {
+    pub fn from_gl(target: GLenum) -> Option<ImageTarget> {
+        if (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&target) {
+            let face = (target - GL_TEXTURE_CUBE_MAP_POSITIVE_X) as usize;
+            return Some(ImageTarget { target: Target::TextureCube, face, proxy: false });
+        }
+        match Target::from_gl(target)? {
+            (Target::TextureCube, false) => None,
+            (target, proxy) => Some(ImageTarget { target, face: 0, proxy }),
+        }
+    }
+
+    /// As [`Self::from_gl`], for a call of `dims` dimensions (glTexImage1D takes 1D targets).
+    pub fn of_dims(target: GLenum, dims: usize) -> Option<ImageTarget> {
+        Self::from_gl(target).filter(|t| t.target.dims() == dims)
     }
 }
 
@@ -90,8 +157,17 @@ pub struct Level {
     /// The internal format as the program named it (what GL_TEXTURE_INTERNAL_FORMAT answers).
     pub internal_format: GLenum,
     pub base: BaseFormat,
-    /// The texels, RGBA 8 bits each, expanded by the base format (none for a proxy).
+    /// The bits of a depth texture's depths (GL 1.4), 0 for colours.
+    pub depth_bits: u32,
+    /// The texels, RGBA 8 bits each, expanded by the base format (a depth texture's depth as
+    /// a little-endian integer of `depth_bits` in each texel's four bytes); none for a proxy.
     pub image: Option<SharedImage>,
+}
+
+impl Level {
+    pub fn is_depth(&self) -> bool {
+        self.depth_bits > 0
+    }
 }
 
 /// glTexParameter's state of a texture object.
@@ -108,6 +184,12 @@ pub struct TexParams {
     pub lod_bias: f32,
     pub priority: f32,
     pub generate_mipmap: bool,
+    /// GL_TEXTURE_COMPARE_MODE is GL_COMPARE_R_TO_TEXTURE.
+    pub compare: bool,
+    pub compare_func: GLenum,
+    pub depth_mode: GLenum,
+    /// GL_TEXTURE_MAX_ANISOTROPY_EXT.
+    pub max_anisotropy: f32,
 }
 
 impl Default for TexParams {
@@ -124,6 +206,10 @@ impl Default for TexParams {
             lod_bias: 0.0,
             priority: 1.0,
             generate_mipmap: false,
+            compare: false,
+            compare_func: GL_LEQUAL,
+            depth_mode: GL_LUMINANCE,
+            max_anisotropy: 1.0,
         }
     }
 }
@@ -138,11 +224,22 @@ pub struct TextureObject {
 
 impl TextureObject {
     fn new(target: Option<Target>) -> Self {
-        TextureObject { target, levels: vec![None; MAX_LEVELS], params: TexParams::default() }
+        // Room for six faces whatever the target: a generated name gets its target later.
+        TextureObject { target, levels: vec![None; MAX_LEVELS * FACES], params: TexParams::default() }
     }
 
+    /// Level `level` of face 0 (the image of a 1D or 2D texture).
     pub fn level(&self, level: usize) -> Option<&Level> {
-        self.levels.get(level).and_then(Option::as_ref)
+        self.face_level(0, level)
+    }
+
+    pub fn face_level(&self, face: usize, level: usize) -> Option<&Level> {
+        (level < MAX_LEVELS).then(|| self.levels.get(face * MAX_LEVELS + level)).flatten().and_then(Option::as_ref)
+    }
+
+    /// Where level `level` of face `face` is kept (both in range: the callers checked them).
+    pub fn slot_mut(&mut self, face: usize, level: usize) -> &mut Option<Level> {
+        &mut self.levels[face * MAX_LEVELS + level]
     }
 }
 
@@ -166,7 +263,7 @@ impl Default for EnvState {
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct UnitState {
     /// The object bound to each target (0: the target's default object).
-    pub bound: [u32; 2],
+    pub bound: [u32; TARGETS],
     pub env: EnvState,
     pub texgen: texgen::TexGenState,
 }
@@ -177,7 +274,7 @@ pub struct UnitState {
 pub struct TextureSnapshot {
     active: usize,
     units: [UnitState; MAX_TEXTURE_UNITS],
-    bound_params: [[TexParams; 2]; MAX_TEXTURE_UNITS],
+    bound_params: [[TexParams; TARGETS]; MAX_TEXTURE_UNITS],
 }
 
 /// Every texture object of a context and its units' state.
@@ -186,8 +283,8 @@ pub struct TextureState {
     /// Named objects (generated or bound names).
     objects: HashMap<u32, TextureObject>,
     /// Each target's default object (name 0) and proxy.
-    defaults: [TextureObject; 2],
-    proxies: [TextureObject; 2],
+    defaults: [TextureObject; TARGETS],
+    proxies: [TextureObject; TARGETS],
     pub units: [UnitState; MAX_TEXTURE_UNITS],
     /// glActiveTexture's unit, which the texture calls act on.
     pub active: usize,
@@ -242,10 +339,13 @@ impl TextureState {
         Some(match pname {
             GL_TEXTURE_BINDING_1D => Values::ints(&[self.unit().bound[Target::Texture1D.index()] as i32]),
             GL_TEXTURE_BINDING_2D => Values::ints(&[self.unit().bound[Target::Texture2D.index()] as i32]),
+            GL_TEXTURE_BINDING_CUBE_MAP => Values::ints(&[self.unit().bound[Target::TextureCube.index()] as i32]),
             GL_ACTIVE_TEXTURE => Values::ints(&[(GL_TEXTURE0 as usize + self.active) as i32]),
             GL_MAX_TEXTURE_UNITS => Values::ints(&[MAX_TEXTURE_UNITS as i32]),
+            GL_MAX_CUBE_MAP_TEXTURE_SIZE => Values::ints(&[MAX_CUBE_MAP_SIZE]),
             GL_MAX_TEXTURE_SIZE => Values::ints(&[MAX_TEXTURE_SIZE]),
             GL_MAX_TEXTURE_LOD_BIAS => Values::floats(&[MAX_LOD_BIAS]),
+            GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT => Values::floats(&[MAX_ANISOTROPY]),
             _ => return None,
         })
     }

@@ -57,9 +57,9 @@ impl Context {
     }
 
     /// An unknown texture target: GL_INVALID_ENUM, and a note when it is one glint does not
-    /// keep yet (3D and cube maps).
+    /// keep yet (3D).
     pub(super) fn record_unsupported_target(&mut self, target: GLenum) {
-        if matches!(target, GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_PROXY_TEXTURE_3D | GL_PROXY_TEXTURE_CUBE_MAP) {
+        if matches!(target, GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D) {
             crate::gl::report_once(&format!("texture target 0x{target:04X} is not implemented yet"));
         }
         self.record_error(GL_INVALID_ENUM)

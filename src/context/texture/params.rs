@@ -1,6 +1,6 @@
 //! glTexParameter, glGetTexParameter and glGetTexLevelParameter.
 
-use super::{Target, TexParams};
+use super::{ImageTarget, Target, TexParams};
 use crate::context::plans::Derived;
 use crate::context::get::{ValueKind, Values};
 use crate::context::lighting::ParamShape;
@@ -17,6 +17,7 @@ fn one_of(value: f32, allowed: &[GLenum]) -> Option<GLenum> {
 
 const MIN_FILTERS: &[GLenum] = &[GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR];
 const MAG_FILTERS: &[GLenum] = &[GL_NEAREST, GL_LINEAR];
+const COMPARE_FUNCS: &[GLenum] = &[GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS];
 const WRAPS: &[GLenum] = &[GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT];
 
 /// How many values glTexParameter{i,f}v reads for `pname`, and whether integers are colours
@@ -54,13 +55,16 @@ impl Context {
             GL_TEXTURE_MAX_LEVEL => Ok(p.max_level = value as i32),
             GL_TEXTURE_LOD_BIAS => Ok(p.lod_bias = value),
             GL_GENERATE_MIPMAP => Ok(p.generate_mipmap = value != 0.0),
+            GL_TEXTURE_COMPARE_MODE => one_of(value, &[GL_NONE, GL_COMPARE_R_TO_TEXTURE]).map(|m| p.compare = m != GL_NONE).ok_or(GL_INVALID_ENUM),
+            GL_TEXTURE_COMPARE_FUNC => one_of(value, COMPARE_FUNCS).map(|f| p.compare_func = f).ok_or(GL_INVALID_ENUM),
+            GL_TEXTURE_MAX_ANISOTROPY_EXT if !(value >= 1.0) => Err(GL_INVALID_VALUE),
+            // Mesa keeps it clamped to the largest.
+            GL_TEXTURE_MAX_ANISOTROPY_EXT => Ok(p.max_anisotropy = value.min(super::MAX_ANISOTROPY)),
+            GL_DEPTH_TEXTURE_MODE => one_of(value, &[GL_LUMINANCE, GL_INTENSITY, GL_ALPHA, GL_RED]).map(|m| p.depth_mode = m).ok_or(GL_INVALID_ENUM),
             _ => Err(GL_INVALID_ENUM),
         };
         if let Err(error) = result {
             return self.record_error(error);
-        }
-        if p.generate_mipmap {
-            crate::gl::report_once("GL_GENERATE_MIPMAP is not implemented yet: levels are not generated");
         }
         self.textures.bound_mut(target, false).params = p;
         self.invalidate(Derived::All);
@@ -93,6 +97,10 @@ impl Context {
             GL_TEXTURE_MAX_LEVEL => Values::ints(&[p.max_level]),
             GL_TEXTURE_LOD_BIAS => Values::floats(&[p.lod_bias]),
             GL_GENERATE_MIPMAP => Values::bools(&[p.generate_mipmap]),
+            GL_TEXTURE_COMPARE_MODE => e(if p.compare { GL_COMPARE_R_TO_TEXTURE } else { GL_NONE }),
+            GL_TEXTURE_COMPARE_FUNC => e(p.compare_func),
+            GL_DEPTH_TEXTURE_MODE => e(p.depth_mode),
+            GL_TEXTURE_MAX_ANISOTROPY_EXT => Values::floats(&[p.max_anisotropy]),
             _ => {
                 self.record_error(GL_INVALID_ENUM);
                 return None;
@@ -107,17 +115,17 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return None;
         }
-        let Some((target, proxy)) = Target::from_gl(target) else {
+        let Some(ImageTarget { target, face, proxy }) = ImageTarget::from_gl(target) else {
             self.record_unsupported_target(target);
             return None;
         };
-        if !(0..super::MAX_LEVELS as i32).contains(&level) {
+        if !(0..target.max_levels() as i32).contains(&level) {
             self.record_error(GL_INVALID_VALUE);
             return None;
         }
-        let image = self.textures.bound(target, proxy).level(level as usize);
+        let image = self.textures.bound(target, proxy).face_level(face, level as usize);
         let (width, height, internal, base) = match image {
-            Some(l) => (l.width as i32, l.height as i32, l.internal_format as i32, Some(l.base)),
+            Some(l) => (l.width as i32, l.height as i32, l.internal_format as i32, Some(l.base).filter(|_| !l.is_depth())),
             None => (0, 0, GL_RGBA as i32, None),
         };
         let bits = |present: fn(BaseFormat) -> bool| Values::ints(&[if base.is_some_and(present) { 8 } else { 0 }]);
@@ -132,6 +140,7 @@ impl Context {
             GL_TEXTURE_ALPHA_SIZE => bits(|b| matches!(b, BaseFormat::Alpha | BaseFormat::LuminanceAlpha | BaseFormat::Rgba)),
             GL_TEXTURE_LUMINANCE_SIZE => bits(|b| matches!(b, BaseFormat::Luminance | BaseFormat::LuminanceAlpha)),
             GL_TEXTURE_INTENSITY_SIZE => bits(|b| b == BaseFormat::Intensity),
+            GL_TEXTURE_DEPTH_SIZE => Values::ints(&[image.map_or(0, |l| l.depth_bits as i32)]),
             _ => {
                 self.record_error(GL_INVALID_ENUM);
                 return None;
