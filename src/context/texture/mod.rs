@@ -224,8 +224,7 @@ pub struct TextureObject {
 
 impl TextureObject {
     fn new(target: Option<Target>) -> Self {
-        // Room for six faces whatever the target: a generated name gets its target later.
-        TextureObject { target, levels: vec![None; MAX_LEVELS * FACES], params: TexParams::default() }
+        TextureObject { target, levels: vec![None; MAX_LEVELS], params: TexParams::default() }
     }
 
     /// Level `level` of face 0 (the image of a 1D or 2D texture).
@@ -237,9 +236,14 @@ impl TextureObject {
         (level < MAX_LEVELS).then(|| self.levels.get(face * MAX_LEVELS + level)).flatten().and_then(Option::as_ref)
     }
 
-    /// Where level `level` of face `face` is kept (both in range: the callers checked them).
+    /// Where level `level` of face `face` is kept (both in range: the callers checked them);
+    /// a cube map's other faces get their room when first given.
     pub fn slot_mut(&mut self, face: usize, level: usize) -> &mut Option<Level> {
-        &mut self.levels[face * MAX_LEVELS + level]
+        let index = face * MAX_LEVELS + level;
+        if index >= self.levels.len() {
+            self.levels.resize(MAX_LEVELS * FACES, None);
+        }
+        &mut self.levels[index]
     }
 }
 
