@@ -74,7 +74,9 @@ mod tests {
     #[test]
     fn every_stub_records_the_error_its_line_says_and_nothing_else() {
         make_current(Some(Context::new(4, 4)));
-        assert!(STUB_CALLS.len() > 150, "only {} stubs", STUB_CALLS.len());
+        // The table is generated from gl.api's stub lines; it must have found them (its
+        // size falls as calls are implemented).
+        assert!(!STUB_CALLS.is_empty(), "no stub calls were generated");
         let mut wrong = Vec::new();
         for &(name, call, refused) in STUB_CALLS {
             call();
