@@ -499,7 +499,7 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        match texture.checked_sub(GL_TEXTURE0).map(|u| u as usize).filter(|&u| u < MAX_TEXTURE_UNITS) {
+        match super::texture::units::unit_of(texture) {
             Some(unit) => self.arrays.client_active = unit,
             None => self.record_error(GL_INVALID_ENUM),
         }

@@ -10,7 +10,7 @@
 
 use super::layout::VaryingLayout;
 use super::lighting::{LightingPlan, PixelLightingShader};
-use super::texturing::{MultiTexturedShader, TexturedShader, TexturingStage};
+use super::texturing::{CombinedShader, MultiTexturedShader, TexturedShader, TexturingStage};
 use super::transform::ColorStage;
 use crate::raster::{ColorShader, FragmentShader, Fragments, Lanes, ShaderProgram, MAX_VARYINGS};
 use std::sync::Arc;
@@ -69,7 +69,9 @@ impl FragmentStages {
     pub fn programs(&self) -> FragmentPrograms {
         // The secondary colour follows the primary (`layout.rs`).
         let secondary = self.color_sum.then_some(4);
+        let combines = self.texturing.iter().any(|stage| stage.combine.is_some());
         match (&self.color, &self.texturing[..]) {
+            (ColorSource::Interpolated, [_, ..]) if combines => return FragmentPrograms::one(Arc::new(CombinedShader { stages: self.texturing.clone(), secondary })),
             (ColorSource::Interpolated, [stage]) => return FragmentPrograms::one(Arc::new(TexturedShader { stage: stage.clone(), secondary })),
             (ColorSource::Interpolated, [_, _, ..]) => return FragmentPrograms::one(Arc::new(MultiTexturedShader { stages: self.texturing.clone(), secondary })),
             _ => {}

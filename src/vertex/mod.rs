@@ -5,6 +5,7 @@
 
 pub mod assemble;
 pub mod clip;
+pub mod combine;
 pub mod draw;
 pub mod feedback;
 pub mod fog;

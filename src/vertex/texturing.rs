@@ -8,6 +8,8 @@
 //! alpha, a luminance texel's RGB...), stated as Mesa states them (`calculate_derived_texenv`
 //! in Mesa's `texstate.c` turns each mode into a combine of its sources).
 
+use super::combine::{Combine, CombineInputs};
+use super::layout::MAX_TEXTURE_SETS;
 use crate::raster::{CubeQuadCoords, FragmentShader, Fragments, Lanes, QuadCoords, Texture, MAX_VARYINGS};
 use std::sync::Arc;
 
@@ -100,9 +102,14 @@ impl TextureEnv {
                 (rgb(&|i| t[i] + f[i]), a)
             }
         };
-        // Each unit's result is clamped, as fixed-point colours are.
-        [c[0], c[1], c[2], a].map(|x| x.clamp(0.0, 1.0))
+        clamped([c[0], c[1], c[2], a])
     }
+}
+
+/// Each unit's result is clamped, as fixed-point colours are.
+#[inline(always)]
+fn clamped(c: [f32; 4]) -> [f32; 4] {
+    c.map(|x| x.clamp(0.0, 1.0))
 }
 
 /// One unit's texturing: where its coordinates are among the varyings, its texture, its
@@ -113,6 +120,9 @@ pub struct TexturingStage {
     pub texcoords: usize,
     pub texture: Arc<Texture>,
     pub env: TextureEnv,
+    /// GL_COMBINE's functions, in place of `env.mode` (its colour the constant): only
+    /// [`CombinedShader`] runs them.
+    pub combine: Option<Combine>,
 }
 
 /// The shader of a textured primitive whose primary colour is interpolated (varyings 0..4):
@@ -244,6 +254,46 @@ impl FragmentShader for MultiTexturedShader {
             }
         }
         for (k, mut color) in colors.into_iter().enumerate() {
+            if let Some(secondary) = self.secondary {
+                (0..3).for_each(|c| color[c] += v[secondary + c][k]);
+            }
+            (0..4).for_each(|c| rgba[c][k] = color[c]);
+        }
+    }
+}
+
+/// The shader of a primitive textured by units of which one or more combine (GL_COMBINE):
+/// every unit's texel is taken first, since a combine may read another unit's (the 1.4
+/// crossbar), then each unit's environment takes the previous unit's result, and the
+/// secondary colour is added.
+pub struct CombinedShader {
+    pub stages: Vec<TexturingStage>,
+    pub secondary: Option<usize>,
+}
+
+impl FragmentShader for CombinedShader {
+    const READS_DERIVATIVES: bool = true;
+
+    #[inline(always)]
+    fn shade<const L: usize>(&self, v: &[Lanes<L>; MAX_VARYINGS], fragments: &Fragments<L>, rgba: &mut [Lanes<L>; 4]) {
+        let stages = &self.stages[..self.stages.len().min(MAX_TEXTURE_SETS)];
+        let mut texels = [[[0.0f32; 4]; MAX_TEXTURE_SETS]; L];
+        for (i, stage) in stages.iter().enumerate() {
+            let sampler = StageSampler::new(stage, fragments);
+            (0..L).for_each(|k| texels[k][i] = sampler.texel(v, k));
+        }
+        for (k, texels) in texels.iter().enumerate() {
+            let primary = [v[0][k], v[1][k], v[2][k], v[3][k]];
+            let mut color = primary;
+            for (i, stage) in stages.iter().enumerate() {
+                color = match &stage.combine {
+                    Some(combine) => {
+                        let inputs = CombineInputs { previous: color, primary, texels: &texels[..stages.len()] };
+                        clamped(combine.apply(&inputs, stage.env.color))
+                    }
+                    None => stage.env.apply(color, texels[i]),
+                };
+            }
             if let Some(secondary) = self.secondary {
                 (0..3).for_each(|c| color[c] += v[secondary + c][k]);
             }

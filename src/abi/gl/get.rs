@@ -98,14 +98,15 @@ const VENDOR: &[u8] = b"glint\0";
 const RENDERER: &[u8] = b"glint CPU rasterizer\0";
 const VERSION: &[u8] = b"1.5 glint 0.1.0\0";
 const EXTENSIONS: &[u8] = concat!(
-    "GL_ARB_depth_texture GL_ARB_occlusion_query GL_ARB_point_parameters GL_ARB_shadow ",
-    "GL_ARB_texture_border_clamp GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_mirrored_repeat ",
+    "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters GL_ARB_shadow ",
+    "GL_ARB_texture_border_clamp GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine ",
+    "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
     "GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
     "GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract ",
     "GL_EXT_compiled_vertex_array GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays ",
     "GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_polygon_offset GL_EXT_rescale_normal GL_EXT_separate_specular_color ",
     "GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_EXT_subtexture GL_EXT_texture_cube_map GL_EXT_texture_edge_clamp ",
-    "GL_EXT_texture_env_add GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias ",
+    "GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias ",
     "GL_EXT_texture_object GL_EXT_vertex_array GL_NV_blend_square GL_SGIS_generate_mipmap ",
     "GL_SGIS_texture_edge_clamp GL_MESA_window_pos GL_SGIS_texture_lod GL_WIN_phong_shading\0"
 )

@@ -252,13 +252,14 @@ impl TextureObject {
 pub struct EnvState {
     pub mode: GLenum,
     pub color: [f32; 4],
+    pub combine: env::CombineState,
     /// GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS.
     pub lod_bias: f32,
 }
 
 impl Default for EnvState {
     fn default() -> Self {
-        EnvState { mode: GL_MODULATE, color: [0.0; 4], lod_bias: 0.0 }
+        EnvState { mode: GL_MODULATE, color: [0.0; 4], combine: env::CombineState::default(), lod_bias: 0.0 }
     }
 }
 

@@ -7,7 +7,9 @@ use super::{Level, Target, TextureObject, MAX_LOD_BIAS, MAX_TEXTURE_UNITS};
 use crate::context::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
+use super::env::CombineState;
 use crate::raster::{DepthMode, DepthSampling, Filter, MipFilter, SamplerState, Texture, Wrap};
+use crate::vertex::combine::{Combine, CombineArg, CombineFunction, CombineOperand, CombineSource};
 use crate::vertex::texturing::{BaseFormat, EnvMode, TextureEnv, TexturingStage};
 use std::sync::Arc;
 
@@ -44,10 +46,14 @@ impl Context {
     /// The texturing stages of the units that texture, in order, each unit's coordinates at
     /// its varyings of `texcoords`.
     pub fn texturing_stages(&self, texcoords: &[Option<usize>; MAX_TEXTURE_UNITS]) -> Vec<TexturingStage> {
-        (0..MAX_TEXTURE_UNITS).filter_map(|unit| self.texturing_stage(unit, texcoords[unit])).collect()
+        let stages: Vec<(usize, TexturingStage)> = (0..MAX_TEXTURE_UNITS).filter_map(|unit| Some((unit, self.texturing_stage(unit, texcoords[unit])?))).collect();
+        let stage_of = |unit: usize| stages.iter().position(|&(u, _)| u == unit);
+        let combines: Vec<Option<Combine>> = stages.iter().map(|&(unit, _)| self.unit_combine(unit, &stage_of)).collect();
+        stages.into_iter().zip(combines).map(|((_, stage), combine)| TexturingStage { combine, ..stage }).collect()
     }
 
-    /// The texturing stage of unit `unit`, its coordinates at varying `texcoords`.
+    /// The texturing stage of unit `unit`, its coordinates at varying `texcoords`, without its
+    /// combine (the stages' order gives it, [`Context::unit_combine`]).
     fn texturing_stage(&self, unit: usize, texcoords: Option<usize>) -> Option<TexturingStage> {
         let target = self.enabled_texture_target(unit)?;
         let object = self.textures.bound_on(unit, target);
@@ -68,7 +74,16 @@ impl Context {
             None => texture.with_anisotropy(object.params.max_anisotropy),
         };
         let env = TextureEnv { mode: env_mode(env.mode), base, color: env.color };
-        Some(TexturingStage { texcoords: texcoords?, texture: Arc::new(texture), env })
+        Some(TexturingStage { texcoords: texcoords?, texture: Arc::new(texture), env, combine: None })
+    }
+
+    /// Unit `unit`'s GL_COMBINE, its texture sources as the indices of their units' stages
+    /// (`stage_of`); `None` for the other environments. A combine that reads the texture of a
+    /// unit that does not texture passes the previous colour on: GL 1.4 section 3.8.13 has it
+    /// blend as if it were disabled (README: softpipe reads black there).
+    fn unit_combine(&self, unit: usize, stage_of: &dyn Fn(usize) -> Option<usize>) -> Option<Combine> {
+        let env = &self.textures.units[unit].env;
+        (env.mode == GL_COMBINE).then(|| combine(&env.combine, unit, stage_of).unwrap_or(Combine::PASS_THROUGH))
     }
 }
 
@@ -181,5 +196,111 @@ fn env_mode(mode: GLenum) -> EnvMode {
         GL_REPLACE => EnvMode::Replace,
         GL_ADD => EnvMode::Add,
         _ => EnvMode::Modulate,
+    }
+}
+
+/// The combine of unit `unit`'s state, its texture sources as stage indices (`stage_of`);
+/// `None` when one names a unit that does not texture.
+fn combine(c: &CombineState, unit: usize, stage_of: &dyn Fn(usize) -> Option<usize>) -> Option<Combine> {
+    let source = |source: GLenum| -> Option<CombineSource> {
+        Some(match source {
+            GL_TEXTURE => CombineSource::Texel(stage_of(unit)?),
+            GL_CONSTANT => CombineSource::Constant,
+            GL_PRIMARY_COLOR => CombineSource::PrimaryColor,
+            GL_PREVIOUS => CombineSource::Previous,
+            GL_ZERO => CombineSource::Zero,
+            GL_ONE => CombineSource::One,
+            texture => CombineSource::Texel(stage_of(super::units::unit_of(texture)?)?),
+        })
+    };
+    let operand = |operand: GLenum| match operand {
+        GL_SRC_COLOR => CombineOperand::Color,
+        GL_ONE_MINUS_SRC_COLOR => CombineOperand::OneMinusColor,
+        GL_SRC_ALPHA => CombineOperand::Alpha,
+        _ => CombineOperand::OneMinusAlpha,
+    };
+    let args = |sources: &[GLenum; 3], operands: &[GLenum; 3], count: usize| -> Option<[CombineArg; 3]> {
+        let mut args = [CombineArg { source: CombineSource::Zero, operand: CombineOperand::Color }; 3];
+        for n in 0..count {
+            args[n] = CombineArg { source: source(sources[n])?, operand: operand(operands[n]) };
+        }
+        Some(args)
+    };
+    let (rgb, alpha) = (combine_function(c.rgb), combine_function(c.alpha));
+    let alpha_read = if rgb == CombineFunction::Dot3Rgba { 0 } else { alpha.arguments() };
+    Some(Combine {
+        rgb,
+        alpha,
+        rgb_args: args(&c.source_rgb, &c.operand_rgb, rgb.arguments())?,
+        alpha_args: args(&c.source_alpha, &c.operand_alpha, alpha_read)?,
+        rgb_scale: c.rgb_scale,
+        alpha_scale: c.alpha_scale,
+    })
+}
+
+fn combine_function(function: GLenum) -> CombineFunction {
+    match function {
+        GL_REPLACE => CombineFunction::Replace,
+        GL_ADD => CombineFunction::Add,
+        GL_ADD_SIGNED => CombineFunction::AddSigned,
+        GL_INTERPOLATE => CombineFunction::Interpolate,
+        GL_SUBTRACT => CombineFunction::Subtract,
+        GL_DOT3_RGB => CombineFunction::Dot3Rgb,
+        GL_DOT3_RGBA => CombineFunction::Dot3Rgba,
+        _ => CombineFunction::Modulate,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Unit `unit` enabled with a complete 1x1 texture.
+    fn textured(c: &mut Context, unit: usize) {
+        c.active_texture(GL_TEXTURE0 + unit as GLenum);
+        let texel = [200u8, 100, 50, 255];
+        // SAFETY: the image is one RGBA texel.
+        let image = unsafe { c.read_tex_image(2, GL_TEXTURE_2D, 0, GL_RGBA as i32, [1, 1], 0, GL_RGBA, GL_UNSIGNED_BYTE, texel.as_ptr().cast()) };
+        c.tex_image(image);
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[GL_NEAREST as f32]);
+        c.set_capability(GL_TEXTURE_2D, true);
+    }
+
+    fn unit_zero_combine(c: &Context) -> Option<Combine> {
+        c.texturing_stages(&[Some(8); MAX_TEXTURE_UNITS])[0].combine
+    }
+
+    #[test]
+    fn a_combine_reading_a_unit_that_does_not_texture_blends_as_if_disabled() {
+        let mut c = Context::new(8, 8);
+        textured(&mut c, 0);
+        textured(&mut c, 2);
+        assert_eq!(c.texturing_units(), 0b101);
+        c.active_texture(GL_TEXTURE0);
+        assert_eq!(unit_zero_combine(&c), None, "GL_MODULATE");
+        c.tex_env(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &[GL_COMBINE as f32]);
+        c.tex_env(GL_TEXTURE_ENV, GL_SOURCE1_RGB, &[GL_TEXTURE2 as f32]);
+        assert_eq!(unit_zero_combine(&c).unwrap().rgb_args[1].source, CombineSource::Texel(1), "unit 2 textures");
+        c.tex_env(GL_TEXTURE_ENV, GL_SOURCE1_RGB, &[GL_TEXTURE1 as f32]);
+        assert_eq!(unit_zero_combine(&c), Some(Combine::PASS_THROUGH), "unit 1 does not texture");
+        assert_eq!(c.texturing_stages(&[Some(8); MAX_TEXTURE_UNITS]).len(), 2, "unit 0 still samples, for the units after it");
+        // An argument the function does not read names nothing.
+        c.tex_env(GL_TEXTURE_ENV, GL_COMBINE_RGB, &[GL_REPLACE as f32]);
+        assert_eq!(unit_zero_combine(&c).unwrap().rgb, CombineFunction::Replace);
+        assert_eq!(c.take_error(), GL_NO_ERROR);
+    }
+
+    #[test]
+    fn a_crossbar_source_is_the_index_of_its_units_stage() {
+        let mut c = Context::new(8, 8);
+        textured(&mut c, 1);
+        textured(&mut c, 3);
+        c.tex_env(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &[GL_COMBINE as f32]);
+        c.tex_env(GL_TEXTURE_ENV, GL_SOURCE0_RGB, &[GL_TEXTURE1 as f32]);
+        let stages = c.texturing_stages(&[Some(8); MAX_TEXTURE_UNITS]);
+        let combine = stages[1].combine.expect("unit 3 combines");
+        assert_eq!(combine.rgb_args[0].source, CombineSource::Texel(0), "unit 1's stage");
+        assert_eq!(combine.rgb_args[1].source, CombineSource::Previous);
+        assert_eq!(combine.alpha_args[0].source, CombineSource::Texel(1), "GL_TEXTURE: its own");
     }
 }
