@@ -18,7 +18,7 @@ use crate::gl::convert::{byte_to_float, int_to_float, short_to_float, ubyte_to_f
 use crate::gl::types::{GLenum, GLuint};
 use crate::context::get::Values;
 use crate::vertex::assemble::Mode;
-use crate::vertex::{MoreTexcoords, ObjectVertex};
+use crate::vertex::{MoreAttribs, ObjectVertex};
 use super::texture::MAX_TEXTURE_UNITS;
 use glam::Vec4;
 use std::ffi::c_void;
@@ -170,6 +170,9 @@ pub struct VertexArrays {
     /// glClientActiveTexture's unit: the one glTexCoordPointer, GL_TEXTURE_COORD_ARRAY and
     /// their queries act on.
     pub client_active: usize,
+    /// GL 1.4's glSecondaryColorPointer and glFogCoordPointer.
+    pub secondary_color: ArrayPointer,
+    pub fog_coord: ArrayPointer,
     /// glLockArraysEXT's range (count 0: unlocked). glint reads the arrays at every draw, so
     /// the promise that they stay unchanged needs nothing of it; the range only answers glGet.
     /// It is client vertex-array state, saved and restored with the arrays, as Mesa does.
@@ -198,6 +201,8 @@ impl Default for VertexArrays {
             texcoords: [ArrayPointer::new(4, GL_FLOAT); MAX_TEXTURE_UNITS],
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             client_active: 0,
+            secondary_color: ArrayPointer::new(3, GL_FLOAT),
+            fog_coord: ArrayPointer::new(1, GL_FLOAT),
             locked: LockedRange::default(),
             array_buffer: 0,
             element_buffer: 0,
@@ -207,7 +212,9 @@ impl Default for VertexArrays {
 
 impl VertexArrays {
     fn all_mut(&mut self) -> impl Iterator<Item = &mut ArrayPointer> {
-        [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index, &mut self.edge_flag].into_iter().chain(&mut self.texcoords)
+        [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index, &mut self.edge_flag, &mut self.secondary_color, &mut self.fog_coord]
+            .into_iter()
+            .chain(&mut self.texcoords)
     }
 
     /// The client-active unit's texture-coordinate array.
@@ -246,14 +253,23 @@ pub struct DrawSources {
     color: Option<Source>,
     texcoords: [Option<Source>; MAX_TEXTURE_UNITS],
     edge_flag: Option<Source>,
-    /// Whether a unit but the first reads an array.
-    more_texcoords: bool,
+    secondary_color: Option<Source>,
+    fog_coord: Option<Source>,
+    /// Whether an array feeds [`MoreAttribs`] (a unit but the first's, the secondary colour's or
+    /// the fog coordinate's).
+    more: bool,
 }
 
 impl DrawSources {
     /// How many elements every enabled array has.
     fn elements(&self) -> usize {
-        [self.vertex, self.normal, self.color, self.edge_flag].iter().chain(&self.texcoords).flatten().map(|s| s.elements).min().unwrap_or(usize::MAX)
+        [self.vertex, self.normal, self.color, self.edge_flag, self.secondary_color, self.fog_coord]
+            .iter()
+            .chain(&self.texcoords)
+            .flatten()
+            .map(|s| s.elements)
+            .min()
+            .unwrap_or(usize::MAX)
     }
 
     /// Whether every enabled array has element `index`; says once when one has not.
@@ -277,6 +293,8 @@ pub enum ArrayKind {
     Index,
     TexCoord,
     EdgeFlag,
+    SecondaryColor,
+    FogCoord,
 }
 
 impl ArrayKind {
@@ -292,12 +310,18 @@ impl ArrayKind {
             ArrayKind::Index => (&[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
             ArrayKind::TexCoord => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
             ArrayKind::EdgeFlag => (&[1], &[GL_UNSIGNED_BYTE]),
+            ArrayKind::SecondaryColor => (
+                &[3],
+                &[GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE],
+            ),
+            ArrayKind::FogCoord => (&[1], &[GL_FLOAT, GL_DOUBLE]),
         };
-        if !sizes.contains(&size) {
-            return Err(GL_INVALID_VALUE);
-        }
+        // The type first, as Mesa checks them.
         if !types.contains(&ty) {
             return Err(GL_INVALID_ENUM);
+        }
+        if !sizes.contains(&size) {
+            return Err(GL_INVALID_VALUE);
         }
         Ok(())
     }
@@ -340,11 +364,12 @@ impl Context {
         if self.refuse_inside_begin_end() {
             return;
         }
-        if let Err(error) = kind.accepts(size, ty) {
-            return self.record_error(error);
-        }
+        // A negative stride before the type and size, as in Mesa.
         if stride < 0 {
             return self.record_error(GL_INVALID_VALUE);
+        }
+        if let Err(error) = kind.accepts(size, ty) {
+            return self.record_error(error);
         }
         let source = match self.arrays.array_buffer {
             0 => ArraySource::Client,
@@ -357,6 +382,8 @@ impl Context {
             ArrayKind::Index => &mut self.arrays.index,
             ArrayKind::TexCoord => &mut self.arrays.texcoords[self.arrays.client_active],
             ArrayKind::EdgeFlag => &mut self.arrays.edge_flag,
+            ArrayKind::SecondaryColor => &mut self.arrays.secondary_color,
+            ArrayKind::FogCoord => &mut self.arrays.fog_coord,
         };
         *slot = ArrayPointer { size, ty, stride, pointer: pointer as usize, source };
     }
@@ -458,13 +485,17 @@ impl Context {
     fn draw_sources(&self) -> DrawSources {
         let a = &self.arrays;
         let texcoords: [Option<Source>; MAX_TEXTURE_UNITS] = std::array::from_fn(|unit| self.source(GL_TEXTURE_COORD_ARRAY, unit, &a.texcoords[unit]));
+        let secondary_color = self.source(GL_SECONDARY_COLOR_ARRAY, 0, &a.secondary_color);
+        let fog_coord = self.source(GL_FOG_COORDINATE_ARRAY, 0, &a.fog_coord);
         DrawSources {
             vertex: self.source(GL_VERTEX_ARRAY, 0, &a.vertex),
             normal: self.source(GL_NORMAL_ARRAY, 0, &a.normal),
             color: self.source(GL_COLOR_ARRAY, 0, &a.color),
-            more_texcoords: texcoords[1..].iter().any(Option::is_some),
             texcoords,
             edge_flag: self.source(GL_EDGE_FLAG_ARRAY, 0, &a.edge_flag),
+            secondary_color,
+            fog_coord,
+            more: texcoords[1..].iter().any(Option::is_some) || secondary_color.is_some() || fog_coord.is_some(),
         }
     }
 
@@ -485,13 +516,19 @@ impl Context {
         ObjectVertex { position, normal, color, texcoord, edge_flag }
     }
 
-    /// The coordinates of units 1.. at element `index`: each unit's array's, or the current
-    /// coordinates of the units without one.
+    /// The [`MoreAttribs`] of element `index`: each from its array, or the current value
+    /// where it has none.
     ///
     /// # Safety
     /// Every array of `sources` must have element `index`.
-    unsafe fn array_more_texcoords(&self, sources: &DrawSources, index: usize) -> MoreTexcoords {
-        std::array::from_fn(|i| sources.texcoords[i + 1].map_or(self.current.texcoords[i + 1], |s| s.array.fetch(index, Vec4::W, Conversion::ByValue)))
+    unsafe fn array_more(&self, sources: &DrawSources, index: usize, normalized: Conversion) -> MoreAttribs {
+        let current = &self.current;
+        let fetch = |source: Option<Source>, default: Vec4, convert| source.map(|s| s.array.fetch(index, default, convert));
+        MoreAttribs {
+            texcoords: std::array::from_fn(|i| fetch(sources.texcoords[i + 1], Vec4::W, Conversion::ByValue).unwrap_or(current.texcoords[i + 1])),
+            secondary: fetch(sources.secondary_color, Vec4::ONE, normalized).map_or(current.secondary, |c| c.truncate().to_array()),
+            fog_coord: fetch(sources.fog_coord, Vec4::ZERO, Conversion::ByValue).map_or(current.fog_coord, |f| f.x),
+        }
     }
 
     /// glClientActiveTexture: GL_INVALID_ENUM beyond the units that have coordinates.
@@ -533,19 +570,30 @@ impl Context {
         if sources.texcoords[0].is_some() {
             self.submit(Command::TexCoord { coords: v.texcoord });
         }
-        if sources.more_texcoords {
-            let more = self.array_more_texcoords(sources, index);
-            for (unit, coords) in (1..).zip(more) {
-                if sources.texcoords[unit].is_some() {
-                    self.submit(Command::MultiTexCoord { target: GL_TEXTURE0 + unit as GLenum, coords });
-                }
-            }
+        if sources.more {
+            self.submit_more(sources, &self.array_more(sources, index, Conversion::Immediate));
         }
         if sources.edge_flag.is_some() {
             self.submit(Command::EdgeFlag { flag: v.edge_flag });
         }
         if sources.vertex.is_some() {
             self.submit(Command::Vertex { position: v.position });
+        }
+    }
+
+    /// Submits the calls the [`MoreAttribs`] arrays of an element stand for.
+    fn submit_more(&mut self, sources: &DrawSources, more: &MoreAttribs) {
+        for (unit, &coords) in (1..).zip(&more.texcoords) {
+            if sources.texcoords[unit].is_some() {
+                self.submit(Command::MultiTexCoord { target: GL_TEXTURE0 + unit as GLenum, coords });
+            }
+        }
+        if sources.secondary_color.is_some() {
+            let [r, g, b] = more.secondary;
+            self.submit(Command::SecondaryColor { rgba: Vec4::new(r, g, b, 1.0) });
+        }
+        if sources.fog_coord.is_some() {
+            self.submit(Command::FogCoord { coord: more.fog_coord });
         }
     }
 
@@ -581,12 +629,12 @@ impl Context {
             return self.submit(Command::End {});
         }
         self.open_batch(prim);
-        if sources.more_texcoords {
-            self.start_carrying_more_texcoords();
+        if sources.more {
+            self.start_carrying_more();
         }
         for i in indices {
             let vertex = self.array_vertex(sources, i, Conversion::Normalized);
-            let more = if sources.more_texcoords { Some(self.array_more_texcoords(sources, i)) } else { None };
+            let more = if sources.more { Some(self.array_more(sources, i, Conversion::Normalized)) } else { None };
             self.push_vertex(vertex, more);
         }
         self.end();
@@ -658,6 +706,8 @@ impl Context {
             GL_INDEX_ARRAY_POINTER => a.index.pointer,
             GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord().pointer,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.pointer,
+            GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.pointer,
+            GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.pointer,
             _ => return None,
         })
     }
@@ -682,6 +732,13 @@ impl Context {
             GL_TEXTURE_COORD_ARRAY_STRIDE => int(a.texcoord().stride),
             GL_CLIENT_ACTIVE_TEXTURE => int((GL_TEXTURE0 as usize + a.client_active) as i32),
             GL_EDGE_FLAG_ARRAY_STRIDE => int(a.edge_flag.stride),
+            GL_SECONDARY_COLOR_ARRAY_SIZE => int(a.secondary_color.size),
+            GL_SECONDARY_COLOR_ARRAY_TYPE => int(a.secondary_color.ty as i32),
+            GL_SECONDARY_COLOR_ARRAY_STRIDE => int(a.secondary_color.stride),
+            GL_FOG_COORDINATE_ARRAY_TYPE => int(a.fog_coord.ty as i32),
+            GL_FOG_COORDINATE_ARRAY_STRIDE => int(a.fog_coord.stride),
+            GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => int(a.secondary_color.buffer_binding() as i32),
+            GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING => int(a.fog_coord.buffer_binding() as i32),
             GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => int(a.locked.first),
             GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => int(a.locked.count),
             GL_ARRAY_BUFFER_BINDING => int(a.array_buffer as i32),

@@ -115,7 +115,7 @@ const SERVER_GROUPS: &[Group] = &[
     Group { bit: GL_POLYGON_BIT, caps: POLYGON_CAPS, restore: restore_polygon },
     Group { bit: GL_LIGHTING_BIT, caps: LIGHT_CAPS, restore: restore_lighting },
     Group { bit: GL_POLYGON_STIPPLE_BIT, caps: &[], restore: |c, s| c.polygon_stipple = s.polygon_stipple },
-    Group { bit: GL_FOG_BIT, caps: &[GL_FOG], restore: |c, s| c.fog = s.fog.clone() },
+    Group { bit: GL_FOG_BIT, caps: &[GL_FOG, GL_COLOR_SUM], restore: |c, s| c.fog = s.fog.clone() },
     Group { bit: GL_DEPTH_BUFFER_BIT, caps: &[GL_DEPTH_TEST], restore: restore_depth_buffer },
     Group { bit: GL_STENCIL_BUFFER_BIT, caps: &[GL_STENCIL_TEST], restore: restore_stencil_buffer },
     Group { bit: GL_VIEWPORT_BIT, caps: &[], restore: restore_viewport },
@@ -350,6 +350,23 @@ mod tests {
         assert_eq!(c.evaluators.grids, initial.grids, "the grids return");
         assert_ne!(c.evaluators, initial, "the map stays");
         assert!(!c.caps.is_on(GL_AUTO_NORMAL));
+    }
+
+    /// GL 1.4's table 6.10 (Mesa 22.3 restores neither; README).
+    #[test]
+    fn color_sum_and_fog_source_return_with_their_groups() {
+        let mut c = Context::new(8, 8);
+        for group in [GL_FOG_BIT, GL_ENABLE_BIT] {
+            c.push_attrib(group);
+            c.set_capability(GL_COLOR_SUM, true);
+            c.fog(GL_FOG_COORDINATE_SOURCE, &[GL_FOG_COORDINATE as f32]);
+            c.pop_attrib();
+            assert!(!c.caps.is_on(GL_COLOR_SUM), "0x{group:X}");
+            let source = if group == GL_FOG_BIT { GL_FRAGMENT_DEPTH } else { GL_FOG_COORDINATE };
+            assert_eq!(c.fog.coord_source, source, "0x{group:X}");
+            c.fog(GL_FOG_COORDINATE_SOURCE, &[GL_FRAGMENT_DEPTH as f32]);
+        }
+        assert_eq!(c.take_error(), GL_NO_ERROR);
     }
 
     #[test]

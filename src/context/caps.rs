@@ -27,6 +27,7 @@ const CAPS: &[(GLenum, bool)] = &[
     (GL_ALPHA_TEST, true),
     (GL_STENCIL_TEST, true),
     (GL_FOG, true),
+    (GL_COLOR_SUM, true),
     (GL_LINE_SMOOTH, false),
     (GL_POLYGON_SMOOTH, false),
     (GL_POINT_SMOOTH, false),

@@ -16,11 +16,13 @@ pub struct FogParams {
     pub color: [f32; 4],
     /// Colour-index fog; kept for glGet only.
     pub index: f32,
+    /// GL_FOG_COORDINATE_SOURCE: GL_FRAGMENT_DEPTH (the eye distance) or GL_FOG_COORDINATE.
+    pub coord_source: GLenum,
 }
 
 impl Default for FogParams {
     fn default() -> Self {
-        FogParams { mode: GL_EXP, density: 1.0, start: 0.0, end: 1.0, color: [0.0; 4], index: 0.0 }
+        FogParams { mode: GL_EXP, density: 1.0, start: 0.0, end: 1.0, color: [0.0; 4], index: 0.0, coord_source: GL_FRAGMENT_DEPTH }
     }
 }
 
@@ -69,6 +71,14 @@ impl Context {
             GL_FOG_START => fog.start = first,
             GL_FOG_END => fog.end = first,
             GL_FOG_INDEX => fog.index = first,
+            GL_FOG_COORDINATE_SOURCE => match first as GLenum {
+                source @ (GL_FOG_COORDINATE | GL_FRAGMENT_DEPTH) => {
+                    fog.coord_source = source;
+                    // Where the vertex stages take the coordinate from.
+                    return self.invalidate(Derived::All);
+                }
+                _ => return self.record_error(GL_INVALID_ENUM),
+            },
             GL_FOG_COLOR if values.len() >= 4 => {
                 for (c, &v) in fog.color.iter_mut().zip(values) {
                     *c = clamp01(v);
@@ -92,6 +102,7 @@ impl Context {
             GL_FOG_START => Values::floats(&[f.start]),
             GL_FOG_END => Values::floats(&[f.end]),
             GL_FOG_INDEX => Values::floats(&[f.index]),
+            GL_FOG_COORDINATE_SOURCE => Values::ints(&[f.coord_source as i32]),
             GL_FOG_COLOR => Values::normalized(&f.color.map(f64::from)),
             _ => return None,
         })

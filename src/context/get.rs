@@ -156,6 +156,11 @@ impl Context {
             GL_MAX_PROJECTION_STACK_DEPTH => Values::ints(&[matrix::PROJECTION_DEPTH as i32]),
             GL_MAX_TEXTURE_STACK_DEPTH => Values::ints(&[matrix::TEXTURE_DEPTH as i32]),
             GL_CURRENT_COLOR => Values::normalized(&self.current.color.to_array().map(f64::from)),
+            GL_CURRENT_SECONDARY_COLOR => {
+                let [r, g, b] = self.current.secondary;
+                Values::normalized(&[r, g, b, 1.0].map(f64::from))
+            }
+            GL_CURRENT_FOG_COORDINATE => Values::floats(&[self.current.fog_coord]),
             GL_CURRENT_NORMAL => Values::normalized(&self.current.normal.to_array().map(f64::from)),
             GL_CURRENT_TEXTURE_COORDS => Values::floats(&self.current.texcoords[self.textures.active].to_array()),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Values::ints(&[8]),

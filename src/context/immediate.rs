@@ -4,8 +4,7 @@ use super::{Batch, Context};
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::vertex::assemble::{split_part, triangles, Mode, Part};
-use crate::vertex::{MoreTexcoords, ObjectVertex};
-use super::texture::MAX_TEXTURE_UNITS;
+use crate::vertex::{MoreAttribs, ObjectVertex};
 use glam::{Vec3, Vec4};
 
 impl Context {
@@ -24,10 +23,10 @@ impl Context {
     pub(super) fn open_batch(&mut self, mode: Mode) {
         let mut vertices = std::mem::take(&mut self.spare_vertices);
         vertices.clear();
-        let mut more_texcoords = std::mem::take(&mut self.spare_more_texcoords);
-        more_texcoords.clear();
+        let mut more = std::mem::take(&mut self.spare_more);
+        more.clear();
         let part = Part { first: true, last: false, triangles_before: 0 };
-        self.batch = Some(Batch { mode, vertices, more_texcoords, carries_more: self.carry_more_texcoords, part, carried: 0 });
+        self.batch = Some(Batch { mode, vertices, more, carries_more: self.carry_more, part, carried: 0 });
     }
 
     pub fn end(&mut self) {
@@ -37,7 +36,7 @@ impl Context {
         batch.part.last = true;
         self.draw_batch(&batch, batch.vertices.len());
         self.spare_vertices = batch.vertices;
-        self.spare_more_texcoords = batch.more_texcoords;
+        self.spare_more = batch.more;
     }
 
     /// glVertex: emits a vertex with the current attributes. Outside glBegin/glEnd GL leaves the
@@ -53,14 +52,14 @@ impl Context {
         let Some(batch) = self.batch.as_mut() else { return };
         batch.vertices.push(self.current.vertex_at(position));
         if batch.carries_more {
-            batch.more_texcoords.push(self.current.more_texcoords());
+            batch.more.push(self.current.more());
         }
     }
 
-    /// Adds a vertex to the open batch (an array draw's), with the coordinates of units 1..
-    /// when it has them.
+    /// Adds a vertex to the open batch (an array draw's), with its [`MoreAttribs`] when it has
+    /// them.
     #[inline]
-    pub(super) fn push_vertex(&mut self, vertex: ObjectVertex, more: Option<MoreTexcoords>) {
+    pub(super) fn push_vertex(&mut self, vertex: ObjectVertex, more: Option<MoreAttribs>) {
         let Some(batch) = self.batch.as_mut() else { return };
         if batch.vertices.len() == batch.vertices.capacity() {
             self.make_room();
@@ -68,18 +67,21 @@ impl Context {
         if let Some(batch) = self.batch.as_mut() {
             batch.vertices.push(vertex);
             if batch.carries_more {
-                batch.more_texcoords.push(more.unwrap_or_else(|| self.current.more_texcoords()));
+                batch.more.push(more.unwrap_or_else(|| self.current.more()));
             }
         }
     }
 
-    /// From now on, batches carry the coordinates of units 1.. per vertex; the open one
-    /// starts to, its vertices so far having had (0, 0, 0, 1) there.
-    pub(super) fn start_carrying_more_texcoords(&mut self) {
-        self.carry_more_texcoords = true;
-        if let Some(batch) = self.batch.as_mut().filter(|b| !b.carries_more) {
+    /// From now on, batches carry [`MoreAttribs`] per vertex; the open one starts to, its
+    /// vertices so far having had the initial values there.
+    pub(super) fn start_carrying_more(&mut self) {
+        if self.carry_more {
+            return;
+        }
+        self.carry_more = true;
+        if let Some(batch) = self.batch.as_mut() {
             batch.carries_more = true;
-            batch.more_texcoords.resize(batch.vertices.len(), [Vec4::W; MAX_TEXTURE_UNITS - 1]);
+            batch.more.resize(batch.vertices.len(), MoreAttribs::INITIAL);
         }
     }
 
@@ -101,11 +103,11 @@ impl Context {
         for (to, &from) in split.kept().iter().enumerate() {
             batch.vertices[to] = batch.vertices[from];
             if batch.carries_more {
-                batch.more_texcoords[to] = batch.more_texcoords[from];
+                batch.more[to] = batch.more[from];
             }
         }
         batch.vertices.truncate(split.kept().len());
-        batch.more_texcoords.truncate(split.kept().len());
+        batch.more.truncate(split.kept().len());
         batch.carried = split.kept().len();
         let triangles_before = batch.part.triangles_before + triangles(batch.mode, split.drawn).len();
         batch.part = Part { first: false, last: false, triangles_before };
@@ -139,6 +141,17 @@ impl Context {
         true
     }
 
+    /// glSecondaryColor3: red, green and blue of `rgba`.
+    pub fn secondary_color(&mut self, rgba: Vec4) {
+        self.start_carrying_more();
+        self.current.secondary = rgba.truncate().to_array();
+    }
+
+    pub fn fog_coord(&mut self, coord: f32) {
+        self.start_carrying_more();
+        self.current.fog_coord = coord;
+    }
+
     #[inline]
     pub fn color(&mut self, color: Vec4) {
         self.current.color = color;
@@ -162,8 +175,8 @@ impl Context {
     /// for a target beyond the units, and Mesa records none).
     pub fn multi_tex_coord(&mut self, target: GLenum, coords: Vec4) {
         let unit = (target & 7) as usize;
-        if unit != 0 && !self.carry_more_texcoords {
-            self.start_carrying_more_texcoords();
+        if unit != 0 {
+            self.start_carrying_more();
         }
         self.current.texcoords[unit] = coords;
     }

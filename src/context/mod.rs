@@ -33,7 +33,7 @@ use crate::gl::types::GLenum;
 use crate::raster::{Framebuffer, PixelRect};
 use crate::vertex::assemble::{Mode, Part};
 use crate::vertex::draw::PrimitiveStages;
-use crate::vertex::{ClipVertices, MoreTexcoords, ObjectVertex};
+use crate::vertex::{ClipVertices, MoreAttribs, ObjectVertex};
 use caps::Caps;
 use glam::{Vec3, Vec4};
 use matrix::Matrices;
@@ -45,6 +45,9 @@ pub struct CurrentAttribs {
     pub normal: Vec3,
     /// Each texture unit's coordinates.
     pub texcoords: [Vec4; texture::MAX_TEXTURE_UNITS],
+    /// glSecondaryColor's red, green and blue (its alpha is always 1).
+    pub secondary: [f32; 3],
+    pub fog_coord: f32,
     pub edge_flag: bool,
 }
 
@@ -55,15 +58,23 @@ impl CurrentAttribs {
         ObjectVertex { position, normal: self.normal, color: self.color, texcoord: self.texcoords[0], edge_flag: self.edge_flag }
     }
 
-    /// The coordinates of units 1.., which a vertex carries beside it.
-    pub fn more_texcoords(&self) -> MoreTexcoords {
-        std::array::from_fn(|i| self.texcoords[i + 1])
+    /// What a vertex carries beside it.
+    pub fn more(&self) -> MoreAttribs {
+        MoreAttribs { texcoords: std::array::from_fn(|i| self.texcoords[i + 1]), secondary: self.secondary, fog_coord: self.fog_coord }
     }
 }
 
 impl Default for CurrentAttribs {
     fn default() -> Self {
-        CurrentAttribs { color: Vec4::ONE, normal: Vec3::Z, texcoords: [Vec4::W; texture::MAX_TEXTURE_UNITS], edge_flag: true }
+        let initial = MoreAttribs::INITIAL;
+        CurrentAttribs {
+            color: Vec4::ONE,
+            normal: Vec3::Z,
+            texcoords: [Vec4::W; texture::MAX_TEXTURE_UNITS],
+            secondary: initial.secondary,
+            fog_coord: initial.fog_coord,
+            edge_flag: true,
+        }
     }
 }
 
@@ -145,8 +156,8 @@ impl RenderState {
 pub struct Batch {
     pub mode: Mode,
     pub vertices: Vec<ObjectVertex>,
-    /// The coordinates of units 1.. of each vertex, while `carries_more` (else empty).
-    pub more_texcoords: Vec<MoreTexcoords>,
+    /// What each vertex carries beside it, while `carries_more` (else empty).
+    pub more: Vec<MoreAttribs>,
     pub carries_more: bool,
     pub part: Part,
     /// How many of `vertices` the part drawn before shares with this one: their clip
@@ -190,10 +201,10 @@ pub struct Context {
     material_segments: Vec<lighting::MaterialSegment>,
     /// Vertices kept between batches so that immediate mode allocates nothing in steady state.
     spare_vertices: Vec<ObjectVertex>,
-    spare_more_texcoords: Vec<MoreTexcoords>,
-    /// Whether units 1.. may have coordinates other than (0, 0, 0, 1): set for good by the
-    /// first glMultiTexCoord or array of theirs, after which batches carry them per vertex.
-    carry_more_texcoords: bool,
+    spare_more: Vec<MoreAttribs>,
+    /// Whether a vertex's [`MoreAttribs`] may differ from their initial values: set for good
+    /// by the first call or array that gives one, after which batches carry them per vertex.
+    carry_more: bool,
     clip_vertices: ClipVertices,
     plans: plans::Plans,
     pub framebuffer: Framebuffer,
@@ -236,8 +247,8 @@ impl Context {
             batch: None,
             material_segments: Vec::new(),
             spare_vertices: Vec::new(),
-            spare_more_texcoords: Vec::new(),
-            carry_more_texcoords: false,
+            spare_more: Vec::new(),
+            carry_more: false,
             clip_vertices: ClipVertices::default(),
             plans: plans::Plans::default(),
             framebuffer: Framebuffer::new(width, height),

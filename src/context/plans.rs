@@ -21,7 +21,7 @@ use crate::vertex::lighting::LightingPlan;
 use crate::vertex::normals::NormalTransform;
 use crate::vertex::texgen::TexGen;
 use crate::vertex::transform::{ColorStage, ExtraOutputs, VertexPlan};
-use crate::vertex::{MoreTexcoords, ObjectVertex};
+use crate::vertex::{MoreAttribs, ObjectVertex};
 use glam::Mat4;
 use std::sync::Arc;
 
@@ -39,7 +39,7 @@ pub enum Derived {
 }
 
 /// The capabilities the vertex stages read; every other one is the draw state's.
-const VERTEX_CAPS: [GLenum; 21] = [
+const VERTEX_CAPS: [GLenum; 22] = [
     GL_LIGHTING,
     GL_LIGHT0,
     GL_LIGHT1,
@@ -53,6 +53,7 @@ const VERTEX_CAPS: [GLenum; 21] = [
     GL_NORMALIZE,
     GL_RESCALE_NORMAL,
     GL_FOG,
+    GL_COLOR_SUM,
     GL_TEXTURE_1D,
     GL_TEXTURE_2D,
     GL_TEXTURE_3D,
@@ -160,7 +161,13 @@ impl Context {
         };
         let normals = NormalTransform::new(&modelview, self.caps.is_on(GL_NORMALIZE), self.caps.is_on(GL_RESCALE_NORMAL));
         let texture_sets = self.texture_sets();
-        let extra = ExtraOutputs { texture_sets, fog: self.fog_enabled(), point_size: self.point_size_stage() };
+        let extra = ExtraOutputs {
+            texture_sets,
+            fog: self.fog_enabled(),
+            fog_from_coordinate: self.fog.coord_source == GL_FOG_COORDINATE,
+            color_sum: self.caps.is_on(GL_COLOR_SUM),
+            point_size: self.point_size_stage(),
+        };
         let mut plan = VertexPlan::new(modelview, projection, normals, color, self.texture_matrices(), extra);
         if texture_sets != 0 {
             plan.texgen = self.texgens(texture_sets);
@@ -259,7 +266,7 @@ impl Context {
     /// primitive stages into the framebuffer (or, in GL_SELECT and GL_FEEDBACK, into their
     /// buffers).
     pub(super) fn draw_batch(&mut self, batch: &Batch, drawn: usize) {
-        self.run_vertex_stages(&batch.vertices, &batch.more_texcoords, batch.carried);
+        self.run_vertex_stages(&batch.vertices, &batch.more, batch.carried);
         self.derive_plans();
         let Some((_, draw)) = self.plans.current() else { return };
         let vertices = &batch.vertices[..drawn.min(batch.vertices.len())];
@@ -276,8 +283,8 @@ impl Context {
     /// there already), into `self.clip_vertices`: each run of vertices lit with the material
     /// glMaterial gave it between glBegin and glEnd, when it did (per-pixel lighting, which
     /// lights in the fragment stage, uses the last material for them all).
-    fn run_vertex_stages(&mut self, vertices: &[ObjectVertex], more: &[MoreTexcoords], carried: usize) {
-        // Units 1.. read `more` only when it holds every vertex's (see `Batch`).
+    fn run_vertex_stages(&mut self, vertices: &[ObjectVertex], more: &[MoreAttribs], carried: usize) {
+        // The stages read `more` only when it holds every vertex's (see `Batch`).
         let more_of = |start: usize, end: usize| if more.len() == vertices.len() { &more[start..end] } else { &[][..] };
         self.clip_vertices.truncate(carried);
         let segments = std::mem::take(&mut self.material_segments);
@@ -301,7 +308,7 @@ impl Context {
         self.material_segments.clear();
     }
 
-    fn append_vertex_stages(&mut self, vertices: &[ObjectVertex], more: &[MoreTexcoords]) {
+    fn append_vertex_stages(&mut self, vertices: &[ObjectVertex], more: &[MoreAttribs]) {
         self.derive_vertex_stages();
         if let Some(vertex) = &self.plans.vertex {
             vertex.run_appending(vertices, more, &mut self.clip_vertices);

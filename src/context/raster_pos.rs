@@ -63,7 +63,8 @@ impl Context {
             clip.z * inv_w * viewport.scale.z + viewport.translate.z,
             clip.w,
         );
-        self.raster = RasterPos { window, valid: true, color, distance: eye.truncate().length(), texcoords };
+        let distance = self.raster_distance(eye.truncate().length());
+        self.raster = RasterPos { window, valid: true, color, distance, texcoords };
     }
 
     /// glWindowPos (GL 1.4 section 2.13): `position` is in window coordinates already, its z
@@ -76,8 +77,15 @@ impl Context {
         let [near, far] = self.state.depth_range;
         let z = (position.z.clamp(0.0, 1.0) as f64 * (far - near) + near) as f32;
         let window = Vec4::new(position.x, position.y, z, position.w);
+        let distance = self.raster_distance(0.0);
         let current = &self.current;
-        self.raster = RasterPos { window, valid: true, color: clamp_color(current.color), distance: 0.0, texcoords: current.texcoords };
+        self.raster = RasterPos { window, valid: true, color: clamp_color(current.color), distance, texcoords: current.texcoords };
+    }
+
+    /// The raster distance: the current fog coordinate under GL_FOG_COORDINATE_SOURCE
+    /// GL_FOG_COORDINATE (GL 1.4 sections 2.13 and 2.14.9), else the eye's distance.
+    fn raster_distance(&self, eye_distance: f32) -> f32 {
+        if self.fog.coord_source == GL_FOG_COORDINATE { self.current.fog_coord } else { eye_distance }
     }
 
     /// Moves the raster position by (dx, dy) pixels, as glBitmap does after drawing.

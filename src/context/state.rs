@@ -243,8 +243,8 @@ impl Context {
     }
 }
 
-/// The client arrays of GL 1.3, on or off: the five of GL 1.1 and each texture unit's
-/// texture-coordinate array.
+/// The client arrays, on or off: the five of GL 1.1 but texture coordinates, the two of GL 1.4
+/// and each texture unit's texture-coordinate array.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ClientArrays {
     /// Bit `i`: `ARRAYS[i]`; bit 8 + `u`: unit `u`'s GL_TEXTURE_COORD_ARRAY.
@@ -252,7 +252,15 @@ pub struct ClientArrays {
 }
 
 impl ClientArrays {
-    const ARRAYS: [GLenum; 5] = [GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY];
+    const ARRAYS: [GLenum; 7] = [
+        GL_VERTEX_ARRAY,
+        GL_NORMAL_ARRAY,
+        GL_COLOR_ARRAY,
+        GL_INDEX_ARRAY,
+        GL_EDGE_FLAG_ARRAY,
+        GL_SECONDARY_COLOR_ARRAY,
+        GL_FOG_COORDINATE_ARRAY,
+    ];
 
     /// The bit of `array`, GL_TEXTURE_COORD_ARRAY's being client-active unit `unit`'s.
     fn bit(array: GLenum, unit: usize) -> Option<u16> {

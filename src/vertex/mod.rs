@@ -32,15 +32,32 @@ pub struct ObjectVertex {
     pub position: Vec4,
     pub normal: Vec3,
     pub color: Vec4,
-    /// Texture unit 0's coordinates (the other units' are [`MoreTexcoords`], kept beside the
-    /// vertices only by programs that give them, so that a vertex stays this small).
+    /// Texture unit 0's coordinates (the other units' and GL 1.4's attributes are
+    /// [`MoreAttribs`], kept beside the vertices only by programs that give them, so that a
+    /// vertex stays this small).
     pub texcoord: Vec4,
     /// glEdgeFlag: whether the polygon edge starting at this vertex is a boundary edge.
     pub edge_flag: bool,
 }
 
-/// The texture coordinates of units 1.. of a vertex.
-pub type MoreTexcoords = [Vec4; layout::MAX_TEXTURE_SETS - 1];
+/// What a vertex carries beside its [`ObjectVertex`] once the program gives any of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MoreAttribs {
+    /// The texture coordinates of units 1...
+    pub texcoords: [Vec4; layout::MAX_TEXTURE_SETS - 1],
+    /// glSecondaryColor's red, green and blue.
+    pub secondary: [f32; 3],
+    /// glFogCoord.
+    pub fog_coord: f32,
+}
+
+impl MoreAttribs {
+    /// GL's initial values, which a vertex has when its batch carries none.
+    pub const INITIAL: MoreAttribs = MoreAttribs { texcoords: [Vec4::W; layout::MAX_TEXTURE_SETS - 1], secondary: [0.0; 3], fog_coord: 0.0 };
+}
+
+// ObjectVertex stays four 16-byte rows for every program.
+const _: () = assert!(std::mem::size_of::<ObjectVertex>() == 64);
 
 /// A vertex after the per-vertex stages: clip coordinates and the attributes that are
 /// interpolated across primitives (laid out as their plan's [`layout::VaryingLayout`] says).

@@ -9,7 +9,7 @@ use super::lighting::{LightingPlan, LitColors, Vec3Lanes};
 use super::normals::NormalTransform;
 use super::points::PointSizeStage;
 use super::texgen::TexGen;
-use super::{ClipVertex, ClipVertices, MoreTexcoords, ObjectVertex};
+use super::{ClipVertex, ClipVertices, MoreAttribs, ObjectVertex};
 use glam::{Mat4, Vec4};
 
 /// How many vertices are lit together: one AVX2 register per value, or two SSE ones (fewer
@@ -55,6 +55,8 @@ pub struct VertexPlan {
     pub texgen: [Option<TexGen>; MAX_TEXTURE_SETS],
     /// The point size of point parameters' distance attenuation, when on.
     pub point_size: Option<PointSizeStage>,
+    /// The fog coordinate is glFogCoord's, not the eye distance.
+    pub fog_from_coordinate: bool,
     /// Where the stages write each attribute.
     pub layout: VaryingLayout,
     /// The stages, in the order they run.
@@ -83,6 +85,10 @@ pub struct ExtraOutputs {
     pub texture_sets: u8,
     /// The fog coordinate (see `fog.rs`).
     pub fog: bool,
+    /// The fog coordinate is glFogCoord's (GL_FOG_COORDINATE_SOURCE GL_FOG_COORDINATE).
+    pub fog_from_coordinate: bool,
+    /// GL_COLOR_SUM: without lighting, glSecondaryColor's colour is carried and added.
+    pub color_sum: bool,
     /// A point size per vertex (see `points.rs`).
     pub point_size: Option<PointSizeStage>,
 }
@@ -90,7 +96,11 @@ pub struct ExtraOutputs {
 impl VertexPlan {
     /// The plan for these stages, its layout holding what `color` and `extra` produce.
     pub fn new(modelview: Mat4, projection: Mat4, normals: NormalTransform, color: ColorStage, texture_matrices: [Option<Mat4>; MAX_TEXTURE_SETS], extra: ExtraOutputs) -> Self {
-        let request = VaryingRequest { colors: color.varyings(), texture_sets: extra.texture_sets, fog: extra.fog, point_size: extra.point_size.is_some() };
+        let colors = match (&color, extra.color_sum) {
+            (ColorStage::PassThrough, true) => ColorVaryings::Colors { secondary: true, two_sided: false },
+            _ => color.varyings(),
+        };
+        let request = VaryingRequest { colors, texture_sets: extra.texture_sets, fog: extra.fog, point_size: extra.point_size.is_some() };
         let layout = VaryingLayout::new(&request);
         let mut stages = vec![VertexStage::Position, VertexStage::Color];
         if layout.texture_sets != 0 {
@@ -103,7 +113,7 @@ impl VertexPlan {
             stages.push(VertexStage::PointSize);
         }
         let texgen = [None; MAX_TEXTURE_SETS];
-        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, texgen, point_size: extra.point_size, layout, stages }
+        VertexPlan { modelview, modelview_projection: projection * modelview, normals, color, texture_matrices, texgen, point_size: extra.point_size, fog_from_coordinate: extra.fog_from_coordinate, layout, stages }
     }
 
     /// The names of the plan's stages, in order.
@@ -129,16 +139,16 @@ impl VertexPlan {
         self.run_appending(input, &[], out);
     }
 
-    /// Runs the per-vertex stages over `input`, appending to `out`. `more` holds the other
-    /// units' coordinates of each vertex, or is empty when every vertex has (0, 0, 0, 1) there.
-    pub fn run_appending(&self, input: &[ObjectVertex], more: &[MoreTexcoords], out: &mut ClipVertices) {
+    /// Runs the per-vertex stages over `input`, appending to `out`. `more` holds each vertex's
+    /// [`MoreAttribs`], or is empty when every vertex has their initial values.
+    pub fn run_appending(&self, input: &[ObjectVertex], more: &[MoreAttribs], out: &mut ClipVertices) {
         let out = out.extend_by(input.len());
         for stage in &self.stages {
             match stage {
                 VertexStage::Position => out.iter_mut().zip(input).for_each(|(o, v)| o.clip = self.modelview_projection * v.position),
-                VertexStage::Color => self.colors(input, out),
+                VertexStage::Color => self.colors(input, more, out),
                 VertexStage::TextureCoordinates => self.texture_coordinates(input, more, out),
-                VertexStage::FogCoordinate => super::fog::write_coordinates(&self.modelview, input, out, self.layout.fog.unwrap_or(usize::MAX)),
+                VertexStage::FogCoordinate => self.fog_coordinates(input, more, out),
                 VertexStage::PointSize => {
                     if let (Some(stage), Some(at)) = (&self.point_size, self.layout.point_size) {
                         stage.write_sizes(&self.modelview, input, out, at);
@@ -149,9 +159,14 @@ impl VertexPlan {
     }
 
     /// The colour stage.
-    fn colors(&self, input: &[ObjectVertex], out: &mut [ClipVertex]) {
+    fn colors(&self, input: &[ObjectVertex], more: &[MoreAttribs], out: &mut [ClipVertex]) {
         match &self.color {
-            ColorStage::PassThrough => out.iter_mut().zip(input).for_each(|(o, v)| put(&mut o.attrs, PRIMARY, clamp_color(v.color))),
+            ColorStage::PassThrough => {
+                out.iter_mut().zip(input).for_each(|(o, v)| put(&mut o.attrs, PRIMARY, clamp_color(v.color)));
+                if let Some(at) = self.layout.secondary {
+                    write_secondary_colors(more, out, at);
+                }
+            }
             ColorStage::PerVertex(plan) if plan.lights_in_lanes() => self.lit_in_groups(plan, input, out),
             ColorStage::PerVertex(plan) => out.iter_mut().zip(input).for_each(|(o, v)| self.lit(plan, v, o)),
             ColorStage::PerPixel(_) => out.iter_mut().zip(input).for_each(|(o, v)| self.per_pixel_inputs(v, o)),
@@ -160,16 +175,25 @@ impl VertexPlan {
 
     /// The texture stage: each carried unit's coordinates, generated where its plan says,
     /// through its texture matrix.
-    fn texture_coordinates(&self, input: &[ObjectVertex], more: &[MoreTexcoords], out: &mut [ClipVertex]) {
+    fn texture_coordinates(&self, input: &[ObjectVertex], more: &[MoreAttribs], out: &mut [ClipVertex]) {
         for (unit, ((at, matrix), texgen)) in self.layout.texcoords.iter().zip(&self.texture_matrices).zip(&self.texgen).enumerate() {
             let Some(at) = *at else { continue };
             if unit == 0 {
                 self.unit_coordinates(input, |v, _| v.texcoord, at, matrix, texgen, out);
             } else if more.len() == input.len() {
-                self.unit_coordinates(input, |_, i| more[i][unit - 1], at, matrix, texgen, out);
+                self.unit_coordinates(input, |_, i| more[i].texcoords[unit - 1], at, matrix, texgen, out);
             } else {
                 self.unit_coordinates(input, |_, _| Vec4::W, at, matrix, texgen, out);
             }
+        }
+    }
+
+    /// The fog coordinate: glFogCoord's when the plan says so, else the eye distance.
+    fn fog_coordinates(&self, input: &[ObjectVertex], more: &[MoreAttribs], out: &mut [ClipVertex]) {
+        let Some(at) = self.layout.fog else { return };
+        match self.fog_from_coordinate {
+            true => super::fog::write_given_coordinates(more, out, at),
+            false => super::fog::write_coordinates(&self.modelview, input, out, at),
         }
     }
 
@@ -275,6 +299,19 @@ fn transformed(matrix: &Option<Mat4>, coords: Vec4) -> Vec4 {
 }
 
 #[inline]
+/// Writes each vertex's glSecondaryColor at varying `at`, with no alpha: only its red, green
+/// and blue are added, as lighting's secondary colour. Without `more` every vertex has the
+/// initial black.
+fn write_secondary_colors(more: &[MoreAttribs], out: &mut [ClipVertex], at: usize) {
+    if more.len() < out.len() {
+        return out.iter_mut().for_each(|o| put(&mut o.attrs, at, Vec4::ZERO));
+    }
+    for (o, m) in out.iter_mut().zip(more) {
+        let [r, g, b] = m.secondary;
+        put(&mut o.attrs, at, clamp_color(Vec4::new(r, g, b, 0.0)));
+    }
+}
+
 fn put(attrs: &mut [f32], at: usize, v: Vec4) {
     attrs[at..at + 4].copy_from_slice(&v.to_array());
 }
