@@ -74,7 +74,7 @@ const CAPS: &[(GLenum, bool)] = &[
 pub const UNIT_CAPS: [(GLenum, bool); 8] = [
     (GL_TEXTURE_1D, true),
     (GL_TEXTURE_2D, true),
-    (GL_TEXTURE_3D, false),
+    (GL_TEXTURE_3D, true),
     (GL_TEXTURE_CUBE_MAP, true),
     (GL_TEXTURE_GEN_S, true),
     (GL_TEXTURE_GEN_T, true),

@@ -94,6 +94,32 @@ impl ClientImage {
         Some(ClientImage { layout, bytes: bytes.into(), width: width as usize, height: height as usize })
     }
 
+    /// Copies the `size` (width, height, depth) 3D image of `format` at `pixels` as `store`
+    /// lays it out, its images GL_*_IMAGE_HEIGHT rows apart after GL_*_SKIP_IMAGES of them:
+    /// the slices one below the other, each `size[1]` rows. None as for [`Self::copy`], or
+    /// when the copy cannot be allocated.
+    ///
+    /// # Safety
+    /// `pixels` must hold the image as `store` lays it out (or be null).
+    pub unsafe fn copy_volume(store: &PixelLayout, format: PixelFormat, size: [i32; 3], pixels: *const c_void) -> Option<ClientImage> {
+        let [width, height, depth] = size;
+        if pixels.is_null() || width <= 0 || height <= 0 || depth <= 0 {
+            return None;
+        }
+        let image_rows = if store.image_height > 0 { store.image_height } else { height } as usize;
+        let mut bytes: Vec<u8> = Vec::new();
+        let mut tight = None;
+        for slice in 0..depth as usize {
+            let skip_rows = (store.skip_images.max(0) as usize + slice).checked_mul(image_rows)?.checked_add(store.skip_rows.max(0) as usize)?;
+            let store = PixelLayout { skip_rows: i32::try_from(skip_rows).ok()?, ..*store };
+            let (layout, slice_bytes) = ImageLayout::new(&store, format, width).copy_image(pixels as *const u8, width as usize, height as usize)?;
+            bytes.try_reserve(slice_bytes.len()).ok()?;
+            bytes.extend_from_slice(&slice_bytes);
+            tight = Some(layout);
+        }
+        Some(ClientImage { layout: tight?, bytes: bytes.into(), width: width as usize, height: height as usize * depth as usize })
+    }
+
     /// The pixel at (col, row), as [`ImageLayout::read`] gives it (zeros outside the image).
     pub fn read(&self, col: usize, row: usize) -> [f32; 4] {
         if col >= self.width || row >= self.height {

@@ -191,6 +191,10 @@ impl Context {
             GL_UNPACK_SWAP_BYTES => Values::bools(&[self.pixel_store.unpack.swap_bytes]),
             GL_PACK_LSB_FIRST => Values::bools(&[self.pixel_store.pack.lsb_first]),
             GL_UNPACK_LSB_FIRST => Values::bools(&[self.pixel_store.unpack.lsb_first]),
+            GL_PACK_IMAGE_HEIGHT => Values::ints(&[self.pixel_store.pack.image_height]),
+            GL_UNPACK_IMAGE_HEIGHT => Values::ints(&[self.pixel_store.unpack.image_height]),
+            GL_PACK_SKIP_IMAGES => Values::ints(&[self.pixel_store.pack.skip_images]),
+            GL_UNPACK_SKIP_IMAGES => Values::ints(&[self.pixel_store.unpack.skip_images]),
             _ => return None,
         })
     }

@@ -23,11 +23,14 @@ pub struct PixelLayout {
     pub skip_pixels: i32,
     pub swap_bytes: bool,
     pub lsb_first: bool,
+    /// GL 1.2's GL_*_IMAGE_HEIGHT and GL_*_SKIP_IMAGES, for 3D images.
+    pub image_height: i32,
+    pub skip_images: i32,
 }
 
 impl Default for PixelLayout {
     fn default() -> Self {
-        PixelLayout { alignment: 4, row_length: 0, skip_rows: 0, skip_pixels: 0, swap_bytes: false, lsb_first: false }
+        PixelLayout { alignment: 4, row_length: 0, skip_rows: 0, skip_pixels: 0, swap_bytes: false, lsb_first: false, image_height: 0, skip_images: 0 }
     }
 }
 
@@ -44,9 +47,9 @@ impl Context {
         }
         let (layout, key) = match pname {
             GL_PACK_ALIGNMENT | GL_PACK_ROW_LENGTH | GL_PACK_SKIP_ROWS | GL_PACK_SKIP_PIXELS | GL_PACK_SWAP_BYTES
-            | GL_PACK_LSB_FIRST => (&mut self.pixel_store.pack, pname),
+            | GL_PACK_LSB_FIRST | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES => (&mut self.pixel_store.pack, pname),
             GL_UNPACK_ALIGNMENT | GL_UNPACK_ROW_LENGTH | GL_UNPACK_SKIP_ROWS | GL_UNPACK_SKIP_PIXELS
-            | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST => (&mut self.pixel_store.unpack, pname),
+            | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST | GL_UNPACK_IMAGE_HEIGHT | GL_UNPACK_SKIP_IMAGES => (&mut self.pixel_store.unpack, pname),
             _ => return self.record_error(GL_INVALID_ENUM),
         };
         let valid = match key {
@@ -63,6 +66,8 @@ impl Context {
             GL_PACK_SKIP_ROWS | GL_UNPACK_SKIP_ROWS => layout.skip_rows = value,
             GL_PACK_SKIP_PIXELS | GL_UNPACK_SKIP_PIXELS => layout.skip_pixels = value,
             GL_PACK_SWAP_BYTES | GL_UNPACK_SWAP_BYTES => layout.swap_bytes = value != 0,
+            GL_PACK_IMAGE_HEIGHT | GL_UNPACK_IMAGE_HEIGHT => layout.image_height = value,
+            GL_PACK_SKIP_IMAGES | GL_UNPACK_SKIP_IMAGES => layout.skip_images = value,
             _ => layout.lsb_first = value != 0,
         }
     }

@@ -43,8 +43,8 @@ pub struct SamplerState {
     pub min_filter: Filter,
     pub mip_filter: MipFilter,
     pub mag_filter: Filter,
-    /// The wrap of s and of t.
-    pub wrap: [Wrap; 2],
+    /// The wrap of s, t and r (r for 3D textures alone).
+    pub wrap: [Wrap; 3],
     pub border: [f32; 4],
     /// Added to every quad's level of detail (the texture's and the unit's together).
     pub lod_bias: f32,
@@ -61,6 +61,9 @@ pub struct Texture {
     per_face: usize,
     /// A 1D texture reads row 0 alone: t neither wraps nor selects.
     one_dimensional: bool,
+    /// A 3D texture's slices in each level (each level's image holds them one below the
+    /// other); empty for the other textures.
+    slices: Vec<usize>,
     sampler: SamplerState,
     depth: Option<DepthSampling>,
     /// GL_TEXTURE_MAX_ANISOTROPY_EXT above 1 with a linear mipmap filter: softpipe's
@@ -112,6 +115,7 @@ impl PartialEq for Texture {
             && self.sampler == other.sampler
             && self.depth == other.depth
             && self.anisotropy == other.anisotropy
+            && self.slices == other.slices
             && self.levels.len() == other.levels.len()
             && self.levels.iter().zip(&other.levels).all(|(a, b)| Arc::ptr_eq(a, b))
     }
@@ -125,7 +129,8 @@ pub struct QuadCoords {
     pub t: [f32; 3],
 }
 
-/// A cube map's direction coordinates (s, t, r) at the same three pixels of a quad.
+/// The coordinates (s, t, r) at the same three pixels of a quad: a cube map's direction, a 3D
+/// texture's position.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CubeQuadCoords {
     pub s: [f32; 3],
@@ -138,7 +143,65 @@ impl Texture {
     pub fn new(levels: Vec<Arc<Image>>, one_dimensional: bool, sampler: SamplerState) -> Option<Texture> {
         let base = levels.first()?;
         let per_face = levels.len();
-        (base.width() > 0 && base.height() > 0).then_some(Texture { levels, per_face, one_dimensional, sampler, depth: None, anisotropy: None })
+        (base.width() > 0 && base.height() > 0).then_some(Texture { levels, per_face, one_dimensional, sampler, slices: Vec::new(), depth: None, anisotropy: None })
+    }
+
+    /// A 3D texture: level `l` of `levels` holds `slices[l]` slices one below the other.
+    /// `None` without a level, or with a level that is empty or not a whole number of slices.
+    pub fn new_volume(levels: Vec<Arc<Image>>, slices: Vec<usize>, sampler: SamplerState) -> Option<Texture> {
+        let whole = levels.len() == slices.len() && levels.iter().zip(&slices).all(|(image, &n)| n > 0 && image.width() > 0 && image.height() > 0 && image.height() % n == 0);
+        let texture = Texture::new(levels, false, sampler)?;
+        whole.then_some(Texture { slices, ..texture })
+    }
+
+    /// Whether this is a 3D texture (sampled with [`Self::sample_volume`]).
+    pub fn is_volume(&self) -> bool {
+        !self.slices.is_empty()
+    }
+
+    /// A 3D texture quad's level of detail, as softpipe's `compute_lambda_3d`: the largest
+    /// texel step of s, t and r across the quad.
+    #[inline]
+    pub fn volume_quad_lod(&self, quad: &CubeQuadCoords) -> f32 {
+        let base = &self.levels[0];
+        let steps = |c: [f32; 3]| max2((c[2] - c[1]).abs(), (c[0] - c[1]).abs());
+        let (width, height, depth) = (base.width() as f32, (base.height() / self.slices[0]) as f32, self.slices[0] as f32);
+        let rho = max2(max2(steps(quad.s) * width, steps(quad.t) * height), steps(quad.r) * depth);
+        clamp(fast_log2(rho) + self.sampler.lod_bias, self.sampler.min_lod, self.sampler.max_lod)
+    }
+
+    /// A 3D texture's filtered colour at (s, t, r) for a quad of level of detail `lod` (from
+    /// [`Self::volume_quad_lod`]), the levels selected as for 2D textures.
+    #[inline]
+    pub fn sample_volume(&self, s: f32, t: f32, r: f32, lod: f32) -> [f32; 4] {
+        self.select_levels(0, self.per_face, lod, |filter, level| self.filter_volume(filter, level, s, t, r))
+    }
+
+    /// Level `level` of a 3D texture filtered at (s, t, r): its nearest texel, or the
+    /// trilinear blend of the eight around (softpipe's `img_filter_3d_linear`, r last).
+    fn filter_volume(&self, filter: Filter, level: usize, s: f32, t: f32, r: f32) -> [f32; 4] {
+        let image = &self.levels[level];
+        let slices = self.slices[level];
+        let (width, height) = (image.width(), image.height() / slices);
+        let texel = |x: i64, y: i64, z: i64| {
+            let inside = y >= 0 && z >= 0 && y < height as i64 && z < slices as i64;
+            if inside { Colour::texel(self, image, x, y + z * height as i64) } else { self.sampler.border }
+        };
+        let wrap = self.sampler.wrap;
+        match filter {
+            Filter::Nearest => texel(wrap_nearest(wrap[0], s, width), wrap_nearest(wrap[1], t, height), wrap_nearest(wrap[2], r, slices)),
+            Filter::Linear => {
+                let (x0, x1, a) = wrap_linear(wrap[0], s, width);
+                let (y0, y1, b) = wrap_linear(wrap[1], t, height);
+                let (z0, z1, c) = wrap_linear(wrap[2], r, slices);
+                let plane = |z: i64| {
+                    let texels = [texel(x0, y0, z), texel(x1, y0, z), texel(x0, y1, z), texel(x1, y1, z)];
+                    std::array::from_fn::<f32, 4, _>(|k| lerp(b, lerp(a, texels[0][k], texels[1][k]), lerp(a, texels[2][k], texels[3][k])))
+                };
+                let (near, far) = (plane(z0), plane(z1));
+                std::array::from_fn(|k| lerp(c, near[k], far[k]))
+            }
+        }
     }
 
     /// A cube map: `faces` holds the six faces' levels in GL's face order, the same number of
@@ -146,13 +209,13 @@ impl Texture {
     pub fn new_cube(faces: Vec<Vec<Arc<Image>>>, sampler: SamplerState) -> Option<Texture> {
         let per_face = faces.first()?.len();
         let complete = faces.len() == CUBE_FACES && per_face > 0 && faces.iter().all(|f| f.len() == per_face && f[0].width() > 0 && f[0].height() > 0);
-        complete.then(|| Texture { levels: faces.into_iter().flatten().collect(), per_face, one_dimensional: false, sampler, depth: None, anisotropy: None })
+        complete.then(|| Texture { levels: faces.into_iter().flatten().collect(), per_face, one_dimensional: false, sampler, slices: Vec::new(), depth: None, anisotropy: None })
     }
 
     /// This texture filtered anisotropically up to `max` (GL_TEXTURE_MAX_ANISOTROPY_EXT), as
     /// softpipe filters: only under a linear mipmap filter and above 1, else as before.
     pub fn with_anisotropy(self, max: f32) -> Texture {
-        let anisotropic = max > 1.0 && self.sampler.mip_filter == MipFilter::Linear && !self.is_cube();
+        let anisotropic = max > 1.0 && self.sampler.mip_filter == MipFilter::Linear && !self.is_cube() && !self.is_volume();
         Texture { anisotropy: anisotropic.then_some(max), ..self }
     }
 
@@ -325,21 +388,29 @@ impl Texture {
     /// texels read by `T`.
     #[inline(always)]
     fn sample_levels<T: Texels>(&self, first: usize, count: usize, s: f32, t: f32, lod: f32) -> [f32; 4] {
+        self.select_levels(first, count, lod, |filter, level| self.filter::<T>(filter, level, s, t))
+    }
+
+    /// The colour of a quad of level of detail `lod` on the `count` levels from
+    /// `levels[first]` on: `filtered(filter, level)` of the magnification filter at or below
+    /// 0, else of the minification filter on the level or levels the mipmap filter selects.
+    #[inline(always)]
+    fn select_levels(&self, first: usize, count: usize, lod: f32, filtered: impl Fn(Filter, usize) -> [f32; 4]) -> [f32; 4] {
         let sampler = &self.sampler;
         let last = first + count - 1;
         if lod <= 0.0 || lod.is_nan() {
-            return self.filter::<T>(sampler.mag_filter, first, s, t);
+            return filtered(sampler.mag_filter, first);
         }
         match sampler.mip_filter {
-            MipFilter::None => self.filter::<T>(sampler.min_filter, first, s, t),
-            MipFilter::Nearest => self.filter::<T>(sampler.min_filter, first.saturating_add((lod + 0.5) as usize).min(last), s, t),
+            MipFilter::None => filtered(sampler.min_filter, first),
+            MipFilter::Nearest => filtered(sampler.min_filter, first.saturating_add((lod + 0.5) as usize).min(last)),
             MipFilter::Linear => {
                 let level = first.saturating_add(lod as usize);
                 if level >= last {
-                    return self.filter::<T>(sampler.min_filter, last, s, t);
+                    return filtered(sampler.min_filter, last);
                 }
                 let blend = frac(lod);
-                let (near, far) = (self.filter::<T>(sampler.min_filter, level, s, t), self.filter::<T>(sampler.min_filter, level + 1, s, t));
+                let (near, far) = (filtered(sampler.min_filter, level), filtered(sampler.min_filter, level + 1));
                 std::array::from_fn(|c| lerp(blend, near[c], far[c]))
             }
         }
@@ -557,7 +628,7 @@ mod tests {
     }
 
     fn sampler(min: Filter, mip: MipFilter, mag: Filter, wrap: Wrap) -> SamplerState {
-        SamplerState { min_filter: min, mip_filter: mip, mag_filter: mag, wrap: [wrap; 2], border: [0.0, 0.0, 1.0, 1.0], lod_bias: 0.0, min_lod: -1000.0, max_lod: 1000.0 }
+        SamplerState { min_filter: min, mip_filter: mip, mag_filter: mag, wrap: [wrap; 3], border: [0.0, 0.0, 1.0, 1.0], lod_bias: 0.0, min_lod: -1000.0, max_lod: 1000.0 }
     }
 
     #[test]
@@ -617,6 +688,48 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A 3D texture's levels of `size`^3 texels, slice z of each a checker of value 255 - z.
+    fn volume(sizes: &[usize], wrap: Wrap, min: Filter, mip: MipFilter) -> Texture {
+        let level = |n: usize| Arc::new(Image::new(n, n * n, (0..n * n * n).map(|i| [(255 - i / (n * n)) as u8, ((i % n + i / n) % 2 * 255) as u8, 0, 255]).collect()));
+        Texture::new_volume(sizes.iter().map(|&n| level(n)).collect(), sizes.to_vec(), sampler(min, mip, Filter::Linear, wrap)).unwrap()
+    }
+
+    #[test]
+    fn hostile_coordinates_stay_inside_3d_textures() {
+        let values = [f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30, -1e30, 0.0, 1.0, -0.5, 0.999_999, 7.25];
+        for wrap in [Wrap::Repeat, Wrap::Clamp, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirroredRepeat] {
+            for (min, mip) in [(Filter::Nearest, MipFilter::None), (Filter::Linear, MipFilter::Linear), (Filter::Nearest, MipFilter::Nearest)] {
+                let texture = volume(&[4, 2, 1], wrap, min, mip);
+                for &s in &values {
+                    for &t in &values {
+                        for &r in &values {
+                            let quad = CubeQuadCoords { s: [s, t, r], t: [t, r, s], r: [r, s, t] };
+                            for lod in [texture.volume_quad_lod(&quad), f32::NAN, 1e30, -1e30, 0.5, 1.5, 9.0] {
+                                let _ = texture.sample_volume(s, t, r, lod);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn slices_are_chosen_by_r_and_blended_between() {
+        let nearest = volume(&[4], Wrap::ClampToEdge, Filter::Nearest, MipFilter::None);
+        let near_slice = |r: f32| (nearest.sample_volume(0.1, 0.1, r, 1.0)[0] * 255.0).round();
+        assert_eq!([0.1, 0.3, 0.6, 0.9].map(near_slice), [255.0, 254.0, 253.0, 252.0]);
+        let linear = volume(&[4], Wrap::ClampToEdge, Filter::Linear, MipFilter::None);
+        // r = 0.5 is halfway between slices 1 and 2; (s, t) at a texel centre reads one texel.
+        let texel = linear.sample_volume(0.125, 0.125, 0.5, 1.0);
+        assert!((texel[0] * 255.0 - 253.5).abs() < 1e-3, "{texel:?}");
+        // The level of detail takes the largest step, r's among them.
+        let quad = CubeQuadCoords { s: [0.0; 3], t: [0.0; 3], r: [0.5, 0.0, 0.0] };
+        assert_eq!(linear.volume_quad_lod(&quad), 1.0, "half the volume's 4 slices a pixel: 2 texels");
+        let mipmapped = volume(&[4, 2, 1], Wrap::Repeat, Filter::Linear, MipFilter::Linear);
+        assert!(!nearest.is_cube() && nearest.is_volume() && !mipmapped.with_anisotropy(16.0).is_anisotropic(), "3D textures filter isotropically");
     }
 
     #[test]

@@ -154,12 +154,13 @@ impl FragmentShader for TexturedShader {
 enum SampleKind {
     Plain,
     Cube,
+    Volume,
     Depth,
     Anisotropic,
 }
 
 /// One stage's texel lookups over a group of fragments: the quads' coordinates it takes the
-/// level of detail from (s, t, q, and r for a cube map).
+/// level of detail from (s, t, q, and r for cube maps and 3D textures).
 struct StageSampler<'a, const L: usize> {
     stage: &'a TexturingStage,
     kind: SampleKind,
@@ -172,6 +173,8 @@ impl<'a, const L: usize> StageSampler<'a, L> {
         let texture = &stage.texture;
         let kind = if texture.is_cube() {
             SampleKind::Cube
+        } else if texture.is_volume() {
+            SampleKind::Volume
         } else if texture.is_depth() {
             SampleKind::Depth
         } else if texture.is_anisotropic() {
@@ -181,11 +184,11 @@ impl<'a, const L: usize> StageSampler<'a, L> {
         };
         let at = stage.texcoords;
         let [s, t, q] = [at, at + 1, at + 3].map(|i| fragments.quad_values(i));
-        let r = if kind == SampleKind::Cube { fragments.quad_values(at + 2) } else { [[0.0; L]; 3] };
+        let r = if matches!(kind, SampleKind::Cube | SampleKind::Volume) { fragments.quad_values(at + 2) } else { [[0.0; L]; 3] };
         StageSampler { stage, kind, quads: [s, t, q, r] }
     }
 
-    /// The texel of fragment `k`, at s/q, t/q (and r/q for cube and depth textures).
+    /// The texel of fragment `k`, at s/q, t/q (and r/q for cube, 3D and depth textures).
     #[inline(always)]
     fn texel(&self, v: &[Lanes<L>; MAX_VARYINGS], k: usize) -> [f32; 4] {
         let at = self.stage.texcoords;
@@ -195,6 +198,7 @@ impl<'a, const L: usize> StageSampler<'a, L> {
         match self.kind {
             SampleKind::Plain => texture.sample(s, t, texture.quad_lod(&self.quad_coords(k))),
             SampleKind::Cube => self.cube_texel(s, t, v[at + 2][k] / q, k),
+            SampleKind::Volume => self.volume_texel(s, t, v[at + 2][k] / q, k),
             SampleKind::Depth => self.depth_texel(s, t, v[at + 2][k] / q, k),
             SampleKind::Anisotropic => self.anisotropic_texel(s, t, k),
         }
@@ -208,15 +212,27 @@ impl<'a, const L: usize> StageSampler<'a, L> {
         QuadCoords { s: divided(s_quad), t: divided(t_quad) }
     }
 
+    /// The quad's s/q, t/q and r/q at fragment `k`.
+    #[inline(always)]
+    fn quad_coords_str(&self, k: usize) -> CubeQuadCoords {
+        let [s_quad, t_quad, q_quad, r_quad] = &self.quads;
+        let divided = |quad: &[Lanes<L>; 3]| std::array::from_fn(|c| quad[c][k] / q_quad[c][k]);
+        CubeQuadCoords { s: divided(s_quad), t: divided(t_quad), r: divided(r_quad) }
+    }
+
     /// A cube map's texel: the direction and its quad's differences select the face and the
     /// level.
     #[inline(never)]
     fn cube_texel(&self, s: f32, t: f32, r: f32, k: usize) -> [f32; 4] {
-        let [s_quad, t_quad, q_quad, r_quad] = &self.quads;
-        let divided = |quad: &[Lanes<L>; 3]| std::array::from_fn(|c| quad[c][k] / q_quad[c][k]);
-        let quad = CubeQuadCoords { s: divided(s_quad), t: divided(t_quad), r: divided(r_quad) };
         let texture = &self.stage.texture;
-        texture.sample_cube(s, t, r, texture.cube_quad_lod(&quad))
+        texture.sample_cube(s, t, r, texture.cube_quad_lod(&self.quad_coords_str(k)))
+    }
+
+    /// A 3D texture's texel: the level from the steps of s, t and r across the quad.
+    #[inline(never)]
+    fn volume_texel(&self, s: f32, t: f32, r: f32, k: usize) -> [f32; 4] {
+        let texture = &self.stage.texture;
+        texture.sample_volume(s, t, r, texture.volume_quad_lod(&self.quad_coords_str(k)))
     }
 
     /// A depth texture's texel: the level of detail as for colours, the depth compared with r.

@@ -106,7 +106,7 @@ const EXTENSIONS: &[u8] = concat!(
     "GL_EXT_compiled_vertex_array GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays ",
     "GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_polygon_offset GL_EXT_rescale_normal ",
     "GL_EXT_secondary_color GL_EXT_separate_specular_color ",
-    "GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_EXT_subtexture GL_EXT_texture_cube_map GL_EXT_texture_edge_clamp ",
+    "GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_EXT_subtexture GL_EXT_texture3D GL_EXT_texture_cube_map GL_EXT_texture_edge_clamp ",
     "GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias ",
     "GL_EXT_texture_object GL_EXT_vertex_array GL_NV_blend_square GL_SGIS_generate_mipmap ",
     "GL_SGIS_texture_edge_clamp GL_MESA_window_pos GL_SGIS_texture_lod GL_WIN_phong_shading\0"

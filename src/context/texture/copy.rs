@@ -1,4 +1,4 @@
-//! glCopyTexImage1D/2D and glCopyTexSubImage1D/2D: texture images taken from the read buffer,
+//! glCopyTexImage1D/2D and glCopyTexSubImage1D/2D/3D: texture images taken from the read buffer,
 //! through pixel transfer as glCopyPixels takes them, with Mesa's errors in Mesa's order.
 //!
 //! Only the part of the rectangle inside the framebuffer is read: GL leaves texels copied from
@@ -17,13 +17,13 @@ use crate::raster::{Image, SharedImage, DEPTH_MAX};
 const RGBA: &[Component] = &[Component::Red, Component::Green, Component::Blue, Component::Alpha];
 
 /// Where a copy goes and what it reads: `size` texels from read-buffer pixel `origin` on,
-/// into level `level` of the bound texture at texel `offset`.
+/// into level `level` of the bound texture at texel `offset` (x, y and a 3D level's slice).
 #[derive(Clone, Copy, Debug)]
 struct CopyRegion {
     target: Target,
     face: usize,
     level: usize,
-    offset: [i64; 2],
+    offset: [i64; 3],
     origin: [i64; 2],
     size: [i64; 2],
 }
@@ -51,13 +51,13 @@ impl Context {
         };
         let image = SharedImage::new(Image::new(inner[0], inner[1], texels));
         let Stored { base, depth_bits } = stored;
-        let new_level = Level { width: inner[0], height: inner[1], internal_format, base, depth_bits, image: Some(image) };
+        let new_level = Level { width: inner[0], height: inner[1], slices: 1, internal_format, base, depth_bits, image: Some(image) };
         *self.textures.bound_mut(target, false).slot_mut(face, level as usize) = Some(new_level);
         // The border is read and dropped, as the image's own border is (see image.rs).
         let skip = [border as i64, if dims == 2 { border as i64 } else { 0 }];
         let origin = [origin[0] as i64 + skip[0], origin[1] as i64 + skip[1]];
-        let size = inner.map(|n| n as i64);
-        self.copy_framebuffer_texels(CopyRegion { target, face, level: level as usize, offset: [0, 0], origin, size });
+        let size = [inner[0] as i64, inner[1] as i64];
+        self.copy_framebuffer_texels(CopyRegion { target, face, level: level as usize, offset: [0; 3], origin, size });
         self.generate_mipmaps_after(target, face, level as usize);
         self.invalidate(Derived::All);
     }
@@ -73,11 +73,13 @@ impl Context {
             Some(depth_bits) => Stored { base: crate::vertex::texturing::BaseFormat::Luminance, depth_bits },
             None => Stored { base: (internal_format > 4).then(|| base_format(internal_format as i32)).flatten().ok_or(GL_INVALID_ENUM)?, depth_bits: 0 },
         };
-        Ok((stored, inner_size(target, level, border, size)?))
+        let [width, height, _] = inner_size(target, level, border, [size[0], size[1], 1])?;
+        Ok((stored, [width, height]))
     }
 
-    /// glCopyTexSubImage1D (`dims` 1, `offset[1]` 0, `size[1]` 1) and glCopyTexSubImage2D.
-    pub fn copy_tex_sub_image(&mut self, dims: usize, target: GLenum, level: i32, offset: [i32; 2], origin: [i32; 2], size: [i32; 2]) {
+    /// glCopyTexSubImage1D (`dims` 1, `offset[1]` 0, `size[1]` 1), glCopyTexSubImage2D
+    /// (`offset[2]` 0) and glCopyTexSubImage3D (into the slice `offset[2]`).
+    pub fn copy_tex_sub_image(&mut self, dims: usize, target: GLenum, level: i32, offset: [i32; 3], origin: [i32; 2], size: [i32; 2]) {
         if self.refuse_inside_begin_end() {
             return;
         }
@@ -93,7 +95,7 @@ impl Context {
 
     /// The error glCopyTexSubImage raises, in Mesa's order: the level's range, its existence,
     /// the size's sign, then the rectangle inside the image.
-    fn check_copy_tex_sub_image(&self, target: Target, face: usize, level: i32, offset: [i32; 2], size: [i32; 2]) -> Result<(), GLenum> {
+    fn check_copy_tex_sub_image(&self, target: Target, face: usize, level: i32, offset: [i32; 3], size: [i32; 2]) -> Result<(), GLenum> {
         if !(0..target.max_levels() as i32).contains(&level) {
             return Err(GL_INVALID_VALUE);
         }
@@ -101,7 +103,7 @@ impl Context {
         if size.iter().any(|&n| n < 0) {
             return Err(GL_INVALID_VALUE);
         }
-        rectangle_inside(level, target.dims(), offset, size)
+        rectangle_inside(level, target.dims(), offset, [size[0], size[1], 1])
     }
 
     /// Copies the part of `region` whose source pixels are inside the framebuffer into the
@@ -118,9 +120,10 @@ impl Context {
             return;
         }
         let (stored, level_width) = (Stored::of(level), level.width);
+        let first_row = region.offset[2] * level.height as i64 + region.offset[1];
         let rows: Vec<(usize, Vec<[u8; 4]>)> = (y0..y1)
             .map(|sy| {
-                let texel_row = (region.offset[1] + sy - region.origin[1]) as usize;
+                let texel_row = (first_row + sy - region.origin[1]) as usize;
                 let span = (sy * fw + x0) as usize..(sy * fw + x1) as usize;
                 let line = if stored.depth_bits > 0 {
                     let depth = |z: &u32| self.pixel_transfer.depth(*z as f64 / DEPTH_MAX as f64);

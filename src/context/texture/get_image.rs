@@ -2,7 +2,7 @@
 //! glReadPixels takes, under the pack modes (pixel transfer does not apply), with Mesa's errors
 //! in Mesa's order.
 
-use super::{ImageTarget, Target, MAX_LEVELS};
+use super::{ImageTarget, Target};
 use crate::context::pixel_formats::{Component, DataType, ImageLayout, PixelFormat};
 use crate::context::Context;
 use crate::gl::enums::*;
@@ -10,12 +10,10 @@ use crate::gl::types::GLenum;
 use crate::vertex::texturing::BaseFormat;
 use std::ffi::c_void;
 
-/// The targets glGetTexImage takes (no proxy): `Some` those glint keeps images for, with the
-/// face, `None` the others (3D: valid, and without an image to return).
-fn get_target(target: GLenum) -> Result<Option<(Target, usize)>, GLenum> {
+/// The target and face glGetTexImage reads (no proxy).
+fn get_target(target: GLenum) -> Result<(Target, usize), GLenum> {
     match ImageTarget::from_gl(target) {
-        Some(t) if !t.proxy => Ok(Some((t.target, t.face))),
-        _ if target == GL_TEXTURE_3D => Ok(None),
+        Some(t) if !t.proxy => Ok((t.target, t.face)),
         _ => Err(GL_INVALID_ENUM),
     }
 }
@@ -83,8 +81,7 @@ impl Context {
             Ok(target) => target,
             Err(error) => return self.record_error(error),
         };
-        let levels = target.map_or(MAX_LEVELS, |(t, _)| t.max_levels());
-        if !(0..levels as i32).contains(&level) {
+        if !(0..target.0.max_levels() as i32).contains(&level) {
             return self.record_error(GL_INVALID_VALUE);
         }
         let pixel_format = match PixelFormat::new(format, ty) {
@@ -92,7 +89,7 @@ impl Context {
             Ok(f) => f,
             Err(error) => return self.record_error(error),
         };
-        let level = target.and_then(|(t, face)| self.textures.bound(t, false).face_level(face, level as usize));
+        let level = self.textures.bound(target.0, false).face_level(target.1, level as usize);
         // Depths are read from depth textures alone, colours from the others.
         if pixel_format.is_depth() != level.is_some_and(|l| l.is_depth()) {
             return self.record_error(GL_INVALID_OPERATION);
@@ -102,17 +99,25 @@ impl Context {
         let Some(image) = level.image.as_ref().filter(|_| !pixels.is_null()) else { return };
         let layout = ImageLayout::new(&self.pixel_store.pack, pixel_format, level.width as i32);
         let image = image.share();
-        for row in 0..level.height {
+        // A 3D level's slices go GL_PACK_IMAGE_HEIGHT rows apart, after GL_PACK_SKIP_IMAGES.
+        let pack = &self.pixel_store.pack;
+        let (image_rows, skipped) = match target.0 {
+            Target::Texture3D => (if pack.image_height > 0 { pack.image_height as usize } else { level.height }, pack.skip_images.max(0) as usize),
+            _ => (level.height, 0),
+        };
+        for row in 0..level.height * level.slices {
+            let (slice, slice_row) = (row / level.height.max(1), row % level.height.max(1));
+            let to_row = (skipped + slice) * image_rows + slice_row;
             for col in 0..level.width {
                 let texel = image.texel(col, row).unwrap_or([0; 4]);
                 if level.is_depth() {
                     let depth = u32::from_le_bytes(texel) as f64 / ((1u64 << level.depth_bits) - 1) as f64;
-                    layout.write(pixels as *mut u8, col, row, [depth, 0.0, 0.0, 0.0]);
+                    layout.write(pixels as *mut u8, col, to_row, [depth, 0.0, 0.0, 0.0]);
                     continue;
                 }
                 let rgba = returned_rgba(level.base, texel);
                 let values = as_mesa_packs(pixel_format, packed_components(pixel_format.components, rgba));
-                layout.write(pixels as *mut u8, col, row, values);
+                layout.write(pixels as *mut u8, col, to_row, values);
             }
         }
     }

@@ -1,4 +1,4 @@
-//! Texture images: glTexImage1D/2D and glTexSubImage1D/2D, with the errors Mesa raises in its
+//! Texture images: glTexImage1D/2D/3D and glTexSubImage1D/2D/3D, with the errors Mesa raises in its
 //! order, the internal formats of GL 1.x and their base formats, and the unpacking of client
 //! images through the pixel-store and pixel-transfer state that glDrawPixels uses.
 //!
@@ -25,7 +25,8 @@ pub struct TexImage {
     pub target: GLenum,
     pub level: i32,
     pub internal_format: i32,
-    pub size: [i32; 2],
+    /// Width, height and depth (1 below 3D).
+    pub size: [i32; 3],
     pub border: i32,
     pub format: GLenum,
     pub ty: GLenum,
@@ -40,8 +41,8 @@ pub struct TexSubImage {
     pub dims: usize,
     pub target: GLenum,
     pub level: i32,
-    pub offset: [i32; 2],
-    pub size: [i32; 2],
+    pub offset: [i32; 3],
+    pub size: [i32; 3],
     pub format: GLenum,
     pub ty: GLenum,
     pub image: Option<ClientImage>,
@@ -117,8 +118,8 @@ impl Context {
     /// # Safety
     /// `pixels` must hold the image as the unpack state lays it out (or be null).
     #[allow(clippy::too_many_arguments)]
-    pub unsafe fn read_tex_image(&self, dims: usize, target: GLenum, level: i32, internal_format: i32, size: [i32; 2], border: i32, format: GLenum, ty: GLenum, pixels: *const c_void) -> TexImage {
-        let image = self.read_client_texels(size, format, ty, pixels);
+    pub unsafe fn read_tex_image(&self, dims: usize, target: GLenum, level: i32, internal_format: i32, size: [i32; 3], border: i32, format: GLenum, ty: GLenum, pixels: *const c_void) -> TexImage {
+        let image = self.read_client_texels(dims, size, format, ty, pixels);
         TexImage { dims, target, level, internal_format, size, border, format, ty, image }
     }
 
@@ -127,18 +128,25 @@ impl Context {
     /// # Safety
     /// As [`Self::read_tex_image`].
     #[allow(clippy::too_many_arguments)]
-    pub unsafe fn read_tex_sub_image(&self, dims: usize, target: GLenum, level: i32, offset: [i32; 2], size: [i32; 2], format: GLenum, ty: GLenum, pixels: *const c_void) -> TexSubImage {
-        let image = self.read_client_texels(size, format, ty, pixels);
+    pub unsafe fn read_tex_sub_image(&self, dims: usize, target: GLenum, level: i32, offset: [i32; 3], size: [i32; 3], format: GLenum, ty: GLenum, pixels: *const c_void) -> TexSubImage {
+        let image = self.read_client_texels(dims, size, format, ty, pixels);
         TexSubImage { dims, target, level, offset, size, format, ty, image }
     }
 
-    unsafe fn read_client_texels(&self, size: [i32; 2], format: GLenum, ty: GLenum, pixels: *const c_void) -> Option<ClientImage> {
+    /// A call's client image of `dims` dimensions; a 3D image's slices one below the other.
+    /// Nothing is read for a size no level can take.
+    unsafe fn read_client_texels(&self, dims: usize, size: [i32; 3], format: GLenum, ty: GLenum, pixels: *const c_void) -> Option<ClientImage> {
         let format = PixelFormat::new(format, ty).ok()?;
         let readable = size.iter().all(|&n| (0..=MAX_TEXTURE_SIZE + 2).contains(&n));
         if !readable || format.is_stencil() {
             return None;
         }
-        ClientImage::copy(&self.pixel_store.unpack, format, size[0], size[1], pixels)
+        if dims < 3 {
+            return ClientImage::copy(&self.pixel_store.unpack, format, size[0], size[1], pixels);
+        }
+        // A border adds at most 2 texels a side to an image of at most MAX_IMAGE_BYTES.
+        let texels = size.iter().map(|&n| (n as usize).saturating_sub(2)).product::<usize>();
+        (texels <= MAX_IMAGE_BYTES / 4).then(|| ClientImage::copy_volume(&self.pixel_store.unpack, format, size, pixels)).flatten()
     }
 
     /// glTexImage1D/2D of an image read when the call was made.
@@ -176,25 +184,35 @@ impl Context {
         }
         let format = PixelFormat::new(args.format, args.ty)?;
         let stored = Stored::of_internal(args.internal_format, format)?;
+        // Depth textures are 1D, 2D and cube maps (GL 1.4).
+        if stored.depth_bits > 0 && target == Target::Texture3D {
+            return Err(GL_INVALID_OPERATION);
+        }
         let inner = inner_size(target, level, border, size)?;
-        let image = if image_target.proxy { None } else { Some(self.unpack_texels(inner, border as usize, stored, args.image.as_ref(), format)?) };
+        let borders = std::array::from_fn(|axis| if axis < target.dims() { border as usize } else { 0 });
+        let image = if image_target.proxy { None } else { Some(self.unpack_texels(inner, borders, stored, args.image.as_ref(), format)?) };
         let Stored { base, depth_bits } = stored;
-        Ok(Level { width: inner[0], height: inner[1], internal_format: args.internal_format as GLenum, base, depth_bits, image })
+        Ok(Level { width: inner[0], height: inner[1], slices: inner[2], internal_format: args.internal_format as GLenum, base, depth_bits, image })
     }
 
-    /// The `size` texels of a level from `client` (its border of `border` texels skipped),
-    /// converted and expanded; zeros without a client image. GL_OUT_OF_MEMORY when the texels
-    /// cannot be allocated.
-    fn unpack_texels(&self, size: [usize; 2], border: usize, stored: Stored, client: Option<&ClientImage>, format: PixelFormat) -> Result<SharedImage, GLenum> {
-        let mut texels = allocate_texels(size[0] * size[1])?;
+    /// The `size` texels of a level from `client` (the `border` texels of each axis
+    /// skipped; a 3D image's slices one below the other), converted and expanded; zeros without
+    /// a client image. GL_OUT_OF_MEMORY when the texels cannot be allocated.
+    fn unpack_texels(&self, size: [usize; 3], border: [usize; 3], stored: Stored, client: Option<&ClientImage>, format: PixelFormat) -> Result<SharedImage, GLenum> {
+        let [width, height, slices] = size;
+        let mut texels = allocate_texels(width * height * slices)?;
         if let Some(client) = client {
-            for row in 0..size[1] {
-                for col in 0..size[0] {
-                    texels[row * size[0] + col] = self.texel(stored, format.components, client.read(col + border, row + border));
+            let client_height = height + 2 * border[1];
+            for slice in 0..slices {
+                for row in 0..height {
+                    let from = (slice + border[2]) * client_height + row + border[1];
+                    for col in 0..width {
+                        texels[(slice * height + row) * width + col] = self.texel(stored, format.components, client.read(col + border[0], from));
+                    }
                 }
             }
         }
-        Ok(SharedImage::new(Image::new(size[0], size[1], texels)))
+        Ok(SharedImage::new(Image::new(width, height * slices, texels)))
     }
 
     /// A client pixel as a stored texel: pixel transfer's scale and bias, the base format's
@@ -219,18 +237,21 @@ impl Context {
         }
         let Ok(format) = PixelFormat::new(args.format, args.ty) else { return };
         let Some(client) = args.image else { return };
-        let [x0, y0] = args.offset.map(|o| o as usize);
-        let [width, height] = args.size.map(|n| n as usize);
+        let [x0, y0, z0] = args.offset.map(|o| o as usize);
+        let [width, height, slices] = args.size.map(|n| n as usize);
         let object = self.textures.bound(target, false);
         let Some(level) = object.face_level(face, args.level as usize) else { return };
         let stored = Stored::of(level);
-        let texels: Vec<[u8; 4]> = (0..height).flat_map(|row| (0..width).map(move |col| (col, row))).map(|(col, row)| self.texel(stored, format.components, client.read(col, row))).collect();
-        let level_width = level.width;
+        // The client's rows: a 3D image's slices one below the other.
+        let rows = height * slices;
+        let texels: Vec<[u8; 4]> = (0..rows).flat_map(|row| (0..width).map(move |col| (col, row))).map(|(col, row)| self.texel(stored, format.components, client.read(col, row))).collect();
+        let (level_width, level_height) = (level.width, level.height);
         let object = self.textures.bound_mut(target, false);
         let Some(image) = object.slot_mut(face, args.level as usize).as_mut().and_then(|l| l.image.as_mut()) else { return };
         let stored = image.edit().texels_mut();
         for (row, line) in texels.chunks(width.max(1)).enumerate() {
-            let start = (y0 + row) * level_width + x0;
+            let (slice, row) = (row / height.max(1), row % height.max(1));
+            let start = ((z0 + slice) * level_height + y0 + row) * level_width + x0;
             if let Some(to) = stored.get_mut(start..start + line.len()) {
                 to.copy_from_slice(line);
             }
@@ -257,19 +278,19 @@ impl Context {
     }
 }
 
-/// The inner size of a level `level` of `size` texels with `border` (its height 1 for a 1D
-/// target): GL_INVALID_VALUE for a size below the border or beyond the level's largest,
-/// GL_OUT_OF_MEMORY beyond what one image may take.
-/// A cube map's faces must be square.
-pub(super) fn inner_size(target: Target, level: i32, border: i32, size: [i32; 2]) -> Result<[usize; 2], GLenum> {
+/// The inner size of a level `level` of `size` texels with `border` (1 in the axes the
+/// target does not have): GL_INVALID_VALUE for a size below the border or beyond the level's
+/// largest, GL_OUT_OF_MEMORY beyond what one image may take. A cube map's faces must be
+/// square.
+pub(super) fn inner_size(target: Target, level: i32, border: i32, size: [i32; 3]) -> Result<[usize; 3], GLenum> {
     let max = target.max_size() >> level;
     let dims = target.dims();
     let legal = |n: i32| n >= 2 * border && n - 2 * border <= max;
-    if !legal(size[0]) || (dims == 2 && !legal(size[1])) || (target == Target::TextureCube && size[0] != size[1]) {
+    if size[..dims].iter().any(|&n| !legal(n)) || (target == Target::TextureCube && size[0] != size[1]) {
         return Err(GL_INVALID_VALUE);
     }
-    let inner = [size[0] - 2 * border, if dims == 2 { size[1] - 2 * border } else { 1 }].map(|n| n as usize);
-    let bytes = inner[0].checked_mul(inner[1]).and_then(|n| n.checked_mul(4)).ok_or(GL_OUT_OF_MEMORY)?;
+    let inner: [usize; 3] = std::array::from_fn(|axis| if axis < dims { (size[axis] - 2 * border) as usize } else { 1 });
+    let bytes = inner.iter().try_fold(4usize, |bytes, &n| bytes.checked_mul(n)).ok_or(GL_OUT_OF_MEMORY)?;
     if bytes > MAX_IMAGE_BYTES {
         return Err(GL_OUT_OF_MEMORY);
     }
@@ -284,10 +305,10 @@ pub(super) fn allocate_texels(count: usize) -> Result<Vec<[u8; 4]>, GLenum> {
     Ok(texels)
 }
 
-/// Whether the `size` rectangle at `offset` lies inside `level` (in its first `dims` axes):
+/// Whether the `size` box at `offset` lies inside `level` (in its first `dims` axes):
 /// GL_INVALID_VALUE when it does not.
-pub(super) fn rectangle_inside(level: &Level, dims: usize, offset: [i32; 2], size: [i32; 2]) -> Result<(), GLenum> {
-    let extent = [level.width, level.height];
+pub(super) fn rectangle_inside(level: &Level, dims: usize, offset: [i32; 3], size: [i32; 3]) -> Result<(), GLenum> {
+    let extent = [level.width, level.height, level.slices];
     for axis in 0..dims {
         let (offset, size) = (offset[axis] as i64, size[axis] as i64);
         if offset < 0 || offset + size > extent[axis] as i64 {

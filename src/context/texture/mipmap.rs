@@ -18,7 +18,7 @@ const BLIT_SAMPLER: SamplerState = SamplerState {
     min_filter: Filter::Linear,
     mip_filter: MipFilter::None,
     mag_filter: Filter::Linear,
-    wrap: [Wrap::ClampToEdge; 2],
+    wrap: [Wrap::ClampToEdge; 3],
     border: [0.0; 4],
     lod_bias: 0.0,
     min_lod: 0.0,
@@ -51,7 +51,10 @@ impl Context {
         if !p.generate_mipmap || level != p.base_level as usize {
             return;
         }
-        // Depth textures keep their levels (Mesa generates them too: not done yet).
+        // Depth and 3D textures keep their levels (Mesa generates them too: not done yet).
+        if target == Target::Texture3D {
+            return;
+        }
         let Some(base) = object.face_level(face, level).filter(|l| !l.is_depth()).cloned() else { return };
         let Some(mut source) = base.image.as_ref().map(|i| i.share()) else { return };
         let one_dimensional = target.dims() == 1;

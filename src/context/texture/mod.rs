@@ -2,7 +2,7 @@
 //! its bindings, environment and coordinate generation; glActiveTexture selects the one the
 //! calls act on), and what the fragment stages are given of them (each unit's texture of its
 //! enabled target, when it is complete). GL 1.1 texture objects with GL 1.2-1.4's parameters,
-//! for the 1D, 2D and cube-map targets; the calls are in `objects.rs`, `image.rs` (with depth
+//! for the 1D, 2D, 3D and cube-map targets; the calls are in `objects.rs`, `image.rs` (with depth
 //! textures), `copy.rs`, `get_image.rs`, `mipmap.rs` (GL_GENERATE_MIPMAP), `params.rs`, `env.rs`
 //! and `texgen.rs`, the derivation of the fragment stages in `stage.rs`. A unit's enables are
 //! capabilities (`caps.rs`), its texture matrix stack is with the others (`matrix.rs`), its
@@ -53,16 +53,21 @@ pub enum Target {
     Texture2D,
     /// GL_TEXTURE_CUBE_MAP (GL 1.3): six square faces, each a 2D image chain.
     TextureCube,
+    /// GL_TEXTURE_3D (GL 1.2): each level a stack of slices.
+    Texture3D,
 }
 
 /// How many targets there are (the length of a unit's bindings).
-pub const TARGETS: usize = 3;
+pub const TARGETS: usize = 4;
 
 /// GL_MAX_CUBE_MAP_TEXTURE_SIZE, as softpipe reports it (4096 = 2^12).
 pub const MAX_CUBE_MAP_SIZE: i32 = 4096;
 
+/// GL_MAX_3D_TEXTURE_SIZE, as softpipe reports it (2048 = 2^11).
+pub const MAX_3D_SIZE: i32 = 2048;
+
 impl Target {
-    const ALL: [Target; TARGETS] = [Target::Texture1D, Target::Texture2D, Target::TextureCube];
+    const ALL: [Target; TARGETS] = [Target::Texture1D, Target::Texture2D, Target::TextureCube, Target::Texture3D];
 
     /// The target a GL enum names for binding, parameters and enables, and whether it is its
     /// proxy (a cube face is none of these: see [`ImageTarget`]).
@@ -71,9 +76,11 @@ impl Target {
             GL_TEXTURE_1D => (Target::Texture1D, false),
             GL_TEXTURE_2D => (Target::Texture2D, false),
             GL_TEXTURE_CUBE_MAP => (Target::TextureCube, false),
+            GL_TEXTURE_3D => (Target::Texture3D, false),
             GL_PROXY_TEXTURE_1D => (Target::Texture1D, true),
             GL_PROXY_TEXTURE_2D => (Target::Texture2D, true),
             GL_PROXY_TEXTURE_CUBE_MAP => (Target::TextureCube, true),
+            GL_PROXY_TEXTURE_3D => (Target::Texture3D, true),
             _ => return None,
         })
     }
@@ -83,6 +90,7 @@ impl Target {
             Target::Texture1D => GL_TEXTURE_1D,
             Target::Texture2D => GL_TEXTURE_2D,
             Target::TextureCube => GL_TEXTURE_CUBE_MAP,
+            Target::Texture3D => GL_TEXTURE_3D,
         }
     }
 
@@ -94,6 +102,7 @@ impl Target {
         match self {
             Target::Texture1D => 1,
             Target::Texture2D | Target::TextureCube => 2,
+            Target::Texture3D => 3,
         }
     }
 
@@ -101,6 +110,7 @@ impl Target {
     fn max_size(self) -> i32 {
         match self {
             Target::TextureCube => MAX_CUBE_MAP_SIZE,
+            Target::Texture3D => MAX_3D_SIZE,
             _ => MAX_TEXTURE_SIZE,
         }
     }
@@ -154,13 +164,17 @@ impl ImageTarget {
 pub struct Level {
     pub width: usize,
     pub height: usize,
+    /// GL_TEXTURE_DEPTH: a 3D level's slices, each `width` x `height` (1 for the other
+    /// targets).
+    pub slices: usize,
     /// The internal format as the program named it (what GL_TEXTURE_INTERNAL_FORMAT answers).
     pub internal_format: GLenum,
     pub base: BaseFormat,
     /// The bits of a depth texture's depths (GL 1.4), 0 for colours.
     pub depth_bits: u32,
     /// The texels, RGBA 8 bits each, expanded by the base format (a depth texture's depth as
-    /// a little-endian integer of `depth_bits` in each texel's four bytes); none for a proxy.
+    /// a little-endian integer of `depth_bits` in each texel's four bytes), a 3D level's
+    /// slices one below the other; none for a proxy.
     pub image: Option<SharedImage>,
 }
 
@@ -345,9 +359,11 @@ impl TextureState {
             GL_TEXTURE_BINDING_1D => Values::ints(&[self.unit().bound[Target::Texture1D.index()] as i32]),
             GL_TEXTURE_BINDING_2D => Values::ints(&[self.unit().bound[Target::Texture2D.index()] as i32]),
             GL_TEXTURE_BINDING_CUBE_MAP => Values::ints(&[self.unit().bound[Target::TextureCube.index()] as i32]),
+            GL_TEXTURE_BINDING_3D => Values::ints(&[self.unit().bound[Target::Texture3D.index()] as i32]),
             GL_ACTIVE_TEXTURE => Values::ints(&[(GL_TEXTURE0 as usize + self.active) as i32]),
             GL_MAX_TEXTURE_UNITS => Values::ints(&[MAX_TEXTURE_UNITS as i32]),
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => Values::ints(&[MAX_CUBE_MAP_SIZE]),
+            GL_MAX_3D_TEXTURE_SIZE => Values::ints(&[MAX_3D_SIZE]),
             GL_MAX_TEXTURE_SIZE => Values::ints(&[MAX_TEXTURE_SIZE]),
             GL_MAX_TEXTURE_LOD_BIAS => Values::floats(&[MAX_LOD_BIAS]),
             GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT => Values::floats(&[MAX_ANISOTROPY]),

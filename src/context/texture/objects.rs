@@ -56,12 +56,8 @@ impl Context {
         self.invalidate(Derived::All);
     }
 
-    /// An unknown texture target: GL_INVALID_ENUM, and a note when it is one glint does not
-    /// keep yet (3D).
-    pub(super) fn record_unsupported_target(&mut self, target: GLenum) {
-        if matches!(target, GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D) {
-            crate::gl::report_once(&format!("texture target 0x{target:04X} is not implemented yet"));
-        }
+    /// A texture target the call does not take: GL_INVALID_ENUM.
+    pub(super) fn record_unsupported_target(&mut self, _target: GLenum) {
         self.record_error(GL_INVALID_ENUM)
     }
 

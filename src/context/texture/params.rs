@@ -132,7 +132,7 @@ impl Context {
         let value = match pname {
             GL_TEXTURE_WIDTH => Values::ints(&[width]),
             GL_TEXTURE_HEIGHT => Values::ints(&[height]),
-            GL_TEXTURE_DEPTH => Values::ints(&[image.map_or(0, |_| 1)]),
+            GL_TEXTURE_DEPTH => Values::ints(&[image.map_or(0, |l| l.slices as i32)]),
             GL_TEXTURE_BORDER => Values::ints(&[0]),
             GL_TEXTURE_INTERNAL_FORMAT => Values::ints(&[internal]),
             GL_TEXTURE_RED_SIZE => bits(|b| matches!(b, BaseFormat::Red | BaseFormat::Rgb | BaseFormat::Rgba)),

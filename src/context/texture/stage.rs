@@ -15,16 +15,14 @@ use std::sync::Arc;
 
 impl Context {
     /// The target unit `unit` textures from: the highest enabled one (cube maps, then 3D,
-    /// then 2D, then 1D), `None` when none is enabled or glint does not keep its images (3D).
+    /// then 2D, then 1D), `None` when none is enabled.
     fn enabled_texture_target(&self, unit: usize) -> Option<Target> {
         let on = |cap| self.caps.unit_is_on(unit, cap);
         if on(GL_TEXTURE_CUBE_MAP) {
-            return Some(Target::TextureCube);
-        }
-        if on(GL_TEXTURE_3D) {
-            return None;
-        }
-        if on(GL_TEXTURE_2D) {
+            Some(Target::TextureCube)
+        } else if on(GL_TEXTURE_3D) {
+            Some(Target::Texture3D)
+        } else if on(GL_TEXTURE_2D) {
             Some(Target::Texture2D)
         } else if on(GL_TEXTURE_1D) {
             Some(Target::Texture1D)
@@ -67,6 +65,7 @@ impl Context {
         let sampler = sampler_state(object, if depth.is_some() { BaseFormat::Rgba } else { base }, env.lod_bias);
         let texture = match target {
             Target::TextureCube => Texture::new_cube(images, sampler)?,
+            Target::Texture3D => Texture::new_volume(images.pop()?, faces[0].iter().map(|l| l.slices).collect(), sampler)?,
             _ => Texture::new(images.pop()?, target == Target::Texture1D, sampler)?,
         };
         let texture = match depth {
@@ -99,7 +98,7 @@ fn sampler_state(object: &TextureObject, base: BaseFormat, unit_bias: f32) -> Sa
         min_filter,
         mip_filter,
         mag_filter: if p.mag_filter == GL_NEAREST { Filter::Nearest } else { Filter::Linear },
-        wrap: [wrap(p.wrap[0]), wrap(p.wrap[1])],
+        wrap: p.wrap.map(wrap),
         border: base.expand(p.border_color.map(|c| c.clamp(0.0, 1.0))),
         lod_bias: bias,
         min_lod,
@@ -149,18 +148,18 @@ fn complete_levels(object: &TextureObject, face: usize) -> Option<Vec<&Level>> {
         return None;
     }
     let base_index = p.base_level as usize;
-    let base = object.face_level(face, base_index).filter(|l| l.width > 0 && l.height > 0)?;
+    let base = object.face_level(face, base_index).filter(|l| l.width > 0 && l.height > 0 && l.slices > 0)?;
     if min_filter(p.min_filter).1 == MipFilter::None {
         return Some(vec![base]);
     }
-    let largest = base.width.max(base.height);
+    let largest = base.width.max(base.height).max(base.slices);
     let last = (base_index + largest.ilog2() as usize).min(p.max_level as usize);
     let mut levels = vec![base];
     for index in base_index + 1..=last {
         let shift = index - base_index;
         let level = object.face_level(face, index)?;
-        let expected = ((base.width >> shift).max(1), (base.height >> shift).max(1));
-        if (level.width, level.height) != expected || level.internal_format != base.internal_format {
+        let expected = [base.width, base.height, base.slices].map(|n| (n >> shift).max(1));
+        if [level.width, level.height, level.slices] != expected || level.internal_format != base.internal_format {
             return None;
         }
         levels.push(level);
@@ -260,7 +259,7 @@ mod tests {
         c.active_texture(GL_TEXTURE0 + unit as GLenum);
         let texel = [200u8, 100, 50, 255];
         // SAFETY: the image is one RGBA texel.
-        let image = unsafe { c.read_tex_image(2, GL_TEXTURE_2D, 0, GL_RGBA as i32, [1, 1], 0, GL_RGBA, GL_UNSIGNED_BYTE, texel.as_ptr().cast()) };
+        let image = unsafe { c.read_tex_image(2, GL_TEXTURE_2D, 0, GL_RGBA as i32, [1, 1, 1], 0, GL_RGBA, GL_UNSIGNED_BYTE, texel.as_ptr().cast()) };
         c.tex_image(image);
         c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[GL_NEAREST as f32]);
         c.set_capability(GL_TEXTURE_2D, true);
