@@ -134,3 +134,48 @@ fn bad_script_lines_are_refused_before_the_program_starts() {
     assert!(String::from_utf8_lossy(&direct.stderr).contains("line 2: unknown event"));
     assert!(!out.exists());
 }
+
+/// Runs `program` headless with its address space limited to `limit` bytes (when given), as a
+/// machine with that much memory would.
+fn run_within(program: &Path, args: &[&str], out: &Path, limit: Option<u64>) -> std::process::Output {
+    use std::os::unix::process::CommandExt;
+    let mut command = Command::new(program);
+    command.args(args).env("GLINT_HEADLESS", "1").env("GLINT_OUT", out);
+    if let Some(bytes) = limit {
+        let rlimit = libc::rlimit { rlim_cur: bytes, rlim_max: bytes };
+        // SAFETY: setrlimit is async-signal-safe, and the limit is the child's alone.
+        unsafe { command.pre_exec(move || if libc::setrlimit(libc::RLIMIT_AS, &rlimit) == 0 { Ok(()) } else { Err(std::io::Error::last_os_error()) }) };
+    }
+    output(&mut command)
+}
+
+#[test]
+fn a_window_glint_cannot_give_ends_the_program_with_one_line_and_status_1() {
+    let dir = scratch("glut-frames-size");
+    let program = build(&dir);
+    let out = dir.join("size.png");
+    let larger = run_within(&program, &["size", "100000", "100000"], &out, None);
+    let stderr = String::from_utf8_lossy(&larger.stderr);
+    assert_eq!(larger.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("glutInitWindowSize(100000, 100000): glint's GLUT opens windows of at most 16384 x 16384 pixels"), "{stderr}");
+    // The largest window, on a machine of 1.5 GiB: its 2.25 GiB of pixels cannot be had.
+    let no_memory = run_within(&program, &["size", "16384", "16384"], &out, Some(3 << 29));
+    let stderr = String::from_utf8_lossy(&no_memory.stderr);
+    assert_eq!(no_memory.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("cannot create a glint context: a 16384 x 16384 framebuffer: cannot allocate 2304 MiB"), "{stderr}");
+    assert!(!out.exists(), "nothing was drawn");
+}
+
+#[test]
+fn a_reshape_glint_has_no_memory_for_leaves_the_window_as_it_was() {
+    let dir = scratch("glut-frames-grow");
+    let program = build(&dir);
+    let out = dir.join("grow.png");
+    let run = run_within(&program, &["grow", "16384", "16384"], &out, Some(3 << 29));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "{stderr}");
+    assert!(stderr.contains("cannot resize window 1: a 16384 x 16384 framebuffer: cannot allocate 2304 MiB"), "{stderr}");
+    let frame = load(&out);
+    assert_eq!((frame.width(), frame.height()), (64, 48));
+    assert_eq!(pixels_of(&frame, [0, 0, 255, 255]).len(), 64 * 48);
+}

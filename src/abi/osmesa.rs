@@ -484,7 +484,11 @@ impl OsmesaContext {
     /// Makes the GL context current on this thread, bound to `client`.
     fn bind(&self, client: ClientBuffer) -> Result<(), String> {
         let mut gl = self.gl.lock().unwrap_or_else(|p| p.into_inner());
-        let handle = gl.get_or_insert_with(|| ContextHandle::new(Context::new(client.width, client.height)));
+        let no_memory = |e| format!("a {} x {} framebuffer: {e}", client.width, client.height);
+        let handle = match gl.take() {
+            Some(handle) => gl.insert(handle),
+            None => gl.insert(ContextHandle::new(Context::try_new(client.width, client.height).map_err(no_memory)?)),
+        };
         dispatch::bind(Some(handle)).map_err(|e| e.to_string())?;
         let binding = self.binding.clone();
         let bound = dispatch::with_current_surface(|context, surface| {
@@ -493,14 +497,15 @@ impl OsmesaContext {
             if state.buffer.is_some_and(|b| pixels(&b) != pixels(&client)) {
                 // A new size or pixel format is a new colour buffer, black, as Mesa's new one
                 // is. (The first binding finds the context made at its size.)
-                context.resize(client.width, client.height);
+                context.resize(client.width, client.height).map_err(no_memory)?;
             }
             state.buffer = Some(client);
             if surface.is_none() {
                 *surface = Some(Box::new(ClientSurface(binding.clone())));
             }
+            Ok(())
         });
-        bound.ok_or_else(|| "the context is busy".to_string())
+        bound.unwrap_or_else(|| Err("the context is busy".to_string()))
     }
 }
 

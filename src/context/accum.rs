@@ -54,17 +54,25 @@ impl Context {
         self.accum.clear_value = rgba.map(|c| if c.is_nan() { 0.0 } else { c.clamp(-1.0, 1.0) });
     }
 
-    /// The pixels an accumulation operation covers, with the buffer sized to the framebuffer.
-    fn accum_region(&mut self) -> PixelRect {
+    /// The pixels an accumulation operation covers, with the buffer sized to the framebuffer;
+    /// `None`, with GL_OUT_OF_MEMORY recorded, when the memory for the buffer cannot be had.
+    fn accum_region(&mut self) -> Option<PixelRect> {
         let (w, h) = (self.framebuffer.width(), self.framebuffer.height());
         if self.accum.data.len() != w * h {
-            self.accum.data = vec![[0; 4]; w * h];
+            self.accum.data = Vec::new();
+            match crate::raster::try_filled(w * h, [0; 4]) {
+                Ok(data) => self.accum.data = data,
+                Err(_) => {
+                    self.record_error(GL_OUT_OF_MEMORY);
+                    return None;
+                }
+            }
         }
         let full = PixelRect { x0: 0, y0: 0, x1: w as i32, y1: h as i32 };
-        match self.scissor_rect() {
+        Some(match self.scissor_rect() {
             None => full,
             Some(s) => PixelRect { x0: s.x0.max(0), y0: s.y0.max(0), x1: s.x1.min(full.x1), y1: s.y1.min(full.y1) },
-        }
+        })
     }
 
     /// Calls `f` with the index of every pixel in `r`.
@@ -79,7 +87,7 @@ impl Context {
 
     /// The accumulation part of glClear (called by glClear with GL_ACCUM_BUFFER_BIT).
     pub fn clear_accum_buffer(&mut self) {
-        let r = self.accum_region();
+        let Some(r) = self.accum_region() else { return };
         let value = self.accum.clear_value.map(clear_value_to_short);
         let mut data = std::mem::take(&mut self.accum.data);
         self.for_each_pixel(r, |i| data[i] = value);
@@ -99,7 +107,7 @@ impl Context {
         }
         // Queued primitives are drawn before the colour buffer is read or written.
         self.framebuffer.finish();
-        let r = self.accum_region();
+        let Some(r) = self.accum_region() else { return };
         let mut data = std::mem::take(&mut self.accum.data);
         match op {
             GL_ADD if value != 0.0 => {

@@ -30,7 +30,7 @@ pub mod user_clip;
 
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
-use crate::raster::{Framebuffer, PixelRect};
+use crate::raster::{Framebuffer, OutOfMemory, PixelRect};
 use crate::vertex::assemble::{Mode, Part};
 use crate::vertex::draw::PrimitiveStages;
 use crate::vertex::{ClipVertices, MoreAttribs, ObjectVertex};
@@ -222,9 +222,16 @@ pub struct Context {
 }
 
 impl Context {
-    /// A context with GL's initial state and a `width` x `height` framebuffer.
+    /// A context with GL's initial state and a `width` x `height` framebuffer, of a size known
+    /// to be small (tests, glint's own scenes).
     pub fn new(width: usize, height: usize) -> Self {
-        Context {
+        Self::try_new(width, height).expect("a small framebuffer")
+    }
+
+    /// A context with GL's initial state and the `width` x `height` framebuffer a program asked
+    /// for, or [`OutOfMemory`] when the machine cannot give its pixels.
+    pub fn try_new(width: usize, height: usize) -> Result<Self, OutOfMemory> {
+        Ok(Context {
             error: GL_NO_ERROR,
             matrices: Matrices::default(),
             state: RenderState::new(width as i32, height as i32),
@@ -251,7 +258,7 @@ impl Context {
             carry_more: false,
             clip_vertices: ClipVertices::default(),
             plans: plans::Plans::default(),
-            framebuffer: Framebuffer::new(width, height),
+            framebuffer: Framebuffer::try_new(width, height)?,
             stages: PrimitiveStages::default(),
             render_modes: select::RenderModes::default(),
             accum: accum::AccumBuffer::default(),
@@ -259,7 +266,7 @@ impl Context {
             textures: texture::TextureState::default(),
             queries: queries::Queries::default(),
             points: points::PointParams::default(),
-        }
+        })
     }
 
     /// Records `error` unless an earlier one is still unread (GL keeps the first).
@@ -293,10 +300,10 @@ impl Context {
         false
     }
 
-    /// Gives the framebuffer a new size (a resized window). The viewport is the caller's business,
-    /// as in GL.
-    pub fn resize(&mut self, width: usize, height: usize) {
-        self.framebuffer.resize(width, height);
+    /// Gives the framebuffer a new size (a resized window), or keeps it as it was when the
+    /// memory cannot be had. The viewport is the caller's business, as in GL.
+    pub fn resize(&mut self, width: usize, height: usize) -> Result<(), OutOfMemory> {
+        self.framebuffer.try_resize(width, height)
     }
 
     /// The scissor box as a pixel rectangle, when the scissor test is on.

@@ -98,14 +98,13 @@ impl Context {
     /// Presents the frame as a window system does (glutSwapBuffers): a copy of the colour
     /// buffer is queued behind what is queued already, not read back now. False, nothing
     /// queued, where glReadPixels would not give the stored bytes (inside glBegin/glEnd, or
-    /// with pixel transfer set): the caller reads the frame back then, as the reference GL's
-    /// frames are read.
+    /// with pixel transfer set) or when there is no memory for the copy: the caller reads the
+    /// frame back then, as the reference GL's frames are read.
     pub fn present(&mut self) -> bool {
         if self.in_begin_end() || self.pixel_transfer != super::draw_pixels::PixelTransfer::default() {
             return false;
         }
-        self.framebuffer.present();
-        true
+        self.framebuffer.present()
     }
 
     /// The colour buffer's width and height.

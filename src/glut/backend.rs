@@ -64,7 +64,9 @@ pub struct GlintBackend;
 
 impl Backend for GlintBackend {
     fn create_context(&mut self, width: u32, height: u32) -> Result<Box<dyn WindowContext>, String> {
-        let handle = ContextHandle::new(crate::context::Context::new(width as usize, height as usize));
+        let context = crate::context::Context::try_new(width as usize, height as usize);
+        let context = context.map_err(|e| format!("a {width} x {height} framebuffer: {e}"))?;
+        let handle = ContextHandle::new(context);
         let mut window = GlintWindow { handle, flushes: Arc::new(AtomicU32::new(0)) };
         window.make_current()?;
         Ok(Box::new(window))
@@ -110,8 +112,9 @@ impl WindowContext for GlintWindow {
 
     fn resize(&mut self, width: u32, height: u32) -> Result<(), String> {
         self.make_current()?;
-        dispatch::with_context(|c| c.resize(width as usize, height as usize));
-        Ok(())
+        // None when it was resized (with_context's default, for no context current).
+        let failed = dispatch::with_context(|c| c.resize(width as usize, height as usize).err());
+        failed.map_or(Ok(()), |e| Err(format!("a {width} x {height} framebuffer: {e}")))
     }
 
     fn present(&mut self, width: usize, height: usize) -> bool {

@@ -91,7 +91,9 @@ pub fn read_frame(width: usize, height: usize, reuse: Option<Frame>) -> Result<F
     let row = width * 4;
     let mut rgba = reuse.map(|frame| frame.0.into_bytes()).unwrap_or_default();
     // glReadPixels writes every byte (the pack alignment of 4 divides any RGBA8 row).
-    rgba.resize(row * height, 0);
+    let bytes = row * height;
+    rgba.try_reserve_exact(bytes.saturating_sub(rgba.len())).map_err(|_| format!("a {width} x {height} frame: {}", crate::raster::OutOfMemory { bytes }))?;
+    rgba.resize(bytes, 0);
     let pack = [GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST];
     let mut saved = [0i32; 6];
     // SAFETY: valid pointers to buffers of the sizes GL writes.

@@ -361,9 +361,8 @@ fn reshape(top: c_int, width: c_int, height: c_int) {
     let changed = {
         let mut g = glut();
         let Some(w) = g.window(top) else { return };
-        let changed = w.size != size;
+        let changed = w.size != size && super::window::resize_surface(w, size);
         if changed {
-            super::window::resize_surface(w, size);
             w.needs_redisplay = true;
         }
         changed.then_some((w.callbacks, g.current_window))

@@ -69,7 +69,9 @@ fn create(title: String, parent: Option<i32>, position: (i32, i32), size: (i32, 
         Err(e) if g.windows.is_empty() => {
             eprintln!("glint: cannot create a {name} context: {e}");
             drop(g);
-            super::mainloop::finish_and_exit(2);
+            // Status 1, as for a window larger than glint opens: freeglut too ends a program
+            // whose window it cannot create with status 1.
+            super::mainloop::finish_and_exit(1);
         }
         Err(e) => {
             crate::gl::report_once(&format!("cannot create a {name} context for window {id}: {e}"));
@@ -150,11 +152,12 @@ pub fn reshape_window(width: i32, height: i32) {
     refuse_oversized("glutReshapeWindow", width, height);
     let mut g = glut();
     let Some(w) = g.current() else { return };
-    w.size = (width.max(1), height.max(1));
+    let (id, size) = (w.id, (width.max(1), height.max(1)));
+    if !resize_surface(w, size) {
+        return;
+    }
     w.reshape_pending = true;
     w.needs_redisplay = true;
-    let (id, size) = (w.id, w.size);
-    resize_surface(w, size);
     // On a screen the window system is asked too; its reshape, of the same size, changes nothing.
     super::display::request_size(id, size);
 }
@@ -177,13 +180,17 @@ pub fn refuse_oversized(call: &str, width: i32, height: i32) {
 
 /// Gives `window` a framebuffer of `size` (its contents undefined until drawn), leaving its
 /// context current.
-pub fn resize_surface(window: &mut Window, size: (i32, i32)) {
-    window.size = size;
+/// False, with a line on stderr, when the machine has no memory for the new size: the window
+/// stays as it was.
+pub fn resize_surface(window: &mut Window, size: (i32, i32)) -> bool {
     if let Some(context) = window.context.as_mut() {
         if let Err(e) = context.resize(size.0.max(1) as u32, size.1.max(1) as u32) {
             eprintln!("glint: cannot resize window {}: {e}", window.id);
+            return false;
         }
     }
+    window.size = size;
+    true
 }
 
 /// The window system closed top-level window `id` (its close button): the window goes, with

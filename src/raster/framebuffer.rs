@@ -7,6 +7,7 @@ use std::mem::take;
 use std::ops::Range;
 use std::sync::Arc;
 
+use super::memory::{try_filled, OutOfMemory};
 use super::{channel_to_u8, clear_depth_to_u24, PixelRect, RasterVertex, Shading};
 
 /// Row 0 is the bottom row, as in GL window coordinates.
@@ -29,9 +30,18 @@ pub struct Framebuffer {
 }
 
 impl Framebuffer {
+    /// A framebuffer of a size known to be small (tests, glint's own scenes).
     pub fn new(width: usize, height: usize) -> Self {
-        let n = width * height;
-        Framebuffer { width, height, color: vec![[0; 4]; n], depth: vec![0xFF_FFFF; n], stencil: vec![0; n], queue: Deferred::new(height), presented: None, drawn: false }
+        Self::try_new(width, height).expect("a small framebuffer")
+    }
+
+    /// A framebuffer of the size a program asked for, or [`OutOfMemory`] (for its colour, depth
+    /// and stencil together) when the machine cannot give it.
+    pub fn try_new(width: usize, height: usize) -> Result<Self, OutOfMemory> {
+        let n = width.checked_mul(height).ok_or(OutOfMemory { bytes: usize::MAX })?;
+        let whole = |_| OutOfMemory { bytes: n.saturating_mul(9) };
+        let (color, depth, stencil) = (try_filled(n, [0; 4]).map_err(whole)?, try_filled(n, 0xFF_FFFF).map_err(whole)?, try_filled(n, 0).map_err(whole)?);
+        Ok(Framebuffer { width, height, color, depth, stencil, queue: Deferred::new(height), presented: None, drawn: false })
     }
 
     /// Draws everything queued and frees the registered states. The last queue too goes to the
@@ -119,12 +129,22 @@ impl Framebuffer {
     /// Presents the frame: queues a copy of the colour buffer, as it is once everything queued
     /// so far is drawn, into the presented frame, and hands the queue to the background drawer.
     /// It waits only for the frame presented before this one (see [`Deferred::end_frame`]);
-    /// with one thread the frame is drawn now.
-    pub fn present(&mut self) {
+    /// with one thread the frame is drawn now. False, with everything queued drawn, when the
+    /// memory for the copy cannot be had: the caller reads the colour buffer itself then.
+    pub fn present(&mut self) -> bool {
         let (width, height) = (self.width, self.height);
         // A frame kept from before a resize is replaced by one of the new size.
-        self.presented = self.presented.take().filter(|frame| frame.size() == (width, height));
-        let frame = self.presented.get_or_insert_with(|| Arc::new(PresentedFrame::new(width, height))).clone();
+        let frame = match self.presented.take().filter(|frame| frame.size() == (width, height)) {
+            Some(frame) => frame,
+            None => match PresentedFrame::try_new(width, height) {
+                Ok(frame) => Arc::new(frame),
+                Err(_) => {
+                    self.finish();
+                    return false;
+                }
+            },
+        };
+        self.presented = Some(frame.clone());
         self.make_room();
         self.queue.present(frame);
         if self.start_background_draw() {
@@ -133,6 +153,7 @@ impl Framebuffer {
             self.collect_background_draw();
             self.draw_queue(false);
         }
+        true
     }
 
     /// The frame last presented: its width, height and pixels (rows bottom first), once
@@ -193,14 +214,21 @@ impl Framebuffer {
     }
 
     /// Changes the size; the contents become undefined (here: cleared), as with a resized window.
-    pub fn resize(&mut self, width: usize, height: usize) {
+    /// When the memory for the new size cannot be had, the framebuffer stays as it was.
+    pub fn try_resize(&mut self, width: usize, height: usize) -> Result<(), OutOfMemory> {
         let threads = self.queue.threads();
         // The frame presented last stays what it was (drawn to the end first).
         self.finish();
         let presented = self.presented.take();
-        *self = Framebuffer::new(width, height);
+        // The old buffers go first, so that a window grows within the memory of old and new.
+        let old_size = (self.width, self.height);
+        *self = Framebuffer::new(0, 0);
+        let result = Framebuffer::try_new(width, height);
+        let failed = result.as_ref().err().copied();
+        *self = result.or_else(|_| Framebuffer::try_new(old_size.0, old_size.1))?;
         self.set_threads(threads);
         self.presented = presented;
+        failed.map_or(Ok(()), Err)
     }
 
     /// The rectangle a clear touches: the whole buffer, cut by the scissor box when it is on.

@@ -13,6 +13,7 @@ mod fragment_loop;
 mod fragments;
 mod framebuffer;
 mod line;
+mod memory;
 mod pixels;
 mod line_stipple;
 mod planes;
@@ -35,6 +36,7 @@ pub use deferred::{BandJob, MeshTriangle, RasterState, ShaderProgram, StateId, B
 pub use fragment_ops::{BlendEquation, BlendFactor, BlendState, FogMode, FogState, LogicOp, StencilOp, StencilState, StipplePattern};
 pub use fragments::Fragments;
 pub use framebuffer::Framebuffer;
+pub use memory::{try_filled, OutOfMemory};
 pub use presented::PresentedFrame;
 pub use resources::{Image, SharedImage};
 pub use texture::{CubeQuadCoords, DepthMode, DepthSampling, Filter, MipFilter, QuadCoords, SamplerState, Texture, Wrap, CUBE_FACES};

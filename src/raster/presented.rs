@@ -21,10 +21,10 @@ unsafe impl Send for PresentedFrame {}
 unsafe impl Sync for PresentedFrame {}
 
 impl PresentedFrame {
-    pub fn new(width: usize, height: usize) -> Self {
-        let mut color = vec![[0; 4]; width * height];
+    pub fn try_new(width: usize, height: usize) -> Result<Self, super::OutOfMemory> {
+        let mut color = super::try_filled(width.saturating_mul(height), [0; 4])?;
         let pixels = color.as_mut_ptr();
-        PresentedFrame { color, pixels, width, height }
+        Ok(PresentedFrame { color, pixels, width, height })
     }
 
     pub fn size(&self) -> (usize, usize) {

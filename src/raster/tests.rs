@@ -670,7 +670,7 @@ fn a_presented_frame_is_the_colour_buffer_where_it_was_presented() {
         fb.present();
         assert!(fb.presented() == Some((w, h, &after_both.color[..])), "second presented frame, {threads} threads");
         // A resized window keeps showing the frame presented last until it presents another.
-        fb.resize(20, 30);
+        fb.try_resize(20, 30).unwrap();
         assert!(fb.presented() == Some((w, h, &after_both.color[..])), "after a resize, {threads} threads");
         fb.present();
         assert!(fb.presented().is_some_and(|(pw, ph, _)| (pw, ph) == (20, 30)), "presented at the new size");

@@ -7,7 +7,9 @@
  *   never   double buffered, draws red but never swaps.
  *   two     two top-level windows, red 40x30 and blue 20x10.
  *   single  single buffered: clears red, glFlush, then draws a blue square it never flushes.
- *   unflushed  single buffered: clears red and never flushes. */
+ *   unflushed  single buffered: clears red and never flushes.
+ *   size W H   a blue window of W x H.
+ *   grow W H   a blue window of 64x48 reshaped to W x H before the main loop. */
 #include <GL/glut.h>
 #include <stdlib.h>
 #include <string.h>
@@ -103,6 +105,16 @@ int main(int argc, char **argv)
     glutInit(&argc, argv);
     mode = argc > 1 ? argv[1] : "marker";
     glutInitDisplayMode(strncmp(mode, "single", 6) && strcmp(mode, "unflushed") ? GLUT_DOUBLE | GLUT_RGBA : GLUT_SINGLE | GLUT_RGBA);
+    if ((!strcmp(mode, "size") || !strcmp(mode, "grow")) && argc > 3) {
+        int grow = !strcmp(mode, "grow");
+        glutInitWindowSize(grow ? 64 : atoi(argv[2]), grow ? 48 : atoi(argv[3]));
+        glutCreateWindow(mode);
+        if (grow)
+            glutReshapeWindow(atoi(argv[2]), atoi(argv[3]));
+        glutDisplayFunc(blue_display);
+        glutMainLoop();
+        return 0;
+    }
     if (!strcmp(mode, "two")) {
         glutInitWindowSize(40, 30);
         glutCreateWindow("red");
