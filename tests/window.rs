@@ -29,9 +29,20 @@ impl Drop for Killed {
     }
 }
 
+/// An X server of one test's own, stopped (by its PID) when the test ends.
+struct Xvfb {
+    _process: Killed,
+    /// One X server at a time: Xvfbs started together with -displayfd were seen to hand out a
+    /// display number that a client then could not connect to.
+    _turn: std::sync::MutexGuard<'static, ()>,
+}
+
+static ONE_XVFB_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Starts Xvfb on a display number it picks itself (-displayfd), and returns it with the
 /// display's name; None when Xvfb is not installed.
-fn start_xvfb() -> Option<(Killed, String)> {
+fn start_xvfb() -> Option<(Xvfb, String)> {
+    let turn = ONE_XVFB_AT_A_TIME.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let spawned = Command::new("Xvfb")
         .args(["-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"])
         .stdout(Stdio::piped())
@@ -45,11 +56,11 @@ fn start_xvfb() -> Option<(Killed, String)> {
     let mut line = String::new();
     BufReader::new(child.stdout.take().expect("piped")).read_line(&mut line).expect("Xvfb's display number");
     let number: u32 = line.trim().parse().unwrap_or_else(|_| panic!("Xvfb printed {line:?}, not a display number"));
-    Some((Killed(child), format!(":{number}")))
+    Some((Xvfb { _process: Killed(child), _turn: turn }, format!(":{number}")))
 }
 
 /// [`start_xvfb`], saying why the test is skipped when there is no Xvfb.
-fn start_xvfb_or_say_why() -> Option<(Killed, String)> {
+fn start_xvfb_or_say_why() -> Option<(Xvfb, String)> {
     let started = start_xvfb();
     if started.is_none() {
         eprintln!("skipped: Xvfb is not installed (./run-tests installs it), so no window can be tested");
@@ -102,6 +113,18 @@ impl Trace {
         got.sort_unstable();
         want.sort_unstable();
         assert_eq!(got, want, "the program printed:\n{}", self.seen.join("\n"));
+    }
+
+    /// Waits for a line equal to `want`, passing over any others (events the window system
+    /// may or may not send on the way, such as the motion of a pointer entering).
+    fn wait_for(&mut self, want: &str) {
+        loop {
+            let got = self.lines.recv_timeout(PATIENCE).unwrap_or_else(|_| panic!("waited for {want:?}; the program printed:\n{}", self.seen.join("\n")));
+            self.seen.push(got.clone());
+            if got == want {
+                return;
+            }
+        }
     }
 
     /// Waits for the next lines, which must be `expected`.
@@ -201,7 +224,12 @@ fn build(source: &Path, dir: &Path) -> std::path::PathBuf {
 
 /// Starts `program` in a window on `display`.
 fn start_windowed(program: &Path, display: &str, dir: &Path) -> Killed {
+    start_windowed_with(program, &[], display, dir)
+}
+
+fn start_windowed_with(program: &Path, args: &[&str], display: &str, dir: &Path) -> Killed {
     let mut child = Command::new(program);
+    child.args(args);
     child.env("DISPLAY", display).env_remove("WAYLAND_DISPLAY").env_remove("GLINT_HEADLESS").env_remove("GLINT_FRAMES");
     Killed(child.current_dir(dir).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("start the program"))
 }
@@ -261,6 +289,71 @@ fn a_program_run_directly_gets_a_window_that_answers_keys_mouse_menus_and_resize
     assert!(status.success(), "{status}: {stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(!dir.join("window_input.png").exists(), "a windowed run writes no file unless asked");
+}
+
+/// `xdotool`'s `--shell` output (`X=10` lines) as numbers.
+fn shell_values(display: &str, args: &[&str]) -> std::collections::HashMap<String, i32> {
+    let out = String::from_utf8(x_tool(display, "xdotool", args)).expect("text");
+    out.lines().filter_map(|l| l.split_once('=')).filter_map(|(k, v)| Some((k.to_string(), v.parse().ok()?))).collect()
+}
+
+#[test]
+fn full_screen_the_cursor_and_a_warped_pointer_reach_the_window_system() {
+    let Some((_xvfb, display)) = start_xvfb_or_say_why() else { return };
+    let dir = scratch("window-screen");
+    let program = build_program(&dir);
+    let mut child = start_windowed_with(&program, &["screen"], &display, &dir);
+    let mut trace = Trace::of(child.0.stdout.take().expect("piped"));
+    trace.expect(&["reshape 200 150", "drew red"]);
+    let window = find_window(&display, TITLE, &mut child);
+    xdotool(&display, &["windowfocus", "--sync", &window]);
+    xdotool(&display, &["mousemove", "--window", &window, "--sync", "50", "40"]);
+    trace.wait_for("passive 50 40");
+
+    // The pointer moves on the screen, and the program hears of it as of any motion.
+    xdotool(&display, &["key", "w"]);
+    trace.wait_for("passive 10 20");
+    let origin = shell_values(&display, &["getwindowgeometry", "--shell", &window]);
+    let pointer = shell_values(&display, &["getmouselocation", "--shell"]);
+    assert_eq!((pointer["X"] - origin["X"], pointer["Y"] - origin["Y"]), (10, 20), "the pointer on the screen");
+
+    // Full screen fills Xvfb's 640x480 (no window manager: the window is moved and sized),
+    // and leaving it gives back the window it was.
+    xdotool(&display, &["key", "f"]);
+    trace.wait_for("full-screen 1");
+    trace.wait_for("reshape 640 480");
+    snapshot_when(&display, &window, "the full-screen frame", |s| (s.width, s.height) == (640, 480) && s.at(600, 450) == RED);
+    xdotool(&display, &["key", "l"]);
+    trace.wait_for("full-screen 0");
+    trace.wait_for("reshape 200 150");
+    snapshot_when(&display, &window, "the window back at its size", |s| (s.width, s.height) == (200, 150));
+
+    xdotool(&display, &["key", "c"]);
+    trace.wait_for("cursor 9");
+    xdotool(&display, &["key", "Escape"]);
+    trace.wait_for("bye");
+    let status = child.0.wait().expect("the program ends");
+    let mut stderr = String::new();
+    let _ = child.0.stderr.take().expect("piped").read_to_string(&mut stderr);
+    assert!(status.success() && !stderr.contains("panicked"), "{status}: {stderr}");
+}
+
+#[test]
+fn headless_full_screen_takes_the_virtual_screen_and_a_warp_is_a_motion() {
+    let dir = scratch("window-screen-headless");
+    let program = build_program(&dir);
+    std::fs::write(dir.join("screen.input"), "2 motion 50 40\n2 key w\n3 key f\n").unwrap();
+    let frame = dir.join("screen.png");
+    let mut run = Command::new(glint());
+    run.arg("run").arg("--input").arg(dir.join("screen.input")).arg("--frames").arg("3").arg("--out").arg(&frame);
+    let out = output(run.arg("--").arg(&program).arg("screen"));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let at = |line: &str| stdout.lines().position(|l| l == line).unwrap_or_else(|| panic!("no {line:?} in:\n{stdout}"));
+    assert!(at("passive 10 20") > at("key 119 50 40 modifiers 0"), "the warp's motion follows the key: {stdout}");
+    assert!(stdout.contains("full-screen 1\nreshape 1920 1080\ndrew red\n"), "{stdout}");
+    let image = glint::image::RgbaImage::load(&frame).expect("the frame");
+    assert_eq!((image.width(), image.height()), (1920, 1080));
 }
 
 #[test]

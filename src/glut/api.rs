@@ -7,7 +7,7 @@ use super::enums::GLUTproc;
 use super::shapes_polyhedra as polyhedra;
 use super::teapot::Teaset;
 use super::enums::*;
-use super::{args, capture, events, glut, mainloop, menus, names, proc_address, script, shape_calls, text, window};
+use super::{args, capture, desktop, events, glut, mainloop, menus, names, proc_address, script, shape_calls, text, window};
 use crate::gl::report_once;
 use crate::gl::types::*;
 use std::ffi::{c_char, c_int, c_uchar, c_uint, c_void, CStr};
@@ -144,12 +144,6 @@ fn add_timer(ms: c_uint, func: Option<unsafe extern "C" fn(c_int)>, value: c_int
     g.timers.push(Timer { due_ms, seq, func, value });
 }
 
-fn set_cursor(cursor: c_int) {
-    if let Some(w) = glut().current() {
-        w.cursor = cursor;
-    }
-}
-
 /// glutDeviceGet: a keyboard and a three-button mouse, and the key repeat settings.
 fn device_get(what: GLenum) -> c_int {
     let mut g = glut();
@@ -173,8 +167,9 @@ fn glut_get(what: GLenum) -> c_int {
     let mode = g.display_mode;
     let (init_size, init_pos) = (g.init_size, g.init_position);
     let clock = super::display::now_ms(g.clock_ms);
-    let window = g.current().map(|w| (w.size, w.position, w.parent.unwrap_or(0), w.cursor));
-    let ((w, h), (x, y), parent, cursor) = window.unwrap_or(((0, 0), (0, 0), 0, 0));
+    let window = g.current().map(|w| (w.size, w.position, w.parent.unwrap_or(0), w.cursor, w.full_screen.is_some()));
+    let ((w, h), (x, y), parent, cursor, full_screen) = window.unwrap_or(((0, 0), (0, 0), 0, 0, false));
+    let screen = super::display::screen_size(g.current_window).unwrap_or(super::SCREEN_SIZE);
     let children = g.children(g.current_window).len() as c_int;
     let bit = |b: u32| (mode & b != 0) as c_int;
     match what {
@@ -193,10 +188,10 @@ fn glut_get(what: GLenum) -> c_int {
         GLUT_WINDOW_NUM_CHILDREN => children,
         GLUT_WINDOW_CURSOR => cursor,
         GLUT_WINDOW_COLORMAP_SIZE | GLUT_WINDOW_NUM_SAMPLES | GLUT_WINDOW_STEREO => 0,
-        0x00C8 => super::SCREEN_SIZE.0,
-        0x00C9 => super::SCREEN_SIZE.1,
-        0x00CA => super::SCREEN_SIZE.0 * 254 / 960,
-        0x00CB => super::SCREEN_SIZE.1 * 254 / 960,
+        0x00C8 => screen.0,
+        0x00C9 => screen.1,
+        0x00CA => screen.0 * 254 / 960,
+        0x00CB => screen.1 * 254 / 960,
         GLUT_MENU_NUM_ITEMS => menus::current_item_count(&g),
         0x0190 => 1,
         0x01F4 => init_pos.0,
@@ -209,6 +204,7 @@ fn glut_get(what: GLenum) -> c_int {
         0x01F9 => g.action_on_close,
         0x01FA | 0x01FB => 0,
         0x01FC => 30400,
+        GLUT_FULL_SCREEN => full_screen as c_int,
         _ => -1,
     }
 }

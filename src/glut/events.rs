@@ -69,6 +69,9 @@ pub struct InputState {
     /// glutSetKeyRepeat (GLUT_KEY_REPEAT_ON, OFF or DEFAULT).
     pub key_repeat: c_int,
     pointer: Pointer,
+    /// Events GLUT itself caused (a headless glutWarpPointer's motion), delivered before the
+    /// next input, as a window system reports them.
+    queued: Vec<InputEvent>,
 }
 
 struct Pointer {
@@ -90,6 +93,7 @@ impl InputState {
             modifiers: None,
             key_repeat: GLUT_KEY_REPEAT_DEFAULT,
             pointer: Pointer { top: 0, position: (0, 0), buttons: 0, grab: None, hover: None },
+            queued: Vec::new(),
         }
     }
 }
@@ -125,6 +129,22 @@ pub fn deliver(event: InputEvent) -> Result<(), String> {
         Event::Special { key: code, down, repeat } => key(top, position, modifiers, KeyKind::Special(code), down, repeat),
     }
     Ok(())
+}
+
+/// Queues `event` for [`deliver_queued`].
+pub fn queue(event: InputEvent) {
+    glut().input.queued.push(event);
+}
+
+/// Delivers the events [`queue`] was given, in order; whether there were any.
+pub fn deliver_queued() -> bool {
+    let queued = std::mem::take(&mut glut().input.queued);
+    for event in &queued {
+        if let Err(e) = deliver(*event) {
+            report_once(&format!("an event GLUT made was lost: {e}"));
+        }
+    }
+    !queued.is_empty()
 }
 
 /// glutGetModifiers: the modifiers of the input event being delivered; outside an input
@@ -192,7 +212,7 @@ fn window_at(g: &Glut, id: c_int, (x, y): (c_int, c_int)) -> Option<c_int> {
 }
 
 /// Where window `id`'s top-left corner lies in its top-level window.
-fn origin_in_top(g: &Glut, id: c_int) -> (c_int, c_int) {
+pub fn origin_in_top(g: &Glut, id: c_int) -> (c_int, c_int) {
     let mut origin = (0, 0);
     let mut at = g.window_ref(id);
     while let Some(w) = at.filter(|w| w.parent.is_some()) {

@@ -146,17 +146,18 @@ pub fn reshape(callbacks: &super::callbacks::Callbacks, w: i32, h: i32) {
 /// The window system's events that came, or the script's due before the next frame (its next
 /// frame's, once the program has gone long enough without a frame: it waits for input).
 fn deliver_input() -> bool {
+    let queued = super::events::deliver_queued();
     if display::windowed() {
-        return display::dispatch(Some(std::time::Duration::ZERO));
+        return display::dispatch(Some(std::time::Duration::ZERO)) || queued;
     }
     let due = {
         let mut g = glut();
         let waited = g.clock_ms.saturating_sub(g.looping.last_frame.1) >= INPUT_WAIT_MS;
         let next_frame = g.capture.frames_done + 1;
-        let Some(script) = g.script.as_mut() else { return false };
+        let Some(script) = g.script.as_mut() else { return queued };
         if waited { script.take_next_frame() } else { script.take_due(next_frame) }
     };
-    deliver_script_events(due)
+    deliver_script_events(due) || queued
 }
 
 /// Hands the script's events to GLUT; one that cannot be carried out is said with its line.

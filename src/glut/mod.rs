@@ -8,6 +8,7 @@ pub mod api;
 pub mod args;
 pub mod backend;
 pub mod callbacks;
+pub mod desktop;
 pub mod capture;
 pub mod display;
 pub mod enums;
@@ -81,6 +82,8 @@ pub struct Window {
     pub data: usize,
     /// glutSetCursor: remembered for glutGet(GLUT_WINDOW_CURSOR).
     pub cursor: i32,
+    /// In full screen (glutFullScreen): the size and position to go back to.
+    pub full_screen: Option<((i32, i32), (i32, i32))>,
     /// False after glutHideWindow or glutIconifyWindow: not drawn, and no pointer events.
     pub shown: bool,
     /// The reshape and visibility callbacks have run once (the window is on the screen).
@@ -114,6 +117,7 @@ impl Window {
             ignore_key_repeat: false,
             data: 0,
             cursor: 0,
+            full_screen: None,
             shown: true,
             mapped: false,
             double_buffered: false,

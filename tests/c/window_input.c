@@ -1,9 +1,12 @@
 /* A GLUT program driven from the window system (tests/window.rs): it prints each input
  * callback it gets, one line each, and fills its window with the colour its keys and menu
- * chose. Escape ends it. */
+ * chose. Escape ends it. Keys w, f, l and c warp the pointer to (10, 20), go full screen,
+ * leave it, and set the crosshair cursor; with the argument "screen" it also prints passive
+ * motion. */
 #include <GL/glut.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static float colour[3] = {1, 0, 0};
 static const char *colour_name = "red";
@@ -39,6 +42,20 @@ static void keyboard(unsigned char key, int x, int y) {
     }
     if (key == 'g')
         set_colour(0, 1, 0, "green");
+    if (key == 'w')
+        glutWarpPointer(10, 20);
+    if (key == 'f' || key == 'l') {
+        if (key == 'f')
+            glutFullScreen();
+        else
+            glutLeaveFullScreen();
+        printf("full-screen %d\n", glutGet(GLUT_FULL_SCREEN));
+    }
+    if (key == 'c') {
+        glutSetCursor(GLUT_CURSOR_CROSSHAIR);
+        printf("cursor %d\n", glutGet(GLUT_WINDOW_CURSOR));
+    }
+    fflush(stdout);
 }
 
 static void keyboard_up(unsigned char key, int x, int y) {
@@ -58,6 +75,11 @@ static void mouse(int button, int state, int x, int y) {
 
 static void motion(int x, int y) {
     printf("motion %d %d\n", x, y);
+    fflush(stdout);
+}
+
+static void passive(int x, int y) {
+    printf("passive %d %d\n", x, y);
     fflush(stdout);
 }
 
@@ -81,6 +103,8 @@ int main(int argc, char **argv) {
     glutSpecialFunc(special);
     glutMouseFunc(mouse);
     glutMotionFunc(motion);
+    if (argc > 1 && !strcmp(argv[1], "screen"))
+        glutPassiveMotionFunc(passive);
     glutCreateMenu(menu);
     glutAddMenuEntry("Red", 1);
     glutAddMenuEntry("Green", 2);

@@ -2,11 +2,13 @@
 //! X11: a key that gives text is an ASCII key (its first byte, Ctrl applied: Ctrl+A is 1),
 //! any other is a special key (GLUT_KEY_*), or nothing GLUT names; X11's buttons counted from
 //! 0, the wheel as buttons 3 (up) and 4 (down), a sideways wheel as 5 (left) and 6 (right).
+//! And GLUT's cursor shapes as the window system's cursor theme names them.
 
 use super::super::enums::*;
 use std::os::raw::c_int;
 use winit::event::MouseButton;
 use winit::keyboard::{Key, KeyLocation, ModifiersState, NamedKey};
+use winit::window::CursorIcon;
 
 /// A key as a GLUT callback receives it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -141,5 +143,32 @@ mod tests {
     fn modifiers_as_glut_bits() {
         assert_eq!(glut_modifiers(ModifiersState::SHIFT | ModifiersState::ALT), GLUT_ACTIVE_SHIFT | GLUT_ACTIVE_ALT);
         assert_eq!(glut_modifiers(ModifiersState::empty()), 0);
+    }
+}
+
+/// The theme's cursor nearest to GLUT cursor `cursor` (the shapes freeglut takes from X11's
+/// cursor font); the default arrow for GLUT_CURSOR_INHERIT, GLUT_CURSOR_NONE (hidden by the
+/// caller) and unknown values.
+pub fn cursor_icon(cursor: c_int) -> CursorIcon {
+    match cursor {
+        GLUT_CURSOR_INFO => CursorIcon::Pointer,
+        GLUT_CURSOR_DESTROY => CursorIcon::NotAllowed,
+        GLUT_CURSOR_HELP => CursorIcon::Help,
+        GLUT_CURSOR_CYCLE => CursorIcon::Move,
+        GLUT_CURSOR_SPRAY => CursorIcon::Cell,
+        GLUT_CURSOR_WAIT => CursorIcon::Wait,
+        GLUT_CURSOR_TEXT => CursorIcon::Text,
+        GLUT_CURSOR_CROSSHAIR | GLUT_CURSOR_FULL_CROSSHAIR => CursorIcon::Crosshair,
+        GLUT_CURSOR_UP_DOWN => CursorIcon::NsResize,
+        GLUT_CURSOR_LEFT_RIGHT => CursorIcon::EwResize,
+        GLUT_CURSOR_TOP_SIDE => CursorIcon::NResize,
+        GLUT_CURSOR_BOTTOM_SIDE => CursorIcon::SResize,
+        GLUT_CURSOR_LEFT_SIDE => CursorIcon::WResize,
+        GLUT_CURSOR_RIGHT_SIDE => CursorIcon::EResize,
+        GLUT_CURSOR_TOP_LEFT_CORNER => CursorIcon::NwResize,
+        GLUT_CURSOR_TOP_RIGHT_CORNER => CursorIcon::NeResize,
+        GLUT_CURSOR_BOTTOM_RIGHT_CORNER => CursorIcon::SeResize,
+        GLUT_CURSOR_BOTTOM_LEFT_CORNER => CursorIcon::SwResize,
+        _ => CursorIcon::Default,
     }
 }

@@ -160,6 +160,39 @@ pub fn set_position(id: c_int, position: (c_int, c_int)) {
     with_shown(id, |shown| shown.set_position(position));
 }
 
+/// The size of the screen window `id` is on, or of the screen any window is on (None: none
+/// is shown).
+pub fn screen_size(id: c_int) -> Option<(c_int, c_int)> {
+    with_screen(|screen| {
+        let size = screen.window(id).and_then(|shown| shown.monitor_size());
+        size.or_else(|| screen.windows().find_map(|shown| shown.monitor_size()))
+    })
+    .flatten()
+}
+
+/// glutFullScreen, glutLeaveFullScreen: window `id` asks to fill its screen, or to be back at
+/// `size` and `position`.
+pub fn set_full_screen(id: c_int, on: bool, size: (c_int, c_int), position: (c_int, c_int)) {
+    with_shown(id, |shown| shown.set_full_screen(on, size, position));
+}
+
+pub fn set_cursor(id: c_int, cursor: c_int) {
+    with_shown(id, |shown| shown.set_cursor(cursor));
+}
+
+/// glutWarpPointer in top-level window `id` (`at` in its pixels): whether a screen moved the
+/// pointer, whose motion then comes as an event of the window system's.
+pub fn warp_pointer(id: c_int, at: (c_int, c_int)) -> bool {
+    match with_shown(id, |shown| shown.warp_pointer(at)) {
+        Some(Ok(())) => true,
+        Some(Err(e)) => {
+            report_once(&format!("glutWarpPointer: the window system cannot move the pointer: {e}"));
+            true
+        }
+        None => false,
+    }
+}
+
 /// What happened on the screen since the last call, waiting up to `timeout` (None: until
 /// something happens). Empty when headless.
 pub fn pump(timeout: Option<Duration>) -> Vec<InputEvent> {

@@ -21,7 +21,8 @@ use winit::event_loop::{ActiveEventLoop, DeviceEvents, EventLoop};
 use winit::keyboard::PhysicalKey;
 use winit::platform::modifier_supplement::KeyEventExtModifierSupplement;
 use winit::platform::pump_events::EventLoopExtPumpEvents;
-use winit::window::{Window, WindowId};
+use crate::glut::enums::GLUT_CURSOR_NONE;
+use winit::window::{Fullscreen, Window, WindowId};
 
 /// The connection to the display and the windows on it.
 pub struct Screen {
@@ -114,6 +115,10 @@ impl Screen {
         self.windows.iter_mut().find(|w| w.glut_id == glut_id)
     }
 
+    pub fn windows(&self) -> impl Iterator<Item = &Shown> {
+        self.windows.iter()
+    }
+
     pub fn close_window(&mut self, glut_id: c_int) {
         self.windows.retain(|w| w.glut_id != glut_id);
     }
@@ -153,6 +158,34 @@ impl Shown {
 
     pub fn set_position(&self, position: (c_int, c_int)) {
         self.window.set_outer_position(PhysicalPosition::new(position.0, position.1));
+    }
+
+    /// The size of the monitor the window is on (the first monitor's when the window system
+    /// does not say).
+    pub fn monitor_size(&self) -> Option<(c_int, c_int)> {
+        let monitor = self.window.current_monitor().or_else(|| self.window.primary_monitor())?;
+        let size = monitor.size();
+        Some((size.width as c_int, size.height as c_int))
+    }
+
+    /// glutFullScreen and its way back: the window manager is asked (EWMH on X11, xdg-shell on
+    /// Wayland), and the window is also given the `size` at `position` GLUT chose, which is
+    /// all a display without a window manager does, as freeglut does there.
+    pub fn set_full_screen(&self, on: bool, size: (c_int, c_int), position: (c_int, c_int)) {
+        self.window.set_fullscreen(on.then(|| Fullscreen::Borderless(self.window.current_monitor())));
+        self.request_size(size);
+        self.set_position(position);
+    }
+
+    /// glutSetCursor: GLUT's shapes as the nearest the window system's cursor theme has.
+    pub fn set_cursor(&self, cursor: c_int) {
+        self.window.set_cursor_visible(cursor != GLUT_CURSOR_NONE);
+        self.window.set_cursor(keys::cursor_icon(cursor));
+    }
+
+    /// glutWarpPointer, at `at` in the window's pixels; the window system reports the motion.
+    pub fn warp_pointer(&self, at: (c_int, c_int)) -> Result<(), String> {
+        self.window.set_cursor_position(PhysicalPosition::new(at.0, at.1)).map_err(|e| e.to_string())
     }
 
     pub fn size(&self) -> (c_int, c_int) {
