@@ -31,10 +31,28 @@ impl Drop for Killed {
 
 /// An X server of one test's own, stopped (by its PID) when the test ends.
 struct Xvfb {
-    _process: Killed,
-    /// One X server at a time: Xvfbs started together with -displayfd were seen to hand out a
-    /// display number that a client then could not connect to.
+    process: Child,
+    /// One X server at a time, each stopped before the next starts.
     _turn: std::sync::MutexGuard<'static, ()>,
+}
+
+impl Drop for Xvfb {
+    /// SIGTERM, so that the server removes its lock file and socket: a server killed outright
+    /// leaves them, and one started next on the same display number was seen to refuse its
+    /// first client now and then ("Failed to open connection to X server").
+    fn drop(&mut self) {
+        // SAFETY: a signal to the child this test started and has not yet waited for.
+        unsafe { libc::kill(self.process.id() as libc::pid_t, libc::SIGTERM) };
+        let started = Instant::now();
+        while matches!(self.process.try_wait(), Ok(None)) {
+            if started.elapsed() > Duration::from_secs(5) {
+                let _ = self.process.kill();
+                let _ = self.process.wait();
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
 }
 
 static ONE_XVFB_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
@@ -56,7 +74,7 @@ fn start_xvfb() -> Option<(Xvfb, String)> {
     let mut line = String::new();
     BufReader::new(child.stdout.take().expect("piped")).read_line(&mut line).expect("Xvfb's display number");
     let number: u32 = line.trim().parse().unwrap_or_else(|_| panic!("Xvfb printed {line:?}, not a display number"));
-    Some((Xvfb { _process: Killed(child), _turn: turn }, format!(":{number}")))
+    Some((Xvfb { process: child, _turn: turn }, format!(":{number}")))
 }
 
 /// [`start_xvfb`], saying why the test is skipped when there is no Xvfb.
