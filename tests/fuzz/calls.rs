@@ -292,6 +292,28 @@ impl Fuzzer {
     fn doubles(&mut self) -> *const f64 {
         if self.refill() { self.inputs.as_ptr() } else { std::ptr::null() }
     }
+    /// A NUL-terminated string of random bytes (newlines and all), or NULL now and then.
+    fn text(&mut self) -> *const u8 {
+        if !self.refill() {
+            return std::ptr::null();
+        }
+        let end = self.rng.below(self.input_u8.len() as u64) as usize;
+        self.input_u8[end] = 0;
+        self.input_u8.as_ptr()
+    }
+    /// One of GLUT's fonts, or an address that is none (NULL, or an array's).
+    fn font(&mut self) -> *mut std::ffi::c_void {
+        use glint::glut::font_handles::*;
+        let fonts: [&FontHandle; 9] = [
+            &glutStrokeRoman, &glutStrokeMonoRoman, &glutBitmap9By15, &glutBitmap8By13, &glutBitmapTimesRoman10,
+            &glutBitmapTimesRoman24, &glutBitmapHelvetica10, &glutBitmapHelvetica12, &glutBitmapHelvetica18,
+        ];
+        match self.rng.below(11) as usize {
+            9 => std::ptr::null_mut(),
+            10 => self.inputs.as_mut_ptr().cast(),
+            k => (fonts[k] as *const FontHandle).cast_mut().cast(),
+        }
+    }
     fn floats(&mut self) -> *const f32 {
         if self.refill() { self.input_f32.as_ptr() } else { std::ptr::null() }
     }
@@ -529,7 +551,9 @@ impl Fuzzer {
     /// Client arrays over the harness's own vertices: draws name only elements that exist.
     fn array_call(&mut self) {
         let fz = self;
-        match fz.rng.below(7) {
+        let call = fz.rng.below(7);
+        fz.arrays.pointed |= call < 2;
+        match call {
             0 => {
                 let (size, pointer) = (fz.rng.pick(&[2, 3, 4, 1, 5]), fz.arrays.vertices.as_ptr() as *const c_void);
                 call!(fz, glVertexPointer(size = size, ty = GL_FLOAT, stride = 0, pointer = pointer))
@@ -749,7 +773,7 @@ impl Fuzzer {
 
     fn glut_call(&mut self) {
         let fz = self;
-        match fz.rng.below(24) {
+        match fz.rng.below(28) {
             0 => call!(fz, glutSolidSphere(r = fz.double(), s = fz.detail(), t = fz.detail())),
             1 => call!(fz, glutWireSphere(r = fz.double(), s = fz.detail(), t = fz.detail())),
             2 => call!(fz, glutSolidCone(b = fz.double(), h = fz.double(), s = fz.detail(), t = fz.detail())),
@@ -781,18 +805,42 @@ impl Fuzzer {
                 call!(fz, glutExtensionSupported(name = name));
             }
             22 => call!(fz, glutPostRedisplay()),
+            23 => {
+                call!(fz, glutBitmapCharacter(f = fz.font(), c = fz.int()));
+                call!(fz, glutStrokeCharacter(f = fz.font(), c = fz.int()));
+            }
+            24 => {
+                call!(fz, glutBitmapString(f = fz.font(), t = fz.text()));
+                call!(fz, glutStrokeString(f = fz.font(), t = fz.text()));
+            }
+            25 => {
+                call!(fz, glutBitmapLength(f = fz.font(), t = fz.text()));
+                call!(fz, glutStrokeLengthf(f = fz.font(), t = fz.text()));
+                call!(fz, glutBitmapWidth(f = fz.font(), c = fz.int()));
+                call!(fz, glutStrokeWidthf(f = fz.font(), c = fz.int()));
+            }
+            26 => {
+                call!(fz, glutBitmapHeight(f = fz.font()));
+                call!(fz, glutStrokeHeight(f = fz.font()));
+            }
             _ => call!(fz, glutSolidTeaspoon(s = fz.double())),
         }
     }
 
     /// Calls that were stubs when the fuzzer was written (blending, polygon mode, arrays, raster
     /// position, edge flags, attributes): with any arguments they must not crash or hang.
-    /// glDrawArrays here may meet client arrays enabled with no pointer set.
+    /// glDrawArrays here may meet client arrays enabled with no pointer set (any count), or the
+    /// harness's own (then only elements that exist).
     fn later_features_call(&mut self) {
         let fz = self;
         match fz.rng.below(6) {
             0 => call!(fz, glBlendFunc(s = fz.gl_enum(), d = fz.gl_enum())),
             1 => call!(fz, glPolygonMode(f = fz.gl_enum(), m = fz.gl_enum())),
+            2 if fz.arrays.pointed => {
+                let first = fz.rng.below(ARRAY_ELEMENTS as u64) as i32;
+                let count = fz.rng.below(ARRAY_ELEMENTS as u64 - first as u64 + 1) as i32;
+                call!(fz, glDrawArrays(m = fz.gl_enum(), first = first, count = count))
+            }
             2 => call!(fz, glDrawArrays(m = fz.gl_enum(), first = fz.int(), count = fz.size())),
             3 => call!(fz, glRasterPos3f(x = fz.float(), y = fz.float(), z = fz.float())),
             4 => call!(fz, glEdgeFlag(f = fz.boolean())),
@@ -815,6 +863,9 @@ struct ClientArrays {
     vertices: Vec<f32>,
     colors: Vec<u8>,
     indices: Vec<u16>,
+    /// A pointer call gave GL these arrays: from then on a draw may read them, so it names
+    /// only elements that exist (reading past a client array is the program's fault in any GL).
+    pointed: bool,
 }
 
 impl ClientArrays {
@@ -824,6 +875,7 @@ impl ClientArrays {
             vertices: (0..ARRAY_ELEMENTS * 4).map(|_| rng.uniform(-1.2, 1.2) as f32).collect(),
             colors: (0..ARRAY_ELEMENTS * 4).map(|_| rng.next() as u8).collect(),
             indices: (0..ARRAY_ELEMENTS).map(|_| rng.below(ARRAY_ELEMENTS as u64) as u16).collect(),
+            pointed: false,
         }
     }
 }
