@@ -110,7 +110,7 @@ const COLOR_BUFFER_CAPS: &[GLenum] = &[GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_CO
 /// capability; the others restore their own fields and the capabilities listed with them.
 const SERVER_GROUPS: &[Group] = &[
     Group { bit: GL_CURRENT_BIT, caps: &[], restore: restore_current },
-    Group { bit: GL_POINT_BIT, caps: &[GL_POINT_SMOOTH], restore: restore_point },
+    Group { bit: GL_POINT_BIT, caps: &[GL_POINT_SMOOTH, GL_POINT_SPRITE], restore: restore_point },
     Group { bit: GL_LINE_BIT, caps: &[GL_LINE_SMOOTH, GL_LINE_STIPPLE], restore: restore_line },
     Group { bit: GL_POLYGON_BIT, caps: POLYGON_CAPS, restore: restore_polygon },
     Group { bit: GL_LIGHTING_BIT, caps: LIGHT_CAPS, restore: restore_lighting },

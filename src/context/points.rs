@@ -9,7 +9,7 @@ use super::plans::Derived;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
-use crate::vertex::points::PointSizeStage;
+use crate::vertex::points::{PointSizeStage, PointSprite};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointParams {
@@ -17,11 +17,15 @@ pub struct PointParams {
     pub max: f32,
     pub fade_threshold: f32,
     pub attenuation: [f32; 3],
+    /// GL_POINT_SPRITE_COORD_ORIGIN.
+    pub sprite_origin: GLenum,
+    /// Bit `u`: texture unit `u`'s GL_COORD_REPLACE.
+    pub coord_replace: u8,
 }
 
 impl Default for PointParams {
     fn default() -> Self {
-        PointParams { min: 0.0, max: SIZE_RANGE[1], fade_threshold: 1.0, attenuation: [1.0, 0.0, 0.0] }
+        PointParams { min: 0.0, max: SIZE_RANGE[1], fade_threshold: 1.0, attenuation: [1.0, 0.0, 0.0], sprite_origin: GL_UPPER_LEFT, coord_replace: 0 }
     }
 }
 
@@ -52,6 +56,10 @@ impl Context {
             GL_POINT_SIZE_MAX => p.max = first,
             GL_POINT_FADE_THRESHOLD_SIZE => p.fade_threshold = first,
             GL_POINT_DISTANCE_ATTENUATION if values.len() >= 3 => p.attenuation.copy_from_slice(&values[..3]),
+            GL_POINT_SPRITE_COORD_ORIGIN => match first as GLenum {
+                origin @ (GL_LOWER_LEFT | GL_UPPER_LEFT) => p.sprite_origin = origin,
+                _ => return self.record_error(GL_INVALID_VALUE),
+            },
             _ => return self.record_error(GL_INVALID_ENUM),
         }
         // The attenuation decides the vertex stages, the bounds the draw state's size too.
@@ -73,6 +81,23 @@ impl Context {
         self.points.clamped(self.state.point_size)
     }
 
+    /// glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE) for the active unit.
+    pub fn set_coord_replace(&mut self, unit: usize, value: f32) -> Result<(), GLenum> {
+        let bit = 1 << unit;
+        match value as GLenum {
+            GL_TRUE => self.points.coord_replace |= bit,
+            GL_FALSE => self.points.coord_replace &= !bit,
+            _ => return Err(GL_INVALID_VALUE),
+        }
+        Ok(())
+    }
+
+    /// What the primitive stages make of points under GL_POINT_SPRITE.
+    pub fn point_sprite(&self) -> Option<PointSprite> {
+        let p = &self.points;
+        self.caps.is_on(GL_POINT_SPRITE).then_some(PointSprite { replace: p.coord_replace, lower_left: p.sprite_origin == GL_LOWER_LEFT })
+    }
+
     pub fn get_point_params(&self, pname: GLenum) -> Option<Values> {
         let p = &self.points;
         Some(match pname {
@@ -80,6 +105,7 @@ impl Context {
             GL_POINT_SIZE_MAX => Values::floats(&[p.max]),
             GL_POINT_FADE_THRESHOLD_SIZE => Values::floats(&[p.fade_threshold]),
             GL_POINT_DISTANCE_ATTENUATION => Values::floats(&p.attenuation),
+            GL_POINT_SPRITE_COORD_ORIGIN => Values::ints(&[p.sprite_origin as i32]),
             _ => return None,
         })
     }

@@ -1,6 +1,6 @@
 //! The enum values of OpenGL 1.0 to 1.5 (facts of the specification), plus those of the
 //! extensions glint implements beyond them (GL_WIN_phong_shading, GL_EXT_compiled_vertex_array,
-//! GL_EXT_texture_filter_anisotropic).
+//! GL_EXT_texture_filter_anisotropic, GL_ARB_point_sprite).
 //! cbindgen writes each one into `include/GL/gl.h` as a #define. For messages, [`name`] gives
 //! a value's name ("GL_TEXTURE_2D"), and [`name_as`] the name among those sharing a value that
 //! fits the kind of argument (see [`super::enum_names`]).
@@ -757,6 +757,12 @@ pub const GL_BLEND_SRC_RGB: GLenum = 0x80C9;
 pub const GL_BLEND_DST_ALPHA: GLenum = 0x80CA;
 pub const GL_BLEND_SRC_ALPHA: GLenum = 0x80CB;
 pub const GL_POINT_FADE_THRESHOLD_SIZE: GLenum = 0x8128;
+// GL_ARB_point_sprite, and GL 2.0's sprite origin (which Mesa offers in compatibility contexts).
+pub const GL_POINT_SPRITE: GLenum = 0x8861;
+pub const GL_COORD_REPLACE: GLenum = 0x8862;
+pub const GL_POINT_SPRITE_COORD_ORIGIN: GLenum = 0x8CA0;
+pub const GL_LOWER_LEFT: GLenum = 0x8CA1;
+pub const GL_UPPER_LEFT: GLenum = 0x8CA2;
 pub const GL_DEPTH_COMPONENT16: GLenum = 0x81A5;
 pub const GL_DEPTH_COMPONENT24: GLenum = 0x81A6;
 pub const GL_DEPTH_COMPONENT32: GLenum = 0x81A7;

@@ -11,6 +11,7 @@ use super::window::outcodes_and_window;
 use super::layout::VaryingLayout;
 use super::fragment::FragmentPrograms;
 use super::meshes::GatheredMesh;
+use super::points::PointSprite;
 use super::ClipVertex;
 use crate::raster::{
     copy_varyings, FragmentOps, Framebuffer, LineStipple, Primitive, RasterState, RasterVertex, SampleCounter, ShaderProgram, Shading,
@@ -133,6 +134,8 @@ pub struct DrawState {
     pub line_stipple: Option<LineStipple>,
     /// The active occlusion query's count (with `ops.count_samples`).
     pub samples: Option<SampleCounter>,
+    /// GL_POINT_SPRITE: points drawn as textured squares.
+    pub point_sprite: Option<PointSprite>,
 }
 
 impl DrawState {
@@ -484,7 +487,7 @@ impl PrimitiveStages {
             Piece::Line(w) => self.raster_line(w, prim, state, back_facing, fb),
             Piece::Point(p) => {
                 if let Some(id) = self.ids.other(back_facing) {
-                    fb.queue_point(p, state.size_of_point(p), prim.shading, id);
+                    raster_point(p, prim.shading, state, id, fb);
                 }
             }
         }
@@ -523,8 +526,21 @@ impl PrimitiveStages {
         }
         self.stipple.reset();
         if let Some(id) = self.ids.other(false) {
-            let p = &self.window[i];
-            fb.queue_point(p, state.size_of_point(p), Shading::Flat, id);
+            let p = self.window[i];
+            raster_point(&p, Shading::Flat, state, id, fb);
+        }
+    }
+}
+
+/// Draws a window-space point: a square, or under GL_POINT_SPRITE the two triangles of one.
+fn raster_point(p: &RasterVertex, shading: Shading, state: &DrawState, id: StateId, fb: &mut Framebuffer) {
+    let size = state.size_of_point(p);
+    match &state.point_sprite {
+        None => fb.queue_point(p, size, shading, id),
+        Some(sprite) => {
+            let [a, b, c, d] = sprite.corners(p, size, &state.layout);
+            fb.queue_triangle([&a, &c, &d], Shading::Smooth, id);
+            fb.queue_triangle([&a, &d, &b], Shading::Smooth, id);
         }
     }
 }
@@ -610,6 +626,7 @@ mod tests {
             offset: None,
             line_stipple: None,
             samples: None,
+            point_sprite: None,
         }
     }
 

@@ -3,9 +3,46 @@
 //! [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX]. The stage runs only when the attenuation is not
 //! (1, 0, 0); otherwise every point has the one clamped size of the draw state.
 
+use super::layout::VaryingLayout;
 use super::{ClipVertex, ObjectVertex};
-use crate::raster::MAX_VARYINGS;
+use crate::raster::{RasterVertex, MAX_VARYINGS};
 use glam::Mat4;
+
+/// GL_POINT_SPRITE (ARB_point_sprite): a point drawn as the square softpipe's draw module
+/// makes of it, two triangles whose texture coordinates, on the units that replace them, run
+/// from (0, 0) at the top left corner to (1, 1) at the bottom right (t upward under
+/// GL_LOWER_LEFT); the other units keep the point's own.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PointSprite {
+    /// Bit `u`: unit `u`'s GL_COORD_REPLACE.
+    pub replace: u8,
+    /// GL_POINT_SPRITE_COORD_ORIGIN GL_LOWER_LEFT.
+    pub lower_left: bool,
+}
+
+/// The draw module's offset of a sprite's corners for GL's pixel centres, in GL window
+/// coordinates (y up): 1/8 pixel right and up.
+const SPRITE_BIAS: f32 = 0.125;
+
+impl PointSprite {
+    /// The corners of the sprite of `p` of `size`: top left, bottom left, top right, bottom
+    /// right; drawn as the triangles (0, 2, 3) and (0, 3, 1).
+    pub fn corners(&self, p: &RasterVertex, size: f32, layout: &VaryingLayout) -> [RasterVertex; 4] {
+        let half = 0.5 * size;
+        let (left, right) = (p.x - half + SPRITE_BIAS, p.x + half + SPRITE_BIAS);
+        let (top, bottom) = (p.y + half + SPRITE_BIAS, p.y - half + SPRITE_BIAS);
+        [(left, top, 0.0, 0.0), (left, bottom, 0.0, 1.0), (right, top, 1.0, 0.0), (right, bottom, 1.0, 1.0)].map(|(x, y, s, t)| {
+            let mut corner = RasterVertex { x, y, ..*p };
+            let t = if self.lower_left { 1.0 - t } else { t };
+            for (unit, at) in layout.texcoords.iter().enumerate() {
+                if let Some(at) = at.filter(|_| self.replace & (1 << unit) != 0) {
+                    corner.varyings[at..at + 4].copy_from_slice(&[s, t, 0.0, 1.0]);
+                }
+            }
+            corner
+        })
+    }
+}
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PointSizeStage {

@@ -98,7 +98,7 @@ const VENDOR: &[u8] = b"glint\0";
 const RENDERER: &[u8] = b"glint CPU rasterizer\0";
 const VERSION: &[u8] = b"1.5 glint 0.1.0\0";
 const EXTENSIONS: &[u8] = concat!(
-    "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters GL_ARB_shadow ",
+    "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters GL_ARB_point_sprite GL_ARB_shadow ",
     "GL_ARB_texture_border_clamp GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine ",
     "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat ",
     "GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos ",

@@ -68,6 +68,12 @@ impl Context {
             return;
         }
         let Some(&value) = params.first() else { return self.record_error(GL_INVALID_ENUM) };
+        if (target, pname) == (GL_POINT_SPRITE, GL_COORD_REPLACE) {
+            return match self.set_coord_replace(self.textures.active, value) {
+                Ok(()) => self.invalidate(Derived::DrawState),
+                Err(error) => self.record_error(error),
+            };
+        }
         let env = &mut self.textures.unit_mut().env;
         let result = match (target, pname) {
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => set_enum(&mut env.mode, value, MODES),
@@ -102,6 +108,7 @@ impl Context {
                 .find_map(|&(first, values)| argument(pname, first).map(|n| values[n]))
                 .and_then(int),
             (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Some(Values::floats(&[env.lod_bias])),
+            (GL_POINT_SPRITE, GL_COORD_REPLACE) => Some(Values::bools(&[self.points.coord_replace & (1 << self.textures.active) != 0])),
             _ => None,
         };
         if value.is_none() {
