@@ -30,7 +30,7 @@ const CAPS: &[(GLenum, bool)] = &[
     (GL_COLOR_SUM, true),
     (GL_LINE_SMOOTH, false),
     (GL_POLYGON_SMOOTH, false),
-    (GL_POINT_SMOOTH, false),
+    (GL_POINT_SMOOTH, true),
     (GL_POINT_SPRITE, true),
     (GL_LINE_STIPPLE, true),
     (GL_POLYGON_STIPPLE, true),

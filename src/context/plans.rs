@@ -201,7 +201,7 @@ impl Context {
             offset: self.polygon_offset_stage(),
             line_stipple: self.line_stipple(),
             samples: self.queries.active_counter(),
-            point_sprite: self.point_sprite(),
+            points: self.point_shape(),
         }
     }
 

@@ -9,7 +9,7 @@ use super::plans::Derived;
 use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
-use crate::vertex::points::{PointSizeStage, PointSprite};
+use crate::vertex::points::{PointShape, PointSizeStage, PointSprite};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointParams {
@@ -92,10 +92,17 @@ impl Context {
         Ok(())
     }
 
-    /// What the primitive stages make of points under GL_POINT_SPRITE.
-    pub fn point_sprite(&self) -> Option<PointSprite> {
+    /// What the primitive stages make of points: sprites under GL_POINT_SPRITE (even when
+    /// smooth, as Mesa turns smoothing off for sprites), discs under GL_POINT_SMOOTH.
+    pub fn point_shape(&self) -> PointShape {
         let p = &self.points;
-        self.caps.is_on(GL_POINT_SPRITE).then_some(PointSprite { replace: p.coord_replace, lower_left: p.sprite_origin == GL_LOWER_LEFT })
+        if self.caps.is_on(GL_POINT_SPRITE) {
+            PointShape::Sprite(PointSprite { replace: p.coord_replace, lower_left: p.sprite_origin == GL_LOWER_LEFT })
+        } else if self.caps.is_on(GL_POINT_SMOOTH) {
+            PointShape::Smooth
+        } else {
+            PointShape::Square
+        }
     }
 
     pub fn get_point_params(&self, pname: GLenum) -> Option<Values> {

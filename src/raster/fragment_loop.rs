@@ -992,11 +992,16 @@ pub(crate) fn read_range(read: u64, count: usize) -> std::ops::Range<usize> {
 }
 
 /// The varyings whose planes a primitive's set-up computes and the span loops read: the
-/// shader's own (see [`FragmentShader::FEWER_READS`]) and the fog coordinate, which the fog
-/// stage reads.
+/// shader's own (see [`FragmentShader::FEWER_READS`]), the fog coordinate, which the fog
+/// stage reads, and those of a smooth primitive's coverage.
 #[inline(always)]
 pub(crate) fn planes_read<S: FragmentShader>(shader: &S, ops: &FragmentOps) -> u64 {
-    if reads_fewer(shader) { S::FEWER_READS | ops.fog.map_or(0, |fog| 1u64.checked_shl(fog.coord_varying as u32).unwrap_or(0)) } else { !0 }
+    if reads_fewer(shader) {
+        let fog = ops.fog.map_or(0, |fog| 1u64.checked_shl(fog.coord_varying as u32).unwrap_or(0));
+        S::FEWER_READS | fog | ops.coverage.map_or(0, |c| c.read_mask())
+    } else {
+        !0
+    }
 }
 
 /// Depth tests, shades and writes the lanes whose `live` mask is set; `at` gives a plane's

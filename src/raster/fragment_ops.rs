@@ -1,6 +1,7 @@
 //! The per-fragment operations beyond the depth test, in GL's order: polygon stipple, fog (the
-//! end of the fixed-function fragment stage), alpha test, stencil test with the depth test,
-//! then blending or the logical operation, and the colour mask.
+//! end of the fixed-function fragment stage), the coverage of smooth points and lines, alpha
+//! test, stencil test with the depth test, then blending or the logical operation, and the
+//! colour mask.
 //!
 //! Fragments only come here when one of these is on ([`FragmentOps::needs_full_path`]); the
 //! plain depth-tested write stays in `fragment_loop.rs`. The arithmetic follows softpipe's: blending in
@@ -213,6 +214,7 @@ impl FragmentOps {
             || self.logic_op.is_some()
             || self.fog.is_some()
             || self.polygon_stipple.is_some()
+            || self.coverage.is_some()
             || self.count_samples
     }
 }
@@ -271,6 +273,10 @@ pub(crate) fn span_with_ops<S: FragmentShader>(sink: &mut FragmentSink<S>, inter
         let mut rgba = lanes.map(|[c]| c);
         if let Some(fog) = &ops.fog {
             rgba = fog.apply(rgba, values[fog.coord_varying.min(MAX_VARYINGS - 1)][0]);
+        }
+        if let Some(coverage) = &ops.coverage {
+            let Some(covered) = coverage.of(&|i| values.get(i).map_or(0.0, |v| v[0])) else { continue };
+            rgba[3] *= covered;
         }
         if let Some((func, reference)) = ops.alpha_test {
             if !compare_alpha(func, rgba[3], reference) {

@@ -6,6 +6,7 @@
 //! [`FragmentOps`] to the [`Framebuffer`]. The GL layer translates its state into these types.
 
 mod clear;
+mod coverage;
 mod deferred;
 mod fragment_ops;
 mod fragment_queue;
@@ -34,6 +35,7 @@ mod tests;
 
 pub use deferred::{BandJob, MeshTriangle, RasterState, ShaderProgram, StateId, BAND_ROWS, MESH_VERTICES};
 pub use fragment_ops::{BlendEquation, BlendFactor, BlendState, FogMode, FogState, LogicOp, StencilOp, StencilState, StipplePattern};
+pub use coverage::Coverage;
 pub use fragments::Fragments;
 pub use framebuffer::Framebuffer;
 pub use memory::{try_filled, OutOfMemory};
@@ -163,6 +165,8 @@ pub struct FragmentOps {
     pub logic_op: Option<LogicOp>,
     pub fog: Option<FogState>,
     pub polygon_stipple: Option<StipplePattern>,
+    /// Smooth points and lines: their coverage multiplies alpha (after fog).
+    pub coverage: Option<Coverage>,
     /// An occlusion query is active: the fragments that pass the depth and stencil tests are
     /// counted (into the state's [`SampleCounter`]).
     pub count_samples: bool,
@@ -181,6 +185,7 @@ impl Default for FragmentOps {
             logic_op: None,
             fog: None,
             polygon_stipple: None,
+            coverage: None,
             count_samples: false,
         }
     }

@@ -11,11 +11,11 @@ use super::window::outcodes_and_window;
 use super::layout::VaryingLayout;
 use super::fragment::FragmentPrograms;
 use super::meshes::GatheredMesh;
-use super::points::PointSprite;
+use super::points::{smooth_corners, smooth_radius, PointShape};
 use super::ClipVertex;
 use crate::raster::{
-    copy_varyings, FragmentOps, Framebuffer, LineStipple, Primitive, RasterState, RasterVertex, SampleCounter, ShaderProgram, Shading,
-    StateId, StippleCounter,
+    copy_varyings, Coverage, FragmentOps, Framebuffer, LineStipple, Primitive, RasterState, RasterVertex, SampleCounter, ShaderProgram,
+    Shading, StateId, StippleCounter,
 };
 use glam::{Vec3, Vec4};
 use std::sync::Arc;
@@ -134,8 +134,8 @@ pub struct DrawState {
     pub line_stipple: Option<LineStipple>,
     /// The active occlusion query's count (with `ops.count_samples`).
     pub samples: Option<SampleCounter>,
-    /// GL_POINT_SPRITE: points drawn as textured squares.
-    pub point_sprite: Option<PointSprite>,
+    /// What points are drawn as: squares, sprites or smooth discs.
+    pub points: PointShape,
 }
 
 impl DrawState {
@@ -166,12 +166,14 @@ pub struct PrimitiveStages {
 }
 
 /// The framebuffer states for one [`DrawState`]: polygons (whose fragment operations include
-/// the polygon stipple) and other primitives, each front- and back-facing (which only per-pixel
-/// lighting tells apart).
+/// the polygon stipple), lines and points (which smooth ones give a coverage and its
+/// varyings; else lines' and points' are one), each front- and back-facing (which only
+/// per-pixel lighting tells apart).
 #[derive(Clone, Copy, Debug, Default)]
 struct StateIds {
     polygon: [Option<StateId>; 2],
     other: [Option<StateId>; 2],
+    point: [Option<StateId>; 2],
 }
 
 impl StateIds {
@@ -183,8 +185,12 @@ impl StateIds {
         self.other[back_facing as usize]
     }
 
+    fn point(&self, back_facing: bool) -> Option<StateId> {
+        self.point[back_facing as usize]
+    }
+
     fn all_valid(&self, fb: &Framebuffer) -> bool {
-        self.polygon.iter().chain(&self.other).all(|id| id.is_some_and(|id| fb.is_state_valid(id)))
+        self.polygon.iter().chain(&self.other).chain(&self.point).all(|id| id.is_some_and(|id| fb.is_state_valid(id)))
     }
 }
 
@@ -280,20 +286,27 @@ impl PrimitiveStages {
             }
         }
         let programs = [&state.programs.front, &state.programs.back];
+        let rasterized = state.layout.rasterized;
         let mut register = |ops: FragmentOps, program: &Arc<dyn ShaderProgram>| {
-            Some(fb.register_state(RasterState { ops, varying_count: state.layout.rasterized, program: program.clone(), samples: state.samples.clone() }))
+            let varying_count = rasterized + ops.coverage.map_or(0, |c| c.varyings());
+            Some(fb.register_state(RasterState { ops, varying_count, program: program.clone(), samples: state.samples.clone() }))
         };
+        let smooth_points = (state.points == PointShape::Smooth).then_some(Coverage::Point { at: rasterized });
         let mut ids = StateIds::default();
         for (back, program) in programs.into_iter().enumerate() {
             if back == 1 && state.programs.alike() {
                 // Both faces drawn alike share their states, so that a band draws one run of
                 // primitives across changes of facing (a sphere's front and back faces
                 // alternate: docs/performance.md counts the runs).
-                (ids.polygon[1], ids.other[1]) = (ids.polygon[0], ids.other[0]);
+                (ids.polygon[1], ids.other[1], ids.point[1]) = (ids.polygon[0], ids.other[0], ids.point[0]);
                 break;
             }
             ids.polygon[back] = register(state.polygon_ops, program);
             ids.other[back] = register(state.ops, program);
+            ids.point[back] = match smooth_points {
+                Some(coverage) => register(FragmentOps { coverage: Some(coverage), ..state.ops }, program),
+                None => ids.other[back],
+            };
         }
         self.registered = Some(RegisteredStates { draw: state.clone(), ids });
         ids
@@ -486,7 +499,7 @@ impl PrimitiveStages {
             Piece::RestartStipple => self.stipple.reset(),
             Piece::Line(w) => self.raster_line(w, prim, state, back_facing, fb),
             Piece::Point(p) => {
-                if let Some(id) = self.ids.other(back_facing) {
+                if let Some(id) = self.ids.point(back_facing) {
                     raster_point(p, prim.shading, state, id, fb);
                 }
             }
@@ -525,22 +538,29 @@ impl PrimitiveStages {
             return;
         }
         self.stipple.reset();
-        if let Some(id) = self.ids.other(false) {
+        if let Some(id) = self.ids.point(false) {
             let p = self.window[i];
             raster_point(&p, Shading::Flat, state, id, fb);
         }
     }
 }
 
-/// Draws a window-space point: a square, or under GL_POINT_SPRITE the two triangles of one.
+/// Draws a window-space point: a square, or the two triangles of a sprite's or a smooth
+/// point's square.
 fn raster_point(p: &RasterVertex, shading: Shading, state: &DrawState, id: StateId, fb: &mut Framebuffer) {
     let size = state.size_of_point(p);
-    match &state.point_sprite {
-        None => fb.queue_point(p, size, shading, id),
-        Some(sprite) => {
+    match &state.points {
+        PointShape::Square => fb.queue_point(p, size, shading, id),
+        PointShape::Sprite(sprite) => {
             let [a, b, c, d] = sprite.corners(p, size, &state.layout);
             fb.queue_triangle([&a, &c, &d], Shading::Smooth, id);
             fb.queue_triangle([&a, &d, &b], Shading::Smooth, id);
+        }
+        PointShape::Smooth => {
+            let radius = smooth_radius(size, state.layout.point_size.is_some());
+            let [a, b, c, d] = smooth_corners(p, radius, state.layout.rasterized);
+            fb.queue_triangle([&a, &b, &c], Shading::Smooth, id);
+            fb.queue_triangle([&a, &c, &d], Shading::Smooth, id);
         }
     }
 }
@@ -626,7 +646,7 @@ mod tests {
             offset: None,
             line_stipple: None,
             samples: None,
-            point_sprite: None,
+            points: PointShape::Square,
         }
     }
 

@@ -192,6 +192,10 @@ const LARGEST: VaryingLayout = VaryingLayout::new(&VaryingRequest {
 
 const _: () = assert!(LARGEST.carried <= MAX_VARYINGS, "raster::MAX_VARYINGS is too small for the largest layout");
 
+// Smooth points and lines carry their coverage's varyings after the rasterized ones (over the
+// back colours, which they have taken by then).
+const _: () = assert!(LARGEST.rasterized + crate::raster::Coverage::MOST_VARYINGS <= MAX_VARYINGS, "no room for a smooth primitive's coverage");
+
 #[cfg(test)]
 mod tests {
     use super::*;

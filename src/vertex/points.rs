@@ -1,7 +1,8 @@
 //! The size of each point under GL 1.4's point parameters (section 3.3): the point size
 //! attenuated by the vertex's distance d from the eye, `size / sqrt(a + b d + c d^2)`, clamped to
 //! [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX]. The stage runs only when the attenuation is not
-//! (1, 0, 0); otherwise every point has the one clamped size of the draw state.
+//! (1, 0, 0); otherwise every point has the one clamped size of the draw state. And the shapes
+//! points are drawn as: squares, sprites or smooth discs.
 
 use super::layout::VaryingLayout;
 use super::{ClipVertex, ObjectVertex};
@@ -42,6 +43,40 @@ impl PointSprite {
             corner
         })
     }
+}
+
+/// How points are drawn, chosen once per state change.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PointShape {
+    /// Squares, placed as softpipe places them.
+    Square,
+    /// GL_POINT_SPRITE, which wins over GL_POINT_SMOOTH (as in Mesa).
+    Sprite(PointSprite),
+    /// GL_POINT_SMOOTH: the square of the draw module's smooth point (see [`smooth_corners`]),
+    /// whose coverage the rasterizer works out ([`crate::raster::Coverage::Point`]).
+    Smooth,
+}
+
+/// The radius the draw module gives a smooth point of `size`: half of it, but at least 1 for
+/// the one size of the state (a size given per vertex is taken as it is).
+pub fn smooth_radius(size: f32, per_vertex: bool) -> f32 {
+    if !per_vertex && size <= 2.0 { 1.0 } else { 0.5 * size }
+}
+
+/// The corners of the square of side `2 radius` around `p` that a smooth point is drawn as:
+/// top left, top right, bottom right, bottom left, drawn as the triangles (0, 1, 2) and
+/// (0, 2, 3). Each carries at `at` the coverage's varyings: s and t from -1 to 1 across the
+/// square, and k, the inner radius (where the coverage starts to fall) squared, in those units.
+pub fn smooth_corners(p: &RasterVertex, radius: f32, at: usize) -> [RasterVertex; 4] {
+    let inverse = 1.0 / radius;
+    let k = 1.0 - 2.0 * inverse + inverse * inverse;
+    [(-1.0, 1.0), (1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)].map(|(s, t)| {
+        let mut corner = RasterVertex { x: p.x + s * radius, y: p.y + t * radius, ..*p };
+        if let Some(coverage) = corner.varyings.get_mut(at..at + 3) {
+            coverage.copy_from_slice(&[s, t, k]);
+        }
+        corner
+    })
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -85,6 +120,18 @@ impl PointSizeStage {
 mod tests {
     use super::*;
     use glam::Vec3;
+
+    #[test]
+    fn a_smooth_point_is_a_square_of_twice_its_radius_with_its_coverage_varyings() {
+        assert_eq!((smooth_radius(0.5, false), smooth_radius(2.0, false), smooth_radius(3.0, false)), (1.0, 1.0, 1.5));
+        assert_eq!(smooth_radius(1.0, true), 0.5);
+        let p = RasterVertex { x: 10.5, y: 20.5, ..RasterVertex::default() };
+        let corners = smooth_corners(&p, 4.0, 5);
+        assert_eq!(corners.map(|c| (c.x, c.y)), [(6.5, 24.5), (14.5, 24.5), (14.5, 16.5), (6.5, 16.5)]);
+        assert_eq!(corners[0].varyings[5..8], [-1.0, 1.0, 0.5625]);
+        // No room past the varyings: the corners are made without them.
+        let _ = smooth_corners(&p, 4.0, MAX_VARYINGS - 1);
+    }
 
     #[test]
     fn size_falls_with_the_eye_distance_and_is_clamped() {
