@@ -54,3 +54,42 @@ fn tradeoff_quick_prints_its_table_and_writes_the_plot_and_readme_text() {
     assert!(md.contains("| object |") && md.contains("tradeoff.png"), "{md}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The texture filters' trade: a row per filter, and the orderings sampling theory leaves no
+/// doubt about on a floor that recedes to the horizon: every mipmapped filter is closer to the
+/// supersampled reference than both filters without mipmaps, blending levels and texels
+/// (GL_LINEAR_MIPMAP_LINEAR) is no worse than taking the nearest of each, and anisotropic
+/// filtering is closer still.
+#[test]
+fn tradeoff_textures_quick_ranks_the_filters() {
+    let dir = std::env::temp_dir().join(format!("glint-tradeoff-textures-smoke-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let output = glint().args(["tradeoff", "--textures", "--quick", "--out-dir"]).arg(&dir).output().expect("run glint tradeoff --textures");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "glint tradeoff --textures --quick failed:\n{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    assert!(stdout.lines().any(|l| l.starts_with("filter") && l.contains("PSNR")), "{stdout}");
+    let mean_error = |filter: &str| -> f64 {
+        let row = stdout.lines().find(|l| l.split_whitespace().next() == Some(filter)).unwrap_or_else(|| panic!("no {filter} row in\n{stdout}"));
+        let figures: Vec<f64> = row.split_whitespace().skip(1).take(4).map(|f| f.parse().unwrap_or_else(|_| panic!("{row}"))).collect();
+        assert_eq!(figures.len(), 4, "{row}");
+        assert!(figures.iter().all(|f| f.is_finite() && *f > 0.0), "{row}");
+        figures[1]
+    };
+    let plain = ["NEAREST", "LINEAR"].map(mean_error);
+    let mipmapped = ["NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_NEAREST", "NEAREST_MIPMAP_LINEAR", "LINEAR_MIPMAP_LINEAR"].map(mean_error);
+    for (i, m) in mipmapped.iter().enumerate() {
+        assert!(plain.iter().all(|p| m < p), "mipmapped filter {i} ({m}) not better than {plain:?}\n{stdout}");
+    }
+    assert!(mipmapped[3] <= mipmapped[0], "{stdout}");
+    // Anisotropy takes the level from the footprint's minor axis and averages along the major
+    // one: on a floor seen at a grazing angle it is sharper than any isotropic filter and no
+    // blurrier than the supersampled reference, so each step up is closer to it.
+    let anisotropic = ["ANISOTROPIC_2", "ANISOTROPIC_4", "ANISOTROPIC_8", "ANISOTROPIC_16"].map(mean_error);
+    assert!(anisotropic.iter().all(|a| *a < mipmapped[3]), "{anisotropic:?} against {}\n{stdout}", mipmapped[3]);
+    assert!(anisotropic.windows(2).all(|pair| pair[1] <= pair[0]), "{anisotropic:?}\n{stdout}");
+    let plot = glint::image::RgbaImage::load(&dir.join("tradeoff_textures.png")).expect("the plot");
+    assert!(plot.width() > 0 && plot.height() > 0);
+    let md = std::fs::read_to_string(dir.join("tradeoff_textures.md")).expect("the README text");
+    assert!(md.contains("| filter |") && md.contains("tradeoff_textures.png"), "{md}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

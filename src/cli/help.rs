@@ -148,10 +148,11 @@ pub const COMMANDS: &[Help] = &[
     },
     Help {
         name: "tradeoff",
-        summary: "measure speed against accuracy for flat, Gouraud and per-pixel Phong shading",
-        usage: &["glint tradeoff [--quick] [--out-dir DIR]"],
+        summary: "measure speed against accuracy for flat, Gouraud and per-pixel Phong shading, or for texture filters",
+        usage: &["glint tradeoff [--textures] [--quick] [--out-dir DIR]"],
         options: options![
-            "--quick" => "fewer tessellations and frames (a smoke run)",
+            "--textures" => "the texture filters on a floor receding to the horizon instead (tradeoff_textures.png and .md)",
+            "--quick" => "fewer tessellations, a smaller picture and fewer frames (a smoke run)",
             "--out-dir DIR" => "where tradeoff.png and tradeoff.md go (default: .)",
         ],
         notes: &[],

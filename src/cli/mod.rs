@@ -14,6 +14,7 @@ pub mod plot;
 pub mod run;
 pub mod tradeoff;
 pub mod tradeoff_scene;
+pub mod tradeoff_textures;
 
 use std::process::Command;
 

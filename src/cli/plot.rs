@@ -1,13 +1,13 @@
 //! A log-log scatter plot drawn into an [`RgbaImage`]: points coloured by series, shaped by
 //! group, each group's Pareto frontier joined by a line, decade grid lines with labels, and a
-//! legend, in a small built-in 5x7 pixel font. Enough for `glint tradeoff`'s one figure.
+//! legend, in a small built-in 5x7 pixel font. Enough for `glint tradeoff`'s figures.
 
 use crate::image::RgbaImage;
 
 pub struct Point {
     pub x: f64,
     pub y: f64,
-    /// Colour index (shading model).
+    /// Colour index (shading model, texture filter).
     pub series: usize,
     /// Marker index (object): 0 disc, 1 triangle.
     pub group: usize,
@@ -27,12 +27,40 @@ const BLACK: [u8; 4] = [0, 0, 0, 255];
 const GRID: [u8; 4] = [225, 225, 225, 255];
 const FRONTIER: [u8; 4] = [70, 70, 70, 255];
 const LABEL: [u8; 4] = [110, 110, 110, 255];
-pub const SERIES_COLOURS: [[u8; 4]; 3] = [[230, 120, 20, 255], [40, 100, 220, 255], [30, 160, 60, 255]];
-const SERIES_NAMES: [&str; 3] = ["FLAT", "SMOOTH", "PHONG"];
-const GROUP_NAMES: [&str; 2] = ["SPHERE", "TEAPOT"];
+pub const SERIES_COLOURS: [[u8; 4]; 10] = [
+    [230, 120, 20, 255],
+    [40, 100, 220, 255],
+    [30, 160, 60, 255],
+    [200, 40, 160, 255],
+    [120, 80, 40, 255],
+    [20, 170, 190, 255],
+    [240, 190, 0, 255],
+    [140, 140, 250, 255],
+    [0, 100, 100, 255],
+    [250, 80, 80, 255],
+];
+
+/// What a figure's title, colours, markers and frontier lines stand for.
+pub struct Legend {
+    pub title: &'static str,
+    /// A name per colour (series).
+    pub series: &'static [&'static str],
+    /// A name per marker (group), when there is more than one.
+    pub groups: &'static [&'static str],
+    /// A name per group's frontier line.
+    pub frontiers: &'static [&'static str],
+}
+
+/// `glint tradeoff`'s shading figure.
+pub const SHADING: Legend = Legend {
+    title: "GLINT TRADEOFF: ERROR AGAINST TIME (LOG-LOG)",
+    series: &["FLAT", "SMOOTH", "PHONG"],
+    groups: &["SPHERE", "TEAPOT"],
+    frontiers: &["SPHERE PARETO", "TEAPOT PARETO"],
+};
 
 /// Mean channel error (y) against milliseconds per frame (x), both on log scales.
-pub fn error_against_time(points: &[Point]) -> RgbaImage {
+pub fn error_against_time(points: &[Point], legend: &Legend) -> RgbaImage {
     let mut canvas = Canvas::new(WIDTH, HEIGHT);
     let finite: Vec<&Point> = points.iter().filter(|p| p.x > 0.0 && p.y > 0.0 && p.x.is_finite() && p.y.is_finite()).collect();
     let x_axis = LogAxis::spanning(finite.iter().map(|p| p.x));
@@ -40,7 +68,7 @@ pub fn error_against_time(points: &[Point]) -> RgbaImage {
     let (plot_w, plot_h) = (WIDTH as i32 - LEFT - RIGHT, HEIGHT as i32 - TOP - BOTTOM);
     let to_screen = |x: f64, y: f64| (LEFT + (x_axis.fraction(x) * plot_w as f64).round() as i32, TOP + plot_h - (y_axis.fraction(y) * plot_h as f64).round() as i32);
     draw_grid(&mut canvas, &x_axis, &y_axis, plot_w, plot_h);
-    for group in 0..GROUP_NAMES.len() {
+    for group in 0..legend.frontiers.len() {
         let mut frontier: Vec<&&Point> = finite.iter().filter(|p| p.group == group && p.frontier).collect();
         frontier.sort_by(|a, b| a.x.total_cmp(&b.x));
         for pair in frontier.windows(2) {
@@ -54,10 +82,10 @@ pub fn error_against_time(points: &[Point]) -> RgbaImage {
         canvas.marker(x, y, p.group, colour, p.frontier);
         canvas.text(x + 7, y - 3, &p.label, LABEL);
     }
-    draw_legend(&mut canvas);
+    draw_legend(&mut canvas, legend);
     canvas.text(LEFT + plot_w / 2 - 60, HEIGHT as i32 - 25, "MS PER FRAME", BLACK);
     canvas.text_vertical(18, TOP + plot_h / 2 + 70, "MEAN CHANNEL ERROR");
-    canvas.text(LEFT, 15, "GLINT TRADEOFF: ERROR AGAINST TIME (LOG-LOG)", BLACK);
+    canvas.text(LEFT, 15, legend.title, BLACK);
     canvas.image
 }
 
@@ -129,23 +157,23 @@ fn draw_grid(canvas: &mut Canvas, x_axis: &LogAxis, y_axis: &LogAxis, plot_w: i3
     }
 }
 
-fn draw_legend(canvas: &mut Canvas) {
+fn draw_legend(canvas: &mut Canvas, legend: &Legend) {
     let x = WIDTH as i32 - RIGHT + 20;
     let mut y = TOP + 10;
-    for (colour, name) in SERIES_COLOURS.iter().zip(SERIES_NAMES) {
+    for (colour, name) in SERIES_COLOURS.iter().zip(legend.series) {
         canvas.marker(x, y + 3, 0, *colour, true);
         canvas.text(x + 12, y, name, BLACK);
         y += 18;
     }
     y += 8;
-    for (group, name) in GROUP_NAMES.iter().enumerate() {
+    for (group, name) in legend.groups.iter().enumerate() {
         canvas.marker(x, y + 3, group, LABEL, true);
         canvas.text(x + 12, y, name, BLACK);
         y += 18;
     }
     y += 8;
-    for (dash, name) in [(0, "SPHERE PARETO"), (6, "TEAPOT PARETO")] {
-        canvas.line((x - 6, y + 3), (x + 6, y + 3), FRONTIER, dash);
+    for (group, name) in legend.frontiers.iter().enumerate() {
+        canvas.line((x - 6, y + 3), (x + 6, y + 3), FRONTIER, if group == 0 { 0 } else { 6 });
         canvas.text(x + 12, y, name, BLACK);
         y += 18;
     }
@@ -315,7 +343,7 @@ mod tests {
             Point { x: 10.0, y: 0.1, series: 2, group: 1, frontier: true, label: "16".into() },
         ];
         // The legend shows every colour; the points add to their own colours only.
-        let (image, legend_only) = (error_against_time(&points), error_against_time(&[]));
+        let (image, legend_only) = (error_against_time(&points, &SHADING), error_against_time(&[], &SHADING));
         let added = |c: [u8; 4]| image.pixels().filter(|p| *p == c).count() as i64 - legend_only.pixels().filter(|p| *p == c).count() as i64;
         assert!(added(SERIES_COLOURS[0]) > 20);
         assert!(added(SERIES_COLOURS[2]) > 10);

@@ -30,15 +30,18 @@ const QUICK_LEVELS: [usize; 3] = [8, 16, 32];
 
 pub struct TradeoffOptions {
     pub quick: bool,
+    /// The texture filters' trade instead of the shading models'.
+    pub textures: bool,
     pub out_dir: PathBuf,
 }
 
 pub fn parse(args: &[String]) -> Result<TradeoffOptions, String> {
-    let mut options = TradeoffOptions { quick: false, out_dir: PathBuf::from(".") };
+    let mut options = TradeoffOptions { quick: false, textures: false, out_dir: PathBuf::from(".") };
     let mut i = 0;
     while i < args.len() {
         match args[i].as_str() {
             "--quick" => options.quick = true,
+            "--textures" => options.textures = true,
             "--out-dir" => {
                 options.out_dir = PathBuf::from(args.get(i + 1).ok_or("--out-dir needs a value")?);
                 i += 1;
@@ -78,7 +81,8 @@ pub fn main(args: &[String]) -> i32 {
             return 2;
         }
     };
-    match tradeoff(&options) {
+    let report = if options.textures { super::tradeoff_textures::tradeoff(options.quick, &options.out_dir) } else { tradeoff(&options) };
+    match report {
         Ok(report) => {
             print!("{report}");
             0
@@ -171,7 +175,7 @@ fn tradeoff(options: &TradeoffOptions) -> Result<String, String> {
     mark_pareto(&mut rows);
     std::fs::create_dir_all(&options.out_dir).map_err(|e| format!("cannot create {}: {e}", options.out_dir.display()))?;
     let plot_path = options.out_dir.join("tradeoff.png");
-    plot::error_against_time(&plot_points(&rows)).save(&plot_path)?;
+    plot::error_against_time(&plot_points(&rows), &plot::SHADING).save(&plot_path)?;
     let md_path = options.out_dir.join("tradeoff.md");
     std::fs::write(&md_path, markdown(&rows, &settings, &plot_path)).map_err(|e| format!("cannot write {}: {e}", md_path.display()))?;
     Ok(format!(
@@ -302,12 +306,17 @@ pub fn compare(frame: &[u8], exact: &scene::ExactImage) -> ErrorStats {
 
 /// Marks, per object, the rows no other row beats on both time and mean error.
 fn mark_pareto(rows: &mut [Row]) {
-    let snapshot: Vec<(Shape, f64, f64)> = rows.iter().map(|r| (r.shape, r.ms, r.error.mean)).collect();
-    for row in rows.iter_mut() {
-        row.pareto = !snapshot.iter().any(|&(shape, ms, err)| {
-            shape == row.shape && ms <= row.ms && err <= row.error.mean && (ms < row.ms || err < row.error.mean)
-        });
-    }
+    let points: Vec<(usize, f64, f64)> = rows.iter().map(|r| (r.shape as usize, r.ms, r.error.mean)).collect();
+    rows.iter_mut().zip(mark_pareto_by(&points)).for_each(|(row, mark)| row.pareto = mark);
+}
+
+/// For each (group, time, error), whether no point of its group is both at least as fast and
+/// at least as accurate, and better in one of the two.
+pub fn mark_pareto_by(points: &[(usize, f64, f64)]) -> Vec<bool> {
+    points
+        .iter()
+        .map(|&(group, ms, err)| !points.iter().any(|&(g, m, e)| g == group && m <= ms && e <= err && (m < ms || e < err)))
+        .collect()
 }
 
 fn plot_points(rows: &[Row]) -> Vec<Point> {
