@@ -282,13 +282,14 @@ unsafe fn draw(mesh: &Mesh) {
 /// Channel errors of glint's frame (RGBA bytes, bottom row first; alpha > 0 where drawn)
 /// against the exact image, over the pixels either covers.
 pub fn compare(frame: &[u8], exact: &scene::ExactImage) -> ErrorStats {
+    let compared = frame.chunks_exact(4).zip(exact).filter(|(pixel, want)| pixel[3] > 0 || want.is_some());
+    error_stats(compared.map(|(pixel, want)| (pixel, want.map_or([0.0; 3], |c| c.to_array()))))
+}
+
+/// The channel errors of RGB(A) bytes against wanted colours in [0, 1].
+pub fn error_stats<'a>(pixels: impl Iterator<Item = (&'a [u8], [f64; 3])>) -> ErrorStats {
     let (mut sum, mut squares, mut max, mut count) = (0.0f64, 0.0f64, 0.0f64, 0usize);
-    for (pixel, want) in frame.chunks_exact(4).zip(exact) {
-        let drawn = pixel[3] > 0;
-        if !drawn && want.is_none() {
-            continue;
-        }
-        let want = want.map_or([0.0; 3], |c| c.to_array());
+    for (pixel, want) in pixels {
         for k in 0..3 {
             let e = (f64::from(pixel[k]) - 255.0 * want[k]).abs();
             sum += e;

@@ -12,7 +12,7 @@
 //! image's whatever the sample count.
 
 use super::plot::{self, Legend, Point};
-use super::tradeoff::{mark_pareto_by, ErrorStats};
+use super::tradeoff::{error_stats, mark_pareto_by, ErrorStats};
 use crate::abi::gl;
 use crate::gl::enums::*;
 use crate::gl::types::*;
@@ -300,24 +300,7 @@ unsafe fn draw_floor() {
 /// Channel errors of glint's frame against the reference, over the pixels the floor covers
 /// in the reference (elsewhere both show the clear colour).
 pub fn compare(frame: &[u8], exact: &Reference) -> ErrorStats {
-    let (mut sum, mut squares, mut max, mut count) = (0.0f64, 0.0f64, 0.0f64, 0usize);
-    for (pixel, (want, hit)) in frame.chunks_exact(4).zip(exact) {
-        if !hit {
-            continue;
-        }
-        for k in 0..3 {
-            let e = (f64::from(pixel[k]) - 255.0 * want[k]).abs();
-            sum += e;
-            squares += e * e;
-            max = max.max(e);
-            count += 1;
-        }
-    }
-    if count == 0 {
-        return ErrorStats::default();
-    }
-    let mse = squares / count as f64;
-    ErrorStats { mean: sum / count as f64, max, psnr_db: 10.0 * (255.0 * 255.0 / mse).log10() }
+    error_stats(frame.chunks_exact(4).zip(exact).filter(|(_, (_, hit))| *hit).map(|(pixel, (want, _))| (pixel, *want)))
 }
 
 const SERIES: [&str; 10] = [
