@@ -342,19 +342,20 @@ pub fn table(rows: &[Row]) -> String {
     for r in rows {
         let _ = writeln!(
             out,
-            "{:<7} {:<12} {:>9} {:<7} {:>9.2} {:>9.3} {:>8.1} {:>9.2}{}",
+            "{:<7} {:<12} {:>9} {:<7} {}",
             r.shape.name(),
             r.tessellation,
             r.triangles,
             r.shading,
-            r.ms,
-            r.error.mean,
-            r.error.max,
-            r.error.psnr_db,
-            if r.pareto { " *" } else { "" }
+            figures(r.ms, &r.error, r.pareto)
         );
     }
     out
+}
+
+/// A table row's figures: time, mean and max error, PSNR, and the frontier's star.
+pub fn figures(ms: f64, error: &ErrorStats, pareto: bool) -> String {
+    format!("{ms:>9.2} {:>9.3} {:>8.1} {:>9.2}{}", error.mean, error.max, error.psnr_db, if pareto { " *" } else { "" })
 }
 
 /// The README section: how it was measured, the table, the plot.

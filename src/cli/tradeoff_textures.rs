@@ -12,7 +12,7 @@
 //! image's whatever the sample count.
 
 use super::plot::{self, Legend, Point};
-use super::tradeoff::{error_stats, mark_pareto_by, ErrorStats};
+use super::tradeoff::{error_stats, figures, mark_pareto_by, ErrorStats};
 use crate::abi::gl;
 use crate::gl::enums::*;
 use crate::gl::types::*;
@@ -329,16 +329,7 @@ fn plot_points(rows: &[Row]) -> Vec<Point> {
 pub fn table(rows: &[Row]) -> String {
     let mut out = format!("{:<22} {:>9} {:>9} {:>8} {:>9}\n", "filter", "ms/frame", "mean err", "max err", "PSNR dB");
     for r in rows {
-        let _ = writeln!(
-            out,
-            "{:<22} {:>9.2} {:>9.3} {:>8.1} {:>9.2}{}",
-            r.filter,
-            r.ms,
-            r.error.mean,
-            r.error.max,
-            r.error.psnr_db,
-            if r.pareto { " *" } else { "" }
-        );
+        let _ = writeln!(out, "{:<22} {}", r.filter, figures(r.ms, &r.error, r.pareto));
     }
     out
 }
