@@ -111,7 +111,7 @@ impl Context {
             for col in 0..level.width {
                 let texel = image.texel(col, row).unwrap_or([0; 4]);
                 if level.is_depth() {
-                    let depth = u32::from_le_bytes(texel) as f64 / ((1u64 << level.depth_bits) - 1) as f64;
+                    let depth = packed_depth(unpacked_depth(u32::from_le_bytes(texel), level.depth_bits), ty);
                     layout.write(pixels as *mut u8, col, to_row, [depth, 0.0, 0.0, 0.0]);
                     continue;
                 }
@@ -121,4 +121,23 @@ impl Context {
             }
         }
     }
+}
+
+/// A stored depth of `bits` as Mesa unpacks it for glGetTexImage: a float, 16 bits scaled in
+/// float arithmetic, 24 in double and rounded to float; 32 bits exactly (measured: a 16-bit
+/// 0x73CE reads back as GL_UNSIGNED_INT 0x73CE73FF, a 24-bit 0x73CF3D as 0x73CF3D7F, a 32-bit
+/// 0x73CF3D7F as itself).
+fn unpacked_depth(z: u32, bits: u32) -> f64 {
+    match bits {
+        16 => (z as f32 * (1.0 / 65535.0f32)) as f64,
+        24 => (z as f64 * (1.0 / 16_777_215.0)) as f32 as f64,
+        _ => z as f64 / u32::MAX as f64,
+    }
+}
+
+/// `depth` as the pixel writer should take it for `ty`: GL_UNSIGNED_INT truncated, as Mesa's
+/// FLOAT_TO_UINT packs it (the writer rounds). The guard keeps an exact 32-bit depth whole.
+fn packed_depth(depth: f64, ty: GLenum) -> f64 {
+    const MAX: f64 = u32::MAX as f64;
+    if ty == GL_UNSIGNED_INT { (depth * MAX + 1e-6).trunc() / MAX } else { depth }
 }
