@@ -104,6 +104,26 @@ pub struct DepthSampling {
     pub max: u32,
 }
 
+impl DepthSampling {
+    /// The colour of filtered depth `d` at reference `r`: compared, or `d` itself, spread by
+    /// the mode.
+    #[inline]
+    fn finish(self, d: f32, r: f32) -> [f32; 4] {
+        let value = match self.compare {
+            Some(func) => {
+                if func.passes(clamp(r, 0.0, 1.0), d) { 1.0 } else { 0.0 }
+            }
+            None => d,
+        };
+        match self.mode {
+            DepthMode::Luminance => [value, value, value, 1.0],
+            DepthMode::Intensity => [value; 4],
+            DepthMode::Alpha => [0.0, 0.0, 0.0, value],
+            DepthMode::Red => [value, 0.0, 0.0, 1.0],
+        }
+    }
+}
+
 /// The cube-map faces in GL's order (+x, -x, +y, -y, +z, -z).
 pub const CUBE_FACES: usize = 6;
 
@@ -213,9 +233,10 @@ impl Texture {
     }
 
     /// This texture filtered anisotropically up to `max` (GL_TEXTURE_MAX_ANISOTROPY_EXT), as
-    /// softpipe filters: only under a linear mipmap filter and above 1, else as before.
+    /// softpipe filters: only under a linear mipmap filter and above 1, else as before (3D
+    /// textures and cube maps too, in the plane of s and t, measured).
     pub fn with_anisotropy(self, max: f32) -> Texture {
-        let anisotropic = max > 1.0 && self.sampler.mip_filter == MipFilter::Linear && !self.is_cube() && !self.is_volume();
+        let anisotropic = max > 1.0 && self.sampler.mip_filter == MipFilter::Linear;
         Texture { anisotropy: anisotropic.then_some(max), ..self }
     }
 
@@ -229,9 +250,53 @@ impl Texture {
     /// quad's derivatives, weighted by exp(-2 r^2) from a 1024-entry table; nearest texels of
     /// the last level when the level reaches it.
     pub fn sample_anisotropic(&self, s: f32, t: f32, quad: &QuadCoords) -> [f32; 4] {
+        self.anisotropic(s, t, quad, |level, s, t| self.filter::<Colour>(Filter::Nearest, level, s, t))
+    }
+
+    /// A 3D texture filtered anisotropically as softpipe filters it: the footprint and the
+    /// ellipse in s and t alone, over the nearest texels of the slice r selects in each level.
+    /// (softpipe reads each texel at the r of the quad's pixel whose place in its batch of
+    /// four lookups the texel has, a slip glint does not copy: it reads at the pixel's own r.)
+    pub fn sample_volume_anisotropic(&self, s: f32, t: f32, r: f32, quad: &QuadCoords) -> [f32; 4] {
+        self.anisotropic(s, t, quad, |level, s, t| self.filter_volume(Filter::Nearest, level, s, t, r))
+    }
+
+    /// A cube map filtered anisotropically as softpipe filters it: each pixel of the quad on
+    /// the face its own direction selects, the footprint from those face coordinates, the
+    /// ellipse on the face of (s, t, r).
+    pub fn sample_cube_anisotropic(&self, s: f32, t: f32, r: f32, quad: &CubeQuadCoords) -> [f32; 4] {
+        self.cube_anisotropic::<Colour>(s, t, r, quad)
+    }
+
+    /// A depth texture's depth filtered anisotropically, then compared with `r` as
+    /// [`Self::sample_depth`] compares (softpipe compares after any filter).
+    pub fn sample_depth_anisotropic(&self, s: f32, t: f32, r: f32, quad: &QuadCoords) -> [f32; 4] {
+        let Some(depth) = self.depth else { return self.sample_anisotropic(s, t, quad) };
+        depth.finish(self.anisotropic(s, t, quad, |level, s, t| self.filter::<DepthTexels>(Filter::Nearest, level, s, t))[0], r)
+    }
+
+    /// A depth cube map's depth filtered anisotropically, then compared with `reference`.
+    pub fn sample_cube_depth_anisotropic(&self, s: f32, t: f32, r: f32, reference: f32, quad: &CubeQuadCoords) -> [f32; 4] {
+        let Some(depth) = self.depth else { return self.sample_cube_anisotropic(s, t, r, quad) };
+        depth.finish(self.cube_anisotropic::<DepthTexels>(s, t, r, quad)[0], reference)
+    }
+
+    #[inline(always)]
+    fn cube_anisotropic<T: Texels>(&self, s: f32, t: f32, r: f32, quad: &CubeQuadCoords) -> [f32; 4] {
+        let (face, fs, ft) = cube_face(s, t, r);
+        let corners = [0, 1, 2].map(|i| cube_face(quad.s[i], quad.t[i], quad.r[i]));
+        let on_faces = QuadCoords { s: corners.map(|c| c.1), t: corners.map(|c| c.2) };
+        let first = face * self.per_face;
+        self.anisotropic(fs, ft, &on_faces, |level, s, t| self.filter::<T>(Filter::Nearest, first + level, s, t))
+    }
+
+    /// [`Self::sample_anisotropic`] with `nearest(level, s, t)` reading the nearest texel of
+    /// a level (counted from the base level).
+    #[inline(always)]
+    fn anisotropic(&self, s: f32, t: f32, quad: &QuadCoords, nearest: impl Fn(usize, f32, f32) -> [f32; 4]) -> [f32; 4] {
         let max = self.anisotropy.unwrap_or(1.0);
-        let base = &self.levels[0];
-        let (w0, h0) = (base.width() as f32, base.height() as f32);
+        let (w0, h0) = self.level_size(0);
+        let (w0, h0) = (w0 as f32, h0 as f32);
         let dudx = (quad.s[2] - quad.s[1]) * w0;
         let dudy = (quad.s[0] - quad.s[1]) * w0;
         let dvdx = (quad.t[2] - quad.t[1]) * h0;
@@ -244,22 +309,31 @@ impl Texture {
         }
         let lambda = 0.5 * fast_log2(pmin2) + self.sampler.lod_bias;
         let lod = clamp(lambda, self.sampler.min_lod, self.sampler.max_lod);
-        let last = self.levels.len() - 1;
+        let last = self.per_face - 1;
         let level = if lod > 0.0 { lod as usize } else { 0 };
         if level >= last {
-            return self.filter::<Colour>(Filter::Nearest, last, s, t);
+            return nearest(last, s, t);
         }
-        self.ewa(level, s, t, [dudx, dvdx, dudy, dvdy])
+        self.ewa(level, s, t, [dudx, dvdx, dudy, dvdy], nearest)
+    }
+
+    /// The width and height of level `level` (of one slice of a 3D texture, of one face of a
+    /// cube map).
+    fn level_size(&self, level: usize) -> (usize, usize) {
+        let image = &self.levels[level];
+        let slices = self.slices.get(level).copied().unwrap_or(1).max(1);
+        (image.width(), image.height() / slices)
     }
 
     /// softpipe's `img_filter_2d_ewa` on level `level` for one pixel; `d` holds du/dx, dv/dx,
     /// du/dy, dv/dy in base-level texels. The ellipse's bounding box is limited to
     /// [`EWA_MAX_SPAN`] texels a side, which only a degenerate footprint (NaN, infinite or
     /// beyond the anisotropy limit's reach) meets.
-    fn ewa(&self, level: usize, s: f32, t: f32, d: [f32; 4]) -> [f32; 4] {
-        let image = &self.levels[level];
-        let (width, height) = (image.width() as f32, image.height() as f32);
-        let base = &self.levels[0];
+    #[inline(always)]
+    fn ewa(&self, level: usize, s: f32, t: f32, d: [f32; 4], nearest: impl Fn(usize, f32, f32) -> [f32; 4]) -> [f32; 4] {
+        let (width, height) = self.level_size(level);
+        let (width, height) = (width as f32, height as f32);
+        let (base_width, base_height) = self.level_size(0);
         let scaling = 1.0 / (1u64 << level.min(63)) as f32;
         let [ux, vx, uy, vy] = d.map(|v| v * scaling);
         let mut a = vx * vx + vy * vy + 1.0;
@@ -274,15 +348,15 @@ impl Texture {
         b = (b as f64 * form_scale) as f32;
         c = (c as f64 * form_scale) as f32;
         let ddq = 2.0 * a;
-        let tex_u = -0.5 + s * base.width() as f32 * scaling;
-        let tex_v = -0.5 + t * base.height() as f32 * scaling;
+        let tex_u = -0.5 + s * base_width as f32 * scaling;
+        let tex_v = -0.5 + t * base_height as f32 * scaling;
         let span = |lo: f32, hi: f32| {
             let (lo, hi) = (lo.floor(), hi.ceil());
             let sane = lo.is_finite() && hi.is_finite() && hi - lo <= EWA_MAX_SPAN;
             sane.then(|| (lo as i64, hi as i64))
         };
         let (Some((u0, u1)), Some((v0, v1))) = (span(tex_u - box_u, tex_u + box_u), span(tex_v - box_v, tex_v + box_v)) else {
-            return self.filter::<Colour>(Filter::Nearest, level, s, t);
+            return nearest(level, s, t);
         };
         let big_u = u0 as f32 - tex_u;
         let (mut num, mut den) = ([0.0f32; 4], 0.0f32);
@@ -293,7 +367,7 @@ impl Texture {
             for u in u0..=u1 {
                 if q < EWA_TABLE.len() as f32 {
                     let weight = ewa_weight(if q >= 0.0 { q as usize } else { 0 });
-                    let texel = self.filter::<Colour>(Filter::Nearest, level, (u as f32 + 0.5) / width, (v as f32 + 0.5) / height);
+                    let texel = nearest(level, (u as f32 + 0.5) / width, (v as f32 + 0.5) / height);
                     (0..4).for_each(|k| num[k] += weight * texel[k]);
                     den += weight;
                 }
@@ -302,7 +376,7 @@ impl Texture {
             }
         }
         if den <= 0.0 {
-            return self.filter::<Colour>(Filter::Nearest, level, s, t);
+            return nearest(level, s, t);
         }
         num.map(|n| n / den)
     }
@@ -369,19 +443,17 @@ impl Texture {
     #[inline]
     pub fn sample_depth(&self, s: f32, t: f32, r: f32, lod: f32) -> [f32; 4] {
         let Some(depth) = self.depth else { return self.sample(s, t, lod) };
-        let d = self.sample_levels::<DepthTexels>(0, self.per_face, s, t, lod)[0];
-        let value = match depth.compare {
-            Some(func) => {
-                if func.passes(clamp(r, 0.0, 1.0), d) { 1.0 } else { 0.0 }
-            }
-            None => d,
-        };
-        match depth.mode {
-            DepthMode::Luminance => [value, value, value, 1.0],
-            DepthMode::Intensity => [value; 4],
-            DepthMode::Alpha => [0.0, 0.0, 0.0, value],
-            DepthMode::Red => [value, 0.0, 0.0, 1.0],
-        }
+        depth.finish(self.sample_levels::<DepthTexels>(0, self.per_face, s, t, lod)[0], r)
+    }
+
+    /// A depth cube map's colour in direction (s, t, r), the face chosen as
+    /// [`Self::sample_cube`] chooses it, its depth compared with `reference` as
+    /// [`Self::sample_depth`] compares.
+    #[inline]
+    pub fn sample_cube_depth(&self, s: f32, t: f32, r: f32, reference: f32, lod: f32) -> [f32; 4] {
+        let Some(depth) = self.depth else { return self.sample_cube(s, t, r, lod) };
+        let (face, fs, ft) = cube_face(s, t, r);
+        depth.finish(self.sample_levels::<DepthTexels>(face * self.per_face, self.per_face, fs, ft, lod)[0], reference)
     }
 
     /// [`Self::sample`] on the `count` levels from `levels[first]` on (one cube face's), their
@@ -676,7 +748,11 @@ mod tests {
         let cube = Texture::new_cube((0..CUBE_FACES).map(|_| chain()).collect(), sampled).unwrap();
         let depth = Texture::new(chain(), false, sampled).unwrap().with_depth(DepthSampling { compare: Some(DepthFunc::LessEqual), mode: DepthMode::Intensity, max: 0xFF_FFFF });
         let anisotropic = Texture::new(chain(), false, sampled).unwrap().with_anisotropy(16.0);
-        assert!(cube.is_cube() && depth.is_depth() && anisotropic.is_anisotropic());
+        let depth_cube = cube.clone().with_anisotropy(4.0).with_depth(DepthSampling { compare: Some(DepthFunc::Less), mode: DepthMode::Luminance, max: 0xFFFF });
+        let anisotropic_depth = depth.clone().with_anisotropy(8.0);
+        let anisotropic_cube = cube.clone().with_anisotropy(16.0);
+        let anisotropic_volume = volume(&[4, 2, 1], Wrap::Repeat, Filter::Linear, MipFilter::Linear).with_anisotropy(16.0);
+        assert!(cube.is_cube() && depth.is_depth() && anisotropic.is_anisotropic() && anisotropic_cube.is_anisotropic() && anisotropic_volume.is_anisotropic());
         for &s in &values {
             for &t in &values {
                 for &r in &values {
@@ -685,6 +761,11 @@ mod tests {
                     let flat = QuadCoords { s: [s, t, r], t: [r, s, t] };
                     let _ = depth.sample_depth(s, t, r, depth.quad_lod(&flat));
                     let _ = anisotropic.sample_anisotropic(s, t, &flat);
+                    let _ = depth_cube.sample_cube_depth(s, t, r, s, depth_cube.cube_quad_lod(&quad));
+                    let _ = depth_cube.sample_cube_depth_anisotropic(s, t, r, s, &quad);
+                    let _ = anisotropic_depth.sample_depth_anisotropic(s, t, r, &flat);
+                    let _ = anisotropic_cube.sample_cube_anisotropic(s, t, r, &quad);
+                    let _ = anisotropic_volume.sample_volume_anisotropic(s, t, r, &flat);
                 }
             }
         }
@@ -729,7 +810,22 @@ mod tests {
         let quad = CubeQuadCoords { s: [0.0; 3], t: [0.0; 3], r: [0.5, 0.0, 0.0] };
         assert_eq!(linear.volume_quad_lod(&quad), 1.0, "half the volume's 4 slices a pixel: 2 texels");
         let mipmapped = volume(&[4, 2, 1], Wrap::Repeat, Filter::Linear, MipFilter::Linear);
-        assert!(!nearest.is_cube() && nearest.is_volume() && !mipmapped.with_anisotropy(16.0).is_anisotropic(), "3D textures filter isotropically");
+        assert!(!nearest.is_cube() && nearest.is_volume() && mipmapped.with_anisotropy(16.0).is_anisotropic(), "3D textures filter anisotropically too");
+    }
+
+    /// A depth cube map compares the depth of the face the direction selects.
+    #[test]
+    fn a_depth_cube_map_compares_on_the_selected_face() {
+        let face = |depth: u8| vec![Arc::new(Image::new(2, 2, vec![[depth, 0, 0, 0]; 4]))];
+        let faces = (0..CUBE_FACES).map(|f| face(40 * f as u8 + 10)).collect();
+        let sampled = sampler(Filter::Nearest, MipFilter::None, Filter::Nearest, Wrap::ClampToEdge);
+        let depth = DepthSampling { compare: Some(DepthFunc::GreaterEqual), mode: DepthMode::Intensity, max: 255 };
+        let cube = Texture::new_cube(faces, sampled).unwrap().with_depth(depth);
+        // -y holds 130/255 (0.51): GL_GEQUAL passes for 0.52, not for 0.5; +x holds 10/255.
+        assert_eq!(cube.sample_cube_depth(0.1, -1.0, 0.2, 0.52, 0.0), [1.0; 4]);
+        assert_eq!(cube.sample_cube_depth(0.1, -1.0, 0.2, 0.5, 0.0), [0.0; 4]);
+        assert_eq!(cube.sample_cube_depth(1.0, 0.1, 0.2, 0.04, 0.0), [1.0; 4]);
+        assert_eq!(cube.sample_cube_depth(1.0, 0.1, 0.2, 0.03, 0.0), [0.0; 4]);
     }
 
     #[test]

@@ -153,10 +153,16 @@ impl FragmentShader for TexturedShader {
 #[derive(Clone, Copy, PartialEq)]
 enum SampleKind {
     Plain,
-    Cube,
-    Volume,
-    Depth,
     Anisotropic,
+    Depth,
+    DepthAnisotropic,
+    Cube,
+    CubeAnisotropic,
+    /// A depth cube map (its comparison's reference is q/q).
+    CubeDepth,
+    CubeDepthAnisotropic,
+    Volume,
+    VolumeAnisotropic,
 }
 
 /// One stage's texel lookups over a group of fragments: the quads' coordinates it takes the
@@ -171,20 +177,22 @@ impl<'a, const L: usize> StageSampler<'a, L> {
     #[inline(always)]
     fn new(stage: &'a TexturingStage, fragments: &Fragments<L>) -> Self {
         let texture = &stage.texture;
-        let kind = if texture.is_cube() {
-            SampleKind::Cube
-        } else if texture.is_volume() {
-            SampleKind::Volume
-        } else if texture.is_depth() {
-            SampleKind::Depth
-        } else if texture.is_anisotropic() {
-            SampleKind::Anisotropic
-        } else {
-            SampleKind::Plain
+        let kind = match (texture.is_cube(), texture.is_volume(), texture.is_depth(), texture.is_anisotropic()) {
+            (true, _, false, false) => SampleKind::Cube,
+            (true, _, false, true) => SampleKind::CubeAnisotropic,
+            (true, _, true, false) => SampleKind::CubeDepth,
+            (true, _, true, true) => SampleKind::CubeDepthAnisotropic,
+            (false, true, _, false) => SampleKind::Volume,
+            (false, true, _, true) => SampleKind::VolumeAnisotropic,
+            (false, false, true, false) => SampleKind::Depth,
+            (false, false, true, true) => SampleKind::DepthAnisotropic,
+            (false, false, false, true) => SampleKind::Anisotropic,
+            (false, false, false, false) => SampleKind::Plain,
         };
         let at = stage.texcoords;
         let [s, t, q] = [at, at + 1, at + 3].map(|i| fragments.quad_values(i));
-        let r = if matches!(kind, SampleKind::Cube | SampleKind::Volume) { fragments.quad_values(at + 2) } else { [[0.0; L]; 3] };
+        let reads_r = texture.is_cube() || texture.is_volume();
+        let r = if reads_r { fragments.quad_values(at + 2) } else { [[0.0; L]; 3] };
         StageSampler { stage, kind, quads: [s, t, q, r] }
     }
 
@@ -198,8 +206,13 @@ impl<'a, const L: usize> StageSampler<'a, L> {
         match self.kind {
             SampleKind::Plain => texture.sample(s, t, texture.quad_lod(&self.quad_coords(k))),
             SampleKind::Cube => self.cube_texel(s, t, v[at + 2][k] / q, k),
+            SampleKind::CubeDepth => self.cube_depth_texel([s, t, v[at + 2][k] / q], q / q, k),
+            SampleKind::CubeDepthAnisotropic => self.cube_depth_anisotropic_texel([s, t, v[at + 2][k] / q], q / q, k),
+            SampleKind::CubeAnisotropic => self.cube_anisotropic_texel([s, t, v[at + 2][k] / q], k),
             SampleKind::Volume => self.volume_texel(s, t, v[at + 2][k] / q, k),
+            SampleKind::VolumeAnisotropic => self.volume_anisotropic_texel([s, t, v[at + 2][k] / q], k),
             SampleKind::Depth => self.depth_texel(s, t, v[at + 2][k] / q, k),
+            SampleKind::DepthAnisotropic => self.depth_anisotropic_texel(s, t, v[at + 2][k] / q, k),
             SampleKind::Anisotropic => self.anisotropic_texel(s, t, k),
         }
     }
@@ -228,6 +241,16 @@ impl<'a, const L: usize> StageSampler<'a, L> {
         texture.sample_cube(s, t, r, texture.cube_quad_lod(&self.quad_coords_str(k)))
     }
 
+    /// A depth cube map's texel. Mesa's fixed-function program takes a cube map's reference
+    /// from q and divides it by q as it divides the direction, so the reference is 1 (NaN for
+    /// q = 0) whatever r is (measured on softpipe: GL_LEQUAL fails and GL_GEQUAL passes for
+    /// any q against depths below 1).
+    #[inline(never)]
+    fn cube_depth_texel(&self, [s, t, r]: [f32; 3], reference: f32, k: usize) -> [f32; 4] {
+        let texture = &self.stage.texture;
+        texture.sample_cube_depth(s, t, r, reference, texture.cube_quad_lod(&self.quad_coords_str(k)))
+    }
+
     /// A 3D texture's texel: the level from the steps of s, t and r across the quad.
     #[inline(never)]
     fn volume_texel(&self, s: f32, t: f32, r: f32, k: usize) -> [f32; 4] {
@@ -240,6 +263,32 @@ impl<'a, const L: usize> StageSampler<'a, L> {
     fn depth_texel(&self, s: f32, t: f32, r: f32, k: usize) -> [f32; 4] {
         let texture = &self.stage.texture;
         texture.sample_depth(s, t, r, texture.quad_lod(&self.quad_coords(k)))
+    }
+
+    /// An anisotropically filtered depth texture's texel: filtered, then compared with r.
+    #[inline(never)]
+    fn depth_anisotropic_texel(&self, s: f32, t: f32, r: f32, k: usize) -> [f32; 4] {
+        self.stage.texture.sample_depth_anisotropic(s, t, r, &self.quad_coords(k))
+    }
+
+    /// An anisotropically filtered depth cube map's texel, its reference as
+    /// [`Self::cube_depth_texel`]'s.
+    #[inline(never)]
+    fn cube_depth_anisotropic_texel(&self, [s, t, r]: [f32; 3], reference: f32, k: usize) -> [f32; 4] {
+        self.stage.texture.sample_cube_depth_anisotropic(s, t, r, reference, &self.quad_coords_str(k))
+    }
+
+    /// An anisotropically filtered cube map's texel: the quad's directions on their faces shape
+    /// the filter.
+    #[inline(never)]
+    fn cube_anisotropic_texel(&self, [s, t, r]: [f32; 3], k: usize) -> [f32; 4] {
+        self.stage.texture.sample_cube_anisotropic(s, t, r, &self.quad_coords_str(k))
+    }
+
+    /// An anisotropically filtered 3D texture's texel: the steps of s and t shape the filter.
+    #[inline(never)]
+    fn volume_anisotropic_texel(&self, [s, t, r]: [f32; 3], k: usize) -> [f32; 4] {
+        self.stage.texture.sample_volume_anisotropic(s, t, r, &self.quad_coords(k))
     }
 
     /// An anisotropically filtered texel: the quad's derivatives shape the filter itself.

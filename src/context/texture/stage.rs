@@ -56,7 +56,7 @@ impl Context {
         let target = self.enabled_texture_target(unit)?;
         let object = self.textures.bound_on(unit, target);
         let faces = complete_faces(object, target)?;
-        let depth = depth_sampling(object, target, faces[0][0]);
+        let depth = depth_sampling(object, faces[0][0]);
         // A depth texture meets the environment as its GL_DEPTH_TEXTURE_MODE's format.
         let base = depth.map_or(faces[0][0].base, |d| depth_mode_format(d.mode));
         let shared = |levels: &Vec<&Level>| levels.iter().map(|l| l.image.as_ref().map(|i| i.share())).collect::<Option<Vec<_>>>();
@@ -68,9 +68,10 @@ impl Context {
             Target::Texture3D => Texture::new_volume(images.pop()?, faces[0].iter().map(|l| l.slices).collect(), sampler)?,
             _ => Texture::new(images.pop()?, target == Target::Texture1D, sampler)?,
         };
+        let texture = texture.with_anisotropy(object.params.max_anisotropy);
         let texture = match depth {
             Some(depth) => texture.with_depth(depth),
-            None => texture.with_anisotropy(object.params.max_anisotropy),
+            None => texture,
         };
         let env = TextureEnv { mode: env_mode(env.mode), base, color: env.color };
         Some(TexturingStage { texcoords: texcoords?, texture: Arc::new(texture), env, combine: None })
@@ -107,7 +108,7 @@ fn sampler_state(object: &TextureObject, base: BaseFormat, unit_bias: f32) -> Sa
 }
 
 /// How a depth texture whose base level is `base` is read; `None` for colours.
-fn depth_sampling(object: &TextureObject, target: Target, base: &Level) -> Option<DepthSampling> {
+fn depth_sampling(object: &TextureObject, base: &Level) -> Option<DepthSampling> {
     let p = &object.params;
     let mode = match p.depth_mode {
         GL_INTENSITY => DepthMode::Intensity,
@@ -116,8 +117,7 @@ fn depth_sampling(object: &TextureObject, target: Target, base: &Level) -> Optio
         _ => DepthMode::Luminance,
     };
     let compare = p.compare.then(|| crate::context::plans::depth_func(p.compare_func));
-    // A depth cube map samples as colours would (its comparison takes q: not kept yet).
-    (base.is_depth() && target != Target::TextureCube).then(|| DepthSampling { compare, mode, max: ((1u64 << base.depth_bits) - 1) as u32 })
+    base.is_depth().then(|| DepthSampling { compare, mode, max: ((1u64 << base.depth_bits) - 1) as u32 })
 }
 
 fn depth_mode_format(mode: DepthMode) -> BaseFormat {
