@@ -1,5 +1,6 @@
 //! Pixel rectangles drawn at the raster position: glBitmap, glDrawPixels and glCopyPixels, with
-//! glPixelZoom and glPixelTransfer's scale, bias, shift and offset.
+//! glPixelZoom and glPixelTransfer's scale, bias, shift and offset, their fragments textured
+//! at the raster position's texture coordinates.
 //!
 //! softpipe draws these as a screen-aligned quad textured with the image, so a pixel is written
 //! when its centre lies in the zoomed rectangle (left and top edges in, right and bottom edges
@@ -11,11 +12,20 @@ use super::Context;
 use crate::gl::enums::*;
 use crate::gl::types::GLenum;
 use crate::context::get::Values;
-use crate::raster::{write_pixel_fragment, write_pixel_stencil, PixelFragment, DEPTH_MAX};
+use crate::raster::{write_pixel_fragment, write_pixel_stencil, PixelFragment, DEPTH_MAX, MAX_VARYINGS};
+use crate::vertex::texturing::RectangleTexturing;
 use super::pixels::{inside_framebuffer, PixelLayout};
 use std::ffi::c_void;
 use std::ops::Range;
 use std::sync::Arc;
+
+/// `fragment` textured by `texturing`, if any.
+fn textured(texturing: &Option<RectangleTexturing>, fragment: PixelFragment) -> PixelFragment {
+    match texturing {
+        Some(texturing) => PixelFragment { color: texturing.apply(fragment.color), ..fragment },
+        None => fragment,
+    }
+}
 
 /// glPixelTransfer and glPixelZoom state.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -304,6 +314,20 @@ impl Context {
         PixelFragment { color: self.raster.color.to_array(), depth: self.raster.window.z }
     }
 
+    /// How a pixel rectangle's fragments are textured, at the raster position's texture
+    /// coordinates; `None` when no unit textures.
+    fn rectangle_texturing(&self) -> Option<RectangleTexturing> {
+        if self.texturing_units() == 0 {
+            return None;
+        }
+        let mut coords = [0.0; MAX_VARYINGS];
+        for (unit, texcoords) in self.raster.texcoords.iter().enumerate() {
+            coords[4 * unit..4 * unit + 4].copy_from_slice(&texcoords.to_array());
+        }
+        let at = std::array::from_fn(|unit| Some(4 * unit));
+        Some(RectangleTexturing::new(self.texturing_stages(&at), &coords))
+    }
+
     /// glBitmap: a fragment of the raster colour for every set bit, the image's lower left corner
     /// at floor(raster position - origin); then the raster position moves by (xmove, ymove).
     pub fn bitmap(&mut self, bitmap: BitmapImage) {
@@ -323,7 +347,7 @@ impl Context {
             const EPSILON: f32 = 0.0001;
             let x0 = (self.raster.window.x + EPSILON - origin[0]).floor() as i32;
             let y0 = (self.raster.window.y + EPSILON - origin[1]).floor() as i32;
-            let fragment = self.raster_fragment();
+            let fragment = textured(&self.rectangle_texturing(), self.raster_fragment());
             let ops = self.pixel_fragment_ops();
             let (fw, fh) = (self.framebuffer.width() as i64, self.framebuffer.height() as i64);
             let (cols, rows) = inside_framebuffer(x0, y0, width, height, fw, fh);
@@ -353,6 +377,7 @@ impl Context {
         let (fw, fh) = (self.framebuffer.width() as i64, self.framebuffer.height() as i64);
         let ops = self.pixel_fragment_ops();
         let stencil_mask = self.stencil_write_mask();
+        let texturing = self.rectangle_texturing();
         for y in rows_lo.max(0)..rows_hi.min(fh) {
             let y = y as i32;
             let row = image_index(y as f32 + 0.5, y0, zy, height);
@@ -360,10 +385,10 @@ impl Context {
                 let x = x as i32;
                 let col = image_index(x as f32 + 0.5, x0, zx, width);
                 match source(self, col, row) {
-                    Some(SourcePixel::Fragment(f)) => self.write_counted_fragment(&ops, x, y, &f),
+                    Some(SourcePixel::Fragment(f)) => self.write_counted_fragment(&ops, x, y, &textured(&texturing, f)),
                     Some(SourcePixel::Stencil(s)) => write_pixel_stencil(&mut self.framebuffer, &ops, x, y, s, stencil_mask),
                     Some(SourcePixel::DepthStencil(f, s)) => {
-                        self.write_counted_fragment(&ops, x, y, &f);
+                        self.write_counted_fragment(&ops, x, y, &textured(&texturing, f));
                         write_pixel_stencil(&mut self.framebuffer, &ops, x, y, s, stencil_mask);
                     }
                     None => {}
@@ -480,5 +505,34 @@ impl RectangleSnapshot {
         }
         let width = self.cols.end - self.cols.start;
         Some(self.values[((row - self.rows.start) * width + col - self.cols.start) as usize])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec4;
+
+    /// A bitmap's fragments are textured at the raster position's texture coordinates, as GL
+    /// says (softpipe departs: docs/differences.md), so every set bit takes the same texel.
+    #[test]
+    fn a_bitmap_is_textured_at_the_raster_texture_coordinates() {
+        let mut c = Context::new(4, 4);
+        let texels: Vec<u8> = (0..4u8).flat_map(|i| [60 * i, 200, 100, 255]).collect();
+        // SAFETY: the image is 2x2 RGBA texels.
+        let image = unsafe { c.read_tex_image(2, GL_TEXTURE_2D, 0, GL_RGBA as i32, [2, 2, 1], 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.as_ptr().cast()) };
+        c.tex_image(image);
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[GL_NEAREST as f32]);
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &[GL_NEAREST as f32]);
+        c.set_capability(GL_TEXTURE_2D, true);
+        c.raster.texcoords[0] = Vec4::new(0.75, 0.75, 0.0, 1.0);
+        let bits = [0xFFu8; 8];
+        // SAFETY: two rows of one byte, 4-byte aligned.
+        let bitmap = unsafe { c.read_bitmap(2, 2, [0.0; 2], [0.0; 2], bits.as_ptr()) };
+        c.bitmap(bitmap);
+        c.framebuffer.finish();
+        let texel = [180, 200, 100, 255];
+        assert_eq!([c.framebuffer.color[0], c.framebuffer.color[1], c.framebuffer.color[4], c.framebuffer.color[5]], [texel; 4]);
+        assert_eq!(c.take_error(), GL_NO_ERROR);
     }
 }

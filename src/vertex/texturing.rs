@@ -165,6 +165,23 @@ enum SampleKind {
     VolumeAnisotropic,
 }
 
+impl SampleKind {
+    fn of(texture: &Texture) -> SampleKind {
+        match (texture.is_cube(), texture.is_volume(), texture.is_depth(), texture.is_anisotropic()) {
+            (true, _, false, false) => SampleKind::Cube,
+            (true, _, false, true) => SampleKind::CubeAnisotropic,
+            (true, _, true, false) => SampleKind::CubeDepth,
+            (true, _, true, true) => SampleKind::CubeDepthAnisotropic,
+            (false, true, _, false) => SampleKind::Volume,
+            (false, true, _, true) => SampleKind::VolumeAnisotropic,
+            (false, false, true, false) => SampleKind::Depth,
+            (false, false, true, true) => SampleKind::DepthAnisotropic,
+            (false, false, false, true) => SampleKind::Anisotropic,
+            (false, false, false, false) => SampleKind::Plain,
+        }
+    }
+}
+
 /// One stage's texel lookups over a group of fragments: the quads' coordinates it takes the
 /// level of detail from (s, t, q, and r for cube maps and 3D textures).
 struct StageSampler<'a, const L: usize> {
@@ -177,23 +194,18 @@ impl<'a, const L: usize> StageSampler<'a, L> {
     #[inline(always)]
     fn new(stage: &'a TexturingStage, fragments: &Fragments<L>) -> Self {
         let texture = &stage.texture;
-        let kind = match (texture.is_cube(), texture.is_volume(), texture.is_depth(), texture.is_anisotropic()) {
-            (true, _, false, false) => SampleKind::Cube,
-            (true, _, false, true) => SampleKind::CubeAnisotropic,
-            (true, _, true, false) => SampleKind::CubeDepth,
-            (true, _, true, true) => SampleKind::CubeDepthAnisotropic,
-            (false, true, _, false) => SampleKind::Volume,
-            (false, true, _, true) => SampleKind::VolumeAnisotropic,
-            (false, false, true, false) => SampleKind::Depth,
-            (false, false, true, true) => SampleKind::DepthAnisotropic,
-            (false, false, false, true) => SampleKind::Anisotropic,
-            (false, false, false, false) => SampleKind::Plain,
-        };
         let at = stage.texcoords;
         let [s, t, q] = [at, at + 1, at + 3].map(|i| fragments.quad_values(i));
         let reads_r = texture.is_cube() || texture.is_volume();
         let r = if reads_r { fragments.quad_values(at + 2) } else { [[0.0; L]; 3] };
-        StageSampler { stage, kind, quads: [s, t, q, r] }
+        StageSampler { stage, kind: SampleKind::of(texture), quads: [s, t, q, r] }
+    }
+
+    /// A sampler whose quads have the coordinates of `v` at each of their pixels.
+    fn constant(stage: &'a TexturingStage, v: &[Lanes<L>; MAX_VARYINGS]) -> Self {
+        let at = stage.texcoords;
+        let [s, t, q, r] = [at, at + 1, at + 3, at + 2].map(|i| [v[i]; 3]);
+        StageSampler { stage, kind: SampleKind::of(&stage.texture), quads: [s, t, q, r] }
     }
 
     /// The texel of fragment `k`, at s/q, t/q (and r/q for cube, 3D and depth textures).
@@ -349,20 +361,48 @@ impl FragmentShader for CombinedShader {
         }
         for (k, texels) in texels.iter().enumerate() {
             let primary = [v[0][k], v[1][k], v[2][k], v[3][k]];
-            let mut color = primary;
-            for (i, stage) in stages.iter().enumerate() {
-                color = match &stage.combine {
-                    Some(combine) => {
-                        let inputs = CombineInputs { previous: color, primary, texels: &texels[..stages.len()] };
-                        clamped(combine.apply(&inputs, stage.env.color))
-                    }
-                    None => stage.env.apply(color, texels[i]),
-                };
-            }
+            let mut color = environments(stages, primary, &texels[..stages.len()]);
             if let Some(secondary) = self.secondary {
                 (0..3).for_each(|c| color[c] += v[secondary + c][k]);
             }
             (0..4).for_each(|c| rgba[c][k] = color[c]);
         }
+    }
+}
+
+/// Each stage's environment (or combine) in order on fragment colour `primary`, the stages'
+/// texels `texels`.
+#[inline(always)]
+fn environments(stages: &[TexturingStage], primary: [f32; 4], texels: &[[f32; 4]]) -> [f32; 4] {
+    let mut color = primary;
+    for (i, stage) in stages.iter().enumerate() {
+        color = match &stage.combine {
+            Some(combine) => clamped(combine.apply(&CombineInputs { previous: color, primary, texels }, stage.env.color)),
+            None => stage.env.apply(color, texels[i]),
+        };
+    }
+    color
+}
+
+/// The texturing of a pixel rectangle's fragments (glBitmap, glDrawPixels, glCopyPixels): they
+/// all have the raster position's texture coordinates, so each unit's texel is one for the
+/// whole rectangle, taken as at a quad whose pixels all have those coordinates (no steps: the
+/// magnification filter, or GL_TEXTURE_MIN_LOD's level), as softpipe's textured quads take it.
+pub struct RectangleTexturing {
+    stages: Vec<TexturingStage>,
+    texels: Vec<[f32; 4]>,
+}
+
+impl RectangleTexturing {
+    /// `stages`, each reading its coordinates from `coords` at its `texcoords`.
+    pub fn new(stages: Vec<TexturingStage>, coords: &[f32; MAX_VARYINGS]) -> RectangleTexturing {
+        let v: [Lanes<1>; MAX_VARYINGS] = coords.map(|c| [c]);
+        let texels = stages.iter().map(|stage| StageSampler::constant(stage, &v).texel(&v, 0)).collect();
+        RectangleTexturing { stages, texels }
+    }
+
+    /// A fragment of colour `primary`, textured.
+    pub fn apply(&self, primary: [f32; 4]) -> [f32; 4] {
+        environments(&self.stages, primary, &self.texels)
     }
 }
