@@ -1,5 +1,5 @@
-//! Fuzzing glint's C ABI in-process: random sequences of exported gl* calls (and the GLUT calls
-//! that make sense without a window) with random arguments — NaN, infinities, huge, tiny,
+//! Fuzzing glint's C ABI in-process: random sequences of exported gl* calls (and GLUT's, with
+//! and without windows) with random arguments — NaN, infinities, huge, tiny,
 //! negative and zero values, enums next to the valid ones, null pointers, correctly sized
 //! buffers — called through the `extern "C"` functions exactly as a C program would call them.
 //!
@@ -17,7 +17,9 @@
 //! other call), pixel rectangles (glDrawPixels and glBitmap read from buffers that end at a
 //! page no one may read, glCopyPixels and glReadPixels up to INT_MAX, any zoom), selection and
 //! feedback into buffers of every size, evaluators, the accumulation buffer and client arrays
-//! with real pointers. A separate test pins the peak memory of long primitives.
+//! with real pointers; in one test also GLUT's windows, callbacks, menus, input and main loop
+//! (tests/fuzz/windows.rs), in another two threads at once, each on its own context. A separate
+//! test pins the peak memory of long primitives.
 //!
 //! The run is seeded and deterministic. `GLINT_FUZZ_CALLS=N` sets the number of calls (default
 //! [`DEFAULT_CALLS`], a few seconds), `GLINT_FUZZ_SEED=S` the seed, and `GLINT_FUZZ_TRACE=1`
@@ -53,21 +55,22 @@ fn setting(name: &str, default: u64) -> u64 {
     std::env::var(name).ok().and_then(|v| v.trim().parse().ok()).unwrap_or(default)
 }
 
-/// Runs `calls` random calls from `seed`, checking after every burst.
-fn fuzz(seed: u64, calls: u64, progress: Arc<AtomicU64>) -> (u64, String) {
-    make_current(Some(Context::new(WIDTH as usize, HEIGHT as usize)));
+/// Runs `calls` random calls from `seed` with the given reach, checking after every burst.
+fn fuzz(seed: u64, calls: u64, progress: Arc<AtomicU64>, reach: Reach) -> (u64, String) {
+    let mut fz = Fuzzer::new(Rng::new(seed), progress);
+    fz.start(reach);
     let expected = clean_draw();
     assert!(expected.color.chunks(4).any(|p| p == [64, 128, 191, 255]), "the clean draw shows its rectangle");
     assert!(expected.color.chunks(4).any(|p| p[0] > 0 && p[1] > 0 && p[2] < 191), "the clean draw shows its triangle");
     assert_eq!(glGetError(), GL_NO_ERROR, "the clean draw is error free");
     let panics_before = caught_panics();
-    let mut fz = Fuzzer::new(Rng::new(seed), progress);
     let mut bursts = 0u64;
     while fz.calls < calls {
         let burst = 1 + fz.rng.below(MAX_BURST);
         for _ in 0..burst {
             fz.one_call();
         }
+        fz.come_home();
         assert_eq!(caught_panics(), panics_before, "a panic was caught at the C boundary, {}", fz.context());
         assert!(depth_buffer_is_sound(), "a depth value beyond 24 bits, {}", fz.context());
         fz.check_render_buffer();
@@ -82,56 +85,81 @@ fn fuzz(seed: u64, calls: u64, progress: Arc<AtomicU64>) -> (u64, String) {
         }
         bursts += 1;
     }
-    make_current(None);
+    fz.finish();
     let (took, name, number) = fz.slowest;
-    (bursts, format!("slowest call: {name} (call {number}) {took:.1?}"))
+    let callbacks = if reach == Reach::Windows { format!(", {} more in GLUT's callbacks", fz.callback_calls) } else { String::new() };
+    (bursts, format!("{bursts} clean-draw checks{callbacks}, slowest call: {name} (call {number}) {took:.1?}"))
 }
 
-/// The tests share glint's one process-wide current context, so they take turns.
-static ONE_CONTEXT_AT_A_TIME: Mutex<()> = Mutex::new(());
+/// The tests take turns: GLUT's windows and the count of panics caught are the process's.
+static ONE_RUN_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+/// Runs `workers` fuzz runs at once, each on its own thread with its own context (seeds
+/// `seed`, `seed + 1`...), under a watchdog: every worker must keep making calls. A line on
+/// stdout says what ran.
+fn watched_runs(what: &str, reach: Reach, workers: u64, calls: u64) {
+    let _turn = ONE_RUN_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let seed = setting("GLINT_FUZZ_SEED", DEFAULT_SEED);
+    let messages = record_panic_messages();
+    let started = Instant::now();
+    let runs: Vec<_> = (0..workers)
+        .map(|k| {
+            let progress = Arc::new(AtomicU64::new(0));
+            let finished = Arc::new(AtomicBool::new(false));
+            let worker = {
+                let (progress, finished) = (progress.clone(), finished.clone());
+                std::thread::spawn(move || {
+                    let outcome = fuzz(seed.wrapping_add(k), calls, progress, reach);
+                    finished.store(true, Ordering::Release);
+                    outcome
+                })
+            };
+            (seed.wrapping_add(k), progress, finished, worker)
+        })
+        .collect();
+    let mut last: Vec<(u64, Instant)> = runs.iter().map(|_| (0, Instant::now())).collect();
+    while runs.iter().any(|(_, _, finished, worker)| !finished.load(Ordering::Acquire) && !worker.is_finished()) {
+        std::thread::sleep(Duration::from_millis(50));
+        for ((seed, progress, finished, _), (count, changed)) in runs.iter().zip(last.iter_mut()) {
+            let now = progress.load(Ordering::Relaxed);
+            if now != *count {
+                (*count, *changed) = (now, Instant::now());
+            }
+            assert!(
+                finished.load(Ordering::Acquire) || changed.elapsed() < HANG_LIMIT,
+                "call {now} (seed {seed}) has run for {HANG_LIMIT:?}: glint hangs (rerun with GLINT_FUZZ_TRACE=1 to see it)"
+            );
+        }
+    }
+    let mut lines = String::new();
+    for (seed, progress, _, worker) in runs {
+        let outcome = worker.join();
+        let caught = messages.lock().map(|m| m.join("\n")).unwrap_or_default();
+        let (_, summary) = outcome.unwrap_or_else(|_| panic!("the fuzz run failed (seed {seed}):\n{caught}"));
+        lines += &format!("fuzz_abi: {what}: {} calls survived (seed {seed}, {summary})\n", progress.load(Ordering::Relaxed));
+    }
+    lines += &format!("fuzz_abi: {what}: {:.1?}\n", started.elapsed());
+    use std::io::Write;
+    let _ = std::io::stdout().write_all(lines.as_bytes());
+}
 
 #[test]
 fn random_calls_through_the_c_abi() {
-    let _turn = ONE_CONTEXT_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let calls = setting("GLINT_FUZZ_CALLS", DEFAULT_CALLS);
-    let seed = setting("GLINT_FUZZ_SEED", DEFAULT_SEED);
-    let messages = record_panic_messages();
-    let progress = Arc::new(AtomicU64::new(0));
-    let finished = Arc::new(AtomicBool::new(false));
-    let started = Instant::now();
-    let worker = {
-        let (progress, finished) = (progress.clone(), finished.clone());
-        std::thread::spawn(move || {
-            let bursts = fuzz(seed, calls, progress);
-            finished.store(true, Ordering::Release);
-            bursts
-        })
-    };
-    // The watchdog: the worker must make progress.
-    let (mut last, mut last_change) = (0, Instant::now());
-    while !finished.load(Ordering::Acquire) && !worker.is_finished() {
-        std::thread::sleep(Duration::from_millis(50));
-        let now = progress.load(Ordering::Relaxed);
-        if now != last {
-            (last, last_change) = (now, Instant::now());
-        }
-        assert!(
-            last_change.elapsed() < HANG_LIMIT,
-            "call {} (seed {seed}) has run for {:?}: glint hangs (rerun with GLINT_FUZZ_TRACE=1 to see it)",
-            now,
-            HANG_LIMIT
-        );
-    }
-    let outcome = worker.join();
-    let caught = messages.lock().map(|m| m.join("\n")).unwrap_or_default();
-    let (bursts, slowest) = outcome.unwrap_or_else(|_| panic!("the fuzz run failed (seed {seed}):\n{caught}"));
-    let line = format!(
-        "fuzz_abi: {} calls survived in {:.1?} (seed {seed}, {bursts} clean-draw checks, {slowest})\n",
-        progress.load(Ordering::Relaxed),
-        started.elapsed()
-    );
-    use std::io::Write;
-    let _ = std::io::stdout().write_all(line.as_bytes());
+    watched_runs("one context", Reach::Context, 1, setting("GLINT_FUZZ_CALLS", DEFAULT_CALLS));
+}
+
+/// The same calls, and GLUT's windows, callbacks, menus, input and main loop
+/// (tests/fuzz/windows.rs).
+#[test]
+fn random_calls_with_glut_windows_and_callbacks() {
+    watched_runs("GLUT windows", Reach::Windows, 1, setting("GLINT_FUZZ_CALLS", DEFAULT_CALLS));
+}
+
+/// Two threads calling at once, each with a context of its own: no state is shared between
+/// contexts but the GL's own (report-once messages, the caught-panic count, GLUT's fonts).
+#[test]
+fn random_calls_from_two_threads_at_once() {
+    watched_runs("two threads", Reach::Context, 2, setting("GLINT_FUZZ_CALLS", DEFAULT_CALLS) / 2);
 }
 
 /// Each case runs in microseconds; the bugs they pin took seconds.
@@ -142,7 +170,7 @@ const CASE_TIME_LIMIT: Duration = Duration::from_secs(1);
 /// the fuzzer found taking 12.7 s is pinned by a raster unit test, src/raster/line.rs.)
 #[test]
 fn calls_the_fuzzer_found() {
-    let _turn = ONE_CONTEXT_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let _turn = ONE_RUN_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let cases: &[(&str, fn())] = &[
         // Flipping a scissor box far below the window to raster space overflowed i32.
         ("scissor box at i32::MIN", || {
@@ -220,6 +248,29 @@ fn calls_the_fuzzer_found() {
     }
 }
 
+/// GLUT calls the fuzzer found broken, in a run with windows.
+#[test]
+fn glut_calls_the_fuzzer_found() {
+    let _turn = ONE_RUN_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let mut fz = Fuzzer::new(Rng::new(1), Arc::new(AtomicU64::new(0)));
+    fz.start(Reach::Windows);
+    let panics_before = caught_panics();
+    // The pointer's place in a subwindow moved to the far end of int overflowed.
+    let top = unsafe { glutCreateWindow(c"top".as_ptr()) };
+    let sub = glutCreateSubWindow(top, 0, 0, 8, 8);
+    glutPassiveMotionFunc(Some(on_event_2));
+    glutKeyboardFunc(Some(on_key));
+    queue(InputEvent { window: top, position: Some((2, 2)), modifiers: 0, event: Event::Motion });
+    glutMainLoopEvent();
+    glutSetWindow(sub);
+    glutPositionWindow(i32::MIN, i32::MIN);
+    queue(InputEvent { window: top, position: None, modifiers: 0, event: Event::Key { code: b'a', down: true, repeat: false } });
+    queue(InputEvent { window: top, position: Some((i32::MAX, i32::MAX)), modifiers: 0, event: Event::Motion });
+    glutMainLoopEvent();
+    assert_eq!(caught_panics(), panics_before, "a panic was caught at the C boundary");
+    fz.finish();
+}
+
 /// The process's peak resident memory so far, in bytes.
 fn peak_rss() -> u64 {
     // SAFETY: getrusage fills the struct it is given.
@@ -235,7 +286,7 @@ fn peak_rss() -> u64 {
 fn long_primitives_run_in_bounded_memory() {
     const POLYGON: usize = 10_000_000;
     const ELEMENTS: usize = 50_000_000;
-    let _turn = ONE_CONTEXT_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let _turn = ONE_RUN_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     make_current(Some(Context::new(WIDTH as usize, HEIGHT as usize)));
     let before = peak_rss();
     unsafe {

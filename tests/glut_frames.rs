@@ -117,6 +117,19 @@ fn a_second_top_level_window_is_written_to_its_own_file() {
 }
 
 #[test]
+fn glut_main_loop_returns_when_the_last_window_goes_if_asked_to_continue() {
+    let dir = scratch("glut-frames-gone");
+    let program = build(&dir);
+    let out = dir.join("gone.png");
+    let run = output(Command::new(glint()).arg("run").arg("--out").arg(&out).arg("--").arg(&program).arg("gone"));
+    let said = format!("{}{}", String::from_utf8_lossy(&run.stdout), String::from_utf8_lossy(&run.stderr));
+    assert_eq!(run.status.code(), Some(3), "the program's own status after glutMainLoop: {said}");
+    assert!(said.contains("glutMainLoop returned"), "{said}");
+    let frame = load(&out);
+    assert_eq!((frame.width(), frame.height(), frame.pixel(3, 3)), (20, 10, [0, 0, 255, 255]), "the frame it drew before its window went");
+}
+
+#[test]
 fn bad_script_lines_are_refused_before_the_program_starts() {
     let dir = scratch("glut-frames-bad-script");
     let program = build(&dir);

@@ -206,17 +206,17 @@ fn window_at(g: &Glut, id: c_int, (x, y): (c_int, c_int)) -> Option<c_int> {
     let children = g.children(id);
     let hit = children.iter().rev().filter(|&&c| g.window_ref(c).is_some_and(|c| c.shown)).find_map(|&child| {
         let (cx, cy) = g.window_ref(child)?.position;
-        window_at(g, child, (x - cx, y - cy))
+        window_at(g, child, (x.saturating_sub(cx), y.saturating_sub(cy)))
     });
     Some(hit.unwrap_or(id))
 }
 
 /// Where window `id`'s top-left corner lies in its top-level window.
 pub fn origin_in_top(g: &Glut, id: c_int) -> (c_int, c_int) {
-    let mut origin = (0, 0);
+    let mut origin: (c_int, c_int) = (0, 0);
     let mut at = g.window_ref(id);
     while let Some(w) = at.filter(|w| w.parent.is_some()) {
-        origin = (origin.0 + w.position.0, origin.1 + w.position.1);
+        origin = (origin.0.saturating_add(w.position.0), origin.1.saturating_add(w.position.1));
         at = w.parent.and_then(|p| g.window_ref(p));
     }
     origin
@@ -230,7 +230,8 @@ fn pointer_target(top: c_int, position: Option<(c_int, c_int)>) -> (c_int, (c_in
     let at = position.unwrap_or(if pointer.top == top { pointer.position } else { (0, 0) });
     let target = pointer.grab.or(pointer.hover).filter(|&w| g.top_level_of(w) == Some(top)).unwrap_or(top);
     let origin = origin_in_top(&g, target);
-    (target, (at.0 - origin.0, at.1 - origin.1))
+    // Saturating: a program may place a subwindow anywhere an int reaches.
+    (target, (at.0.saturating_sub(origin.0), at.1.saturating_sub(origin.1)))
 }
 
 /// Moves the pointer to `position` in `top` (None: where it is); when it crosses into

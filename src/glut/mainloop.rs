@@ -84,11 +84,14 @@ pub fn main_loop() {
         }
     }
     note_frames_short();
-    let (action, left) = {
+    // As freeglut's, the loop returns, unless glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE) says
+    // exit, when it was left or its last window went; a headless run that ran out of frames
+    // or of anything to do ends the program.
+    let (action, returns) = {
         let g = glut();
-        (g.action_on_close, g.leave_main_loop)
+        (g.action_on_close, g.leave_main_loop || !g.windows.iter().any(|w| w.parent.is_none()))
     };
-    if action == names::GLUT_ACTION_EXIT || !left {
+    if action == names::GLUT_ACTION_EXIT || !returns {
         finish_and_exit(0);
     }
     write_output_once();

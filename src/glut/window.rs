@@ -33,6 +33,7 @@ pub fn create_subwindow(parent: i32, x: i32, y: i32, width: i32, height: i32) ->
     let Some(parent_size) = glut().window_ref(parent).map(|w| w.size) else { return 0 };
     let (x, width) = place_in_parent(x, width, parent_size.0);
     let (y, height) = place_in_parent(y, height, parent_size.1);
+    refuse_oversized("glutCreateSubWindow", width, height);
     create(String::new(), Some(parent), (x, y), (width, height))
 }
 

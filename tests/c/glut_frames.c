@@ -11,6 +11,7 @@
  *   size W H   a blue window of W x H.
  *   grow W H   a blue window of 64x48 reshaped to W x H before the main loop. */
 #include <GL/glut.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -99,6 +100,14 @@ static void blue_display(void)
     glutSwapBuffers();
 }
 
+/* Draws its frame, then destroys its window: with GLUT_ACTION_CONTINUE_EXECUTION glutMainLoop
+ * returns once the last window is gone, as freeglut's does. */
+static void gone_display(void)
+{
+    blue_display();
+    glutDestroyWindow(glutGetWindow());
+}
+
 int main(int argc, char **argv)
 {
     const char *mode;
@@ -114,6 +123,15 @@ int main(int argc, char **argv)
         glutDisplayFunc(blue_display);
         glutMainLoop();
         return 0;
+    }
+    if (!strcmp(mode, "gone")) {
+        glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_CONTINUE_EXECUTION);
+        glutInitWindowSize(20, 10);
+        glutCreateWindow(mode);
+        glutDisplayFunc(gone_display);
+        glutMainLoop();
+        printf("glutMainLoop returned\n");
+        return 3;
     }
     if (!strcmp(mode, "two")) {
         glutInitWindowSize(40, 30);

@@ -1,6 +1,6 @@
 // The fuzzer's calls, shared by the seeded test (tests/fuzz_abi.rs) and the coverage-guided
 // target (fuzz/fuzz_targets/calls.rs), each of which include!s this file: random sequences of
-// exported gl* calls (and the GLUT calls that make sense without a window) with random
+// exported gl* calls (and GLUT's: with windows, see windows.rs) with random
 // arguments, and the checks a burst of them is followed by. See tests/fuzz_abi.rs for what is
 // checked and why.
 
@@ -153,6 +153,14 @@ struct Fuzzer {
     arrays: ClientArrays,
     /// The slowest call so far: how long it took, its name and its number.
     slowest: (Duration, &'static str, u64),
+    /// What the calls may reach (GLUT's windows, or only a context).
+    reach: Reach,
+    /// The harness's own context, made current for the checks.
+    home: Option<ContextHandle>,
+    /// The menus this run created and has not destroyed.
+    menus: Vec<c_int>,
+    /// Calls GLUT's callbacks made in this run (by their own fuzzer), once it has finished.
+    callback_calls: u64,
 }
 
 /// `call!(fz, glName(a = expr, b = expr))`: evaluates the arguments, notes the call (printing it
@@ -189,6 +197,10 @@ impl Fuzzer {
             list_calls_another: false,
             arrays: ClientArrays::new(),
             slowest: (Duration::ZERO, "", 0),
+            reach: Reach::Context,
+            home: None,
+            menus: Vec::new(),
+            callback_calls: 0,
         }
     }
 
@@ -367,7 +379,10 @@ impl Fuzzer {
             60..=75 => self.state_call(),
             76..=83 => self.lighting_call(),
             84..=91 => self.query_call(),
+            92..=93 if self.reach == Reach::Windows && self.rng.one_in(2) => self.window_call(),
             92..=93 => self.glut_call(),
+            // A callback's list could call one being compiled around it.
+            94 if self.reach == Reach::Callback => self.vertex_call(),
             94 => self.list_call(),
             95 => self.pixel_call(),
             96 => self.render_mode_call(),
@@ -447,8 +462,10 @@ impl Fuzzer {
                 call!(fz, glCopyPixels(x = fz.int(), y = fz.int(), w = fz.extent(), h = fz.extent(), ty = ty))
             }
             3 => {
-                // Nothing inside the window: nothing written, whatever the size asked for.
-                let (x, w) = fz.rng.pick(&[(i32::MAX, i32::MAX), (i32::MIN, i32::MAX), (WIDTH, 100_000), (-100_000, 100_000)]);
+                // Nothing inside the window (the current one's, a GLUT window's too): nothing
+                // written, whatever the size asked for.
+                let width = with_context(|c| c.framebuffer.width() as i32);
+                let (x, w) = fz.rng.pick(&[(i32::MAX, i32::MAX), (i32::MIN, i32::MAX), (width, 100_000), (-100_000, 100_000)]);
                 let out: *mut c_void = fz.out(0);
                 call!(fz, glReadPixels(x = x, y = fz.int(), w = w, h = fz.rng.below(3) as i32, f = GL_RGBA, t = GL_FLOAT, out = out));
                 fz.check_guard(0, "glReadPixels outside the window");
@@ -552,7 +569,9 @@ impl Fuzzer {
     fn array_call(&mut self) {
         let fz = self;
         let call = fz.rng.below(7);
-        fz.arrays.pointed |= call < 2;
+        if call < 2 {
+            ARRAYS_POINTED.set(true);
+        }
         match call {
             0 => {
                 let (size, pointer) = (fz.rng.pick(&[2, 3, 4, 1, 5]), fz.arrays.vertices.as_ptr() as *const c_void);
@@ -836,7 +855,7 @@ impl Fuzzer {
         match fz.rng.below(6) {
             0 => call!(fz, glBlendFunc(s = fz.gl_enum(), d = fz.gl_enum())),
             1 => call!(fz, glPolygonMode(f = fz.gl_enum(), m = fz.gl_enum())),
-            2 if fz.arrays.pointed => {
+            2 if ARRAYS_POINTED.get() => {
                 let first = fz.rng.below(ARRAY_ELEMENTS as u64) as i32;
                 let count = fz.rng.below(ARRAY_ELEMENTS as u64 - first as u64 + 1) as i32;
                 call!(fz, glDrawArrays(m = fz.gl_enum(), first = first, count = count))
@@ -857,15 +876,20 @@ const MAX_CLIENT_IMAGE: usize = 1 << 24;
 /// Elements of the harness's client arrays.
 const ARRAY_ELEMENTS: usize = 96;
 
+thread_local! {
+    /// A pointer call gave some context a fuzzer's client arrays: from then on a draw may read
+    /// them, so it names only elements that exist (reading past a client array is the
+    /// program's fault in any GL). One flag for the fuzzer and its callbacks' one, since each
+    /// may draw from arrays the other gave a window's context (all have ARRAY_ELEMENTS).
+    static ARRAYS_POINTED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
 /// What the client arrays point at, kept for the whole run (GL reads them at draw time). The
 /// vertex array has room for four floats per element, the colour array four bytes.
 struct ClientArrays {
     vertices: Vec<f32>,
     colors: Vec<u8>,
     indices: Vec<u16>,
-    /// A pointer call gave GL these arrays: from then on a draw may read them, so it names
-    /// only elements that exist (reading past a client array is the program's fault in any GL).
-    pointed: bool,
 }
 
 impl ClientArrays {
@@ -875,7 +899,6 @@ impl ClientArrays {
             vertices: (0..ARRAY_ELEMENTS * 4).map(|_| rng.uniform(-1.2, 1.2) as f32).collect(),
             colors: (0..ARRAY_ELEMENTS * 4).map(|_| rng.next() as u8).collect(),
             indices: (0..ARRAY_ELEMENTS).map(|_| rng.below(ARRAY_ELEMENTS as u64) as u16).collect(),
-            pointed: false,
         }
     }
 }
@@ -1082,3 +1105,4 @@ fn depth_buffer_is_sound() -> bool {
     with_context(|c| c.framebuffer.depth.iter().all(|&d| d <= 0xFF_FFFF))
 }
 
+include!("windows.rs");
