@@ -223,6 +223,25 @@ fn calls_the_fuzzer_found() {
             glDrawElements(GL_TRIANGLES, i32::MAX, GL_UNSIGNED_INT, std::ptr::null());
             glDisableClientState(GL_VERTEX_ARRAY);
         }),
+        // Image calls between glBegin and glEnd, which GL refuses, read the image under the
+        // unpack state (glutBitmapString there, whose glPixelStorei calls are refused too).
+        ("image calls between glBegin and glEnd", || unsafe {
+            let image = [0xFFu8; 4];
+            glPixelStorei(GL_UNPACK_SKIP_ROWS, 1 << 30);
+            glBegin(GL_POINTS);
+            glBitmap(8, 1, 0.0, 0.0, 1.0, 0.0, image.as_ptr());
+            glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, image.as_ptr() as *const c_void);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA as i32, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.as_ptr() as *const c_void);
+            glEnd();
+            assert_eq!(glGetError(), GL_INVALID_OPERATION);
+            // The same compiled and executed in a list.
+            glNewList(1, GL_COMPILE_AND_EXECUTE);
+            glBegin(GL_POINTS);
+            glBitmap(8, 1, 0.0, 0.0, 1.0, 0.0, image.as_ptr());
+            glEnd();
+            glEndList();
+            glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+        }),
         // Client arrays enabled with no pointer given: drawing read through NULL.
         ("arrays enabled without pointers", || unsafe {
             glEnableClientState(GL_VERTEX_ARRAY);

@@ -170,6 +170,7 @@ impl Context {
     pub unsafe fn read_bitmap(&self, width: i32, height: i32, origin: [f32; 2], moves: [f32; 2], bitmap: *const u8) -> BitmapImage {
         let image = PixelFormat::new(GL_STENCIL_INDEX, GL_BITMAP)
             .ok()
+            .filter(|_| !self.refuses_here())
             .and_then(|format| ClientImage::copy(&self.pixel_store.unpack, format, width, height, bitmap as *const c_void));
         BitmapImage { width, height, origin, moves, image }
     }
@@ -181,7 +182,7 @@ impl Context {
     pub unsafe fn read_pixel_image(&self, width: i32, height: i32, format: GLenum, ty: GLenum, pixels: *const c_void) -> PixelImage {
         let color_index = format == GL_COLOR_INDEX;
         let format = PixelFormat::new(if color_index { GL_STENCIL_INDEX } else { format }, ty);
-        let image = format.ok().and_then(|f| ClientImage::copy(&self.pixel_store.unpack, f, width, height, pixels));
+        let image = format.ok().filter(|_| !self.refuses_here()).and_then(|f| ClientImage::copy(&self.pixel_store.unpack, f, width, height, pixels));
         PixelImage { width, height, format, color_index, image }
     }
 }

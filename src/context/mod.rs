@@ -290,6 +290,15 @@ impl Context {
         self.batch.is_some()
     }
 
+    /// Whether a call GL forbids between glBegin and glEnd is made there, to be refused: it
+    /// then reads none of the program's memory, also while a list is compiled and executed
+    /// (Mesa refuses it at compile time there). glutBitmapString between glBegin and glEnd
+    /// leaves the unpack state as the program had it (its glPixelStorei calls are refused
+    /// too), which its glyphs do not fit.
+    pub fn refuses_here(&self) -> bool {
+        self.in_begin_end()
+    }
+
     /// For calls GL forbids between glBegin and glEnd: records GL_INVALID_OPERATION and returns
     /// true when inside one, so the caller can return at once.
     pub fn refuse_inside_begin_end(&mut self) -> bool {

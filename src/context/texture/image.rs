@@ -138,7 +138,7 @@ impl Context {
     unsafe fn read_client_texels(&self, dims: usize, size: [i32; 3], format: GLenum, ty: GLenum, pixels: *const c_void) -> Option<ClientImage> {
         let format = PixelFormat::new(format, ty).ok()?;
         let readable = size.iter().all(|&n| (0..=MAX_TEXTURE_SIZE + 2).contains(&n));
-        if !readable || format.is_stencil() {
+        if !readable || format.is_stencil() || self.refuses_here() {
             return None;
         }
         if dims < 3 {
