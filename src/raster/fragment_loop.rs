@@ -216,7 +216,11 @@ impl<'a> PixelTarget<'a> {
     }
 }
 
-/// The depth comparisons as constants, so that the span loop is compiled once per function.
+/// The depth comparisons as constants. The span loops of the common ones (none, LESS, LEQUAL)
+/// are compiled once per function for the shaders that ask ([`FragmentShader::PER_DEPTH_TEST`]);
+/// every other comparison runs in the loops compiled for `ANY`, which look the function up
+/// once per group of lanes. Each copy of a span loop is a large share of the library's
+/// compile time, and the rarer functions gain nothing measurable from one of their own.
 mod depth_code {
     pub const NONE: u8 = 0;
     pub const NEVER: u8 = 1;
@@ -227,6 +231,8 @@ mod depth_code {
     pub const NOTEQUAL: u8 = 6;
     pub const GEQUAL: u8 = 7;
     pub const ALWAYS: u8 = 8;
+    /// Not a function: the loops that read the function from [`super::PrimitiveTerms`].
+    pub const ANY: u8 = 9;
 }
 
 fn depth_code(test: Option<DepthFunc>) -> u8 {
@@ -241,6 +247,33 @@ fn depth_code(test: Option<DepthFunc>) -> u8 {
         Some(DepthFunc::NotEqual) => NOTEQUAL,
         Some(DepthFunc::GreaterEqual) => GEQUAL,
         Some(DepthFunc::Always) => ALWAYS,
+    }
+}
+
+/// Clears the lanes of `pass` whose incoming depth `z` fails the comparison `code` against
+/// the stored `depth`: one branch per group, then the comparison's own loop.
+#[inline(always)]
+fn depth_test_lanes<const TEST: u8, const L: usize>(code: u8, z: &[u32; L], depth: &[u32; L], pass: &mut [u32; L]) {
+    use depth_code::*;
+    if TEST != ANY {
+        return depth_test_lanes_as::<TEST, L>(z, depth, pass);
+    }
+    match code {
+        NEVER => depth_test_lanes_as::<NEVER, L>(z, depth, pass),
+        LESS => depth_test_lanes_as::<LESS, L>(z, depth, pass),
+        EQUAL => depth_test_lanes_as::<EQUAL, L>(z, depth, pass),
+        LEQUAL => depth_test_lanes_as::<LEQUAL, L>(z, depth, pass),
+        GREATER => depth_test_lanes_as::<GREATER, L>(z, depth, pass),
+        NOTEQUAL => depth_test_lanes_as::<NOTEQUAL, L>(z, depth, pass),
+        GEQUAL => depth_test_lanes_as::<GEQUAL, L>(z, depth, pass),
+        _ => {}
+    }
+}
+
+#[inline(always)]
+fn depth_test_lanes_as<const TEST: u8, const L: usize>(z: &[u32; L], depth: &[u32; L], pass: &mut [u32; L]) {
+    for k in 0..L {
+        pass[k] &= mask(depth_passes::<TEST>(z[k], depth[k]));
     }
 }
 
@@ -537,17 +570,14 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         match depth_code(self.ops.depth_test) {
             NEVER => {}
             // SAFETY (all): the CPU has AVX2.
-            NONE if wide => unsafe { self.spans_batch_avx2::<NONE, T>(items) },
-            LESS if wide => unsafe { self.spans_batch_avx2::<LESS, T>(items) },
-            LEQUAL if wide => unsafe { self.spans_batch_avx2::<LEQUAL, T>(items) },
-            NONE => self.spans_batch_narrow::<NONE, T>(items),
-            LESS => self.spans_batch_narrow::<LESS, T>(items),
-            LEQUAL => self.spans_batch_narrow::<LEQUAL, T>(items),
-            _ => {
-                for (interp, spans) in items {
-                    spans.each_span(clip, &mut |row, x0, x1| self.span(interp, row, x0, x1));
-                }
-            }
+            NONE if wide && S::PER_DEPTH_TEST => unsafe { self.spans_batch_avx2::<NONE, T>(items) },
+            LESS if wide && S::PER_DEPTH_TEST => unsafe { self.spans_batch_avx2::<LESS, T>(items) },
+            LEQUAL if wide && S::PER_DEPTH_TEST => unsafe { self.spans_batch_avx2::<LEQUAL, T>(items) },
+            _ if wide => unsafe { self.spans_batch_avx2::<ANY, T>(items) },
+            NONE if S::PER_DEPTH_TEST => self.spans_batch_narrow::<NONE, T>(items),
+            LESS if S::PER_DEPTH_TEST => self.spans_batch_narrow::<LESS, T>(items),
+            LEQUAL if S::PER_DEPTH_TEST => self.spans_batch_narrow::<LEQUAL, T>(items),
+            _ => self.spans_batch_narrow::<ANY, T>(items),
         }
     }
 
@@ -563,12 +593,21 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
             let prim = self.primitive_terms_with(writes, interp);
             if spans.is_tall() {
                 self.tall_spans_avx2::<TEST>(interp, prim, spans)
-            } else if prim.flat_color.is_some() {
-                self.walk::<TEST, true, true>(interp, prim, spans)
+            } else if const { may_be_flat::<S>() } && prim.flat_color.is_some() {
+                self.walk_avx2::<TEST, true>(interp, prim, spans)
             } else {
-                self.walk::<TEST, true, false>(interp, prim, spans)
+                self.walk_avx2::<TEST, false>(interp, prim, spans)
             }
         }
+    }
+
+    /// One primitive's walk for AVX2, in a call of its own: a call a primitive costs little,
+    /// while the walks for flat and for shaded colours inlined into one function made it large
+    /// enough for the compiler's loop passes to take minutes over it.
+    #[inline(never)]
+    #[cfg_attr(target_arch = "x86_64", target_feature(enable = "avx2"))]
+    unsafe fn walk_avx2<const TEST: u8, const FLAT: bool>(&mut self, interp: &Interpolants, prim: PrimitiveTerms, spans: &impl Spans) {
+        self.walk::<TEST, true, FLAT>(interp, prim, spans)
     }
 
     /// [`FragmentSink::spans_batch_avx2`] in groups of 4 lanes, for a CPU without AVX2.
@@ -576,7 +615,7 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
     fn spans_batch_narrow<const TEST: u8, T: Spans>(&mut self, items: &[(Interpolants, T)]) {
         for (interp, spans) in items {
             let prim = self.primitive_terms(interp);
-            if prim.flat_color.is_some() {
+            if const { may_be_flat::<S>() } && prim.flat_color.is_some() {
                 self.walk::<TEST, false, true>(interp, prim, spans)
             } else {
                 self.walk::<TEST, false, false>(interp, prim, spans)
@@ -729,27 +768,10 @@ impl<S: FragmentShader> FragmentSink<'_, S> {
         let bottom = row & 1 != 0;
         match (depth_code(self.ops.depth_test), bottom) {
             (NEVER, _) => {}
-            (NONE, false) => self.span_tested::<NONE, false>(interp, row, x0, x1),
-            (NONE, true) => self.span_tested::<NONE, true>(interp, row, x0, x1),
-            (LESS, false) => self.span_tested::<LESS, false>(interp, row, x0, x1),
-            (LESS, true) => self.span_tested::<LESS, true>(interp, row, x0, x1),
-            (LEQUAL, false) => self.span_tested::<LEQUAL, false>(interp, row, x0, x1),
-            (LEQUAL, true) => self.span_tested::<LEQUAL, true>(interp, row, x0, x1),
-            (EQUAL, b) => self.span_any_bottom::<EQUAL>(interp, row, x0, x1, b),
-            (GREATER, b) => self.span_any_bottom::<GREATER>(interp, row, x0, x1, b),
-            (NOTEQUAL, b) => self.span_any_bottom::<NOTEQUAL>(interp, row, x0, x1, b),
-            (GEQUAL, b) => self.span_any_bottom::<GEQUAL>(interp, row, x0, x1, b),
-            (_, b) => self.span_any_bottom::<ALWAYS>(interp, row, x0, x1, b),
-        }
-    }
-
-    /// The rarer depth functions: one copy for both rows of a quad.
-    #[inline(never)]
-    fn span_any_bottom<const TEST: u8>(&mut self, interp: &Interpolants, row: i32, x0: i32, x1: i32, bottom: bool) {
-        if bottom {
-            self.span_tested::<TEST, true>(interp, row, x0, x1)
-        } else {
-            self.span_tested::<TEST, false>(interp, row, x0, x1)
+            (NONE, false) if S::PER_DEPTH_TEST => self.span_tested::<NONE, false>(interp, row, x0, x1),
+            (NONE, true) if S::PER_DEPTH_TEST => self.span_tested::<NONE, true>(interp, row, x0, x1),
+            (_, false) => self.span_tested::<ANY, false>(interp, row, x0, x1),
+            (_, true) => self.span_tested::<ANY, true>(interp, row, x0, x1),
         }
     }
 
@@ -1028,14 +1050,15 @@ fn shade_group<S: FragmentShader, const TEST: u8, const FLAT: bool, const L: usi
     // does a flat colour (which is all that a flat group reads).
     let (shader, interp) = if FRESH && !FLAT { (reread(shader), reread(interp)) } else { (shader, interp) };
     let mut pass = live;
-    if TEST != depth_code::NONE {
+    let tested = match TEST {
+        depth_code::NONE => false,
+        depth_code::ANY => rows.prim.depth_test != depth_code::NONE,
+        _ => true,
+    };
+    if tested {
         let z = depth_lanes(&at(&interp.z));
-        let mut any = 0;
-        for k in 0..L {
-            pass[k] &= mask(depth_passes::<TEST>(z[k], depth[k]));
-            any |= pass[k];
-        }
-        if any == 0 {
+        depth_test_lanes::<TEST, L>(rows.prim.depth_test, &z, depth, &mut pass);
+        if pass.iter().fold(0, |any, p| any | p) == 0 {
             return false;
         }
         if rows.prim.depth_write {
@@ -1172,6 +1195,8 @@ struct PrimitiveTerms {
     /// The bytes of an RGBA pixel glColorMask lets through.
     color_write: u32,
     depth_write: bool,
+    /// The depth comparison ([`depth_code`]), for the loops compiled for any.
+    depth_test: u8,
     /// The packed colour of every fragment, for constant varyings (flat shading; see
     /// [`flat_color`]): the span loops for `FLAT` use it instead of shading.
     flat_color: Option<u32>,
@@ -1182,8 +1207,14 @@ impl PrimitiveTerms {
     #[inline(always)]
     fn writes_of(ops: &FragmentOps) -> PrimitiveTerms {
         let color_write = u32::from_le_bytes(ops.color_mask.map(|on| if on { 0xFF } else { 0 }));
-        PrimitiveTerms { color_write, depth_write: ops.depth_write, flat_color: None }
+        PrimitiveTerms { color_write, depth_write: ops.depth_write, depth_test: depth_code(ops.depth_test), flat_color: None }
     }
+}
+
+/// Whether a primitive's fragments can all have one colour from this shader ([`flat_color`]):
+/// the span loops for flat colours are compiled only for such shaders.
+const fn may_be_flat<S: FragmentShader>() -> bool {
+    !S::READS_POSITION && !S::READS_DERIVATIVES
 }
 
 /// The packed colour of every fragment when the varyings the shader reads are constant: not
@@ -1195,7 +1226,7 @@ impl PrimitiveTerms {
 fn flat_color<S: FragmentShader>(shader: &S, interp: &Interpolants) -> Option<u32> {
     let n = varyings_read::<S>(interp);
     let constant = |p: &Plane| p.dadx.to_bits() == 0 && p.dady.to_bits() == 0;
-    if S::READS_POSITION || S::READS_DERIVATIVES || interp.perspective || !interp.varyings[..n].iter().all(constant) {
+    if !may_be_flat::<S>() || interp.perspective || !interp.varyings[..n].iter().all(constant) {
         return None;
     }
     #[cfg(test)]

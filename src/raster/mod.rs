@@ -239,6 +239,11 @@ pub trait FragmentShader {
     /// gone), and a primitive whose varyings are constant is still shaded fragment by fragment.
     const READS_DERIVATIVES: bool = false;
 
+    /// Whether the span loops are compiled once for each common depth test (none, LESS,
+    /// LEQUAL) rather than once for any: for the cheap shaders, where the test is a good part
+    /// of a fragment's cost. Each copy of the loops adds much to the library's compile time.
+    const PER_DEPTH_TEST: bool = false;
+
     /// Shades `L` fragments: `varyings[i][k]` is varying `i` of fragment `k`,
     /// perspective-correct (see [`Fragments::count`] for which are set), and `rgba[c][k]`
     /// receives its channel `c`. Each lane's colour depends on that fragment alone, so that
@@ -258,6 +263,7 @@ pub trait FragmentShader {
 pub struct ColorShader;
 
 impl FragmentShader for ColorShader {
+    const PER_DEPTH_TEST: bool = true;
     const READS: usize = 4;
 
     #[inline(always)]
