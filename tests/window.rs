@@ -74,7 +74,27 @@ fn start_xvfb() -> Option<(Xvfb, String)> {
     let mut line = String::new();
     BufReader::new(child.stdout.take().expect("piped")).read_line(&mut line).expect("Xvfb's display number");
     let number: u32 = line.trim().parse().unwrap_or_else(|_| panic!("Xvfb printed {line:?}, not a display number"));
-    Some((Xvfb { process: child, _turn: turn }, format!(":{number}")))
+    let xvfb = Xvfb { process: child, _turn: turn };
+    let display = format!(":{number}");
+    wait_for_first_client(&display);
+    Some((xvfb, display))
+}
+
+/// Waits until the server has answered a client of the test's own (xdotool): a fresh Xvfb, most
+/// often under load, was seen to refuse its first client now and then ("Failed to open
+/// connection to X server") although it had printed its display number, and that client must
+/// not be the program under test.
+fn wait_for_first_client(display: &str) {
+    let started = Instant::now();
+    loop {
+        let probe = Command::new("xdotool").arg("getdisplaygeometry").env("DISPLAY", display).stdout(Stdio::null()).stderr(Stdio::null()).status();
+        match probe {
+            Ok(status) if status.success() => return,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return,
+            _ if started.elapsed() > Duration::from_secs(20) => panic!("Xvfb on {display} accepted no client in 20 s"),
+            _ => std::thread::sleep(Duration::from_millis(50)),
+        }
+    }
 }
 
 /// [`start_xvfb`], saying why the test is skipped when there is no Xvfb.
